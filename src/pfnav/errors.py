@@ -1,0 +1,20 @@
+"""Errors for bad input. Failing to reach a goal is never one of these: it is an outcome."""
+
+from __future__ import annotations
+
+
+class ScenarioError(ValueError):
+    """A scenario (file, mapping or override) that cannot be planned.
+
+    ``str()`` is one line: ``SOURCE: KEY: what is wrong and what is allowed``.
+    """
+
+    def __init__(self, message: str, *, source: str | None = None, key: str | None = None):
+        super().__init__(message)
+        self.message = message
+        self.source = source
+        self.key = key
+
+    def __str__(self) -> str:
+        parts = [p for p in (self.source, self.key) if p]
+        return ": ".join(parts + [self.message])

@@ -1,0 +1,84 @@
+"""Repulsive barriers around obstacles and, when asked, along the field's walls."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from pfnav.fields.base import Field
+from pfnav.geometry import ObstacleArrays, body_distance, center_distance
+
+#: Distances are floored here so that U and ∇U stay finite even inside a body.
+MIN_DISTANCE = 1e-6
+
+
+def barrier(d, grad_d, eta: float, d0: float):
+    """Eq. (3) summed over the last axis, eq. (4), with its gradient.
+
+    U_B = ½ η (1/d − 1/d0)² for d ≤ d0, else 0;
+    ∇U_B = −η (1/d − 1/d0) (1/d²) ∇d for d ≤ d0, else 0.
+    ``d`` is ``(..., K)`` and ``grad_d`` ``(..., K, 2)``; returns ``(...)`` and ``(..., 2)``.
+    """
+    d = np.maximum(d, MIN_DISTANCE)
+    inside = d <= d0
+    excess = np.where(inside, 1.0 / d - 1.0 / d0, 0.0)
+    value = 0.5 * eta * np.sum(excess * excess, axis=-1)
+    slope = -eta * excess / (d * d)
+    return value, np.sum(slope[..., None] * grad_d, axis=-2)
+
+
+@dataclass(frozen=True, eq=False)
+class Repulsive(Field):
+    """The obstacles' potential barrier, eq. (3)–(4).
+
+    ``distance="center"`` measures d from the robot's centre to the obstacle's centre (the
+    paper's). ``distance="body"`` measures the gap between the obstacle's body and the disc
+    of radius ``offset`` about the robot's centre (the disc that holds the robot's
+    footprint at any heading): d = distance(q, body) − offset.
+    """
+
+    obstacles: ObstacleArrays
+    eta: float = 2.82
+    d0: float = 0.14
+    distance: str = "center"
+    offset: float = 0.0
+
+    def _distances(self, q):
+        if self.distance == "center":
+            return center_distance(self.obstacles, q)
+        d, g = body_distance(self.obstacles, q)
+        return d - self.offset, g
+
+    def value(self, q) -> np.ndarray:
+        return barrier(*self._distances(q), self.eta, self.d0)[0]
+
+    def gradient(self, q) -> np.ndarray:
+        return barrier(*self._distances(q), self.eta, self.d0)[1]
+
+
+@dataclass(frozen=True)
+class Walls(Field):
+    """The four walls of the field ``[0, L] × [0, W]`` as repulsive sources, eq. (3).
+
+    d is the distance from q to each wall, less ``offset`` (the robot's reach).
+    """
+
+    size: tuple[float, float]
+    eta: float = 2.82
+    d0: float = 0.14
+    offset: float = 0.0
+
+    def _distances(self, q):
+        q = np.asarray(q, dtype=float)
+        length, width = self.size
+        x, y = q[..., 0], q[..., 1]
+        d = np.stack([x, length - x, y, width - y], axis=-1) - self.offset
+        normals = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
+        return d, np.broadcast_to(normals, d.shape + (2,))
+
+    def value(self, q) -> np.ndarray:
+        return barrier(*self._distances(q), self.eta, self.d0)[0]
+
+    def gradient(self, q) -> np.ndarray:
+        return barrier(*self._distances(q), self.eta, self.d0)[1]

@@ -1,0 +1,97 @@
+"""The readable reference of the paper's planner: normalised steepest descent, eq. (6).
+
+    q_{i+1} = q_i + δ · F(q_i) / ‖F(q_i)‖,    F = −∇U     (eq. 5, 6)
+
+applied to the position only; the heading θ is tangent to the path (the paper's
+differential-drive constraint), taken from the chord over the last ``HEADING_WINDOW``
+steps so that the ±δ zig-zag along a d0 boundary does not flip it.
+
+This loop is the oracle the compiled kernel is tested against: keep it plain.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from pfnav.fields import Field
+from pfnav.geometry import World
+from pfnav.planners.minima import DEFAULT_DETECTOR, ProgressWindow
+from pfnav.planners.result import Outcome
+
+#: Steps the heading's chord spans: 10 steps of δ = 0.8 mm is an 8 mm chord.
+HEADING_WINDOW = 10
+
+
+@dataclass(frozen=True, eq=False)
+class Descent:
+    """The raw result of one descent: poses, how it ended, where."""
+
+    path: np.ndarray  # (N, 3)
+    outcome: Outcome
+    minimum: tuple[float, float] | None = None
+    hit: int | None = None
+
+
+def chord_heading(xy: np.ndarray, i: int, previous: float, delta: float) -> float:
+    """θ_i from the chord q_i − q_{i−k}, k = min(i, HEADING_WINDOW); kept if it is short."""
+    k = min(i, HEADING_WINDOW)
+    dx = xy[i, 0] - xy[i - k, 0]
+    dy = xy[i, 1] - xy[i - k, 1]
+    if dx * dx + dy * dy < (0.5 * delta) ** 2:
+        return previous
+    return math.atan2(dy, dx)
+
+
+def descend(
+    field: Field,
+    start,
+    goal,
+    *,
+    delta: float,
+    tolerance: float,
+    max_steps: int,
+    world: World,
+    detector: ProgressWindow = DEFAULT_DETECTOR,
+) -> Descent:
+    """Follow F/‖F‖ from ``start`` (x, y, θ) until the goal, a trap, a collision or the limit."""
+    capacity = min(max_steps + 1, 4096)
+    xy = np.empty((capacity, 2))
+    theta = np.empty(capacity)
+    xy[0] = start[:2]
+    theta[0] = start[2]
+    goal = np.asarray(goal, dtype=float)
+    stuck_below = detector.threshold(delta)
+    outcome, minimum, hit = Outcome.STEP_LIMIT, None, None
+    i = 0
+    while True:
+        q = xy[i]
+        if math.hypot(q[0] - goal[0], q[1] - goal[1]) <= tolerance:
+            outcome = Outcome.REACHED
+            break
+        if i == max_steps:
+            break
+        force = -field.gradient(q)
+        norm = math.hypot(force[0], force[1])
+        if not (norm > 0.0 and math.isfinite(norm)):
+            outcome, minimum = Outcome.LOCAL_MINIMUM, (float(q[0]), float(q[1]))
+            break
+        i += 1
+        if i == len(xy):
+            xy = np.concatenate([xy, np.empty_like(xy)])
+            theta = np.concatenate([theta, np.empty_like(theta)])
+        xy[i] = q + delta * force / norm
+        theta[i] = chord_heading(xy, i, theta[i - 1], delta)
+        hit = world.collision((xy[i, 0], xy[i, 1], theta[i]))
+        if hit is not None:
+            outcome = Outcome.COLLISION
+            break
+        w = detector.window
+        if i >= w and math.dist(xy[i], xy[i - w]) < stuck_below:
+            outcome = Outcome.LOCAL_MINIMUM
+            minimum = detector.trap_location(xy[: i + 1])
+            break
+    path = np.column_stack([xy[: i + 1], theta[: i + 1]])
+    return Descent(path, outcome, minimum, hit)

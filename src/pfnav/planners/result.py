@@ -1,0 +1,101 @@
+"""What a planner returns: an outcome and the path, as data."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+
+import numpy as np
+
+from pfnav.units import to_degrees
+
+
+class Outcome(str, Enum):
+    """How a plan ended. Only ``reached`` is a success; none of them is an error."""
+
+    REACHED = "reached"
+    LOCAL_MINIMUM = "local_minimum"
+    COLLISION = "collision"
+    STEP_LIMIT = "step_limit"
+
+    def __str__(self) -> str:
+        return self.value
+
+
+@dataclass(frozen=True, eq=False)
+class PlanResult:
+    """A plan: ``path`` is ``(N, 3)`` poses x, y, θ (radians), ``steps`` = N − 1.
+
+    ``min_clearance`` is the smallest gap between the robot's footprint and an obstacle
+    body over the path (None without obstacles). ``minimum`` is where a local minimum
+    holds the robot, and ``hit`` what a collision hit (an obstacle's index, or -1 for the
+    field's boundary).
+    """
+
+    outcome: Outcome
+    path: np.ndarray
+    length: float
+    min_clearance: float | None
+    scenario: str = "scenario"
+    method: str = "paper"
+    minimum: tuple[float, float] | None = None
+    hit: int | None = None
+    diagnostics: dict = field(default_factory=dict)
+
+    @property
+    def steps(self) -> int:
+        return len(self.path) - 1
+
+    @property
+    def reached(self) -> bool:
+        return self.outcome is Outcome.REACHED
+
+    @property
+    def final(self) -> np.ndarray:
+        return self.path[-1]
+
+    def summary(self) -> str:
+        """One line for a person."""
+        head = f"{self.scenario}: {self.outcome.value.replace('_', ' ')} after {self.steps} steps"
+        parts = [f"path {self.length:.3f} m"]
+        if self.min_clearance is not None:
+            parts.append(f"min clearance {self.min_clearance:.3f} m")
+        x, y, th = self.final
+        parts.append(f"final ({x:.4f}, {y:.4f}, {to_degrees(th):.1f}°)")
+        if self.minimum is not None:
+            parts.append(f"trapped at ({self.minimum[0]:.4f}, {self.minimum[1]:.4f})")
+        if self.hit is not None:
+            parts.append("hit the field's boundary" if self.hit < 0 else f"hit obstacle {self.hit}")
+        return f"{head}; " + ", ".join(parts)
+
+    def to_dict(self, include_path: bool = True) -> dict:
+        """JSON-ready, angles in degrees."""
+        x, y, th = (float(v) for v in self.final)
+        out = {
+            "scenario": self.scenario,
+            "method": self.method,
+            "outcome": self.outcome.value,
+            "steps": self.steps,
+            "length_m": self.length,
+            "min_clearance_m": self.min_clearance,
+            "final": [x, y, to_degrees(th)],
+            "minimum": None if self.minimum is None else list(self.minimum),
+            "hit": self.hit,
+        }
+        if self.diagnostics:
+            out["diagnostics"] = self.diagnostics
+        if include_path:
+            out["path"] = [[float(px), float(py), to_degrees(float(pt))]
+                           for px, py, pt in self.path]
+        return out
+
+
+def path_length(path: np.ndarray) -> float:
+    return float(np.linalg.norm(np.diff(path[:, :2], axis=0), axis=1).sum())
+
+
+def min_clearance(world, path: np.ndarray) -> float | None:
+    gaps = world.clearance(path)
+    value = float(gaps.min()) if gaps.size else math.inf
+    return None if math.isinf(value) else value

@@ -1,0 +1,73 @@
+"""Reading scenarios: built-in names, YAML / TOML / JSON files, and mappings."""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+from collections.abc import Mapping
+from pathlib import Path
+
+from pfnav.errors import ScenarioError
+from pfnav.scenarios.builtin import BUILTINS
+from pfnav.scenarios.model import Scenario
+from pfnav.scenarios.schema import validate
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - Python 3.10
+    import tomli as tomllib
+
+SUFFIXES = {".yaml": "YAML", ".yml": "YAML", ".toml": "TOML", ".json": "JSON"}
+
+
+def read_file(path: Path) -> object:
+    """The file's contents as plain data, or a one-line ScenarioError."""
+    source = str(path)
+    kind = SUFFIXES.get(path.suffix.lower())
+    if kind is None:
+        raise ScenarioError(
+            f"unknown file type '{path.suffix}'; allowed: {', '.join(SUFFIXES)}", source=source)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ScenarioError(f"cannot read: {exc.strerror or exc}", source=source) from None
+    try:
+        if kind == "JSON":
+            return json.loads(text)
+        if kind == "TOML":
+            return tomllib.loads(text)
+        import yaml
+
+        return yaml.safe_load(text)
+    except json.JSONDecodeError as exc:
+        raise ScenarioError(f"malformed JSON at line {exc.lineno}: {exc.msg}",
+                            source=source) from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"malformed TOML: {exc}", source=source) from None
+    except Exception as exc:  # yaml.YAMLError; imported lazily
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ScenarioError(f"malformed YAML{where}: {problem}", source=source) from None
+
+
+def load_scenario(x: Scenario | Mapping | str | os.PathLike) -> Scenario:
+    """A Scenario from a built-in name, a file path, or a mapping of the file's keys."""
+    if isinstance(x, Scenario):
+        return x
+    if isinstance(x, Mapping):
+        return validate(dict(x), source="<mapping>")
+    if not isinstance(x, (str, os.PathLike)):
+        raise ScenarioError(
+            f"expected a built-in name, a path or a mapping, got {type(x).__name__}")
+    text = os.fspath(x)
+    if text in BUILTINS:
+        return validate(dict(BUILTINS[text]), source=text)
+    path = Path(text)
+    if not path.is_file():
+        what = "no such file" if not path.exists() else "not a file"
+        raise ScenarioError(
+            f"{what}, and not a built-in scenario (built-ins: {', '.join(BUILTINS)})",
+            source=text)
+    return validate(read_file(path), source=text, name=path.stem)

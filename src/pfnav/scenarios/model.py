@@ -1,0 +1,118 @@
+"""The Scenario: everything a plan needs, in SI units, frozen."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+from pfnav.fields import Attractive, Field, Repulsive, Walls
+from pfnav.geometry import Obstacle, ObstacleArrays, World
+from pfnav.units import to_degrees
+
+#: The paper's Table I.
+PAPER_XI, PAPER_ETA, PAPER_D0, PAPER_DELTA = 1.00, 2.82, 0.14, 0.0008
+#: FIRA / IEEE VSSS: 1.5 m along x by 1.3 m along y, 7.5 cm cube robots.
+FIELD_SIZE = (1.5, 1.3)
+ROBOT_SIZE = 0.075
+DEFAULT_MAX_STEPS = 20_000
+
+
+@dataclass(frozen=True)
+class Params:
+    """Table I: attractive gain ξ, repulsive gain η, influence distance d0, step δ."""
+
+    xi: float = PAPER_XI
+    eta: float = PAPER_ETA
+    d0: float = PAPER_D0
+    delta: float = PAPER_DELTA
+
+
+@dataclass(frozen=True)
+class WallParams:
+    """Repulsion from the field's walls (eq. (3) with the wall as the obstacle)."""
+
+    eta: float = PAPER_ETA
+    d0: float = PAPER_D0
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A planning problem. ``start`` is (x, y, θ) in metres and radians, ``goal`` (x, y)."""
+
+    start: tuple[float, float, float]
+    goal: tuple[float, float]
+    obstacles: tuple[Obstacle, ...] = ()
+    params: Params = field(default_factory=Params)
+    field_size: tuple[float, float] = FIELD_SIZE
+    walls: WallParams | None = None
+    distance: str = "center"
+    robot_size: float = ROBOT_SIZE
+    max_steps: int = DEFAULT_MAX_STEPS
+    goal_tolerance: float | None = None
+    method: str = "paper"
+    seed: int = 0
+    name: str = "scenario"
+    description: str = ""
+    source: str | None = None
+
+    @property
+    def tolerance(self) -> float:
+        """How close to the goal counts as reached: ``goal_tolerance``, by default δ."""
+        return self.params.delta if self.goal_tolerance is None else self.goal_tolerance
+
+    @property
+    def robot_reach(self) -> float:
+        """Radius of the disc that holds the robot's footprint at any heading."""
+        return 0.5 * self.robot_size * math.sqrt(2.0)
+
+    def obstacle_arrays(self) -> ObstacleArrays:
+        return ObstacleArrays.from_obstacles(self.obstacles)
+
+    def potential(self, goal=None) -> Field:
+        """The total potential, eq. (1): attraction to the goal plus every barrier."""
+        p = self.params
+        offset = self.robot_reach if self.distance == "body" else 0.0
+        total: Field = Attractive(tuple(self.goal if goal is None else goal), p.xi)
+        if self.obstacles:
+            total = total + Repulsive(self.obstacle_arrays(), p.eta, p.d0, self.distance, offset)
+        if self.walls is not None:
+            total = total + Walls(self.field_size, self.walls.eta, self.walls.d0, offset)
+        return total
+
+    def world(self) -> World:
+        return World(self.field_size, self.obstacle_arrays(), self.robot_size)
+
+    def replace(self, **changes) -> Scenario:
+        return replace(self, **changes)
+
+    def to_mapping(self) -> dict:
+        """The scenario as the keys of a scenario file (degrees for angles)."""
+        out: dict = {
+            "name": self.name,
+            "description": self.description,
+            "start": [self.start[0], self.start[1], to_degrees(self.start[2])],
+            "goal": list(self.goal),
+            "obstacles": [_obstacle_mapping(o) for o in self.obstacles],
+            "params": {"xi": self.params.xi, "eta": self.params.eta,
+                       "d0": self.params.d0, "delta": self.params.delta},
+            "field": {"size": list(self.field_size),
+                      "walls": False if self.walls is None
+                      else {"eta": self.walls.eta, "d0": self.walls.d0}},
+            "distance": self.distance,
+            "robot": {"size": self.robot_size},
+            "max_steps": self.max_steps,
+            "method": self.method,
+            "seed": self.seed,
+        }
+        if self.goal_tolerance is not None:
+            out["goal_tolerance"] = self.goal_tolerance
+        return out
+
+
+def _obstacle_mapping(o: Obstacle) -> dict | list:
+    if o.shape == "point":
+        return [o.center[0], o.center[1]]
+    out = {"center": list(o.center), "shape": o.shape, "size": o.size}
+    if o.shape == "square" and o.angle:
+        out["angle_deg"] = to_degrees(o.angle)
+    return out
