@@ -26,6 +26,9 @@ app = typer.Typer(
     help="Mobile robot navigation with artificial potential fields (Soares & Alsina).",
 )
 
+bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: each prints its measured table.")
+app.add_typer(bench_app, name="bench")
+
 EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT = 0, 1, 2
 
 
@@ -134,6 +137,9 @@ def methods_command():
 
     for entry in METHODS.values():
         typer.echo(f"{entry.name:<18} {entry.description}")
+
+
+# Benchmark commands register on ``bench_app`` below, each in its own section.
 
 
 def main() -> None:
