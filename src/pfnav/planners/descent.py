@@ -3,8 +3,10 @@
     q_{i+1} = q_i + δ · F(q_i) / ‖F(q_i)‖,    F = −∇U     (eq. 5, 6)
 
 applied to the position only; the heading θ is tangent to the path (the paper's
-differential-drive constraint), taken from the chord over the last ``HEADING_WINDOW``
-steps so that the ±δ zig-zag along a d0 boundary does not flip it.
+differential-drive constraint), taken from the chord back to the latest earlier point at
+least ``HEADING_CHORD``·δ away, so that the ±δ zig-zag along a d0 boundary (where the net
+progress per step can drop to a tenth of δ) does not flip it. The chord is causal: θ_i
+uses only q_0 … q_i, as a robot driving the path online would.
 
 This loop is the oracle the compiled kernel is tested against: keep it plain.
 """
@@ -21,8 +23,8 @@ from pfnav.geometry import World
 from pfnav.planners.minima import DEFAULT_DETECTOR, ProgressWindow
 from pfnav.planners.result import Outcome
 
-#: Steps the heading's chord spans: 10 steps of δ = 0.8 mm is an 8 mm chord.
-HEADING_WINDOW = 10
+#: The heading's chord length in steps of δ: 10 · 0.8 mm is an 8 mm chord.
+HEADING_CHORD = 10
 
 
 @dataclass(frozen=True, eq=False)
@@ -35,14 +37,21 @@ class Descent:
     hit: int | None = None
 
 
-def chord_heading(xy: np.ndarray, i: int, previous: float, delta: float) -> float:
-    """θ_i from the chord q_i − q_{i−k}, k = min(i, HEADING_WINDOW); kept if it is short."""
-    k = min(i, HEADING_WINDOW)
-    dx = xy[i, 0] - xy[i - k, 0]
-    dy = xy[i, 1] - xy[i - k, 1]
+def chord_heading(xy: np.ndarray, i: int, j: int, previous: float, delta: float):
+    """θ_i from the chord q_i − q_j, and the new tail index j.
+
+    j advances while q_{j+1} is still at least HEADING_CHORD·δ from q_i, so the chord is
+    about that long once the path is; before that it reaches back to the start. A chord
+    shorter than δ/2 (the robot dithering in place) keeps the previous heading.
+    """
+    reach = (HEADING_CHORD * delta) ** 2
+    while j + 1 < i and (xy[i, 0] - xy[j + 1, 0]) ** 2 + (xy[i, 1] - xy[j + 1, 1]) ** 2 >= reach:
+        j += 1
+    dx = xy[i, 0] - xy[j, 0]
+    dy = xy[i, 1] - xy[j, 1]
     if dx * dx + dy * dy < (0.5 * delta) ** 2:
-        return previous
-    return math.atan2(dy, dx)
+        return previous, j
+    return math.atan2(dy, dx), j
 
 
 def descend(
@@ -65,7 +74,7 @@ def descend(
     goal = np.asarray(goal, dtype=float)
     stuck_below = detector.threshold(delta)
     outcome, minimum, hit = Outcome.STEP_LIMIT, None, None
-    i = 0
+    i = j = 0
     while True:
         q = xy[i]
         if math.hypot(q[0] - goal[0], q[1] - goal[1]) <= tolerance:
@@ -83,7 +92,7 @@ def descend(
             xy = np.concatenate([xy, np.empty_like(xy)])
             theta = np.concatenate([theta, np.empty_like(theta)])
         xy[i] = q + delta * force / norm
-        theta[i] = chord_heading(xy, i, theta[i - 1], delta)
+        theta[i], j = chord_heading(xy, i, j, theta[i - 1], delta)
         hit = world.collision((xy[i, 0], xy[i, 1], theta[i]))
         if hit is not None:
             outcome = Outcome.COLLISION

@@ -100,6 +100,13 @@ _KEYS = {
 }
 
 
+_SHAPES = {
+    ("start",): "[x, y, theta_deg]",
+    ("goal",): "[x, y]",
+    ("field", "size"): "[length_x, width_y]",
+}
+
+
 def _plain(value: Any) -> Any:
     """Tuples and NumPy values as the plain lists and numbers a file would give."""
     if isinstance(value, dict):
@@ -143,6 +150,10 @@ def _explain(error: dict) -> tuple[str, str]:
     if loc and loc[0] == "obstacles" and len(loc) == 2 and kind in ("model_type", "dict_type"):
         return _key(loc), "an obstacle is [x, y] or a mapping with center, shape and size"
     got = error.get("input")
+    if loc in _SHAPES and kind in ("too_short", "too_long", "list_type"):
+        return _key(loc), f"expected {_SHAPES[loc]} (got {got!r})"
+    if loc == ("field", "walls"):
+        return _key(loc), f"expected true, false or a mapping {{eta, d0}} (got {got!r})"
     return _key(loc), f"{error['msg'][0].lower()}{error['msg'][1:]} (got {got!r})"
 
 

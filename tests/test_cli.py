@@ -1,0 +1,107 @@
+import csv
+import json
+import subprocess
+import sys
+
+import pytest
+from typer.testing import CliRunner
+
+from pfnav.cli import app
+
+runner = CliRunner()
+
+
+def run(*args):
+    return runner.invoke(app, list(args))
+
+
+def test_plan_reached_exits_0_and_prints_a_summary():
+    r = run("plan", "paper-1")
+    assert r.exit_code == 0, r.output
+    assert "paper-1: reached after 2115 steps" in r.stdout
+
+
+def test_plan_not_reached_exits_1():
+    r = run("plan", "paper-3")
+    assert r.exit_code == 1
+    assert "local minimum" in r.stdout and "trapped at" in r.stdout
+
+
+def test_json_is_one_object_and_nothing_else(tmp_path):
+    out = tmp_path / "p.csv"
+    r = run("plan", "paper-2", "--json", "--csv", str(out))
+    assert r.exit_code == 0
+    data = json.loads(r.stdout)
+    for key in ("scenario", "outcome", "steps", "length_m", "min_clearance_m", "final", "path"):
+        assert key in data
+    assert data["scenario"] == "paper-2" and data["outcome"] == "reached"
+    assert len(data["path"]) == data["steps"] + 1 and len(data["final"]) == 3
+    rows = list(csv.reader(out.open()))
+    assert rows[0] == ["step", "x_m", "y_m", "theta_deg"]
+    assert len(rows) == data["steps"] + 2
+    assert float(rows[-1][1]) == pytest.approx(data["final"][0])
+
+
+def test_plot_writes_a_png(tmp_path):
+    out = tmp_path / "p.png"
+    r = run("plan", "paper-3", "--plot", str(out))
+    assert r.exit_code == 1
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_scenarios_and_methods_list_a_line_each():
+    r = run("scenarios")
+    assert r.exit_code == 0
+    assert [line.split()[0] for line in r.stdout.splitlines()] == ["paper-1", "paper-2", "paper-3"]
+    m = run("methods")
+    assert m.exit_code == 0 and m.stdout.splitlines()[0].split()[0] == "paper"
+
+
+@pytest.mark.parametrize("content,expected", [
+    ("start: [0.2, 0.2, 0]\ngoal: [1, 1]\nparams: {d0: -0.1}\n", "params.d0: input should be greater than 0"),
+    ("start: [0.2, 0.2, 0]\ngoal: [1, 1]\nobstalces: []\n", "did you mean 'obstacles'"),
+    ("start: [0.2, 0.2, 0]\ngoal: [1, 1]\nparams: {xi: .nan}\n", "params.xi: input should be a finite number"),
+    ("start: [0.2, 0.2, 0]\ngoal: [1, 1]\nparams: {eta: -2}\n", "params.eta"),
+    ("start: [0.2, 0.2, 0]\ngoal: [3, 1]\n", "goal: (3, 1) is outside the field"),
+    ("start: [0.2, 0.2, 0]\ngoal: [1, 1]\nobstacles: [[1, 1]]\n", "goal: (1, 1) is inside obstacle 0"),
+    ("start: [0.2, 0.2, 0]\ngoal: [1, 1\n", "malformed YAML"),
+    ("start: [0.2, 0.2, 0]\ngoal: [1, 1]\nmax_steps: '10'\n", "max_steps: input should be a valid integer"),
+])
+def test_bad_input_is_one_line_and_exit_2(tmp_path, content, expected):
+    f = tmp_path / "s.yaml"
+    f.write_text(content)
+    r = run("plan", str(f))
+    assert r.exit_code == 2
+    assert r.stdout == ""
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert lines[0].startswith(f"pfnav: error: {f}: ")
+    assert expected in lines[0]
+
+
+def test_missing_file_and_bad_outputs_exit_2_and_write_nothing(tmp_path):
+    r = run("plan", str(tmp_path / "nope.yaml"))
+    assert r.exit_code == 2 and "no such file, and not a built-in scenario" in r.stderr
+    r = run("plan", "paper-1", "--csv", str(tmp_path / "missing" / "p.csv"))
+    assert r.exit_code == 2 and "does not exist" in r.stderr
+    keep = tmp_path / "keep.csv"
+    keep.write_text("precious")
+    r = run("plan", "paper-1", "--csv", str(keep), "--plot", str(tmp_path / "p.jpg"))
+    assert r.exit_code == 2 and "allowed: .png, .svg" in r.stderr
+    assert keep.read_text() == "precious"
+    r = run("plan", "paper-1", "--method", "magic")
+    assert r.exit_code == 2 and "unknown method 'magic'" in r.stderr
+
+
+def test_the_installed_command_prints_no_traceback_and_skips_matplotlib(tmp_path):
+    f = tmp_path / "s.json"
+    f.write_text('{"start": [0.2, 0.2, 0], "goal": [1, 1], "params": {"delta": 0}}')
+    code = ("import sys; from pfnav.cli import app; sys.argv=['pfnav', 'plan', sys.argv[1]];\n"
+            "try:\n    app()\nfinally:\n    print('MPL' if 'matplotlib' in sys.modules else 'NOMPL',"
+            " file=sys.stderr)")
+    p = subprocess.run([sys.executable, "-c", code, str(f)], capture_output=True, text=True)
+    assert p.returncode == 2
+    assert "Traceback" not in p.stderr
+    assert "params.delta: input should be greater than 0" in p.stderr
+    p = subprocess.run([sys.executable, "-c", code, "paper-1"], capture_output=True, text=True)
+    assert p.returncode == 0 and "NOMPL" in p.stderr
