@@ -8,16 +8,15 @@ from __future__ import annotations
 
 import csv
 import json
-import os
 import sys
-import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Optional
 
 import typer
 
-from pfnav.errors import ScenarioError
+from pfnav.errors import PfnavError
+from pfnav.files import atomic_path
 
 app = typer.Typer(
     add_completion=False,
@@ -42,7 +41,7 @@ def user_errors():
     """Bad input becomes one line and exit code 2."""
     try:
         yield
-    except ScenarioError as exc:
+    except PfnavError as exc:
         raise fail(str(exc)) from None
 
 
@@ -58,25 +57,10 @@ def check_writable(path: Path, suffixes: tuple[str, ...], option: str) -> None:
         raise fail(f"{path}: {option}: is a folder")
 
 
-@contextmanager
-def atomic_write(path: Path, mode: str = "w"):
-    """Write to a temporary file beside ``path`` and move it into place when done."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".",
-                               prefix=f".{path.name}.", suffix=path.suffix)
-    try:
-        with os.fdopen(fd, mode, **({} if "b" in mode else {"newline": ""})) as fh:
-            yield fh
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def write_path_csv(result, path: Path) -> None:
     from pfnav.units import to_degrees
 
-    with atomic_write(path) as fh:
+    with atomic_path(path) as tmp, open(tmp, "w", newline="", encoding="utf-8") as fh:
         out = csv.writer(fh)
         out.writerow(["step", "x_m", "y_m", "theta_deg"])
         for i, (x, y, th) in enumerate(result.path):
@@ -94,15 +78,11 @@ def plan_command(
                                          "(see `pfnav methods`); default: the scenario's."),
 ):
     """Plan a path from the scenario's start to its goal."""
-    from pfnav import load_scenario, plan
-
     if csv_file is not None:
         check_writable(csv_file, (".csv",), "--csv")
     if plot_file is not None:
         check_writable(plot_file, (".png", ".svg"), "--plot")
-    with user_errors():
-        loaded = load_scenario(scenario)
-        result = plan(loaded, **({"method": method} if method else {}))
+    loaded, result = _plan(scenario, method)
     if as_json:
         sys.stdout.write(json.dumps(result.to_dict()) + "\n")
     else:
@@ -119,6 +99,66 @@ def plan_command(
             if written is not None:
                 typer.echo(f"wrote {written}", err=True)
     raise typer.Exit(EXIT_REACHED if result.reached else EXIT_NOT_REACHED)
+
+
+@app.command("figures")
+def figures_command(
+    out: Path = typer.Option(Path("figures"), "--out", help="Folder for the PNG files."),
+):
+    """Write the paper's Figures 2–7 (surfaces and the three experiments) as PNG files."""
+    if out.exists() and not out.is_dir():
+        raise fail(f"{out}: --out: is a file, not a folder")
+    from pfnav.viz import write_paper_figures
+
+    for written in write_paper_figures(out):
+        typer.echo(str(written))
+
+
+@app.command("plot")
+def plot_command(
+    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
+    out: Path = typer.Option(..., "--out", help="The figure: .png or .svg."),
+    kind: str = typer.Option("path", "--kind", help="path, contour, quiver or surface."),
+    method: Optional[str] = typer.Option(None, "--method", help="Planning method."),
+):
+    """Draw a scenario's plan: the path, the potential's contours, its forces or its surface."""
+    from pfnav.viz.fields import KINDS
+
+    if kind not in KINDS:
+        raise fail(f"--kind: unknown kind '{kind}'; allowed: {', '.join(KINDS)}")
+    check_writable(out, (".png", ".svg"), "--out")
+    loaded, result = _plan(scenario, method)
+    from pfnav.viz import plot_kind, save_figure
+
+    save_figure(plot_kind(loaded, result, kind), out)
+    typer.echo(f"wrote {out}: {result.summary()}")
+
+
+@app.command("animate")
+def animate_command(
+    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
+    out: Path = typer.Option(..., "--out", help="The animation: .gif, or .mp4 with ffmpeg."),
+    seconds: float = typer.Option(10.0, "--seconds", min=1.0, max=120.0, help="Duration."),
+    fps: int = typer.Option(15, "--fps", min=1, max=60, help="Frames per second."),
+    method: Optional[str] = typer.Option(None, "--method", help="Planning method."),
+):
+    """Animate the robot (its footprint and heading) along the planned path, with a trail."""
+    check_writable(out, (".gif", ".mp4"), "--out")
+    loaded, result = _plan(scenario, method)
+    from pfnav.viz import animate
+
+    with user_errors():
+        movie = animate(loaded, result, out, seconds=seconds, fps=fps)
+    typer.echo(f"wrote {out}: {movie.frames} frames at {movie.fps} fps, "
+               f"{movie.bytes / 1e6:.2f} MB; {result.summary()}")
+
+
+def _plan(scenario: str, method: str | None):
+    from pfnav import load_scenario, plan
+
+    with user_errors():
+        loaded = load_scenario(scenario)
+        return loaded, plan(loaded, **({"method": method} if method else {}))
 
 
 @app.command("scenarios")

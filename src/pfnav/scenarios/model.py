@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
-from pfnav.fields import Attractive, Field, Repulsive, Walls
+from pfnav.fields import Attractive, Field, Repulsive, Sum, Walls
 from pfnav.geometry import Obstacle, ObstacleArrays, World
 from pfnav.units import to_degrees
 
@@ -68,16 +68,28 @@ class Scenario:
     def obstacle_arrays(self) -> ObstacleArrays:
         return ObstacleArrays.from_obstacles(self.obstacles)
 
-    def potential(self, goal=None) -> Field:
-        """The total potential, eq. (1): attraction to the goal plus every barrier."""
+    def attraction(self, goal=None) -> Field:
+        """The attractive valley, eq. (2), toward ``goal`` (by default the scenario's)."""
+        return Attractive(tuple(self.goal if goal is None else goal), self.params.xi)
+
+    def repulsion(self) -> Field | None:
+        """Every barrier, eq. (3)–(4): the obstacles' and, when asked, the walls'."""
         p = self.params
         offset = self.robot_reach if self.distance == "body" else 0.0
-        total: Field = Attractive(tuple(self.goal if goal is None else goal), p.xi)
+        terms: list[Field] = []
         if self.obstacles:
-            total = total + Repulsive(self.obstacle_arrays(), p.eta, p.d0, self.distance, offset)
+            terms.append(Repulsive(self.obstacle_arrays(), p.eta, p.d0, self.distance, offset))
         if self.walls is not None:
-            total = total + Walls(self.field_size, self.walls.eta, self.walls.d0, offset)
-        return total
+            terms.append(Walls(self.field_size, self.walls.eta, self.walls.d0, offset))
+        if not terms:
+            return None
+        return terms[0] if len(terms) == 1 else Sum(tuple(terms))
+
+    def potential(self, goal=None) -> Field:
+        """The total potential, eq. (1): U = U_at + U_rep."""
+        repulsion = self.repulsion()
+        attraction = self.attraction(goal)
+        return attraction if repulsion is None else attraction + repulsion
 
     def world(self) -> World:
         return World(self.field_size, self.obstacle_arrays(), self.robot_size)

@@ -8,8 +8,6 @@ artists, so callers (and tests) can look at what is on the page. Figures are mad
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +15,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Polygon, Rectangle
 
+from pfnav.files import atomic_path
 from pfnav.geometry import square_corners
 
 BALL_RADIUS = 0.0215  # IEEE VSSS: a golf ball
@@ -44,15 +43,8 @@ def new_axes(width: float = 7.0, height: float | None = None, dpi: int = 120):
 def save_figure(fig, path) -> Path:
     """Write a figure (PNG or SVG by the extension), whole or not at all."""
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".",
-                               prefix=f".{path.name}.", suffix=path.suffix)
-    os.close(fd)
-    try:
+    with atomic_path(path) as tmp:
         fig.savefig(tmp, format=path.suffix.lstrip(".").lower())
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     return path
 
 
@@ -127,13 +119,21 @@ def footprint_indices(n: int, count: int) -> np.ndarray:
     return np.unique(np.linspace(0, n - 1, max(2, count)).round().astype(int))
 
 
-def draw_path(scenario, result, ax=None, footprints: int = 6) -> dict:
-    """The planned path, the robot's footprint and heading at a few poses, and the trap."""
+def draw_path(scenario, result, ax=None, footprints: int | None = None) -> dict:
+    """The planned path, the robot's footprint and heading at a few poses, and the trap.
+
+    ``footprints`` poses are drawn, both ends included; by default up to 6, spaced at
+    least two robot sizes apart along the path.
+    """
     ax = ax if ax is not None else new_axes()
     path = result.path
+    if footprints is None:
+        footprints = int(min(6, 1 + result.length // (2 * scenario.robot_size)))
     drawn: dict = {"axes": ax}
     (drawn["path"],) = ax.plot(path[:, 0], path[:, 1], color=COLORS["path"], lw=1.6,
                                zorder=5, label=f"path ({result.steps} steps)")
+    drawn["start"] = ax.plot(*path[0, :2], marker="o", ms=4, color=COLORS["robot"], zorder=7,
+                             ls="none", label="start")[0]
     drawn["footprints"], drawn["headings"] = [], []
     arrow = 0.6 * scenario.robot_size
     for i in footprint_indices(len(path), footprints) if footprints else []:
@@ -156,7 +156,8 @@ def draw_path(scenario, result, ax=None, footprints: int = 6) -> dict:
     return drawn
 
 
-def plot_plan(scenario, result, ax=None, title: str | None = None, footprints: int = 6):
+def plot_plan(scenario, result, ax=None, title: str | None = None,
+              footprints: int | None = None):
     """Field, obstacles, d0 circles, ball, and the plan over them (Figures 5–7).
 
     Returns the Figure; ``draw_field`` and ``draw_path`` return the artists themselves.
