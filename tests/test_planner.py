@@ -122,3 +122,22 @@ def test_a_scenario_can_be_built_in_code():
     r = pfnav.plan(s)
     assert r.reached
     assert r.min_clearance > 0
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(xi=st.sampled_from([1e-9, 1.0, 1e6]), eta=st.sampled_from([0.0, 1e-9, 2.82, 1e6]),
+       d0=st.sampled_from([1e-6, 0.14, 1000.0]), delta=st.sampled_from([1e-4, 0.0008, 0.3, 1000.0]),
+       distance=st.sampled_from(["center", "body"]), walls=st.booleans(),
+       obstacle=st.tuples(st.floats(0.05, 1.45), st.floats(0.05, 1.25)))
+def test_extreme_but_allowed_parameters_never_give_nan(xi, eta, d0, delta, distance, walls,
+                                                       obstacle):
+    raw = {"start": [0.3, 0.3, 45], "goal": [1.2, 1.0], "obstacles": [list(obstacle)],
+           "params": {"xi": xi, "eta": eta, "d0": d0, "delta": delta},
+           "field": {"walls": walls}, "distance": distance, "max_steps": 3000}
+    try:
+        s = pfnav.load_scenario(raw)
+    except pfnav.ScenarioError:
+        return  # the obstacle landed on the start or the goal: refused, as it should be
+    r = pfnav.plan(s)
+    assert np.all(np.isfinite(r.path)) and r.steps <= 3000
+    assert r.outcome in set(Outcome)

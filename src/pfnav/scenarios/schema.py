@@ -35,9 +35,13 @@ from pfnav.geometry import Obstacle, ObstacleArrays, body_distance, footprint_ga
 from pfnav.scenarios import model as m
 from pfnav.units import to_radians
 
-Finite = Annotated[float, Field(allow_inf_nan=False)]
-Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+# Upper bounds far beyond any use keep every product in the planner finite (no input may
+# make it produce NaN or inf): gains up to 1e6, lengths up to 1 km, coordinates within ±1e4.
+Finite = Annotated[float, Field(ge=-1e4, le=1e4, allow_inf_nan=False)]
+Positive = Annotated[float, Field(gt=0, le=1e3, allow_inf_nan=False)]
+NonNegative = Annotated[float, Field(ge=0, le=1e3, allow_inf_nan=False)]
+Gain = Annotated[float, Field(gt=0, le=1e6, allow_inf_nan=False)]
+NonNegativeGain = Annotated[float, Field(ge=0, le=1e6, allow_inf_nan=False)]
 MAX_STEPS_LIMIT = 10_000_000
 
 
@@ -46,14 +50,14 @@ class _Strict(BaseModel):
 
 
 class ParamsModel(_Strict):
-    xi: Positive = m.PAPER_XI
-    eta: NonNegative = m.PAPER_ETA
+    xi: Gain = m.PAPER_XI
+    eta: NonNegativeGain = m.PAPER_ETA
     d0: Positive = m.PAPER_D0
     delta: Positive = m.PAPER_DELTA
 
 
 class WallsModel(_Strict):
-    eta: NonNegative = m.PAPER_ETA
+    eta: NonNegativeGain = m.PAPER_ETA
     d0: Positive = m.PAPER_D0
 
 
