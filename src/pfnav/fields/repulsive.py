@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from abc import abstractmethod
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,8 +29,25 @@ def barrier(d, grad_d, eta: float, d0: float):
     return value, np.sum(slope[..., None] * grad_d, axis=-2)
 
 
+class Barrier(Field):
+    """A sum of eq. (3) barriers over distances ``d (..., K)`` given by ``distances(q)``."""
+
+    eta: float
+    d0: float
+
+    @abstractmethod
+    def distances(self, q):
+        """``d`` of shape ``(..., K)`` and ``∇d`` of shape ``(..., K, 2)``."""
+
+    def value(self, q) -> np.ndarray:
+        return barrier(*self.distances(q), self.eta, self.d0)[0]
+
+    def gradient(self, q) -> np.ndarray:
+        return barrier(*self.distances(q), self.eta, self.d0)[1]
+
+
 @dataclass(frozen=True, eq=False)
-class Repulsive(Field):
+class Repulsive(Barrier):
     """The obstacles' potential barrier, eq. (3)–(4).
 
     ``distance="center"`` measures d from the robot's centre to the obstacle's centre (the
@@ -44,21 +62,15 @@ class Repulsive(Field):
     distance: str = "center"
     offset: float = 0.0
 
-    def _distances(self, q):
+    def distances(self, q):
         if self.distance == "center":
             return center_distance(self.obstacles, q)
         d, g = body_distance(self.obstacles, q)
         return d - self.offset, g
 
-    def value(self, q) -> np.ndarray:
-        return barrier(*self._distances(q), self.eta, self.d0)[0]
-
-    def gradient(self, q) -> np.ndarray:
-        return barrier(*self._distances(q), self.eta, self.d0)[1]
-
 
 @dataclass(frozen=True)
-class Walls(Field):
+class Walls(Barrier):
     """The four walls of the field ``[0, L] × [0, W]`` as repulsive sources, eq. (3).
 
     d is the distance from q to each wall, less ``offset`` (the robot's reach).
@@ -69,16 +81,10 @@ class Walls(Field):
     d0: float = 0.14
     offset: float = 0.0
 
-    def _distances(self, q):
+    def distances(self, q):
         q = np.asarray(q, dtype=float)
         length, width = self.size
         x, y = q[..., 0], q[..., 1]
         d = np.stack([x, length - x, y, width - y], axis=-1) - self.offset
         normals = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
         return d, np.broadcast_to(normals, d.shape + (2,))
-
-    def value(self, q) -> np.ndarray:
-        return barrier(*self._distances(q), self.eta, self.d0)[0]
-
-    def gradient(self, q) -> np.ndarray:
-        return barrier(*self._distances(q), self.eta, self.d0)[1]
