@@ -105,3 +105,14 @@ def test_the_installed_command_prints_no_traceback_and_skips_matplotlib(tmp_path
     assert "params.delta: input should be greater than 0" in p.stderr
     p = subprocess.run([sys.executable, "-c", code, "paper-1"], capture_output=True, text=True)
     assert p.returncode == 0 and "NOMPL" in p.stderr
+
+
+def test_show_prints_a_scenario_that_loads_back(tmp_path):
+    r = run("show", "paper-2")
+    assert r.exit_code == 0
+    f = tmp_path / "p2.yaml"
+    f.write_text(r.stdout)
+    again = run("plan", str(f), "--json")
+    assert json.loads(again.stdout)["steps"] == json.loads(run("plan", "paper-2", "--json").stdout)["steps"]
+    assert json.loads(run("show", "paper-1", "--json").stdout)["params"]["d0"] == 0.14
+    assert run("show", "nope").exit_code == 2

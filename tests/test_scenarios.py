@@ -168,3 +168,14 @@ def test_overrides_are_checked_like_a_file():
         pfnav.plan("paper-1", detla=0.001)
     with pytest.raises(ScenarioError, match="method: unknown method 'papr'; did you mean 'paper'"):
         pfnav.plan("paper-1", method="papr")
+
+
+EXAMPLES = sorted((__import__("pathlib").Path(__file__).parent.parent / "examples").iterdir())
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=[p.name for p in EXAMPLES])
+def test_examples_load_and_plan(path):
+    s = pfnav.load_scenario(path)
+    assert s.name == path.stem and s.description
+    r = pfnav.plan(s)
+    assert np.all(np.isfinite(r.path)) and r.outcome in set(pfnav.Outcome)

@@ -170,6 +170,24 @@ def scenarios_command():
         typer.echo(f"{name:<10} {raw.get('description', '')}")
 
 
+@app.command("show")
+def show_command(
+    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
+    as_json: bool = typer.Option(False, "--json", help="JSON instead of YAML."),
+):
+    """Print a scenario with every key filled in: a template for your own files."""
+    from pfnav import load_scenario
+
+    with user_errors():
+        mapping = load_scenario(scenario).to_mapping()
+    if as_json:
+        typer.echo(json.dumps(mapping, indent=2))
+    else:
+        import yaml
+
+        typer.echo(yaml.safe_dump(mapping, sort_keys=False, default_flow_style=None).rstrip())
+
+
 @app.command("methods")
 def methods_command():
     """List the planning methods, a line each: the name, then what it does."""
