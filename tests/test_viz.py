@@ -113,3 +113,26 @@ def test_cli_figure_commands(tmp_path):
     (tmp_path / "file").write_text("")
     r = runner.invoke(app, ["figures", "--out", str(tmp_path / "file")])
     assert r.exit_code == 2 and "is a file" in r.stderr
+
+
+def test_mp4_when_ffmpeg_is_there(tmp_path, paper3):
+    from matplotlib.animation import writers
+
+    if not writers.is_available("ffmpeg"):
+        pytest.skip("ffmpeg is not on the PATH (the missing-writer message is tested apart)")
+    s, r = paper3
+    movie = animate(s, r, tmp_path / "a.mp4", seconds=1, fps=4)
+    assert movie.frames == 4
+    assert movie.path.read_bytes()[4:8] == b"ftyp"
+
+
+def test_mp4_without_ffmpeg_is_a_clear_error(tmp_path, paper3, monkeypatch):
+    from matplotlib.animation import writers
+
+    from pfnav.errors import OutputError
+
+    monkeypatch.setattr(writers, "is_available", lambda name: False)
+    s, r = paper3
+    with pytest.raises(OutputError, match="MP4 needs ffmpeg on the PATH"):
+        animate(s, r, tmp_path / "a.mp4")
+    assert not (tmp_path / "a.mp4").exists()
