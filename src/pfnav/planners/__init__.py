@@ -2,16 +2,28 @@
 
 ``plan(scenario)`` runs the scenario's ``method`` from the registry. A method takes a
 Scenario and returns a PlanResult; new ones register with ``@method(name, description)``.
+
+Every descent goes through :func:`descend_scenario`, which runs the compiled kernel
+(``planners/kernel.py``) when it covers every term of the field, else the readable
+reference (``planners/descent.py``). ``plan(..., engine=...)`` picks: ``"auto"`` (the
+default), ``"kernel"`` (the kernel or an error) or ``"reference"``. The engine is how a
+plan is computed, not what is planned, so it is no scenario key; ``plan`` sets it for
+the methods it runs (a context variable), so a method built on ``descend_scenario``
+needs no engine argument of its own.
 """
 
 from __future__ import annotations
 
+import contextvars
 import difflib
+import math
 from collections.abc import Callable
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 from pfnav.errors import ScenarioError
 from pfnav.planners.descent import Descent, descend
+from pfnav.planners.minima import DEFAULT_DETECTOR
 from pfnav.planners.result import Outcome, PlanResult, min_clearance, path_length
 from pfnav.scenarios import Scenario, load_scenario
 from pfnav.scenarios.schema import ParamsModel, ScenarioModel, validate
@@ -38,12 +50,17 @@ def method(name: str, description: str):
 
 
 def result_from(scenario: Scenario, descent: Descent, method_name: str, **diagnostics) -> PlanResult:
-    """A PlanResult with the path's length and clearance measured."""
+    """A PlanResult with the path's length and clearance (measured here unless the
+    descent measured them already)."""
+    if descent.clearance is None:
+        clearance = min_clearance(scenario.world(), descent.path)
+    else:
+        clearance = None if math.isinf(descent.clearance) else float(descent.clearance)
     return PlanResult(
         outcome=descent.outcome,
         path=descent.path,
-        length=path_length(descent.path),
-        min_clearance=min_clearance(scenario.world(), descent.path),
+        length=path_length(descent.path) if descent.length is None else float(descent.length),
+        min_clearance=clearance,
         scenario=scenario.name,
         method=method_name,
         minimum=descent.minimum,
@@ -52,17 +69,77 @@ def result_from(scenario: Scenario, descent: Descent, method_name: str, **diagno
     )
 
 
-def descend_scenario(scenario: Scenario, goal=None, start=None) -> Descent:
-    """The paper's descent on a scenario's own field, from its start to its goal."""
+ENGINES = ("auto", "kernel", "reference")
+_ENGINE: contextvars.ContextVar[str] = contextvars.ContextVar("pfnav_engine", default="auto")
+
+
+def check_engine(engine: str) -> str:
+    if engine not in ENGINES:
+        close = difflib.get_close_matches(str(engine), ENGINES, n=1, cutoff=0.5)
+        hint = f"did you mean '{close[0]}'? " if close else ""
+        raise ValueError(f"unknown engine '{engine}'; {hint}allowed: {', '.join(ENGINES)}")
+    return engine
+
+
+@contextmanager
+def using_engine(engine: str):
+    """Run the enclosed plans with ``engine`` (what ``plan(..., engine=...)`` does)."""
+    token = _ENGINE.set(check_engine(engine))
+    try:
+        yield
+    finally:
+        _ENGINE.reset(token)
+
+
+def descend_scenario(scenario: Scenario, goal=None, start=None, *, field=None,
+                     engine: str | None = None) -> Descent:
+    """The paper's descent from ``start`` to ``goal`` (the scenario's by default) on
+    ``field`` (by default the scenario's own, ``scenario.potential(goal)``), in the
+    scenario's world.
+
+    ``engine`` (default: the one ``plan`` was given, else ``"auto"``) picks the compiled
+    kernel or the reference; with ``"auto"`` a field the kernel does not cover (a term
+    of another type) runs on the reference.
+    """
+    engine = check_engine(_ENGINE.get() if engine is None else engine)
+    start = scenario.start if start is None else start
+    goal = scenario.goal if goal is None else goal
+    if engine != "reference":
+        from pfnav.planners import kernel
+
+        if field is None:
+            problem = kernel.pack_scenario(scenario, goal, start)
+        else:
+            problem = kernel.pack_field(
+                field, start, goal, delta=scenario.params.delta,
+                tolerance=scenario.tolerance, max_steps=scenario.max_steps,
+                world=scenario.world(), detector=DEFAULT_DETECTOR)
+        if problem is not None:
+            return kernel_descent(problem)
+        if engine == "kernel":
+            names = ", ".join(type(t).__name__ for t in field.terms())
+            raise ValueError(f"engine 'kernel' cannot run this field ({names}); "
+                             "it covers Attractive, Repulsive and Walls terms")
     return descend(
-        scenario.potential(goal),
-        scenario.start if start is None else start,
-        scenario.goal if goal is None else goal,
+        scenario.potential(goal) if field is None else field,
+        start,
+        goal,
         delta=scenario.params.delta,
         tolerance=scenario.tolerance,
         max_steps=scenario.max_steps,
         world=scenario.world(),
     )
+
+
+_OUTCOMES = (Outcome.REACHED, Outcome.LOCAL_MINIMUM, Outcome.COLLISION, Outcome.STEP_LIMIT)
+
+
+def kernel_descent(problem) -> Descent:
+    """Run a packed problem on the compiled kernel, as a Descent."""
+    from pfnav.planners import kernel
+
+    path, code, minimum, hit, clearance, length = kernel.run_problem(problem)
+    return Descent(path, _OUTCOMES[code], minimum, hit, length, clearance)
 
 
 @method("paper", "the paper's method as it is: normalised steepest descent on U_at + U_rep")
@@ -93,13 +170,15 @@ def with_overrides(scenario: Scenario, overrides: dict) -> Scenario:
     return validate(mapping, source=scenario.source, name=scenario.name)
 
 
-def plan(scenario, **overrides) -> PlanResult:
+def plan(scenario, *, engine: str = "auto", **overrides) -> PlanResult:
     """Plan a scenario (a Scenario, built-in name, path or mapping) with its method.
 
     Keyword overrides change scenario keys for this plan: ``plan("paper-1", d0=0.2)``,
-    ``plan("paper-3", method="navfn")``. Not reaching the goal is an outcome, never an
-    exception; bad input raises ScenarioError.
+    ``plan("paper-3", method="navfn")``. ``engine`` is ``"auto"``, ``"kernel"`` or
+    ``"reference"`` (see the module's docstring). Not reaching the goal is an outcome,
+    never an exception; bad input raises ScenarioError.
     """
+    check_engine(engine)
     scenario = with_overrides(load_scenario(scenario), overrides)
     chosen = METHODS.get(scenario.method)
     if chosen is None:
@@ -107,7 +186,20 @@ def plan(scenario, **overrides) -> PlanResult:
         hint = f"did you mean '{close[0]}'? " if close else ""
         raise ScenarioError(f"unknown method '{scenario.method}'; {hint}allowed: "
                             f"{', '.join(METHODS)}", source=scenario.source, key="method")
-    return chosen.run(scenario)
+    with using_engine(engine):
+        return chosen.run(scenario)
 
 
-__all__ = ["METHODS", "Method", "Outcome", "PlanResult", "descend", "method", "plan"]
+def plan_many(scenarios, *, engine: str = "auto") -> list[PlanResult]:
+    """Plan every scenario; the results are those of ``plan`` one by one, in order.
+
+    Scenarios of the paper's method run on the compiled kernel in parallel on every
+    core (``engine="reference"`` turns that off); the others are planned one by one.
+    """
+    from pfnav.planners.batch import plan_many as run
+
+    return run(scenarios, engine=check_engine(engine))
+
+
+__all__ = ["ENGINES", "METHODS", "Method", "Outcome", "PlanResult", "descend",
+           "descend_scenario", "method", "plan", "plan_many", "using_engine"]

@@ -29,12 +29,19 @@ HEADING_CHORD = 10
 
 @dataclass(frozen=True, eq=False)
 class Descent:
-    """The raw result of one descent: poses, how it ended, where."""
+    """The raw result of one descent: poses, how it ended, where.
+
+    ``length`` and ``clearance`` (the smallest footprint-to-obstacle gap, inf without
+    obstacles) are filled in by a planner that measured them on the way (the compiled
+    kernel); None means "not measured", and ``result_from`` measures them from the path.
+    """
 
     path: np.ndarray  # (N, 3)
     outcome: Outcome
     minimum: tuple[float, float] | None = None
     hit: int | None = None
+    length: float | None = None
+    clearance: float | None = None
 
 
 def chord_heading(xy: np.ndarray, i: int, j: int, previous: float, delta: float):

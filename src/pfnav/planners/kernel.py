@@ -1,0 +1,761 @@
+"""The compiled descent: the reference loop of ``descent.py``, in numba, for the built-in terms.
+
+It does what :func:`pfnav.planners.descent.descend` does, step for step,
+
+    q_{i+1} = q_i + δ · F(q_i) / ‖F(q_i)‖,    F = −∇U,    U = Σ_terms U_t     (eq. 1, 5, 6)
+
+with the same goal test, the same chord heading (a chord of fixed length), the same collision test and the same
+stuck window, for fields that are sums of :class:`Attractive` (eq. 2), :class:`Repulsive`
+(eq. 3–4, ``center`` or ``body`` distance, point / disc / square bodies, the
+``MIN_DISTANCE`` floor) and :class:`Walls` terms, in any order and number. It also measures,
+inside the loop, the path's length and its smallest footprint-to-obstacle gap, equal to
+``World.clearance(path).min()``.
+
+Cost. A term only feels obstacles within its influence radius R (``center``: d0 about the
+centre; ``body``: d0 + offset + the body's bounding radius), and a collision is only
+possible within the broad-phase radius (the two bounding radii). Past a few dozen
+obstacles both queries go through a uniform grid built once per plan, visiting the cells
+that meet the square [x − R, x + R] × [y − R, y + R] (at most 3 × 3 of them, since a cell
+is at least R wide), so a step costs what the obstacles near the robot cost.
+
+A scenario is first packed into flat arrays (:class:`Problem`); the kernel reads nothing
+else. Anything it cannot represent is refused by :func:`pack_field` (returns None), and
+the caller falls back to the reference.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+from pfnav.fields import Attractive, Repulsive, Walls
+from pfnav.fields.repulsive import MIN_DISTANCE
+from pfnav.geometry import POINT, SHAPES, SQUARE
+from pfnav.planners.descent import HEADING_CHORD
+from pfnav.planners.minima import ProgressWindow
+
+#: Term codes in ``Problem.term_kind``.
+ATTRACTIVE, REPULSIVE, WALLS = 0, 1, 2
+#: Outcome codes the kernel returns; OVERFLOW only when a fixed buffer (batch) is full.
+REACHED, LOCAL_MINIMUM, COLLISION, STEP_LIMIT, OVERFLOW = 0, 1, 2, 3, 4
+#: No collision.
+NO_HIT = -2
+#: Up to this many obstacles a plain loop beats a grid.
+GRID_MIN_OBSTACLES = 32
+#: Extra radius, beyond the collision broad phase, the clearance query looks at; a
+#: clearance found below it is exact, one above it is checked against every obstacle.
+CLEARANCE_MARGIN = 0.15
+
+# Columns of the obstacle rows.
+_CX, _CY, _KIND, _HALF, _COS, _SIN, _BOUND, _TERM = range(8)
+
+
+@dataclass(frozen=True, eq=False)
+class Problem:
+    """A descent as flat arrays, the kernel's only input.
+
+    ``terms`` is ``(T, 6)``: attractive ``[ξ, gx, gy, 0, 0, 0]``; repulsive
+    ``[η, d0, distance (0 centre, 1 body), offset, first, end]`` (a range of rows of
+    ``field_obstacles``); walls ``[η, d0, L, W, offset, 0]``. Obstacle rows are
+    ``[cx, cy, kind, half, cos, sin, bounding radius, term]``. ``world`` is
+    ``[L, W, robot half side]``; ``run`` is ``[δ, tolerance, max_steps, window, ratio]``.
+    """
+
+    term_kind: np.ndarray  # (T,) int64
+    terms: np.ndarray  # (T, 6)
+    field_obstacles: np.ndarray  # (M, 8)
+    world_obstacles: np.ndarray  # (K, 8)
+    world: np.ndarray  # (3,)
+    start: np.ndarray  # (3,)
+    goal: np.ndarray  # (2,)
+    run: np.ndarray  # (5,)
+
+    def args(self):
+        return (self.term_kind, self.terms, self.field_obstacles, self.world_obstacles,
+                self.world, self.start, self.goal, self.run)
+
+
+# ---------------------------------------------------------------------------------------
+# Packing
+
+
+def _array_rows(arrays, term: int) -> np.ndarray:
+    m = len(arrays)
+    out = np.empty((m, 8))
+    out[:, 0:2] = arrays.centers
+    out[:, _KIND] = arrays.kinds
+    out[:, _HALF] = arrays.half
+    out[:, _COS] = arrays.cos
+    out[:, _SIN] = arrays.sin
+    out[:, _BOUND] = arrays.bounding_radius
+    out[:, _TERM] = term
+    return out
+
+
+def _rows(rows) -> np.ndarray:
+    return np.array(rows, dtype=float).reshape(-1, 8)
+
+
+def _run(delta, tolerance, max_steps, detector: ProgressWindow) -> np.ndarray:
+    return np.array([delta, tolerance, max_steps, detector.window, detector.ratio], dtype=float)
+
+
+def _obstacle_block(obstacles) -> np.ndarray:
+    """Rows for a sequence of Obstacles (term column left at 0)."""
+    raw = np.array([(o.center[0], o.center[1], SHAPES[o.shape], o.size, o.angle)
+                    for o in obstacles], dtype=float).reshape(-1, 5)
+    out = np.zeros((len(raw), 8))
+    out[:, 0:3] = raw[:, 0:3]
+    point = raw[:, 2] == POINT
+    square = raw[:, 2] == SQUARE
+    out[:, _HALF] = np.where(point, 0.0, 0.5 * raw[:, 3])
+    out[:, _COS] = np.cos(raw[:, 4])
+    out[:, _SIN] = np.sin(raw[:, 4])
+    out[:, _BOUND] = np.where(square, math.sqrt(2.0), 1.0) * out[:, _HALF]
+    return out
+
+
+def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
+    """Every scenario's own descent (``scenario.potential()`` in ``scenario.world()``),
+    packed straight from its obstacles, without building the NumPy field objects, and
+    concatenated. Returns ``(offsets, arrays)``: scenario k owns rows
+    ``offsets[k, 0]:offsets[k, 1]`` of the term arrays, ``offsets[k, 2]:offsets[k, 3]`` of
+    the field obstacles, ``offsets[k, 4]:offsets[k, 5]`` of the world's, and row k of the
+    others; term ranges and term indices count from its own first row.
+
+    It must stay what :func:`pack_field` gives for ``scenario.potential()`` and
+    ``scenario.world()``; a test holds the two together.
+    """
+    from pfnav.planners.minima import DEFAULT_DETECTOR
+
+    detector = detector or DEFAULT_DETECTOR
+    n = len(scenarios)
+    counts = np.array([len(s.obstacles) for s in scenarios], dtype=np.int64)
+    world_rows = _obstacle_block([o for s in scenarios for o in s.obstacles])
+    kinds, terms, per = [], [], np.zeros(n, dtype=np.int64)
+    scal = np.empty((n, 13))
+    for k, s in enumerate(scenarios):
+        p = s.params
+        body = s.distance == "body"
+        offset = s.robot_reach if body else 0.0
+        kinds.append(ATTRACTIVE)
+        terms.append((p.xi, s.goal[0], s.goal[1], 0.0, 0.0, 0.0))
+        if s.obstacles:
+            kinds.append(REPULSIVE)
+            terms.append((p.eta, p.d0, 1.0 if body else 0.0, offset, 0.0,
+                          float(len(s.obstacles))))
+        if s.walls is not None:
+            kinds.append(WALLS)
+            terms.append((s.walls.eta, s.walls.d0, s.field_size[0], s.field_size[1], offset,
+                          0.0))
+        per[k] = 1 + bool(s.obstacles) + (s.walls is not None)
+        scal[k] = (s.field_size[0], s.field_size[1], 0.5 * s.robot_size,
+                   s.start[0], s.start[1], s.start[2], s.goal[0], s.goal[1],
+                   p.delta, s.tolerance, s.max_steps, detector.window, detector.ratio)
+    field_rows = world_rows.copy()
+    field_rows[:, _TERM] = 1.0  # the repulsive term follows the attractive one
+    world_rows[:, _TERM] = -1.0
+    offsets = np.empty((n, 6), dtype=np.int64)
+    t_end = np.cumsum(per)
+    o_end = np.cumsum(counts)
+    offsets[:, 1] = t_end
+    offsets[:, 0] = t_end - per
+    offsets[:, 3] = offsets[:, 5] = o_end
+    offsets[:, 2] = offsets[:, 4] = o_end - counts
+    arrays = (np.array(kinds, dtype=np.int64), np.array(terms, dtype=float).reshape(-1, 6),
+              field_rows, world_rows, scal[:, 0:3].copy(), scal[:, 3:6].copy(),
+              scal[:, 6:8].copy(), scal[:, 8:13].copy())
+    return offsets, arrays
+
+
+def pack_scenario(scenario, goal=None, start=None, detector: ProgressWindow | None = None
+                  ) -> Problem:
+    """One scenario's descent (to ``goal`` from ``start``, its own by default), packed as
+    :func:`pack_scenarios` packs many."""
+    if goal is not None or start is not None:
+        scenario = scenario.replace(
+            goal=tuple(scenario.goal if goal is None else goal[:2]),
+            start=tuple(scenario.start if start is None else start[:3]))
+    _, (kinds, terms, fob, wob, world, st, gl, run) = pack_scenarios([scenario], detector)
+    return Problem(kinds, terms, fob, wob, world[0], st[0], gl[0], run[0])
+
+
+def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
+               detector: ProgressWindow) -> Problem | None:
+    """The arguments of ``descend()`` packed for the kernel, or None where it cannot run
+    them: a term of another type (a subclass counts as another type: it may change the
+    gradient), an unknown distance mode, or a detector that is not a ProgressWindow."""
+    if type(detector) is not ProgressWindow:
+        return None
+    kinds, terms, blocks = [], [], []
+    first = 0
+    for t, term in enumerate(field.terms()):
+        kind = type(term)
+        if kind is Attractive:
+            kinds.append(ATTRACTIVE)
+            terms.append((term.xi, term.goal[0], term.goal[1], 0.0, 0.0, 0.0))
+        elif kind is Repulsive:
+            if term.distance not in ("center", "body"):
+                return None
+            rows = _array_rows(term.obstacles, t)
+            kinds.append(REPULSIVE)
+            terms.append((term.eta, term.d0, 1.0 if term.distance == "body" else 0.0,
+                          term.offset, float(first), float(first + len(rows))))
+            blocks.append(rows)
+            first += len(rows)
+        elif kind is Walls:
+            kinds.append(WALLS)
+            terms.append((term.eta, term.d0, term.size[0], term.size[1], term.offset, 0.0))
+        else:
+            return None
+    field_rows = np.concatenate(blocks) if blocks else np.empty((0, 8))
+    return Problem(
+        np.array(kinds, dtype=np.int64), np.array(terms, dtype=float).reshape(-1, 6),
+        field_rows, _array_rows(world.obstacles, -1),
+        np.array([world.size[0], world.size[1], world.robot_half]),
+        np.array(start[:3], dtype=float), np.array(goal[:2], dtype=float),
+        _run(delta, tolerance, max_steps, detector))
+
+
+# ---------------------------------------------------------------------------------------
+# Geometry, one point at a time (the scalar forms of geometry.py). Helpers take scalars
+# only: an array passed into a helper costs an atomic reference count in the hot loop.
+
+
+@numba.njit(cache=True, inline="always")
+def _box_sdf(px, py, half):
+    """Signed distance from (px, py), in the box's frame, to the box [−h, h]², and ∇."""
+    ax = abs(px) - half
+    ay = abs(py) - half
+    ox = max(ax, 0.0)
+    oy = max(ay, 0.0)
+    outside = math.hypot(ox, oy)
+    inside = min(max(ax, ay), 0.0)
+    sx = -1.0 if px < 0.0 else 1.0
+    sy = -1.0 if py < 0.0 else 1.0
+    if outside > 0.0:
+        gx = ox * sx / outside
+        gy = oy * sy / outside
+    elif ax >= ay:
+        gx, gy = sx, 0.0
+    else:
+        gx, gy = 0.0, sy
+    return outside + inside, gx, gy
+
+
+@numba.njit(cache=True, inline="always")
+def _box_value(px, py, half):
+    """The value of ``_box_sdf`` alone (√(ox² + oy²) for NumPy's hypot: equal to an ulp,
+    and several times cheaper than libm's)."""
+    ax = abs(px) - half
+    ay = abs(py) - half
+    ox = max(ax, 0.0)
+    oy = max(ay, 0.0)
+    return math.sqrt(ox * ox + oy * oy) + min(max(ax, ay), 0.0)
+
+
+@numba.njit(cache=True)
+def _footprint_gap(x, y, rc, rs, rh, cx, cy, kind, h, oc, os_):
+    """``footprint_gaps`` for one pose (x, y, cos θ, sin θ, half side rh) and one body
+    (centre, kind, half size, cos, sin): the distance apart, or minus the overlap."""
+    vx = cx - x
+    vy = cy - y
+    if kind != SQUARE:
+        return _box_value(rc * vx + rs * vy, -rs * vx + rc * vy, rh) - h
+    # Separating axes: the robot's two and the obstacle's two.
+    ca = abs(rc * oc + rs * os_)
+    sa = abs(rs * oc - rc * os_)
+    sep = abs(rc * vx + rs * vy) - rh - h * (ca + sa)
+    sep = max(sep, abs(-rs * vx + rc * vy) - rh - h * (sa + ca))
+    sep = max(sep, abs(oc * vx + os_ * vy) - h - rh * (ca + sa))
+    sep = max(sep, abs(-os_ * vx + oc * vy) - h - rh * (sa + ca))
+    if not sep > 0.0:
+        return sep
+    # Apart: the nearest vertex of either square to the other square.
+    best = math.inf
+    for k in range(4):
+        ux = rh if k == 0 or k == 3 else -rh
+        uy = rh if k < 2 else -rh
+        px = x + rc * ux - rs * uy - cx
+        py = y + rs * ux + rc * uy - cy
+        best = min(best, _box_value(oc * px + os_ * py, -os_ * px + oc * py, h))
+        ux = h if k == 0 or k == 3 else -h
+        uy = h if k < 2 else -h
+        px = cx + oc * ux - os_ * uy - x
+        py = cy + os_ * ux + oc * uy - y
+        best = min(best, _box_value(rc * px + rs * py, -rs * px + rc * py, rh))
+    return best
+
+
+@numba.njit(cache=True)
+def _wall_gap(x, y, rc, rs, rh, length, width):
+    best = math.inf
+    for k in range(4):
+        ux = rh if k == 0 or k == 3 else -rh
+        uy = rh if k < 2 else -rh
+        px = x + rc * ux - rs * uy
+        py = y + rs * ux + rc * uy
+        best = min(best, px, length - px, py, width - py)
+    return best
+
+
+# ---------------------------------------------------------------------------------------
+# The grid: obstacles bucketed by cell, built once per plan
+
+
+@numba.njit(cache=True)
+def _grid(ob, radius, use_grid):
+    """Cells at least ``radius`` wide (and no more of them than 2 per obstacle) over the
+    obstacle centres. Returns (x0, y0, cell width, nx, ny), cell starts, items (obstacle
+    indices, cell by cell). Without ``use_grid``: one cell that holds every obstacle in
+    order, which the queries always visit."""
+    m = ob.shape[0]
+    if m == 0 or not use_grid:
+        starts = np.zeros(2, dtype=np.int64)
+        starts[1] = m
+        return np.array([0.0, 0.0, max(radius, 1e-9), 1.0, 1.0]), starts, \
+            np.arange(m).astype(np.int64)
+    x0 = ob[0, _CX]
+    y0 = ob[0, _CY]
+    x1 = x0
+    y1 = y0
+    for j in range(m):
+        x0 = min(x0, ob[j, _CX])
+        x1 = max(x1, ob[j, _CX])
+        y0 = min(y0, ob[j, _CY])
+        y1 = max(y1, ob[j, _CY])
+    h = max(radius, 1e-9)
+    area = max(x1 - x0, h) * max(y1 - y0, h)
+    h = max(h, math.sqrt(area / (2.0 * m)))
+    nx = int((x1 - x0) / h) + 1
+    ny = int((y1 - y0) / h) + 1
+    cell = np.empty(m, dtype=np.int64)
+    starts = np.zeros(nx * ny + 1, dtype=np.int64)
+    for j in range(m):
+        ix = min(max(int(math.floor((ob[j, _CX] - x0) / h)), 0), nx - 1)
+        iy = min(max(int(math.floor((ob[j, _CY] - y0) / h)), 0), ny - 1)
+        cell[j] = iy * nx + ix
+        starts[cell[j] + 1] += 1
+    for c in range(nx * ny):
+        starts[c + 1] += starts[c]
+    fill = starts[:-1].copy()
+    items = np.empty(m, dtype=np.int64)
+    for j in range(m):
+        items[fill[cell[j]]] = j
+        fill[cell[j]] += 1
+    return np.array([x0, y0, h, nx, ny]), starts, items
+
+
+@numba.njit(cache=True, inline="always")
+def _span(v, v0, h, n, radius, use_grid):
+    """The cells [lo, hi] along one axis that meet [v − radius, v + radius]."""
+    if not use_grid:
+        return 0, 0
+    lo = max(math.floor((v - radius - v0) / h), 0.0)
+    hi = min(math.floor((v + radius - v0) / h), n - 1.0)
+    return int(lo), int(hi)
+
+
+# ---------------------------------------------------------------------------------------
+# The field
+
+
+@numba.njit(cache=True, inline="always")
+def _barrier_slope(d, eta, d0):
+    """Eq. (3)'s derivative in d: −η (1/d − 1/d0) / d² for d ≤ d0 (d floored), else 0."""
+    d = max(d, MIN_DISTANCE)
+    if d <= d0:
+        return -eta * (1.0 / d - 1.0 / d0) / (d * d)
+    return 0.0
+
+
+@numba.njit(cache=True, inline="always")
+def _repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, inv_d0, body, offset):
+    """∇ of eq. (3) for one obstacle at q; (0, 0) beyond its influence radius.
+
+    −η (1/d − 1/d0) (1/d²) ∇d, with ∇d = v/r for the centre distance (v = q − c).
+    """
+    vx = qx - cx
+    vy = qy - cy
+    r2 = vx * vx + vy * vy
+    # d ≥ r − bound − offset (body) or d = r (centre): no contribution past this radius.
+    reach = d0 + offset + bound if body else d0
+    if r2 > reach * reach * (1.0 + 1e-12):
+        return 0.0, 0.0
+    if not body:
+        r = math.sqrt(r2)
+        d = max(r, MIN_DISTANCE)
+        if not d <= d0 or r == 0.0:
+            return 0.0, 0.0
+        k = -eta * (1.0 / d - inv_d0) / (d * d * r)
+        return k * vx, k * vy
+    if kind == SQUARE:
+        d, glx, gly = _box_sdf(oc * vx + os_ * vy, -os_ * vx + oc * vy, half)
+        gx = oc * glx - os_ * gly
+        gy = os_ * glx + oc * gly
+    else:
+        r = math.sqrt(r2)
+        if r > 0.0:
+            gx = vx / r
+            gy = vy / r
+        else:
+            gx = 0.0
+            gy = 0.0
+        d = r - half
+    slope = _barrier_slope(d - offset, eta, d0)
+    return slope * gx, slope * gy
+
+
+@numba.njit(cache=True)
+def _field_radius(kinds, terms, fob):
+    """The largest influence radius of the repulsive terms (see the module's docstring)."""
+    radius = 0.0
+    for t in range(kinds.shape[0]):
+        if kinds[t] != REPULSIVE:
+            continue
+        r = terms[t, 1]
+        if terms[t, 2] > 0.5:
+            bound = 0.0
+            for j in range(int(terms[t, 4]), int(terms[t, 5])):
+                bound = max(bound, fob[j, _BOUND])
+            r = terms[t, 1] + terms[t, 3] + bound
+        radius = max(radius, r)
+    return radius
+
+
+# ---------------------------------------------------------------------------------------
+# The loop
+
+
+@numba.njit(cache=True)
+def _clearance_all(buf, n, wob, rh, best):
+    """The path's smallest gap over every obstacle (a check of a clearance the grid's
+    neighbourhood could not vouch for): obstacles far from the path's bounding box skip."""
+    reach = rh * math.sqrt(2.0)
+    x0 = buf[0, 0]
+    x1 = x0
+    y0 = buf[0, 1]
+    y1 = y0
+    for i in range(n):
+        x0 = min(x0, buf[i, 0])
+        x1 = max(x1, buf[i, 0])
+        y0 = min(y0, buf[i, 1])
+        y1 = max(y1, buf[i, 1])
+    for j in range(wob.shape[0]):
+        cx = wob[j, _CX]
+        cy = wob[j, _CY]
+        bx = max(x0 - cx, 0.0, cx - x1)
+        by = max(y0 - cy, 0.0, cy - y1)
+        bound = wob[j, _BOUND]
+        floor = math.sqrt(bx * bx + by * by) - bound - reach
+        if floor >= 0.0 and floor >= best:
+            continue
+        for i in range(n):
+            x = buf[i, 0]
+            y = buf[i, 1]
+            vx = cx - x
+            vy = cy - y
+            r = math.sqrt(vx * vx + vy * vy)
+            if r < bound + reach or r - bound - reach < best:
+                th = buf[i, 2]
+                best = min(best, _footprint_gap(
+                    x, y, math.cos(th), math.sin(th), rh, cx, cy, wob[j, _KIND],
+                    wob[j, _HALF], wob[j, _COS], wob[j, _SIN]))
+    return best
+
+
+@numba.njit(cache=True)
+def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, use_grid):
+    """The descent into ``buf`` (``(capacity, 3)``; a full buffer ends the run with
+    OVERFLOW). ``use_grid`` (a compile-time constant: each value is its own machine code)
+    sends the obstacle queries through grids; else every obstacle is looked at.
+
+    Each step: the goal test, F = −∇U (eq. 5, the terms summed in their order, as
+    ``Sum.gradient`` does), q += δ F/‖F‖ (eq. 6), the chord heading, the collision test of
+    ``World.collision`` with the pose's gap to the obstacles that may set a new minimum,
+    and the stuck window. Returns (steps, outcome, minimum x, minimum y, hit, clearance,
+    length).
+
+    Clearance: a gap is measured exactly (``_footprint_gap``) only where it may beat the
+    best so far. Lower bounds that skip the others: r − (bound + reach) from the centre
+    distance (valid once the bounding discs are apart, and then the shapes are), the
+    robot's bounding disc to a square obstacle, and g − travel since g was measured (no
+    point of the footprint moves farther than Σ ‖Δq‖ + reach·|Δθ|).
+    """
+    numba.literally(use_grid)
+    delta = run[0]
+    tolerance = run[1]
+    max_steps = int(run[2])
+    window = int(run[3])
+    stuck_below = run[4] * window * delta
+    stuck2 = stuck_below * stuck_below
+    # Squared distances decide unless within a hair of the edge, where hypot decides.
+    tol2_in = tolerance * tolerance * (1.0 - 1e-12)
+    tol2_out = tolerance * tolerance * (1.0 + 1e-12)
+    chord2 = (HEADING_CHORD * delta) ** 2
+    half_delta2 = (0.5 * delta) ** 2
+    length_f = world[0]
+    width_f = world[1]
+    rh = world[2]
+    reach = rh * math.sqrt(2.0)
+    gx_ = goal[0]
+    gy_ = goal[1]
+    nterms = kinds.shape[0]
+    acc = np.zeros((nterms, 2))
+    inv_d0 = np.ones(nterms)
+    for t in range(nterms):
+        if kinds[t] == REPULSIVE:
+            inv_d0[t] = 1.0 / terms[t, 1]
+
+    fradius = _field_radius(kinds, terms, fob)
+    fgeo, fstarts, fitems = _grid(fob, fradius, use_grid)
+    fx0, fy0, fh, fnx, fny = fgeo[0], fgeo[1], fgeo[2], fgeo[3], fgeo[4]
+    nw = wob.shape[0]
+    max_bound = 0.0
+    for j in range(nw):
+        max_bound = max(max_bound, wob[j, _BOUND])
+    wradius = max_bound + reach + max(CLEARANCE_MARGIN, fradius)
+    wgeo, wstarts, witems = _grid(wob, wradius, use_grid)
+    wx0, wy0, wh, wnx, wny = wgeo[0], wgeo[1], wgeo[2], wgeo[3], wgeo[4]
+    last_gap = np.full(nw, -math.inf)
+    last_travel = np.zeros(nw)
+    travel = 0.0
+
+    buf[0, 0] = start[0]
+    buf[0, 1] = start[1]
+    buf[0, 2] = start[2]
+    x = start[0]
+    y = start[1]
+    th = start[2]
+    rc = math.cos(th)
+    rs = math.sin(th)
+    best = math.inf
+    outcome = STEP_LIMIT
+    mx = math.nan
+    my = math.nan
+    hit = NO_HIT
+    length = 0.0
+    i = 0
+    tail = 0
+    while True:
+        # The pose (x, y, rc, rs) = buf[i]: its collision test (not at the start) and
+        # its gaps, where they may set a new best.
+        hit = NO_HIT
+        if min(x, length_f - x, y, width_f - y) <= reach * (1.0 + 1e-9):
+            if _wall_gap(x, y, rc, rs, rh, length_f, width_f) < 0.0:
+                hit = -1
+        first = nw
+        ix0, ix1 = _span(x, wx0, wh, wnx, wradius, use_grid)
+        iy0, iy1 = _span(y, wy0, wh, wny, wradius, use_grid)
+        for iy in range(iy0, iy1 + 1):
+            for ix in range(ix0, ix1 + 1):
+                c = iy * int(wnx) + ix
+                for kk in range(wstarts[c], wstarts[c + 1]):
+                    j = witems[kk]
+                    vx = wob[j, _CX] - x
+                    vy = wob[j, _CY] - y
+                    bound = wob[j, _BOUND]
+                    limit = bound + reach + max(best, 0.0)
+                    r2 = vx * vx + vy * vy
+                    if r2 > limit * limit * (1.0 + 1e-12):
+                        continue
+                    r = math.sqrt(r2)
+                    broad = r < bound + reach
+                    if not broad:
+                        if r - bound - reach >= best:
+                            continue
+                        if last_gap[j] - (travel - last_travel[j]) >= best:
+                            continue
+                        if wob[j, _KIND] == SQUARE:
+                            oc = wob[j, _COS]
+                            os_ = wob[j, _SIN]
+                            if _box_value(-oc * vx - os_ * vy, os_ * vx - oc * vy,
+                                          wob[j, _HALF]) - reach >= best:
+                                continue
+                    g = _footprint_gap(x, y, rc, rs, rh, wob[j, _CX], wob[j, _CY],
+                                       wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
+                                       wob[j, _SIN])
+                    last_gap[j] = g
+                    last_travel[j] = travel
+                    best = min(best, g)
+                    if broad and g < 0.0 and j < first:
+                        first = j
+        if hit == NO_HIT and first < nw:
+            hit = first
+        if i > 0:
+            if hit != NO_HIT:
+                outcome = COLLISION
+                break
+            if i >= window:
+                dx = x - buf[i - window, 0]
+                dy = y - buf[i - window, 1]
+                if dx * dx + dy * dy < stuck2 * (1.0 + 1e-12) and \
+                        math.sqrt(dx * dx + dy * dy) < stuck_below:
+                    outcome = LOCAL_MINIMUM
+                    tail_n = min(max(1, window // 4), i + 1)
+                    sx = 0.0
+                    sy = 0.0
+                    for k in range(i + 1 - tail_n, i + 1):
+                        sx += buf[k, 0]
+                        sy += buf[k, 1]
+                    mx = sx / tail_n
+                    my = sy / tail_n
+                    break
+        hit = NO_HIT
+
+        # The goal test, then the step.
+        ex = x - gx_
+        ey = y - gy_
+        e2 = ex * ex + ey * ey
+        if e2 <= tol2_in or (e2 <= tol2_out and math.hypot(ex, ey) <= tolerance):
+            outcome = REACHED
+            break
+        if i == max_steps:
+            break
+        for t in range(nterms):
+            acc[t, 0] = 0.0
+            acc[t, 1] = 0.0
+        ix0, ix1 = _span(x, fx0, fh, fnx, fradius, use_grid)
+        iy0, iy1 = _span(y, fy0, fh, fny, fradius, use_grid)
+        for iy in range(iy0, iy1 + 1):
+            for ix in range(ix0, ix1 + 1):
+                c = iy * int(fnx) + ix
+                for kk in range(fstarts[c], fstarts[c + 1]):
+                    j = fitems[kk]
+                    t = int(fob[j, _TERM])
+                    ax, ay = _repulse(x, y, fob[j, _CX], fob[j, _CY], fob[j, _KIND],
+                                      fob[j, _HALF], fob[j, _COS], fob[j, _SIN],
+                                      fob[j, _BOUND], terms[t, 0], terms[t, 1], inv_d0[t],
+                                      terms[t, 2] > 0.5, terms[t, 3])
+                    acc[t, 0] += ax
+                    acc[t, 1] += ay
+        gx = 0.0
+        gy = 0.0
+        for t in range(nterms):
+            kind = kinds[t]
+            if kind == ATTRACTIVE:
+                gx += terms[t, 0] * (x - terms[t, 1])
+                gy += terms[t, 0] * (y - terms[t, 2])
+            elif kind == REPULSIVE:
+                gx += acc[t, 0]
+                gy += acc[t, 1]
+            else:
+                eta = terms[t, 0]
+                d0 = terms[t, 1]
+                off = terms[t, 4]
+                gx += _barrier_slope(x - off, eta, d0) - _barrier_slope(
+                    terms[t, 2] - x - off, eta, d0)
+                gy += _barrier_slope(y - off, eta, d0) - _barrier_slope(
+                    terms[t, 3] - y - off, eta, d0)
+        fx = -gx
+        fy = -gy
+        norm = math.sqrt(fx * fx + fy * fy)  # hypot, to an ulp
+        if not (norm > 0.0 and math.isfinite(norm)):
+            outcome = LOCAL_MINIMUM
+            mx = x
+            my = y
+            break
+        i += 1
+        if i == buf.shape[0]:
+            outcome = OVERFLOW
+            i -= 1
+            break
+        px = x
+        py = y
+        x = px + delta * fx / norm
+        y = py + delta * fy / norm
+        buf[i, 0] = x
+        buf[i, 1] = y
+        step = math.sqrt((x - px) * (x - px) + (y - py) * (y - py))
+        length += step
+        # chord_heading: the chord back to the latest point at least HEADING_CHORD·δ
+        # away; (rc, rs) its direction (cos and sin of its atan2, to an ulp).
+        while tail + 1 < i and ((x - buf[tail + 1, 0]) ** 2
+                                + (y - buf[tail + 1, 1]) ** 2) >= chord2:
+            tail += 1
+        dx = x - buf[tail, 0]
+        dy = y - buf[tail, 1]
+        h2 = dx * dx + dy * dy
+        previous = th
+        if h2 >= half_delta2:
+            th = math.atan2(dy, dx)
+            hlen = math.sqrt(h2)
+            rc = dx / hlen
+            rs = dy / hlen
+        buf[i, 2] = th
+        turn = abs(th - previous)
+        travel += step + reach * min(turn, 2.0 * math.pi - turn)
+    if use_grid and best > wradius - max_bound - reach:
+        best = _clearance_all(buf, i + 1, wob, rh, best)
+    return i, outcome, mx, my, hit, best, length
+
+
+@numba.njit(cache=True)
+def _core_plain(kinds, terms, fob, wob, world, start, goal, run, buf):
+    return descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, False)
+
+
+@numba.njit(cache=True)
+def _core_grid(kinds, terms, fob, wob, world, start, goal, run, buf):
+    return descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, True)
+
+
+@numba.njit(cache=True, parallel=True)
+def descend_batch(kinds, terms, fob, wob, world, start, goal, run, offsets, bufs, grid_min):
+    """Many descents at once, one per prange iteration. Scenario s owns rows
+    ``offsets[s, 0]:offsets[s, 1]`` of ``kinds`` and ``terms``, ``offsets[s, 2]:offsets[s, 3]``
+    of ``fob``, ``offsets[s, 4]:offsets[s, 5]`` of ``wob`` (its term ranges and term
+    indices are its own, as ``pack_scenario`` makes them), and row s of the rest; its
+    path goes into ``bufs[s]``. Returns (steps, outcome, minimum, hit, clearance, length)."""
+    n = offsets.shape[0]
+    steps = np.empty(n, dtype=np.int64)
+    outcome = np.empty(n, dtype=np.int64)
+    minimum = np.empty((n, 2))
+    hit = np.empty(n, dtype=np.int64)
+    clearance = np.empty(n)
+    length = np.empty(n)
+    for s in numba.prange(n):
+        t0, t1, f0, f1, w0, w1 = offsets[s, 0], offsets[s, 1], offsets[s, 2], \
+            offsets[s, 3], offsets[s, 4], offsets[s, 5]
+        if max(f1 - f0, w1 - w0) > grid_min:
+            k, oc, mx, my, h, c, ln = _core_grid(
+                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[s], start[s],
+                goal[s], run[s], bufs[s])
+        else:
+            k, oc, mx, my, h, c, ln = _core_plain(
+                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[s], start[s],
+                goal[s], run[s], bufs[s])
+        steps[s] = k
+        outcome[s] = oc
+        minimum[s, 0] = mx
+        minimum[s, 1] = my
+        hit[s] = h
+        clearance[s] = c
+        length[s] = ln
+    return steps, outcome, minimum, hit, clearance, length
+
+
+# ---------------------------------------------------------------------------------------
+# Python side
+
+
+def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 << 15):
+    """Run one packed descent. ``grid``: use the grids (None: when either obstacle set
+    has more than GRID_MIN_OBSTACLES). Returns (path (N, 3), outcome code, minimum or
+    None, hit or None, clearance (inf without obstacles), length)."""
+    if grid is None:
+        grid = max(len(problem.field_obstacles), len(problem.world_obstacles)) \
+            > GRID_MIN_OBSTACLES
+    core = _core_grid if grid else _core_plain
+    max_poses = int(problem.run[2]) + 1
+    buf = np.empty((min(max_poses, capacity), 3))
+    steps, outcome, mx, my, hit, clearance, length = core(*problem.args(), buf)
+    if outcome == OVERFLOW:  # a path longer than the first buffer: once more, in full
+        buf = np.empty((max_poses, 3))
+        steps, outcome, mx, my, hit, clearance, length = core(*problem.args(), buf)
+    path = buf[: steps + 1].copy()
+    minimum = None if math.isnan(mx) else (float(mx), float(my))
+    return path, outcome, minimum, (None if hit == NO_HIT else int(hit)), clearance, length
