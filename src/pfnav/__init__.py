@@ -11,12 +11,12 @@ steepest descent along the force.
 """
 
 from pfnav.errors import ScenarioError
-from pfnav.planners import METHODS, Outcome, PlanResult, plan
-from pfnav.scenarios import BUILTINS, Scenario, load_scenario
+from pfnav.planners import METHODS, Outcome, PlanResult, plan, plan_many
+from pfnav.scenarios import BUILTINS, Scenario, load_scenario, load_scenarios
 
 __version__ = "0.1.0"
 
 __all__ = [
     "BUILTINS", "METHODS", "Outcome", "PlanResult", "Scenario", "ScenarioError",
-    "load_scenario", "plan", "__version__",
+    "load_scenario", "load_scenarios", "plan", "plan_many", "__version__",
 ]

@@ -139,6 +139,60 @@ def methods_command():
         typer.echo(f"{entry.name:<18} {entry.description}")
 
 
+@app.command("batch")
+def batch_command(
+    path: Path = typer.Argument(..., help="A folder of scenario files, or one file holding "
+                                     "many (a list, or a `scenarios:` list / [[scenarios]])."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object, nothing else."),
+    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write a row per scenario."),
+    engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
+):
+    """Plan many scenarios at once (in parallel on every core); exit 0 if all reached."""
+    from collections import Counter
+
+    from pfnav import load_scenarios, plan_many
+
+    if csv_file is not None:
+        check_writable(csv_file, (".csv",), "--csv")
+    if engine not in ("auto", "kernel", "reference"):
+        raise fail(f"--engine: unknown engine '{engine}'; allowed: auto, kernel, reference")
+    with user_errors():
+        scenarios = load_scenarios(path)
+        results = plan_many(scenarios, engine=engine)
+    counts = Counter(r.outcome.value for r in results)
+    if as_json:
+        sys.stdout.write(json.dumps({
+            "count": len(results),
+            "outcomes": dict(counts),
+            "results": [r.to_dict(include_path=False) for r in results],
+        }) + "\n")
+    else:
+        from rich.console import Console
+        from rich.table import Table
+
+        table = Table(title=f"{len(results)} scenarios from {path}")
+        for column in ("scenario", "outcome", "steps", "length (m)", "clearance (m)"):
+            table.add_column(column, justify="left" if column in ("scenario", "outcome")
+                             else "right")
+        for r in results:
+            clearance = "-" if r.min_clearance is None else f"{r.min_clearance:.4f}"
+            table.add_row(r.scenario, r.outcome.value, str(r.steps), f"{r.length:.3f}",
+                          clearance)
+        console = Console()
+        console.print(table)
+        console.print(", ".join(f"{k}: {v}" for k, v in sorted(counts.items())))
+    if csv_file is not None:
+        with atomic_write(csv_file) as fh:
+            out = csv.writer(fh)
+            out.writerow(["scenario", "outcome", "steps", "length_m", "min_clearance_m"])
+            for r in results:
+                out.writerow([r.scenario, r.outcome.value, r.steps, f"{r.length:.9g}",
+                              "" if r.min_clearance is None else f"{r.min_clearance:.9g}"])
+        if not as_json:
+            typer.echo(f"wrote {csv_file}", err=True)
+    raise typer.Exit(EXIT_REACHED if all(r.reached for r in results) else EXIT_NOT_REACHED)
+
+
 # Benchmark commands register on ``bench_app`` below, each in its own section.
 
 

@@ -71,3 +71,48 @@ def load_scenario(x: Scenario | Mapping | str | os.PathLike) -> Scenario:
             f"{what}, and not a built-in scenario (built-ins: {', '.join(BUILTINS)})",
             source=text)
     return validate(read_file(path), source=text, name=path.stem)
+
+
+def _entries(data, source: str) -> list:
+    """The scenario mappings of one file: a list of them, a mapping with a ``scenarios``
+    list (TOML's ``[[scenarios]]``), or one scenario."""
+    if isinstance(data, list):
+        return data
+    if isinstance(data, dict) and "scenarios" in data:
+        entries = data["scenarios"]
+        if not isinstance(entries, list):
+            raise ScenarioError(
+                f"expected a list of scenario mappings, got {type(entries).__name__}",
+                source=source, key="scenarios")
+        return entries
+    return [data]
+
+
+def load_scenarios(path: str | os.PathLike) -> list[Scenario]:
+    """Every scenario in a folder (each .yaml, .yml, .toml and .json file in it, sorted by
+    name) or in one file holding many (YAML / JSON: a top-level list of scenario mappings,
+    or a mapping with a ``scenarios:`` list; TOML: ``[[scenarios]]`` tables). A file with
+    one scenario counts as one. A nameless scenario is named after its file, with its
+    position in the file where the file holds more than one.
+    """
+    root = Path(path)
+    if root.is_dir():
+        files = sorted(p for p in root.iterdir()
+                       if p.is_file() and p.suffix.lower() in SUFFIXES)
+        if not files:
+            raise ScenarioError(
+                f"no scenario files in the folder (looked for {', '.join(SUFFIXES)})",
+                source=str(root))
+    elif root.is_file():
+        files = [root]
+    else:
+        raise ScenarioError("no such file or folder", source=str(root))
+    out: list[Scenario] = []
+    for file in files:
+        source = str(file)
+        entries = _entries(read_file(file), source)
+        for k, raw in enumerate(entries):
+            where = f"{source}[{k}]" if len(entries) > 1 else source
+            name = f"{file.stem}-{k}" if len(entries) > 1 else file.stem
+            out.append(validate(raw, source=where, name=name))
+    return out

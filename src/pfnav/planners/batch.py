@@ -1,0 +1,78 @@
+"""Many plans at once: the paper's method on the compiled kernel, across every core.
+
+The scenarios of the paper's method are packed into one set of flat arrays and run by
+``kernel.descend_batch`` (a numba ``prange`` loop: one scenario per iteration, the
+iterations shared among the threads), a chunk at a time so that the path buffers stay
+small. A path longer than the chunk's buffer runs again on its own. Every other scenario
+(another method, or ``engine="reference"``) is planned one by one with ``plan``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from pfnav.planners import kernel
+from pfnav.planners.descent import Descent
+from pfnav.scenarios import load_scenario
+
+#: Scenarios per call of the parallel kernel, and poses per scenario in its buffer.
+CHUNK = 512
+CHUNK_POSES = 4096
+
+
+def _descents(scenarios) -> list[Descent]:
+    """The kernel's descents of the scenarios' own fields, in parallel."""
+    from pfnav.planners import _OUTCOMES, kernel_descent
+
+    offsets, arrays = kernel.pack_scenarios(scenarios)
+    kinds, terms, fob, wob, world, start, goal, run = arrays
+    poses = min(CHUNK_POSES, int(run[:, 2].max()) + 1)
+    bufs = np.empty((min(CHUNK, len(scenarios)), poses, 3))
+    out: list[Descent] = []
+    for lo in range(0, len(scenarios), CHUNK):
+        hi = min(lo + CHUNK, len(scenarios))
+        # The chunk's rows of the concatenated arrays, its offsets made relative to them.
+        o = offsets[lo:hi]
+        t0, f0, w0 = o[0, 0], o[0, 2], o[0, 4]
+        t1, f1, w1 = o[-1, 1], o[-1, 3], o[-1, 5]
+        o = o - np.array([t0, t0, f0, f0, w0, w0])
+        steps, codes, minimum, hit, clearance, length = kernel.descend_batch(
+            kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[lo:hi],
+            start[lo:hi], goal[lo:hi], run[lo:hi], o, bufs, kernel.GRID_MIN_OBSTACLES)
+        # One allocation for the chunk's paths; each result is a view of it.
+        flat = np.concatenate([bufs[k, : steps[k] + 1] for k in range(hi - lo)])
+        ends = np.cumsum(steps + 1)
+        for k in range(hi - lo):
+            code = int(codes[k])
+            if code == kernel.OVERFLOW:  # longer than the buffer: once more, on its own
+                out.append(kernel_descent(kernel.pack_scenario(scenarios[lo + k])))
+                continue
+            mx, my = float(minimum[k, 0]), float(minimum[k, 1])
+            out.append(Descent(
+                flat[ends[k] - steps[k] - 1: ends[k]], _OUTCOMES[code],
+                None if math.isnan(mx) else (mx, my),
+                None if hit[k] == kernel.NO_HIT else int(hit[k]),
+                float(length[k]), float(clearance[k])))
+    return out
+
+
+def plan_many(scenarios, *, engine: str = "auto") -> list:
+    """See :func:`pfnav.plan_many`."""
+    from pfnav.planners import METHODS, plan, plan_paper, result_from
+
+    scenarios = [load_scenario(s) for s in scenarios]
+    results: list = [None] * len(scenarios)
+    paper = METHODS.get("paper")
+    batch = [k for k, s in enumerate(scenarios)
+             if engine != "reference" and s.method == "paper" and paper is not None
+             and paper.run is plan_paper]
+    if batch:
+        descents = _descents([scenarios[k] for k in batch])
+        for k, d in zip(batch, descents):
+            results[k] = result_from(scenarios[k], d, "paper")
+    for k, s in enumerate(scenarios):
+        if results[k] is None:
+            results[k] = plan(s, engine=engine)
+    return results
