@@ -386,12 +386,20 @@ def _repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, inv_d0, body, 
     if r2 > reach * reach * (1.0 + 1e-12):
         return 0.0, 0.0
     if not body:
+        # The reference's operations in its order: the path is chaotic where it chatters
+        # along a d0 boundary, so a last-bit difference here can grow to millimetres.
         r = math.sqrt(r2)
         d = max(r, MIN_DISTANCE)
-        if not d <= d0 or r == 0.0:
+        if not d <= d0:
             return 0.0, 0.0
-        k = -eta * (1.0 / d - inv_d0) / (d * d * r)
-        return k * vx, k * vy
+        if r > 0.0:
+            gx = vx / r
+            gy = vy / r
+        else:
+            gx = 0.0
+            gy = 0.0
+        slope = -eta * (1.0 / d - inv_d0) / (d * d)
+        return slope * gx, slope * gy
     if kind == SQUARE:
         d, glx, gly = _box_sdf(oc * vx + os_ * vy, -os_ * vx + oc * vy, half)
         gx = oc * glx - os_ * gly
@@ -652,7 +660,7 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, use_grid)
                     terms[t, 3] - y - off, eta, d0)
         fx = -gx
         fy = -gy
-        norm = math.sqrt(fx * fx + fy * fy)  # hypot, to an ulp
+        norm = math.hypot(fx, fy)
         if not (norm > 0.0 and math.isfinite(norm)):
             outcome = LOCAL_MINIMUM
             mx = x
