@@ -196,6 +196,27 @@ def batch_command(
 # Benchmark commands register on ``bench_app`` below, each in its own section.
 
 
+# --- speed (issue 4) -------------------------------------------------------------------
+
+
+@bench_app.command("speed")
+def bench_speed_command(
+    n: int = typer.Option(200, "--n", min=0, help="Random soccer scenes timed one by one."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the random scenes."),
+    batch: int = typer.Option(10_000, "--batch", min=1, help="Scenes for plan_many."),
+    as_json: bool = typer.Option(False, "--json", help="Print one JSON object, nothing else "
+                                 "(progress goes to standard error)."),
+):
+    """Pure Python vs NumPy reference vs compiled kernel, side by side, in one process."""
+    from pfnav.bench import speed
+
+    data = speed.main(n=n, seed=seed, batch=batch, as_json=as_json)
+    if as_json:
+        sys.stdout.write(json.dumps(data) + "\n")
+    else:
+        speed.render(data)
+
+
 def main() -> None:
     app()
 

@@ -1,0 +1,280 @@
+"""The speed benchmark: the pure-Python loop, the NumPy reference and the compiled kernel,
+measured side by side in one process (``pfnav bench speed``).
+
+Rows:
+
+* paper-1, paper-2, paper-3 and N seeded random soccer scenes: median time per plan and
+  steps per second for (a) the pure-Python scalar loop (``bench/baseline.py``), (b) the
+  NumPy reference (``plan(engine="reference")``), (c) the kernel through the public API
+  (``plan(engine="kernel")``: packing, the compiled loop, the PlanResult) and (c') the
+  compiled loop alone on a packed problem; the speed-ups are (a)/(c) and (b)/(c).
+* ``plan_many`` over K random soccer scenes (default 10,000): the whole call.
+* per step with 10 and with 10,000 obstacles (points and turned squares at the same
+  density, 2.5 per m² as five robots on the FIRA field, a clear lane for a 2,000-step
+  run): the compiled loop on a packed problem, its grid built inside the timed call, and
+  the same with the grid turned off, for scale.
+
+Everything is compiled (warmed up) before it is timed; times are ``time.perf_counter``
+medians over repeats. Targets are the issue's, printed beside the measurements.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import platform
+import statistics
+import sys
+import time
+
+import numpy as np
+
+TARGETS = {
+    "paper1_kernel_us": 100.0,
+    "paper1_speedup_vs_python": 20.0,
+    "batch_10000_s": 1.5,
+    "obstacles_10000_vs_10_per_step": 3.0,
+}
+DENSITY = 2.5  # obstacles per m², five robots on a 1.5 m × 1.3 m field
+RUN_STEPS = 2000
+
+
+def _median_time(fn, repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def _repeats(seconds_each: float, budget: float, low: int, high: int) -> int:
+    return int(min(high, max(low, budget / max(seconds_each, 1e-9))))
+
+
+def machine() -> dict:
+    model = platform.processor() or ""
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as fh:
+            for line in fh:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    import numba
+
+    return {
+        "cpu": model, "cores": os.cpu_count(), "numba_threads": numba.get_num_threads(),
+        "python": platform.python_version(), "numba": numba.__version__,
+        "numpy": np.__version__, "system": platform.platform(),
+    }
+
+
+def time_scenario(scenario, *, reference_repeat: int = 3, budget: float = 0.5) -> dict:
+    """One scenario through the four implementations; times in seconds per plan."""
+    from pfnav.bench.baseline import descend_python
+    from pfnav.planners import kernel, plan
+
+    result = plan(scenario, engine="kernel")  # also compiles
+    steps = result.steps
+    python_path, python_outcome, _, _ = descend_python(scenario)
+    t_python = _median_time(lambda: descend_python(scenario), 3)
+    t_reference = _median_time(lambda: plan(scenario, engine="reference"), reference_repeat)
+    one = _median_time(lambda: plan(scenario, engine="kernel"), 5)
+    t_kernel = _median_time(lambda: plan(scenario, engine="kernel"),
+                            _repeats(one, budget, 20, 2000))
+    problem = kernel.pack_scenario(scenario)
+    t_loop = _median_time(lambda: kernel.run_problem(problem), _repeats(one, budget, 20, 2000))
+    return {
+        "scenario": scenario.name, "outcome": result.outcome.value, "steps": steps,
+        "python_s": t_python, "reference_s": t_reference, "kernel_s": t_kernel,
+        "kernel_loop_s": t_loop,
+        "python_steps": len(python_path) - 1, "python_outcome": python_outcome,
+    }
+
+
+def _summary(rows: list[dict]) -> dict:
+    steps = sum(r["steps"] for r in rows)
+    out = {"scenarios": len(rows), "steps": steps}
+    for key in ("python_s", "reference_s", "kernel_s", "kernel_loop_s"):
+        out[key] = statistics.median(r[key] for r in rows)
+        out[key.replace("_s", "_steps_per_s")] = steps / sum(r[key] for r in rows)
+    out["speedup_vs_python"] = sum(r["python_s"] for r in rows) / sum(r["kernel_s"] for r in rows)
+    out["speedup_vs_reference"] = (sum(r["reference_s"] for r in rows)
+                                   / sum(r["kernel_s"] for r in rows))
+    return out
+
+
+def lane_world(obstacles: int, seed: int = 0, steps: int = RUN_STEPS):
+    """A square field holding ``obstacles`` random points and turned 7.5 cm squares at
+    DENSITY per m², none within 0.10 m (centre) of the straight line the robot runs along
+    the middle, and a goal beyond the run's reach: ``steps`` steps, ending at the limit."""
+    from pfnav.geometry import Obstacle
+    from pfnav.scenarios.model import Params, Scenario
+
+    rng = np.random.default_rng(seed)
+    side = max(2.0, math.sqrt(obstacles / DENSITY))
+    mid = 0.5 * side
+    centres: list[tuple[float, float]] = []
+    while len(centres) < obstacles:
+        x, y = rng.uniform(0.0, side, size=2)
+        if abs(y - mid) >= 0.10 or not (mid - 0.9 <= x <= mid + 1.0):
+            centres.append((float(x), float(y)))
+    kinds = rng.integers(0, 2, size=obstacles)
+    angles = rng.uniform(-math.pi, math.pi, size=obstacles)
+    bodies = tuple(Obstacle(c, "square", 0.075, float(a)) if k else Obstacle(c, "point")
+                   for c, k, a in zip(centres, kinds, angles))
+    return Scenario(start=(mid - 0.8, mid, 0.0), goal=(mid + 0.9, mid), obstacles=bodies,
+                    params=Params(), field_size=(side, side), max_steps=steps,
+                    name=f"lane-{obstacles}")
+
+
+def time_lane(obstacles: int, budget: float = 0.5) -> dict:
+    from pfnav.planners import kernel, plan
+
+    scenario = lane_world(obstacles)
+    problem = kernel.pack_scenario(scenario)
+    result = kernel.run_problem(problem)
+    steps = len(result[0]) - 1
+    one = _median_time(lambda: kernel.run_problem(problem), 3)
+    t_grid = _median_time(lambda: kernel.run_problem(problem), _repeats(one, budget, 10, 500))
+    plain = lambda: kernel.run_problem(problem, grid=False)  # noqa: E731
+    one = _median_time(plain, 1)
+    t_plain = _median_time(plain, _repeats(one, budget, 3, 500))
+    t_plan = _median_time(lambda: plan(scenario, engine="kernel"), 5)
+    from pfnav.planners.kernel import GRID_MIN_OBSTACLES
+
+    return {
+        "obstacles": obstacles, "steps": steps,
+        "outcome": ("reached", "local_minimum", "collision", "step_limit")[result[1]],
+        "uses_grid": obstacles > GRID_MIN_OBSTACLES,
+        "kernel_per_step_s": t_grid / steps, "no_grid_per_step_s": t_plain / steps,
+        "plan_call_s": t_plan,
+    }
+
+
+def run(n: int = 200, seed: int = 0, batch: int = 10_000, progress=None) -> dict:
+    """Every measurement of the module's docstring, as one JSON-ready mapping."""
+    from pfnav.planners import plan_many
+    from pfnav.scenarios import load_scenario
+    from pfnav.scenarios.random import random_soccer_scenes
+
+    say = progress or (lambda message: None)
+    say("compiling (excluded from the times)")
+    plan_many(random_soccer_scenes(4, seed=seed + 999))
+    paper = []
+    for name in ("paper-1", "paper-2", "paper-3"):
+        say(f"timing {name}")
+        paper.append(time_scenario(load_scenario(name)))
+    say(f"timing {n} random soccer scenes")
+    scenes = random_soccer_scenes(n, seed=seed)
+    rows = [time_scenario(s, reference_repeat=1, budget=0.02) for s in scenes]
+    say(f"timing plan_many over {batch} random soccer scenes")
+    many = random_soccer_scenes(batch, seed=seed + 1)
+    plan_many(many[: min(64, batch)])
+    t_batch = _median_time(lambda: plan_many(many), 3)
+    steps = sum(r.steps for r in plan_many(many))
+    say("timing 10 and 10,000 obstacles")
+    lanes = [time_lane(10), time_lane(10_000)]
+    p1 = paper[0]
+    out = {
+        "machine": machine(),
+        "seed": seed,
+        "paper": paper,
+        "random": _summary(rows) if rows else None,
+        "batch": {"scenarios": batch, "seconds": t_batch, "plans_per_s": batch / t_batch,
+                  "steps": steps, "steps_per_s": steps / t_batch},
+        "obstacles": lanes,
+        "ratios": {
+            "paper1_speedup_vs_python": p1["python_s"] / p1["kernel_s"],
+            "paper1_speedup_vs_reference": p1["reference_s"] / p1["kernel_s"],
+            "obstacles_10000_vs_10_per_step":
+                lanes[1]["kernel_per_step_s"] / lanes[0]["kernel_per_step_s"],
+        },
+        "targets": TARGETS,
+    }
+    return out
+
+
+def _us(seconds: float) -> str:
+    return f"{seconds * 1e6:,.0f} µs" if seconds < 0.01 else f"{seconds * 1e3:,.1f} ms"
+
+
+def _rate(steps_per_s: float) -> str:
+    return f"{steps_per_s / 1e6:.2f} M/s" if steps_per_s >= 1e5 else f"{steps_per_s / 1e3:.1f} k/s"
+
+
+def render(data: dict, console=None) -> None:
+    """The tables, for a person."""
+    from rich.console import Console
+    from rich.table import Table
+
+    console = console or Console()
+    m = data["machine"]
+    console.print(f"[bold]pfnav bench speed[/bold] — {m['cpu']}, {m['cores']} cores "
+                  f"(numba {m['numba']}, {m['numba_threads']} threads), Python {m['python']}")
+    table = Table(title="Time per plan (median) and steps per second")
+    for col in ("scenario", "steps", "pure Python", "NumPy reference", "kernel: plan()",
+                "kernel loop", "× vs Python", "× vs reference"):
+        table.add_column(col, justify="left" if col == "scenario" else "right")
+    for r in data["paper"]:
+        table.add_row(
+            r["scenario"], str(r["steps"]),
+            f"{_us(r['python_s'])} ({_rate(r['steps'] / r['python_s'])})",
+            f"{_us(r['reference_s'])} ({_rate(r['steps'] / r['reference_s'])})",
+            f"{_us(r['kernel_s'])} ({_rate(r['steps'] / r['kernel_s'])})",
+            _us(r["kernel_loop_s"]),
+            f"{r['python_s'] / r['kernel_s']:.0f}×", f"{r['reference_s'] / r['kernel_s']:.0f}×")
+    s = data["random"]
+    if s:
+        table.add_row(
+            f"{s['scenarios']} random (seed {data['seed']})", f"{s['steps']:,} in all",
+            f"{_us(s['python_s'])} ({_rate(s['python_steps_per_s'])})",
+            f"{_us(s['reference_s'])} ({_rate(s['reference_steps_per_s'])})",
+            f"{_us(s['kernel_s'])} ({_rate(s['kernel_steps_per_s'])})",
+            _us(s["kernel_loop_s"]),
+            f"{s['speedup_vs_python']:.0f}×", f"{s['speedup_vs_reference']:.0f}×")
+    console.print(table)
+    b = data["batch"]
+    console.print(f"plan_many: {b['scenarios']:,} random soccer scenes in {b['seconds']:.2f} s "
+                  f"({b['plans_per_s']:,.0f} plans/s, {_rate(b['steps_per_s'])} steps)")
+    lanes = Table(title=f"Per step, {RUN_STEPS:,}-step run at {DENSITY} obstacles/m²")
+    for col in ("obstacles", "steps", "outcome", "kernel per step", "without the grid",
+                "whole plan() call"):
+        lanes.add_column(col, justify="right")
+    for r in data["obstacles"]:
+        lanes.add_row(f"{r['obstacles']:,}", str(r["steps"]), r["outcome"],
+                      f"{r['kernel_per_step_s'] * 1e9:.0f} ns",
+                      f"{r['no_grid_per_step_s'] * 1e9:.0f} ns", _us(r["plan_call_s"]))
+    console.print(lanes)
+    t, q = data["targets"], data["ratios"]
+    p1 = data["paper"][0]
+    checks = Table(title="Targets (issue 4)")
+    for col in ("measure", "measured", "target", "met"):
+        checks.add_column(col)
+    for label, value, target, fmt, ok in (
+        ("paper-1, kernel plan()", p1["kernel_s"] * 1e6, t["paper1_kernel_us"], "{:.0f} µs",
+         p1["kernel_s"] * 1e6 <= t["paper1_kernel_us"]),
+        ("paper-1, × vs pure Python", q["paper1_speedup_vs_python"],
+         t["paper1_speedup_vs_python"], "{:.0f}×",
+         q["paper1_speedup_vs_python"] >= t["paper1_speedup_vs_python"]),
+        (f"plan_many, {b['scenarios']:,} scenes", b["seconds"], t["batch_10000_s"], "{:.2f} s",
+         b["seconds"] <= t["batch_10000_s"]),
+        ("per step, 10,000 vs 10 obstacles", q["obstacles_10000_vs_10_per_step"],
+         t["obstacles_10000_vs_10_per_step"], "{:.2f}×",
+         q["obstacles_10000_vs_10_per_step"] <= t["obstacles_10000_vs_10_per_step"]),
+    ):
+        bound = "≤" if "vs pure" not in label else "≥"
+        checks.add_row(label, fmt.format(value), f"{bound} {fmt.format(target)}",
+                       "yes" if ok else "[red]no[/red]")
+    console.print(checks)
+    if b["scenarios"] != 10_000:
+        console.print(f"(the plan_many target is for 10,000 scenes; this run used "
+                      f"{b['scenarios']:,})")
+
+
+def main(n: int, seed: int, batch: int, as_json: bool) -> dict:
+    progress = (lambda message: print(f"[bench speed] {message}", file=sys.stderr,
+                                      flush=True))
+    return run(n=n, seed=seed, batch=batch, progress=progress)

@@ -1,0 +1,263 @@
+"""The compiled kernel against the readable reference: same path, same outcome, same
+measurements. Speed is the benchmark's business (``pfnav bench speed``), not the tests'."""
+
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import pfnav
+from pfnav.fields import Attractive, Field
+from pfnav.geometry import Obstacle
+from pfnav.planners import descend_scenario, kernel
+from pfnav.planners.descent import descend
+from pfnav.planners.minima import DEFAULT_DETECTOR
+from pfnav.scenarios import Params, Scenario, WallParams
+from pfnav.scenarios.random import random_soccer, random_soccer_scenes
+
+
+def assert_same(a, b, tol=1e-9):
+    """Two PlanResults: same outcome and steps, paths and measurements within tol."""
+    assert a.outcome is b.outcome, (a.summary(), b.summary())
+    assert a.steps == b.steps, (a.summary(), b.summary())
+    np.testing.assert_allclose(a.path, b.path, rtol=0, atol=tol)
+    assert a.hit == b.hit
+    assert (a.minimum is None) == (b.minimum is None)
+    if a.minimum is not None:
+        np.testing.assert_allclose(a.minimum, b.minimum, rtol=0, atol=tol)
+    assert a.length == pytest.approx(b.length, abs=tol)
+    assert (a.min_clearance is None) == (b.min_clearance is None)
+    if a.min_clearance is not None:
+        assert a.min_clearance == pytest.approx(b.min_clearance, abs=tol)
+
+
+def both(scenario):
+    return (pfnav.plan(scenario, engine="kernel"), pfnav.plan(scenario, engine="reference"))
+
+
+@pytest.mark.parametrize("name", ["paper-1", "paper-2", "paper-3"])
+def test_kernel_gives_the_reference_path_on_the_paper_scenarios(name):
+    k, r = both(name)
+    assert_same(k, r)
+
+
+def _mixed(scenario, rng):
+    """The scene's robots as a mix of turned squares, discs and points."""
+    out = []
+    for o in scenario.obstacles:
+        kind = rng.integers(0, 3)
+        if kind == 0:
+            out.append(Obstacle(o.center, "point"))
+        elif kind == 1:
+            out.append(Obstacle(o.center, "disc", float(rng.uniform(0.03, 0.08))))
+        else:
+            out.append(o)
+    return scenario.replace(obstacles=tuple(out))
+
+
+def random_cases():
+    rng = np.random.default_rng(7)
+    cases = []
+    for i, s in enumerate(random_soccer_scenes(12, seed=31)):
+        cases.append((f"center-{i}", s))
+    for i, s in enumerate(random_soccer_scenes(8, seed=32)):
+        cases.append((f"body-{i}", s.replace(distance="body")))
+    for i, s in enumerate(random_soccer_scenes(8, seed=33)):
+        cases.append((f"walls-{i}", s.replace(walls=WallParams(2.0, 0.1))))
+    for i, s in enumerate(random_soccer_scenes(8, seed=34)):
+        cases.append((f"mixed-{i}", _mixed(s, rng).replace(
+            distance="body" if i % 2 else "center", walls=WallParams() if i % 3 else None)))
+    for i, s in enumerate(random_soccer_scenes(4, seed=35)):
+        cases.append((f"limit-{i}", s.replace(max_steps=150 + 37 * i)))
+    # No repulsion: the robot drives into a robot or, with the ball by a wall, the wall.
+    for i, s in enumerate(random_soccer_scenes(4, seed=36)):
+        cases.append((f"blind-{i}", s.replace(params=Params(eta=0.0))))
+    cases.append(("blind-wall", Scenario(start=(0.75, 0.65, 0.3), goal=(1.47, 0.65),
+                                         params=Params(eta=0.0))))
+    in_the_way = (Obstacle((0.2, 1.1), "disc", 0.05), Obstacle((0.75, 0.66), "square", 0.075,
+                                                                0.4))
+    cases.append(("blind-robot", Scenario(start=(0.3, 0.65, 0.0), goal=(1.2, 0.65),
+                                          obstacles=in_the_way, params=Params(eta=0.0))))
+    return cases
+
+
+CASES = random_cases()
+
+
+@pytest.mark.parametrize("name,scenario", CASES, ids=[c[0] for c in CASES])
+def test_kernel_gives_the_reference_path_on_random_scenes(name, scenario):
+    k, r = both(scenario)
+    assert_same(k, r)
+
+
+def test_the_random_cases_cover_every_outcome_and_hit():
+    outcomes = {pfnav.plan(s).outcome for _, s in CASES}
+    assert outcomes == set(pfnav.Outcome)
+    hits = {pfnav.plan(s).hit for _, s in CASES}
+    assert -1 in hits and any(h is not None and h >= 0 for h in hits)
+
+
+def crowd(n, seed=0, size=3.0):
+    """``n`` small random points, discs and turned squares on a size × size field, clear
+    of a start and a goal."""
+    rng = np.random.default_rng(seed)
+    start, goal = np.array([0.3, 0.3]), np.array([size - 0.3, size - 0.4])
+    bodies = []
+    while len(bodies) < n:
+        c = rng.uniform(0.0, size, 2)
+        if min(np.linalg.norm(c - start), np.linalg.norm(c - goal)) < 0.15:
+            continue
+        kind = ("point", "disc", "square")[rng.integers(0, 3)]
+        width = 0.0 if kind == "point" else float(rng.uniform(0.005, 0.02))
+        bodies.append(Obstacle((float(c[0]), float(c[1])), kind, width,
+                               float(rng.uniform(-3, 3))))
+    return Scenario(start=(0.3, 0.3, 0.5), goal=tuple(goal), obstacles=tuple(bodies),
+                    params=Params(d0=0.05), field_size=(size, size), max_steps=3000)
+
+
+@pytest.mark.parametrize("distance", ["center", "body"])
+def test_grid_equals_brute_force_with_many_obstacles(distance):
+    s = crowd(400, seed=1).replace(distance=distance)
+    p = kernel.pack_scenario(s)
+    grid = kernel.run_problem(p, grid=True)
+    plain = kernel.run_problem(p, grid=False)
+    assert grid[1] == plain[1] and grid[3] == plain[3] and len(grid[0]) == len(plain[0])
+    assert len(grid[0]) > 100
+    np.testing.assert_allclose(grid[0], plain[0], rtol=0, atol=1e-9)
+    assert grid[4] == pytest.approx(plain[4], abs=1e-12)
+    assert grid[5] == pytest.approx(plain[5], abs=1e-12)
+
+
+def test_grid_plan_equals_the_reference_with_many_obstacles():
+    s = crowd(150, seed=2).replace(max_steps=600)
+    assert len(s.obstacles) > kernel.GRID_MIN_OBSTACLES
+    k, r = both(s)
+    assert_same(k, r)
+
+
+def test_grid_clearance_far_from_every_obstacle_is_still_exact():
+    # Obstacles only in a far corner: the path's neighbourhood holds none, so the
+    # clearance comes from the check against every obstacle.
+    bodies = tuple(Obstacle((2.5 + 0.01 * (i % 10), 2.5 + 0.01 * (i // 10)), "point")
+                   for i in range(60))
+    s = Scenario(start=(0.3, 0.3, 0.0), goal=(0.8, 0.4), obstacles=bodies,
+                 field_size=(3.0, 3.0))
+    k, r = both(s)
+    assert_same(k, r)
+    assert k.min_clearance > 1.0
+
+
+def test_no_obstacles_means_no_clearance():
+    s = Scenario(start=(0.3, 0.3, 0.0), goal=(1.2, 1.0))
+    k, r = both(s)
+    assert_same(k, r)
+    assert k.min_clearance is None and k.reached
+
+
+def test_a_path_longer_than_the_first_buffer_runs_again_in_full():
+    p = kernel.pack_scenario(pfnav.load_scenario("paper-1"))
+    short = kernel.run_problem(p, capacity=100)
+    full = kernel.run_problem(p)
+    assert len(short[0]) == len(full[0]) == 2116
+    np.testing.assert_array_equal(short[0], full[0])
+
+
+SCENES_TO_PACK = [pfnav.load_scenario("paper-1"), CASES[13][1], CASES[20][1], CASES[30][1],
+                  Scenario(start=(0.3, 0.3, 0.0), goal=(1.2, 1.0), walls=WallParams())]
+
+
+@pytest.mark.parametrize("scenario", SCENES_TO_PACK)
+def test_packing_a_scenario_equals_packing_its_field(scenario):
+    fast = kernel.pack_scenario(scenario)
+    slow = kernel.pack_field(scenario.potential(), scenario.start, scenario.goal,
+                             delta=scenario.params.delta, tolerance=scenario.tolerance,
+                             max_steps=scenario.max_steps, world=scenario.world(),
+                             detector=DEFAULT_DETECTOR)
+    for a, b in zip(fast.args(), slow.args()):
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-15)
+
+
+def test_a_modified_field_runs_on_the_kernel_when_it_can():
+    s = pfnav.load_scenario("paper-2")
+    field = s.potential() + Attractive((0.5, 0.5), 0.3)  # a second attraction
+    k = descend_scenario(s, field=field, engine="kernel")
+    r = descend_scenario(s, field=field, engine="reference")
+    np.testing.assert_allclose(k.path, r.path, rtol=0, atol=1e-9)
+    assert k.outcome is r.outcome
+
+
+class Bowl(Field):
+    """A term the kernel does not know."""
+
+    def value(self, q):
+        return 0.05 * np.sum(np.asarray(q, dtype=float) ** 2, axis=-1)
+
+    def gradient(self, q):
+        return 0.1 * np.asarray(q, dtype=float)
+
+
+def test_an_unknown_term_falls_back_to_the_reference():
+    s = pfnav.load_scenario("paper-1")
+    field = s.potential() + Bowl()
+    auto = descend_scenario(s, field=field)
+    expected = descend(field, s.start, s.goal, delta=s.params.delta, tolerance=s.tolerance,
+                       max_steps=s.max_steps, world=s.world())
+    np.testing.assert_array_equal(auto.path, expected.path)
+    assert auto.clearance is None  # measured by result_from, as the reference's are
+    with pytest.raises(ValueError, match="Bowl"):
+        descend_scenario(s, field=field, engine="kernel")
+
+
+def test_a_subclass_of_a_known_term_is_not_taken_for_it():
+    class Steeper(Attractive):
+        def gradient(self, q):
+            return 2.0 * super().gradient(q)
+
+    s = pfnav.load_scenario("paper-1")
+    assert kernel.pack_field(Steeper(s.goal), s.start, s.goal, delta=s.params.delta,
+                             tolerance=s.tolerance, max_steps=10, world=s.world(),
+                             detector=DEFAULT_DETECTOR) is None
+
+
+def test_goal_and_start_overrides_reach_the_kernel():
+    s = pfnav.load_scenario("paper-1")
+    k = descend_scenario(s, goal=(0.3, 1.0), start=(1.0, 0.2, 0.0), engine="kernel")
+    r = descend_scenario(s, goal=(0.3, 1.0), start=(1.0, 0.2, 0.0), engine="reference")
+    np.testing.assert_allclose(k.path, r.path, rtol=0, atol=1e-9)
+    assert math.dist(k.path[-1][:2], (0.3, 1.0)) <= s.params.delta
+
+
+def test_unknown_engine_is_refused():
+    with pytest.raises(ValueError, match="allowed: auto, kernel, reference"):
+        pfnav.plan("paper-1", engine="fast")
+
+
+def test_planning_imports_no_scipy_or_matplotlib_of_its_own():
+    # numba imports the top-level scipy package itself (a version check) and, for its
+    # linear algebra, scipy.linalg; pfnav's planner adds nothing to that.
+    code = (
+        "import sys, numba\n"
+        "import numba.np.arraymath\n"
+        "before = {m for m in sys.modules if m.startswith(('scipy', 'matplotlib'))}\n"
+        "import pfnav\n"
+        "pfnav.plan('paper-1'); pfnav.plan_many(['paper-2', 'paper-3'])\n"
+        "after = {m for m in sys.modules if m.startswith(('scipy', 'matplotlib'))}\n"
+        "print(sorted(after - before))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.strip() == "[]"
+
+
+@pytest.mark.parametrize("name", ["paper-1", "paper-2", "paper-3"])
+def test_the_benchmarks_pure_python_loop_is_the_same_method(name):
+    from pfnav.bench.baseline import descend_python
+
+    path, outcome, length, clearance = descend_python(pfnav.load_scenario(name))
+    r = pfnav.plan(name, engine="reference")
+    assert outcome == r.outcome.value and len(path) == len(r.path)
+    np.testing.assert_allclose(np.array(path), r.path, rtol=0, atol=1e-9)
+    assert length == pytest.approx(r.length, abs=1e-9)
+    assert clearance == pytest.approx(r.min_clearance, abs=1e-9)
