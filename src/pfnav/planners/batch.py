@@ -42,8 +42,7 @@ def _descents(scenarios) -> list[Descent]:
             kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[lo:hi],
             start[lo:hi], goal[lo:hi], run[lo:hi], o, bufs, kernel.GRID_MIN_OBSTACLES)
         # One allocation for the chunk's paths; each result is a view of it.
-        flat = np.concatenate([bufs[k, : steps[k] + 1] for k in range(hi - lo)])
-        ends = np.cumsum(steps + 1)
+        flat, ends = kernel.gather_paths(bufs, steps)
         for k in range(hi - lo):
             code = int(codes[k])
             if code == kernel.OVERFLOW:  # longer than the buffer: once more, on its own

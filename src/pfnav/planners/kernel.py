@@ -746,6 +746,22 @@ def descend_batch(kinds, terms, fob, wob, world, start, goal, run, offsets, bufs
     return steps, outcome, minimum, hit, clearance, length
 
 
+@numba.njit(cache=True, parallel=True)
+def gather_paths(bufs, steps):
+    """Every path of a batch, back to back in one new array (rows copied in parallel: the
+    new memory's page faults are much of the cost). Returns (paths, each one's end)."""
+    n = steps.shape[0]
+    ends = np.cumsum(steps + 1)
+    out = np.empty((ends[-1], 3))
+    for k in numba.prange(n):
+        first = ends[k] - steps[k] - 1
+        for i in range(steps[k] + 1):
+            out[first + i, 0] = bufs[k, i, 0]
+            out[first + i, 1] = bufs[k, i, 1]
+            out[first + i, 2] = bufs[k, i, 2]
+    return out, ends
+
+
 # ---------------------------------------------------------------------------------------
 # Python side
 
