@@ -261,3 +261,15 @@ def test_the_benchmarks_pure_python_loop_is_the_same_method(name):
     np.testing.assert_allclose(np.array(path), r.path, rtol=0, atol=1e-9)
     assert length == pytest.approx(r.length, abs=1e-9)
     assert clearance == pytest.approx(r.min_clearance, abs=1e-9)
+
+
+def test_packing_one_scenario_equals_packing_it_among_many():
+    scenes = [s for s in SCENES_TO_PACK]
+    offsets, arrays = kernel.pack_scenarios(scenes)
+    for k, s in enumerate(scenes):
+        one = kernel.pack_scenario(s)
+        t0, t1, f0, f1, w0, w1 = offsets[k]
+        expected = (arrays[0][t0:t1], arrays[1][t0:t1], arrays[2][f0:f1], arrays[3][w0:w1],
+                    arrays[4][k], arrays[5][k], arrays[6][k], arrays[7][k])
+        for a, b in zip(one.args(), expected):
+            np.testing.assert_array_equal(a, b)

@@ -3,7 +3,9 @@
 The scenarios of the paper's method are packed into one set of flat arrays and run by
 ``kernel.descend_batch`` (a numba ``prange`` loop: one scenario per iteration, the
 iterations shared among the threads), a chunk at a time so that the path buffers stay
-small. A path longer than the chunk's buffer runs again on its own. Every other scenario
+small; each chunk's paths are then gathered into one array (the results are views of it)
+and their headings computed in one vectorised pass. A path longer than the chunk's
+buffer runs again on its own. Every other scenario
 (another method, or ``engine="reference"``) is planned one by one with ``plan``.
 """
 
@@ -30,6 +32,7 @@ def _descents(scenarios) -> list[Descent]:
     kinds, terms, fob, wob, world, start, goal, run = arrays
     poses = min(CHUNK_POSES, int(run[:, 2].max()) + 1)
     bufs = np.empty((min(CHUNK, len(scenarios)), poses, 3))
+    chords = np.empty((min(CHUNK, len(scenarios)), poses))
     out: list[Descent] = []
     for lo in range(0, len(scenarios), CHUNK):
         hi = min(lo + CHUNK, len(scenarios))
@@ -38,11 +41,13 @@ def _descents(scenarios) -> list[Descent]:
         t0, f0, w0 = o[0, 0], o[0, 2], o[0, 4]
         t1, f1, w1 = o[-1, 1], o[-1, 3], o[-1, 5]
         o = o - np.array([t0, t0, f0, f0, w0, w0])
-        steps, codes, minimum, hit, clearance, length = kernel.descend_batch(
+        steps, codes, minimum, hit, clearance, length, first = kernel.descend_batch(
             kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[lo:hi],
-            start[lo:hi], goal[lo:hi], run[lo:hi], o, bufs, kernel.GRID_MIN_OBSTACLES)
+            start[lo:hi], goal[lo:hi], run[lo:hi], o, bufs, chords,
+            kernel.GRID_MIN_OBSTACLES)
         # One allocation for the chunk's paths; each result is a view of it.
-        flat, ends = kernel.gather_paths(bufs, steps)
+        flat, dxy, ends = kernel.gather_paths(bufs, chords, steps, first)
+        kernel.headings_many(flat, dxy, ends - steps - 1, start[lo:hi, 2])
         for k in range(hi - lo):
             code = int(codes[k])
             if code == kernel.OVERFLOW:  # longer than the buffer: once more, on its own

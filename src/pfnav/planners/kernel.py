@@ -103,19 +103,41 @@ def _run(delta, tolerance, max_steps, detector: ProgressWindow) -> np.ndarray:
     return np.array([delta, tolerance, max_steps, detector.window, detector.ratio], dtype=float)
 
 
-def _obstacle_block(obstacles) -> np.ndarray:
-    """Rows for a sequence of Obstacles (term column left at 0)."""
-    raw = np.array([(o.center[0], o.center[1], SHAPES[o.shape], o.size, o.angle)
-                    for o in obstacles], dtype=float).reshape(-1, 5)
-    out = np.zeros((len(raw), 8))
-    out[:, 0:3] = raw[:, 0:3]
-    point = raw[:, 2] == POINT
-    square = raw[:, 2] == SQUARE
-    out[:, _HALF] = np.where(point, 0.0, 0.5 * raw[:, 3])
-    out[:, _COS] = np.cos(raw[:, 4])
-    out[:, _SIN] = np.sin(raw[:, 4])
-    out[:, _BOUND] = np.where(square, math.sqrt(2.0), 1.0) * out[:, _HALF]
-    return out
+_ROOT2 = math.sqrt(2.0)
+
+
+def _obstacle_rows(obstacles, term: float) -> list:
+    """Rows for a sequence of Obstacles (the same ``math`` calls for one scenario and for
+    many, so that plan and plan_many see the same bits)."""
+    rows = []
+    for o in obstacles:
+        kind = SHAPES[o.shape]
+        half = 0.0 if kind == POINT else 0.5 * o.size
+        rows.append((o.center[0], o.center[1], kind, half, math.cos(o.angle),
+                     math.sin(o.angle), half * _ROOT2 if kind == SQUARE else half, term))
+    return rows
+
+
+def _terms(s, goal):
+    """The scenario's terms in ``Scenario.potential``'s order: kinds and parameter rows."""
+    p = s.params
+    body = s.distance == "body"
+    offset = s.robot_reach if body else 0.0
+    kinds = [ATTRACTIVE]
+    terms = [(p.xi, goal[0], goal[1], 0.0, 0.0, 0.0)]
+    if s.obstacles:
+        kinds.append(REPULSIVE)
+        terms.append((p.eta, p.d0, 1.0 if body else 0.0, offset, 0.0, float(len(s.obstacles))))
+    if s.walls is not None:
+        kinds.append(WALLS)
+        terms.append((s.walls.eta, s.walls.d0, s.field_size[0], s.field_size[1], offset, 0.0))
+    return kinds, terms
+
+
+def _scalars(s, start, goal, detector) -> tuple:
+    return (s.field_size[0], s.field_size[1], 0.5 * s.robot_size, start[0], start[1], start[2],
+            goal[0], goal[1], s.params.delta, s.tolerance, s.max_steps, detector.window,
+            detector.ratio)
 
 
 def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
@@ -134,30 +156,18 @@ def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
     detector = detector or DEFAULT_DETECTOR
     n = len(scenarios)
     counts = np.array([len(s.obstacles) for s in scenarios], dtype=np.int64)
-    world_rows = _obstacle_block([o for s in scenarios for o in s.obstacles])
+    world_rows = _rows([r for s in scenarios for r in _obstacle_rows(s.obstacles, -1.0)])
     kinds, terms, per = [], [], np.zeros(n, dtype=np.int64)
-    scal = np.empty((n, 13))
+    scal = []
     for k, s in enumerate(scenarios):
-        p = s.params
-        body = s.distance == "body"
-        offset = s.robot_reach if body else 0.0
-        kinds.append(ATTRACTIVE)
-        terms.append((p.xi, s.goal[0], s.goal[1], 0.0, 0.0, 0.0))
-        if s.obstacles:
-            kinds.append(REPULSIVE)
-            terms.append((p.eta, p.d0, 1.0 if body else 0.0, offset, 0.0,
-                          float(len(s.obstacles))))
-        if s.walls is not None:
-            kinds.append(WALLS)
-            terms.append((s.walls.eta, s.walls.d0, s.field_size[0], s.field_size[1], offset,
-                          0.0))
-        per[k] = 1 + bool(s.obstacles) + (s.walls is not None)
-        scal[k] = (s.field_size[0], s.field_size[1], 0.5 * s.robot_size,
-                   s.start[0], s.start[1], s.start[2], s.goal[0], s.goal[1],
-                   p.delta, s.tolerance, s.max_steps, detector.window, detector.ratio)
+        kk, tt = _terms(s, s.goal)
+        kinds += kk
+        terms += tt
+        per[k] = len(kk)
+        scal.append(_scalars(s, s.start, s.goal, detector))
+    scal = np.array(scal, dtype=float).reshape(-1, 13)
     field_rows = world_rows.copy()
     field_rows[:, _TERM] = 1.0  # the repulsive term follows the attractive one
-    world_rows[:, _TERM] = -1.0
     offsets = np.empty((n, 6), dtype=np.int64)
     t_end = np.cumsum(per)
     o_end = np.cumsum(counts)
@@ -174,13 +184,19 @@ def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
 def pack_scenario(scenario, goal=None, start=None, detector: ProgressWindow | None = None
                   ) -> Problem:
     """One scenario's descent (to ``goal`` from ``start``, its own by default), packed as
-    :func:`pack_scenarios` packs many."""
-    if goal is not None or start is not None:
-        scenario = scenario.replace(
-            goal=tuple(scenario.goal if goal is None else goal[:2]),
-            start=tuple(scenario.start if start is None else start[:3]))
-    _, (kinds, terms, fob, wob, world, st, gl, run) = pack_scenarios([scenario], detector)
-    return Problem(kinds, terms, fob, wob, world[0], st[0], gl[0], run[0])
+    :func:`pack_scenarios` packs many (a test holds the two together), with fewer NumPy
+    calls: this is most of ``plan``'s own overhead."""
+    from pfnav.planners.minima import DEFAULT_DETECTOR
+
+    goal = scenario.goal if goal is None else goal
+    start = scenario.start if start is None else start
+    kinds, terms = _terms(scenario, goal)
+    world_rows = _obstacle_rows(scenario.obstacles, -1.0)
+    field_rows = [r[:7] + (1.0,) for r in world_rows]
+    scal = _scalars(scenario, start, goal, detector or DEFAULT_DETECTOR)
+    return Problem(np.array(kinds, dtype=np.int64), np.array(terms, dtype=float),
+                   _rows(field_rows), _rows(world_rows), np.array(scal[0:3]),
+                   np.array(scal[3:6]), np.array(scal[6:8]), np.array(scal[8:13]))
 
 
 def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
@@ -439,7 +455,7 @@ def _field_radius(kinds, terms, fob):
 
 
 @numba.njit(cache=True)
-def _clearance_all(buf, n, wob, rh, best):
+def _clearance_all(buf, chord, first_chord, n, wob, rh, best, theta0):
     """The path's smallest gap over every obstacle (a check of a clearance the grid's
     neighbourhood could not vouch for): obstacles far from the path's bounding box skip."""
     reach = rh * math.sqrt(2.0)
@@ -461,22 +477,29 @@ def _clearance_all(buf, n, wob, rh, best):
         floor = math.sqrt(bx * bx + by * by) - bound - reach
         if floor >= 0.0 and floor >= best:
             continue
+        rc = math.cos(theta0)
+        rs = math.sin(theta0)
         for i in range(n):
             x = buf[i, 0]
             y = buf[i, 1]
+            if i >= first_chord > 0:  # the heading's chord, as in the loop
+                dx = chord[i]
+                dy = buf[i, 2]
+                h = math.sqrt(dx * dx + dy * dy)
+                rc = dx / h
+                rs = dy / h
             vx = cx - x
             vy = cy - y
             r = math.sqrt(vx * vx + vy * vy)
             if r < bound + reach or r - bound - reach < best:
-                th = buf[i, 2]
                 best = min(best, _footprint_gap(
-                    x, y, math.cos(th), math.sin(th), rh, cx, cy, wob[j, _KIND],
-                    wob[j, _HALF], wob[j, _COS], wob[j, _SIN]))
+                    x, y, rc, rs, rh, cx, cy, wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
+                    wob[j, _SIN]))
     return best
 
 
 @numba.njit(cache=True)
-def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, use_grid):
+def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, use_grid):
     """The descent into ``buf`` (``(capacity, 3)``; a full buffer ends the run with
     OVERFLOW). ``use_grid`` (a compile-time constant: each value is its own machine code)
     sends the obstacle queries through grids; else every obstacle is looked at.
@@ -537,9 +560,8 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, use_grid)
     buf[0, 2] = start[2]
     x = start[0]
     y = start[1]
-    th = start[2]
-    rc = math.cos(th)
-    rs = math.sin(th)
+    rc = math.cos(start[2])
+    rs = math.sin(start[2])
     best = math.inf
     outcome = STEP_LIMIT
     mx = math.nan
@@ -548,6 +570,9 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, use_grid)
     length = 0.0
     i = 0
     tail = 0
+    cdx = 1.0
+    cdy = 0.0
+    first_chord = -1
     while True:
         # The pose (x, y, rc, rs) = buf[i]: its collision test (not at the start) and
         # its gaps, where they may set a new best.
@@ -687,32 +712,40 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, use_grid)
         dx = x - buf[tail, 0]
         dy = y - buf[tail, 1]
         h2 = dx * dx + dy * dy
-        previous = th
+        pc = rc
+        ps = rs
         if h2 >= half_delta2:
-            th = math.atan2(dy, dx)
             hlen = math.sqrt(h2)
             rc = dx / hlen
             rs = dy / hlen
-        buf[i, 2] = th
-        turn = abs(th - previous)
-        travel += step + reach * min(turn, 2.0 * math.pi - turn)
+            cdx = dx
+            cdy = dy
+            if first_chord < 0:
+                first_chord = i
+        # θ_i = atan2(cdy, cdx) (the chord's, or the last one's where this one is too
+        # short to turn the heading), computed after the loop in one vectorised pass.
+        buf[i, 2] = cdy
+        chord[i] = cdx
+        # A footprint point at reach from the centre moves by reach·|u_i − u_{i−1}|.
+        travel += step + reach * math.sqrt((rc - pc) * (rc - pc) + (rs - ps) * (rs - ps))
     if use_grid and best > wradius - max_bound - reach:
-        best = _clearance_all(buf, i + 1, wob, rh, best)
-    return i, outcome, mx, my, hit, best, length
+        best = _clearance_all(buf, chord, first_chord, i + 1, wob, rh, best, start[2])
+    return i, outcome, mx, my, hit, best, length, first_chord
 
 
 @numba.njit(cache=True)
-def _core_plain(kinds, terms, fob, wob, world, start, goal, run, buf):
-    return descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, False)
+def _core_plain(kinds, terms, fob, wob, world, start, goal, run, buf, chord):
+    return descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, False)
 
 
 @numba.njit(cache=True)
-def _core_grid(kinds, terms, fob, wob, world, start, goal, run, buf):
-    return descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, True)
+def _core_grid(kinds, terms, fob, wob, world, start, goal, run, buf, chord):
+    return descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, True)
 
 
 @numba.njit(cache=True, parallel=True)
-def descend_batch(kinds, terms, fob, wob, world, start, goal, run, offsets, bufs, grid_min):
+def descend_batch(kinds, terms, fob, wob, world, start, goal, run, offsets, bufs, chords,
+                  grid_min):
     """Many descents at once, one per prange iteration. Scenario s owns rows
     ``offsets[s, 0]:offsets[s, 1]`` of ``kinds`` and ``terms``, ``offsets[s, 2]:offsets[s, 3]``
     of ``fob``, ``offsets[s, 4]:offsets[s, 5]`` of ``wob`` (its term ranges and term
@@ -725,17 +758,18 @@ def descend_batch(kinds, terms, fob, wob, world, start, goal, run, offsets, bufs
     hit = np.empty(n, dtype=np.int64)
     clearance = np.empty(n)
     length = np.empty(n)
+    first_chord = np.empty(n, dtype=np.int64)
     for s in numba.prange(n):
         t0, t1, f0, f1, w0, w1 = offsets[s, 0], offsets[s, 1], offsets[s, 2], \
             offsets[s, 3], offsets[s, 4], offsets[s, 5]
         if max(f1 - f0, w1 - w0) > grid_min:
-            k, oc, mx, my, h, c, ln = _core_grid(
+            k, oc, mx, my, h, c, ln, fc = _core_grid(
                 kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[s], start[s],
-                goal[s], run[s], bufs[s])
+                goal[s], run[s], bufs[s], chords[s])
         else:
-            k, oc, mx, my, h, c, ln = _core_plain(
+            k, oc, mx, my, h, c, ln, fc = _core_plain(
                 kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[s], start[s],
-                goal[s], run[s], bufs[s])
+                goal[s], run[s], bufs[s], chords[s])
         steps[s] = k
         outcome[s] = oc
         minimum[s, 0] = mx
@@ -743,27 +777,54 @@ def descend_batch(kinds, terms, fob, wob, world, start, goal, run, offsets, bufs
         hit[s] = h
         clearance[s] = c
         length[s] = ln
-    return steps, outcome, minimum, hit, clearance, length
+        first_chord[s] = fc
+    return steps, outcome, minimum, hit, clearance, length, first_chord
 
 
 @numba.njit(cache=True, parallel=True)
-def gather_paths(bufs, steps):
+def gather_paths(bufs, chords, steps, first_chord):
     """Every path of a batch, back to back in one new array (rows copied in parallel: the
-    new memory's page faults are much of the cost). Returns (paths, each one's end)."""
+    new memory's page faults are much of the cost), each row's chord (dx, dy) for the θ
+    pass (NaN before a path's first chord: θ_0 there), and each path's end. Returns
+    (paths, chords, ends)."""
     n = steps.shape[0]
     ends = np.cumsum(steps + 1)
     out = np.empty((ends[-1], 3))
+    dxy = np.empty((ends[-1], 2))
     for k in numba.prange(n):
         first = ends[k] - steps[k] - 1
+        fc = first_chord[k] if first_chord[k] > 0 else steps[k] + 1
         for i in range(steps[k] + 1):
             out[first + i, 0] = bufs[k, i, 0]
             out[first + i, 1] = bufs[k, i, 1]
-            out[first + i, 2] = bufs[k, i, 2]
-    return out, ends
+            if i < fc:
+                dxy[first + i, 0] = math.nan
+                dxy[first + i, 1] = math.nan
+            else:
+                dxy[first + i, 0] = chords[k, i]
+                dxy[first + i, 1] = bufs[k, i, 2]
+    return out, dxy, ends
 
 
 # ---------------------------------------------------------------------------------------
 # Python side
+
+
+def headings(start_theta: float, first_chord: int, dx: np.ndarray, dy: np.ndarray,
+             out: np.ndarray) -> None:
+    """θ into ``out``: atan2(dy, dx) of each row's chord (``chord_heading``), θ_0 before
+    the first chord (row 0 and any whose chord is still too short)."""
+    np.arctan2(dy, dx, out=out)
+    out[: len(out) if first_chord < 0 else first_chord] = start_theta
+
+
+def headings_many(paths, dxy, starts, start_theta) -> None:
+    """``headings`` for a batch's gathered paths (path k starts at row ``starts[k]``)."""
+    theta = paths[:, 2]
+    np.arctan2(dxy[:, 1], dxy[:, 0], out=theta)
+    unset = np.isnan(dxy[:, 0])
+    counts = np.diff(np.append(starts, len(paths)))
+    theta[unset] = np.repeat(start_theta, counts)[unset]
 
 
 def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 << 15):
@@ -775,11 +836,14 @@ def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 <<
             > GRID_MIN_OBSTACLES
     core = _core_grid if grid else _core_plain
     max_poses = int(problem.run[2]) + 1
-    buf = np.empty((min(max_poses, capacity), 3))
-    steps, outcome, mx, my, hit, clearance, length = core(*problem.args(), buf)
+    size = min(max_poses, capacity)
+    buf, chord = np.empty((size, 3)), np.empty(size)
+    steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), buf, chord)
     if outcome == OVERFLOW:  # a path longer than the first buffer: once more, in full
-        buf = np.empty((max_poses, 3))
-        steps, outcome, mx, my, hit, clearance, length = core(*problem.args(), buf)
+        buf, chord = np.empty((max_poses, 3)), np.empty(max_poses)
+        steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), buf,
+                                                                     chord)
     path = buf[: steps + 1].copy()
+    headings(float(problem.start[2]), first, chord[: steps + 1], path[:, 2], path[:, 2])
     minimum = None if math.isnan(mx) else (float(mx), float(my))
     return path, outcome, minimum, (None if hit == NO_HIT else int(hit)), clearance, length
