@@ -1,5 +1,6 @@
 """The honest baseline of the speed benchmark: the paper's planner as a plain pure-Python
-scalar loop (the ``math`` module only, no NumPy), doing the work the compiled kernel does.
+scalar loop (the ``math`` module only, no NumPy), doing the work the compiled kernel
+does.
 
 Each step: the goal test, F = −∇U with U = ½ ξ ‖q − q_g‖² + Σ ½ η (1/d − 1/d0)² (eq. 2–4;
 the centre or body distance, the MIN_DISTANCE floor, walls when on), the normalised step

@@ -59,7 +59,8 @@ def result_from(scenario: Scenario, descent: Descent, method_name: str, **diagno
     return PlanResult(
         outcome=descent.outcome,
         path=descent.path,
-        length=path_length(descent.path) if descent.length is None else float(descent.length),
+        length=(path_length(descent.path) if descent.length is None
+                else float(descent.length)),
         min_clearance=clearance,
         scenario=scenario.name,
         method=method_name,

@@ -1,15 +1,23 @@
-"""The compiled descent: the reference loop of ``descent.py``, in numba, for the built-in terms.
+"""The compiled descent: the reference loop of ``descent.py`` in numba, for the built-in terms.
 
 It does what :func:`pfnav.planners.descent.descend` does, step for step,
 
-    q_{i+1} = q_i + δ · F(q_i) / ‖F(q_i)‖,    F = −∇U,    U = Σ_terms U_t     (eq. 1, 5, 6)
+    q_{i+1} = q_i + δ · F(q_i) / ‖F(q_i)‖,   F = −∇U,   U = Σ_terms U_t     (eq. 1, 5, 6)
 
-with the same goal test, the same chord heading (a chord of fixed length), the same collision test and the same
-stuck window, for fields that are sums of :class:`Attractive` (eq. 2), :class:`Repulsive`
-(eq. 3–4, ``center`` or ``body`` distance, point / disc / square bodies, the
-``MIN_DISTANCE`` floor) and :class:`Walls` terms, in any order and number. It also measures,
-inside the loop, the path's length and its smallest footprint-to-obstacle gap, equal to
-``World.clearance(path).min()``.
+with the same goal test, the same chord heading (a chord of fixed length), the same
+collision test and the same stuck window, for fields that are sums of :class:`Attractive`
+(eq. 2), :class:`Repulsive` (eq. 3–4, ``center`` or ``body`` distance, point / disc /
+square bodies, the ``MIN_DISTANCE`` floor) and :class:`Walls` terms, in any order and
+number. It also measures, inside the loop, the path's length and its smallest
+footprint-to-obstacle gap, equal to ``World.clearance(path).min()``.
+
+Same path, not merely a close one: where the path chatters along a d0 boundary the descent
+is chaotic, and a last-bit difference in the force grows to millimetres within a hundred
+steps. So the force is computed with the reference's own operations in its order (the
+same square roots, divisions and hypot, obstacles summed in index order); the geometry
+of collisions and clearance, which does not feed back into the path, is free to be
+cheaper (the separating-axis test from the centres, the heading's cos and sin from the
+chord, θ itself by one vectorised atan2 after the loop).
 
 Cost. A term only feels obstacles within its influence radius R (``center``: d0 about the
 centre; ``body``: d0 + offset + the body's bounding radius), and a collision is only
