@@ -31,7 +31,9 @@ def mixed_scenes():
     return ["paper-1", "paper-3", *scenes]
 
 
-def test_plan_many_equals_plan_one_by_one():
+@pytest.mark.parametrize("parallel_from", [1, 10_000])  # the parallel kernel, and not
+def test_plan_many_equals_plan_one_by_one(monkeypatch, parallel_from):
+    monkeypatch.setattr(batch, "PARALLEL_FROM", parallel_from)
     scenes = mixed_scenes()
     many = pfnav.plan_many(scenes)
     assert len(many) == len(scenes)
@@ -44,6 +46,7 @@ def test_plan_many_equals_plan_one_by_one():
 def test_small_chunks_and_overflowing_buffers_change_nothing(monkeypatch):
     scenes = mixed_scenes()
     expected = pfnav.plan_many(scenes)
+    monkeypatch.setattr(batch, "PARALLEL_FROM", 1)
     monkeypatch.setattr(batch, "CHUNK", 5)
     monkeypatch.setattr(batch, "CHUNK_POSES", 400)  # paper-1 needs 2,116 poses
     for a, b in zip(pfnav.plan_many(scenes), expected):

@@ -19,15 +19,21 @@ from pfnav.planners import kernel
 from pfnav.planners.descent import Descent
 from pfnav.scenarios import load_scenario
 
-#: Scenarios per call of the parallel kernel, and poses per scenario in its buffer.
-CHUNK = 512
+#: Scenarios per call of the parallel kernel, and poses per scenario in its buffer (the
+#: buffer is reused, and only the rows' used parts are ever touched).
+CHUNK = 2048
 CHUNK_POSES = 4096
+#: Fewer scenarios than this run one after another: waking the worker threads costs
+#: milliseconds on a busy machine, more than a few plans do.
+PARALLEL_FROM = 32
 
 
 def _descents(scenarios) -> list[Descent]:
     """The kernel's descents of the scenarios' own fields, in parallel."""
     from pfnav.planners import _OUTCOMES, kernel_descent
 
+    if len(scenarios) < PARALLEL_FROM:
+        return [kernel_descent(kernel.pack_scenario(s)) for s in scenarios]
     offsets, arrays = kernel.pack_scenarios(scenarios)
     kinds, terms, fob, wob, world, start, goal, run = arrays
     poses = min(CHUNK_POSES, int(run[:, 2].max()) + 1)
