@@ -125,7 +125,8 @@ def test_grid_equals_brute_force_with_many_obstacles(distance):
     plain = kernel.run_problem(p, grid=False)
     assert grid[1] == plain[1] and grid[3] == plain[3] and len(grid[0]) == len(plain[0])
     assert len(grid[0]) > 100
-    np.testing.assert_allclose(grid[0], plain[0], rtol=0, atol=1e-9)
+    # Contributions are added in index order either way: the very same bits.
+    np.testing.assert_array_equal(grid[0], plain[0])
     assert grid[4] == pytest.approx(plain[4], abs=1e-12)
     assert grid[5] == pytest.approx(plain[5], abs=1e-12)
 

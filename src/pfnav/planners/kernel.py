@@ -552,6 +552,9 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
     fradius = _field_radius(kinds, terms, fob)
     fgeo, fstarts, fitems = _grid(fob, fradius, use_grid)
     fx0, fy0, fh, fnx, fny = fgeo[0], fgeo[1], fgeo[2], fgeo[3], fgeo[4]
+    contrib_j = np.empty(fob.shape[0], dtype=np.int64)
+    contrib_x = np.empty(fob.shape[0])
+    contrib_y = np.empty(fob.shape[0])
     nw = wob.shape[0]
     max_bound = 0.0
     for j in range(nw):
@@ -659,6 +662,7 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
         for t in range(nterms):
             acc[t, 0] = 0.0
             acc[t, 1] = 0.0
+        n_contrib = 0
         ix0, ix1 = _span(x, fx0, fh, fnx, fradius, use_grid)
         iy0, iy1 = _span(y, fy0, fh, fny, fradius, use_grid)
         for iy in range(iy0, iy1 + 1):
@@ -671,8 +675,27 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
                                       fob[j, _HALF], fob[j, _COS], fob[j, _SIN],
                                       fob[j, _BOUND], terms[t, 0], terms[t, 1], inv_d0[t],
                                       terms[t, 2] > 0.5, terms[t, 3])
-                    acc[t, 0] += ax
-                    acc[t, 1] += ay
+                    if not use_grid:  # one cell, in index order
+                        acc[t, 0] += ax
+                        acc[t, 1] += ay
+                    elif ax != 0.0 or ay != 0.0:
+                        # Cells come in no index order: keep the few contributions
+                        # sorted by index, to add them as the reference does.
+                        k = n_contrib
+                        while k > 0 and contrib_j[k - 1] > j:
+                            contrib_j[k] = contrib_j[k - 1]
+                            contrib_x[k] = contrib_x[k - 1]
+                            contrib_y[k] = contrib_y[k - 1]
+                            k -= 1
+                        contrib_j[k] = j
+                        contrib_x[k] = ax
+                        contrib_y[k] = ay
+                        n_contrib += 1
+        if use_grid:
+            for k in range(n_contrib):
+                t = int(fob[contrib_j[k], _TERM])
+                acc[t, 0] += contrib_x[k]
+                acc[t, 1] += contrib_y[k]
         gx = 0.0
         gy = 0.0
         for t in range(nterms):
