@@ -69,14 +69,14 @@ class Problem:
     ``[η, d0, distance (0 centre, 1 body), offset, first, end]`` (a range of rows of
     ``field_obstacles``); walls ``[η, d0, L, W, offset, 0]``. Obstacle rows are
     ``[cx, cy, kind, half, cos, sin, bounding radius, term]``. ``world`` is
-    ``[L, W, robot half side]``; ``run`` is ``[δ, tolerance, max_steps, window, ratio]``.
+    ``[L, W, robot half side, 1 if the field's obstacles are the world's]``; ``run`` is ``[δ, tolerance, max_steps, window, ratio]``.
     """
 
     term_kind: np.ndarray  # (T,) int64
     terms: np.ndarray  # (T, 6)
     field_obstacles: np.ndarray  # (M, 8)
     world_obstacles: np.ndarray  # (K, 8)
-    world: np.ndarray  # (3,)
+    world: np.ndarray  # (4,)
     start: np.ndarray  # (3,)
     goal: np.ndarray  # (2,)
     run: np.ndarray  # (5,)
@@ -143,9 +143,10 @@ def _terms(s, goal):
 
 
 def _scalars(s, start, goal, detector) -> tuple:
-    return (s.field_size[0], s.field_size[1], 0.5 * s.robot_size, start[0], start[1], start[2],
-            goal[0], goal[1], s.params.delta, s.tolerance, s.max_steps, detector.window,
-            detector.ratio)
+    # The field's obstacles are the world's (1.0: one grid serves both).
+    return (s.field_size[0], s.field_size[1], 0.5 * s.robot_size, 1.0, start[0], start[1],
+            start[2], goal[0], goal[1], s.params.delta, s.tolerance, s.max_steps,
+            detector.window, detector.ratio)
 
 
 def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
@@ -173,7 +174,7 @@ def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
         terms += tt
         per[k] = len(kk)
         scal.append(_scalars(s, s.start, s.goal, detector))
-    scal = np.array(scal, dtype=float).reshape(-1, 13)
+    scal = np.array(scal, dtype=float).reshape(-1, 14)
     field_rows = world_rows.copy()
     field_rows[:, _TERM] = 1.0  # the repulsive term follows the attractive one
     offsets = np.empty((n, 6), dtype=np.int64)
@@ -184,8 +185,8 @@ def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
     offsets[:, 3] = offsets[:, 5] = o_end
     offsets[:, 2] = offsets[:, 4] = o_end - counts
     arrays = (np.array(kinds, dtype=np.int64), np.array(terms, dtype=float).reshape(-1, 6),
-              field_rows, world_rows, scal[:, 0:3].copy(), scal[:, 3:6].copy(),
-              scal[:, 6:8].copy(), scal[:, 8:13].copy())
+              field_rows, world_rows, scal[:, 0:4].copy(), scal[:, 4:7].copy(),
+              scal[:, 7:9].copy(), scal[:, 9:14].copy())
     return offsets, arrays
 
 
@@ -203,8 +204,8 @@ def pack_scenario(scenario, goal=None, start=None, detector: ProgressWindow | No
     field_rows = [r[:7] + (1.0,) for r in world_rows]
     scal = _scalars(scenario, start, goal, detector or DEFAULT_DETECTOR)
     return Problem(np.array(kinds, dtype=np.int64), np.array(terms, dtype=float),
-                   _rows(field_rows), _rows(world_rows), np.array(scal[0:3]),
-                   np.array(scal[3:6]), np.array(scal[6:8]), np.array(scal[8:13]))
+                   _rows(field_rows), _rows(world_rows), np.array(scal[0:4]),
+                   np.array(scal[4:7]), np.array(scal[7:9]), np.array(scal[9:14]))
 
 
 def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
@@ -236,10 +237,13 @@ def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
         else:
             return None
     field_rows = np.concatenate(blocks) if blocks else np.empty((0, 8))
+    world_rows = _array_rows(world.obstacles, -1)
+    shared = (len(field_rows) == len(world_rows)
+              and np.array_equal(field_rows[:, :_TERM], world_rows[:, :_TERM]))
     return Problem(
         np.array(kinds, dtype=np.int64), np.array(terms, dtype=float).reshape(-1, 6),
-        field_rows, _array_rows(world.obstacles, -1),
-        np.array([world.size[0], world.size[1], world.robot_half]),
+        field_rows, world_rows,
+        np.array([world.size[0], world.size[1], world.robot_half, float(shared)]),
         np.array(start[:3], dtype=float), np.array(goal[:2], dtype=float),
         _run(delta, tolerance, max_steps, detector))
 
@@ -333,14 +337,14 @@ def _wall_gap(x, y, rc, rs, rh, length, width):
 @numba.njit(cache=True)
 def _grid(ob, radius, use_grid):
     """Cells at least ``radius`` wide (and no more of them than 2 per obstacle) over the
-    obstacle centres. Returns (x0, y0, cell width, nx, ny), cell starts, items (obstacle
+    obstacle centres. Returns (x0, y0, 1 / cell width, nx, ny), cell starts, items (obstacle
     indices, cell by cell). Without ``use_grid``: one cell that holds every obstacle in
     order, which the queries always visit."""
     m = ob.shape[0]
     if m == 0 or not use_grid:
         starts = np.zeros(2, dtype=np.int64)
         starts[1] = m
-        return np.array([0.0, 0.0, max(radius, 1e-9), 1.0, 1.0]), starts, \
+        return np.array([0.0, 0.0, 1.0 / max(radius, 1e-9), 1.0, 1.0]), starts, \
             np.arange(m).astype(np.int64)
     x0 = ob[0, _CX]
     y0 = ob[0, _CY]
@@ -354,13 +358,14 @@ def _grid(ob, radius, use_grid):
     h = max(radius, 1e-9)
     area = max(x1 - x0, h) * max(y1 - y0, h)
     h = max(h, math.sqrt(area / (2.0 * m)))
-    nx = int((x1 - x0) / h) + 1
-    ny = int((y1 - y0) / h) + 1
+    inv = 1.0 / h
+    nx = int((x1 - x0) * inv) + 1
+    ny = int((y1 - y0) * inv) + 1
     cell = np.empty(m, dtype=np.int64)
     starts = np.zeros(nx * ny + 1, dtype=np.int64)
     for j in range(m):
-        ix = min(max(int(math.floor((ob[j, _CX] - x0) / h)), 0), nx - 1)
-        iy = min(max(int(math.floor((ob[j, _CY] - y0) / h)), 0), ny - 1)
+        ix = min(max(int(math.floor((ob[j, _CX] - x0) * inv)), 0), nx - 1)
+        iy = min(max(int(math.floor((ob[j, _CY] - y0) * inv)), 0), ny - 1)
         cell[j] = iy * nx + ix
         starts[cell[j] + 1] += 1
     for c in range(nx * ny):
@@ -370,16 +375,17 @@ def _grid(ob, radius, use_grid):
     for j in range(m):
         items[fill[cell[j]]] = j
         fill[cell[j]] += 1
-    return np.array([x0, y0, h, nx, ny]), starts, items
+    return np.array([x0, y0, inv, nx, ny]), starts, items
 
 
 @numba.njit(cache=True, inline="always")
-def _span(v, v0, h, n, radius, use_grid):
-    """The cells [lo, hi] along one axis that meet [v − radius, v + radius]."""
+def _span(v, v0, inv, n, radius, use_grid):
+    """The cells [lo, hi] along one axis that meet [v − radius, v + radius] (``inv``: one
+    over the cell width; the same rounding as the build, so no centre is missed)."""
     if not use_grid:
         return 0, 0
-    lo = max(math.floor((v - radius - v0) / h), 0.0)
-    hi = min(math.floor((v + radius - v0) / h), n - 1.0)
+    lo = max(math.floor((v - radius - v0) * inv), 0.0)
+    hi = min(math.floor((v + radius - v0) * inv), n - 1.0)
     return int(lo), int(hi)
 
 
@@ -550,8 +556,6 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
             inv_d0[t] = 1.0 / terms[t, 1]
 
     fradius = _field_radius(kinds, terms, fob)
-    fgeo, fstarts, fitems = _grid(fob, fradius, use_grid)
-    fx0, fy0, fh, fnx, fny = fgeo[0], fgeo[1], fgeo[2], fgeo[3], fgeo[4]
     contrib_j = np.empty(fob.shape[0], dtype=np.int64)
     contrib_x = np.empty(fob.shape[0])
     contrib_y = np.empty(fob.shape[0])
@@ -562,6 +566,11 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
     wradius = max_bound + reach + max(CLEARANCE_MARGIN, fradius)
     wgeo, wstarts, witems = _grid(wob, wradius, use_grid)
     wx0, wy0, wh, wnx, wny = wgeo[0], wgeo[1], wgeo[2], wgeo[3], wgeo[4]
+    if world[3] > 0.5:  # the same obstacles: the world's grid (cells ≥ wradius ≥ fradius)
+        fgeo, fstarts, fitems = wgeo, wstarts, witems
+    else:
+        fgeo, fstarts, fitems = _grid(fob, fradius, use_grid)
+    fx0, fy0, fh, fnx, fny = fgeo[0], fgeo[1], fgeo[2], fgeo[3], fgeo[4]
     last_gap = np.full(nw, -math.inf)
     last_travel = np.zeros(nw)
     travel = 0.0
