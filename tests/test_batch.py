@@ -173,3 +173,17 @@ def test_bench_speed_json_has_the_expected_keys():
     assert all(r["outcome"] == "step_limit" and r["steps"] == 2000 for r in data["obstacles"])
     assert set(data["ratios"]) == {"paper1_speedup_vs_python", "paper1_speedup_vs_reference",
                                    "obstacles_10000_vs_10_per_step"}
+
+
+def test_plan_many_from_two_threads_at_once(monkeypatch):
+    from concurrent.futures import ThreadPoolExecutor
+
+    monkeypatch.setattr(batch, "PARALLEL_FROM", 1)
+    scenes = random_soccer_scenes(40, seed=44)
+    expected = [pfnav.plan(s) for s in scenes]
+    with ThreadPoolExecutor(2) as pool:
+        runs = list(pool.map(pfnav.plan_many, [scenes, scenes[::-1]]))
+    for a, b in zip(runs[0], expected):
+        same(a, b)
+    for a, b in zip(runs[1], expected[::-1]):
+        same(a, b)

@@ -12,6 +12,7 @@ buffer runs again on its own. Every other scenario
 from __future__ import annotations
 
 import math
+import threading
 
 import numpy as np
 
@@ -26,6 +27,9 @@ CHUNK_POSES = 4096
 #: Fewer scenarios than this run one after another: waking the worker threads costs
 #: milliseconds on a busy machine, more than a few plans do.
 PARALLEL_FROM = 32
+#: numba's fallback threading layer (workqueue) aborts the process if two threads launch
+#: parallel work at once; batches from several threads take turns.
+_LAUNCH = threading.Lock()
 
 
 def _descents(scenarios) -> list[Descent]:
@@ -47,12 +51,13 @@ def _descents(scenarios) -> list[Descent]:
         t0, f0, w0 = o[0, 0], o[0, 2], o[0, 4]
         t1, f1, w1 = o[-1, 1], o[-1, 3], o[-1, 5]
         o = o - np.array([t0, t0, f0, f0, w0, w0])
-        steps, codes, minimum, hit, clearance, length, first = kernel.descend_batch(
-            kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[lo:hi],
-            start[lo:hi], goal[lo:hi], run[lo:hi], o, bufs, chords,
-            kernel.GRID_MIN_OBSTACLES)
-        # One allocation for the chunk's paths; each result is a view of it.
-        flat, dxy, ends = kernel.gather_paths(bufs, chords, steps, first)
+        with _LAUNCH:
+            steps, codes, minimum, hit, clearance, length, first = kernel.descend_batch(
+                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[lo:hi],
+                start[lo:hi], goal[lo:hi], run[lo:hi], o, bufs, chords,
+                kernel.GRID_MIN_OBSTACLES)
+            # One allocation for the chunk's paths; each result is a view of it.
+            flat, dxy, ends = kernel.gather_paths(bufs, chords, steps, first)
         kernel.headings_many(flat, dxy, ends - steps - 1, start[lo:hi, 2])
         for k in range(hi - lo):
             code = int(codes[k])
