@@ -198,7 +198,9 @@ def run(n: int = 200, seed: int = 0, batch: int = 10_000, progress=None) -> dict
 
 
 def _us(seconds: float) -> str:
-    return f"{seconds * 1e6:,.0f} µs" if seconds < 0.01 else f"{seconds * 1e3:,.1f} ms"
+    if seconds < 1e-3:
+        return f"{seconds * 1e6:.0f} µs"
+    return f"{seconds * 1e3:.3g} ms" if seconds < 1.0 else f"{seconds:.3g} s"
 
 
 def _rate(steps_per_s: float) -> str:
@@ -214,39 +216,45 @@ def render(data: dict, console=None) -> None:
     m = data["machine"]
     console.print(f"[bold]pfnav bench speed[/bold] — {m['cpu']}, {m['cores']} cores "
                   f"(numba {m['numba']}, {m['numba_threads']} threads), Python {m['python']}")
-    table = Table(title="Time per plan (median) and steps per second")
-    for col in ("scenario", "steps", "pure Python", "NumPy reference", "kernel: plan()",
-                "kernel loop", "× vs Python", "× vs reference"):
+    table = Table(title="Time per plan (median over repeats; over scenes for the random row)")
+    for col in ("scenario", "steps", "pure Python", "NumPy ref.", "kernel plan()",
+                "kernel loop", "× Python", "× ref."):
         table.add_column(col, justify="left" if col == "scenario" else "right")
+    rates = Table(title="Steps per second")
+    for col in ("scenario", "pure Python", "NumPy ref.", "kernel plan()", "kernel loop"):
+        rates.add_column(col, justify="left" if col == "scenario" else "right")
     for r in data["paper"]:
-        table.add_row(
-            r["scenario"], str(r["steps"]),
-            f"{_us(r['python_s'])} ({_rate(r['steps'] / r['python_s'])})",
-            f"{_us(r['reference_s'])} ({_rate(r['steps'] / r['reference_s'])})",
-            f"{_us(r['kernel_s'])} ({_rate(r['steps'] / r['kernel_s'])})",
-            _us(r["kernel_loop_s"]),
-            f"{r['python_s'] / r['kernel_s']:.0f}×", f"{r['reference_s'] / r['kernel_s']:.0f}×")
+        table.add_row(r["scenario"], f"{r['steps']:,}", _us(r["python_s"]),
+                      _us(r["reference_s"]), _us(r["kernel_s"]), _us(r["kernel_loop_s"]),
+                      f"{r['python_s'] / r['kernel_s']:.0f}×",
+                      f"{r['reference_s'] / r['kernel_s']:.0f}×")
+        rates.add_row(r["scenario"], *(_rate(r["steps"] / r[k]) for k in
+                                       ("python_s", "reference_s", "kernel_s", "kernel_loop_s")))
     s = data["random"]
     if s:
-        table.add_row(
-            f"{s['scenarios']} random (seed {data['seed']})", f"{s['steps']:,} in all",
-            f"{_us(s['python_s'])} ({_rate(s['python_steps_per_s'])})",
-            f"{_us(s['reference_s'])} ({_rate(s['reference_steps_per_s'])})",
-            f"{_us(s['kernel_s'])} ({_rate(s['kernel_steps_per_s'])})",
-            _us(s["kernel_loop_s"]),
-            f"{s['speedup_vs_python']:.0f}×", f"{s['speedup_vs_reference']:.0f}×")
+        label = f"{s['scenarios']} random"
+        table.add_row(label, f"{s['steps']:,} all", _us(s["python_s"]), _us(s["reference_s"]),
+                      _us(s["kernel_s"]), _us(s["kernel_loop_s"]),
+                      f"{s['speedup_vs_python']:.0f}×", f"{s['speedup_vs_reference']:.0f}×")
+        rates.add_row(label, *(_rate(s[k]) for k in (
+            "python_steps_per_s", "reference_steps_per_s", "kernel_steps_per_s",
+            "kernel_loop_steps_per_s")))
     console.print(table)
+    console.print(rates)
+    if s:
+        console.print(f"(random: seed {data['seed']}; speed-ups from the summed times of the "
+                      "same scenes)")
     b = data["batch"]
     console.print(f"plan_many: {b['scenarios']:,} random soccer scenes in {b['seconds']:.2f} s "
                   f"({b['plans_per_s']:,.0f} plans/s, {_rate(b['steps_per_s'])} steps)")
-    lanes = Table(title=f"Per step, {RUN_STEPS:,}-step run at {DENSITY} obstacles/m²")
-    for col in ("obstacles", "steps", "outcome", "kernel per step", "without the grid",
-                "whole plan() call"):
+    lanes = Table(title=f"Per step, a {RUN_STEPS:,}-step run, {DENSITY} obstacles/m²")
+    for col in ("obstacles", "steps", "outcome", "kernel/step", "no grid/step",
+                "plan() call"):
         lanes.add_column(col, justify="right")
     for r in data["obstacles"]:
         lanes.add_row(f"{r['obstacles']:,}", str(r["steps"]), r["outcome"],
-                      f"{r['kernel_per_step_s'] * 1e9:.0f} ns",
-                      f"{r['no_grid_per_step_s'] * 1e9:.0f} ns", _us(r["plan_call_s"]))
+                      f"{r['kernel_per_step_s'] * 1e9:,.0f} ns",
+                      f"{r['no_grid_per_step_s'] * 1e9:,.0f} ns", _us(r["plan_call_s"]))
     console.print(lanes)
     t, q = data["targets"], data["ratios"]
     p1 = data["paper"][0]
