@@ -253,6 +253,74 @@ def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
 # only: an array passed into a helper costs an atomic reference count in the hot loop.
 
 
+_T27 = 134217729.0  # 2**27 + 1, Veltkamp's splitting constant
+_DBL_MIN = 2.2250738585072014e-308
+
+
+@numba.njit(cache=True, inline="always")
+def _norm2(a, b, mx):
+    """CPython's ``vector_norm`` (Modules/mathmodule.c) for two non-negative finite
+    values with maximum ``mx`` in the normal range: the scaled squares summed with their
+    rounding errors kept (Dekker splitting), a square root, one differential correction."""
+    e = math.frexp(mx)[1]
+    scale = math.ldexp(1.0, -e)
+    csum = 1.0
+    frac1 = 0.0
+    frac2 = 0.0
+    frac3 = 0.0
+    for k in range(2):
+        x = (a if k == 0 else b) * scale
+        t = x * _T27
+        hi = t - (t - x)
+        lo = x - hi
+        x = hi * hi
+        old = csum
+        csum += x
+        frac1 += (old - csum) + x
+        x = 2.0 * hi * lo
+        old = csum
+        csum += x
+        frac2 += (old - csum) + x
+        frac3 += lo * lo
+    h = math.sqrt(csum - 1.0 + (frac1 + frac2 + frac3))
+    t = h * _T27
+    hi = t - (t - h)
+    lo = h - hi
+    x = -hi * hi
+    old = csum
+    csum += x
+    frac1 += (old - csum) + x
+    x = -2.0 * hi * lo
+    old = csum
+    csum += x
+    frac2 += (old - csum) + x
+    x = -lo * lo
+    old = csum
+    csum += x
+    frac3 += (old - csum) + x
+    x = csum - 1.0 + (frac1 + frac2 + frac3)
+    return (h + x / (2.0 * h)) / scale
+
+
+@numba.njit(cache=True, inline="always")
+def _hypot(a, b):
+    """``math.hypot(a, b)`` as CPython computes it, to the last bit (libm's hypot, also
+    near-correctly rounded, differs from it in rare ties: enough, where the path is
+    chaotic, to part from the reference)."""
+    a = abs(a)
+    b = abs(b)
+    if math.isinf(a) or math.isinf(b):
+        return math.inf
+    if math.isnan(a) or math.isnan(b):
+        return math.nan
+    mx = max(a, b)
+    if mx == 0.0:
+        return mx
+    if math.frexp(mx)[1] < -1023:  # ldexp(1, -e) would overflow: as CPython, via DBL_MIN
+        return _DBL_MIN * _norm2(a / _DBL_MIN, b / _DBL_MIN, mx / _DBL_MIN)
+    return _norm2(a, b, mx)
+
+
 @numba.njit(cache=True, inline="always")
 def _box_sdf(px, py, half):
     """Signed distance from (px, py), in the box's frame, to the box [−h, h]², and ∇."""
@@ -663,7 +731,7 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
         ex = x - gx_
         ey = y - gy_
         e2 = ex * ex + ey * ey
-        if e2 <= tol2_in or (e2 <= tol2_out and math.hypot(ex, ey) <= tolerance):
+        if e2 <= tol2_in or (e2 <= tol2_out and _hypot(ex, ey) <= tolerance):
             outcome = REACHED
             break
         if i == max_steps:
@@ -725,7 +793,7 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
                     terms[t, 3] - y - off, eta, d0)
         fx = -gx
         fy = -gy
-        norm = math.hypot(fx, fy)
+        norm = _hypot(fx, fy)
         if not (norm > 0.0 and math.isfinite(norm)):
             outcome = LOCAL_MINIMUM
             mx = x
