@@ -38,6 +38,8 @@ from dataclasses import dataclass
 
 import numba
 import numpy as np
+from numba import types
+from numba.extending import intrinsic
 
 from pfnav.fields import Attractive, Repulsive, Walls
 from pfnav.fields.repulsive import MIN_DISTANCE
@@ -257,13 +259,40 @@ _T27 = 134217729.0  # 2**27 + 1, Veltkamp's splitting constant
 _DBL_MIN = 2.2250738585072014e-308
 
 
+@intrinsic
+def _bits(typingctx, x):
+    """The IEEE-754 bits of a float64, as an int64."""
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], context.get_value_type(types.int64))
+    return types.int64(types.float64), codegen
+
+
+@intrinsic
+def _from_bits(typingctx, x):
+    """The float64 with these IEEE-754 bits."""
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], context.get_value_type(types.float64))
+    return types.float64(types.int64), codegen
+
+
+@numba.njit(cache=True, inline="always")
+def _frexp_scale(mx):
+    """(e, 2**−e) with mx = m·2**e, ½ ≤ m < 1: frexp and ldexp, read off the exponent
+    bits where mx is a normal number (the calls cost a fifth of the hypot's time)."""
+    biased = (_bits(mx) >> 52) & 0x7FF
+    if 0 < biased < 2045:
+        e = biased - 1022
+        return e, _from_bits((1023 - e) << 52)
+    e = math.frexp(mx)[1]
+    return e, math.ldexp(1.0, -e)
+
+
 @numba.njit(cache=True, inline="always")
 def _norm2(a, b, mx):
     """CPython's ``vector_norm`` (Modules/mathmodule.c) for two non-negative finite
     values with maximum ``mx`` in the normal range: the scaled squares summed with their
     rounding errors kept (Dekker splitting), a square root, one differential correction."""
-    e = math.frexp(mx)[1]
-    scale = math.ldexp(1.0, -e)
+    scale = _frexp_scale(mx)[1]
     csum = 1.0
     frac1 = 0.0
     frac2 = 0.0
