@@ -66,6 +66,7 @@ def machine() -> dict:
 
     return {
         "cpu": model, "cores": os.cpu_count(), "numba_threads": numba.get_num_threads(),
+        "load_average": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,
         "python": platform.python_version(), "numba": numba.__version__,
         "numpy": np.__version__, "system": platform.platform(),
     }
@@ -161,6 +162,7 @@ def run(n: int = 200, seed: int = 0, batch: int = 10_000, progress=None) -> dict
     from pfnav.scenarios.random import random_soccer_scenes
 
     say = progress or (lambda message: None)
+    before = machine()
     say("compiling (excluded from the times)")
     plan_many(random_soccer_scenes(4, seed=seed + 999))
     paper = []
@@ -178,8 +180,10 @@ def run(n: int = 200, seed: int = 0, batch: int = 10_000, progress=None) -> dict
     say("timing 10 and 10,000 obstacles")
     lanes = [time_lane(10), time_lane(10_000)]
     p1 = paper[0]
+    after = machine()
+    after["load_average_before"] = before["load_average"]
     out = {
-        "machine": machine(),
+        "machine": after,
         "seed": seed,
         "paper": paper,
         "random": _summary(rows) if rows else None,
@@ -216,6 +220,11 @@ def render(data: dict, console=None) -> None:
     m = data["machine"]
     console.print(f"[bold]pfnav bench speed[/bold] — {m['cpu']}, {m['cores']} cores "
                   f"(numba {m['numba']}, {m['numba_threads']} threads), Python {m['python']}")
+    if m.get("load_average"):
+        console.print("load average (1, 5, 15 min) before: "
+                      + ", ".join(f"{v:.2f}" for v in m["load_average_before"])
+                      + "; after: " + ", ".join(f"{v:.2f}" for v in m["load_average"])
+                      + " (other work on the machine slows every column)")
     table = Table(title="Time per plan (median over repeats; over scenes for the random row)")
     for col in ("scenario", "steps", "pure Python", "NumPy ref.", "kernel plan()",
                 "kernel loop", "× Python", "× ref."):
