@@ -1,0 +1,986 @@
+"""The compiled descent: the reference loop of ``descent.py`` in numba, for the built-in terms.
+
+It does what :func:`pfnav.planners.descent.descend` does, step for step,
+
+    q_{i+1} = q_i + δ · F(q_i) / ‖F(q_i)‖,   F = −∇U,   U = Σ_terms U_t     (eq. 1, 5, 6)
+
+with the same goal test, the same chord heading (a chord of fixed length), the same
+collision test and the same stuck window, for fields that are sums of :class:`Attractive`
+(eq. 2), :class:`Repulsive` (eq. 3–4, ``center`` or ``body`` distance, point / disc /
+square bodies, the ``MIN_DISTANCE`` floor) and :class:`Walls` terms, in any order and
+number. It also measures, inside the loop, the path's length and its smallest
+footprint-to-obstacle gap, equal to ``World.clearance(path).min()``.
+
+Same path, not merely a close one: where the path chatters along a d0 boundary the descent
+is chaotic, and a last-bit difference in the force grows to millimetres within a hundred
+steps. So the force is computed with the reference's own operations in its order (the
+same square roots, divisions and hypot, obstacles summed in index order); the geometry
+of collisions and clearance, which does not feed back into the path, is free to be
+cheaper (the separating-axis test from the centres, the heading's cos and sin from the
+chord, θ itself by one vectorised atan2 after the loop).
+
+Cost. A term only feels obstacles within its influence radius R (``center``: d0 about the
+centre; ``body``: d0 + offset + the body's bounding radius), and a collision is only
+possible within the broad-phase radius (the two bounding radii). Past a few dozen
+obstacles both queries go through a uniform grid built once per plan, visiting the cells
+that meet the square [x − R, x + R] × [y − R, y + R] (at most 3 × 3 of them, since a cell
+is at least R wide), so a step costs what the obstacles near the robot cost.
+
+A scenario is first packed into flat arrays (:class:`Problem`); the kernel reads nothing
+else. Anything it cannot represent is refused by :func:`pack_field` (returns None), and
+the caller falls back to the reference.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+from numba import types
+from numba.extending import intrinsic
+
+from pfnav.fields import Attractive, Repulsive, Walls
+from pfnav.fields.repulsive import MIN_DISTANCE
+from pfnav.geometry import POINT, SHAPES, SQUARE
+from pfnav.planners.descent import HEADING_CHORD
+from pfnav.planners.minima import ProgressWindow
+
+#: Term codes in ``Problem.term_kind``.
+ATTRACTIVE, REPULSIVE, WALLS = 0, 1, 2
+#: Outcome codes the kernel returns; OVERFLOW only when a fixed buffer (batch) is full.
+REACHED, LOCAL_MINIMUM, COLLISION, STEP_LIMIT, OVERFLOW = 0, 1, 2, 3, 4
+#: No collision.
+NO_HIT = -2
+#: Up to this many obstacles a plain loop beats a grid.
+GRID_MIN_OBSTACLES = 32
+#: Extra radius, beyond the collision broad phase, the clearance query looks at; a
+#: clearance found below it is exact, one above it is checked against every obstacle.
+CLEARANCE_MARGIN = 0.15
+
+# Columns of the obstacle rows.
+_CX, _CY, _KIND, _HALF, _COS, _SIN, _BOUND, _TERM = range(8)
+
+
+@dataclass(frozen=True, eq=False)
+class Problem:
+    """A descent as flat arrays, the kernel's only input.
+
+    ``terms`` is ``(T, 6)``: attractive ``[ξ, gx, gy, 0, 0, 0]``; repulsive
+    ``[η, d0, distance (0 centre, 1 body), offset, first, end]`` (a range of rows of
+    ``field_obstacles``); walls ``[η, d0, L, W, offset, 0]``. Obstacle rows are
+    ``[cx, cy, kind, half, cos, sin, bounding radius, term]``. ``world`` is
+    ``[L, W, robot half side, 1 if the field's obstacles are the world's]``; ``run`` is ``[δ, tolerance, max_steps, window, ratio]``.
+    """
+
+    term_kind: np.ndarray  # (T,) int64
+    terms: np.ndarray  # (T, 6)
+    field_obstacles: np.ndarray  # (M, 8)
+    world_obstacles: np.ndarray  # (K, 8)
+    world: np.ndarray  # (4,)
+    start: np.ndarray  # (3,)
+    goal: np.ndarray  # (2,)
+    run: np.ndarray  # (5,)
+
+    def args(self):
+        return (self.term_kind, self.terms, self.field_obstacles, self.world_obstacles,
+                self.world, self.start, self.goal, self.run)
+
+
+# ---------------------------------------------------------------------------------------
+# Packing
+
+
+def _array_rows(arrays, term: int) -> np.ndarray:
+    m = len(arrays)
+    out = np.empty((m, 8))
+    out[:, 0:2] = arrays.centers
+    out[:, _KIND] = arrays.kinds
+    out[:, _HALF] = arrays.half
+    out[:, _COS] = arrays.cos
+    out[:, _SIN] = arrays.sin
+    out[:, _BOUND] = arrays.bounding_radius
+    out[:, _TERM] = term
+    return out
+
+
+def _rows(rows) -> np.ndarray:
+    return np.array(rows, dtype=float).reshape(-1, 8)
+
+
+def _run(delta, tolerance, max_steps, detector: ProgressWindow) -> np.ndarray:
+    return np.array([delta, tolerance, max_steps, detector.window, detector.ratio], dtype=float)
+
+
+_ROOT2 = math.sqrt(2.0)
+
+
+def _obstacle_rows(obstacles, term: float) -> list:
+    """Rows for a sequence of Obstacles (the same ``math`` calls for one scenario and for
+    many, so that plan and plan_many see the same bits)."""
+    rows = []
+    for o in obstacles:
+        kind = SHAPES[o.shape]
+        half = 0.0 if kind == POINT else 0.5 * o.size
+        rows.append((o.center[0], o.center[1], kind, half, math.cos(o.angle),
+                     math.sin(o.angle), half * _ROOT2 if kind == SQUARE else half, term))
+    return rows
+
+
+def _terms(s, goal):
+    """The scenario's terms in ``Scenario.potential``'s order: kinds and parameter rows."""
+    p = s.params
+    body = s.distance == "body"
+    offset = s.robot_reach if body else 0.0
+    kinds = [ATTRACTIVE]
+    terms = [(p.xi, goal[0], goal[1], 0.0, 0.0, 0.0)]
+    if s.obstacles:
+        kinds.append(REPULSIVE)
+        terms.append((p.eta, p.d0, 1.0 if body else 0.0, offset, 0.0, float(len(s.obstacles))))
+    if s.walls is not None:
+        kinds.append(WALLS)
+        terms.append((s.walls.eta, s.walls.d0, s.field_size[0], s.field_size[1], offset, 0.0))
+    return kinds, terms
+
+
+def _scalars(s, start, goal, detector) -> tuple:
+    # The field's obstacles are the world's (1.0: one grid serves both).
+    return (s.field_size[0], s.field_size[1], 0.5 * s.robot_size, 1.0, start[0], start[1],
+            start[2], goal[0], goal[1], s.params.delta, s.tolerance, s.max_steps,
+            detector.window, detector.ratio)
+
+
+def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
+    """Every scenario's own descent (``scenario.potential()`` in ``scenario.world()``),
+    packed straight from its obstacles, without building the NumPy field objects, and
+    concatenated. Returns ``(offsets, arrays)``: scenario k owns rows
+    ``offsets[k, 0]:offsets[k, 1]`` of the term arrays, ``offsets[k, 2]:offsets[k, 3]`` of
+    the field obstacles, ``offsets[k, 4]:offsets[k, 5]`` of the world's, and row k of the
+    others; term ranges and term indices count from its own first row.
+
+    It must stay what :func:`pack_field` gives for ``scenario.potential()`` and
+    ``scenario.world()``; a test holds the two together.
+    """
+    from pfnav.planners.minima import DEFAULT_DETECTOR
+
+    detector = detector or DEFAULT_DETECTOR
+    n = len(scenarios)
+    counts = np.array([len(s.obstacles) for s in scenarios], dtype=np.int64)
+    world_rows = _rows([r for s in scenarios for r in _obstacle_rows(s.obstacles, -1.0)])
+    kinds, terms, per = [], [], np.zeros(n, dtype=np.int64)
+    scal = []
+    for k, s in enumerate(scenarios):
+        kk, tt = _terms(s, s.goal)
+        kinds += kk
+        terms += tt
+        per[k] = len(kk)
+        scal.append(_scalars(s, s.start, s.goal, detector))
+    scal = np.array(scal, dtype=float).reshape(-1, 14)
+    field_rows = world_rows.copy()
+    field_rows[:, _TERM] = 1.0  # the repulsive term follows the attractive one
+    offsets = np.empty((n, 6), dtype=np.int64)
+    t_end = np.cumsum(per)
+    o_end = np.cumsum(counts)
+    offsets[:, 1] = t_end
+    offsets[:, 0] = t_end - per
+    offsets[:, 3] = offsets[:, 5] = o_end
+    offsets[:, 2] = offsets[:, 4] = o_end - counts
+    arrays = (np.array(kinds, dtype=np.int64), np.array(terms, dtype=float).reshape(-1, 6),
+              field_rows, world_rows, scal[:, 0:4].copy(), scal[:, 4:7].copy(),
+              scal[:, 7:9].copy(), scal[:, 9:14].copy())
+    return offsets, arrays
+
+
+def pack_scenario(scenario, goal=None, start=None, detector: ProgressWindow | None = None
+                  ) -> Problem:
+    """One scenario's descent (to ``goal`` from ``start``, its own by default), packed as
+    :func:`pack_scenarios` packs many (a test holds the two together), with fewer NumPy
+    calls: this is most of ``plan``'s own overhead."""
+    from pfnav.planners.minima import DEFAULT_DETECTOR
+
+    goal = scenario.goal if goal is None else goal
+    start = scenario.start if start is None else start
+    kinds, terms = _terms(scenario, goal)
+    world_rows = _obstacle_rows(scenario.obstacles, -1.0)
+    field_rows = [r[:7] + (1.0,) for r in world_rows]
+    scal = _scalars(scenario, start, goal, detector or DEFAULT_DETECTOR)
+    return Problem(np.array(kinds, dtype=np.int64), np.array(terms, dtype=float),
+                   _rows(field_rows), _rows(world_rows), np.array(scal[0:4]),
+                   np.array(scal[4:7]), np.array(scal[7:9]), np.array(scal[9:14]))
+
+
+def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
+               detector: ProgressWindow) -> Problem | None:
+    """The arguments of ``descend()`` packed for the kernel, or None where it cannot run
+    them: a term of another type (a subclass counts as another type: it may change the
+    gradient), an unknown distance mode, or a detector that is not a ProgressWindow."""
+    if type(detector) is not ProgressWindow:
+        return None
+    kinds, terms, blocks = [], [], []
+    first = 0
+    for t, term in enumerate(field.terms()):
+        kind = type(term)
+        if kind is Attractive:
+            kinds.append(ATTRACTIVE)
+            terms.append((term.xi, term.goal[0], term.goal[1], 0.0, 0.0, 0.0))
+        elif kind is Repulsive:
+            if term.distance not in ("center", "body"):
+                return None
+            rows = _array_rows(term.obstacles, t)
+            kinds.append(REPULSIVE)
+            terms.append((term.eta, term.d0, 1.0 if term.distance == "body" else 0.0,
+                          term.offset, float(first), float(first + len(rows))))
+            blocks.append(rows)
+            first += len(rows)
+        elif kind is Walls:
+            kinds.append(WALLS)
+            terms.append((term.eta, term.d0, term.size[0], term.size[1], term.offset, 0.0))
+        else:
+            return None
+    field_rows = np.concatenate(blocks) if blocks else np.empty((0, 8))
+    world_rows = _array_rows(world.obstacles, -1)
+    shared = (len(field_rows) == len(world_rows)
+              and np.array_equal(field_rows[:, :_TERM], world_rows[:, :_TERM]))
+    return Problem(
+        np.array(kinds, dtype=np.int64), np.array(terms, dtype=float).reshape(-1, 6),
+        field_rows, world_rows,
+        np.array([world.size[0], world.size[1], world.robot_half, float(shared)]),
+        np.array(start[:3], dtype=float), np.array(goal[:2], dtype=float),
+        _run(delta, tolerance, max_steps, detector))
+
+
+# ---------------------------------------------------------------------------------------
+# Geometry, one point at a time (the scalar forms of geometry.py). Helpers take scalars
+# only: an array passed into a helper costs an atomic reference count in the hot loop.
+
+
+_T27 = 134217729.0  # 2**27 + 1, Veltkamp's splitting constant
+_DBL_MIN = 2.2250738585072014e-308
+
+
+@intrinsic
+def _bits(typingctx, x):
+    """The IEEE-754 bits of a float64, as an int64."""
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], context.get_value_type(types.int64))
+    return types.int64(types.float64), codegen
+
+
+@intrinsic
+def _from_bits(typingctx, x):
+    """The float64 with these IEEE-754 bits."""
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], context.get_value_type(types.float64))
+    return types.float64(types.int64), codegen
+
+
+@numba.njit(cache=True, inline="always")
+def _frexp_scale(mx):
+    """(e, 2**−e) with mx = m·2**e, ½ ≤ m < 1: frexp and ldexp, read off the exponent
+    bits where mx is a normal number (the calls cost a fifth of the hypot's time)."""
+    biased = (_bits(mx) >> 52) & 0x7FF
+    if 0 < biased < 2045:
+        e = biased - 1022
+        return e, _from_bits((1023 - e) << 52)
+    e = math.frexp(mx)[1]
+    return e, math.ldexp(1.0, -e)
+
+
+@numba.njit(cache=True, inline="always")
+def _norm2(a, b, mx):
+    """CPython's ``vector_norm`` (Modules/mathmodule.c) for two non-negative finite
+    values with maximum ``mx`` in the normal range: the scaled squares summed with their
+    rounding errors kept (Dekker splitting), a square root, one differential correction."""
+    scale = _frexp_scale(mx)[1]
+    csum = 1.0
+    frac1 = 0.0
+    frac2 = 0.0
+    frac3 = 0.0
+    for k in range(2):
+        x = (a if k == 0 else b) * scale
+        t = x * _T27
+        hi = t - (t - x)
+        lo = x - hi
+        x = hi * hi
+        old = csum
+        csum += x
+        frac1 += (old - csum) + x
+        x = 2.0 * hi * lo
+        old = csum
+        csum += x
+        frac2 += (old - csum) + x
+        frac3 += lo * lo
+    h = math.sqrt(csum - 1.0 + (frac1 + frac2 + frac3))
+    t = h * _T27
+    hi = t - (t - h)
+    lo = h - hi
+    x = -hi * hi
+    old = csum
+    csum += x
+    frac1 += (old - csum) + x
+    x = -2.0 * hi * lo
+    old = csum
+    csum += x
+    frac2 += (old - csum) + x
+    x = -lo * lo
+    old = csum
+    csum += x
+    frac3 += (old - csum) + x
+    x = csum - 1.0 + (frac1 + frac2 + frac3)
+    return (h + x / (2.0 * h)) / scale
+
+
+@numba.njit(cache=True, inline="always")
+def _hypot(a, b):
+    """``math.hypot(a, b)`` as CPython computes it, to the last bit (libm's hypot, also
+    near-correctly rounded, differs from it in rare ties: enough, where the path is
+    chaotic, to part from the reference)."""
+    a = abs(a)
+    b = abs(b)
+    if math.isinf(a) or math.isinf(b):
+        return math.inf
+    if math.isnan(a) or math.isnan(b):
+        return math.nan
+    mx = max(a, b)
+    if mx == 0.0:
+        return mx
+    if math.frexp(mx)[1] < -1023:  # ldexp(1, -e) would overflow: as CPython, via DBL_MIN
+        return _DBL_MIN * _norm2(a / _DBL_MIN, b / _DBL_MIN, mx / _DBL_MIN)
+    return _norm2(a, b, mx)
+
+
+@numba.njit(cache=True, inline="always")
+def _box_sdf(px, py, half):
+    """Signed distance from (px, py), in the box's frame, to the box [−h, h]², and ∇."""
+    ax = abs(px) - half
+    ay = abs(py) - half
+    ox = max(ax, 0.0)
+    oy = max(ay, 0.0)
+    outside = math.hypot(ox, oy)
+    inside = min(max(ax, ay), 0.0)
+    sx = -1.0 if px < 0.0 else 1.0
+    sy = -1.0 if py < 0.0 else 1.0
+    if outside > 0.0:
+        gx = ox * sx / outside
+        gy = oy * sy / outside
+    elif ax >= ay:
+        gx, gy = sx, 0.0
+    else:
+        gx, gy = 0.0, sy
+    return outside + inside, gx, gy
+
+
+@numba.njit(cache=True, inline="always")
+def _box_value(px, py, half):
+    """The value of ``_box_sdf`` alone (√(ox² + oy²) for NumPy's hypot: equal to an ulp,
+    and several times cheaper than libm's)."""
+    ax = abs(px) - half
+    ay = abs(py) - half
+    ox = max(ax, 0.0)
+    oy = max(ay, 0.0)
+    return math.sqrt(ox * ox + oy * oy) + min(max(ax, ay), 0.0)
+
+
+@numba.njit(cache=True)
+def _footprint_gap(x, y, rc, rs, rh, cx, cy, kind, h, oc, os_):
+    """``footprint_gaps`` for one pose (x, y, cos θ, sin θ, half side rh) and one body
+    (centre, kind, half size, cos, sin): the distance apart, or minus the overlap."""
+    vx = cx - x
+    vy = cy - y
+    if kind != SQUARE:
+        return _box_value(rc * vx + rs * vy, -rs * vx + rc * vy, rh) - h
+    # Separating axes: the robot's two and the obstacle's two.
+    ca = abs(rc * oc + rs * os_)
+    sa = abs(rs * oc - rc * os_)
+    sep = abs(rc * vx + rs * vy) - rh - h * (ca + sa)
+    sep = max(sep, abs(-rs * vx + rc * vy) - rh - h * (sa + ca))
+    sep = max(sep, abs(oc * vx + os_ * vy) - h - rh * (ca + sa))
+    sep = max(sep, abs(-os_ * vx + oc * vy) - h - rh * (sa + ca))
+    if not sep > 0.0:
+        return sep
+    # Apart: the nearest vertex of either square to the other square.
+    best = math.inf
+    for k in range(4):
+        ux = rh if k == 0 or k == 3 else -rh
+        uy = rh if k < 2 else -rh
+        px = x + rc * ux - rs * uy - cx
+        py = y + rs * ux + rc * uy - cy
+        best = min(best, _box_value(oc * px + os_ * py, -os_ * px + oc * py, h))
+        ux = h if k == 0 or k == 3 else -h
+        uy = h if k < 2 else -h
+        px = cx + oc * ux - os_ * uy - x
+        py = cy + os_ * ux + oc * uy - y
+        best = min(best, _box_value(rc * px + rs * py, -rs * px + rc * py, rh))
+    return best
+
+
+@numba.njit(cache=True)
+def _wall_gap(x, y, rc, rs, rh, length, width):
+    best = math.inf
+    for k in range(4):
+        ux = rh if k == 0 or k == 3 else -rh
+        uy = rh if k < 2 else -rh
+        px = x + rc * ux - rs * uy
+        py = y + rs * ux + rc * uy
+        best = min(best, px, length - px, py, width - py)
+    return best
+
+
+# ---------------------------------------------------------------------------------------
+# The grid: obstacles bucketed by cell, built once per plan
+
+
+@numba.njit(cache=True)
+def _grid(ob, radius, use_grid):
+    """Cells at least ``radius`` wide (and no more of them than 2 per obstacle) over the
+    obstacle centres. Returns (x0, y0, 1 / cell width, nx, ny), cell starts, items (obstacle
+    indices, cell by cell). Without ``use_grid``: one cell that holds every obstacle in
+    order, which the queries always visit."""
+    m = ob.shape[0]
+    if m == 0 or not use_grid:
+        starts = np.zeros(2, dtype=np.int64)
+        starts[1] = m
+        return np.array([0.0, 0.0, 1.0 / max(radius, 1e-9), 1.0, 1.0]), starts, \
+            np.arange(m).astype(np.int64)
+    x0 = ob[0, _CX]
+    y0 = ob[0, _CY]
+    x1 = x0
+    y1 = y0
+    for j in range(m):
+        x0 = min(x0, ob[j, _CX])
+        x1 = max(x1, ob[j, _CX])
+        y0 = min(y0, ob[j, _CY])
+        y1 = max(y1, ob[j, _CY])
+    h = max(radius, 1e-9)
+    area = max(x1 - x0, h) * max(y1 - y0, h)
+    h = max(h, math.sqrt(area / (2.0 * m)))
+    inv = 1.0 / h
+    nx = int((x1 - x0) * inv) + 1
+    ny = int((y1 - y0) * inv) + 1
+    cell = np.empty(m, dtype=np.int64)
+    starts = np.zeros(nx * ny + 1, dtype=np.int64)
+    for j in range(m):
+        ix = min(max(int(math.floor((ob[j, _CX] - x0) * inv)), 0), nx - 1)
+        iy = min(max(int(math.floor((ob[j, _CY] - y0) * inv)), 0), ny - 1)
+        cell[j] = iy * nx + ix
+        starts[cell[j] + 1] += 1
+    for c in range(nx * ny):
+        starts[c + 1] += starts[c]
+    fill = starts[:-1].copy()
+    items = np.empty(m, dtype=np.int64)
+    for j in range(m):
+        items[fill[cell[j]]] = j
+        fill[cell[j]] += 1
+    return np.array([x0, y0, inv, nx, ny]), starts, items
+
+
+@numba.njit(cache=True, inline="always")
+def _span(v, v0, inv, n, radius, use_grid):
+    """The cells [lo, hi] along one axis that meet [v − radius, v + radius] (``inv``: one
+    over the cell width; the same rounding as the build, so no centre is missed)."""
+    if not use_grid:
+        return 0, 0
+    lo = max(math.floor((v - radius - v0) * inv), 0.0)
+    hi = min(math.floor((v + radius - v0) * inv), n - 1.0)
+    return int(lo), int(hi)
+
+
+# ---------------------------------------------------------------------------------------
+# The field
+
+
+@numba.njit(cache=True, inline="always")
+def _barrier_slope(d, eta, d0):
+    """Eq. (3)'s derivative in d: −η (1/d − 1/d0) / d² for d ≤ d0 (d floored), else 0."""
+    d = max(d, MIN_DISTANCE)
+    if d <= d0:
+        return -eta * (1.0 / d - 1.0 / d0) / (d * d)
+    return 0.0
+
+
+@numba.njit(cache=True, inline="always")
+def _repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, inv_d0, body, offset):
+    """∇ of eq. (3) for one obstacle at q; (0, 0) beyond its influence radius.
+
+    −η (1/d − 1/d0) (1/d²) ∇d, with ∇d = v/r for the centre distance (v = q − c).
+    """
+    vx = qx - cx
+    vy = qy - cy
+    r2 = vx * vx + vy * vy
+    # d ≥ r − bound − offset (body) or d = r (centre): no contribution past this radius.
+    reach = d0 + offset + bound if body else d0
+    if r2 > reach * reach * (1.0 + 1e-12):
+        return 0.0, 0.0
+    if not body:
+        # The reference's operations in its order: the path is chaotic where it chatters
+        # along a d0 boundary, so a last-bit difference here can grow to millimetres.
+        r = math.sqrt(r2)
+        d = max(r, MIN_DISTANCE)
+        if not d <= d0:
+            return 0.0, 0.0
+        if r > 0.0:
+            gx = vx / r
+            gy = vy / r
+        else:
+            gx = 0.0
+            gy = 0.0
+        slope = -eta * (1.0 / d - inv_d0) / (d * d)
+        return slope * gx, slope * gy
+    if kind == SQUARE:
+        d, glx, gly = _box_sdf(oc * vx + os_ * vy, -os_ * vx + oc * vy, half)
+        gx = oc * glx - os_ * gly
+        gy = os_ * glx + oc * gly
+    else:
+        r = math.sqrt(r2)
+        if r > 0.0:
+            gx = vx / r
+            gy = vy / r
+        else:
+            gx = 0.0
+            gy = 0.0
+        d = r - half
+    slope = _barrier_slope(d - offset, eta, d0)
+    return slope * gx, slope * gy
+
+
+@numba.njit(cache=True)
+def _field_radius(kinds, terms, fob):
+    """The largest influence radius of the repulsive terms (see the module's docstring)."""
+    radius = 0.0
+    for t in range(kinds.shape[0]):
+        if kinds[t] != REPULSIVE:
+            continue
+        r = terms[t, 1]
+        if terms[t, 2] > 0.5:
+            bound = 0.0
+            for j in range(int(terms[t, 4]), int(terms[t, 5])):
+                bound = max(bound, fob[j, _BOUND])
+            r = terms[t, 1] + terms[t, 3] + bound
+        radius = max(radius, r)
+    return radius
+
+
+# ---------------------------------------------------------------------------------------
+# The loop
+
+
+@numba.njit(cache=True)
+def _clearance_all(buf, chord, first_chord, n, wob, rh, best, theta0):
+    """The path's smallest gap over every obstacle (a check of a clearance the grid's
+    neighbourhood could not vouch for): obstacles far from the path's bounding box skip."""
+    reach = rh * math.sqrt(2.0)
+    x0 = buf[0, 0]
+    x1 = x0
+    y0 = buf[0, 1]
+    y1 = y0
+    for i in range(n):
+        x0 = min(x0, buf[i, 0])
+        x1 = max(x1, buf[i, 0])
+        y0 = min(y0, buf[i, 1])
+        y1 = max(y1, buf[i, 1])
+    for j in range(wob.shape[0]):
+        cx = wob[j, _CX]
+        cy = wob[j, _CY]
+        bx = max(x0 - cx, 0.0, cx - x1)
+        by = max(y0 - cy, 0.0, cy - y1)
+        bound = wob[j, _BOUND]
+        floor = math.sqrt(bx * bx + by * by) - bound - reach
+        if floor >= 0.0 and floor >= best:
+            continue
+        rc = math.cos(theta0)
+        rs = math.sin(theta0)
+        for i in range(n):
+            x = buf[i, 0]
+            y = buf[i, 1]
+            if i >= first_chord > 0:  # the heading's chord, as in the loop
+                dx = chord[i]
+                dy = buf[i, 2]
+                h = math.sqrt(dx * dx + dy * dy)
+                rc = dx / h
+                rs = dy / h
+            vx = cx - x
+            vy = cy - y
+            r = math.sqrt(vx * vx + vy * vy)
+            if r < bound + reach or r - bound - reach < best:
+                best = min(best, _footprint_gap(
+                    x, y, rc, rs, rh, cx, cy, wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
+                    wob[j, _SIN]))
+    return best
+
+
+@numba.njit(cache=True)
+def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, use_grid):
+    """The descent into ``buf`` (``(capacity, 3)``; a full buffer ends the run with
+    OVERFLOW). ``use_grid`` (a compile-time constant: each value is its own machine code)
+    sends the obstacle queries through grids; else every obstacle is looked at.
+
+    Each step: the goal test, F = −∇U (eq. 5, the terms summed in their order, as
+    ``Sum.gradient`` does), q += δ F/‖F‖ (eq. 6), the chord heading, the collision test of
+    ``World.collision`` with the pose's gap to the obstacles that may set a new minimum,
+    and the stuck window. Returns (steps, outcome, minimum x, minimum y, hit, clearance,
+    length).
+
+    Clearance: a gap is measured exactly (``_footprint_gap``) only where it may beat the
+    best so far. Lower bounds that skip the others: r − (bound + reach) from the centre
+    distance (valid once the bounding discs are apart, and then the shapes are), the
+    robot's bounding disc to a square obstacle, and g − travel since g was measured (no
+    point of the footprint moves farther than Σ ‖Δq‖ + reach·|Δθ|).
+    """
+    numba.literally(use_grid)
+    delta = run[0]
+    tolerance = run[1]
+    max_steps = int(run[2])
+    window = int(run[3])
+    stuck_below = run[4] * window * delta
+    stuck2 = stuck_below * stuck_below
+    # Squared distances decide unless within a hair of the edge, where hypot decides.
+    tol2_in = tolerance * tolerance * (1.0 - 1e-12)
+    tol2_out = tolerance * tolerance * (1.0 + 1e-12)
+    chord2 = (HEADING_CHORD * delta) ** 2
+    half_delta2 = (0.5 * delta) ** 2
+    length_f = world[0]
+    width_f = world[1]
+    rh = world[2]
+    reach = rh * math.sqrt(2.0)
+    gx_ = goal[0]
+    gy_ = goal[1]
+    nterms = kinds.shape[0]
+    acc = np.zeros((nterms, 2))
+    inv_d0 = np.ones(nterms)
+    for t in range(nterms):
+        if kinds[t] == REPULSIVE:
+            inv_d0[t] = 1.0 / terms[t, 1]
+
+    fradius = _field_radius(kinds, terms, fob)
+    contrib_j = np.empty(fob.shape[0], dtype=np.int64)
+    contrib_x = np.empty(fob.shape[0])
+    contrib_y = np.empty(fob.shape[0])
+    nw = wob.shape[0]
+    max_bound = 0.0
+    for j in range(nw):
+        max_bound = max(max_bound, wob[j, _BOUND])
+    wradius = max_bound + reach + max(CLEARANCE_MARGIN, fradius)
+    wgeo, wstarts, witems = _grid(wob, wradius, use_grid)
+    wx0, wy0, wh, wnx, wny = wgeo[0], wgeo[1], wgeo[2], wgeo[3], wgeo[4]
+    if world[3] > 0.5:  # the same obstacles: the world's grid (cells ≥ wradius ≥ fradius)
+        fgeo, fstarts, fitems = wgeo, wstarts, witems
+    else:
+        fgeo, fstarts, fitems = _grid(fob, fradius, use_grid)
+    fx0, fy0, fh, fnx, fny = fgeo[0], fgeo[1], fgeo[2], fgeo[3], fgeo[4]
+    last_gap = np.full(nw, -math.inf)
+    last_travel = np.zeros(nw)
+    travel = 0.0
+
+    buf[0, 0] = start[0]
+    buf[0, 1] = start[1]
+    buf[0, 2] = start[2]
+    x = start[0]
+    y = start[1]
+    rc = math.cos(start[2])
+    rs = math.sin(start[2])
+    best = math.inf
+    outcome = STEP_LIMIT
+    mx = math.nan
+    my = math.nan
+    hit = NO_HIT
+    length = 0.0
+    i = 0
+    tail = 0
+    cdx = 1.0
+    cdy = 0.0
+    first_chord = -1
+    while True:
+        # The pose (x, y, rc, rs) = buf[i]: its collision test (not at the start) and
+        # its gaps, where they may set a new best.
+        hit = NO_HIT
+        if min(x, length_f - x, y, width_f - y) <= reach * (1.0 + 1e-9):
+            if _wall_gap(x, y, rc, rs, rh, length_f, width_f) < 0.0:
+                hit = -1
+        first = nw
+        ix0, ix1 = _span(x, wx0, wh, wnx, wradius, use_grid)
+        iy0, iy1 = _span(y, wy0, wh, wny, wradius, use_grid)
+        for iy in range(iy0, iy1 + 1):
+            for ix in range(ix0, ix1 + 1):
+                c = iy * int(wnx) + ix
+                for kk in range(wstarts[c], wstarts[c + 1]):
+                    j = witems[kk]
+                    vx = wob[j, _CX] - x
+                    vy = wob[j, _CY] - y
+                    bound = wob[j, _BOUND]
+                    limit = bound + reach + max(best, 0.0)
+                    r2 = vx * vx + vy * vy
+                    if r2 > limit * limit * (1.0 + 1e-12):
+                        continue
+                    r = math.sqrt(r2)
+                    broad = r < bound + reach
+                    if not broad:
+                        if r - bound - reach >= best:
+                            continue
+                        if last_gap[j] - (travel - last_travel[j]) >= best:
+                            continue
+                        if wob[j, _KIND] == SQUARE:
+                            oc = wob[j, _COS]
+                            os_ = wob[j, _SIN]
+                            if _box_value(-oc * vx - os_ * vy, os_ * vx - oc * vy,
+                                          wob[j, _HALF]) - reach >= best:
+                                continue
+                    g = _footprint_gap(x, y, rc, rs, rh, wob[j, _CX], wob[j, _CY],
+                                       wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
+                                       wob[j, _SIN])
+                    last_gap[j] = g
+                    last_travel[j] = travel
+                    best = min(best, g)
+                    if broad and g < 0.0 and j < first:
+                        first = j
+        if hit == NO_HIT and first < nw:
+            hit = first
+        if i > 0:
+            if hit != NO_HIT:
+                outcome = COLLISION
+                break
+            if i >= window:
+                dx = x - buf[i - window, 0]
+                dy = y - buf[i - window, 1]
+                if dx * dx + dy * dy < stuck2 * (1.0 + 1e-12) and \
+                        math.sqrt(dx * dx + dy * dy) < stuck_below:
+                    outcome = LOCAL_MINIMUM
+                    tail_n = min(max(1, window // 4), i + 1)
+                    sx = 0.0
+                    sy = 0.0
+                    for k in range(i + 1 - tail_n, i + 1):
+                        sx += buf[k, 0]
+                        sy += buf[k, 1]
+                    mx = sx / tail_n
+                    my = sy / tail_n
+                    break
+        hit = NO_HIT
+
+        # The goal test, then the step.
+        ex = x - gx_
+        ey = y - gy_
+        e2 = ex * ex + ey * ey
+        if e2 <= tol2_in or (e2 <= tol2_out and _hypot(ex, ey) <= tolerance):
+            outcome = REACHED
+            break
+        if i == max_steps:
+            break
+        for t in range(nterms):
+            acc[t, 0] = 0.0
+            acc[t, 1] = 0.0
+        n_contrib = 0
+        ix0, ix1 = _span(x, fx0, fh, fnx, fradius, use_grid)
+        iy0, iy1 = _span(y, fy0, fh, fny, fradius, use_grid)
+        for iy in range(iy0, iy1 + 1):
+            for ix in range(ix0, ix1 + 1):
+                c = iy * int(fnx) + ix
+                for kk in range(fstarts[c], fstarts[c + 1]):
+                    j = fitems[kk]
+                    t = int(fob[j, _TERM])
+                    ax, ay = _repulse(x, y, fob[j, _CX], fob[j, _CY], fob[j, _KIND],
+                                      fob[j, _HALF], fob[j, _COS], fob[j, _SIN],
+                                      fob[j, _BOUND], terms[t, 0], terms[t, 1], inv_d0[t],
+                                      terms[t, 2] > 0.5, terms[t, 3])
+                    if not use_grid:  # one cell, in index order
+                        acc[t, 0] += ax
+                        acc[t, 1] += ay
+                    elif ax != 0.0 or ay != 0.0:
+                        # Cells come in no index order: keep the few contributions
+                        # sorted by index, to add them as the reference does.
+                        k = n_contrib
+                        while k > 0 and contrib_j[k - 1] > j:
+                            contrib_j[k] = contrib_j[k - 1]
+                            contrib_x[k] = contrib_x[k - 1]
+                            contrib_y[k] = contrib_y[k - 1]
+                            k -= 1
+                        contrib_j[k] = j
+                        contrib_x[k] = ax
+                        contrib_y[k] = ay
+                        n_contrib += 1
+        if use_grid:
+            for k in range(n_contrib):
+                t = int(fob[contrib_j[k], _TERM])
+                acc[t, 0] += contrib_x[k]
+                acc[t, 1] += contrib_y[k]
+        gx = 0.0
+        gy = 0.0
+        for t in range(nterms):
+            kind = kinds[t]
+            if kind == ATTRACTIVE:
+                gx += terms[t, 0] * (x - terms[t, 1])
+                gy += terms[t, 0] * (y - terms[t, 2])
+            elif kind == REPULSIVE:
+                gx += acc[t, 0]
+                gy += acc[t, 1]
+            else:
+                eta = terms[t, 0]
+                d0 = terms[t, 1]
+                off = terms[t, 4]
+                gx += _barrier_slope(x - off, eta, d0) - _barrier_slope(
+                    terms[t, 2] - x - off, eta, d0)
+                gy += _barrier_slope(y - off, eta, d0) - _barrier_slope(
+                    terms[t, 3] - y - off, eta, d0)
+        fx = -gx
+        fy = -gy
+        norm = _hypot(fx, fy)
+        if not (norm > 0.0 and math.isfinite(norm)):
+            outcome = LOCAL_MINIMUM
+            mx = x
+            my = y
+            break
+        i += 1
+        if i == buf.shape[0]:
+            outcome = OVERFLOW
+            i -= 1
+            break
+        px = x
+        py = y
+        x = px + delta * fx / norm
+        y = py + delta * fy / norm
+        buf[i, 0] = x
+        buf[i, 1] = y
+        step = math.sqrt((x - px) * (x - px) + (y - py) * (y - py))
+        length += step
+        # chord_heading: the chord back to the latest point at least HEADING_CHORD·δ
+        # away; (rc, rs) its direction (cos and sin of its atan2, to an ulp).
+        while tail + 1 < i and ((x - buf[tail + 1, 0]) ** 2
+                                + (y - buf[tail + 1, 1]) ** 2) >= chord2:
+            tail += 1
+        dx = x - buf[tail, 0]
+        dy = y - buf[tail, 1]
+        h2 = dx * dx + dy * dy
+        pc = rc
+        ps = rs
+        if h2 >= half_delta2:
+            hlen = math.sqrt(h2)
+            rc = dx / hlen
+            rs = dy / hlen
+            cdx = dx
+            cdy = dy
+            if first_chord < 0:
+                first_chord = i
+        # θ_i = atan2(cdy, cdx) (the chord's, or the last one's where this one is too
+        # short to turn the heading), computed after the loop in one vectorised pass.
+        buf[i, 2] = cdy
+        chord[i] = cdx
+        # A footprint point at reach from the centre moves by reach·|u_i − u_{i−1}|.
+        travel += step + reach * math.sqrt((rc - pc) * (rc - pc) + (rs - ps) * (rs - ps))
+    if use_grid and best > wradius - max_bound - reach:
+        best = _clearance_all(buf, chord, first_chord, i + 1, wob, rh, best, start[2])
+    return i, outcome, mx, my, hit, best, length, first_chord
+
+
+@numba.njit(cache=True)
+def _core_plain(kinds, terms, fob, wob, world, start, goal, run, buf, chord):
+    return descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, False)
+
+
+@numba.njit(cache=True)
+def _core_grid(kinds, terms, fob, wob, world, start, goal, run, buf, chord):
+    return descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, True)
+
+
+@numba.njit(cache=True, parallel=True)
+def descend_batch(kinds, terms, fob, wob, world, start, goal, run, offsets, bufs, chords,
+                  grid_min):
+    """Many descents at once, one per prange iteration. Scenario s owns rows
+    ``offsets[s, 0]:offsets[s, 1]`` of ``kinds`` and ``terms``, ``offsets[s, 2]:offsets[s, 3]``
+    of ``fob``, ``offsets[s, 4]:offsets[s, 5]`` of ``wob`` (its term ranges and term
+    indices are its own, as ``pack_scenario`` makes them), and row s of the rest; its
+    path goes into ``bufs[s]``. Returns (steps, outcome, minimum, hit, clearance, length)."""
+    n = offsets.shape[0]
+    steps = np.empty(n, dtype=np.int64)
+    outcome = np.empty(n, dtype=np.int64)
+    minimum = np.empty((n, 2))
+    hit = np.empty(n, dtype=np.int64)
+    clearance = np.empty(n)
+    length = np.empty(n)
+    first_chord = np.empty(n, dtype=np.int64)
+    for s in numba.prange(n):
+        t0, t1, f0, f1, w0, w1 = offsets[s, 0], offsets[s, 1], offsets[s, 2], \
+            offsets[s, 3], offsets[s, 4], offsets[s, 5]
+        if max(f1 - f0, w1 - w0) > grid_min:
+            k, oc, mx, my, h, c, ln, fc = _core_grid(
+                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[s], start[s],
+                goal[s], run[s], bufs[s], chords[s])
+        else:
+            k, oc, mx, my, h, c, ln, fc = _core_plain(
+                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[s], start[s],
+                goal[s], run[s], bufs[s], chords[s])
+        steps[s] = k
+        outcome[s] = oc
+        minimum[s, 0] = mx
+        minimum[s, 1] = my
+        hit[s] = h
+        clearance[s] = c
+        length[s] = ln
+        first_chord[s] = fc
+    return steps, outcome, minimum, hit, clearance, length, first_chord
+
+
+@numba.njit(cache=True, parallel=True)
+def gather_paths(bufs, chords, steps, first_chord):
+    """Every path of a batch, back to back in one new array (rows copied in parallel: the
+    new memory's page faults are much of the cost), each row's chord (dx, dy) for the θ
+    pass (NaN before a path's first chord: θ_0 there), and each path's end. Returns
+    (paths, chords, ends)."""
+    n = steps.shape[0]
+    ends = np.cumsum(steps + 1)
+    out = np.empty((ends[-1], 3))
+    dxy = np.empty((ends[-1], 2))
+    for k in numba.prange(n):
+        first = ends[k] - steps[k] - 1
+        fc = first_chord[k] if first_chord[k] > 0 else steps[k] + 1
+        for i in range(steps[k] + 1):
+            out[first + i, 0] = bufs[k, i, 0]
+            out[first + i, 1] = bufs[k, i, 1]
+            if i < fc:
+                dxy[first + i, 0] = math.nan
+                dxy[first + i, 1] = math.nan
+            else:
+                dxy[first + i, 0] = chords[k, i]
+                dxy[first + i, 1] = bufs[k, i, 2]
+    return out, dxy, ends
+
+
+# ---------------------------------------------------------------------------------------
+# Python side
+
+
+def headings(start_theta: float, first_chord: int, dx: np.ndarray, dy: np.ndarray,
+             out: np.ndarray) -> None:
+    """θ into ``out``: atan2(dy, dx) of each row's chord (``chord_heading``), θ_0 before
+    the first chord (row 0 and any whose chord is still too short)."""
+    np.arctan2(dy, dx, out=out)
+    out[: len(out) if first_chord < 0 else first_chord] = start_theta
+
+
+def headings_many(paths, dxy, starts, start_theta) -> None:
+    """``headings`` for a batch's gathered paths (path k starts at row ``starts[k]``)."""
+    theta = paths[:, 2]
+    np.arctan2(dxy[:, 1], dxy[:, 0], out=theta)
+    unset = np.isnan(dxy[:, 0])
+    counts = np.diff(np.append(starts, len(paths)))
+    theta[unset] = np.repeat(start_theta, counts)[unset]
+
+
+def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 << 15):
+    """Run one packed descent. ``grid``: use the grids (None: when either obstacle set
+    has more than GRID_MIN_OBSTACLES). Returns (path (N, 3), outcome code, minimum or
+    None, hit or None, clearance (inf without obstacles), length)."""
+    if grid is None:
+        grid = max(len(problem.field_obstacles), len(problem.world_obstacles)) \
+            > GRID_MIN_OBSTACLES
+    core = _core_grid if grid else _core_plain
+    max_poses = int(problem.run[2]) + 1
+    size = min(max_poses, capacity)
+    buf, chord = np.empty((size, 3)), np.empty(size)
+    steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), buf, chord)
+    if outcome == OVERFLOW:  # a path longer than the first buffer: once more, in full
+        buf, chord = np.empty((max_poses, 3)), np.empty(max_poses)
+        steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), buf,
+                                                                     chord)
+    path = buf[: steps + 1].copy()
+    headings(float(problem.start[2]), first, chord[: steps + 1], path[:, 2], path[:, 2])
+    minimum = None if math.isnan(mx) else (float(mx), float(my))
+    return path, outcome, minimum, (None if hit == NO_HIT else int(hit)), clearance, length
