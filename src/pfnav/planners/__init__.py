@@ -110,4 +110,9 @@ def plan(scenario, **overrides) -> PlanResult:
     return chosen.run(scenario)
 
 
-__all__ = ["METHODS", "Method", "Outcome", "PlanResult", "descend", "method", "plan"]
+# The methods register themselves on import; they import ``method`` and
+# ``descend_scenario`` from this module, so these imports come last.
+from pfnav.planners import escape, navfn, subgoals  # noqa: E402,F401
+
+__all__ = ["METHODS", "Method", "Outcome", "PlanResult", "descend", "descend_scenario",
+           "method", "plan", "result_from"]

@@ -18,6 +18,8 @@ class Outcome(str, Enum):
     LOCAL_MINIMUM = "local_minimum"
     COLLISION = "collision"
     STEP_LIMIT = "step_limit"
+    #: The method's own model of the free space (a grid, a graph) holds no path.
+    NO_PATH = "no_path"
 
     def __str__(self) -> str:
         return self.value

@@ -1,0 +1,100 @@
+"""Chaining several legs (descents, walks) into one checked plan.
+
+A method that escapes a minimum, or follows waypoints, builds its path from pieces. The
+outcome of the whole is decided here, once, on the whole path: ``reached`` only if the
+final pose is within the scenario's tolerance of the ball and no pose of the path
+collides (the robot's true square footprint at the path's heading, against the obstacle
+bodies and the field's boundary).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from pfnav.geometry import World, footprint_gaps, wall_gap
+from pfnav.planners.result import Outcome, PlanResult, min_clearance, path_length
+
+
+def first_collision(world: World, path: np.ndarray) -> tuple[int, int] | None:
+    """The first pose of ``path`` ``(N, 3)`` that collides, and what it hits (-1: wall)."""
+    bad_wall = wall_gap(path, world.robot_half, world.size) < 0.0
+    if len(world.obstacles):
+        gaps = footprint_gaps(path, world.robot_half, world.obstacles)
+        bad_obs = (gaps < 0.0).any(axis=1)
+    else:
+        gaps, bad_obs = None, np.zeros(len(path), bool)
+    bad = np.flatnonzero(bad_wall | bad_obs)
+    if not bad.size:
+        return None
+    i = int(bad[0])
+    if bad_wall[i]:
+        return i, -1
+    return i, int(np.flatnonzero(gaps[i] < 0.0)[0])
+
+
+class Chain:
+    """Poses appended leg after leg; each leg starts where the last one ended."""
+
+    def __init__(self, start):
+        self.legs: list[np.ndarray] = [np.asarray(start, dtype=float).reshape(1, 3)]
+        self.steps = 0
+
+    @property
+    def pose(self) -> np.ndarray:
+        return self.legs[-1][-1]
+
+    def add(self, leg: np.ndarray) -> None:
+        """Append a leg whose first pose is the current pose (it is not repeated)."""
+        leg = np.asarray(leg, dtype=float)
+        if len(leg) > 1:
+            self.legs.append(leg[1:])
+            self.steps += len(leg) - 1
+
+    def path(self) -> np.ndarray:
+        return np.concatenate(self.legs)
+
+
+def finish(scenario, chain: Chain, method_name: str, unreached: Outcome,
+           minimum=None, **diagnostics) -> PlanResult:
+    """The PlanResult of a chained path, its outcome decided on the whole path."""
+    world = scenario.world()
+    path = chain.path()
+    hit = None
+    collided = first_collision(world, path)
+    goal = scenario.goal
+    if collided is not None:
+        i, hit = collided
+        path = path[: i + 1]
+        outcome = Outcome.COLLISION
+        minimum = None
+    elif math.hypot(path[-1, 0] - goal[0], path[-1, 1] - goal[1]) <= scenario.tolerance:
+        outcome, minimum = Outcome.REACHED, None
+    else:
+        outcome = unreached
+    if outcome is not Outcome.LOCAL_MINIMUM:
+        minimum = None
+    return PlanResult(
+        outcome=outcome,
+        path=path,
+        length=path_length(path),
+        min_clearance=min_clearance(world, path),
+        scenario=scenario.name,
+        method=method_name,
+        minimum=None if minimum is None else (float(minimum[0]), float(minimum[1])),
+        hit=hit,
+        diagnostics=diagnostics,
+    )
+
+
+def segment_poses(a, b, delta: float) -> np.ndarray:
+    """Poses from ``a`` to ``b`` (points) every ≤ δ, heading along the segment, a included."""
+    a = np.asarray(a, dtype=float)[:2]
+    b = np.asarray(b, dtype=float)[:2]
+    d = b - a
+    n = max(1, int(math.ceil(math.hypot(d[0], d[1]) / delta)))
+    t = np.linspace(0.0, 1.0, n + 1)[:, None]
+    xy = a + t * d
+    theta = np.full(n + 1, math.atan2(d[1], d[0]))
+    return np.column_stack([xy, theta])

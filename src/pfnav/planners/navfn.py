@@ -1,0 +1,302 @@
+"""Navigation functions on a grid: potentials with no local minimum but the goal.
+
+The grid's nodes sit every ``h`` metres on the field, walls included. A node is *free*
+when the disc that holds the robot's footprint at any heading (radius
+``Scenario.robot_reach``) clears every obstacle body and the walls there; the robot is
+planned for that disc, as in ``shortest.py``.
+
+* ``navfn`` (NF1, Barraquand, Langlois & Latombe 1992, with fast marching for the
+  Euclidean geodesic instead of the 4-neighbour wavefront): the travel time T from the
+  ball over the free nodes, the solution of the eikonal equation |∇T| = c(x) by
+  scikit-fmm. The paper's repulsion is kept for clearance as the cost
+  c(x) = 1 + w·(U_rep(x) + U_walls(x)), eq. (3) with d the disc's gap to each body or
+  wall: the path keeps away from the robots where that is cheap and still takes a narrow
+  gap where it must. Fast marching fixes each node from strictly smaller neighbours, so
+  T has no local minimum on the free nodes (the tests check it over the grid).
+  The paper's barrier is *not* added to the descended field: its gradient would bring the
+  minima back.
+* ``harmonic`` (Connolly, Burns & Weiss 1990): ψ with ∇²ψ = 0 on the free nodes, ψ = 0
+  on obstacles and walls, ψ = 1 at the ball (the references' φ = 1 − ψ). The 5-point
+  system is solved directly (SuperLU, float64) rather than by SOR: a direct solve has no
+  stopping tolerance, which matters because far from the ball ψ's gradient is tiny. The
+  descended potential is −log ψ, the same direction as −∇φ and finite where φ is 1 − ε.
+  The discrete maximum principle leaves no interior extremum on the free nodes.
+
+Both are followed by the paper's normalised descent, eq. (6), on a bilinear
+interpolation of the grid (``GridField``, a ``Field``, so it composes with ``+``). Inside
+two cells of the ball the grid's kink at the goal is replaced by the exact cone
+‖q − q_goal‖, so the descent ends within the scenario's tolerance. If the grid does not
+connect start and ball (a corridor narrower than a cell), ``h`` is halved, twice at most.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from pfnav.fields import Field, Repulsive, Walls
+from pfnav.geometry import body_distance
+from pfnav.planners import method
+from pfnav.planners.chain import Chain, finish
+from pfnav.planners.descent import descend
+from pfnav.planners.result import Outcome
+
+GRID_STEP = 0.005  # m
+REFINEMENTS = 2
+CLEARANCE_WEIGHT = 1e-3  # w in c(x) = 1 + w·U_rep(x)
+GOAL_CONE = 2.0  # cells: inside this radius of the ball, the exact cone
+
+
+@dataclass(frozen=True, eq=False)
+class Grid:
+    """Nodes ``x_i = i·h``, ``y_j = j·h`` over the field; arrays are indexed ``[i, j]``."""
+
+    h: float
+    shape: tuple[int, int]
+    free: np.ndarray  # bool (nx+1, ny+1)
+    gap: np.ndarray  # the disc's gap to the nearest body or wall at each node, metres
+
+    @property
+    def xy(self) -> np.ndarray:
+        nx, ny = self.shape
+        x = np.arange(nx) * self.h
+        y = np.arange(ny) * self.h
+        return np.stack(np.meshgrid(x, y, indexing="ij"), axis=-1)
+
+    def node(self, point) -> tuple[int, int]:
+        i = int(round(point[0] / self.h))
+        j = int(round(point[1] / self.h))
+        return min(max(i, 0), self.shape[0] - 1), min(max(j, 0), self.shape[1] - 1)
+
+
+def occupancy(scenario, h: float = GRID_STEP) -> Grid:
+    """The free nodes for the disc of radius ``robot_reach``."""
+    length, width = scenario.field_size
+    nx = int(round(length / h)) + 1
+    ny = int(round(width / h)) + 1
+    x = np.arange(nx) * h
+    y = np.arange(ny) * h
+    xy = np.stack(np.meshgrid(x, y, indexing="ij"), axis=-1)
+    reach = scenario.robot_reach
+    gap = np.minimum.reduce([xy[..., 0], length - xy[..., 0], xy[..., 1], width - xy[..., 1]])
+    obstacles = scenario.obstacle_arrays()
+    if len(obstacles):
+        d, _ = body_distance(obstacles, xy)
+        gap = np.minimum(gap, d.min(axis=-1))
+    gap = gap - reach
+    return Grid(h, (nx, ny), gap >= 0.0, gap)
+
+
+def _component(free: np.ndarray, node) -> np.ndarray:
+    """The free nodes 4-connected to ``node`` (empty if the node is not free)."""
+    from scipy.ndimage import label
+
+    labels, _ = label(free)
+    lab = labels[node]
+    return labels == lab if lab else np.zeros_like(free)
+
+
+@dataclass(frozen=True, eq=False)
+class GridField(Field):
+    """A potential sampled on grid nodes, interpolated bilinearly, with its gradient.
+
+    ``values`` ``(nx, ny)`` at ``x_i = i·h``; outside the grid the nearest cell's patch
+    is extended. Inside ``cone`` metres of ``goal`` the potential is ``slope·‖q − goal‖``.
+    """
+
+    values: np.ndarray
+    h: float
+    goal: tuple[float, float]
+    cone: float = 0.0
+    slope: float = 1.0
+
+    def _locate(self, q):
+        nx, ny = self.values.shape
+        u = q[..., 0] / self.h
+        v = q[..., 1] / self.h
+        i = np.clip(np.floor(u).astype(np.int64), 0, nx - 2)
+        j = np.clip(np.floor(v).astype(np.int64), 0, ny - 2)
+        return i, j, u - i, v - j
+
+    def value(self, q) -> np.ndarray:
+        q = np.asarray(q, dtype=float)
+        i, j, s, t = self._locate(q)
+        f = self.values
+        out = ((1 - s) * (1 - t) * f[i, j] + s * (1 - t) * f[i + 1, j]
+               + (1 - s) * t * f[i, j + 1] + s * t * f[i + 1, j + 1])
+        if self.cone > 0.0:
+            r = np.hypot(q[..., 0] - self.goal[0], q[..., 1] - self.goal[1])
+            out = np.where(r < self.cone, self.slope * r, out)
+        return out
+
+    def gradient(self, q) -> np.ndarray:
+        q = np.asarray(q, dtype=float)
+        if q.shape == (2,):
+            return self._gradient_point(float(q[0]), float(q[1]))
+        i, j, s, t = self._locate(q)
+        f = self.values
+        gx = ((1 - t) * (f[i + 1, j] - f[i, j]) + t * (f[i + 1, j + 1] - f[i, j + 1])) / self.h
+        gy = ((1 - s) * (f[i, j + 1] - f[i, j]) + s * (f[i + 1, j + 1] - f[i + 1, j])) / self.h
+        g = np.stack([gx, gy], axis=-1)
+        if self.cone > 0.0:
+            v = q - np.asarray(self.goal)
+            r = np.linalg.norm(v, axis=-1)
+            unit = v / np.where(r > 0.0, r, 1.0)[..., None]
+            g = np.where((r < self.cone)[..., None], self.slope * unit, g)
+        return g
+
+    def _gradient_point(self, x: float, y: float) -> np.ndarray:
+        """The same for one point, in plain floats: the descent's hot path."""
+        if self.cone > 0.0:
+            vx, vy = x - self.goal[0], y - self.goal[1]
+            r = math.hypot(vx, vy)
+            if r < self.cone:
+                return np.array([self.slope * vx / r, self.slope * vy / r]) if r > 0 else np.zeros(2)
+        nx, ny = self.values.shape
+        u, v = x / self.h, y / self.h
+        i = min(max(int(math.floor(u)), 0), nx - 2)
+        j = min(max(int(math.floor(v)), 0), ny - 2)
+        s, t = u - i, v - j
+        f = self.values
+        f00, f10, f01, f11 = f[i, j], f[i + 1, j], f[i, j + 1], f[i + 1, j + 1]
+        return np.array([((1 - t) * (f10 - f00) + t * (f11 - f01)) / self.h,
+                         ((1 - s) * (f01 - f00) + s * (f11 - f10)) / self.h])
+
+
+def clearance_cost(scenario, grid: Grid) -> np.ndarray:
+    """c(x) = 1 + w·(U_rep + U_walls), the paper's barrier on the disc's gap to each body."""
+    p = scenario.params
+    xy = grid.xy
+    reach = scenario.robot_reach
+    total = Walls(scenario.field_size, p.eta, p.d0, reach).value(xy)
+    if scenario.obstacles:
+        total = total + Repulsive(scenario.obstacle_arrays(), p.eta, p.d0, "body", reach).value(xy)
+    return 1.0 + CLEARANCE_WEIGHT * total
+
+
+def travel_time(scenario, grid: Grid, reachable: np.ndarray) -> np.ndarray:
+    """T from the ball over ``reachable`` nodes by fast marching, extended beyond them.
+
+    Outside the reachable nodes T rises steeply with the distance to the nearest reachable
+    node, so the interpolation near an obstacle points away from it.
+    """
+    import skfmm
+    from scipy.ndimage import distance_transform_edt
+
+    xy = grid.xy
+    gx, gy = scenario.goal
+    phi = np.hypot(xy[..., 0] - gx, xy[..., 1] - gy) - 0.5 * grid.h
+    cost = clearance_cost(scenario, grid)
+    speed = 1.0 / np.where(reachable, cost, 1.0)
+    phi = np.ma.MaskedArray(phi, mask=~reachable)
+    t = skfmm.travel_time(phi, speed, dx=grid.h)
+    t = np.ma.filled(t, np.nan)
+    t = np.where(reachable, t, np.nan)
+    known = np.isfinite(t)
+    dist, (ii, jj) = distance_transform_edt(~known, return_indices=True)
+    wall = 2.0 * float(np.nanmax(np.where(known, cost, np.nan)))
+    return np.where(known, t, t[ii, jj] + wall * dist * grid.h)
+
+
+def harmonic_potential(grid: Grid, reachable: np.ndarray, goal_nodes: np.ndarray) -> np.ndarray:
+    """ψ: ∇²ψ = 0 on the reachable nodes, 0 elsewhere, 1 on ``goal_nodes``; direct solve."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.linalg import spsolve
+
+    unknown = reachable & ~goal_nodes
+    index = -np.ones(grid.shape, np.int64)
+    index[unknown] = np.arange(int(unknown.sum()))
+    n = int(unknown.sum())
+    ui, uj = np.nonzero(unknown)
+    rows = [np.arange(n)]
+    cols = [np.arange(n)]
+    vals = [np.full(n, 4.0)]
+    rhs = np.zeros(n)
+    nx, ny = grid.shape
+    for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+        ni, nj = ui + di, uj + dj
+        inside = (ni >= 0) & (ni < nx) & (nj >= 0) & (nj < ny)
+        ni_c, nj_c = np.clip(ni, 0, nx - 1), np.clip(nj, 0, ny - 1)
+        neighbour = np.where(inside, index[ni_c, nj_c], -1)
+        is_goal = inside & goal_nodes[ni_c, nj_c]
+        link = neighbour >= 0
+        rows.append(np.flatnonzero(link))
+        cols.append(neighbour[link])
+        vals.append(np.full(int(link.sum()), -1.0))
+        rhs += is_goal.astype(float)
+    a = coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                   shape=(n, n)).tocsc()
+    psi = np.zeros(grid.shape)
+    psi[goal_nodes] = 1.0
+    if n:
+        psi[unknown] = spsolve(a, rhs)
+    return psi
+
+
+def _grid_and_component(scenario):
+    """The coarsest grid (halving ``h`` up to REFINEMENTS times) connecting start and ball."""
+    h = GRID_STEP
+    for refinement in range(REFINEMENTS + 1):
+        grid = occupancy(scenario, h)
+        reach = _component(grid.free, grid.node(scenario.goal))
+        if reach[grid.node(scenario.start)]:
+            return grid, reach, refinement
+        h *= 0.5
+    return grid, None, refinement
+
+
+def _descend_grid(scenario, field: Field, name: str, **diagnostics):
+    chain = Chain(scenario.start)
+    d = descend(field, scenario.start, scenario.goal, delta=scenario.params.delta,
+                tolerance=scenario.tolerance, max_steps=scenario.max_steps,
+                world=scenario.world())
+    chain.add(d.path)
+    return finish(scenario, chain, name, d.outcome if d.outcome is not Outcome.REACHED
+                  else Outcome.STEP_LIMIT, minimum=d.minimum, **diagnostics)
+
+
+def navfn_field(scenario) -> tuple[GridField | None, Grid, int]:
+    grid, reach, refinement = _grid_and_component(scenario)
+    if reach is None:
+        return None, grid, refinement
+    t = travel_time(scenario, grid, reach)
+    return GridField(t, grid.h, tuple(scenario.goal), GOAL_CONE * grid.h, 1.0), grid, refinement
+
+
+def harmonic_field(scenario) -> tuple[GridField | None, Grid, int]:
+    grid, reach, refinement = _grid_and_component(scenario)
+    if reach is None:
+        return None, grid, refinement
+    xy = grid.xy
+    gx, gy = scenario.goal
+    goal_nodes = reach & (np.hypot(xy[..., 0] - gx, xy[..., 1] - gy) <= grid.h)
+    goal_nodes[grid.node(scenario.goal)] = True
+    psi = harmonic_potential(grid, reach, goal_nodes)
+    tiny = np.finfo(float).tiny
+    potential = -np.log(np.maximum(psi, tiny))
+    return GridField(potential, grid.h, tuple(scenario.goal), GOAL_CONE * grid.h, 1.0), grid, refinement
+
+
+def _no_path(scenario, name, grid, refinement):
+    return finish(scenario, Chain(scenario.start), name, Outcome.NO_PATH,
+                  grid_step=grid.h, refinements=refinement)
+
+
+@method("navfn", "navigation function: fast-marching geodesic distance to the ball on a "
+        "grid of the free space (paper's repulsion as cost), then descent")
+def plan_navfn(scenario):
+    field, grid, refinement = navfn_field(scenario)
+    if field is None:
+        return _no_path(scenario, "navfn", grid, refinement)
+    return _descend_grid(scenario, field, "navfn", grid_step=grid.h, refinements=refinement)
+
+
+@method("harmonic", "harmonic potential: Laplace's equation on a grid of the free space, "
+        "obstacles and walls high, ball low, then descent")
+def plan_harmonic(scenario):
+    field, grid, refinement = harmonic_field(scenario)
+    if field is None:
+        return _no_path(scenario, "harmonic", grid, refinement)
+    return _descend_grid(scenario, field, "harmonic", grid_step=grid.h, refinements=refinement)

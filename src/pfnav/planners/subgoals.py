@@ -1,0 +1,126 @@
+"""The paper's "higher hierarchy control instance": a global planner hands out
+intermediate goals, and the paper's own field drives the robot from one to the next.
+
+The global planner is the shortest path of a visibility (tangent) graph
+(``shortest.roadmap``). Its vertices become the intermediate goals, and each leg is the
+paper's descent, eq. (6), from the robot's pose to the next goal
+(``descend_scenario(scenario, goal=waypoint, start=pose)``), with a loose tolerance
+(``WAYPOINT_TOLERANCE``) at intermediate goals and the scenario's at the ball.
+
+Where the waypoints go matters, because the paper's barrier, eq. (3), stops the robot
+short of any goal inside an obstacle's influence distance d0 (the attraction ξ‖q − q_g‖
+is below 2 on this field; the barrier's slope within d0 is in the hundreds). So the
+planner first keeps every leg out of the barriers: obstacles grown to the influence zone
+(d0 + ``ZONE_MARGIN`` from each centre with the paper's centre distance; the body grown by
+the reach and d0 with ``distance: body``), where the paper's field is pure attraction and
+each leg runs straight. When that leaves no way (a gap narrower than 2·d0, a ball within
+d0 of a robot), the higher layer plans for the robot's true disc instead (bodies grown
+by the reach plus ``SAFETY``) and lowers the field's d0 for the legs to what the path's
+narrowest passage allows; ``diagnostics['d0']`` says which d0 drove the robot.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from pfnav.geometry import POINT, ObstacleArrays, center_distance
+from pfnav.planners import descend_scenario, method
+from pfnav.planners.chain import Chain, finish
+from pfnav.planners.result import Outcome
+from pfnav.planners.shortest import grown_polygons, roadmap
+
+WAYPOINT_TOLERANCE = 0.001  # m
+ZONE_MARGIN = 0.005  # m beyond d0
+SAFETY = 0.002  # m beyond the reach, for the fallback plan
+MIN_D0 = 1e-3
+
+
+def _as_points(obstacles: ObstacleArrays) -> ObstacleArrays:
+    n = len(obstacles)
+    return ObstacleArrays(obstacles.centers, np.full(n, POINT, np.int64), np.zeros(n),
+                          np.ones(n), np.zeros(n))
+
+
+def _waypoints(scenario, obstacles: ObstacleArrays, grow: float, wall: float):
+    length, width = scenario.field_size
+    polys = grown_polygons(obstacles, grow, k=8, outer=True)
+    graph = roadmap(scenario.start[:2], scenario.goal, polys,
+                    (wall, wall, length - wall, width - wall))
+    return graph.shortest()
+
+
+def _zone_plan(scenario):
+    """Waypoints outside every barrier of the paper's field, or None."""
+    p = scenario.params
+    reach = scenario.robot_reach
+    wall = reach
+    if scenario.walls is not None:
+        wall = max(wall, reach + scenario.walls.d0 + ZONE_MARGIN)
+    obstacles = scenario.obstacle_arrays()
+    if scenario.distance == "center":
+        # The zone disc must also hold the grown body, or a leg could touch it.
+        need = obstacles.bounding_radius + reach + ZONE_MARGIN if len(obstacles) else 0.0
+        grow = max(p.d0 + ZONE_MARGIN, float(np.max(need)) if len(obstacles) else 0.0)
+        length, path = _waypoints(scenario, _as_points(obstacles), grow, wall)
+    else:
+        length, path = _waypoints(scenario, obstacles, reach + p.d0 + ZONE_MARGIN, wall)
+    return path
+
+
+def _narrowest(scenario, path: np.ndarray) -> float:
+    """The smallest distance, as the paper's field measures it, from the path to a body."""
+    obstacles = scenario.obstacle_arrays()
+    if not len(obstacles):
+        return math.inf
+    pts = [path[0]]
+    for a, b in zip(path[:-1], path[1:]):
+        n = max(2, int(math.ceil(np.linalg.norm(b - a) / 0.001)))
+        pts.append(a + np.linspace(0.0, 1.0, n)[:, None] * (b - a))
+    pts = np.vstack([np.atleast_2d(x) for x in pts])
+    if scenario.distance == "center":
+        d, _ = center_distance(obstacles, pts)
+    else:
+        from pfnav.geometry import body_distance
+
+        d, _ = body_distance(obstacles, pts)
+        d = d - scenario.robot_reach
+    return float(d.min())
+
+
+@method("subgoals", "the paper's higher layer: a visibility-graph planner hands out "
+        "intermediate goals, the paper's field drives from one to the next")
+def plan_subgoals(scenario):
+    path = _zone_plan(scenario)
+    d0 = scenario.params.d0
+    plan_kind = "outside the barriers"
+    if path is None:
+        reach = scenario.robot_reach
+        _, path = _waypoints(scenario, scenario.obstacle_arrays(), reach + SAFETY, reach + SAFETY)
+        if path is None:
+            return finish(scenario, Chain(scenario.start), "subgoals", Outcome.NO_PATH,
+                          waypoints=0, d0=d0, plan="none")
+        d0 = max(MIN_D0, min(d0, _narrowest(scenario, path) - 0.5 * SAFETY))
+        plan_kind = "robot disc, d0 lowered"
+    leg_params = replace(scenario.params, d0=d0)
+    chain = Chain(scenario.start)
+    outcome, minimum = Outcome.REACHED, None
+    waypoints = path[1:]
+    for k, waypoint in enumerate(waypoints):
+        last = k == len(waypoints) - 1
+        leg = scenario.replace(
+            params=leg_params,
+            goal_tolerance=scenario.goal_tolerance if last else max(WAYPOINT_TOLERANCE,
+                                                                    scenario.tolerance),
+            max_steps=max(1, scenario.max_steps - chain.steps),
+        )
+        d = descend_scenario(leg, goal=tuple(waypoint), start=chain.pose)
+        chain.add(d.path)
+        if d.outcome is not Outcome.REACHED:
+            outcome, minimum = d.outcome, d.minimum
+            break
+    return finish(scenario, chain, "subgoals",
+                  outcome if outcome is not Outcome.REACHED else Outcome.STEP_LIMIT,
+                  minimum=minimum, waypoints=len(waypoints), d0=d0, plan=plan_kind)
