@@ -142,6 +142,82 @@ def methods_command():
 # Benchmark commands register on ``bench_app`` below, each in its own section.
 
 
+# --- bench quality -------------------------------------------------------------------
+
+
+@bench_app.command("quality")
+def bench_quality_command(
+    n: int = typer.Option(100, "--n", min=1, help="How many random soccer scenes."),
+    seed: int = typer.Option(0, "--seed", min=0, help="The scenes' seed."),
+    methods: Optional[str] = typer.Option(None, "--methods", help="Comma-separated method "
+                                          "names (see `pfnav methods`); default: all."),
+    as_json: bool = typer.Option(False, "--json", help="Print only the JSON summary."),
+    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
+    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Plot the methods (PNG/SVG)."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
+):
+    """Every method on the same random soccer scenes: success, path quality, time."""
+    from pfnav.bench import quality
+    from pfnav.planners import METHODS
+
+    try:
+        names = quality.check_methods(methods.split(",") if methods else list(METHODS))
+    except ValueError as exc:
+        raise fail(f"--methods: {exc}") from None
+    if csv_file is not None:
+        check_writable(csv_file, (".csv",), "--csv")
+    if plot_file is not None:
+        check_writable(plot_file, (".png", ".svg"), "--plot")
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+
+    err = Console(stderr=True)
+    with Progress("[progress.description]{task.description}", BarColumn(),
+                  MofNCompleteColumn(), TimeRemainingColumn(), console=err,
+                  transient=as_json) as bar:
+        task = bar.add_task("scenes", total=n)
+        rows = quality.run_quality(n, seed, names, jobs=jobs,
+                                   progress=lambda k: bar.advance(task, k))
+    summary = quality.summarise(rows, names, n=n, seed=seed)
+    if csv_file is not None:
+        with atomic_write(csv_file) as fh:
+            out = csv.DictWriter(fh, fieldnames=list(quality.COLUMNS))
+            out.writeheader()
+            for row in rows:
+                out.writerow({k: ("" if row[k] is None else row[k]) for k in quality.COLUMNS})
+    if plot_file is not None:
+        quality.plot_quality(summary, rows, plot_file)
+    if as_json:
+        sys.stdout.write(json.dumps(_finite(summary), allow_nan=False) + "\n")
+    else:
+        from rich.table import Table
+
+        table = Table(title=f"quality on {summary['scenes']} random soccer scenes (seed {seed}); "
+                            f"{summary['solvable']} with a collision-free path, "
+                            f"{summary['unsolvable']} without")
+        for h in quality.TABLE_HEADER:
+            table.add_column(h, justify="left" if h == "method" else "right")
+        for cells in quality.table_rows(summary):
+            table.add_row(*cells)
+        Console().print(table)
+    for written in (csv_file, plot_file):
+        if written is not None:
+            err.print(f"wrote {written}")
+
+
+def _finite(x):
+    """NaN and infinity as null: JSON has no words for them."""
+    import math
+
+    if isinstance(x, dict):
+        return {k: _finite(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_finite(v) for v in x]
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
+
+
 def main() -> None:
     app()
 

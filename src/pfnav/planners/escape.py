@@ -31,11 +31,11 @@ from pfnav.planners.descent import descend
 from pfnav.planners import method
 from pfnav.planners.result import Outcome
 
-MAX_TRIES = 40
+MAX_TRIES = 100
 MAX_TOTAL_STEPS = 200_000
-WALK_PIECE = 0.02  # m: one straight piece of a random walk
-WALK_PIECES = 8  # the first bound on the number of pieces; doubles on a repeated minimum
-MAX_WALK_PIECES = 256
+WALK_PIECE = 0.05  # m: one straight piece of a random walk
+WALK_PIECES = 4  # the first bound on the number of pieces; doubles on a repeated minimum
+MAX_WALK_PIECES = 64
 SAME_MINIMUM = 0.03  # m: two traps this close are the same minimum
 VIRTUAL_D0 = 0.20  # m: the influence distance of a virtual source (0.05–0.2 tried; 0.2 escapes most)
 

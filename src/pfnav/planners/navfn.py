@@ -36,7 +36,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pfnav.fields import Field, Repulsive, Walls
+from pfnav.fields import Field
+from pfnav.fields.repulsive import barrier
 from pfnav.geometry import body_distance
 from pfnav.planners import method
 from pfnav.planners.chain import Chain, finish
@@ -44,6 +45,8 @@ from pfnav.planners.descent import descend
 from pfnav.planners.result import Outcome
 
 GRID_STEP = 0.005  # m
+#: The harmonic solve is direct, O(nodes^1.5): a 1 cm grid is 0.1 s, a 5 mm grid 0.5 s.
+HARMONIC_GRID_STEP = 0.01  # m
 REFINEMENTS = 2
 CLEARANCE_WEIGHT = 1e-3  # w in c(x) = 1 + w·U_rep(x)
 GOAL_CONE = 2.0  # cells: inside this radius of the ball, the exact cone
@@ -57,6 +60,7 @@ class Grid:
     shape: tuple[int, int]
     free: np.ndarray  # bool (nx+1, ny+1)
     gap: np.ndarray  # the disc's gap to the nearest body or wall at each node, metres
+    gaps: np.ndarray  # (nx+1, ny+1, M + 4): the disc's gap to each body, then each wall
 
     @property
     def xy(self) -> np.ndarray:
@@ -80,13 +84,15 @@ def occupancy(scenario, h: float = GRID_STEP) -> Grid:
     y = np.arange(ny) * h
     xy = np.stack(np.meshgrid(x, y, indexing="ij"), axis=-1)
     reach = scenario.robot_reach
-    gap = np.minimum.reduce([xy[..., 0], length - xy[..., 0], xy[..., 1], width - xy[..., 1]])
+    walls = np.stack([xy[..., 0], length - xy[..., 0], xy[..., 1], width - xy[..., 1]], -1)
     obstacles = scenario.obstacle_arrays()
+    gaps = walls
     if len(obstacles):
         d, _ = body_distance(obstacles, xy)
-        gap = np.minimum(gap, d.min(axis=-1))
-    gap = gap - reach
-    return Grid(h, (nx, ny), gap >= 0.0, gap)
+        gaps = np.concatenate([d, walls], axis=-1)
+    gaps = gaps - reach
+    gap = gaps.min(axis=-1)
+    return Grid(h, (nx, ny), gap >= 0.0, gap, gaps)
 
 
 def _component(free: np.ndarray, node) -> np.ndarray:
@@ -168,11 +174,9 @@ class GridField(Field):
 def clearance_cost(scenario, grid: Grid) -> np.ndarray:
     """c(x) = 1 + w·(U_rep + U_walls), the paper's barrier on the disc's gap to each body."""
     p = scenario.params
-    xy = grid.xy
-    reach = scenario.robot_reach
-    total = Walls(scenario.field_size, p.eta, p.d0, reach).value(xy)
-    if scenario.obstacles:
-        total = total + Repulsive(scenario.obstacle_arrays(), p.eta, p.d0, "body", reach).value(xy)
+    # The same barrier as Repulsive(distance="body", offset=reach) + Walls(offset=reach),
+    # on the gaps the occupancy grid has already measured.
+    total, _ = barrier(grid.gaps, np.zeros(grid.gaps.shape + (2,)), p.eta, p.d0)
     return 1.0 + CLEARANCE_WEIGHT * total
 
 
@@ -187,7 +191,8 @@ def travel_time(scenario, grid: Grid, reachable: np.ndarray) -> np.ndarray:
 
     xy = grid.xy
     gx, gy = scenario.goal
-    phi = np.hypot(xy[..., 0] - gx, xy[..., 1] - gy) - 0.5 * grid.h
+    # A circle of radius h holds at least the node nearest the ball: a zero contour.
+    phi = np.hypot(xy[..., 0] - gx, xy[..., 1] - gy) - grid.h
     cost = clearance_cost(scenario, grid)
     speed = 1.0 / np.where(reachable, cost, 1.0)
     phi = np.ma.MaskedArray(phi, mask=~reachable)
@@ -235,9 +240,8 @@ def harmonic_potential(grid: Grid, reachable: np.ndarray, goal_nodes: np.ndarray
     return psi
 
 
-def _grid_and_component(scenario):
+def _grid_and_component(scenario, h: float = GRID_STEP):
     """The coarsest grid (halving ``h`` up to REFINEMENTS times) connecting start and ball."""
-    h = GRID_STEP
     for refinement in range(REFINEMENTS + 1):
         grid = occupancy(scenario, h)
         reach = _component(grid.free, grid.node(scenario.goal))
@@ -247,11 +251,24 @@ def _grid_and_component(scenario):
     return grid, None, refinement
 
 
+class _Unchecked:
+    """A stand-in world for ``descend``: nothing collides (``finish`` checks later)."""
+
+    def collision(self, pose):
+        return None
+
+
+_UNCHECKED = _Unchecked()
+
+
 def _descend_grid(scenario, field: Field, name: str, **diagnostics):
     chain = Chain(scenario.start)
+    # The grid's field points away from occupied nodes, so collisions are rare; the whole
+    # path is checked at once in ``finish`` (and cut at the first collision) instead of
+    # pose by pose, which costs more than the descent itself.
     d = descend(field, scenario.start, scenario.goal, delta=scenario.params.delta,
                 tolerance=scenario.tolerance, max_steps=scenario.max_steps,
-                world=scenario.world())
+                world=_UNCHECKED)
     chain.add(d.path)
     return finish(scenario, chain, name, d.outcome if d.outcome is not Outcome.REACHED
                   else Outcome.STEP_LIMIT, minimum=d.minimum, **diagnostics)
@@ -266,7 +283,7 @@ def navfn_field(scenario) -> tuple[GridField | None, Grid, int]:
 
 
 def harmonic_field(scenario) -> tuple[GridField | None, Grid, int]:
-    grid, reach, refinement = _grid_and_component(scenario)
+    grid, reach, refinement = _grid_and_component(scenario, HARMONIC_GRID_STEP)
     if reach is None:
         return None, grid, refinement
     xy = grid.xy

@@ -1,0 +1,51 @@
+"""Small, checked statistics for the benchmarks."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def wilson(successes: int, trials: int, z: float = 1.959963984540054) -> tuple[float, float]:
+    """The Wilson score interval for a binomial proportion (95 % for the default z).
+
+    p̂ = k/n; centre (p̂ + z²/2n) / (1 + z²/n); half width
+    z·√(p̂(1 − p̂)/n + z²/4n²) / (1 + z²/n). (nan, nan) with no trials.
+    """
+    if trials <= 0:
+        return math.nan, math.nan
+    p = successes / trials
+    z2 = z * z
+    denom = 1.0 + z2 / trials
+    centre = (p + z2 / (2 * trials)) / denom
+    half = z * math.sqrt(p * (1 - p) / trials + z2 / (4 * trials * trials)) / denom
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def wrap(angle):
+    """Angles to (−π, π]."""
+    return np.angle(np.exp(1j * np.asarray(angle, dtype=float)))
+
+
+def heading_change(path: np.ndarray) -> float:
+    """Σ |Δθ| along a path ``(N, 3)``, each turn wrapped to (−π, π]."""
+    if len(path) < 2:
+        return 0.0
+    return float(np.abs(wrap(np.diff(path[:, 2]))).sum())
+
+
+def smoothness(path: np.ndarray) -> float:
+    """Total heading change per metre, rad/m (0 for a straight path; nan with no length)."""
+    length = float(np.linalg.norm(np.diff(path[:, :2], axis=0), axis=1).sum()) if len(path) > 1 else 0.0
+    return heading_change(path) / length if length > 0 else math.nan
+
+
+def percentile(values, q: float) -> float:
+    values = [v for v in values if v is not None and math.isfinite(v)]
+    return float(np.percentile(values, q)) if values else math.nan
+
+
+def mean(values) -> float:
+    values = [v for v in values if v is not None and math.isfinite(v)]
+    return float(np.mean(values)) if values else math.nan

@@ -1,0 +1,211 @@
+"""Planning quality: every method on the same seeded random soccer scenes.
+
+For each scene the exact reference is computed first (``planners.shortest``): whether a
+collision-free path exists for the robot's enclosing disc, and the shortest one's length.
+Scenes without one are counted apart, never as failures. Then each method plans the
+scene and a row records its outcome, path length over the shortest, minimum clearance,
+smoothness (total heading change per metre) and wall-clock time.
+
+Scene ``i`` of seed ``S`` is ``random_soccer_scenes(n, S)[i]``, with its own ``seed`` key
+(for the random methods) drawn from ``SeedSequence([S, i])``, so a row depends only on
+(S, i, method): the same seed gives the same rows, in one process or several.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import Counter
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from pfnav.bench.metrics import mean, percentile, smoothness, wilson
+from pfnav.planners import METHODS
+from pfnav.planners.result import Outcome
+from pfnav.planners.shortest import scenario_reference
+from pfnav.scenarios.random import random_soccer_scenes
+
+#: The columns of a run, in the CSV's order.
+COLUMNS = ("scene", "index", "method", "solvable", "outcome", "reached", "shortest_m",
+           "length_m", "length_ratio", "min_clearance_m", "smoothness_rad_per_m",
+           "steps", "time_s")
+
+
+def scenes(n: int, seed: int):
+    """The benchmark's scenes, each with its own seed for the random methods."""
+    out = []
+    for i, s in enumerate(random_soccer_scenes(n, seed)):
+        scene_seed = int(np.random.SeedSequence([seed, i]).generate_state(1)[0])
+        out.append(s.replace(seed=scene_seed))
+    return out
+
+
+def run_scene(task) -> list[dict]:
+    """Every method on one scene: ``task`` = (index, scenario, method names)."""
+    index, scenario, methods = task
+    ref = scenario_reference(scenario)
+    rows = []
+    for name in methods:
+        t0 = time.perf_counter()
+        result = METHODS[name].run(scenario.replace(method=name))
+        elapsed = time.perf_counter() - t0
+        reached = result.outcome is Outcome.REACHED
+        ratio = result.length / ref.length if (reached and ref.solvable and ref.length > 0) else None
+        rows.append({
+            "scene": scenario.name,
+            "index": index,
+            "method": name,
+            "solvable": ref.solvable,
+            "outcome": result.outcome.value,
+            "reached": reached,
+            "shortest_m": ref.length if ref.solvable else None,
+            "length_m": result.length,
+            "length_ratio": ratio,
+            "min_clearance_m": result.min_clearance,
+            "smoothness_rad_per_m": smoothness(result.path),
+            "steps": result.steps,
+            "time_s": elapsed,
+        })
+    return rows
+
+
+def check_methods(methods: Sequence[str]) -> list[str]:
+    """The method names, checked; a ValueError names the unknown ones and the allowed."""
+    methods = [m.strip() for m in methods if m.strip()]
+    unknown = [m for m in methods if m not in METHODS]
+    if unknown or not methods:
+        what = f"unknown method(s) {', '.join(unknown)}" if unknown else "no method given"
+        raise ValueError(f"{what}; allowed: {', '.join(METHODS)}")
+    return list(dict.fromkeys(methods))
+
+
+def run_quality(n: int, seed: int, methods: Sequence[str] | None = None, *, jobs: int = 1,
+                progress: Callable[[int], None] | None = None) -> list[dict]:
+    """All rows, scene by scene in order. ``progress(k)`` is called after each scene."""
+    methods = check_methods(methods or list(METHODS))
+    tasks = [(i, s, methods) for i, s in enumerate(scenes(n, seed))]
+    rows: list[dict] = []
+    if jobs <= 1:
+        for task in tasks:
+            rows.extend(run_scene(task))
+            if progress:
+                progress(1)
+        return rows
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        for scene_rows in pool.map(run_scene, tasks, chunksize=1):
+            rows.extend(scene_rows)
+            if progress:
+                progress(1)
+    return rows
+
+
+def summarise(rows: list[dict], methods: Sequence[str], *, n: int, seed: int) -> dict:
+    """Per method: success over the solvable scenes with its Wilson interval, and more."""
+    solvable_scenes = {r["index"] for r in rows if r["solvable"]}
+    scenes_total = len({r["index"] for r in rows})
+    out = []
+    for name in methods:
+        mine = [r for r in rows if r["method"] == name]
+        solv = [r for r in mine if r["solvable"]]
+        reached = [r for r in solv if r["reached"]]
+        k, m = len(reached), len(solv)
+        low, high = wilson(k, m)
+        outcomes = Counter(r["outcome"] for r in solv)
+        out.append({
+            "name": name,
+            "description": METHODS[name].description,
+            "scenes": m,
+            "reached": k,
+            "success_rate": k / m if m else math.nan,
+            "wilson_low": low,
+            "wilson_high": high,
+            "outcomes": {o.value: outcomes.get(o.value, 0) for o in Outcome},
+            "unsolvable_reached": sum(r["reached"] for r in mine if not r["solvable"]),
+            "length_ratio_mean": mean(r["length_ratio"] for r in reached),
+            "length_ratio_p95": percentile([r["length_ratio"] for r in reached], 95),
+            "min_clearance_m": min((r["min_clearance_m"] for r in reached
+                                    if r["min_clearance_m"] is not None), default=math.nan),
+            "median_clearance_m": percentile([r["min_clearance_m"] for r in reached], 50),
+            "smoothness_rad_per_m": mean(r["smoothness_rad_per_m"] for r in reached),
+            "time_median_s": percentile([r["time_s"] for r in mine], 50),
+            "time_p95_s": percentile([r["time_s"] for r in mine], 95),
+        })
+    return {
+        "benchmark": "quality",
+        "n": n,
+        "seed": seed,
+        "scenes": scenes_total,
+        "solvable": len(solvable_scenes),
+        "unsolvable": scenes_total - len(solvable_scenes),
+        "robot_model": "enclosing disc, radius robot_size*sqrt(2)/2",
+        "methods": out,
+    }
+
+
+def _fmt(x, spec):
+    return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else format(x, spec)
+
+
+def table_rows(summary: dict) -> list[list[str]]:
+    """The summary as the terminal table's cells."""
+    cells = []
+    for m in summary["methods"]:
+        o = m["outcomes"]
+        cells.append([
+            m["name"],
+            f"{100 * m['success_rate']:.1f}% [{_fmt(100 * m['wilson_low'], '.1f')}, "
+            f"{_fmt(100 * m['wilson_high'], '.1f')}]",
+            f"{o['reached']}/{o['local_minimum']}/{o['collision']}/{o['step_limit']}/{o['no_path']}",
+            _fmt(m["length_ratio_mean"], ".3f"),
+            _fmt(m["length_ratio_p95"], ".3f"),
+            _fmt(1000 * m["min_clearance_m"], ".1f"),
+            _fmt(m["smoothness_rad_per_m"], ".2f"),
+            _fmt(1000 * m["time_median_s"], ".0f"),
+        ])
+    return cells
+
+
+TABLE_HEADER = ["method", "success [95% Wilson]", "reached/minimum/collision/limit/no path",
+                "length ratio mean", "p95", "min clearance mm", "heading change rad/m",
+                "median ms"]
+
+
+def markdown_table(summary: dict) -> str:
+    lines = ["| " + " | ".join(TABLE_HEADER) + " |",
+             "|" + "|".join("---" for _ in TABLE_HEADER) + "|"]
+    lines += ["| " + " | ".join(r) + " |" for r in table_rows(summary)]
+    return "\n".join(lines)
+
+
+def plot_quality(summary: dict, rows: list[dict], path) -> None:
+    """Success rates with Wilson error bars, and the length ratios as box plots."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    methods = [m["name"] for m in summary["methods"]]
+    rate = np.array([m["success_rate"] for m in summary["methods"]]) * 100
+    low = np.array([m["wilson_low"] for m in summary["methods"]]) * 100
+    high = np.array([m["wilson_high"] for m in summary["methods"]]) * 100
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    x = np.arange(len(methods))
+    a.bar(x, rate, color="#4c72b0")
+    a.errorbar(x, rate, yerr=[rate - low, high - rate], fmt="none", ecolor="k", capsize=4)
+    a.set_xticks(x, methods, rotation=30, ha="right")
+    a.set_ylabel("reached the ball, % of solvable scenes")
+    a.set_ylim(0, 105)
+    a.set_title(f"success, 95% Wilson interval (n = {summary['solvable']})")
+    ratios = [[r["length_ratio"] for r in rows if r["method"] == m and r["length_ratio"]]
+              or [math.nan] for m in methods]
+    b.boxplot(ratios, showfliers=True)
+    b.set_xticks(x + 1, methods, rotation=30, ha="right")
+    b.set_yscale("log")
+    b.set_ylabel("path length / shortest collision-free path")
+    b.set_title("path length ratio (reached runs)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
