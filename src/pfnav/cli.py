@@ -199,7 +199,9 @@ def bench_quality_command(
             table.add_column(h, justify="left" if h == "method" else "right")
         for cells in quality.table_rows(summary):
             table.add_row(*cells)
-        Console().print(table)
+        out = Console()
+        # A pipe or a file gets the whole table rather than one squeezed into 80 columns.
+        (out if out.is_terminal else Console(width=150)).print(table)
     for written in (csv_file, plot_file):
         if written is not None:
             err.print(f"wrote {written}")

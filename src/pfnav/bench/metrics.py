@@ -36,9 +36,14 @@ def heading_change(path: np.ndarray) -> float:
 
 
 def smoothness(path: np.ndarray) -> float:
-    """Total heading change per metre, rad/m (0 for a straight path; nan with no length)."""
+    """Total heading change per metre, rad/m (0 for a straight path; nan with no length).
+
+    The turn from the start's given heading onto the path (pose 0 to pose 1) is not
+    counted: it is a turn in place the scene imposes, not a bend of the planned path,
+    and on a short path it would swamp everything else.
+    """
     length = float(np.linalg.norm(np.diff(path[:, :2], axis=0), axis=1).sum()) if len(path) > 1 else 0.0
-    return heading_change(path) / length if length > 0 else math.nan
+    return heading_change(path[1:]) / length if length > 0 else math.nan
 
 
 def percentile(values, q: float) -> float:

@@ -169,8 +169,7 @@ def table_rows(summary: dict) -> list[list[str]]:
 
 
 TABLE_HEADER = ["method", "success [95% Wilson]", "reached/minimum/collision/limit/no path",
-                "length ratio mean", "p95", "min clearance mm", "heading change rad/m",
-                "median ms"]
+                "length ratio mean", "p95", "min clearance mm", "turn rad/m", "median ms"]
 
 
 def markdown_table(summary: dict) -> str:

@@ -8,7 +8,8 @@ ball (a detected local minimum, a collision ahead, the step limit of a leg):
   straight pieces of ``WALK_PIECE`` metres in uniformly random directions, collision
   checked at every δ; its number of pieces is drawn uniformly up to a bound that doubles
   each time the descent falls back into a minimum it has already met. Seeded from the
-  scenario's ``seed``; at most ``MAX_TRIES`` walks and ``MAX_TOTAL_STEPS`` poses.
+  scenario's ``seed``; at most ``MAX_TRIES`` walks and ``TOTAL_STEPS_FACTOR·max_steps``
+  poses.
 * ``virtual-obstacle`` (Chengqing, Ang, Krishnan & Lim, ICRA 2000): a repulsive source,
   the paper's barrier eq. (3) about a point, is left at each trap, so the field there
   rises and the next descent rolls out of the basin. Deterministic; at most
@@ -32,7 +33,7 @@ from pfnav.planners import method
 from pfnav.planners.result import Outcome
 
 MAX_TRIES = 100
-MAX_TOTAL_STEPS = 200_000
+TOTAL_STEPS_FACTOR = 10  # all legs and walks together: at most this many times max_steps
 WALK_PIECE = 0.05  # m: one straight piece of a random walk
 WALK_PIECES = 4  # the first bound on the number of pieces; doubles on a repeated minimum
 MAX_WALK_PIECES = 64
@@ -78,6 +79,10 @@ def _free_prefix(world, poses: np.ndarray) -> int:
     return len(poses) if hit is None else hit[0]
 
 
+def _budget(scenario) -> int:
+    return TOTAL_STEPS_FACTOR * scenario.max_steps
+
+
 @method("random-walk", "on a local minimum, a seeded random walk, then descent again "
         "(Barraquand & Latombe); bounded tries")
 def plan_random_walk(scenario):
@@ -90,8 +95,8 @@ def plan_random_walk(scenario):
     walks = 0
     d = None
     while True:
-        d = _leg(scenario, field, chain, MAX_TOTAL_STEPS - chain.steps)
-        if d.outcome is Outcome.REACHED or walks >= MAX_TRIES or chain.steps >= MAX_TOTAL_STEPS:
+        d = _leg(scenario, field, chain, _budget(scenario) - chain.steps)
+        if d.outcome is Outcome.REACHED or walks >= MAX_TRIES or chain.steps >= _budget(scenario):
             break
         trap = d.minimum if d.minimum is not None else tuple(chain.pose[:2])
         if any(math.dist(trap, m) < SAME_MINIMUM for m in minima):
@@ -103,7 +108,7 @@ def plan_random_walk(scenario):
         chain.add(walk)
         walks += 1
     unreached = d.outcome if d.outcome is not Outcome.COLLISION else Outcome.LOCAL_MINIMUM
-    if chain.steps >= MAX_TOTAL_STEPS and d.outcome is not Outcome.REACHED:
+    if chain.steps >= _budget(scenario) and d.outcome is not Outcome.REACHED:
         unreached = Outcome.STEP_LIMIT
     return finish(scenario, chain, "random-walk", unreached, minimum=d.minimum,
                   walks=walks, minima=len(minima))
@@ -122,9 +127,9 @@ def plan_virtual_obstacle(scenario):
         if sources:
             virtual = ObstacleArrays.from_obstacles(Obstacle(s) for s in sources)
             field = base + Repulsive(virtual, p.eta, VIRTUAL_D0, "center")
-        d = _leg(scenario, field, chain, MAX_TOTAL_STEPS - chain.steps)
+        d = _leg(scenario, field, chain, _budget(scenario) - chain.steps)
         if (d.outcome is Outcome.REACHED or len(sources) >= MAX_TRIES
-                or chain.steps >= MAX_TOTAL_STEPS):
+                or chain.steps >= _budget(scenario)):
             break
         # A trap: the field must rise there. A collision (the field drove the robot into
         # something): the field must rise where it would have hit, a step ahead of the
@@ -134,7 +139,7 @@ def plan_virtual_obstacle(scenario):
         else:
             sources.append((float(d.path[-1, 0]), float(d.path[-1, 1])))
     unreached = d.outcome if d.outcome is not Outcome.COLLISION else Outcome.LOCAL_MINIMUM
-    if chain.steps >= MAX_TOTAL_STEPS and d.outcome is not Outcome.REACHED:
+    if chain.steps >= _budget(scenario) and d.outcome is not Outcome.REACHED:
         unreached = Outcome.STEP_LIMIT
     return finish(scenario, chain, "virtual-obstacle", unreached, minimum=d.minimum,
                   virtual_obstacles=len(sources))

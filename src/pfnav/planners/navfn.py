@@ -26,7 +26,8 @@ Both are followed by the paper's normalised descent, eq. (6), on a bilinear
 interpolation of the grid (``GridField``, a ``Field``, so it composes with ``+``). Inside
 two cells of the ball the grid's kink at the goal is replaced by the exact cone
 ‖q − q_goal‖, so the descent ends within the scenario's tolerance. If the grid does not
-connect start and ball (a corridor narrower than a cell), ``h`` is halved, twice at most.
+connect start and ball (a corridor narrower than a cell) while the exact decision says a
+path exists, ``h`` is halved, twice at most.
 """
 
 from __future__ import annotations
@@ -198,6 +199,10 @@ def travel_time(scenario, grid: Grid, reachable: np.ndarray) -> np.ndarray:
     phi = np.ma.MaskedArray(phi, mask=~reachable)
     t = skfmm.travel_time(phi, speed, dx=grid.h)
     t = np.ma.filled(t, np.nan)
+    # Fast marching measures from the circle on both sides; inside it, the distance to
+    # the ball itself, and outside, the time from the circle plus its radius.
+    inside = phi.data < 0.0
+    t = np.where(inside, phi.data + grid.h, t + grid.h)
     t = np.where(reachable, t, np.nan)
     known = np.isfinite(t)
     dist, (ii, jj) = distance_transform_edt(~known, return_indices=True)
@@ -241,12 +246,20 @@ def harmonic_potential(grid: Grid, reachable: np.ndarray, goal_nodes: np.ndarray
 
 
 def _grid_and_component(scenario, h: float = GRID_STEP):
-    """The coarsest grid (halving ``h`` up to REFINEMENTS times) connecting start and ball."""
+    """The coarsest grid (halving ``h`` up to REFINEMENTS times) connecting start and ball.
+
+    A finer grid costs four times as much, so it is only tried when the exact decision
+    (``shortest.scenario_reference``) says that a path exists for the disc.
+    """
+    from pfnav.planners.shortest import scenario_reference
+
     for refinement in range(REFINEMENTS + 1):
         grid = occupancy(scenario, h)
         reach = _component(grid.free, grid.node(scenario.goal))
         if reach[grid.node(scenario.start)]:
             return grid, reach, refinement
+        if refinement == 0 and not scenario_reference(scenario).solvable:
+            break
         h *= 0.5
     return grid, None, refinement
 

@@ -1,0 +1,106 @@
+"""The quality benchmark: its statistics, its determinism and its command."""
+
+import csv
+import json
+import math
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from pfnav.bench.metrics import heading_change, smoothness, wilson
+from pfnav.bench.quality import COLUMNS, run_quality, summarise
+from pfnav.cli import app
+
+runner = CliRunner()
+FAST = ["paper", "subgoals"]
+
+
+def test_wilson_interval_known_values():
+    # Hand-computed: k = 5 of n = 10 → 0.5 ± 0.2634; k = 0 of 10 → [0, 0.2775].
+    low, high = wilson(5, 10)
+    assert low == pytest.approx(0.2366, abs=1e-4) and high == pytest.approx(0.7634, abs=1e-4)
+    low, high = wilson(0, 10)
+    assert low == 0.0 and high == pytest.approx(0.2775, abs=1e-4)
+    low, high = wilson(10, 10)
+    assert high == pytest.approx(1.0) and low == pytest.approx(0.7225, abs=1e-4)
+    assert all(math.isnan(v) for v in wilson(0, 0))
+
+
+def test_smoothness_is_heading_change_per_metre():
+    t = np.linspace(0, 1, 11)
+    straight = np.column_stack([t, 0 * t, np.zeros_like(t)])
+    assert smoothness(straight) == 0.0
+    r = 0.2
+    a = np.linspace(0, math.pi / 2, 2001)
+    arc = np.column_stack([r * np.cos(a), r * np.sin(a), a + math.pi / 2])
+    assert smoothness(arc) == pytest.approx(1 / r, rel=1e-3)
+    # The turn onto the path from the start's heading is not the path's.
+    turned = straight.copy()
+    turned[0, 2] = 2.0
+    assert smoothness(turned) == 0.0
+    # A turn across ±π counts as the small turn it is.
+    wrapped = np.array([[0, 0, math.pi - 0.1], [1, 0, -math.pi + 0.1]])
+    assert heading_change(wrapped) == pytest.approx(0.2)
+
+
+@pytest.fixture(scope="module")
+def rows():
+    return run_quality(3, 5, FAST)
+
+
+def test_same_seed_same_rows(rows):
+    again = run_quality(3, 5, FAST)
+    strip = lambda rs: [{k: v for k, v in r.items() if k != "time_s"} for r in rs]  # noqa: E731
+    assert strip(rows) == strip(again)
+    other = run_quality(3, 6, FAST)
+    assert strip(rows) != strip(other)
+
+
+def test_rows_and_summary_are_consistent(rows):
+    assert len(rows) == 3 * len(FAST) and set(rows[0]) == set(COLUMNS)
+    summary = summarise(rows, FAST, n=3, seed=5)
+    for m in summary["methods"]:
+        mine = [r for r in rows if r["method"] == m["name"] and r["solvable"]]
+        assert m["scenes"] == len(mine)
+        assert m["reached"] == sum(r["reached"] for r in mine)
+        assert sum(m["outcomes"].values()) == len(mine)
+        assert m["wilson_low"] <= m["success_rate"] <= m["wilson_high"]
+        for r in mine:
+            if r["reached"]:
+                assert r["length_ratio"] == pytest.approx(r["length_m"] / r["shortest_m"])
+                # No method beats the disc's shortest path by more than the bracket's slack
+                # plus what the square can gain over its enclosing disc.
+                assert r["length_ratio"] > 0.9
+
+
+def test_cli_json_csv_plot(tmp_path):
+    out, png = tmp_path / "runs.csv", tmp_path / "q.png"
+    r = runner.invoke(app, ["bench", "quality", "--n", "2", "--seed", "1", "--methods",
+                            "paper,subgoals", "--json", "--csv", str(out), "--plot", str(png)])
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)  # only JSON on standard output
+    assert [m["name"] for m in data["methods"]] == ["paper", "subgoals"]
+    assert all(0.0 <= m["success_rate"] <= 1.0 for m in data["methods"])
+    runs = list(csv.DictReader(out.open()))
+    assert len(runs) == 4 and set(runs[0]) == set(COLUMNS)
+    assert png.stat().st_size > 1000
+
+
+def test_cli_table_names_every_method():
+    r = runner.invoke(app, ["bench", "quality", "--n", "1", "--methods", "paper,subgoals"])
+    assert r.exit_code == 0, r.output
+    assert "paper" in r.stdout and "subgoals" in r.stdout and "Wilson" in r.stdout
+
+
+@pytest.mark.parametrize("args,needle", [
+    (["--methods", "paper,nope"], "nope"),
+    (["--methods", ","], "no method"),
+    (["--csv", "/nonexistent-folder/x.csv"], "does not exist"),
+    (["--plot", "x.txt"], "allowed: .png"),
+])
+def test_cli_bad_input_is_one_line_and_exit_2(args, needle):
+    r = runner.invoke(app, ["bench", "quality", "--n", "1", *args])
+    assert r.exit_code == 2
+    assert needle in r.stderr and "Traceback" not in r.output
+    assert len(r.stderr.strip().splitlines()) == 1
