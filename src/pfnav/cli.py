@@ -172,12 +172,23 @@ def bench_quality_command(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
 
     err = Console(stderr=True)
-    with Progress("[progress.description]{task.description}", BarColumn(),
-                  MofNCompleteColumn(), TimeRemainingColumn(), console=err,
-                  transient=as_json) as bar:
-        task = bar.add_task("scenes", total=n)
-        rows = quality.run_quality(n, seed, names, jobs=jobs,
-                                   progress=lambda k: bar.advance(task, k))
+    if err.is_terminal:
+        with Progress("[progress.description]{task.description}", BarColumn(),
+                      MofNCompleteColumn(), TimeRemainingColumn(), console=err,
+                      transient=as_json) as bar:
+            task = bar.add_task("scenes", total=n)
+            rows = quality.run_quality(n, seed, names, jobs=jobs,
+                                       progress=lambda k: bar.advance(task, k))
+    else:
+        # A log file gets a line every 5 % instead of a bar it cannot redraw.
+        done = [0]
+
+        def tick(k):
+            done[0] += k
+            if done[0] == n or done[0] % max(1, n // 20) == 0:
+                err.print(f"scenes {done[0]}/{n}")
+
+        rows = quality.run_quality(n, seed, names, jobs=jobs, progress=tick)
     summary = quality.summarise(rows, names, n=n, seed=seed)
     if csv_file is not None:
         with atomic_write(csv_file) as fh:

@@ -30,8 +30,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import dijkstra
 
 from pfnav.geometry import DISC, POINT, SQUARE, ObstacleArrays
 
@@ -130,9 +128,11 @@ class Roadmap:
     """The visibility graph of one polygonal free space."""
 
     nodes: np.ndarray  # (V, 2): start, goal, then usable polygon vertices
-    weights: csr_matrix
+    weights: object  # scipy.sparse.csr_matrix (V, V), upper triangle
 
     def shortest(self) -> tuple[float, np.ndarray | None]:
+        from scipy.sparse.csgraph import dijkstra
+
         dist, pred = dijkstra(self.weights, directed=False, indices=0, return_predecessors=True)
         if not math.isfinite(dist[1]):
             return math.inf, None
@@ -185,6 +185,8 @@ def roadmap(start, goal, polygons: list[np.ndarray], bounds) -> Roadmap:
     w = np.linalg.norm(nodes[i] - nodes[j], axis=1)
     # Zero-length edges (coincident vertices) still connect; keep them as tiny weights.
     w = np.maximum(w, 1e-15)
+    from scipy.sparse import csr_matrix
+
     weights = csr_matrix((w, (i, j)), shape=(n, n))
     return Roadmap(nodes, weights)
 
