@@ -87,6 +87,11 @@ def test_cli_json_csv_plot(tmp_path):
     assert png.stat().st_size > 1000
 
 
+def test_trap_families_run_through_the_same_bench():
+    rows = run_quality(1, 0, ["subgoals"], family="gap-wall")
+    assert rows[0]["scene"].startswith("gap-wall") and rows[0]["method"] == "subgoals"
+
+
 def test_cli_table_names_every_method():
     r = runner.invoke(app, ["bench", "quality", "--n", "1", "--methods", "paper,subgoals"])
     assert r.exit_code == 0, r.output
@@ -98,6 +103,7 @@ def test_cli_table_names_every_method():
     (["--methods", ","], "no method"),
     (["--csv", "/nonexistent-folder/x.csv"], "does not exist"),
     (["--plot", "x.txt"], "allowed: .png"),
+    (["--scenes", "maze"], "allowed: soccer"),
 ])
 def test_cli_bad_input_is_one_line_and_exit_2(args, needle):
     r = runner.invoke(app, ["bench", "quality", "--n", "1", *args])

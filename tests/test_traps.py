@@ -72,7 +72,7 @@ def trap_results():
         s = TRAPS[kind](seed).replace(max_steps=3000)
         ref = scenario_reference(s)
         # The escapes' budget is 10·max_steps over all their tries: keep it small here.
-        steps = {"random-walk": 1200, "virtual-obstacle": 1200}
+        steps = {"random-walk": 800, "virtual-obstacle": 800}
         out[kind] = (s, ref, {m: METHODS[m].run(s.replace(method=m, max_steps=steps.get(m, 3000)))
                               for m in METHODS})
     return out

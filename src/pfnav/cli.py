@@ -155,10 +155,16 @@ def bench_quality_command(
     csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
     plot_file: Optional[Path] = typer.Option(None, "--plot", help="Plot the methods (PNG/SVG)."),
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
+    family: str = typer.Option("soccer", "--scenes", help="Scene family: soccer (random "
+                               "soccer scenes) or a trap: barrier, u, gap-wall, near-ball."),
 ):
     """Every method on the same random soccer scenes: success, path quality, time."""
     from pfnav.bench import quality
     from pfnav.planners import METHODS
+
+    if family not in quality.FAMILIES:
+        raise fail(f"--scenes: unknown scene family '{family}'; allowed: "
+                   f"{', '.join(quality.FAMILIES)}")
 
     try:
         names = quality.check_methods(methods.split(",") if methods else list(METHODS))
@@ -177,7 +183,7 @@ def bench_quality_command(
                       MofNCompleteColumn(), TimeRemainingColumn(), console=err,
                       transient=as_json) as bar:
             task = bar.add_task("scenes", total=n)
-            rows = quality.run_quality(n, seed, names, jobs=jobs,
+            rows = quality.run_quality(n, seed, names, jobs=jobs, family=family,
                                        progress=lambda k: bar.advance(task, k))
     else:
         # A log file gets a line every 5 % instead of a bar it cannot redraw.
@@ -188,8 +194,8 @@ def bench_quality_command(
             if done[0] == n or done[0] % max(1, n // 20) == 0:
                 err.print(f"scenes {done[0]}/{n}")
 
-        rows = quality.run_quality(n, seed, names, jobs=jobs, progress=tick)
-    summary = quality.summarise(rows, names, n=n, seed=seed)
+        rows = quality.run_quality(n, seed, names, jobs=jobs, family=family, progress=tick)
+    summary = quality.summarise(rows, names, n=n, seed=seed, family=family)
     if csv_file is not None:
         with atomic_write(csv_file) as fh:
             out = csv.DictWriter(fh, fieldnames=list(quality.COLUMNS))
@@ -203,7 +209,8 @@ def bench_quality_command(
     else:
         from rich.table import Table
 
-        table = Table(title=f"quality on {summary['scenes']} random soccer scenes (seed {seed}); "
+        what = "random soccer scenes" if family == "soccer" else f"'{family}' traps"
+        table = Table(title=f"quality on {summary['scenes']} {what} (seed {seed}); "
                             f"{summary['solvable']} with a collision-free path, "
                             f"{summary['unsolvable']} without")
         for h in quality.TABLE_HEADER:
@@ -212,7 +219,7 @@ def bench_quality_command(
             table.add_row(*cells)
         out = Console()
         # A pipe or a file gets the whole table rather than one squeezed into 80 columns.
-        (out if out.is_terminal else Console(width=150)).print(table)
+        (out if out.is_terminal else Console(width=180)).print(table)
     for written in (csv_file, plot_file):
         if written is not None:
             err.print(f"wrote {written}")

@@ -1,4 +1,4 @@
-"""Planning quality: every method on the same seeded random soccer scenes.
+"""Planning quality: every method on the same seeded random soccer scenes (or traps).
 
 For each scene the exact reference is computed first (``planners.shortest``): whether a
 collision-free path exists for the robot's enclosing disc, and the shortest one's length.
@@ -32,10 +32,22 @@ COLUMNS = ("scene", "index", "method", "solvable", "outcome", "reached", "shorte
            "steps", "time_s")
 
 
-def scenes(n: int, seed: int):
+#: Scene families: the issue's random soccer scenes, and the structured traps.
+FAMILIES = ("soccer", "barrier", "u", "gap-wall", "near-ball")
+
+
+def scenes(n: int, seed: int, family: str = "soccer"):
     """The benchmark's scenes, each with its own seed for the random methods."""
+    if family == "soccer":
+        base = random_soccer_scenes(n, seed)
+    elif family in FAMILIES:
+        from pfnav.scenarios.traps import trap_scenes
+
+        base = trap_scenes(family, n, seed)
+    else:
+        raise ValueError(f"unknown scene family '{family}'; allowed: {', '.join(FAMILIES)}")
     out = []
-    for i, s in enumerate(random_soccer_scenes(n, seed)):
+    for i, s in enumerate(base):
         scene_seed = int(np.random.SeedSequence([seed, i]).generate_state(1)[0])
         out.append(s.replace(seed=scene_seed))
     return out
@@ -81,10 +93,11 @@ def check_methods(methods: Sequence[str]) -> list[str]:
 
 
 def run_quality(n: int, seed: int, methods: Sequence[str] | None = None, *, jobs: int = 1,
-                progress: Callable[[int], None] | None = None) -> list[dict]:
+                progress: Callable[[int], None] | None = None,
+                family: str = "soccer") -> list[dict]:
     """All rows, scene by scene in order. ``progress(k)`` is called after each scene."""
     methods = check_methods(methods or list(METHODS))
-    tasks = [(i, s, methods) for i, s in enumerate(scenes(n, seed))]
+    tasks = [(i, s, methods) for i, s in enumerate(scenes(n, seed, family))]
     rows: list[dict] = []
     if jobs <= 1:
         for task in tasks:
@@ -102,7 +115,8 @@ def run_quality(n: int, seed: int, methods: Sequence[str] | None = None, *, jobs
     return rows
 
 
-def summarise(rows: list[dict], methods: Sequence[str], *, n: int, seed: int) -> dict:
+def summarise(rows: list[dict], methods: Sequence[str], *, n: int, seed: int,
+              family: str = "soccer") -> dict:
     """Per method: success over the solvable scenes with its Wilson interval, and more."""
     solvable_scenes = {r["index"] for r in rows if r["solvable"]}
     scenes_total = len({r["index"] for r in rows})
@@ -137,6 +151,7 @@ def summarise(rows: list[dict], methods: Sequence[str], *, n: int, seed: int) ->
         "benchmark": "quality",
         "n": n,
         "seed": seed,
+        "family": family,
         "scenes": scenes_total,
         "solvable": len(solvable_scenes),
         "unsolvable": scenes_total - len(solvable_scenes),
