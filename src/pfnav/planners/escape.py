@@ -27,9 +27,9 @@ import numpy as np
 
 from pfnav.fields import Repulsive
 from pfnav.geometry import Obstacle, ObstacleArrays
-from pfnav.planners.chain import Chain, finish
+from pfnav.planners.chain import Chain, finish, first_collision
 from pfnav.planners.descent import descend
-from pfnav.planners import method
+from pfnav.planners import descend_scenario, method
 from pfnav.planners.result import Outcome
 
 MAX_TRIES = 100
@@ -42,10 +42,17 @@ VIRTUAL_D0 = 0.20  # m: the influence distance of a virtual source (0.05–0.2 t
 
 
 def _leg(scenario, field, chain: Chain, budget: int):
-    """One descent from the chain's pose; the colliding pose, if any, is left out."""
-    d = descend(field, chain.pose, scenario.goal, delta=scenario.params.delta,
-                tolerance=scenario.tolerance, max_steps=max(1, min(scenario.max_steps, budget)),
-                world=scenario.world())
+    """One descent from the chain's pose; the colliding pose, if any, is left out.
+
+    ``field`` None is the scenario's own field: then the leg goes through
+    ``descend_scenario``, which may use the compiled kernel for the built-in terms.
+    """
+    steps = max(1, min(scenario.max_steps, budget))
+    if field is None:
+        d = descend_scenario(scenario.replace(max_steps=steps), start=chain.pose)
+    else:
+        d = descend(field, chain.pose, scenario.goal, delta=scenario.params.delta,
+                    tolerance=scenario.tolerance, max_steps=steps, world=scenario.world())
     path = d.path[:-1] if d.outcome is Outcome.COLLISION else d.path
     chain.add(path)
     return d
@@ -73,8 +80,6 @@ def random_walk(rng: np.random.Generator, pose, pieces: int, world, delta: float
 
 def _free_prefix(world, poses: np.ndarray) -> int:
     """How many leading poses of ``poses`` are collision-free."""
-    from pfnav.planners.chain import first_collision
-
     hit = first_collision(world, poses)
     return len(poses) if hit is None else hit[0]
 
@@ -88,14 +93,13 @@ def _budget(scenario) -> int:
 def plan_random_walk(scenario):
     rng = np.random.default_rng(scenario.seed)
     world = scenario.world()
-    field = scenario.potential()
     chain = Chain(scenario.start)
     minima: list[tuple[float, float]] = []
     bound = WALK_PIECES
     walks = 0
     d = None
     while True:
-        d = _leg(scenario, field, chain, _budget(scenario) - chain.steps)
+        d = _leg(scenario, None, chain, _budget(scenario) - chain.steps)
         if d.outcome is Outcome.REACHED or walks >= MAX_TRIES or chain.steps >= _budget(scenario):
             break
         trap = d.minimum if d.minimum is not None else tuple(chain.pose[:2])
@@ -123,7 +127,7 @@ def plan_virtual_obstacle(scenario):
     sources: list[tuple[float, float]] = []
     d = None
     while True:
-        field = base
+        field = None  # the scenario's own field, until the first trap
         if sources:
             virtual = ObstacleArrays.from_obstacles(Obstacle(s) for s in sources)
             field = base + Repulsive(virtual, p.eta, VIRTUAL_D0, "center")
