@@ -90,3 +90,10 @@ def test_every_method_on_each_trap(trap_results, kind):
     # The global methods reach the ball on every trap that has a way.
     for name in ("navfn", "harmonic", "subgoals"):
         assert results[name].reached, (kind, name, results[name].summary())
+
+
+def test_harmonic_retries_on_a_finer_grid_when_a_narrow_gap_creases_its_field():
+    s = trap_scenes("gap-wall", 14, 0)[13]  # a gap about 1.5 robot widths
+    r = METHODS["harmonic"].run(s.replace(method="harmonic"))
+    assert r.reached and r.diagnostics["attempts"] == 2 and r.diagnostics["grid_step"] == 0.005
+    assert first_collision(s.world(), r.path) is None

@@ -38,6 +38,7 @@ WALK_PIECE = 0.05  # m: one straight piece of a random walk
 WALK_PIECES = 4  # the first bound on the number of pieces; doubles on a repeated minimum
 MAX_WALK_PIECES = 64
 SAME_MINIMUM = 0.03  # m: two traps this close are the same minimum
+VIRTUAL_ETA = 1.0  # the virtual sources' η, as a fraction of the scenario's
 VIRTUAL_D0 = 0.20  # m: the influence distance of a virtual source (0.05–0.2 tried; 0.2 escapes most)
 
 
@@ -130,7 +131,7 @@ def plan_virtual_obstacle(scenario):
         field = None  # the scenario's own field, until the first trap
         if sources:
             virtual = ObstacleArrays.from_obstacles(Obstacle(s) for s in sources)
-            field = base + Repulsive(virtual, p.eta, VIRTUAL_D0, "center")
+            field = base + Repulsive(virtual, VIRTUAL_ETA * p.eta, VIRTUAL_D0, "center")
         d = _leg(scenario, field, chain, _budget(scenario) - chain.steps)
         if (d.outcome is Outcome.REACHED or len(sources) >= MAX_TRIES
                 or chain.steps >= _budget(scenario)):

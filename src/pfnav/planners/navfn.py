@@ -27,7 +27,9 @@ interpolation of the grid (``GridField``, a ``Field``, so it composes with ``+``
 two cells of the ball the grid's kink at the goal is replaced by the exact cone
 ‖q − q_goal‖, so the descent ends within the scenario's tolerance. If the grid does not
 connect start and ball (a corridor narrower than a cell) while the exact decision says a
-path exists, ``h`` is halved, twice at most.
+path exists, ``h`` is halved, twice at most; if the descent fails all the same (a gap a
+few cells wide can leave a crease in the interpolated field), the plan is made once more
+on a grid twice as fine.
 """
 
 from __future__ import annotations
@@ -48,7 +50,8 @@ from pfnav.planners.result import Outcome
 GRID_STEP = 0.005  # m
 #: The harmonic solve is direct, O(nodes^1.5): a 1 cm grid is 0.1 s, a 5 mm grid 0.5 s.
 HARMONIC_GRID_STEP = 0.01  # m
-REFINEMENTS = 2
+REFINEMENTS = 2  # grid halvings to connect start and ball
+RETRY_REFINEMENTS = 1  # grid halvings to retry a descent that failed
 CLEARANCE_WEIGHT = 1e-3  # w in c(x) = 1 + w·U_rep(x)
 GOAL_CONE = 2.0  # cells: inside this radius of the ball, the exact cone
 
@@ -287,16 +290,16 @@ def _descend_grid(scenario, field: Field, name: str, **diagnostics):
                   else Outcome.STEP_LIMIT, minimum=d.minimum, **diagnostics)
 
 
-def navfn_field(scenario) -> tuple[GridField | None, Grid, int]:
-    grid, reach, refinement = _grid_and_component(scenario)
+def navfn_field(scenario, h: float = GRID_STEP) -> tuple[GridField | None, Grid, int]:
+    grid, reach, refinement = _grid_and_component(scenario, h)
     if reach is None:
         return None, grid, refinement
     t = travel_time(scenario, grid, reach)
     return GridField(t, grid.h, tuple(scenario.goal), GOAL_CONE * grid.h, 1.0), grid, refinement
 
 
-def harmonic_field(scenario) -> tuple[GridField | None, Grid, int]:
-    grid, reach, refinement = _grid_and_component(scenario, HARMONIC_GRID_STEP)
+def harmonic_field(scenario, h: float = HARMONIC_GRID_STEP) -> tuple[GridField | None, Grid, int]:
+    grid, reach, refinement = _grid_and_component(scenario, h)
     if reach is None:
         return None, grid, refinement
     xy = grid.xy
@@ -309,24 +312,32 @@ def harmonic_field(scenario) -> tuple[GridField | None, Grid, int]:
     return GridField(potential, grid.h, tuple(scenario.goal), GOAL_CONE * grid.h, 1.0), grid, refinement
 
 
-def _no_path(scenario, name, grid, refinement):
-    return finish(scenario, Chain(scenario.start), name, Outcome.NO_PATH,
-                  grid_step=grid.h, refinements=refinement)
+def _plan_grid(scenario, build, name: str, h: float):
+    """Build the grid field, descend; if the descent fails, once more on a grid twice as
+    fine (a gap a few cells wide can leave a crease in the interpolated field)."""
+    result = None
+    for attempt in range(RETRY_REFINEMENTS + 1):
+        field, grid, refinement = build(scenario, h)
+        if field is None:
+            if result is not None:
+                return result
+            return finish(scenario, Chain(scenario.start), name, Outcome.NO_PATH,
+                          grid_step=grid.h, refinements=refinement, attempts=attempt + 1)
+        result = _descend_grid(scenario, field, name, grid_step=grid.h,
+                               refinements=refinement, attempts=attempt + 1)
+        if result.reached:
+            break
+        h = 0.5 * grid.h
+    return result
 
 
 @method("navfn", "navigation function: fast-marching geodesic distance to the ball on a "
         "grid of the free space (paper's repulsion as cost), then descent")
 def plan_navfn(scenario):
-    field, grid, refinement = navfn_field(scenario)
-    if field is None:
-        return _no_path(scenario, "navfn", grid, refinement)
-    return _descend_grid(scenario, field, "navfn", grid_step=grid.h, refinements=refinement)
+    return _plan_grid(scenario, navfn_field, "navfn", GRID_STEP)
 
 
 @method("harmonic", "harmonic potential: Laplace's equation on a grid of the free space, "
         "obstacles and walls high, ball low, then descent")
 def plan_harmonic(scenario):
-    field, grid, refinement = harmonic_field(scenario)
-    if field is None:
-        return _no_path(scenario, "harmonic", grid, refinement)
-    return _descend_grid(scenario, field, "harmonic", grid_step=grid.h, refinements=refinement)
+    return _plan_grid(scenario, harmonic_field, "harmonic", HARMONIC_GRID_STEP)
