@@ -13,7 +13,7 @@ from pfnav.geometry import Obstacle
 from pfnav.planners import METHODS
 from pfnav.planners.chain import first_collision
 from pfnav.planners.navfn import (
-    GridField, _grid_and_component, harmonic_field, harmonic_potential, occupancy, travel_time,
+    GRID_STEP, GridField, _grid_and_component, harmonic_field, harmonic_potential, occupancy, travel_time,
 )
 from pfnav.scenarios import Scenario
 
@@ -126,10 +126,10 @@ def _shifted(a, di, dj, fill):
     return out
 
 
-@pytest.mark.parametrize("name", ["paper-3", "paper-2"])
-def test_navigation_function_has_no_local_minimum_on_the_free_grid(name):
+@pytest.mark.parametrize("name,h", [("paper-3", GRID_STEP), ("paper-2", 0.01), ("paper-1", 0.01)])
+def test_navigation_function_has_no_local_minimum_on_the_free_grid(name, h):
     s = pfnav.load_scenario(name)
-    grid, reach, _ = _grid_and_component(s, 0.01)
+    grid, reach, _ = _grid_and_component(s, h)
     t = travel_time(s, grid, reach)
     t_free = np.where(reach, t, np.inf)
     lower = np.zeros(grid.shape, bool)
