@@ -98,7 +98,8 @@ def test_kernel_gives_the_reference_path_on_random_scenes(name, scenario):
 
 def test_the_random_cases_cover_every_outcome_and_hit():
     outcomes = {pfnav.plan(s).outcome for _, s in CASES}
-    assert outcomes == set(pfnav.Outcome)
+    # no_path is a grid or graph method's verdict; a descent never gives it
+    assert outcomes == set(pfnav.Outcome) - {pfnav.Outcome.NO_PATH}
     hits = {pfnav.plan(s).hit for _, s in CASES}
     assert -1 in hits and any(h is not None and h >= 0 for h in hits)
 

@@ -16,7 +16,7 @@ from typing import Optional
 import typer
 
 from pfnav.errors import PfnavError
-from pfnav.files import atomic_path
+from pfnav.files import atomic_text
 
 app = typer.Typer(
     add_completion=False,
@@ -60,7 +60,7 @@ def check_writable(path: Path, suffixes: tuple[str, ...], option: str) -> None:
 def write_path_csv(result, path: Path) -> None:
     from pfnav.units import to_degrees
 
-    with atomic_path(path) as tmp, open(tmp, "w", newline="", encoding="utf-8") as fh:
+    with atomic_text(path) as fh:
         out = csv.writer(fh)
         out.writerow(["step", "x_m", "y_m", "theta_deg"])
         for i, (x, y, th) in enumerate(result.path):
@@ -240,7 +240,7 @@ def batch_command(
         console.print(table)
         console.print(", ".join(f"{k}: {v}" for k, v in sorted(counts.items())))
     if csv_file is not None:
-        with atomic_write(csv_file) as fh:
+        with atomic_text(csv_file) as fh:
             out = csv.writer(fh)
             out.writerow(["scenario", "outcome", "steps", "length_m", "min_clearance_m"])
             for r in results:
@@ -273,6 +273,102 @@ def bench_speed_command(
         sys.stdout.write(json.dumps(data) + "\n")
     else:
         speed.render(data)
+
+
+# --- bench quality -------------------------------------------------------------------
+
+
+@bench_app.command("quality")
+def bench_quality_command(
+    n: int = typer.Option(100, "--n", min=1, help="How many random soccer scenes."),
+    seed: int = typer.Option(0, "--seed", min=0, help="The scenes' seed."),
+    methods: Optional[str] = typer.Option(None, "--methods", help="Comma-separated method "
+                                          "names (see `pfnav methods`); default: all."),
+    as_json: bool = typer.Option(False, "--json", help="Print only the JSON summary."),
+    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
+    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Plot the methods (PNG/SVG)."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
+    family: str = typer.Option("soccer", "--scenes", help="Scene family: soccer (random "
+                               "soccer scenes) or a trap: barrier, u, gap-wall, near-ball."),
+):
+    """Every method on the same random soccer scenes: success, path quality, time."""
+    from pfnav.bench import quality
+    from pfnav.planners import METHODS
+
+    if family not in quality.FAMILIES:
+        raise fail(f"--scenes: unknown scene family '{family}'; allowed: "
+                   f"{', '.join(quality.FAMILIES)}")
+
+    try:
+        names = quality.check_methods(methods.split(",") if methods else list(METHODS))
+    except ValueError as exc:
+        raise fail(f"--methods: {exc}") from None
+    if csv_file is not None:
+        check_writable(csv_file, (".csv",), "--csv")
+    if plot_file is not None:
+        check_writable(plot_file, (".png", ".svg"), "--plot")
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+
+    err = Console(stderr=True)
+    if err.is_terminal:
+        with Progress("[progress.description]{task.description}", BarColumn(),
+                      MofNCompleteColumn(), TimeRemainingColumn(), console=err,
+                      transient=as_json) as bar:
+            task = bar.add_task("scenes", total=n)
+            rows = quality.run_quality(n, seed, names, jobs=jobs, family=family,
+                                       progress=lambda k: bar.advance(task, k))
+    else:
+        # A log file gets a line every 5 % instead of a bar it cannot redraw.
+        done = [0]
+
+        def tick(k):
+            done[0] += k
+            if done[0] == n or done[0] % max(1, n // 20) == 0:
+                err.print(f"scenes {done[0]}/{n}")
+
+        rows = quality.run_quality(n, seed, names, jobs=jobs, family=family, progress=tick)
+    summary = quality.summarise(rows, names, n=n, seed=seed, family=family)
+    if csv_file is not None:
+        with atomic_text(csv_file) as fh:
+            out = csv.DictWriter(fh, fieldnames=list(quality.COLUMNS))
+            out.writeheader()
+            for row in rows:
+                out.writerow({k: ("" if row[k] is None else row[k]) for k in quality.COLUMNS})
+    if plot_file is not None:
+        quality.plot_quality(summary, rows, plot_file)
+    if as_json:
+        sys.stdout.write(json.dumps(_finite(summary), allow_nan=False) + "\n")
+    else:
+        from rich.table import Table
+
+        what = "random soccer scenes" if family == "soccer" else f"'{family}' traps"
+        table = Table(title=f"quality on {summary['scenes']} {what} (seed {seed}); "
+                            f"{summary['solvable']} with a collision-free path, "
+                            f"{summary['unsolvable']} without")
+        for h in quality.TABLE_HEADER:
+            table.add_column(h, justify="left" if h == "method" else "right")
+        for cells in quality.table_rows(summary):
+            table.add_row(*cells)
+        out = Console()
+        # A pipe or a file gets the whole table rather than one squeezed into 80 columns.
+        (out if out.is_terminal else Console(width=180)).print(table)
+    for written in (csv_file, plot_file):
+        if written is not None:
+            err.print(f"wrote {written}")
+
+
+def _finite(x):
+    """NaN and infinity as null: JSON has no words for them."""
+    import math
+
+    if isinstance(x, dict):
+        return {k: _finite(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_finite(v) for v in x]
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
 
 
 def main() -> None:

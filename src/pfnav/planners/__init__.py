@@ -202,5 +202,9 @@ def plan_many(scenarios, *, engine: str = "auto") -> list[PlanResult]:
     return run(scenarios, engine=check_engine(engine))
 
 
+# The methods register themselves on import; they import ``method`` and
+# ``descend_scenario`` from this module, so these imports come last.
+from pfnav.planners import escape, navfn, subgoals  # noqa: E402,F401
+
 __all__ = ["ENGINES", "METHODS", "Method", "Outcome", "PlanResult", "descend",
-           "descend_scenario", "method", "plan", "plan_many", "using_engine"]
+           "descend_scenario", "method", "plan", "plan_many", "result_from", "using_engine"]
