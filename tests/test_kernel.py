@@ -279,16 +279,3 @@ def test_packing_one_scenario_equals_packing_it_among_many():
                     arrays[4][k], arrays[5][k], arrays[6][k], arrays[7][k])
         for a, b in zip(one.args(), expected):
             np.testing.assert_array_equal(a, b)
-
-
-def test_the_kernels_hypot_is_cpythons_to_the_bit():
-    import numba
-
-    hypot = numba.njit(lambda a, b: kernel._hypot(a, b))
-    rng = np.random.default_rng(3)
-    pairs = [(-0.534276221695876, -0.41309954403944993), (3.0, 4.0), (0.0, 0.0),
-             (1e-310, 3e-310), (5e-324, 0.0), (1e300, 1e300), (-0.0, 2.0), (math.inf, 1.0)]
-    e = rng.uniform(-300, 300, 20_000)
-    pairs += list(zip(rng.uniform(-1, 1, 20_000) * 10.0 ** e,
-                      rng.uniform(-1, 1, 20_000) * 10.0 ** (e + rng.uniform(-5, 5, 20_000))))
-    assert [hypot(a, b) for a, b in pairs] == [math.hypot(a, b) for a, b in pairs]

@@ -128,10 +128,11 @@ def descend_python(scenario) -> tuple[list, str, float, float]:
             if hit is not None:
                 outcome = "collision"
                 break
-            if i >= window and math.dist(path[i][:2], path[i - window][:2]) < stuck_below:
+            if i >= window and ((x - path[i - window][0]) ** 2 + (y - path[i - window][1]) ** 2
+                                < stuck_below * stuck_below):
                 outcome = "local_minimum"
                 break
-        if math.hypot(x - gx_, y - gy_) <= tolerance:
+        if (x - gx_) * (x - gx_) + (y - gy_) * (y - gy_) <= tolerance * tolerance:
             outcome = "reached"
             break
         if i == scenario.max_steps:
@@ -157,7 +158,7 @@ def descend_python(scenario) -> tuple[list, str, float, float]:
                 - _slope(length_f - x - offset, walls.eta, walls.d0)
             gy += _slope(y - offset, walls.eta, walls.d0) \
                 - _slope(width_f - y - offset, walls.eta, walls.d0)
-        norm = math.hypot(gx, gy)
+        norm = math.sqrt(gx * gx + gy * gy)
         if not (norm > 0.0 and math.isfinite(norm)):
             outcome = "local_minimum"
             break

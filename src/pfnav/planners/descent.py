@@ -84,13 +84,16 @@ def descend(
     i = j = 0
     while True:
         q = xy[i]
-        if math.hypot(q[0] - goal[0], q[1] - goal[1]) <= tolerance:
+        ex, ey = q[0] - goal[0], q[1] - goal[1]
+        if ex * ex + ey * ey <= tolerance * tolerance:
             outcome = Outcome.REACHED
             break
         if i == max_steps:
             break
         force = -field.gradient(q)
-        norm = math.hypot(force[0], force[1])
+        # √(Fx² + Fy²), correctly rounded here and in the kernel alike (the schema's
+        # bounds keep the squares finite); libm's hypot differs from it in rare ties.
+        norm = math.sqrt(force[0] * force[0] + force[1] * force[1])
         if not (norm > 0.0 and math.isfinite(norm)):
             outcome, minimum = Outcome.LOCAL_MINIMUM, (float(q[0]), float(q[1]))
             break
@@ -105,7 +108,8 @@ def descend(
             outcome = Outcome.COLLISION
             break
         w = detector.window
-        if i >= w and math.dist(xy[i], xy[i - w]) < stuck_below:
+        if i >= w and ((xy[i, 0] - xy[i - w, 0]) ** 2 + (xy[i, 1] - xy[i - w, 1]) ** 2
+                       < stuck_below * stuck_below):
             outcome = Outcome.LOCAL_MINIMUM
             minimum = detector.trap_location(xy[: i + 1])
             break

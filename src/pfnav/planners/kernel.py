@@ -14,7 +14,7 @@ footprint-to-obstacle gap, equal to ``World.clearance(path).min()``.
 Same path, not merely a close one: where the path chatters along a d0 boundary the descent
 is chaotic, and a last-bit difference in the force grows to millimetres within a hundred
 steps. So the force is computed with the reference's own operations in its order (the
-same square roots, divisions and hypot, obstacles summed in index order); the geometry
+same square roots and divisions, obstacles summed in index order); the geometry
 of collisions and clearance, which does not feed back into the path, is free to be
 cheaper (the separating-axis test from the centres, the heading's cos and sin from the
 chord, θ itself by one vectorised atan2 after the loop).
@@ -38,8 +38,6 @@ from dataclasses import dataclass
 
 import numba
 import numpy as np
-from numba import types
-from numba.extending import intrinsic
 
 from pfnav.fields import Attractive, Repulsive, Walls
 from pfnav.fields.repulsive import MIN_DISTANCE
@@ -253,101 +251,6 @@ def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
 # ---------------------------------------------------------------------------------------
 # Geometry, one point at a time (the scalar forms of geometry.py). Helpers take scalars
 # only: an array passed into a helper costs an atomic reference count in the hot loop.
-
-
-_T27 = 134217729.0  # 2**27 + 1, Veltkamp's splitting constant
-_DBL_MIN = 2.2250738585072014e-308
-
-
-@intrinsic
-def _bits(typingctx, x):
-    """The IEEE-754 bits of a float64, as an int64."""
-    def codegen(context, builder, signature, args):
-        return builder.bitcast(args[0], context.get_value_type(types.int64))
-    return types.int64(types.float64), codegen
-
-
-@intrinsic
-def _from_bits(typingctx, x):
-    """The float64 with these IEEE-754 bits."""
-    def codegen(context, builder, signature, args):
-        return builder.bitcast(args[0], context.get_value_type(types.float64))
-    return types.float64(types.int64), codegen
-
-
-@numba.njit(cache=True, inline="always")
-def _frexp_scale(mx):
-    """(e, 2**−e) with mx = m·2**e, ½ ≤ m < 1: frexp and ldexp, read off the exponent
-    bits where mx is a normal number (the calls cost a fifth of the hypot's time)."""
-    biased = (_bits(mx) >> 52) & 0x7FF
-    if 0 < biased < 2045:
-        e = biased - 1022
-        return e, _from_bits((1023 - e) << 52)
-    e = math.frexp(mx)[1]
-    return e, math.ldexp(1.0, -e)
-
-
-@numba.njit(cache=True, inline="always")
-def _norm2(a, b, mx):
-    """CPython's ``vector_norm`` (Modules/mathmodule.c) for two non-negative finite
-    values with maximum ``mx`` in the normal range: the scaled squares summed with their
-    rounding errors kept (Dekker splitting), a square root, one differential correction."""
-    scale = _frexp_scale(mx)[1]
-    csum = 1.0
-    frac1 = 0.0
-    frac2 = 0.0
-    frac3 = 0.0
-    for k in range(2):
-        x = (a if k == 0 else b) * scale
-        t = x * _T27
-        hi = t - (t - x)
-        lo = x - hi
-        x = hi * hi
-        old = csum
-        csum += x
-        frac1 += (old - csum) + x
-        x = 2.0 * hi * lo
-        old = csum
-        csum += x
-        frac2 += (old - csum) + x
-        frac3 += lo * lo
-    h = math.sqrt(csum - 1.0 + (frac1 + frac2 + frac3))
-    t = h * _T27
-    hi = t - (t - h)
-    lo = h - hi
-    x = -hi * hi
-    old = csum
-    csum += x
-    frac1 += (old - csum) + x
-    x = -2.0 * hi * lo
-    old = csum
-    csum += x
-    frac2 += (old - csum) + x
-    x = -lo * lo
-    old = csum
-    csum += x
-    frac3 += (old - csum) + x
-    x = csum - 1.0 + (frac1 + frac2 + frac3)
-    return (h + x / (2.0 * h)) / scale
-
-
-@numba.njit(cache=True, inline="always")
-def _hypot(a, b):
-    """``math.hypot(a, b)`` as CPython computes it, to the last bit (libm's hypot, also
-    near-correctly rounded, differs from it in rare ties: enough, where the path is
-    chaotic, to part from the reference)."""
-    a = abs(a)
-    b = abs(b)
-    if math.isinf(a) or math.isinf(b):
-        return math.inf
-    if math.isnan(a) or math.isnan(b):
-        return math.nan
-    mx = max(a, b)
-    if mx == 0.0:
-        return mx
-    if math.frexp(mx)[1] < -1023:  # ldexp(1, -e) would overflow: as CPython, via DBL_MIN
-        return _DBL_MIN * _norm2(a / _DBL_MIN, b / _DBL_MIN, mx / _DBL_MIN)
-    return _norm2(a, b, mx)
 
 
 @numba.njit(cache=True, inline="always")
@@ -634,9 +537,7 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
     window = int(run[3])
     stuck_below = run[4] * window * delta
     stuck2 = stuck_below * stuck_below
-    # Squared distances decide unless within a hair of the edge, where hypot decides.
-    tol2_in = tolerance * tolerance * (1.0 - 1e-12)
-    tol2_out = tolerance * tolerance * (1.0 + 1e-12)
+    tol2 = tolerance * tolerance
     chord2 = (HEADING_CHORD * delta) ** 2
     half_delta2 = (0.5 * delta) ** 2
     length_f = world[0]
@@ -742,8 +643,7 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
             if i >= window:
                 dx = x - buf[i - window, 0]
                 dy = y - buf[i - window, 1]
-                if dx * dx + dy * dy < stuck2 * (1.0 + 1e-12) and \
-                        math.sqrt(dx * dx + dy * dy) < stuck_below:
+                if dx * dx + dy * dy < stuck2:
                     outcome = LOCAL_MINIMUM
                     tail_n = min(max(1, window // 4), i + 1)
                     sx = 0.0
@@ -760,7 +660,7 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
         ex = x - gx_
         ey = y - gy_
         e2 = ex * ex + ey * ey
-        if e2 <= tol2_in or (e2 <= tol2_out and _hypot(ex, ey) <= tolerance):
+        if e2 <= tol2:
             outcome = REACHED
             break
         if i == max_steps:
@@ -822,7 +722,7 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
                     terms[t, 3] - y - off, eta, d0)
         fx = -gx
         fy = -gy
-        norm = _hypot(fx, fy)
+        norm = math.sqrt(fx * fx + fy * fy)
         if not (norm > 0.0 and math.isfinite(norm)):
             outcome = LOCAL_MINIMUM
             mx = x
