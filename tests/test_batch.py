@@ -187,3 +187,22 @@ def test_plan_many_from_two_threads_at_once(monkeypatch):
         same(a, b)
     for a, b in zip(runs[1], expected[::-1]):
         same(a, b)
+
+
+def test_batch_method_applies_to_every_scenario():
+    from pathlib import Path
+
+    from typer.testing import CliRunner
+
+    from pfnav.cli import app
+
+    examples = str(Path(__file__).parent.parent / "examples")
+    runner = CliRunner()
+    paper = json.loads(runner.invoke(app, ["batch", examples, "--json"]).stdout)
+    r = runner.invoke(app, ["batch", examples, "--json", "--method", "navfn"])
+    data = json.loads(r.stdout)
+    assert {x["method"] for x in data["results"]} == {"navfn"}
+    assert {x["method"] for x in paper["results"]} == {"paper"}
+    assert r.exit_code == (0 if data["outcomes"] == {"reached": data["count"]} else 1)
+    bad = runner.invoke(app, ["batch", examples, "--method", "nav"])
+    assert bad.exit_code == 2 and "unknown method 'nav'" in bad.stderr

@@ -204,11 +204,16 @@ def batch_command(
     as_json: bool = typer.Option(False, "--json", help="Print one JSON object, nothing else."),
     csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write a row per scenario."),
     engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
+    method: Optional[str] = typer.Option(None, "--method", help="Planning method for every "
+                                         "scenario (see `pfnav methods`); default: each one's."),
 ):
     """Plan many scenarios at once (in parallel on every core); exit 0 if all reached."""
     from collections import Counter
 
-    from pfnav import load_scenarios, plan_many
+    from pfnav import METHODS, load_scenarios, plan_many
+
+    if method is not None and method not in METHODS:
+        raise fail(f"--method: unknown method '{method}'; allowed: {', '.join(METHODS)}")
 
     if csv_file is not None:
         check_writable(csv_file, (".csv",), "--csv")
@@ -216,6 +221,8 @@ def batch_command(
         raise fail(f"--engine: unknown engine '{engine}'; allowed: auto, kernel, reference")
     with user_errors():
         scenarios = load_scenarios(path)
+        if method is not None:
+            scenarios = [s.replace(method=method) for s in scenarios]
         results = plan_many(scenarios, engine=engine)
     counts = Counter(r.outcome.value for r in results)
     if as_json:
