@@ -178,7 +178,7 @@ def table_rows(summary: dict) -> list[list[str]]:
             _fmt(m["length_ratio_p95"], ".3f"),
             _fmt(1000 * m["min_clearance_m"], ".1f"),
             _fmt(m["smoothness_rad_per_m"], ".2f"),
-            _fmt(1000 * m["time_median_s"], ".0f"),
+            _fmt(1000 * m["time_median_s"], ".3g"),
         ])
     return cells
 
