@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pfnav.fields import Field
-from pfnav.fields.repulsive import barrier
+from pfnav.fields.repulsive import MIN_DISTANCE
 from pfnav.geometry import body_distance
 from pfnav.planners import method
 from pfnav.planners.chain import Chain, finish
@@ -53,6 +53,10 @@ HARMONIC_GRID_STEP = 0.01  # m
 REFINEMENTS = 2  # grid halvings to connect start and ball
 RETRY_REFINEMENTS = 1  # grid halvings to retry a descent that failed
 CLEARANCE_WEIGHT = 1e-3  # w in c(x) = 1 + w·U_rep(x)
+#: Bounds that keep every input finite in time and memory: the grid keeps a gap per body
+#: (and wall) per node, and the harmonic solve is direct. Past them the step h grows.
+MAX_GRID_VALUES = 12_000_000  # nodes × (bodies + 4): the 1.25 mm grid of a FIRA scene fits
+MAX_HARMONIC_NODES = 400_000  # a 2.5 mm grid of the FIRA field
 GOAL_CONE = 2.0  # cells: inside this radius of the ball, the exact cone
 
 
@@ -79,8 +83,20 @@ class Grid:
         return min(max(i, 0), self.shape[0] - 1), min(max(j, 0), self.shape[1] - 1)
 
 
-def occupancy(scenario, h: float = GRID_STEP) -> Grid:
-    """The free nodes for the disc of radius ``robot_reach``."""
+def finest_step(scenario, max_nodes: int | None = None) -> float:
+    """The smallest grid step the bounds allow for this scenario."""
+    length, width = scenario.field_size
+    area = length * width
+    floor = math.sqrt(area * (len(scenario.obstacles) + 4) / MAX_GRID_VALUES)
+    if max_nodes is not None:
+        floor = max(floor, math.sqrt(area / max_nodes))
+    return floor
+
+
+def occupancy(scenario, h: float = GRID_STEP, max_nodes: int | None = None) -> Grid:
+    """The free nodes for the disc of radius ``robot_reach`` (``h`` no finer than the
+    bounds allow)."""
+    h = max(h, finest_step(scenario, max_nodes))
     length, width = scenario.field_size
     nx = int(round(length / h)) + 1
     ny = int(round(width / h)) + 1
@@ -92,7 +108,10 @@ def occupancy(scenario, h: float = GRID_STEP) -> Grid:
     obstacles = scenario.obstacle_arrays()
     gaps = walls
     if len(obstacles):
-        d, _ = body_distance(obstacles, xy)
+        # Row blocks, so the temporaries stay a few times the size of one block's gaps.
+        rows = max(1, 2_000_000 // (ny * len(obstacles)))
+        d = np.concatenate([body_distance(obstacles, xy[i:i + rows])[0]
+                            for i in range(0, nx, rows)])
         gaps = np.concatenate([d, walls], axis=-1)
     gaps = gaps - reach
     gap = gaps.min(axis=-1)
@@ -178,10 +197,12 @@ class GridField(Field):
 def clearance_cost(scenario, grid: Grid) -> np.ndarray:
     """c(x) = 1 + w·(U_rep + U_walls), the paper's barrier on the disc's gap to each body."""
     p = scenario.params
-    # The same barrier as Repulsive(distance="body", offset=reach) + Walls(offset=reach),
-    # on the gaps the occupancy grid has already measured.
-    total, _ = barrier(grid.gaps, np.zeros(grid.gaps.shape + (2,)), p.eta, p.d0)
-    return 1.0 + CLEARANCE_WEIGHT * total
+    # The same barrier, eq. (3), as Repulsive(distance="body", offset=reach) +
+    # Walls(offset=reach), on the gaps the occupancy grid has already measured (its value
+    # only: no gradient is needed here).
+    d = np.maximum(grid.gaps, MIN_DISTANCE)
+    excess = np.where(d <= p.d0, 1.0 / d - 1.0 / p.d0, 0.0)
+    return 1.0 + CLEARANCE_WEIGHT * 0.5 * p.eta * np.sum(excess * excess, axis=-1)
 
 
 def travel_time(scenario, grid: Grid, reachable: np.ndarray) -> np.ndarray:
@@ -248,22 +269,26 @@ def harmonic_potential(grid: Grid, reachable: np.ndarray, goal_nodes: np.ndarray
     return psi
 
 
-def _grid_and_component(scenario, h: float = GRID_STEP):
+def _grid_and_component(scenario, h: float = GRID_STEP, max_nodes: int | None = None):
     """The coarsest grid (halving ``h`` up to REFINEMENTS times) connecting start and ball.
 
     A finer grid costs four times as much, so it is only tried when the exact decision
-    (``shortest.scenario_reference``) says that a path exists for the disc.
+    (``shortest.scenario_reference``, for worlds small enough for its graph) says that a
+    path exists for the disc, and while the bounds allow a finer step.
     """
-    from pfnav.planners.shortest import scenario_reference
+    from pfnav.planners.shortest import MAX_OBSTACLES, scenario_reference
 
     for refinement in range(REFINEMENTS + 1):
-        grid = occupancy(scenario, h)
+        grid = occupancy(scenario, h, max_nodes)
         reach = _component(grid.free, grid.node(scenario.goal))
         if reach[grid.node(scenario.start)]:
             return grid, reach, refinement
-        if refinement == 0 and not scenario_reference(scenario).solvable:
+        if grid.h <= finest_step(scenario, max_nodes) * (1.0 + 1e-9):
             break
-        h *= 0.5
+        if (refinement == 0 and len(scenario.obstacles) <= MAX_OBSTACLES
+                and not scenario_reference(scenario).solvable):
+            break
+        h = 0.5 * grid.h
     return grid, None, refinement
 
 
@@ -299,7 +324,7 @@ def navfn_field(scenario, h: float = GRID_STEP) -> tuple[GridField | None, Grid,
 
 
 def harmonic_field(scenario, h: float = HARMONIC_GRID_STEP) -> tuple[GridField | None, Grid, int]:
-    grid, reach, refinement = _grid_and_component(scenario, h)
+    grid, reach, refinement = _grid_and_component(scenario, h, MAX_HARMONIC_NODES)
     if reach is None:
         return None, grid, refinement
     xy = grid.xy

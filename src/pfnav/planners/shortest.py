@@ -34,6 +34,21 @@ import numpy as np
 from pfnav.geometry import DISC, POINT, SQUARE, ObstacleArrays
 
 EPS = 1e-9
+#: The graph's cost grows as (vertices)² × obstacles: 300 robots take about 25 s, so past
+#: this many obstacles the graph is refused rather than left to run for hours.
+MAX_OBSTACLES = 200
+
+
+def check_size(scenario, who: str) -> None:
+    """Refuse a world too large for a visibility graph, with a one-line reason."""
+    from pfnav.errors import ScenarioError
+
+    n = len(scenario.obstacles)
+    if n > MAX_OBSTACLES:
+        raise ScenarioError(
+            f"{who} plans on a visibility graph, which takes at most {MAX_OBSTACLES} "
+            f"obstacles (got {n}); use the navfn, harmonic or paper method",
+            source=scenario.source, key="obstacles")
 
 
 def grown_polygon(kind: int, center, half: float, cos: float, sin: float, grow: float,
@@ -225,9 +240,10 @@ def decide(start, goal, obstacles: ObstacleArrays, field_size, grow: float, *,
 
 def scenario_reference(scenario, k: int = 8) -> Reference:
     """``decide`` for a scenario's start, ball and obstacles with the robot's reach."""
+    check_size(scenario, "the exact shortest-path reference")
     return decide(scenario.start[:2], scenario.goal, scenario.obstacle_arrays(),
                   scenario.field_size, scenario.robot_reach, k=k)
 
 
-__all__ = ["Reference", "Roadmap", "decide", "grown_polygon", "grown_polygons", "roadmap",
+__all__ = ["MAX_OBSTACLES", "Reference", "Roadmap", "check_size", "decide", "grown_polygon", "grown_polygons", "roadmap",
            "scenario_reference", "DISC"]

@@ -30,7 +30,7 @@ from pfnav.geometry import POINT, ObstacleArrays, center_distance
 from pfnav.planners import descend_scenario, method
 from pfnav.planners.chain import Chain, finish
 from pfnav.planners.result import Outcome
-from pfnav.planners.shortest import grown_polygons, roadmap
+from pfnav.planners.shortest import check_size, grown_polygons, roadmap
 
 WAYPOINT_TOLERANCE = 0.001  # m
 ZONE_MARGIN = 0.005  # m beyond d0
@@ -93,6 +93,7 @@ def _narrowest(scenario, path: np.ndarray) -> float:
 @method("subgoals", "the paper's higher layer: a visibility-graph planner hands out "
         "intermediate goals, the paper's field drives from one to the next")
 def plan_subgoals(scenario):
+    check_size(scenario, "method 'subgoals'")
     path = _zone_plan(scenario)
     d0 = scenario.params.d0
     plan_kind = "outside the barriers"
