@@ -188,3 +188,20 @@ def test_occupancy_frees_exactly_the_nodes_where_the_disc_clears_everything():
         poses = np.column_stack([xy[free], np.full(free.sum(), heading)])
         assert (world.clearance(poses) >= -1e-12).all()
     assert harmonic_field(s)[0] is not None
+
+
+def test_grid_methods_stay_bounded_on_huge_worlds():
+    from pfnav.geometry import Obstacle
+    from pfnav.planners import navfn
+
+    big = pfnav.Scenario(start=(0.5, 0.5, 0.0), goal=(199.0, 149.0), field_size=(200.0, 150.0),
+                         obstacles=(Obstacle((100.0, 75.0), "square", 0.075),))
+    grid = navfn.occupancy(big)
+    nodes = grid.shape[0] * grid.shape[1]
+    assert nodes * (len(big.obstacles) + 4) <= 1.01 * navfn.MAX_GRID_VALUES
+    assert grid.h > navfn.GRID_STEP  # coarsened, not 6,000 x 4,000 x 5
+    crowd = pfnav.Scenario(start=(0.1, 0.1, 0.0), goal=(2.9, 2.9), field_size=(3.0, 3.0),
+                           obstacles=tuple(Obstacle((0.5 + 0.01 * i, 1.5), "point")
+                                           for i in range(201)))
+    with pytest.raises(pfnav.ScenarioError, match="at most 200 obstacles"):
+        pfnav.plan(crowd, method="subgoals")
