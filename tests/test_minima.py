@@ -205,3 +205,14 @@ def test_grid_methods_stay_bounded_on_huge_worlds():
                                            for i in range(201)))
     with pytest.raises(pfnav.ScenarioError, match="at most 200 obstacles"):
         pfnav.plan(crowd, method="subgoals")
+
+
+@pytest.mark.parametrize("name", ["navfn", "harmonic"])
+def test_grid_methods_back_out_of_a_start_the_disc_model_calls_blocked(name):
+    # Face to face with another robot, 5 mm apart: valid for the square, but inside the
+    # obstacle grown by the disc that holds the footprint at any heading.
+    s = pfnav.load_scenario({"start": [0.58, 0.5, 0], "goal": [0.2, 0.5],
+                             "obstacles": [{"center": [0.5, 0.5]}]})
+    r = pfnav.plan(s, method=name)
+    assert r.reached, r.summary()
+    assert r.min_clearance > 0

@@ -212,7 +212,6 @@ def travel_time(scenario, grid: Grid, reachable: np.ndarray) -> np.ndarray:
     node, so the interpolation near an obstacle points away from it.
     """
     import skfmm
-    from scipy.ndimage import distance_transform_edt
 
     xy = grid.xy
     gx, gy = scenario.goal
@@ -229,9 +228,18 @@ def travel_time(scenario, grid: Grid, reachable: np.ndarray) -> np.ndarray:
     t = np.where(inside, phi.data + grid.h, t + grid.h)
     t = np.where(reachable, t, np.nan)
     known = np.isfinite(t)
-    dist, (ii, jj) = distance_transform_edt(~known, return_indices=True)
     wall = 2.0 * float(np.nanmax(np.where(known, cost, np.nan)))
-    return np.where(known, t, t[ii, jj] + wall * dist * grid.h)
+    return extend(t, known, wall, grid.h)
+
+
+def extend(values: np.ndarray, known: np.ndarray, slope: float, h: float) -> np.ndarray:
+    """``values`` on the ``known`` nodes, and beyond them the nearest known value plus
+    ``slope`` × the distance to it, so the field rises away from the known nodes and a
+    descent that starts outside them comes back in."""
+    from scipy.ndimage import distance_transform_edt
+
+    dist, (ii, jj) = distance_transform_edt(~known, return_indices=True)
+    return np.where(known, values, values[ii, jj] + slope * dist * h)
 
 
 def harmonic_potential(grid: Grid, reachable: np.ndarray, goal_nodes: np.ndarray) -> np.ndarray:
@@ -269,6 +277,28 @@ def harmonic_potential(grid: Grid, reachable: np.ndarray, goal_nodes: np.ndarray
     return psi
 
 
+def _joins(grid: Grid, reach: np.ndarray, scenario) -> bool:
+    """Whether the start can join the ball's component of the grid.
+
+    The grid plans for the disc that holds the footprint at any heading, so a start that
+    is valid for the square (a robot face to face with another) may lie up to
+    ``robot_reach − robot_size/2`` (1.55 cm) outside the disc's free space. The field is
+    extended beyond the free nodes, rising away from them, so the descent first backs out
+    into the free space; ``finish`` checks the square footprint along the whole path.
+    """
+    if reach[grid.node(scenario.start)]:
+        return True
+    radius = scenario.robot_reach - 0.5 * scenario.robot_size + 2.0 * grid.h
+    x, y = scenario.start[:2]
+    n = int(math.ceil(radius / grid.h))
+    i0, j0 = grid.node((x, y))
+    i = np.arange(max(0, i0 - n), min(grid.shape[0], i0 + n + 1))
+    j = np.arange(max(0, j0 - n), min(grid.shape[1], j0 + n + 1))
+    ii, jj = np.meshgrid(i, j, indexing="ij")
+    near = np.hypot(ii * grid.h - x, jj * grid.h - y) <= radius
+    return bool((reach[ii, jj] & near).any())
+
+
 def _grid_and_component(scenario, h: float = GRID_STEP, max_nodes: int | None = None):
     """The coarsest grid (halving ``h`` up to REFINEMENTS times) connecting start and ball.
 
@@ -281,7 +311,7 @@ def _grid_and_component(scenario, h: float = GRID_STEP, max_nodes: int | None = 
     for refinement in range(REFINEMENTS + 1):
         grid = occupancy(scenario, h, max_nodes)
         reach = _component(grid.free, grid.node(scenario.goal))
-        if reach[grid.node(scenario.start)]:
+        if _joins(grid, reach, scenario):
             return grid, reach, refinement
         if grid.h <= finest_step(scenario, max_nodes) * (1.0 + 1e-9):
             break
@@ -334,6 +364,10 @@ def harmonic_field(scenario, h: float = HARMONIC_GRID_STEP) -> tuple[GridField |
     psi = harmonic_potential(grid, reach, goal_nodes)
     tiny = np.finfo(float).tiny
     potential = -np.log(np.maximum(psi, tiny))
+    # Outside the free nodes, rising away from them (a valid start can lie there).
+    known = reach & (psi > tiny)
+    potential = extend(potential, known, 2.0 * float(potential[known].max()) / grid.h + 1.0,
+                       grid.h)
     return GridField(potential, grid.h, tuple(scenario.goal), GOAL_CONE * grid.h, 1.0), grid, refinement
 
 
