@@ -187,25 +187,20 @@ TABLE_HEADER = ["method", "success [95% Wilson]", "reached/minimum/collision/lim
                 "length ratio mean", "p95", "min clearance mm", "turn rad/m", "median ms"]
 
 
-def markdown_table(summary: dict) -> str:
-    lines = ["| " + " | ".join(TABLE_HEADER) + " |",
-             "|" + "|".join("---" for _ in TABLE_HEADER) + "|"]
-    lines += ["| " + " | ".join(r) + " |" for r in table_rows(summary)]
-    return "\n".join(lines)
-
-
 def plot_quality(summary: dict, rows: list[dict], path) -> None:
     """Success rates with Wilson error bars, and the length ratios as box plots."""
-    import matplotlib
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from pfnav.viz import save_figure
 
     methods = [m["name"] for m in summary["methods"]]
     rate = np.array([m["success_rate"] for m in summary["methods"]]) * 100
     low = np.array([m["wilson_low"] for m in summary["methods"]]) * 100
     high = np.array([m["wilson_high"] for m in summary["methods"]]) * 100
-    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig = Figure(figsize=(11, 4.2), layout="tight")
+    FigureCanvasAgg(fig)
+    a, b = fig.subplots(1, 2)
     x = np.arange(len(methods))
     a.bar(x, rate, color="#4c72b0")
     a.errorbar(x, rate, yerr=[rate - low, high - rate], fmt="none", ecolor="k", capsize=4)
@@ -220,6 +215,5 @@ def plot_quality(summary: dict, rows: list[dict], path) -> None:
     b.set_yscale("log")
     b.set_ylabel("path length / shortest collision-free path")
     b.set_title("path length ratio (reached runs)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    fig.set_dpi(120)
+    save_figure(fig, path)

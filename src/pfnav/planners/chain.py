@@ -9,7 +9,6 @@ bodies and the field's boundary).
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
@@ -69,7 +68,8 @@ def finish(scenario, chain: Chain, method_name: str, unreached: Outcome,
         path = path[: i + 1]
         outcome = Outcome.COLLISION
         minimum = None
-    elif math.hypot(path[-1, 0] - goal[0], path[-1, 1] - goal[1]) <= scenario.tolerance:
+    elif ((path[-1, 0] - goal[0]) ** 2 + (path[-1, 1] - goal[1]) ** 2
+          <= scenario.tolerance * scenario.tolerance):  # the descent's own goal test
         outcome, minimum = Outcome.REACHED, None
     else:
         outcome = unreached
@@ -86,15 +86,3 @@ def finish(scenario, chain: Chain, method_name: str, unreached: Outcome,
         hit=hit,
         diagnostics=diagnostics,
     )
-
-
-def segment_poses(a, b, delta: float) -> np.ndarray:
-    """Poses from ``a`` to ``b`` (points) every ≤ δ, heading along the segment, a included."""
-    a = np.asarray(a, dtype=float)[:2]
-    b = np.asarray(b, dtype=float)[:2]
-    d = b - a
-    n = max(1, int(math.ceil(math.hypot(d[0], d[1]) / delta)))
-    t = np.linspace(0.0, 1.0, n + 1)[:, None]
-    xy = a + t * d
-    theta = np.full(n + 1, math.atan2(d[1], d[0]))
-    return np.column_stack([xy, theta])
