@@ -276,6 +276,6 @@ def test_packing_one_scenario_equals_packing_it_among_many():
         one = kernel.pack_scenario(s)
         t0, t1, f0, f1, w0, w1 = offsets[k]
         expected = (arrays[0][t0:t1], arrays[1][t0:t1], arrays[2][f0:f1], arrays[3][w0:w1],
-                    arrays[4][k], arrays[5][k], arrays[6][k], arrays[7][k])
+                    arrays[4][k])
         for a, b in zip(one.args(), expected):
             np.testing.assert_array_equal(a, b)

@@ -39,10 +39,10 @@ def _descents(scenarios) -> list[Descent]:
     if len(scenarios) < PARALLEL_FROM:
         return [kernel_descent(kernel.pack_scenario(s)) for s in scenarios]
     offsets, arrays = kernel.pack_scenarios(scenarios)
-    kinds, terms, fob, wob, world, start, goal, run = arrays
-    poses = min(CHUNK_POSES, int(run[:, 2].max()) + 1)
+    kinds, terms, fob, wob, scalars = arrays
+    poses = min(CHUNK_POSES, int(scalars[:, kernel.MAX_STEPS].max()) + 1)
     bufs = np.empty((min(CHUNK, len(scenarios)), poses, 3))
-    chords = np.empty((min(CHUNK, len(scenarios)), poses))
+    chords = np.empty((min(CHUNK, len(scenarios)), 2, poses))
     out: list[Descent] = []
     for lo in range(0, len(scenarios), CHUNK):
         hi = min(lo + CHUNK, len(scenarios))
@@ -53,12 +53,11 @@ def _descents(scenarios) -> list[Descent]:
         o = o - np.array([t0, t0, f0, f0, w0, w0])
         with _LAUNCH:
             steps, codes, minimum, hit, clearance, length, first = kernel.descend_batch(
-                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[lo:hi],
-                start[lo:hi], goal[lo:hi], run[lo:hi], o, bufs, chords,
-                kernel.GRID_MIN_OBSTACLES)
+                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], scalars[lo:hi], o,
+                bufs, chords, kernel.GRID_MIN_OBSTACLES)
             # One allocation for the chunk's paths; each result is a view of it.
             flat, dxy, ends = kernel.gather_paths(bufs, chords, steps, first)
-        kernel.headings_many(flat, dxy, ends - steps - 1, start[lo:hi, 2])
+        kernel.headings_many(flat, dxy, ends - steps - 1, scalars[lo:hi, kernel.THETA])
         for k in range(hi - lo):
             code = int(codes[k])
             if code == kernel.OVERFLOW:  # longer than the buffer: once more, on its own

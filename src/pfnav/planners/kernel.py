@@ -59,6 +59,9 @@ CLEARANCE_MARGIN = 0.15
 
 # Columns of the obstacle rows.
 _CX, _CY, _KIND, _HALF, _COS, _SIN, _BOUND, _TERM = range(8)
+# Entries of Problem.scalars that Python reads.
+THETA, MAX_STEPS = 6, 11
+SCALARS = 14
 
 
 @dataclass(frozen=True, eq=False)
@@ -68,22 +71,28 @@ class Problem:
     ``terms`` is ``(T, 6)``: attractive ``[ξ, gx, gy, 0, 0, 0]``; repulsive
     ``[η, d0, distance (0 centre, 1 body), offset, first, end]`` (a range of rows of
     ``field_obstacles``); walls ``[η, d0, L, W, offset, 0]``. Obstacle rows are
-    ``[cx, cy, kind, half, cos, sin, bounding radius, term]``. ``world`` is
-    ``[L, W, robot half side, 1 if the field's obstacles are the world's]``; ``run`` is ``[δ, tolerance, max_steps, window, ratio]``.
+    ``[cx, cy, kind, half, cos, sin, bounding radius, term]``. ``scalars`` is
+    ``[L, W, robot half side, 1 if the field's obstacles are the world's, start x, y, θ,
+    goal x, y, δ, tolerance, max_steps, window, ratio]``.
     """
 
     term_kind: np.ndarray  # (T,) int64
     terms: np.ndarray  # (T, 6)
     field_obstacles: np.ndarray  # (M, 8)
     world_obstacles: np.ndarray  # (K, 8)
-    world: np.ndarray  # (4,)
-    start: np.ndarray  # (3,)
-    goal: np.ndarray  # (2,)
-    run: np.ndarray  # (5,)
+    scalars: np.ndarray  # (14,)
 
     def args(self):
         return (self.term_kind, self.terms, self.field_obstacles, self.world_obstacles,
-                self.world, self.start, self.goal, self.run)
+                self.scalars)
+
+    @property
+    def max_steps(self) -> int:
+        return int(self.scalars[MAX_STEPS])
+
+    @property
+    def start_theta(self) -> float:
+        return float(self.scalars[THETA])
 
 
 # ---------------------------------------------------------------------------------------
@@ -105,10 +114,6 @@ def _array_rows(arrays, term: int) -> np.ndarray:
 
 def _rows(rows) -> np.ndarray:
     return np.array(rows, dtype=float).reshape(-1, 8)
-
-
-def _run(delta, tolerance, max_steps, detector: ProgressWindow) -> np.ndarray:
-    return np.array([delta, tolerance, max_steps, detector.window, detector.ratio], dtype=float)
 
 
 _ROOT2 = math.sqrt(2.0)
@@ -174,7 +179,7 @@ def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
         terms += tt
         per[k] = len(kk)
         scal.append(_scalars(s, s.start, s.goal, detector))
-    scal = np.array(scal, dtype=float).reshape(-1, 14)
+    scal = np.array(scal, dtype=float).reshape(-1, SCALARS)
     field_rows = world_rows.copy()
     field_rows[:, _TERM] = 1.0  # the repulsive term follows the attractive one
     offsets = np.empty((n, 6), dtype=np.int64)
@@ -185,8 +190,7 @@ def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
     offsets[:, 3] = offsets[:, 5] = o_end
     offsets[:, 2] = offsets[:, 4] = o_end - counts
     arrays = (np.array(kinds, dtype=np.int64), np.array(terms, dtype=float).reshape(-1, 6),
-              field_rows, world_rows, scal[:, 0:4].copy(), scal[:, 4:7].copy(),
-              scal[:, 7:9].copy(), scal[:, 9:14].copy())
+              field_rows, world_rows, scal)
     return offsets, arrays
 
 
@@ -200,12 +204,12 @@ def pack_scenario(scenario, goal=None, start=None, detector: ProgressWindow | No
     goal = scenario.goal if goal is None else goal
     start = scenario.start if start is None else start
     kinds, terms = _terms(scenario, goal)
-    world_rows = _obstacle_rows(scenario.obstacles, -1.0)
-    field_rows = [r[:7] + (1.0,) for r in world_rows]
-    scal = _scalars(scenario, start, goal, detector or DEFAULT_DETECTOR)
-    return Problem(np.array(kinds, dtype=np.int64), np.array(terms, dtype=float),
-                   _rows(field_rows), _rows(world_rows), np.array(scal[0:4]),
-                   np.array(scal[4:7]), np.array(scal[7:9]), np.array(scal[9:14]))
+    world_rows = _rows(_obstacle_rows(scenario.obstacles, -1.0))
+    field_rows = world_rows.copy()
+    field_rows[:, _TERM] = 1.0
+    return Problem(np.array(kinds, dtype=np.int64), np.array(terms, dtype=float), field_rows,
+                   world_rows,
+                   np.array(_scalars(scenario, start, goal, detector or DEFAULT_DETECTOR)))
 
 
 def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
@@ -243,9 +247,9 @@ def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
     return Problem(
         np.array(kinds, dtype=np.int64), np.array(terms, dtype=float).reshape(-1, 6),
         field_rows, world_rows,
-        np.array([world.size[0], world.size[1], world.robot_half, float(shared)]),
-        np.array(start[:3], dtype=float), np.array(goal[:2], dtype=float),
-        _run(delta, tolerance, max_steps, detector))
+        np.array([world.size[0], world.size[1], world.robot_half, float(shared), start[0],
+                  start[1], start[2], goal[0], goal[1], delta, tolerance, max_steps,
+                  detector.window, detector.ratio], dtype=float))
 
 
 # ---------------------------------------------------------------------------------------
@@ -285,37 +289,51 @@ def _box_value(px, py, half):
     return math.sqrt(ox * ox + oy * oy) + min(max(ax, ay), 0.0)
 
 
+@numba.njit(cache=True, inline="always")
+def _box_gap2(px, py, half):
+    """The squared distance from (px, py), outside the box [−h, h]² of its frame, to it."""
+    ox = max(abs(px) - half, 0.0)
+    oy = max(abs(py) - half, 0.0)
+    return ox * ox + oy * oy
+
+
 @numba.njit(cache=True)
-def _footprint_gap(x, y, rc, rs, rh, cx, cy, kind, h, oc, os_):
+def _footprint_gap(x, y, rc, rs, rh, cx, cy, kind, h, oc, os_, best):
     """``footprint_gaps`` for one pose (x, y, cos θ, sin θ, half side rh) and one body
-    (centre, kind, half size, cos, sin): the distance apart, or minus the overlap."""
+    (centre, kind, half size, cos φ, sin φ): the distance apart, or minus the overlap.
+    A value of at least ``best`` may be a lower bound of the gap instead of the gap (the
+    separating-axis distance, which never exceeds it)."""
     vx = cx - x
     vy = cy - y
+    # The body's centre in the robot's frame.
+    lx = rc * vx + rs * vy
+    ly = -rs * vx + rc * vy
     if kind != SQUARE:
-        return _box_value(rc * vx + rs * vy, -rs * vx + rc * vy, rh) - h
-    # Separating axes: the robot's two and the obstacle's two.
-    ca = abs(rc * oc + rs * os_)
-    sa = abs(rs * oc - rc * os_)
-    sep = abs(rc * vx + rs * vy) - rh - h * (ca + sa)
-    sep = max(sep, abs(-rs * vx + rc * vy) - rh - h * (sa + ca))
-    sep = max(sep, abs(oc * vx + os_ * vy) - h - rh * (ca + sa))
-    sep = max(sep, abs(-os_ * vx + oc * vy) - h - rh * (sa + ca))
-    if not sep > 0.0:
+        return _box_value(lx, ly, rh) - h
+    # The robot's heading in the body's frame (cos and sin of θ − φ), and its centre.
+    cr = rc * oc + rs * os_
+    sr = rs * oc - rc * os_
+    bx = -(oc * vx + os_ * vy)
+    by = os_ * vx - oc * vy
+    # Separating axes: the robot's two and the body's two.
+    spread = abs(cr) + abs(sr)
+    sep = max(abs(lx) - rh - h * spread, abs(ly) - rh - h * spread)
+    sep = max(sep, abs(bx) - h - rh * spread, abs(by) - h - rh * spread)
+    if not sep > 0.0 or sep >= best:
         return sep
-    # Apart: the nearest vertex of either square to the other square.
-    best = math.inf
-    for k in range(4):
-        ux = rh if k == 0 or k == 3 else -rh
-        uy = rh if k < 2 else -rh
-        px = x + rc * ux - rs * uy - cx
-        py = y + rs * ux + rc * uy - cy
-        best = min(best, _box_value(oc * px + os_ * py, -os_ * px + oc * py, h))
-        ux = h if k == 0 or k == 3 else -h
-        uy = h if k < 2 else -h
-        px = cx + oc * ux - os_ * uy - x
-        py = cy + os_ * ux + oc * uy - y
-        best = min(best, _box_value(rc * px + rs * py, -rs * px + rc * py, rh))
-    return best
+    # Apart: the nearest vertex of either square to the other square. Each square's
+    # vertices in the other's frame are its centre ± a ± b (a, b its turned half sides).
+    ax = rh * cr
+    ay = rh * sr
+    d2 = min(_box_gap2(bx + ax - ay, by + ay + ax, h), _box_gap2(bx - ax - ay, by - ay + ax, h),
+             _box_gap2(bx - ax + ay, by - ay - ax, h), _box_gap2(bx + ax + ay, by + ay - ax, h))
+    ax = h * cr
+    ay = -h * sr
+    d2 = min(d2, _box_gap2(lx + ax - ay, ly + ay + ax, rh),
+             _box_gap2(lx - ax - ay, ly - ay + ax, rh),
+             _box_gap2(lx - ax + ay, ly - ay - ax, rh),
+             _box_gap2(lx + ax + ay, ly + ay - ax, rh))
+    return math.sqrt(d2)
 
 
 @numba.njit(cache=True)
@@ -497,8 +515,8 @@ def _clearance_all(buf, chord, first_chord, n, wob, rh, best, theta0):
             x = buf[i, 0]
             y = buf[i, 1]
             if i >= first_chord > 0:  # the heading's chord, as in the loop
-                dx = chord[i]
-                dy = buf[i, 2]
+                dx = chord[0, i]
+                dy = chord[1, i]
                 h = math.sqrt(dx * dx + dy * dy)
                 rc = dx / h
                 rs = dy / h
@@ -508,52 +526,76 @@ def _clearance_all(buf, chord, first_chord, n, wob, rh, best, theta0):
             if r < bound + reach or r - bound - reach < best:
                 best = min(best, _footprint_gap(
                     x, y, rc, rs, rh, cx, cy, wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
-                    wob[j, _SIN]))
+                    wob[j, _SIN], best))
     return best
 
 
+@numba.njit(cache=True, inline="always")
+def _unit(dx, dy, rc, rs, done):
+    """(dx, dy) normalised, unless ``done`` (then (rc, rs) as they are)."""
+    if done:
+        return rc, rs, True
+    h = math.sqrt(dx * dx + dy * dy)
+    return dx / h, dy / h, True
+
+
 @numba.njit(cache=True)
-def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, use_grid):
+def descend_core(kinds, terms, fob, wob, scalars, buf, chord, use_grid):
     """The descent into ``buf`` (``(capacity, 3)``; a full buffer ends the run with
     OVERFLOW). ``use_grid`` (a compile-time constant: each value is its own machine code)
     sends the obstacle queries through grids; else every obstacle is looked at.
+    ``scalars`` is ``Problem.scalars``.
 
-    Each step: the goal test, F = −∇U (eq. 5, the terms summed in their order, as
-    ``Sum.gradient`` does), q += δ F/‖F‖ (eq. 6), the chord heading, the collision test of
-    ``World.collision`` with the pose's gap to the obstacles that may set a new minimum,
-    and the stuck window. Returns (steps, outcome, minimum x, minimum y, hit, clearance,
-    length).
+    Each step: the collision test of ``World.collision`` with the pose's gaps to the
+    bodies that may set a new smallest one, the stuck window, the goal test, F = −∇U
+    (eq. 5, the terms summed in their order, as ``Sum.gradient`` does), q += δ F/‖F‖
+    (eq. 6) and the chord heading. Returns (steps, outcome, minimum x, minimum y, hit,
+    clearance, length, first chord).
 
     Clearance: a gap is measured exactly (``_footprint_gap``) only where it may beat the
-    best so far. Lower bounds that skip the others: r − (bound + reach) from the centre
+    best so far. Lower bounds skip the others: r − (bound + reach) from the centre
     distance (valid once the bounding discs are apart, and then the shapes are), the
-    robot's bounding disc to a square obstacle, and g − travel since g was measured (no
-    point of the footprint moves farther than Σ ‖Δq‖ + reach·|Δθ|).
+    robot's bounding disc to a square body, and the last measured gap less how far any
+    point of the footprint has moved since (‖Δq‖₁ + reach·‖Δu‖₁, u the heading's unit
+    vector). Where every body and wall is beyond its bound by a slack s, the next
+    s / δ poses cannot collide or set a new best, and skip the test altogether. The
+    heading's unit vector is normalised only for a pose that is tested closely.
     """
     numba.literally(use_grid)
-    delta = run[0]
-    tolerance = run[1]
-    max_steps = int(run[2])
-    window = int(run[3])
-    stuck_below = run[4] * window * delta
+    length_f = scalars[0]
+    width_f = scalars[1]
+    rh = scalars[2]
+    shared = scalars[3] > 0.5
+    delta = scalars[9]
+    tolerance = scalars[10]
+    max_steps = int(scalars[11])
+    window = int(scalars[12])
+    stuck_below = scalars[13] * window * delta
     stuck2 = stuck_below * stuck_below
     tol2 = tolerance * tolerance
     chord2 = (HEADING_CHORD * delta) ** 2
     half_delta2 = (0.5 * delta) ** 2
-    length_f = world[0]
-    width_f = world[1]
-    rh = world[2]
+    # No pose is farther than this from the one before (‖Δq‖ = δ up to rounding).
+    stride = delta * (1.0 + 1e-6)
     reach = rh * math.sqrt(2.0)
-    gx_ = goal[0]
-    gy_ = goal[1]
+    wall_reach = reach * (1.0 + 1e-9)
+    gx_ = scalars[7]
+    gy_ = scalars[8]
     nterms = kinds.shape[0]
     acc = np.zeros((nterms, 2))
     inv_d0 = np.ones(nterms)
     for t in range(nterms):
         if kinds[t] == REPULSIVE:
             inv_d0[t] = 1.0 / terms[t, 1]
-
     fradius = _field_radius(kinds, terms, fob)
+    # Each field obstacle's influence radius, squared: no contribution beyond it.
+    freach2 = np.empty(fob.shape[0])
+    for t in range(nterms):
+        if kinds[t] == REPULSIVE:
+            body = terms[t, 2] > 0.5
+            for j in range(int(terms[t, 4]), int(terms[t, 5])):
+                rr = terms[t, 1] + terms[t, 3] + fob[j, _BOUND] if body else terms[t, 1]
+                freach2[j] = rr * rr * (1.0 + 1e-12)
     contrib_j = np.empty(fob.shape[0], dtype=np.int64)
     contrib_x = np.empty(fob.shape[0])
     contrib_y = np.empty(fob.shape[0])
@@ -564,22 +606,26 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
     wradius = max_bound + reach + max(CLEARANCE_MARGIN, fradius)
     wgeo, wstarts, witems = _grid(wob, wradius, use_grid)
     wx0, wy0, wh, wnx, wny = wgeo[0], wgeo[1], wgeo[2], wgeo[3], wgeo[4]
-    if world[3] > 0.5:  # the same obstacles: the world's grid (cells ≥ wradius ≥ fradius)
+    if shared:  # the same obstacles: the world's grid (cells ≥ wradius ≥ fradius)
         fgeo, fstarts, fitems = wgeo, wstarts, witems
     else:
         fgeo, fstarts, fitems = _grid(fob, fradius, use_grid)
     fx0, fy0, fh, fnx, fny = fgeo[0], fgeo[1], fgeo[2], fgeo[3], fgeo[4]
+    # Each body's last measured gap, and the pose (x, y, cos, sin) it was measured at.
     last_gap = np.full(nw, -math.inf)
-    last_travel = np.zeros(nw)
-    travel = 0.0
+    last_pose = np.zeros((nw, 4))
 
-    buf[0, 0] = start[0]
-    buf[0, 1] = start[1]
-    buf[0, 2] = start[2]
-    x = start[0]
-    y = start[1]
-    rc = math.cos(start[2])
-    rs = math.sin(start[2])
+    x = scalars[4]
+    y = scalars[5]
+    buf[0, 0] = x
+    buf[0, 1] = y
+    buf[0, 2] = scalars[6]
+    # The heading: the chord (cdx, cdy) once there is one, else the start's θ.
+    cdx = 1.0
+    cdy = 0.0
+    first_chord = -1
+    rc = math.cos(scalars[6])
+    rs = math.sin(scalars[6])
     best = math.inf
     outcome = STEP_LIMIT
     mx = math.nan
@@ -588,54 +634,75 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
     length = 0.0
     i = 0
     tail = 0
-    cdx = 1.0
-    cdy = 0.0
-    first_chord = -1
+    quiet = 0
     while True:
-        # The pose (x, y, rc, rs) = buf[i]: its collision test (not at the start) and
-        # its gaps, where they may set a new best.
-        hit = NO_HIT
-        if min(x, length_f - x, y, width_f - y) <= reach * (1.0 + 1e-9):
-            if _wall_gap(x, y, rc, rs, rh, length_f, width_f) < 0.0:
-                hit = -1
-        first = nw
-        ix0, ix1 = _span(x, wx0, wh, wnx, wradius, use_grid)
-        iy0, iy1 = _span(y, wy0, wh, wny, wradius, use_grid)
-        for iy in range(iy0, iy1 + 1):
-            for ix in range(ix0, ix1 + 1):
-                c = iy * int(wnx) + ix
-                for kk in range(wstarts[c], wstarts[c + 1]):
-                    j = witems[kk]
-                    vx = wob[j, _CX] - x
-                    vy = wob[j, _CY] - y
-                    bound = wob[j, _BOUND]
-                    limit = bound + reach + max(best, 0.0)
-                    r2 = vx * vx + vy * vy
-                    if r2 > limit * limit * (1.0 + 1e-12):
-                        continue
-                    r = math.sqrt(r2)
-                    broad = r < bound + reach
-                    if not broad:
-                        if r - bound - reach >= best:
+        # The pose buf[i]: its collision test (not at the start) and its gaps, where
+        # they may set a new best.
+        if quiet > 0:
+            quiet -= 1
+        else:
+            # (rc, rs), the heading's unit vector, is set on first use.
+            normalised = first_chord < 0
+            edge = min(x, length_f - x, y, width_f - y)
+            slack = edge - wall_reach
+            if not slack > 0.0:
+                slack = 0.0
+                rc, rs, normalised = _unit(cdx, cdy, rc, rs, normalised)
+                if _wall_gap(x, y, rc, rs, rh, length_f, width_f) < 0.0:
+                    hit = -1
+            first = nw
+            ix0, ix1 = _span(x, wx0, wh, wnx, wradius, use_grid)
+            iy0, iy1 = _span(y, wy0, wh, wny, wradius, use_grid)
+            for iy in range(iy0, iy1 + 1):
+                for ix in range(ix0, ix1 + 1):
+                    c = iy * int(wnx) + ix
+                    for kk in range(wstarts[c], wstarts[c + 1]):
+                        j = witems[kk]
+                        vx = wob[j, _CX] - x
+                        vy = wob[j, _CY] - y
+                        bound = wob[j, _BOUND]
+                        limit = (bound + reach + max(best, 0.0)) * (1.0 + 1e-12)
+                        r2 = vx * vx + vy * vy
+                        if r2 > limit * limit:
+                            if slack > 0.0:
+                                slack = min(slack, math.sqrt(r2) - limit)
                             continue
-                        if last_gap[j] - (travel - last_travel[j]) >= best:
-                            continue
-                        if wob[j, _KIND] == SQUARE:
-                            oc = wob[j, _COS]
-                            os_ = wob[j, _SIN]
-                            if _box_value(-oc * vx - os_ * vy, os_ * vx - oc * vy,
-                                          wob[j, _HALF]) - reach >= best:
+                        slack = 0.0
+                        rc, rs, normalised = _unit(cdx, cdy, rc, rs, normalised)
+                        r = math.sqrt(r2)
+                        broad = r < bound + reach
+                        if not broad:
+                            if r - bound - reach >= best:
                                 continue
-                    g = _footprint_gap(x, y, rc, rs, rh, wob[j, _CX], wob[j, _CY],
-                                       wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
-                                       wob[j, _SIN])
-                    last_gap[j] = g
-                    last_travel[j] = travel
-                    best = min(best, g)
-                    if broad and g < 0.0 and j < first:
-                        first = j
-        if hit == NO_HIT and first < nw:
-            hit = first
+                            moved = (abs(x - last_pose[j, 0]) + abs(y - last_pose[j, 1])
+                                     + reach * (abs(rc - last_pose[j, 2])
+                                                + abs(rs - last_pose[j, 3])))
+                            if last_gap[j] - moved >= best:
+                                continue
+                            if wob[j, _KIND] == SQUARE:
+                                oc = wob[j, _COS]
+                                os_ = wob[j, _SIN]
+                                if _box_value(-oc * vx - os_ * vy, os_ * vx - oc * vy,
+                                              wob[j, _HALF]) - reach >= best:
+                                    continue
+                        g = _footprint_gap(x, y, rc, rs, rh, wob[j, _CX], wob[j, _CY],
+                                           wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
+                                           wob[j, _SIN], best)
+                        last_gap[j] = g
+                        last_pose[j, 0] = x
+                        last_pose[j, 1] = y
+                        last_pose[j, 2] = rc
+                        last_pose[j, 3] = rs
+                        best = min(best, g)
+                        if broad and g < 0.0 and j < first:
+                            first = j
+            if hit == NO_HIT and first < nw:
+                hit = first
+            if use_grid and slack > 0.0:
+                # Bodies outside the cells looked at are more than wradius away.
+                slack = min(slack, wradius - max_bound - reach - max(best, 0.0))
+            if slack > 0.0:
+                quiet = int(slack / stride)
         if i > 0:
             if hit != NO_HIT:
                 outcome = COLLISION
@@ -659,59 +726,77 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
         # The goal test, then the step.
         ex = x - gx_
         ey = y - gy_
-        e2 = ex * ex + ey * ey
-        if e2 <= tol2:
+        if ex * ex + ey * ey <= tol2:
             outcome = REACHED
             break
         if i == max_steps:
             break
-        for t in range(nterms):
-            acc[t, 0] = 0.0
-            acc[t, 1] = 0.0
-        n_contrib = 0
-        ix0, ix1 = _span(x, fx0, fh, fnx, fradius, use_grid)
-        iy0, iy1 = _span(y, fy0, fh, fny, fradius, use_grid)
-        for iy in range(iy0, iy1 + 1):
-            for ix in range(ix0, ix1 + 1):
-                c = iy * int(fnx) + ix
-                for kk in range(fstarts[c], fstarts[c + 1]):
-                    j = fitems[kk]
-                    t = int(fob[j, _TERM])
-                    ax, ay = _repulse(x, y, fob[j, _CX], fob[j, _CY], fob[j, _KIND],
-                                      fob[j, _HALF], fob[j, _COS], fob[j, _SIN],
-                                      fob[j, _BOUND], terms[t, 0], terms[t, 1], inv_d0[t],
-                                      terms[t, 2] > 0.5, terms[t, 3])
-                    if not use_grid:  # one cell, in index order
-                        acc[t, 0] += ax
-                        acc[t, 1] += ay
-                    elif ax != 0.0 or ay != 0.0:
-                        # Cells come in no index order: keep the few contributions
-                        # sorted by index, to add them as the reference does.
-                        k = n_contrib
-                        while k > 0 and contrib_j[k - 1] > j:
-                            contrib_j[k] = contrib_j[k - 1]
-                            contrib_x[k] = contrib_x[k - 1]
-                            contrib_y[k] = contrib_y[k - 1]
-                            k -= 1
-                        contrib_j[k] = j
-                        contrib_x[k] = ax
-                        contrib_y[k] = ay
-                        n_contrib += 1
+        gx = 0.0
+        gy = 0.0
         if use_grid:
+            # Cells come in no index order: the few contributions are kept sorted by
+            # index, to be added as the reference adds them.
+            for t in range(nterms):
+                acc[t, 0] = 0.0
+                acc[t, 1] = 0.0
+            n_contrib = 0
+            ix0, ix1 = _span(x, fx0, fh, fnx, fradius, use_grid)
+            iy0, iy1 = _span(y, fy0, fh, fny, fradius, use_grid)
+            for iy in range(iy0, iy1 + 1):
+                for ix in range(ix0, ix1 + 1):
+                    c = iy * int(fnx) + ix
+                    for kk in range(fstarts[c], fstarts[c + 1]):
+                        j = fitems[kk]
+                        t = int(fob[j, _TERM])
+                        ax, ay = _repulse(x, y, fob[j, _CX], fob[j, _CY], fob[j, _KIND],
+                                          fob[j, _HALF], fob[j, _COS], fob[j, _SIN],
+                                          fob[j, _BOUND], terms[t, 0], terms[t, 1],
+                                          inv_d0[t], terms[t, 2] > 0.5, terms[t, 3])
+                        if ax != 0.0 or ay != 0.0:
+                            k = n_contrib
+                            while k > 0 and contrib_j[k - 1] > j:
+                                contrib_j[k] = contrib_j[k - 1]
+                                contrib_x[k] = contrib_x[k - 1]
+                                contrib_y[k] = contrib_y[k - 1]
+                                k -= 1
+                            contrib_j[k] = j
+                            contrib_x[k] = ax
+                            contrib_y[k] = ay
+                            n_contrib += 1
             for k in range(n_contrib):
                 t = int(fob[contrib_j[k], _TERM])
                 acc[t, 0] += contrib_x[k]
                 acc[t, 1] += contrib_y[k]
-        gx = 0.0
-        gy = 0.0
         for t in range(nterms):
             kind = kinds[t]
             if kind == ATTRACTIVE:
                 gx += terms[t, 0] * (x - terms[t, 1])
                 gy += terms[t, 0] * (y - terms[t, 2])
             elif kind == REPULSIVE:
-                gx += acc[t, 0]
-                gy += acc[t, 1]
+                if use_grid:
+                    gx += acc[t, 0]
+                    gy += acc[t, 1]
+                    continue
+                # The term's obstacles in index order, summed from zero as NumPy does.
+                eta = terms[t, 0]
+                d0 = terms[t, 1]
+                idt = inv_d0[t]
+                body = terms[t, 2] > 0.5
+                offset = terms[t, 3]
+                sx = 0.0
+                sy = 0.0
+                for j in range(int(terms[t, 4]), int(terms[t, 5])):
+                    vx = x - fob[j, _CX]
+                    vy = y - fob[j, _CY]
+                    if vx * vx + vy * vy > freach2[j]:
+                        continue
+                    ax, ay = _repulse(x, y, fob[j, _CX], fob[j, _CY], fob[j, _KIND],
+                                      fob[j, _HALF], fob[j, _COS], fob[j, _SIN],
+                                      fob[j, _BOUND], eta, d0, idt, body, offset)
+                    sx += ax
+                    sy += ay
+                gx += sx
+                gy += sy
             else:
                 eta = terms[t, 0]
                 d0 = terms[t, 1]
@@ -739,55 +824,45 @@ def descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, us
         y = py + delta * fy / norm
         buf[i, 0] = x
         buf[i, 1] = y
-        step = math.sqrt((x - px) * (x - px) + (y - py) * (y - py))
-        length += step
+        length += math.sqrt((x - px) * (x - px) + (y - py) * (y - py))
         # chord_heading: the chord back to the latest point at least HEADING_CHORD·δ
-        # away; (rc, rs) its direction (cos and sin of its atan2, to an ulp).
+        # away; θ_i = atan2(cdy, cdx) of it (or of the last one, where this one is too
+        # short to turn the heading), computed after the loop in one vectorised pass.
         while tail + 1 < i and ((x - buf[tail + 1, 0]) ** 2
                                 + (y - buf[tail + 1, 1]) ** 2) >= chord2:
             tail += 1
         dx = x - buf[tail, 0]
         dy = y - buf[tail, 1]
-        h2 = dx * dx + dy * dy
-        pc = rc
-        ps = rs
-        if h2 >= half_delta2:
-            hlen = math.sqrt(h2)
-            rc = dx / hlen
-            rs = dy / hlen
+        if dx * dx + dy * dy >= half_delta2:
             cdx = dx
             cdy = dy
             if first_chord < 0:
                 first_chord = i
-        # θ_i = atan2(cdy, cdx) (the chord's, or the last one's where this one is too
-        # short to turn the heading), computed after the loop in one vectorised pass.
-        buf[i, 2] = cdy
-        chord[i] = cdx
-        # A footprint point at reach from the centre moves by reach·|u_i − u_{i−1}|.
-        travel += step + reach * math.sqrt((rc - pc) * (rc - pc) + (rs - ps) * (rs - ps))
+        chord[0, i] = cdx
+        chord[1, i] = cdy
     if use_grid and best > wradius - max_bound - reach:
-        best = _clearance_all(buf, chord, first_chord, i + 1, wob, rh, best, start[2])
+        best = _clearance_all(buf, chord, first_chord, i + 1, wob, rh, best, scalars[6])
     return i, outcome, mx, my, hit, best, length, first_chord
 
 
 @numba.njit(cache=True)
-def _core_plain(kinds, terms, fob, wob, world, start, goal, run, buf, chord):
-    return descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, False)
+def _core_plain(kinds, terms, fob, wob, scalars, buf, chord):
+    return descend_core(kinds, terms, fob, wob, scalars, buf, chord, False)
 
 
 @numba.njit(cache=True)
-def _core_grid(kinds, terms, fob, wob, world, start, goal, run, buf, chord):
-    return descend_core(kinds, terms, fob, wob, world, start, goal, run, buf, chord, True)
+def _core_grid(kinds, terms, fob, wob, scalars, buf, chord):
+    return descend_core(kinds, terms, fob, wob, scalars, buf, chord, True)
 
 
 @numba.njit(cache=True, parallel=True)
-def descend_batch(kinds, terms, fob, wob, world, start, goal, run, offsets, bufs, chords,
-                  grid_min):
+def descend_batch(kinds, terms, fob, wob, scalars, offsets, bufs, chords, grid_min):
     """Many descents at once, one per prange iteration. Scenario s owns rows
     ``offsets[s, 0]:offsets[s, 1]`` of ``kinds`` and ``terms``, ``offsets[s, 2]:offsets[s, 3]``
     of ``fob``, ``offsets[s, 4]:offsets[s, 5]`` of ``wob`` (its term ranges and term
-    indices are its own, as ``pack_scenario`` makes them), and row s of the rest; its
-    path goes into ``bufs[s]``. Returns (steps, outcome, minimum, hit, clearance, length)."""
+    indices are its own, as ``pack_scenario`` makes them), and row s of ``scalars``; its
+    path goes into ``bufs[s]``. Returns (steps, outcome, minimum, hit, clearance, length,
+    first chord)."""
     n = offsets.shape[0]
     steps = np.empty(n, dtype=np.int64)
     outcome = np.empty(n, dtype=np.int64)
@@ -801,12 +876,12 @@ def descend_batch(kinds, terms, fob, wob, world, start, goal, run, offsets, bufs
             offsets[s, 3], offsets[s, 4], offsets[s, 5]
         if max(f1 - f0, w1 - w0) > grid_min:
             k, oc, mx, my, h, c, ln, fc = _core_grid(
-                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[s], start[s],
-                goal[s], run[s], bufs[s], chords[s])
+                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], scalars[s], bufs[s],
+                chords[s])
         else:
             k, oc, mx, my, h, c, ln, fc = _core_plain(
-                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], world[s], start[s],
-                goal[s], run[s], bufs[s], chords[s])
+                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], scalars[s], bufs[s],
+                chords[s])
         steps[s] = k
         outcome[s] = oc
         minimum[s, 0] = mx
@@ -823,11 +898,11 @@ def gather_paths(bufs, chords, steps, first_chord):
     """Every path of a batch, back to back in one new array (rows copied in parallel: the
     new memory's page faults are much of the cost), each row's chord (dx, dy) for the θ
     pass (NaN before a path's first chord: θ_0 there), and each path's end. Returns
-    (paths, chords, ends)."""
+    (paths, chords (2, rows), ends)."""
     n = steps.shape[0]
     ends = np.cumsum(steps + 1)
     out = np.empty((ends[-1], 3))
-    dxy = np.empty((ends[-1], 2))
+    dxy = np.empty((2, ends[-1]))
     for k in numba.prange(n):
         first = ends[k] - steps[k] - 1
         fc = first_chord[k] if first_chord[k] > 0 else steps[k] + 1
@@ -835,11 +910,11 @@ def gather_paths(bufs, chords, steps, first_chord):
             out[first + i, 0] = bufs[k, i, 0]
             out[first + i, 1] = bufs[k, i, 1]
             if i < fc:
-                dxy[first + i, 0] = math.nan
-                dxy[first + i, 1] = math.nan
+                dxy[0, first + i] = math.nan
+                dxy[1, first + i] = math.nan
             else:
-                dxy[first + i, 0] = chords[k, i]
-                dxy[first + i, 1] = bufs[k, i, 2]
+                dxy[0, first + i] = chords[k, 0, i]
+                dxy[1, first + i] = chords[k, 1, i]
     return out, dxy, ends
 
 
@@ -847,21 +922,21 @@ def gather_paths(bufs, chords, steps, first_chord):
 # Python side
 
 
-def headings(start_theta: float, first_chord: int, dx: np.ndarray, dy: np.ndarray,
-             out: np.ndarray) -> None:
-    """θ into ``out``: atan2(dy, dx) of each row's chord (``chord_heading``), θ_0 before
-    the first chord (row 0 and any whose chord is still too short)."""
-    np.arctan2(dy, dx, out=out)
-    out[: len(out) if first_chord < 0 else first_chord] = start_theta
+def headings(start_theta: float, first_chord: int, chord: np.ndarray) -> np.ndarray:
+    """θ: atan2(dy, dx) of each row's chord (``chord_heading``; ``chord`` is (2, N)),
+    θ_0 before the first chord (row 0 and any whose chord is still too short)."""
+    theta = np.arctan2(chord[1], chord[0])
+    theta[: len(theta) if first_chord < 0 else first_chord] = start_theta
+    return theta
 
 
 def headings_many(paths, dxy, starts, start_theta) -> None:
     """``headings`` for a batch's gathered paths (path k starts at row ``starts[k]``)."""
-    theta = paths[:, 2]
-    np.arctan2(dxy[:, 1], dxy[:, 0], out=theta)
-    unset = np.isnan(dxy[:, 0])
+    theta = np.arctan2(dxy[1], dxy[0])
+    unset = np.isnan(dxy[0])
     counts = np.diff(np.append(starts, len(paths)))
     theta[unset] = np.repeat(start_theta, counts)[unset]
+    paths[:, 2] = theta
 
 
 def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 << 15):
@@ -872,15 +947,16 @@ def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 <<
         grid = max(len(problem.field_obstacles), len(problem.world_obstacles)) \
             > GRID_MIN_OBSTACLES
     core = _core_grid if grid else _core_plain
-    max_poses = int(problem.run[2]) + 1
+    max_poses = problem.max_steps + 1
     size = min(max_poses, capacity)
-    buf, chord = np.empty((size, 3)), np.empty(size)
+    buf, chord = np.empty((size, 3)), np.empty((2, size))
     steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), buf, chord)
     if outcome == OVERFLOW:  # a path longer than the first buffer: once more, in full
-        buf, chord = np.empty((max_poses, 3)), np.empty(max_poses)
+        buf, chord = np.empty((max_poses, 3)), np.empty((2, max_poses))
         steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), buf,
                                                                      chord)
-    path = buf[: steps + 1].copy()
-    headings(float(problem.start[2]), first, chord[: steps + 1], path[:, 2], path[:, 2])
+    n = steps + 1
+    path = buf[:n].copy()
+    path[:, 2] = headings(problem.start_theta, first, chord[:, :n])
     minimum = None if math.isnan(mx) else (float(mx), float(my))
     return path, outcome, minimum, (None if hit == NO_HIT else int(hit)), clearance, length
