@@ -279,3 +279,35 @@ def test_packing_one_scenario_equals_packing_it_among_many():
                     arrays[4][k])
         for a, b in zip(one.args(), expected):
             np.testing.assert_array_equal(a, b)
+
+
+def _wander(rng, n, delta):
+    """A path of n poses, δ apart in drifting directions, with its chords (4, n) track."""
+    turn = np.cumsum(rng.normal(0.0, 0.3, n))
+    steps = delta * np.column_stack([np.cos(turn), np.sin(turn)])
+    xy = np.cumsum(steps, axis=0) + rng.uniform(0.3, 0.7, 2)
+    heading = turn + rng.normal(0.0, 0.5, n)
+    return np.vstack([xy.T, np.cos(heading), np.sin(heading)]) * [[1], [1], [2.0], [2.0]]
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_path_clearance_equals_every_gap_measured(seed):
+    # The pass after the loop skips poses by a bound and measures runs in a vectorised
+    # loop; it must give the smallest of all the pose-to-body gaps, overlaps included.
+    from pfnav.geometry import ObstacleArrays, footprint_gaps
+
+    rng = np.random.default_rng(seed)
+    delta = 0.004
+    track = _wander(rng, 700, delta)
+    bodies = []
+    for _ in range(int(rng.integers(1, 9))):
+        shape = ["point", "disc", "square"][int(rng.integers(0, 3))]
+        bodies.append(Obstacle(tuple(rng.uniform(0.0, 1.0, 2)), shape,
+                               float(rng.uniform(0.02, 0.1)), float(rng.uniform(-3, 3))))
+    arrays = ObstacleArrays.from_obstacles(bodies)
+    rows = kernel._array_rows(arrays, -1)
+    rh = 0.0375
+    got = kernel._path_clearance(track, track.shape[1], rows, rh, delta * (1 + 1e-6))
+    theta = np.arctan2(track[3], track[2])
+    poses = np.column_stack([track[0], track[1], theta])
+    assert got == pytest.approx(footprint_gaps(poses, rh, arrays).min(), abs=1e-12)

@@ -41,8 +41,7 @@ def _descents(scenarios) -> list[Descent]:
     offsets, arrays = kernel.pack_scenarios(scenarios)
     kinds, terms, fob, wob, scalars = arrays
     poses = min(CHUNK_POSES, int(scalars[:, kernel.MAX_STEPS].max()) + 1)
-    bufs = np.empty((min(CHUNK, len(scenarios)), poses, 3))
-    chords = np.empty((min(CHUNK, len(scenarios)), 2, poses))
+    tracks = np.empty((min(CHUNK, len(scenarios)), 4, poses))
     out: list[Descent] = []
     for lo in range(0, len(scenarios), CHUNK):
         hi = min(lo + CHUNK, len(scenarios))
@@ -54,9 +53,9 @@ def _descents(scenarios) -> list[Descent]:
         with _LAUNCH:
             steps, codes, minimum, hit, clearance, length, first = kernel.descend_batch(
                 kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], scalars[lo:hi], o,
-                bufs, chords, kernel.GRID_MIN_OBSTACLES)
+                tracks, kernel.GRID_MIN_OBSTACLES)
             # One allocation for the chunk's paths; each result is a view of it.
-            flat, dxy, ends = kernel.gather_paths(bufs, chords, steps, first)
+            flat, dxy, ends = kernel.gather_paths(tracks, steps, first)
         kernel.headings_many(flat, dxy, ends - steps - 1, scalars[lo:hi, kernel.THETA])
         for k in range(hi - lo):
             code = int(codes[k])

@@ -8,8 +8,10 @@ with the same goal test, the same chord heading (a chord of fixed length), the s
 collision test and the same stuck window, for fields that are sums of :class:`Attractive`
 (eq. 2), :class:`Repulsive` (eq. 3–4, ``center`` or ``body`` distance, point / disc /
 square bodies, the ``MIN_DISTANCE`` floor) and :class:`Walls` terms, in any order and
-number. It also measures, inside the loop, the path's length and its smallest
-footprint-to-obstacle gap, equal to ``World.clearance(path).min()``.
+number. It also measures the path's length and its smallest footprint-to-obstacle gap,
+equal to ``World.clearance(path).min()``: with a few bodies, after the loop, skipping the
+poses too far from each body to matter and measuring the rest in vectorised runs; with a
+grid, inside the loop.
 
 Same path, not merely a close one: where the path chatters along a d0 boundary the descent
 is chaotic, and a last-bit difference in the force grows to millimetres within a hundred
@@ -257,7 +259,7 @@ def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
 # only: an array passed into a helper costs an atomic reference count in the hot loop.
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _box_sdf(px, py, half):
     """Signed distance from (px, py), in the box's frame, to the box [−h, h]², and ∇."""
     ax = abs(px) - half
@@ -278,7 +280,7 @@ def _box_sdf(px, py, half):
     return outside + inside, gx, gy
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _box_value(px, py, half):
     """The value of ``_box_sdf`` alone (√(ox² + oy²) for NumPy's hypot: equal to an ulp,
     and several times cheaper than libm's)."""
@@ -289,7 +291,7 @@ def _box_value(px, py, half):
     return math.sqrt(ox * ox + oy * oy) + min(max(ax, ay), 0.0)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _box_gap2(px, py, half):
     """The squared distance from (px, py), outside the box [−h, h]² of its frame, to it."""
     ox = max(abs(px) - half, 0.0)
@@ -297,32 +299,30 @@ def _box_gap2(px, py, half):
     return ox * ox + oy * oy
 
 
-@numba.njit(cache=True)
-def _footprint_gap(x, y, rc, rs, rh, cx, cy, kind, h, oc, os_, best):
-    """``footprint_gaps`` for one pose (x, y, cos θ, sin θ, half side rh) and one body
-    (centre, kind, half size, cos φ, sin φ): the distance apart, or minus the overlap.
-    A value of at least ``best`` may be a lower bound of the gap instead of the gap (the
-    separating-axis distance, which never exceeds it)."""
-    vx = cx - x
-    vy = cy - y
-    # The body's centre in the robot's frame.
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _square_frames(vx, vy, rc, rs, rh, h, oc, os_):
+    """For the robot's square (half side rh, heading (rc, rs)) and a square body (half side
+    h, axes (oc, os_)) whose centre is (vx, vy) from the robot's: the separating-axis
+    value (the distance apart along the best of the four axes, or minus the overlap),
+    the body's centre in the robot's frame, the robot's centre in the body's, and the
+    robot's heading in the body's frame (cos and sin of θ − φ)."""
     lx = rc * vx + rs * vy
     ly = -rs * vx + rc * vy
-    if kind != SQUARE:
-        return _box_value(lx, ly, rh) - h
-    # The robot's heading in the body's frame (cos and sin of θ − φ), and its centre.
     cr = rc * oc + rs * os_
     sr = rs * oc - rc * os_
     bx = -(oc * vx + os_ * vy)
     by = os_ * vx - oc * vy
-    # Separating axes: the robot's two and the body's two.
     spread = abs(cr) + abs(sr)
     sep = max(abs(lx) - rh - h * spread, abs(ly) - rh - h * spread)
     sep = max(sep, abs(bx) - h - rh * spread, abs(by) - h - rh * spread)
-    if not sep > 0.0 or sep >= best:
-        return sep
-    # Apart: the nearest vertex of either square to the other square. Each square's
-    # vertices in the other's frame are its centre ± a ± b (a, b its turned half sides).
+    return sep, lx, ly, bx, by, cr, sr
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _square_apart(sep, lx, ly, bx, by, cr, sr, rh, h):
+    """The gap of two squares from ``_square_frames``: where they are apart, the nearest
+    vertex of either to the other (each square's vertices in the other's frame are its
+    centre ± a ± b, a and b its turned half sides); else ``sep``. No branch."""
     ax = rh * cr
     ay = rh * sr
     d2 = min(_box_gap2(bx + ax - ay, by + ay + ax, h), _box_gap2(bx - ax - ay, by - ay + ax, h),
@@ -333,10 +333,27 @@ def _footprint_gap(x, y, rc, rs, rh, cx, cy, kind, h, oc, os_, best):
              _box_gap2(lx - ax - ay, ly - ay + ax, rh),
              _box_gap2(lx - ax + ay, ly - ay - ax, rh),
              _box_gap2(lx + ax + ay, ly + ay - ax, rh))
-    return math.sqrt(d2)
+    return math.sqrt(d2) if sep > 0.0 else sep
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
+def _footprint_gap(x, y, rc, rs, rh, cx, cy, kind, h, oc, os_, best):
+    """``footprint_gaps`` for one pose (x, y, cos θ, sin θ, half side rh) and one body
+    (centre, kind, half size, cos φ, sin φ): the distance apart, or minus the overlap.
+    For a square body, a value of at least ``best`` may be the separating-axis distance,
+    a lower bound of the gap, instead of the gap; ``best = 0`` still tells an overlap
+    from none."""
+    vx = cx - x
+    vy = cy - y
+    if kind != SQUARE:
+        return _box_value(rc * vx + rs * vy, -rs * vx + rc * vy, rh) - h
+    sep, lx, ly, bx, by, cr, sr = _square_frames(vx, vy, rc, rs, rh, h, oc, os_)
+    if sep >= best:  # the bound is enough
+        return sep
+    return _square_apart(sep, lx, ly, bx, by, cr, sr, rh, h)
+
+
+@numba.njit(cache=True, error_model="numpy")
 def _wall_gap(x, y, rc, rs, rh, length, width):
     best = math.inf
     for k in range(4):
@@ -352,7 +369,7 @@ def _wall_gap(x, y, rc, rs, rh, length, width):
 # The grid: obstacles bucketed by cell, built once per plan
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _grid(ob, radius, use_grid):
     """Cells at least ``radius`` wide (and no more of them than 2 per obstacle) over the
     obstacle centres. Returns (x0, y0, 1 / cell width, nx, ny), cell starts, items (obstacle
@@ -396,7 +413,7 @@ def _grid(ob, radius, use_grid):
     return np.array([x0, y0, inv, nx, ny]), starts, items
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _span(v, v0, inv, n, radius, use_grid):
     """The cells [lo, hi] along one axis that meet [v − radius, v + radius] (``inv``: one
     over the cell width; the same rounding as the build, so no centre is missed)."""
@@ -411,7 +428,7 @@ def _span(v, v0, inv, n, radius, use_grid):
 # The field
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _barrier_slope(d, eta, d0):
     """Eq. (3)'s derivative in d: −η (1/d − 1/d0) / d² for d ≤ d0 (d floored), else 0."""
     d = max(d, MIN_DISTANCE)
@@ -420,7 +437,7 @@ def _barrier_slope(d, eta, d0):
     return 0.0
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, inv_d0, body, offset):
     """∇ of eq. (3) for one obstacle at q; (0, 0) beyond its influence radius.
 
@@ -465,7 +482,7 @@ def _repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, inv_d0, body, 
     return slope * gx, slope * gy
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _field_radius(kinds, terms, fob):
     """The largest influence radius of the repulsive terms (see the module's docstring)."""
     radius = 0.0
@@ -486,20 +503,114 @@ def _field_radius(kinds, terms, fob):
 # The loop
 
 
-@numba.njit(cache=True)
-def _clearance_all(buf, chord, first_chord, n, wob, rh, best, theta0):
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _unit_at(track, i):
+    """The heading's unit vector at pose i: its chord (``track[2:4, i]``) normalised."""
+    dx = track[2, i]
+    dy = track[3, i]
+    inv = 1.0 / math.sqrt(dx * dx + dy * dy)
+    return dx * inv, dy * inv
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _run_gaps(track, a, b, cx, cy, kind, h, oc, os_, rh, out):
+    """The smallest exact gap of poses a … b − 1 to one body. The loops have no branch,
+    so that they are vectorised."""
+    if kind == SQUARE:
+        for i in range(a, b):
+            rc, rs = _unit_at(track, i)
+            sep, lx, ly, bx, by, cr, sr = _square_frames(cx - track[0, i], cy - track[1, i],
+                                                         rc, rs, rh, h, oc, os_)
+            out[i - a] = _square_apart(sep, lx, ly, bx, by, cr, sr, rh, h)
+    else:
+        for i in range(a, b):
+            rc, rs = _unit_at(track, i)
+            vx = cx - track[0, i]
+            vy = cy - track[1, i]
+            out[i - a] = _box_value(rc * vx + rs * vy, -rs * vx + rc * vy, rh) - h
+    best = math.inf
+    for k in range(b - a):
+        if out[k] < best:
+            best = out[k]
+    return best
+
+
+#: Every how many poses the clearance pass looks for a first, rough minimum.
+CLEARANCE_SAMPLE = 8
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _path_clearance(track, n, wob, rh, stride):
+    """The smallest footprint-to-body gap over poses 0 … n − 1 (headings from their chords),
+    exact, for a few bodies; ``stride`` bounds the distance between successive poses.
+
+    A first estimate (the gap at each body's nearest pose among every
+    CLEARANCE_SAMPLE-th) sets the bar; then, body by body, the poses whose centre
+    distance r exceeds (bound + reach + best) cannot beat the best (the bounding discs
+    are apart by more) and are skipped, (r − that) / stride at a time, and the runs of
+    poses left are measured exactly, in one vectorised pass each."""
+    nw = wob.shape[0]
+    best = math.inf
+    if nw == 0:
+        return best
+    reach = rh * math.sqrt(2.0)
+    for j in range(nw):
+        cx = wob[j, _CX]
+        cy = wob[j, _CY]
+        near = 0
+        near2 = math.inf
+        for i in range(0, n, CLEARANCE_SAMPLE):
+            vx = cx - track[0, i]
+            vy = cy - track[1, i]
+            r2 = vx * vx + vy * vy
+            if r2 < near2:
+                near2 = r2
+                near = i
+        rc, rs = _unit_at(track, near)
+        best = min(best, _footprint_gap(track[0, near], track[1, near], rc, rs, rh, cx, cy,
+                                        wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
+                                        wob[j, _SIN], math.inf))
+    out = np.empty(n)
+    for j in range(nw):
+        cx = wob[j, _CX]
+        cy = wob[j, _CY]
+        bound = wob[j, _BOUND]
+        i = 0
+        while i < n:
+            limit = (bound + reach + max(best, 0.0)) * (1.0 + 1e-12)
+            vx = cx - track[0, i]
+            vy = cy - track[1, i]
+            r2 = vx * vx + vy * vy
+            if r2 > limit * limit:
+                i += max(1, int((math.sqrt(r2) - limit) / stride))
+                continue
+            a = i
+            i += 1
+            while i < n:
+                vx = cx - track[0, i]
+                vy = cy - track[1, i]
+                if vx * vx + vy * vy > limit * limit:
+                    break
+                i += 1
+            best = min(best, _run_gaps(track, a, i, cx, cy, wob[j, _KIND],
+                                       wob[j, _HALF], wob[j, _COS], wob[j, _SIN], rh, out))
+    return best
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _clearance_all(track, first_chord, n, wob, rh, best, theta0):
     """The path's smallest gap over every obstacle (a check of a clearance the grid's
     neighbourhood could not vouch for): obstacles far from the path's bounding box skip."""
     reach = rh * math.sqrt(2.0)
-    x0 = buf[0, 0]
+    x0 = track[0, 0]
     x1 = x0
-    y0 = buf[0, 1]
+    y0 = track[1, 0]
     y1 = y0
     for i in range(n):
-        x0 = min(x0, buf[i, 0])
-        x1 = max(x1, buf[i, 0])
-        y0 = min(y0, buf[i, 1])
-        y1 = max(y1, buf[i, 1])
+        x0 = min(x0, track[0, i])
+        x1 = max(x1, track[0, i])
+        y0 = min(y0, track[1, i])
+        y1 = max(y1, track[1, i])
     for j in range(wob.shape[0]):
         cx = wob[j, _CX]
         cy = wob[j, _CY]
@@ -512,11 +623,11 @@ def _clearance_all(buf, chord, first_chord, n, wob, rh, best, theta0):
         rc = math.cos(theta0)
         rs = math.sin(theta0)
         for i in range(n):
-            x = buf[i, 0]
-            y = buf[i, 1]
+            x = track[0, i]
+            y = track[1, i]
             if i >= first_chord > 0:  # the heading's chord, as in the loop
-                dx = chord[0, i]
-                dy = chord[1, i]
+                dx = track[2, i]
+                dy = track[3, i]
                 h = math.sqrt(dx * dx + dy * dy)
                 rc = dx / h
                 rs = dy / h
@@ -530,36 +641,37 @@ def _clearance_all(buf, chord, first_chord, n, wob, rh, best, theta0):
     return best
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _unit(dx, dy, rc, rs, done):
     """(dx, dy) normalised, unless ``done`` (then (rc, rs) as they are)."""
     if done:
         return rc, rs, True
-    h = math.sqrt(dx * dx + dy * dy)
-    return dx / h, dy / h, True
+    inv = 1.0 / math.sqrt(dx * dx + dy * dy)
+    return dx * inv, dy * inv, True
 
 
-@numba.njit(cache=True)
-def descend_core(kinds, terms, fob, wob, scalars, buf, chord, use_grid):
-    """The descent into ``buf`` (``(capacity, 3)``; a full buffer ends the run with
-    OVERFLOW). ``use_grid`` (a compile-time constant: each value is its own machine code)
-    sends the obstacle queries through grids; else every obstacle is looked at.
-    ``scalars`` is ``Problem.scalars``.
+@numba.njit(cache=True, error_model="numpy")
+def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
+    """The descent into ``track`` (``(4, capacity)``: x, y and the heading's chord dx, dy
+    of each pose; a full track ends the run with OVERFLOW). ``use_grid`` (a compile-time
+    constant: each value is its own machine code) sends the obstacle queries through
+    grids; else every obstacle is looked at. ``scalars`` is ``Problem.scalars``.
 
-    Each step: the collision test of ``World.collision`` with the pose's gaps to the
-    bodies that may set a new smallest one, the stuck window, the goal test, F = −∇U
-    (eq. 5, the terms summed in their order, as ``Sum.gradient`` does), q += δ F/‖F‖
-    (eq. 6) and the chord heading. Returns (steps, outcome, minimum x, minimum y, hit,
-    clearance, length, first chord).
+    Each step: the collision test of ``World.collision``, the stuck window, the goal
+    test, F = −∇U (eq. 5, the terms summed in their order, as ``Sum.gradient`` does),
+    q += δ F/‖F‖ (eq. 6) and the chord heading. Returns (steps, outcome, minimum x,
+    minimum y, hit, clearance, length, first chord).
 
-    Clearance: a gap is measured exactly (``_footprint_gap``) only where it may beat the
-    best so far. Lower bounds skip the others: r − (bound + reach) from the centre
-    distance (valid once the bounding discs are apart, and then the shapes are), the
-    robot's bounding disc to a square body, and the last measured gap less how far any
-    point of the footprint has moved since (‖Δq‖₁ + reach·‖Δu‖₁, u the heading's unit
-    vector). Where every body and wall is beyond its bound by a slack s, the next
-    s / δ poses cannot collide or set a new best, and skip the test altogether. The
-    heading's unit vector is normalised only for a pose that is tested closely.
+    Collisions: a body can only be hit within the broad-phase radius (bound + reach).
+    Where every body and wall is beyond it by a slack s, the next s / δ poses cannot
+    collide and skip the test altogether; the heading's unit vector is normalised only
+    for a pose tested closely.
+
+    Clearance. Plain: after the loop, by ``_path_clearance``. Grid: in the loop, where a
+    body may beat the best gap so far (the same slack, with bound + reach + best as the
+    radius); lower bounds skip the others: r − (bound + reach) from the centre distance,
+    and the last measured gap less how far any point of the footprint has moved since
+    (‖Δq‖₁ + reach·‖Δu‖₁, u the heading's unit vector).
     """
     numba.literally(use_grid)
     length_f = scalars[0]
@@ -617,15 +729,17 @@ def descend_core(kinds, terms, fob, wob, scalars, buf, chord, use_grid):
 
     x = scalars[4]
     y = scalars[5]
-    buf[0, 0] = x
-    buf[0, 1] = y
-    buf[0, 2] = scalars[6]
+    track[0, 0] = x
+    track[1, 0] = y
     # The heading: the chord (cdx, cdy) once there is one, else the start's θ.
-    cdx = 1.0
-    cdy = 0.0
-    first_chord = -1
+    # Before the first chord, (cos θ0, sin θ0) stands in for it.
     rc = math.cos(scalars[6])
     rs = math.sin(scalars[6])
+    cdx = rc
+    cdy = rs
+    track[2, 0] = cdx
+    track[3, 0] = cdy
+    first_chord = -1
     best = math.inf
     outcome = STEP_LIMIT
     mx = math.nan
@@ -636,7 +750,7 @@ def descend_core(kinds, terms, fob, wob, scalars, buf, chord, use_grid):
     tail = 0
     quiet = 0
     while True:
-        # The pose buf[i]: its collision test (not at the start) and its gaps, where
+        # The pose i: its collision test (not at the start) and its gaps, where
         # they may set a new best.
         if quiet > 0:
             quiet -= 1
@@ -661,7 +775,10 @@ def descend_core(kinds, terms, fob, wob, scalars, buf, chord, use_grid):
                         vx = wob[j, _CX] - x
                         vy = wob[j, _CY] - y
                         bound = wob[j, _BOUND]
-                        limit = (bound + reach + max(best, 0.0)) * (1.0 + 1e-12)
+                        # Plain: the broad phase (the clearance is measured after the
+                        # loop); grid: where the body may also set a new best gap.
+                        limit = (bound + reach + (max(best, 0.0) if use_grid else 0.0)) \
+                            * (1.0 + 1e-12)
                         r2 = vx * vx + vy * vy
                         if r2 > limit * limit:
                             if slack > 0.0:
@@ -669,22 +786,19 @@ def descend_core(kinds, terms, fob, wob, scalars, buf, chord, use_grid):
                             continue
                         slack = 0.0
                         rc, rs, normalised = _unit(cdx, cdy, rc, rs, normalised)
-                        r = math.sqrt(r2)
-                        broad = r < bound + reach
+                        broad = r2 < (bound + reach) * (bound + reach)
+                        if not use_grid:
+                            if broad and j < first and _footprint_gap(
+                                    x, y, rc, rs, rh, wob[j, _CX], wob[j, _CY], wob[j, _KIND],
+                                    wob[j, _HALF], wob[j, _COS], wob[j, _SIN], 0.0) < 0.0:
+                                first = j
+                            continue
                         if not broad:
-                            if r - bound - reach >= best:
-                                continue
                             moved = (abs(x - last_pose[j, 0]) + abs(y - last_pose[j, 1])
                                      + reach * (abs(rc - last_pose[j, 2])
                                                 + abs(rs - last_pose[j, 3])))
                             if last_gap[j] - moved >= best:
                                 continue
-                            if wob[j, _KIND] == SQUARE:
-                                oc = wob[j, _COS]
-                                os_ = wob[j, _SIN]
-                                if _box_value(-oc * vx - os_ * vy, os_ * vx - oc * vy,
-                                              wob[j, _HALF]) - reach >= best:
-                                    continue
                         g = _footprint_gap(x, y, rc, rs, rh, wob[j, _CX], wob[j, _CY],
                                            wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
                                            wob[j, _SIN], best)
@@ -708,16 +822,16 @@ def descend_core(kinds, terms, fob, wob, scalars, buf, chord, use_grid):
                 outcome = COLLISION
                 break
             if i >= window:
-                dx = x - buf[i - window, 0]
-                dy = y - buf[i - window, 1]
+                dx = x - track[0, i - window]
+                dy = y - track[1, i - window]
                 if dx * dx + dy * dy < stuck2:
                     outcome = LOCAL_MINIMUM
                     tail_n = min(max(1, window // 4), i + 1)
                     sx = 0.0
                     sy = 0.0
                     for k in range(i + 1 - tail_n, i + 1):
-                        sx += buf[k, 0]
-                        sy += buf[k, 1]
+                        sx += track[0, k]
+                        sy += track[1, k]
                     mx = sx / tail_n
                     my = sy / tail_n
                     break
@@ -814,7 +928,7 @@ def descend_core(kinds, terms, fob, wob, scalars, buf, chord, use_grid):
             my = y
             break
         i += 1
-        if i == buf.shape[0]:
+        if i == track.shape[1]:
             outcome = OVERFLOW
             i -= 1
             break
@@ -822,46 +936,48 @@ def descend_core(kinds, terms, fob, wob, scalars, buf, chord, use_grid):
         py = y
         x = px + delta * fx / norm
         y = py + delta * fy / norm
-        buf[i, 0] = x
-        buf[i, 1] = y
+        track[0, i] = x
+        track[1, i] = y
         length += math.sqrt((x - px) * (x - px) + (y - py) * (y - py))
         # chord_heading: the chord back to the latest point at least HEADING_CHORD·δ
         # away; θ_i = atan2(cdy, cdx) of it (or of the last one, where this one is too
         # short to turn the heading), computed after the loop in one vectorised pass.
-        while tail + 1 < i and ((x - buf[tail + 1, 0]) ** 2
-                                + (y - buf[tail + 1, 1]) ** 2) >= chord2:
+        while tail + 1 < i and ((x - track[0, tail + 1]) ** 2
+                                + (y - track[1, tail + 1]) ** 2) >= chord2:
             tail += 1
-        dx = x - buf[tail, 0]
-        dy = y - buf[tail, 1]
+        dx = x - track[0, tail]
+        dy = y - track[1, tail]
         if dx * dx + dy * dy >= half_delta2:
             cdx = dx
             cdy = dy
             if first_chord < 0:
                 first_chord = i
-        chord[0, i] = cdx
-        chord[1, i] = cdy
-    if use_grid and best > wradius - max_bound - reach:
-        best = _clearance_all(buf, chord, first_chord, i + 1, wob, rh, best, scalars[6])
+        track[2, i] = cdx
+        track[3, i] = cdy
+    if not use_grid:
+        best = _path_clearance(track, i + 1, wob, rh, stride)
+    elif best > wradius - max_bound - reach:
+        best = _clearance_all(track, first_chord, i + 1, wob, rh, best, scalars[6])
     return i, outcome, mx, my, hit, best, length, first_chord
 
 
-@numba.njit(cache=True)
-def _core_plain(kinds, terms, fob, wob, scalars, buf, chord):
-    return descend_core(kinds, terms, fob, wob, scalars, buf, chord, False)
+@numba.njit(cache=True, error_model="numpy")
+def _core_plain(kinds, terms, fob, wob, scalars, track):
+    return descend_core(kinds, terms, fob, wob, scalars, track, False)
 
 
-@numba.njit(cache=True)
-def _core_grid(kinds, terms, fob, wob, scalars, buf, chord):
-    return descend_core(kinds, terms, fob, wob, scalars, buf, chord, True)
+@numba.njit(cache=True, error_model="numpy")
+def _core_grid(kinds, terms, fob, wob, scalars, track):
+    return descend_core(kinds, terms, fob, wob, scalars, track, True)
 
 
-@numba.njit(cache=True, parallel=True)
-def descend_batch(kinds, terms, fob, wob, scalars, offsets, bufs, chords, grid_min):
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def descend_batch(kinds, terms, fob, wob, scalars, offsets, tracks, grid_min):
     """Many descents at once, one per prange iteration. Scenario s owns rows
     ``offsets[s, 0]:offsets[s, 1]`` of ``kinds`` and ``terms``, ``offsets[s, 2]:offsets[s, 3]``
     of ``fob``, ``offsets[s, 4]:offsets[s, 5]`` of ``wob`` (its term ranges and term
     indices are its own, as ``pack_scenario`` makes them), and row s of ``scalars``; its
-    path goes into ``bufs[s]``. Returns (steps, outcome, minimum, hit, clearance, length,
+    path goes into ``tracks[s]``. Returns (steps, outcome, minimum, hit, clearance, length,
     first chord)."""
     n = offsets.shape[0]
     steps = np.empty(n, dtype=np.int64)
@@ -876,12 +992,10 @@ def descend_batch(kinds, terms, fob, wob, scalars, offsets, bufs, chords, grid_m
             offsets[s, 3], offsets[s, 4], offsets[s, 5]
         if max(f1 - f0, w1 - w0) > grid_min:
             k, oc, mx, my, h, c, ln, fc = _core_grid(
-                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], scalars[s], bufs[s],
-                chords[s])
+                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], scalars[s], tracks[s])
         else:
             k, oc, mx, my, h, c, ln, fc = _core_plain(
-                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], scalars[s], bufs[s],
-                chords[s])
+                kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], scalars[s], tracks[s])
         steps[s] = k
         outcome[s] = oc
         minimum[s, 0] = mx
@@ -893,8 +1007,8 @@ def descend_batch(kinds, terms, fob, wob, scalars, offsets, bufs, chords, grid_m
     return steps, outcome, minimum, hit, clearance, length, first_chord
 
 
-@numba.njit(cache=True, parallel=True)
-def gather_paths(bufs, chords, steps, first_chord):
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def gather_paths(tracks, steps, first_chord):
     """Every path of a batch, back to back in one new array (rows copied in parallel: the
     new memory's page faults are much of the cost), each row's chord (dx, dy) for the θ
     pass (NaN before a path's first chord: θ_0 there), and each path's end. Returns
@@ -907,14 +1021,14 @@ def gather_paths(bufs, chords, steps, first_chord):
         first = ends[k] - steps[k] - 1
         fc = first_chord[k] if first_chord[k] > 0 else steps[k] + 1
         for i in range(steps[k] + 1):
-            out[first + i, 0] = bufs[k, i, 0]
-            out[first + i, 1] = bufs[k, i, 1]
+            out[first + i, 0] = tracks[k, 0, i]
+            out[first + i, 1] = tracks[k, 1, i]
             if i < fc:
                 dxy[0, first + i] = math.nan
                 dxy[1, first + i] = math.nan
             else:
-                dxy[0, first + i] = chords[k, 0, i]
-                dxy[1, first + i] = chords[k, 1, i]
+                dxy[0, first + i] = tracks[k, 2, i]
+                dxy[1, first + i] = tracks[k, 3, i]
     return out, dxy, ends
 
 
@@ -949,14 +1063,15 @@ def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 <<
     core = _core_grid if grid else _core_plain
     max_poses = problem.max_steps + 1
     size = min(max_poses, capacity)
-    buf, chord = np.empty((size, 3)), np.empty((2, size))
-    steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), buf, chord)
-    if outcome == OVERFLOW:  # a path longer than the first buffer: once more, in full
-        buf, chord = np.empty((max_poses, 3)), np.empty((2, max_poses))
-        steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), buf,
-                                                                     chord)
+    track = np.empty((4, size))
+    steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), track)
+    if outcome == OVERFLOW:  # a path longer than the first track: once more, in full
+        track = np.empty((4, max_poses))
+        steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), track)
     n = steps + 1
-    path = buf[:n].copy()
-    path[:, 2] = headings(problem.start_theta, first, chord[:, :n])
+    path = np.empty((n, 3))
+    path[:, 0] = track[0, :n]
+    path[:, 1] = track[1, :n]
+    path[:, 2] = headings(problem.start_theta, first, track[2:4, :n])
     minimum = None if math.isnan(mx) else (float(mx), float(my))
     return path, outcome, minimum, (None if hit == NO_HIT else int(hit)), clearance, length
