@@ -106,7 +106,7 @@ def descend_scenario(scenario: Scenario, goal=None, start=None, *, field=None,
     start = scenario.start if start is None else start
     goal = scenario.goal if goal is None else goal
     if engine != "reference":
-        from pfnav.planners import kernel
+        kernel = _kernel()
 
         if field is None:
             problem = kernel.pack_scenario(scenario, goal, start)
@@ -135,11 +135,21 @@ def descend_scenario(scenario: Scenario, goal=None, start=None, *, field=None,
 _OUTCOMES = (Outcome.REACHED, Outcome.LOCAL_MINIMUM, Outcome.COLLISION, Outcome.STEP_LIMIT)
 
 
+_KERNEL = []
+
+
+def _kernel():
+    """The kernel module, imported on first use (it imports numba)."""
+    if not _KERNEL:
+        from pfnav.planners import kernel
+
+        _KERNEL.append(kernel)
+    return _KERNEL[0]
+
+
 def kernel_descent(problem) -> Descent:
     """Run a packed problem on the compiled kernel, as a Descent."""
-    from pfnav.planners import kernel
-
-    path, code, minimum, hit, clearance, length = kernel.run_problem(problem)
+    path, code, minimum, hit, clearance, length = _kernel().run_problem(problem)
     return Descent(path, _OUTCOMES[code], minimum, hit, length, clearance)
 
 
@@ -187,8 +197,11 @@ def plan(scenario, *, engine: str = "auto", **overrides) -> PlanResult:
         hint = f"did you mean '{close[0]}'? " if close else ""
         raise ScenarioError(f"unknown method '{scenario.method}'; {hint}allowed: "
                             f"{', '.join(METHODS)}", source=scenario.source, key="method")
-    with using_engine(engine):
+    token = _ENGINE.set(engine)  # what using_engine does, without its generator
+    try:
         return chosen.run(scenario)
+    finally:
+        _ENGINE.reset(token)
 
 
 def plan_many(scenarios, *, engine: str = "auto") -> list[PlanResult]:

@@ -36,6 +36,7 @@ the caller falls back to the reference.
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass
 
 import numba
@@ -45,7 +46,7 @@ from pfnav.fields import Attractive, Repulsive, Walls
 from pfnav.fields.repulsive import MIN_DISTANCE
 from pfnav.geometry import POINT, SHAPES, SQUARE
 from pfnav.planners.descent import HEADING_CHORD
-from pfnav.planners.minima import ProgressWindow
+from pfnav.planners.minima import DEFAULT_DETECTOR, ProgressWindow
 
 #: Term codes in ``Problem.term_kind``.
 ATTRACTIVE, REPULSIVE, WALLS = 0, 1, 2
@@ -73,7 +74,9 @@ class Problem:
     ``terms`` is ``(T, 6)``: attractive ``[ξ, gx, gy, 0, 0, 0]``; repulsive
     ``[η, d0, distance (0 centre, 1 body), offset, first, end]`` (a range of rows of
     ``field_obstacles``); walls ``[η, d0, L, W, offset, 0]``. Obstacle rows are
-    ``[cx, cy, kind, half, cos, sin, bounding radius, term]``. ``scalars`` is
+    ``[cx, cy, kind, half, cos, sin, bounding radius, term]`` (the kernel reads the term
+    of the field's rows only; where the field's obstacles are the world's, one array is
+    both). ``scalars`` is
     ``[L, W, robot half side, 1 if the field's obstacles are the world's, start x, y, θ,
     goal x, y, δ, tolerance, max_steps, window, ratio]``.
     """
@@ -167,12 +170,12 @@ def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
     It must stay what :func:`pack_field` gives for ``scenario.potential()`` and
     ``scenario.world()``; a test holds the two together.
     """
-    from pfnav.planners.minima import DEFAULT_DETECTOR
-
     detector = detector or DEFAULT_DETECTOR
     n = len(scenarios)
     counts = np.array([len(s.obstacles) for s in scenarios], dtype=np.int64)
-    world_rows = _rows([r for s in scenarios for r in _obstacle_rows(s.obstacles, -1.0)])
+    # The repulsive term follows the attractive one (term 1), and the field's obstacles
+    # are the world's: one array serves both.
+    rows = _rows([r for s in scenarios for r in _obstacle_rows(s.obstacles, 1.0)])
     kinds, terms, per = [], [], np.zeros(n, dtype=np.int64)
     scal = []
     for k, s in enumerate(scenarios):
@@ -182,8 +185,6 @@ def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
         per[k] = len(kk)
         scal.append(_scalars(s, s.start, s.goal, detector))
     scal = np.array(scal, dtype=float).reshape(-1, SCALARS)
-    field_rows = world_rows.copy()
-    field_rows[:, _TERM] = 1.0  # the repulsive term follows the attractive one
     offsets = np.empty((n, 6), dtype=np.int64)
     t_end = np.cumsum(per)
     o_end = np.cumsum(counts)
@@ -192,7 +193,7 @@ def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
     offsets[:, 3] = offsets[:, 5] = o_end
     offsets[:, 2] = offsets[:, 4] = o_end - counts
     arrays = (np.array(kinds, dtype=np.int64), np.array(terms, dtype=float).reshape(-1, 6),
-              field_rows, world_rows, scal)
+              rows, rows, scal)
     return offsets, arrays
 
 
@@ -201,16 +202,11 @@ def pack_scenario(scenario, goal=None, start=None, detector: ProgressWindow | No
     """One scenario's descent (to ``goal`` from ``start``, its own by default), packed as
     :func:`pack_scenarios` packs many (a test holds the two together), with fewer NumPy
     calls: this is most of ``plan``'s own overhead."""
-    from pfnav.planners.minima import DEFAULT_DETECTOR
-
     goal = scenario.goal if goal is None else goal
     start = scenario.start if start is None else start
     kinds, terms = _terms(scenario, goal)
-    world_rows = _rows(_obstacle_rows(scenario.obstacles, -1.0))
-    field_rows = world_rows.copy()
-    field_rows[:, _TERM] = 1.0
-    return Problem(np.array(kinds, dtype=np.int64), np.array(terms, dtype=float), field_rows,
-                   world_rows,
+    rows = _rows(_obstacle_rows(scenario.obstacles, 1.0))  # the field's are the world's
+    return Problem(np.array(kinds, dtype=np.int64), np.array(terms, dtype=float), rows, rows,
                    np.array(_scalars(scenario, start, goal, detector or DEFAULT_DETECTOR)))
 
 
@@ -246,6 +242,8 @@ def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
     world_rows = _array_rows(world.obstacles, -1)
     shared = (len(field_rows) == len(world_rows)
               and np.array_equal(field_rows[:, :_TERM], world_rows[:, :_TERM]))
+    if shared:  # one array for both, as pack_scenario gives
+        world_rows = field_rows
     return Problem(
         np.array(kinds, dtype=np.int64), np.array(terms, dtype=float).reshape(-1, 6),
         field_rows, world_rows,
@@ -845,8 +843,12 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
             break
         if i == max_steps:
             break
-        gx = 0.0
-        gy = 0.0
+        # The sum starts at −0.0, which adds nothing (x + −0.0 is x, to the bit), so the
+        # compiler drops that addition from the chain each step waits on; and a term
+        # with no obstacle in reach adds nothing. Either way only the sign of a zero
+        # force could differ from the reference's sum, and it cannot move the robot.
+        gx = -0.0
+        gy = -0.0
         if use_grid:
             # Cells come in no index order: the few contributions are kept sorted by
             # index, to be added as the reference adds them.
@@ -897,8 +899,9 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                 idt = inv_d0[t]
                 body = terms[t, 2] > 0.5
                 offset = terms[t, 3]
-                sx = 0.0
-                sy = 0.0
+                sx = -0.0
+                sy = -0.0
+                near = False
                 for j in range(int(terms[t, 4]), int(terms[t, 5])):
                     vx = x - fob[j, _CX]
                     vy = y - fob[j, _CY]
@@ -909,8 +912,10 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                                       fob[j, _BOUND], eta, d0, idt, body, offset)
                     sx += ax
                     sy += ay
-                gx += sx
-                gy += sy
+                    near = True
+                if near:
+                    gx += sx
+                    gy += sy
             else:
                 eta = terms[t, 0]
                 d0 = terms[t, 1]
@@ -1036,10 +1041,11 @@ def gather_paths(tracks, steps, first_chord):
 # Python side
 
 
-def headings(start_theta: float, first_chord: int, chord: np.ndarray) -> np.ndarray:
+def headings(start_theta: float, first_chord: int, chord: np.ndarray, out=None) -> np.ndarray:
     """θ: atan2(dy, dx) of each row's chord (``chord_heading``; ``chord`` is (2, N)),
-    θ_0 before the first chord (row 0 and any whose chord is still too short)."""
-    theta = np.arctan2(chord[1], chord[0])
+    θ_0 before the first chord (row 0 and any whose chord is still too short); into
+    ``out`` if given (it may be ``chord[0]``)."""
+    theta = np.arctan2(chord[1], chord[0], out=out)
     theta[: len(theta) if first_chord < 0 else first_chord] = start_theta
     return theta
 
@@ -1053,25 +1059,35 @@ def headings_many(paths, dxy, starts, start_theta) -> None:
     paths[:, 2] = theta
 
 
+_SCRATCH = threading.local()
+
+
+def _scratch_track(size: int) -> np.ndarray:
+    """This thread's reusable (4, ≥ size) track: a fresh one costs page faults each plan."""
+    track = getattr(_SCRATCH, "track", None)
+    if track is None or track.shape[1] < size:
+        track = _SCRATCH.track = np.empty((4, size))
+    return track
+
+
 def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 << 15):
     """Run one packed descent. ``grid``: use the grids (None: when either obstacle set
     has more than GRID_MIN_OBSTACLES). Returns (path (N, 3), outcome code, minimum or
-    None, hit or None, clearance (inf without obstacles), length)."""
+    None, hit or None, clearance (inf without obstacles), length). The path is a new
+    array, column-major (x, y and θ each contiguous)."""
     if grid is None:
         grid = max(len(problem.field_obstacles), len(problem.world_obstacles)) \
             > GRID_MIN_OBSTACLES
     core = _core_grid if grid else _core_plain
     max_poses = problem.max_steps + 1
-    size = min(max_poses, capacity)
-    track = np.empty((4, size))
+    track = _scratch_track(min(max_poses, capacity))
     steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), track)
     if outcome == OVERFLOW:  # a path longer than the first track: once more, in full
-        track = np.empty((4, max_poses))
+        track = _scratch_track(max_poses)
         steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), track)
     n = steps + 1
-    path = np.empty((n, 3))
-    path[:, 0] = track[0, :n]
-    path[:, 1] = track[1, :n]
-    path[:, 2] = headings(problem.start_theta, first, track[2:4, :n])
+    # θ over the chord's dx row, then x, y, θ copied out together.
+    headings(problem.start_theta, first, track[2:4, :n], out=track[2, :n])
+    path = track[:3, :n].copy().T
     minimum = None if math.isnan(mx) else (float(mx), float(my))
     return path, outcome, minimum, (None if hit == NO_HIT else int(hit)), clearance, length
