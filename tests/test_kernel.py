@@ -307,7 +307,12 @@ def test_path_clearance_equals_every_gap_measured(seed):
     arrays = ObstacleArrays.from_obstacles(bodies)
     rows = kernel._array_rows(arrays, -1)
     rh = 0.0375
-    got = kernel._path_clearance(track, track.shape[1], rows, rh, delta * (1 + 1e-6))
     theta = np.arctan2(track[3], track[2])
-    poses = np.column_stack([track[0], track[1], theta])
-    assert got == pytest.approx(footprint_gaps(poses, rh, arrays).min(), abs=1e-12)
+    gaps = footprint_gaps(np.column_stack([track[0], track[1], theta]), rh, arrays)
+    stride = delta * (1 + 1e-6)
+    every = np.arange(len(bodies))
+    got = kernel._path_clearance(track, track.shape[1], rows, rh, stride, every, len(every))
+    assert got == pytest.approx(gaps.min(), abs=1e-12)
+    some = rng.permutation(len(bodies))[: max(1, len(bodies) // 2)]  # the grid's candidates
+    got = kernel._path_clearance(track, track.shape[1], rows, rh, stride, some, len(some))
+    assert got == pytest.approx(gaps[:, some].min(), abs=1e-12)

@@ -9,9 +9,8 @@ collision test and the same stuck window, for fields that are sums of :class:`At
 (eq. 2), :class:`Repulsive` (eq. 3–4, ``center`` or ``body`` distance, point / disc /
 square bodies, the ``MIN_DISTANCE`` floor) and :class:`Walls` terms, in any order and
 number. It also measures the path's length and its smallest footprint-to-obstacle gap,
-equal to ``World.clearance(path).min()``: with a few bodies, after the loop, skipping the
-poses too far from each body to matter and measuring the rest in vectorised runs; with a
-grid, inside the loop.
+equal to ``World.clearance(path).min()``, after the loop: it skips the poses too far
+from each body to matter and measures the rest in vectorised runs.
 
 Same path, not merely a close one: where the path chatters along a d0 boundary the descent
 is chaotic, and a last-bit difference in the force grows to millimetres within a hundred
@@ -24,9 +23,11 @@ chord, θ itself by one vectorised atan2 after the loop).
 Cost. A term only feels obstacles within its influence radius R (``center``: d0 about the
 centre; ``body``: d0 + offset + the body's bounding radius), and a collision is only
 possible within the broad-phase radius (the two bounding radii). Past a few dozen
-obstacles both queries go through a uniform grid built once per plan, visiting the cells
-that meet the square [x − R, x + R] × [y − R, y + R] (at most 3 × 3 of them, since a cell
-is at least R wide), so a step costs what the obstacles near the robot cost.
+obstacles both queries read neighbour lists: the obstacles within R + margin of where
+the list was gathered, from a uniform grid built once per plan, and gathered again once
+the robot has moved the margin away (every few dozen steps), so a step costs what the
+obstacles near the robot cost. Wherever every body and wall is out of reach by a slack
+s, the next s / δ poses skip the collision test.
 
 A scenario is first packed into flat arrays (:class:`Problem`); the kernel reads nothing
 else. Anything it cannot represent is refused by :func:`pack_field` (returns None), and
@@ -56,6 +57,9 @@ REACHED, LOCAL_MINIMUM, COLLISION, STEP_LIMIT, OVERFLOW = 0, 1, 2, 3, 4
 NO_HIT = -2
 #: Up to this many obstacles a plain loop beats a grid.
 GRID_MIN_OBSTACLES = 32
+#: Obstacles per grid cell, on average, at most (cells are queried only to gather the
+#: neighbour lists, every few dozen steps).
+GRID_LOAD = 4.0
 #: Extra radius, beyond the collision broad phase, the clearance query looks at; a
 #: clearance found below it is exact, one above it is checked against every obstacle.
 CLEARANCE_MARGIN = 0.15
@@ -369,36 +373,49 @@ def _wall_gap(x, y, rc, rs, rh, length, width):
 
 @numba.njit(cache=True, error_model="numpy")
 def _grid(ob, radius, use_grid):
-    """Cells at least ``radius`` wide (and no more of them than 2 per obstacle) over the
-    obstacle centres. Returns (x0, y0, 1 / cell width, nx, ny), cell starts, items (obstacle
-    indices, cell by cell). Without ``use_grid``: one cell that holds every obstacle in
-    order, which the queries always visit."""
+    """Cells at least ``radius`` wide (and no more of them than one per GRID_LOAD
+    obstacles) over the obstacle centres. Returns (x0, y0, 1 / cell width, nx, ny, the
+    largest bounding radius), cell starts, items (obstacle indices, cell by cell).
+    Without ``use_grid``: one cell that holds every obstacle in order, which the queries
+    always visit."""
     m = ob.shape[0]
+    widest = 0.0
+    for j in range(m if m <= GRID_MIN_OBSTACLES or not use_grid else 0):
+        widest = max(widest, ob[j, _BOUND])
     if m == 0 or not use_grid:
         starts = np.zeros(2, dtype=np.int64)
         starts[1] = m
-        return np.array([0.0, 0.0, 1.0 / max(radius, 1e-9), 1.0, 1.0]), starts, \
+        return np.array([0.0, 0.0, 1.0 / max(radius, 1e-9), 1.0, 1.0, widest]), starts, \
             np.arange(m).astype(np.int64)
     x0 = ob[0, _CX]
     y0 = ob[0, _CY]
     x1 = x0
     y1 = y0
-    for j in range(m):
-        x0 = min(x0, ob[j, _CX])
-        x1 = max(x1, ob[j, _CX])
-        y0 = min(y0, ob[j, _CY])
-        y1 = max(y1, ob[j, _CY])
+    for j in range(m):  # one pass over the rows: they are many
+        cx = ob[j, _CX]
+        cy = ob[j, _CY]
+        if cx < x0:
+            x0 = cx
+        if cx > x1:
+            x1 = cx
+        if cy < y0:
+            y0 = cy
+        if cy > y1:
+            y1 = cy
+        if ob[j, _BOUND] > widest:
+            widest = ob[j, _BOUND]
     h = max(radius, 1e-9)
     area = max(x1 - x0, h) * max(y1 - y0, h)
-    h = max(h, math.sqrt(area / (2.0 * m)))
+    h = max(h, math.sqrt(area * GRID_LOAD / m))
     inv = 1.0 / h
     nx = int((x1 - x0) * inv) + 1
     ny = int((y1 - y0) * inv) + 1
     cell = np.empty(m, dtype=np.int64)
     starts = np.zeros(nx * ny + 1, dtype=np.int64)
     for j in range(m):
-        ix = min(max(int(math.floor((ob[j, _CX] - x0) * inv)), 0), nx - 1)
-        iy = min(max(int(math.floor((ob[j, _CY] - y0) * inv)), 0), ny - 1)
+        # Offsets from the lower corner are ≥ 0: truncation is _span's floor.
+        ix = min(int((ob[j, _CX] - x0) * inv), nx - 1)
+        iy = min(int((ob[j, _CY] - y0) * inv), ny - 1)
         cell[j] = iy * nx + ix
         starts[cell[j] + 1] += 1
     for c in range(nx * ny):
@@ -408,7 +425,7 @@ def _grid(ob, radius, use_grid):
     for j in range(m):
         items[fill[cell[j]]] = j
         fill[cell[j]] += 1
-    return np.array([x0, y0, inv, nx, ny]), starts, items
+    return np.array([x0, y0, inv, nx, ny, widest]), starts, items
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
@@ -538,21 +555,22 @@ CLEARANCE_SAMPLE = 8
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _path_clearance(track, n, wob, rh, stride):
-    """The smallest footprint-to-body gap over poses 0 … n − 1 (headings from their chords),
-    exact, for a few bodies; ``stride`` bounds the distance between successive poses.
+def _path_clearance(track, n, wob, rh, stride, bodies, count):
+    """The smallest footprint-to-body gap over poses 0 … n − 1 (headings from their chords)
+    and the bodies ``bodies[:count]`` (rows of ``wob``), exact; ``stride`` bounds the
+    distance between successive poses.
 
     A first estimate (the gap at each body's nearest pose among every
     CLEARANCE_SAMPLE-th) sets the bar; then, body by body, the poses whose centre
     distance r exceeds (bound + reach + best) cannot beat the best (the bounding discs
     are apart by more) and are skipped, (r − that) / stride at a time, and the runs of
     poses left are measured exactly, in one vectorised pass each."""
-    nw = wob.shape[0]
     best = math.inf
-    if nw == 0:
+    if count == 0:
         return best
     reach = rh * math.sqrt(2.0)
-    for j in range(nw):
+    for jj in range(count):
+        j = bodies[jj]
         cx = wob[j, _CX]
         cy = wob[j, _CY]
         near = 0
@@ -569,7 +587,8 @@ def _path_clearance(track, n, wob, rh, stride):
                                         wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
                                         wob[j, _SIN], math.inf))
     out = np.empty(n)
-    for j in range(nw):
+    for jj in range(count):
+        j = bodies[jj]
         cx = wob[j, _CX]
         cy = wob[j, _CY]
         bound = wob[j, _BOUND]
@@ -639,6 +658,42 @@ def _clearance_all(track, first_chord, n, wob, rh, best, theta0):
     return best
 
 
+#: How far the robot may move from where a neighbour list was gathered before it is
+#: gathered again (at least 8 steps of δ).
+LIST_MARGIN = 0.05
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _gather(ob, geo, starts, items, x, y, terms, world_base, widest, margin, out):
+    """The neighbour list at (x, y), into ``out`` in index order: the rows j of ``ob``
+    within margin + their radius: world_base + bound for the world's bodies (``terms``
+    empty), the influence radius of their term for the field's obstacles. ``widest`` is
+    at least every radius. Returns how many."""
+    reach = widest + margin
+    ix0, ix1 = _span(x, geo[0], geo[2], geo[3], reach, True)
+    iy0, iy1 = _span(y, geo[1], geo[2], geo[4], reach, True)
+    count = 0
+    for iy in range(iy0, iy1 + 1):
+        for ix in range(ix0, ix1 + 1):
+            c = iy * int(geo[3]) + ix
+            for kk in range(starts[c], starts[c + 1]):
+                j = items[kk]
+                vx = ob[j, _CX] - x
+                vy = ob[j, _CY] - y
+                if terms.shape[0] == 0:
+                    r = world_base + ob[j, _BOUND]
+                else:
+                    t = int(ob[j, _TERM])
+                    r = terms[t, 1] + (terms[t, 3] + ob[j, _BOUND] if terms[t, 2] > 0.5
+                                       else 0.0)
+                r += margin
+                if vx * vx + vy * vy <= r * r * (1.0 + 1e-12):
+                    out[count] = j
+                    count += 1
+    out[:count].sort()
+    return count
+
+
 @numba.njit(cache=True, error_model="numpy", inline="always")
 def _unit(dx, dy, rc, rs, done):
     """(dx, dy) normalised, unless ``done`` (then (rc, rs) as they are)."""
@@ -665,11 +720,9 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
     collide and skip the test altogether; the heading's unit vector is normalised only
     for a pose tested closely.
 
-    Clearance. Plain: after the loop, by ``_path_clearance``. Grid: in the loop, where a
-    body may beat the best gap so far (the same slack, with bound + reach + best as the
-    radius); lower bounds skip the others: r − (bound + reach) from the centre distance,
-    and the last measured gap less how far any point of the footprint has moved since
-    (‖Δq‖₁ + reach·‖Δu‖₁, u the heading's unit vector).
+    Clearance: after the loop, by ``_path_clearance``, over every body (plain) or over
+    the bodies the world's neighbour lists ever held (grid: no other comes within
+    CLEARANCE_MARGIN of the path; past that, ``_clearance_all`` looks at them all).
     """
     numba.literally(use_grid)
     length_f = scalars[0]
@@ -698,32 +751,42 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
         if kinds[t] == REPULSIVE:
             inv_d0[t] = 1.0 / terms[t, 1]
     fradius = _field_radius(kinds, terms, fob)
-    # Each field obstacle's influence radius, squared: no contribution beyond it.
-    freach2 = np.empty(fob.shape[0])
+    # Plain: each obstacle's influence radius, squared (no contribution beyond it).
+    freach2 = np.empty(0 if use_grid else fob.shape[0])
     for t in range(nterms):
-        if kinds[t] == REPULSIVE:
+        if kinds[t] == REPULSIVE and not use_grid:
             body = terms[t, 2] > 0.5
             for j in range(int(terms[t, 4]), int(terms[t, 5])):
                 rr = terms[t, 1] + terms[t, 3] + fob[j, _BOUND] if body else terms[t, 1]
                 freach2[j] = rr * rr * (1.0 + 1e-12)
-    contrib_j = np.empty(fob.shape[0], dtype=np.int64)
-    contrib_x = np.empty(fob.shape[0])
-    contrib_y = np.empty(fob.shape[0])
     nw = wob.shape[0]
-    max_bound = 0.0
-    for j in range(nw):
-        max_bound = max(max_bound, wob[j, _BOUND])
-    wradius = max_bound + reach + max(CLEARANCE_MARGIN, fradius)
-    wgeo, wstarts, witems = _grid(wob, wradius, use_grid)
-    wx0, wy0, wh, wnx, wny = wgeo[0], wgeo[1], wgeo[2], wgeo[3], wgeo[4]
-    if shared:  # the same obstacles: the world's grid (cells ≥ wradius ≥ fradius)
+    # Grid: neighbour lists, gathered from the grids and again once the robot has moved
+    # ``margin`` from where they were gathered. The field's holds the obstacles within
+    # their influence radius + margin; the world's the bodies within bound + reach +
+    # CLEARANCE_MARGIN + margin, and every body it ever holds is marked ``seen``: no
+    # other can come within CLEARANCE_MARGIN of the path.
+    margin = max(LIST_MARGIN, 8.0 * delta)
+    margin2 = margin * margin
+    # (Any cell width gives the same lists; about the radii asked makes a gather cheap.)
+    wgeo, wstarts, witems = _grid(wob, reach + max(CLEARANCE_MARGIN, fradius), use_grid)
+    max_bound = wgeo[5]
+    if shared:  # the same obstacles: the world's grid
         fgeo, fstarts, fitems = wgeo, wstarts, witems
     else:
         fgeo, fstarts, fitems = _grid(fob, fradius, use_grid)
-    fx0, fy0, fh, fnx, fny = fgeo[0], fgeo[1], fgeo[2], fgeo[3], fgeo[4]
-    # Each body's last measured gap, and the pose (x, y, cos, sin) it was measured at.
-    last_gap = np.full(nw, -math.inf)
-    last_pose = np.zeros((nw, 4))
+    nlist = fob.shape[0] if use_grid else 0
+    flist = np.empty(nlist, dtype=np.int64)
+    nf = 0
+    fpx = math.inf
+    fpy = math.inf
+    wlist = np.empty(nw if use_grid else 0, dtype=np.int64)
+    nwl = 0
+    no_terms = np.empty((0, 6))
+    wpx = math.inf
+    wpy = math.inf
+    seen = np.zeros(nw if use_grid else 0, dtype=np.bool_)
+    seen_list = np.empty(nw if use_grid else 0, dtype=np.int64)
+    nseen = 0
 
     x = scalars[4]
     y = scalars[5]
@@ -763,56 +826,45 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                 if _wall_gap(x, y, rc, rs, rh, length_f, width_f) < 0.0:
                     hit = -1
             first = nw
-            ix0, ix1 = _span(x, wx0, wh, wnx, wradius, use_grid)
-            iy0, iy1 = _span(y, wy0, wh, wny, wradius, use_grid)
-            for iy in range(iy0, iy1 + 1):
-                for ix in range(ix0, ix1 + 1):
-                    c = iy * int(wnx) + ix
-                    for kk in range(wstarts[c], wstarts[c + 1]):
-                        j = witems[kk]
-                        vx = wob[j, _CX] - x
-                        vy = wob[j, _CY] - y
-                        bound = wob[j, _BOUND]
-                        # Plain: the broad phase (the clearance is measured after the
-                        # loop); grid: where the body may also set a new best gap.
-                        limit = (bound + reach + (max(best, 0.0) if use_grid else 0.0)) \
-                            * (1.0 + 1e-12)
-                        r2 = vx * vx + vy * vy
-                        if r2 > limit * limit:
-                            if slack > 0.0:
-                                slack = min(slack, math.sqrt(r2) - limit)
-                            continue
-                        slack = 0.0
-                        rc, rs, normalised = _unit(cdx, cdy, rc, rs, normalised)
-                        broad = r2 < (bound + reach) * (bound + reach)
-                        if not use_grid:
-                            if broad and j < first and _footprint_gap(
-                                    x, y, rc, rs, rh, wob[j, _CX], wob[j, _CY], wob[j, _KIND],
-                                    wob[j, _HALF], wob[j, _COS], wob[j, _SIN], 0.0) < 0.0:
-                                first = j
-                            continue
-                        if not broad:
-                            moved = (abs(x - last_pose[j, 0]) + abs(y - last_pose[j, 1])
-                                     + reach * (abs(rc - last_pose[j, 2])
-                                                + abs(rs - last_pose[j, 3])))
-                            if last_gap[j] - moved >= best:
-                                continue
-                        g = _footprint_gap(x, y, rc, rs, rh, wob[j, _CX], wob[j, _CY],
-                                           wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
-                                           wob[j, _SIN], best)
-                        last_gap[j] = g
-                        last_pose[j, 0] = x
-                        last_pose[j, 1] = y
-                        last_pose[j, 2] = rc
-                        last_pose[j, 3] = rs
-                        best = min(best, g)
-                        if broad and g < 0.0 and j < first:
-                            first = j
+            if use_grid:
+                d2 = (x - wpx) * (x - wpx) + (y - wpy) * (y - wpy)
+                if d2 > margin2:
+                    wpx = x
+                    wpy = y
+                    d2 = 0.0
+                    nwl = _gather(wob, wgeo, wstarts, witems, x, y, no_terms,
+                                  reach + CLEARANCE_MARGIN,
+                                  max_bound + reach + CLEARANCE_MARGIN, margin, wlist)
+                    for kk in range(nwl):
+                        if not seen[wlist[kk]]:
+                            seen[wlist[kk]] = True
+                            seen_list[nseen] = wlist[kk]
+                            nseen += 1
+                # A body off the list is farther than its limit by at least this.
+                slack = min(slack, margin - math.sqrt(d2))
+                count = nwl
+            else:
+                count = nw
+            for kk in range(count):
+                j = wlist[kk] if use_grid else kk
+                vx = wob[j, _CX] - x
+                vy = wob[j, _CY] - y
+                bound = wob[j, _BOUND]
+                # The broad phase (the clearance is measured after the loop).
+                limit = (bound + reach) * (1.0 + 1e-12)
+                r2 = vx * vx + vy * vy
+                if r2 > limit * limit:
+                    if slack > 0.0:
+                        slack = min(slack, math.sqrt(r2) - limit)
+                    continue
+                slack = 0.0
+                rc, rs, normalised = _unit(cdx, cdy, rc, rs, normalised)
+                if j < first and r2 < (bound + reach) * (bound + reach) and _footprint_gap(
+                        x, y, rc, rs, rh, wob[j, _CX], wob[j, _CY], wob[j, _KIND],
+                        wob[j, _HALF], wob[j, _COS], wob[j, _SIN], 0.0) < 0.0:
+                    first = j
             if hit == NO_HIT and first < nw:
                 hit = first
-            if use_grid and slack > 0.0:
-                # Bodies outside the cells looked at are more than wradius away.
-                slack = min(slack, wradius - max_bound - reach - max(best, 0.0))
             if slack > 0.0:
                 quiet = int(slack / stride)
         if i > 0:
@@ -850,39 +902,24 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
         gx = -0.0
         gy = -0.0
         if use_grid:
-            # Cells come in no index order: the few contributions are kept sorted by
-            # index, to be added as the reference adds them.
+            # The neighbour list, in index order: contributions add as the reference's.
+            if (x - fpx) * (x - fpx) + (y - fpy) * (y - fpy) > margin2:
+                fpx = x
+                fpy = y
+                nf = _gather(fob, fgeo, fstarts, fitems, x, y, terms, 0.0, fradius, margin,
+                             flist)
             for t in range(nterms):
                 acc[t, 0] = 0.0
                 acc[t, 1] = 0.0
-            n_contrib = 0
-            ix0, ix1 = _span(x, fx0, fh, fnx, fradius, use_grid)
-            iy0, iy1 = _span(y, fy0, fh, fny, fradius, use_grid)
-            for iy in range(iy0, iy1 + 1):
-                for ix in range(ix0, ix1 + 1):
-                    c = iy * int(fnx) + ix
-                    for kk in range(fstarts[c], fstarts[c + 1]):
-                        j = fitems[kk]
-                        t = int(fob[j, _TERM])
-                        ax, ay = _repulse(x, y, fob[j, _CX], fob[j, _CY], fob[j, _KIND],
-                                          fob[j, _HALF], fob[j, _COS], fob[j, _SIN],
-                                          fob[j, _BOUND], terms[t, 0], terms[t, 1],
-                                          inv_d0[t], terms[t, 2] > 0.5, terms[t, 3])
-                        if ax != 0.0 or ay != 0.0:
-                            k = n_contrib
-                            while k > 0 and contrib_j[k - 1] > j:
-                                contrib_j[k] = contrib_j[k - 1]
-                                contrib_x[k] = contrib_x[k - 1]
-                                contrib_y[k] = contrib_y[k - 1]
-                                k -= 1
-                            contrib_j[k] = j
-                            contrib_x[k] = ax
-                            contrib_y[k] = ay
-                            n_contrib += 1
-            for k in range(n_contrib):
-                t = int(fob[contrib_j[k], _TERM])
-                acc[t, 0] += contrib_x[k]
-                acc[t, 1] += contrib_y[k]
+            for k in range(nf):
+                j = flist[k]
+                t = int(fob[j, _TERM])
+                ax, ay = _repulse(x, y, fob[j, _CX], fob[j, _CY], fob[j, _KIND],
+                                  fob[j, _HALF], fob[j, _COS], fob[j, _SIN], fob[j, _BOUND],
+                                  terms[t, 0], terms[t, 1], inv_d0[t], terms[t, 2] > 0.5,
+                                  terms[t, 3])
+                acc[t, 0] += ax
+                acc[t, 1] += ay
         for t in range(nterms):
             kind = kinds[t]
             if kind == ATTRACTIVE:
@@ -960,9 +997,11 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
         track[2, i] = cdx
         track[3, i] = cdy
     if not use_grid:
-        best = _path_clearance(track, i + 1, wob, rh, stride)
-    elif best > wradius - max_bound - reach:
-        best = _clearance_all(track, first_chord, i + 1, wob, rh, best, scalars[6])
+        best = _path_clearance(track, i + 1, wob, rh, stride, np.arange(nw), nw)
+    else:
+        best = _path_clearance(track, i + 1, wob, rh, stride, seen_list, nseen)
+        if best > CLEARANCE_MARGIN:  # a body never seen may be nearer: look at all
+            best = _clearance_all(track, first_chord, i + 1, wob, rh, best, scalars[6])
     return i, outcome, mx, my, hit, best, length, first_chord
 
 
