@@ -316,3 +316,16 @@ def test_path_clearance_equals_every_gap_measured(seed):
     some = rng.permutation(len(bodies))[: max(1, len(bodies) // 2)]  # the grid's candidates
     got = kernel._path_clearance(track, track.shape[1], rows, rh, stride, some, len(some))
     assert got == pytest.approx(gaps[:, some].min(), abs=1e-12)
+
+
+@pytest.mark.parametrize("name,scenario", CASES, ids=[c[0] for c in CASES])
+def test_neighbour_lists_equal_the_plain_loop(name, scenario):
+    # The grid's lists (gathered again every few dozen steps) against every obstacle
+    # looked at each step: the same path to the bit, the same ending and clearance.
+    p = kernel.pack_scenario(scenario)
+    plain = kernel.run_problem(p, grid=False)
+    grid = kernel.run_problem(p, grid=True)
+    np.testing.assert_array_equal(grid[0], plain[0])
+    assert grid[1:4] == plain[1:4]
+    assert grid[4] == pytest.approx(plain[4], abs=1e-12)
+    assert grid[5] == pytest.approx(plain[5], abs=1e-12)
