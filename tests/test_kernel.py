@@ -329,3 +329,33 @@ def test_neighbour_lists_equal_the_plain_loop(name, scenario):
     assert grid[1:4] == plain[1:4]
     assert grid[4] == pytest.approx(plain[4], abs=1e-12)
     assert grid[5] == pytest.approx(plain[5], abs=1e-12)
+
+
+def _odd_scene(rng):
+    """A scene off the soccer field's beaten track: field sizes from 0.5 to 40 m, steps
+    from 0.8 mm to 20 cm, robots from 2 to 30 cm, 3 to 80 bodies (so the grid too),
+    gains from weak to harsh, walls or none, either distance."""
+    length = float(rng.choice([0.5, 1.5, 5.0, 40.0]))
+    width = float(length * rng.uniform(0.5, 1.0))
+    bodies = tuple(
+        Obstacle((float(rng.uniform(0, length)), float(rng.uniform(0, width))),
+                 ["point", "disc", "square"][int(rng.integers(0, 3))],
+                 float(rng.uniform(0.01, 0.2)), float(rng.uniform(-4, 4)))
+        for _ in range(int(rng.choice([3, 10, 33, 80]))))
+    return Scenario(
+        start=(float(rng.uniform(0.1, 0.9) * length), float(rng.uniform(0.1, 0.9) * width),
+               float(rng.uniform(-3, 3))),
+        goal=(float(rng.uniform(0, length)), float(rng.uniform(0, width))), obstacles=bodies,
+        params=Params(xi=float(rng.choice([0.1, 1.0, 50.0])),
+                      eta=float(rng.choice([0.0, 2.82, 300.0])),
+                      d0=float(rng.choice([0.05, 0.14, 1.0])),
+                      delta=float(rng.choice([0.0008, 0.005, 0.03, 0.2]))),
+        field_size=(length, width), walls=WallParams() if rng.random() < 0.4 else None,
+        distance="body" if rng.random() < 0.5 else "center",
+        robot_size=float(rng.choice([0.02, 0.075, 0.3])), max_steps=int(rng.choice([150, 400])))
+
+
+@pytest.mark.parametrize("seed", range(16))
+def test_kernel_equals_the_reference_on_odd_scenes(seed):
+    k, r = both(_odd_scene(np.random.default_rng(1000 + seed)))
+    assert_same(k, r)
