@@ -207,8 +207,8 @@ def test_grid_methods_stay_bounded_on_huge_worlds():
         pfnav.plan(crowd, method="subgoals")
 
 
-@pytest.mark.parametrize("name", ["navfn", "harmonic"])
-def test_grid_methods_back_out_of_a_start_the_disc_model_calls_blocked(name):
+@pytest.mark.parametrize("name", ["navfn", "harmonic", "subgoals"])
+def test_methods_back_out_of_a_start_the_disc_model_calls_blocked(name):
     # Face to face with another robot, 5 mm apart: valid for the square, but inside the
     # obstacle grown by the disc that holds the footprint at any heading.
     s = pfnav.load_scenario({"start": [0.58, 0.5, 0], "goal": [0.2, 0.5],
@@ -216,3 +216,20 @@ def test_grid_methods_back_out_of_a_start_the_disc_model_calls_blocked(name):
     r = pfnav.plan(s, method=name)
     assert r.reached, r.summary()
     assert r.min_clearance > 0
+
+
+@pytest.mark.parametrize("heading,reached", [(90, True), (0, False)])
+def test_subgoals_backs_out_along_the_heading_only(heading, reached):
+    # Between two robots, 5 mm from each: facing across the gap the robot can drive out;
+    # facing one of them it can neither drive nor turn (the square sweeps its disc).
+    s = pfnav.load_scenario({"start": [0.58, 0.5, heading], "goal": [0.2, 0.62],
+                             "obstacles": [{"center": [0.5, 0.5]}, {"center": [0.66, 0.5]}]})
+    r = pfnav.plan(s, method="subgoals")
+    if reached:
+        assert r.reached and r.min_clearance > 0, r.summary()
+        assert r.diagnostics["plan"].startswith("backed out")
+        # The first leg keeps the heading: a differential-drive robot backing out.
+        out = r.path[: int(0.06 / s.params.delta)]
+        assert np.allclose(out[:, 2], s.start[2]) and np.allclose(out[:, 0], 0.58)
+    else:
+        assert r.outcome is Outcome.NO_PATH, r.summary()

@@ -16,7 +16,9 @@ the reach and d0 with ``distance: body``), where the paper's field is pure attra
 each leg runs straight. When that leaves no way (a gap narrower than 2·d0, a ball within
 d0 of a robot), the higher layer plans for the robot's true disc instead (bodies grown
 by the reach plus ``SAFETY``) and lowers the field's d0 for the legs to what the path's
-narrowest passage allows; ``diagnostics['d0']`` says which d0 drove the robot.
+narrowest passage allows; ``diagnostics['d0']`` says which d0 drove the robot. A start
+inside the bodies grown for the disc (valid for the square, but too close to turn on the
+spot) first backs straight out along the robot's heading (``_back_out``).
 """
 
 from __future__ import annotations
@@ -30,12 +32,13 @@ from pfnav.geometry import POINT, ObstacleArrays, center_distance
 from pfnav.planners import descend_scenario, method
 from pfnav.planners.chain import Chain, finish
 from pfnav.planners.result import Outcome
-from pfnav.planners.shortest import check_size, grown_polygons, roadmap
+from pfnav.planners.shortest import _strictly_inside, check_size, grown_polygons, roadmap
 
 WAYPOINT_TOLERANCE = 0.001  # m
 ZONE_MARGIN = 0.005  # m beyond d0
 SAFETY = 0.002  # m beyond the reach, for the fallback plan
 MIN_D0 = 1e-3
+BACK_OUT_MARGIN = 0.001  # m beyond the grown body, where a back-out ends
 
 
 def _as_points(obstacles: ObstacleArrays) -> ObstacleArrays:
@@ -50,6 +53,37 @@ def _waypoints(scenario, obstacles: ObstacleArrays, grow: float, wall: float):
     graph = roadmap(scenario.start[:2], scenario.goal, polys,
                     (wall, wall, length - wall, width - wall))
     return graph.shortest()
+
+
+def _back_out(scenario, grow: float):
+    """A start valid for the square can lie inside a body grown by the disc that holds the
+    footprint at any heading (a robot face to face with another, up to robot_reach −
+    robot_size/2 = 1.55 cm in), where it cannot turn on the spot. Returns the straight
+    way out that a differential-drive robot can take, forward or backward along its
+    heading (poses δ apart, the heading kept), to the first point outside every grown
+    body plus BACK_OUT_MARGIN, the shorter of the two; None when the start is outside
+    them all or neither way leaves within 2·grow. ``finish`` checks the square along it."""
+    obstacles = scenario.obstacle_arrays()
+    start = np.asarray(scenario.start, dtype=float)
+    polys = grown_polygons(obstacles, grow, k=8, outer=True)
+    if not any(_strictly_inside(start[None, :2], poly)[0] for poly in polys):
+        return None
+    delta = scenario.params.delta
+    reach = np.arange(1, int(math.ceil(2.0 * grow / delta)) + 1) * delta
+    heading = np.array([math.cos(start[2]), math.sin(start[2])])
+    best = None
+    for way in (heading, -heading):
+        points = start[:2] + reach[:, None] * way
+        free = np.ones(len(points), bool)
+        for poly in polys:
+            free &= ~_strictly_inside(points, poly)
+        if free.any() and (best is None or np.argmax(free) < best[0]):
+            best = (int(np.argmax(free)), way)
+    if best is None:
+        return None
+    end = best[0] + 1 + int(math.ceil(BACK_OUT_MARGIN / delta))
+    points = start[:2] + np.arange(0, end + 1)[:, None] * delta * best[1]
+    return np.column_stack([points, np.full(len(points), start[2])])
 
 
 def _zone_plan(scenario):
@@ -97,16 +131,25 @@ def plan_subgoals(scenario):
     path = _zone_plan(scenario)
     d0 = scenario.params.d0
     plan_kind = "outside the barriers"
+    chain = Chain(scenario.start)
     if path is None:
         reach = scenario.robot_reach
-        _, path = _waypoints(scenario, scenario.obstacle_arrays(), reach + SAFETY, reach + SAFETY)
-        if path is None:
-            return finish(scenario, Chain(scenario.start), "subgoals", Outcome.NO_PATH,
-                          waypoints=0, d0=d0, plan="none")
-        d0 = max(MIN_D0, min(d0, _narrowest(scenario, path) - 0.5 * SAFETY))
+        disc = scenario.obstacle_arrays()
+        _, path = _waypoints(scenario, disc, reach + SAFETY, reach + SAFETY)
         plan_kind = "robot disc, d0 lowered"
+        if path is None:
+            # A start inside a grown body: back straight out of it, then plan again.
+            out = _back_out(scenario, reach + SAFETY)
+            if out is not None:
+                _, path = _waypoints(scenario.replace(start=tuple(out[-1])), disc,
+                                     reach + SAFETY, reach + SAFETY)
+            if path is None:
+                return finish(scenario, chain, "subgoals", Outcome.NO_PATH,
+                              waypoints=0, d0=d0, plan="none")
+            chain.add(out)
+            plan_kind = "backed out, robot disc, d0 lowered"
+        d0 = max(MIN_D0, min(d0, _narrowest(scenario, path) - 0.5 * SAFETY))
     leg_params = replace(scenario.params, d0=d0)
-    chain = Chain(scenario.start)
     outcome, minimum = Outcome.REACHED, None
     waypoints = path[1:]
     for k, waypoint in enumerate(waypoints):
