@@ -121,23 +121,25 @@ def _array_rows(arrays, term: int) -> np.ndarray:
     return out
 
 
-def _rows(rows) -> np.ndarray:
-    return np.array(rows, dtype=float).reshape(-1, 8)
-
-
 _ROOT2 = math.sqrt(2.0)
 
 
-def _obstacle_rows(obstacles, term: float) -> list:
-    """Rows for a sequence of Obstacles (the same ``math`` calls for one scenario and for
-    many, so that plan and plan_many see the same bits)."""
-    rows = []
+def _obstacle_rows(obstacles, term: float, flat: list | None = None) -> np.ndarray | None:
+    """Rows ``(M, 8)`` for a sequence of Obstacles (the same ``math`` calls for one
+    scenario and for many, so that plan and plan_many see the same bits). With ``flat``,
+    the values are appended to it instead, row after row, and None is returned."""
+    out = [] if flat is None else flat
+    extend = out.extend
+    cos, sin = math.cos, math.sin
     for o in obstacles:
         kind = SHAPES[o.shape]
         half = 0.0 if kind == POINT else 0.5 * o.size
-        rows.append((o.center[0], o.center[1], kind, half, math.cos(o.angle),
-                     math.sin(o.angle), half * _ROOT2 if kind == SQUARE else half, term))
-    return rows
+        c = o.center
+        extend((c[0], c[1], kind, half, cos(o.angle), sin(o.angle),
+                half * _ROOT2 if kind == SQUARE else half, term))
+    if flat is None:
+        return np.array(out, dtype=float).reshape(-1, 8)
+    return None
 
 
 def _terms(s, goal):
@@ -179,7 +181,10 @@ def pack_scenarios(scenarios, detector: ProgressWindow | None = None):
     counts = np.array([len(s.obstacles) for s in scenarios], dtype=np.int64)
     # The repulsive term follows the attractive one (term 1), and the field's obstacles
     # are the world's: one array serves both.
-    rows = _rows([r for s in scenarios for r in _obstacle_rows(s.obstacles, 1.0)])
+    flat: list = []
+    for s in scenarios:
+        _obstacle_rows(s.obstacles, 1.0, flat)
+    rows = np.array(flat, dtype=float).reshape(-1, 8)
     kinds, terms, per = [], [], np.zeros(n, dtype=np.int64)
     scal = []
     for k, s in enumerate(scenarios):
@@ -209,7 +214,7 @@ def pack_scenario(scenario, goal=None, start=None, detector: ProgressWindow | No
     goal = scenario.goal if goal is None else goal
     start = scenario.start if start is None else start
     kinds, terms = _terms(scenario, goal)
-    rows = _rows(_obstacle_rows(scenario.obstacles, 1.0))  # the field's are the world's
+    rows = _obstacle_rows(scenario.obstacles, 1.0)  # the field's are the world's
     return Problem(np.array(kinds, dtype=np.int64), np.array(terms, dtype=float), rows, rows,
                    np.array(_scalars(scenario, start, goal, detector or DEFAULT_DETECTOR)))
 
