@@ -28,7 +28,6 @@ import numpy as np
 from pfnav.fields import Repulsive
 from pfnav.geometry import Obstacle, ObstacleArrays
 from pfnav.planners.chain import Chain, finish, first_collision
-from pfnav.planners.descent import descend
 from pfnav.planners import descend_scenario, method
 from pfnav.planners.result import Outcome
 
@@ -43,17 +42,11 @@ VIRTUAL_D0 = 0.20  # m: the influence distance of a virtual source (0.05–0.2 t
 
 
 def _leg(scenario, field, chain: Chain, budget: int):
-    """One descent from the chain's pose; the colliding pose, if any, is left out.
-
-    ``field`` None is the scenario's own field: then the leg goes through
-    ``descend_scenario``, which may use the compiled kernel for the built-in terms.
-    """
+    """One descent from the chain's pose on ``field`` (None: the scenario's own); the
+    colliding pose, if any, is left out. It goes through ``descend_scenario``, which
+    uses the compiled kernel for the built-in terms (virtual sources are Repulsive)."""
     steps = max(1, min(scenario.max_steps, budget))
-    if field is None:
-        d = descend_scenario(scenario.replace(max_steps=steps), start=chain.pose)
-    else:
-        d = descend(field, chain.pose, scenario.goal, delta=scenario.params.delta,
-                    tolerance=scenario.tolerance, max_steps=steps, world=scenario.world())
+    d = descend_scenario(scenario.replace(max_steps=steps), start=chain.pose, field=field)
     path = d.path[:-1] if d.outcome is Outcome.COLLISION else d.path
     chain.add(path)
     return d
