@@ -359,3 +359,20 @@ def _odd_scene(rng):
 def test_kernel_equals_the_reference_on_odd_scenes(seed):
     k, r = both(_odd_scene(np.random.default_rng(1000 + seed)))
     assert_same(k, r)
+
+
+def test_compiled_footprint_gaps_equal_the_reference_geometry():
+    # What the chained methods judge their paths with (collisions and clearance).
+    from pfnav.geometry import ObstacleArrays, footprint_gaps
+
+    rng = np.random.default_rng(11)
+    bodies = [Obstacle(tuple(rng.uniform(0.0, 1.0, 2)), ["point", "disc", "square"][k % 3],
+                       float(rng.uniform(0.02, 0.12)), float(rng.uniform(-3, 3)))
+              for k in range(12)]
+    arrays = ObstacleArrays.from_obstacles(bodies)
+    poses = np.column_stack([rng.uniform(0.0, 1.0, (3000, 2)), rng.uniform(-4, 4, 3000)])
+    expected = footprint_gaps(poses, 0.0375, arrays)
+    got = kernel.footprint_gaps(poses, 0.0375, arrays)
+    assert (expected < 0).any() and (expected > 0).any()  # overlaps and gaps both
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(got < 0, expected < 0)

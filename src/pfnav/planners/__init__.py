@@ -82,6 +82,11 @@ def check_engine(engine: str) -> str:
     return engine
 
 
+def current_engine() -> str:
+    """The engine ``plan`` was given ("auto" outside a plan)."""
+    return _ENGINE.get()
+
+
 @contextmanager
 def using_engine(engine: str):
     """Run the enclosed plans with ``engine`` (what ``plan(..., engine=...)`` does)."""

@@ -13,17 +13,34 @@ from __future__ import annotations
 import numpy as np
 
 from pfnav.geometry import World, footprint_gaps, wall_gap
-from pfnav.planners.result import Outcome, PlanResult, min_clearance, path_length
+from pfnav.planners.result import Outcome, PlanResult, path_length
 
 
-def first_collision(world: World, path: np.ndarray) -> tuple[int, int] | None:
-    """The first pose of ``path`` ``(N, 3)`` that collides, and what it hits (-1: wall)."""
+def body_gaps(world: World, path: np.ndarray) -> np.ndarray | None:
+    """The footprint-to-body gaps ``(N, M)`` along ``path``, or None with no bodies:
+    compiled, but for ``engine="reference"`` (then ``geometry.footprint_gaps``)."""
+    if not len(world.obstacles):
+        return None
+    from pfnav.planners import current_engine
+
+    if current_engine() == "reference":
+        return footprint_gaps(path, world.robot_half, world.obstacles)
+    from pfnav.planners import kernel
+
+    return kernel.footprint_gaps(path, world.robot_half, world.obstacles)
+
+
+def first_collision(world: World, path: np.ndarray, gaps: np.ndarray | None = None
+                    ) -> tuple[int, int] | None:
+    """The first pose of ``path`` ``(N, 3)`` that collides, and what it hits (-1: wall);
+    ``gaps`` are ``body_gaps(world, path)`` where the caller has them already."""
     bad_wall = wall_gap(path, world.robot_half, world.size) < 0.0
-    if len(world.obstacles):
-        gaps = footprint_gaps(path, world.robot_half, world.obstacles)
+    if gaps is None:
+        gaps = body_gaps(world, path)
+    if gaps is not None:
         bad_obs = (gaps < 0.0).any(axis=1)
     else:
-        gaps, bad_obs = None, np.zeros(len(path), bool)
+        bad_obs = np.zeros(len(path), bool)
     bad = np.flatnonzero(bad_wall | bad_obs)
     if not bad.size:
         return None
@@ -61,11 +78,13 @@ def finish(scenario, chain: Chain, method_name: str, unreached: Outcome,
     world = scenario.world()
     path = chain.path()
     hit = None
-    collided = first_collision(world, path)
+    gaps = body_gaps(world, path)  # once, for the collision test and the clearance
+    collided = first_collision(world, path, gaps)
     goal = scenario.goal
     if collided is not None:
         i, hit = collided
         path = path[: i + 1]
+        gaps = gaps[: i + 1] if gaps is not None else None
         outcome = Outcome.COLLISION
         minimum = None
     elif ((path[-1, 0] - goal[0]) ** 2 + (path[-1, 1] - goal[1]) ** 2
@@ -79,7 +98,7 @@ def finish(scenario, chain: Chain, method_name: str, unreached: Outcome,
         outcome=outcome,
         path=path,
         length=path_length(path),
-        min_clearance=min_clearance(world, path),
+        min_clearance=None if gaps is None else float(gaps.min()),
         scenario=scenario.name,
         method=method_name,
         minimum=None if minimum is None else (float(minimum[0]), float(minimum[1])),

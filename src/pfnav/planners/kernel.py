@@ -620,6 +620,28 @@ def _path_clearance(track, n, wob, rh, stride, bodies, count):
 
 
 @numba.njit(cache=True, error_model="numpy")
+def _pose_gaps(poses, wob, rh, out):
+    """``geometry.footprint_gaps`` compiled: the gap between the footprint at each pose
+    of ``poses`` ``(N, 3)`` and each body (rows of ``wob``), into ``out`` ``(N, M)``."""
+    for i in range(poses.shape[0]):
+        rc = math.cos(poses[i, 2])
+        rs = math.sin(poses[i, 2])
+        for j in range(wob.shape[0]):
+            out[i, j] = _footprint_gap(poses[i, 0], poses[i, 1], rc, rs, rh, wob[j, _CX],
+                                       wob[j, _CY], wob[j, _KIND], wob[j, _HALF],
+                                       wob[j, _COS], wob[j, _SIN], math.inf)
+
+
+def footprint_gaps(poses: np.ndarray, robot_half: float, obstacles) -> np.ndarray:
+    """What ``geometry.footprint_gaps`` gives for poses ``(N, 3)`` and ObstacleArrays,
+    compiled (equal to it up to rounding)."""
+    poses = np.ascontiguousarray(poses, dtype=float).reshape(-1, 3)
+    out = np.empty((len(poses), len(obstacles)))
+    _pose_gaps(poses, _array_rows(obstacles, -1), float(robot_half), out)
+    return out
+
+
+@numba.njit(cache=True, error_model="numpy")
 def _clearance_all(track, first_chord, n, wob, rh, best, theta0):
     """The path's smallest gap over every obstacle (a check of a clearance the grid's
     neighbourhood could not vouch for): obstacles far from the path's bounding box skip."""
