@@ -642,9 +642,11 @@ def footprint_gaps(poses: np.ndarray, robot_half: float, obstacles) -> np.ndarra
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _clearance_all(track, first_chord, n, wob, rh, best, theta0):
-    """The path's smallest gap over every obstacle (a check of a clearance the grid's
-    neighbourhood could not vouch for): obstacles far from the path's bounding box skip."""
+def _clearance_all(track, n, wob, rh, stride, best):
+    """The path's smallest gap over every body, at most ``best`` (a check of a clearance
+    the grid's neighbour lists could not vouch for): the bodies farther from the path's
+    bounding box than best (less their bounds and the reach) are skipped, the others go
+    to ``_path_clearance``."""
     reach = rh * math.sqrt(2.0)
     x0 = track[0, 0]
     x1 = x0
@@ -655,34 +657,15 @@ def _clearance_all(track, first_chord, n, wob, rh, best, theta0):
         x1 = max(x1, track[0, i])
         y0 = min(y0, track[1, i])
         y1 = max(y1, track[1, i])
+    near = np.empty(wob.shape[0], dtype=np.int64)
+    count = 0
     for j in range(wob.shape[0]):
-        cx = wob[j, _CX]
-        cy = wob[j, _CY]
-        bx = max(x0 - cx, 0.0, cx - x1)
-        by = max(y0 - cy, 0.0, cy - y1)
-        bound = wob[j, _BOUND]
-        floor = math.sqrt(bx * bx + by * by) - bound - reach
-        if floor >= 0.0 and floor >= best:
-            continue
-        rc = math.cos(theta0)
-        rs = math.sin(theta0)
-        for i in range(n):
-            x = track[0, i]
-            y = track[1, i]
-            if i >= first_chord > 0:  # the heading's chord, as in the loop
-                dx = track[2, i]
-                dy = track[3, i]
-                h = math.sqrt(dx * dx + dy * dy)
-                rc = dx / h
-                rs = dy / h
-            vx = cx - x
-            vy = cy - y
-            r = math.sqrt(vx * vx + vy * vy)
-            if r < bound + reach or r - bound - reach < best:
-                best = min(best, _footprint_gap(
-                    x, y, rc, rs, rh, cx, cy, wob[j, _KIND], wob[j, _HALF], wob[j, _COS],
-                    wob[j, _SIN], best))
-    return best
+        bx = max(x0 - wob[j, _CX], 0.0, wob[j, _CX] - x1)
+        by = max(y0 - wob[j, _CY], 0.0, wob[j, _CY] - y1)
+        if math.sqrt(bx * bx + by * by) - wob[j, _BOUND] - reach < best:
+            near[count] = j
+            count += 1
+    return min(best, _path_clearance(track, n, wob, rh, stride, near, count))
 
 
 #: How far the robot may move from where a neighbour list was gathered before it is
@@ -1028,7 +1011,7 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
     else:
         best = _path_clearance(track, i + 1, wob, rh, stride, seen_list, nseen)
         if best > CLEARANCE_MARGIN:  # a body never seen may be nearer: look at all
-            best = _clearance_all(track, first_chord, i + 1, wob, rh, best, scalars[6])
+            best = _clearance_all(track, i + 1, wob, rh, stride, best)
     return i, outcome, mx, my, hit, best, length, first_chord
 
 
