@@ -376,3 +376,27 @@ def test_compiled_footprint_gaps_equal_the_reference_geometry():
     assert (expected < 0).any() and (expected > 0).any()  # overlaps and gaps both
     np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12)
     np.testing.assert_array_equal(got < 0, expected < 0)
+
+
+def test_compiled_grid_distances_are_the_reference_geometrys_bits():
+    from pfnav.geometry import ObstacleArrays, body_distance
+
+    rng = np.random.default_rng(12)
+    bodies = [Obstacle(tuple(rng.uniform(0.0, 1.0, 2)), ["point", "disc", "square"][k % 3],
+                       float(rng.uniform(0.02, 0.12)), float(rng.uniform(-3, 3)))
+              for k in range(9)]
+    arrays = ObstacleArrays.from_obstacles(bodies)
+    x, y = np.arange(101) * 0.01, np.arange(87) * 0.0115
+    xy = np.stack(np.meshgrid(x, y, indexing="ij"), axis=-1)
+    np.testing.assert_array_equal(kernel.grid_body_distances(arrays, x, y),
+                                  body_distance(arrays, xy)[0])
+
+
+@pytest.mark.parametrize("name", ["navfn", "harmonic"])
+def test_grid_methods_plan_the_same_with_either_engine(name):
+    # Their occupancy grid is measured by the compiled distances unless engine="reference".
+    s = pfnav.load_scenario("paper-3")
+    a = pfnav.plan(s, method=name)
+    b = pfnav.plan(s, method=name, engine="reference")
+    assert a.outcome is b.outcome and a.reached
+    np.testing.assert_array_equal(a.path, b.path)

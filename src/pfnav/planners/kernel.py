@@ -642,6 +642,37 @@ def footprint_gaps(poses: np.ndarray, robot_half: float, obstacles) -> np.ndarra
 
 
 @numba.njit(cache=True, error_model="numpy")
+def _grid_body_distances(x, y, wob, out):
+    """``geometry.body_distance``'s distances at the nodes (x[i], y[j]) to each body (rows
+    of ``wob``), into ``out`` ``(nx, ny, M)``: the same operations (hypot for a box's
+    outside, as NumPy's), so the same bits."""
+    for i in range(x.shape[0]):
+        for j in range(y.shape[0]):
+            for k in range(wob.shape[0]):
+                vx = x[i] - wob[k, _CX]
+                vy = y[j] - wob[k, _CY]
+                half = wob[k, _HALF]
+                if wob[k, _KIND] == SQUARE:
+                    oc = wob[k, _COS]
+                    os_ = wob[k, _SIN]
+                    ax = abs(oc * vx + os_ * vy) - half
+                    ay = abs(-os_ * vx + oc * vy) - half
+                    out[i, j, k] = (math.hypot(max(ax, 0.0), max(ay, 0.0))
+                                    + min(max(ax, ay), 0.0))
+                else:
+                    out[i, j, k] = math.sqrt(vx * vx + vy * vy) - half
+
+
+def grid_body_distances(obstacles, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """What ``geometry.body_distance(obstacles, xy)[0]`` gives on the grid of nodes
+    ``xy[i, j] = (x[i], y[j])``, ``(nx, ny, M)``, compiled and without the gradients."""
+    out = np.empty((len(x), len(y), len(obstacles)))
+    _grid_body_distances(np.asarray(x, dtype=float), np.asarray(y, dtype=float),
+                         _array_rows(obstacles, -1), out)
+    return out
+
+
+@numba.njit(cache=True, error_model="numpy")
 def _clearance_all(track, n, wob, rh, stride, best):
     """The path's smallest gap over every body, at most ``best`` (a check of a clearance
     the grid's neighbour lists could not vouch for): the bodies farther from the path's

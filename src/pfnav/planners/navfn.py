@@ -108,10 +108,17 @@ def occupancy(scenario, h: float = GRID_STEP, max_nodes: int | None = None) -> G
     obstacles = scenario.obstacle_arrays()
     gaps = walls
     if len(obstacles):
-        # Row blocks, so the temporaries stay a few times the size of one block's gaps.
-        rows = max(1, 2_000_000 // (ny * len(obstacles)))
-        d = np.concatenate([body_distance(obstacles, xy[i:i + rows])[0]
-                            for i in range(0, nx, rows)])
+        from pfnav.planners import current_engine
+
+        if current_engine() == "reference":
+            # Row blocks, so the temporaries stay a few times the size of one block's gaps.
+            rows = max(1, 2_000_000 // (ny * len(obstacles)))
+            d = np.concatenate([body_distance(obstacles, xy[i:i + rows])[0]
+                                for i in range(0, nx, rows)])
+        else:  # the same distances, compiled
+            from pfnav.planners import kernel
+
+            d = kernel.grid_body_distances(obstacles, x, y)
         gaps = np.concatenate([d, walls], axis=-1)
     gaps = gaps - reach
     gap = gaps.min(axis=-1)
