@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+import pfnav
 from pfnav.geometry import Obstacle, ObstacleArrays, body_distance
 from pfnav.planners.shortest import decide, grown_polygon, scenario_reference
 from pfnav.scenarios.traps import gap_wall
@@ -90,3 +91,34 @@ def test_a_gap_opens_exactly_at_the_discs_diameter(gap, solvable):
     # The enclosing disc has diameter √2 robot widths: 1.414.
     s = gap_wall(3, gap=gap)
     assert scenario_reference(s).solvable is solvable
+
+
+def test_compiled_visibility_equals_the_numpy_tests():
+    # roadmap() runs the compiled twin of the box + separating-axis tests unless
+    # engine="reference"; the two must block the very same segments.
+    from pfnav.planners import kernel
+    from pfnav.planners.shortest import EPS, _segments_blocked, grown_polygons
+
+    rng = np.random.default_rng(3)
+    bodies = ObstacleArrays.from_obstacles(
+        Obstacle(tuple(rng.uniform(0.2, 1.3, 2)), ["point", "disc", "square"][k % 3],
+                 float(rng.uniform(0.02, 0.1)), float(rng.uniform(-3, 3))) for k in range(7))
+    polys = grown_polygons(bodies, 0.053, k=8, outer=True)
+    p = rng.uniform(0.0, 1.5, (4000, 2))
+    q = rng.uniform(0.0, 1.5, (4000, 2))
+    q[:200] = p[:200]  # zero-length segments too
+    expected = np.ones(len(p), bool)
+    for poly in polys:
+        expected &= ~_segments_blocked(p, q, poly)
+    got = np.ones(len(p), bool)
+    kernel.visible(p, q, polys, EPS, got)
+    assert 0 < expected.sum() < len(p)
+    np.testing.assert_array_equal(got, expected)
+
+
+def test_subgoals_plans_the_same_with_either_engine():
+    s = pfnav.load_scenario("paper-3")
+    a = pfnav.plan(s, method="subgoals")
+    b = pfnav.plan(s, method="subgoals", engine="reference")
+    assert a.reached and a.outcome is b.outcome
+    np.testing.assert_allclose(a.path, b.path, rtol=0, atol=1e-9)

@@ -180,7 +180,16 @@ def roadmap(start, goal, polygons: list[np.ndarray], bounds) -> Roadmap:
     i, j = np.triu_indices(n, k=1)
     p, q = nodes[i], nodes[j]
     ok = np.ones(len(i), bool)
-    for poly in polygons:
+    from pfnav.planners import current_engine
+
+    if current_engine() != "reference" and polygons:  # the same tests, compiled
+        from pfnav.planners import kernel
+
+        kernel.visible(p, q, polygons, EPS, ok)
+        polygons_left = []
+    else:
+        polygons_left = polygons
+    for poly in polygons_left:
         lo = poly.min(axis=0)
         hi = poly.max(axis=0)
         # Only segments whose boxes meet the polygon's box can cross it.
