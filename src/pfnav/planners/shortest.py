@@ -161,7 +161,9 @@ def roadmap(start, goal, polygons: list[np.ndarray], bounds) -> Roadmap:
     """Visibility graph over start, goal and every polygon vertex in the free space.
 
     ``bounds`` = (xmin, ymin, xmax, ymax), the rectangle the centre must stay in (convex,
-    so a segment between two points in it stays in it).
+    so a segment between two points in it stays in it). The segments are tested by
+    ``_segments_blocked`` under ``engine="reference"``, else by its compiled twin
+    ``kernel.visible`` (the same tests and arithmetic: the same graph).
     """
     xmin, ymin, xmax, ymax = bounds
     verts = [np.asarray(start, float)[None, :2], np.asarray(goal, float)[None, :2]]
@@ -182,22 +184,22 @@ def roadmap(start, goal, polygons: list[np.ndarray], bounds) -> Roadmap:
     ok = np.ones(len(i), bool)
     from pfnav.planners import current_engine
 
-    if current_engine() != "reference" and polygons:  # the same tests, compiled
+    if current_engine() == "reference":
+        for poly in polygons:
+            lo = poly.min(axis=0)
+            hi = poly.max(axis=0)
+            # Only segments whose boxes meet the polygon's box can cross it.
+            near = ~((np.maximum(p[:, 0], q[:, 0]) < lo[0])
+                     | (np.minimum(p[:, 0], q[:, 0]) > hi[0])
+                     | (np.maximum(p[:, 1], q[:, 1]) < lo[1])
+                     | (np.minimum(p[:, 1], q[:, 1]) > hi[1]))
+            cand = np.flatnonzero(ok & near)
+            if cand.size:
+                ok[cand[_segments_blocked(p[cand], q[cand], poly)]] = False
+    elif polygons:  # the same tests, compiled
         from pfnav.planners import kernel
 
         kernel.visible(p, q, polygons, EPS, ok)
-        polygons_left = []
-    else:
-        polygons_left = polygons
-    for poly in polygons_left:
-        lo = poly.min(axis=0)
-        hi = poly.max(axis=0)
-        # Only segments whose boxes meet the polygon's box can cross it.
-        near = ~((np.maximum(p[:, 0], q[:, 0]) < lo[0]) | (np.minimum(p[:, 0], q[:, 0]) > hi[0])
-                 | (np.maximum(p[:, 1], q[:, 1]) < lo[1]) | (np.minimum(p[:, 1], q[:, 1]) > hi[1]))
-        cand = np.flatnonzero(ok & near)
-        if cand.size:
-            ok[cand[_segments_blocked(p[cand], q[cand], poly)]] = False
     # Start or goal inside a grown body, or outside the box: nothing connects to it.
     for s in (0, 1):
         pt = nodes[s]
