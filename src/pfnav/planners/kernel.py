@@ -809,6 +809,49 @@ def _unit(dx, dy, rc, rs, done):
     return dx * inv, dy * inv, True
 
 
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _chord(track, i, x, y, tail, cdx, cdy, first_chord, chord2, half_delta2):
+    """``chord_heading`` for pose i = (x, y): the chord back to the latest point at least
+    HEADING_CHORD·δ away, into ``track[2:4, i]``; θ_i = atan2 of it (or of the last one,
+    where this one is too short to turn the heading), computed after the loop in one
+    vectorised pass. Returns (tail, cdx, cdy, first chord)."""
+    while tail + 1 < i and ((x - track[0, tail + 1]) ** 2
+                            + (y - track[1, tail + 1]) ** 2) >= chord2:
+        tail += 1
+    dx = x - track[0, tail]
+    dy = y - track[1, tail]
+    if dx * dx + dy * dy >= half_delta2:
+        cdx = dx
+        cdy = dy
+        if first_chord < 0:
+            first_chord = i
+    track[2, i] = cdx
+    track[3, i] = cdy
+    return tail, cdx, cdy, first_chord
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _stuck(track, i, window, stuck2):
+    """The ProgressWindow test at pose i: moved less than the threshold in a window."""
+    if i < window:
+        return False
+    dx = track[0, i] - track[0, i - window]
+    dy = track[1, i] - track[1, i - window]
+    return dx * dx + dy * dy < stuck2
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _trap(track, i, window):
+    """``ProgressWindow.trap_location``: the mean of the window's last quarter."""
+    tail_n = min(max(1, window // 4), i + 1)
+    sx = 0.0
+    sy = 0.0
+    for k in range(i + 1 - tail_n, i + 1):
+        sx += track[0, k]
+        sy += track[1, k]
+    return sx / tail_n, sy / tail_n
+
+
 @numba.njit(cache=True, error_model="numpy")
 def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
     """The descent into ``track`` (``(4, capacity)``: x, y and the heading's chord dx, dy
@@ -977,20 +1020,10 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
             if hit != NO_HIT:
                 outcome = COLLISION
                 break
-            if i >= window:
-                dx = x - track[0, i - window]
-                dy = y - track[1, i - window]
-                if dx * dx + dy * dy < stuck2:
-                    outcome = LOCAL_MINIMUM
-                    tail_n = min(max(1, window // 4), i + 1)
-                    sx = 0.0
-                    sy = 0.0
-                    for k in range(i + 1 - tail_n, i + 1):
-                        sx += track[0, k]
-                        sy += track[1, k]
-                    mx = sx / tail_n
-                    my = sy / tail_n
-                    break
+            if _stuck(track, i, window, stuck2):
+                outcome = LOCAL_MINIMUM
+                mx, my = _trap(track, i, window)
+                break
         hit = NO_HIT
 
         # The goal test, then the step.
@@ -1087,21 +1120,8 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
         track[0, i] = x
         track[1, i] = y
         length += math.sqrt((x - px) * (x - px) + (y - py) * (y - py))
-        # chord_heading: the chord back to the latest point at least HEADING_CHORD·δ
-        # away; θ_i = atan2(cdy, cdx) of it (or of the last one, where this one is too
-        # short to turn the heading), computed after the loop in one vectorised pass.
-        while tail + 1 < i and ((x - track[0, tail + 1]) ** 2
-                                + (y - track[1, tail + 1]) ** 2) >= chord2:
-            tail += 1
-        dx = x - track[0, tail]
-        dy = y - track[1, tail]
-        if dx * dx + dy * dy >= half_delta2:
-            cdx = dx
-            cdy = dy
-            if first_chord < 0:
-                first_chord = i
-        track[2, i] = cdx
-        track[3, i] = cdy
+        tail, cdx, cdy, first_chord = _chord(track, i, x, y, tail, cdx, cdy, first_chord,
+                                             chord2, half_delta2)
     if not use_grid:
         best = _path_clearance(track, i + 1, wob, rh, stride, np.arange(nw), nw)
     else:
