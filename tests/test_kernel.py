@@ -394,9 +394,40 @@ def test_compiled_grid_distances_are_the_reference_geometrys_bits():
 
 @pytest.mark.parametrize("name", ["navfn", "harmonic"])
 def test_grid_methods_plan_the_same_with_either_engine(name):
-    # Their occupancy grid is measured by the compiled distances unless engine="reference".
+    # Their occupancy grid (compiled distances) and their descent (the compiled grid-field
+    # loop) run compiled unless engine="reference": the same grid, the same path (θ from
+    # NumPy's atan2 against the math module's, an ulp apart at most).
     s = pfnav.load_scenario("paper-3")
     a = pfnav.plan(s, method=name)
     b = pfnav.plan(s, method=name, engine="reference")
-    assert a.outcome is b.outcome and a.reached
-    np.testing.assert_array_equal(a.path, b.path)
+    assert a.outcome is b.outcome and a.reached and a.steps == b.steps
+    np.testing.assert_array_equal(a.path[:, :2], b.path[:, :2])
+    np.testing.assert_allclose(a.path[:, 2], b.path[:, 2], rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("seed", range(6))  # seeds 0 and 5 reach the goal, 1-4 get stuck
+def test_compiled_grid_field_descent_is_the_reference_loop(seed):
+    # A bumpy sampled potential (a bowl plus random dents: some runs get stuck), with the
+    # goal cone, descended from starts inside and outside the grid.
+    from pfnav.planners.navfn import _UNCHECKED, GridField
+
+    rng = np.random.default_rng(seed)
+    h = 0.01
+    xy = np.stack(np.meshgrid(np.arange(121) * h, np.arange(101) * h, indexing="ij"), -1)
+    goal = tuple(rng.uniform(0.2, 1.0, 2))
+    values = np.hypot(xy[..., 0] - goal[0], xy[..., 1] - goal[1])
+    for _ in range(6):
+        c = rng.uniform(0.0, 1.2, 2)
+        values -= 0.2 * np.exp(-((xy - c) ** 2).sum(-1) / 0.004)
+    field = GridField(values, h, goal, 3 * h, 1.0)
+    start = (*rng.uniform(-0.05, 1.25, 2), float(rng.uniform(-3, 3)))
+    ref = descend(field, start, goal, delta=0.002, tolerance=0.002, max_steps=1500,
+                  world=_UNCHECKED)
+    path, code, minimum = kernel.run_grid_field(field, start, goal, delta=0.002,
+                                                tolerance=0.002, max_steps=1500)
+    assert pfnav.planners._OUTCOMES[code] is ref.outcome and len(path) == len(ref.path)
+    np.testing.assert_array_equal(path[:, :2], ref.path[:, :2])
+    np.testing.assert_allclose(path[:, 2], ref.path[:, 2], rtol=0, atol=1e-12)
+    assert (minimum is None) == (ref.minimum is None)
+    if minimum is not None:
+        np.testing.assert_allclose(minimum, ref.minimum, rtol=0, atol=1e-12)

@@ -1132,6 +1132,96 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
 
 
 @numba.njit(cache=True, error_model="numpy")
+def descend_grid_field(values, h, goal_x, goal_y, cone, slope, scalars, track):
+    """``descend`` on a ``navfn.GridField`` alone with no world to collide with (the
+    grid methods judge the whole path afterwards): the goal test, F = −∇U from
+    ``GridField._gradient_point``'s operations, q += δ F/‖F‖, the chord heading and the
+    stuck window, as the reference loop does them. ``scalars`` is ``Problem.scalars``
+    (the world's entries unused). Returns (steps, outcome, minimum x, minimum y, first
+    chord)."""
+    delta = scalars[9]
+    tolerance = scalars[10]
+    max_steps = int(scalars[11])
+    window = int(scalars[12])
+    stuck_below = scalars[13] * window * delta
+    stuck2 = stuck_below * stuck_below
+    tol2 = tolerance * tolerance
+    chord2 = (HEADING_CHORD * delta) ** 2
+    half_delta2 = (0.5 * delta) ** 2
+    nx = values.shape[0]
+    ny = values.shape[1]
+    x = scalars[4]
+    y = scalars[5]
+    track[0, 0] = x
+    track[1, 0] = y
+    cdx = math.cos(scalars[6])
+    cdy = math.sin(scalars[6])
+    track[2, 0] = cdx
+    track[3, 0] = cdy
+    first_chord = -1
+    tail = 0
+    i = 0
+    outcome = STEP_LIMIT
+    mx = math.nan
+    my = math.nan
+    while True:
+        if i > 0 and _stuck(track, i, window, stuck2):
+            outcome = LOCAL_MINIMUM
+            mx, my = _trap(track, i, window)
+            break
+        ex = x - goal_x
+        ey = y - goal_y
+        if ex * ex + ey * ey <= tol2:
+            outcome = REACHED
+            break
+        if i == max_steps:
+            break
+        gx = 0.0
+        gy = 0.0
+        in_cone = False
+        if cone > 0.0:
+            r = math.sqrt(ex * ex + ey * ey)
+            if r < cone:
+                in_cone = True
+                if r > 0.0:
+                    gx = slope * ex / r
+                    gy = slope * ey / r
+        if not in_cone:
+            u = x / h
+            v = y / h
+            ci = min(max(int(math.floor(u)), 0), nx - 2)
+            cj = min(max(int(math.floor(v)), 0), ny - 2)
+            s = u - ci
+            t = v - cj
+            f00 = values[ci, cj]
+            f10 = values[ci + 1, cj]
+            f01 = values[ci, cj + 1]
+            f11 = values[ci + 1, cj + 1]
+            gx = ((1 - t) * (f10 - f00) + t * (f11 - f01)) / h
+            gy = ((1 - s) * (f01 - f00) + s * (f11 - f10)) / h
+        fx = -gx
+        fy = -gy
+        norm = math.sqrt(fx * fx + fy * fy)
+        if not (norm > 0.0 and math.isfinite(norm)):
+            outcome = LOCAL_MINIMUM
+            mx = x
+            my = y
+            break
+        i += 1
+        if i == track.shape[1]:
+            outcome = OVERFLOW
+            i -= 1
+            break
+        x = x + delta * fx / norm
+        y = y + delta * fy / norm
+        track[0, i] = x
+        track[1, i] = y
+        tail, cdx, cdy, first_chord = _chord(track, i, x, y, tail, cdx, cdy, first_chord,
+                                             chord2, half_delta2)
+    return i, outcome, mx, my, first_chord
+
+
+@numba.njit(cache=True, error_model="numpy")
 def _core_plain(kinds, terms, fob, wob, scalars, track):
     return descend_core(kinds, terms, fob, wob, scalars, track, False)
 
@@ -1256,3 +1346,23 @@ def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 <<
     path = track[:3, :n].copy().T
     minimum = None if math.isnan(mx) else (float(mx), float(my))
     return path, outcome, minimum, (None if hit == NO_HIT else int(hit)), clearance, length
+
+
+def run_grid_field(field, start, goal, *, delta, tolerance, max_steps,
+                   detector: ProgressWindow = DEFAULT_DETECTOR, capacity: int = 1 << 15):
+    """``descend(field, start, goal, ...)`` for a ``navfn.GridField`` with no world, on
+    the compiled loop. Returns (path (N, 3), outcome code, minimum or None)."""
+    scalars = np.array([0.0, 0.0, 0.0, 0.0, start[0], start[1], start[2], goal[0], goal[1],
+                        delta, tolerance, max_steps, detector.window, detector.ratio])
+    values = np.ascontiguousarray(field.values, dtype=float)
+    args = (values, float(field.h), float(field.goal[0]), float(field.goal[1]),
+            float(field.cone), float(field.slope), scalars)
+    track = _scratch_track(min(max_steps + 1, capacity))
+    steps, outcome, mx, my, first = descend_grid_field(*args, track)
+    if outcome == OVERFLOW:
+        track = _scratch_track(max_steps + 1)
+        steps, outcome, mx, my, first = descend_grid_field(*args, track)
+    n = steps + 1
+    headings(float(start[2]), first, track[2:4, :n], out=track[2, :n])
+    path = track[:3, :n].copy().T
+    return path, outcome, None if math.isnan(mx) else (float(mx), float(my))

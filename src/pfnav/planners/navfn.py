@@ -44,7 +44,7 @@ from pfnav.fields.repulsive import MIN_DISTANCE
 from pfnav.geometry import body_distance
 from pfnav.planners import method
 from pfnav.planners.chain import Chain, finish
-from pfnav.planners.descent import descend
+from pfnav.planners.descent import Descent, descend
 from pfnav.planners.result import Outcome
 
 GRID_STEP = 0.005  # m
@@ -187,7 +187,7 @@ class GridField(Field):
         """The same for one point, in plain floats: the descent's hot path."""
         if self.cone > 0.0:
             vx, vy = x - self.goal[0], y - self.goal[1]
-            r = math.hypot(vx, vy)
+            r = math.sqrt(vx * vx + vy * vy)  # as np.linalg.norm and the compiled loop
             if r < self.cone:
                 return np.array([self.slope * vx / r, self.slope * vy / r]) if r > 0 else np.zeros(2)
         nx, ny = self.values.shape
@@ -344,9 +344,19 @@ def _descend_grid(scenario, field: Field, name: str, **diagnostics):
     # The grid's field points away from occupied nodes, so collisions are rare; the whole
     # path is checked at once in ``finish`` (and cut at the first collision) instead of
     # pose by pose, which costs more than the descent itself.
-    d = descend(field, scenario.start, scenario.goal, delta=scenario.params.delta,
-                tolerance=scenario.tolerance, max_steps=scenario.max_steps,
-                world=_UNCHECKED)
+    from pfnav.planners import _OUTCOMES, current_engine
+
+    if current_engine() == "reference":
+        d = descend(field, scenario.start, scenario.goal, delta=scenario.params.delta,
+                    tolerance=scenario.tolerance, max_steps=scenario.max_steps,
+                    world=_UNCHECKED)
+    else:  # the same loop, compiled
+        from pfnav.planners import kernel
+
+        path, code, minimum = kernel.run_grid_field(
+            field, scenario.start, scenario.goal, delta=scenario.params.delta,
+            tolerance=scenario.tolerance, max_steps=scenario.max_steps)
+        d = Descent(path, _OUTCOMES[code], minimum)
     chain.add(d.path)
     return finish(scenario, chain, name, d.outcome if d.outcome is not Outcome.REACHED
                   else Outcome.STEP_LIMIT, minimum=d.minimum, **diagnostics)
