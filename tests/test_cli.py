@@ -102,7 +102,7 @@ def test_the_installed_command_prints_no_traceback_and_skips_matplotlib(tmp_path
     p = subprocess.run([sys.executable, "-c", code, str(f)], capture_output=True, text=True)
     assert p.returncode == 2
     assert "Traceback" not in p.stderr
-    assert "params.delta: input should be greater than 0" in p.stderr
+    assert "params.delta: input should be greater than or equal to 0.000001" in p.stderr
     p = subprocess.run([sys.executable, "-c", code, "paper-1"], capture_output=True, text=True)
     assert p.returncode == 0 and "NOMPL" in p.stderr
 

@@ -39,6 +39,9 @@ from pfnav.units import to_radians
 # make it produce NaN or inf): gains up to 1e6, lengths up to 1 km, coordinates within ±1e4.
 Finite = Annotated[float, Field(ge=-1e4, le=1e4, allow_inf_nan=False)]
 Positive = Annotated[float, Field(gt=0, le=1e3, allow_inf_nan=False)]
+#: A step below a micron (the paper's is 0.8 mm) would only make every walk, leg and
+#: back-out millions of poses long.
+Step = Annotated[float, Field(ge=1e-6, le=1e3, allow_inf_nan=False)]
 NonNegative = Annotated[float, Field(ge=0, le=1e3, allow_inf_nan=False)]
 Gain = Annotated[float, Field(gt=0, le=1e6, allow_inf_nan=False)]
 NonNegativeGain = Annotated[float, Field(ge=0, le=1e6, allow_inf_nan=False)]
@@ -53,7 +56,7 @@ class ParamsModel(_Strict):
     xi: Gain = m.PAPER_XI
     eta: NonNegativeGain = m.PAPER_ETA
     d0: Positive = m.PAPER_D0
-    delta: Positive = m.PAPER_DELTA
+    delta: Step = m.PAPER_DELTA
 
 
 class WallsModel(_Strict):
