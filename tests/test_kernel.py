@@ -15,7 +15,7 @@ from pfnav.planners import descend_scenario, kernel
 from pfnav.planners.descent import descend
 from pfnav.planners.minima import DEFAULT_DETECTOR
 from pfnav.scenarios import Params, Scenario, WallParams
-from pfnav.scenarios.random import random_soccer, random_soccer_scenes
+from pfnav.scenarios.random import random_soccer_scenes
 
 
 def assert_same(a, b, tol=1e-9):
