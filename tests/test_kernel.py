@@ -162,8 +162,15 @@ def test_no_obstacles_means_no_clearance():
     assert k.min_clearance is None and k.reached
 
 
-def test_a_path_longer_than_the_first_buffer_runs_again_in_full():
+@pytest.mark.parametrize("scratch", [1 << 15, 64])
+def test_a_path_longer_than_the_first_buffer_runs_again_in_full(scratch, monkeypatch):
+    # With scratch = 64 the 100-pose first track is a new array, not the thread's buffer.
+    monkeypatch.setattr(kernel, "SCRATCH_POSES", scratch)
     p = kernel.pack_scenario(pfnav.load_scenario("paper-1"))
+    first = kernel._scratch_track(100)
+    assert first.shape == (4, 100) and first.flags.c_contiguous
+    steps, code = kernel._core_plain(*p.args(), first)[:2]
+    assert code == kernel.OVERFLOW and steps == 99  # the track is full: run again
     short = kernel.run_problem(p, capacity=100)
     full = kernel.run_problem(p)
     assert len(short[0]) == len(full[0]) == 2116

@@ -1317,12 +1317,20 @@ def headings_many(paths, dxy, starts, start_theta) -> None:
 _SCRATCH = threading.local()
 
 
+#: Poses a thread's reusable track holds at most (1 MiB); a longer path gets its own.
+SCRATCH_POSES = 1 << 15
+
+
 def _scratch_track(size: int) -> np.ndarray:
-    """This thread's reusable (4, ≥ size) track: a fresh one costs page faults each plan."""
-    track = getattr(_SCRATCH, "track", None)
-    if track is None or track.shape[1] < size:
-        track = _SCRATCH.track = np.empty((4, size))
-    return track
+    """A C-contiguous (4, size) track: up to SCRATCH_POSES, a view of this thread's
+    reusable buffer (a fresh one costs page faults each plan); past it a new array, so
+    that no thread keeps a huge one."""
+    if size > SCRATCH_POSES:
+        return np.empty((4, size))
+    buf = getattr(_SCRATCH, "buf", None)
+    if buf is None or buf.size < 4 * size:
+        buf = _SCRATCH.buf = np.empty(4 * SCRATCH_POSES)
+    return buf[: 4 * size].reshape(4, size)
 
 
 def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 << 15):
