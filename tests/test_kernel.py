@@ -368,15 +368,21 @@ def test_kernel_equals_the_reference_on_odd_scenes(seed):
     assert_same(k, r)
 
 
+def _shapes(rng, n):
+    """n bodies in the unit square, points, discs and turned squares in turn."""
+    from pfnav.geometry import ObstacleArrays
+
+    return ObstacleArrays.from_obstacles(
+        Obstacle(tuple(rng.uniform(0.0, 1.0, 2)), ["point", "disc", "square"][k % 3],
+                 float(rng.uniform(0.02, 0.12)), float(rng.uniform(-3, 3))) for k in range(n))
+
+
 def test_compiled_footprint_gaps_equal_the_reference_geometry():
     # What the chained methods judge their paths with (collisions and clearance).
-    from pfnav.geometry import ObstacleArrays, footprint_gaps
+    from pfnav.geometry import footprint_gaps
 
     rng = np.random.default_rng(11)
-    bodies = [Obstacle(tuple(rng.uniform(0.0, 1.0, 2)), ["point", "disc", "square"][k % 3],
-                       float(rng.uniform(0.02, 0.12)), float(rng.uniform(-3, 3)))
-              for k in range(12)]
-    arrays = ObstacleArrays.from_obstacles(bodies)
+    arrays = _shapes(rng, 12)
     poses = np.column_stack([rng.uniform(0.0, 1.0, (3000, 2)), rng.uniform(-4, 4, 3000)])
     expected = footprint_gaps(poses, 0.0375, arrays)
     got = kernel.footprint_gaps(poses, 0.0375, arrays)
@@ -386,13 +392,9 @@ def test_compiled_footprint_gaps_equal_the_reference_geometry():
 
 
 def test_compiled_grid_distances_are_the_reference_geometrys_bits():
-    from pfnav.geometry import ObstacleArrays, body_distance
+    from pfnav.geometry import body_distance
 
-    rng = np.random.default_rng(12)
-    bodies = [Obstacle(tuple(rng.uniform(0.0, 1.0, 2)), ["point", "disc", "square"][k % 3],
-                       float(rng.uniform(0.02, 0.12)), float(rng.uniform(-3, 3)))
-              for k in range(9)]
-    arrays = ObstacleArrays.from_obstacles(bodies)
+    arrays = _shapes(np.random.default_rng(12), 9)
     x, y = np.arange(101) * 0.01, np.arange(87) * 0.0115
     xy = np.stack(np.meshgrid(x, y, indexing="ij"), axis=-1)
     np.testing.assert_array_equal(kernel.grid_body_distances(arrays, x, y),

@@ -810,6 +810,16 @@ def _unit(dx, dy, rc, rs, done):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
+def _step(x, y, fx, fy, delta):
+    """Eq. (6): q + δ F/‖F‖ (‖F‖ = √(Fx² + Fy²), as the reference computes it). Returns
+    (moved, x, y); not moved, and q as it was, where ‖F‖ is zero or not finite."""
+    norm = math.sqrt(fx * fx + fy * fy)
+    if not (norm > 0.0 and math.isfinite(norm)):
+        return False, x, y
+    return True, x + delta * fx / norm, y + delta * fy / norm
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _chord(track, i, x, y, tail, cdx, cdy, first_chord, chord2, half_delta2):
     """``chord_heading`` for pose i = (x, y): the chord back to the latest point at least
     HEADING_CHORD·δ away, into ``track[2:4, i]``; θ_i = atan2 of it (or of the last one,
@@ -1100,10 +1110,10 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                     terms[t, 2] - x - off, eta, d0)
                 gy += _barrier_slope(y - off, eta, d0) - _barrier_slope(
                     terms[t, 3] - y - off, eta, d0)
-        fx = -gx
-        fy = -gy
-        norm = math.sqrt(fx * fx + fy * fy)
-        if not (norm > 0.0 and math.isfinite(norm)):
+        px = x
+        py = y
+        moved, x, y = _step(px, py, -gx, -gy, delta)
+        if not moved:
             outcome = LOCAL_MINIMUM
             mx = x
             my = y
@@ -1113,10 +1123,6 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
             outcome = OVERFLOW
             i -= 1
             break
-        px = x
-        py = y
-        x = px + delta * fx / norm
-        y = py + delta * fy / norm
         track[0, i] = x
         track[1, i] = y
         length += math.sqrt((x - px) * (x - px) + (y - py) * (y - py))
@@ -1199,10 +1205,8 @@ def descend_grid_field(values, h, goal_x, goal_y, cone, slope, scalars, track):
             f11 = values[ci + 1, cj + 1]
             gx = ((1 - t) * (f10 - f00) + t * (f11 - f01)) / h
             gy = ((1 - s) * (f01 - f00) + s * (f11 - f10)) / h
-        fx = -gx
-        fy = -gy
-        norm = math.sqrt(fx * fx + fy * fy)
-        if not (norm > 0.0 and math.isfinite(norm)):
+        moved, x, y = _step(x, y, -gx, -gy, delta)
+        if not moved:
             outcome = LOCAL_MINIMUM
             mx = x
             my = y
@@ -1212,8 +1216,6 @@ def descend_grid_field(values, h, goal_x, goal_y, cone, slope, scalars, track):
             outcome = OVERFLOW
             i -= 1
             break
-        x = x + delta * fx / norm
-        y = y + delta * fy / norm
         track[0, i] = x
         track[1, i] = y
         tail, cdx, cdy, first_chord = _chord(track, i, x, y, tail, cdx, cdy, first_chord,
