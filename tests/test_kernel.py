@@ -440,3 +440,16 @@ def test_compiled_grid_field_descent_is_the_reference_loop(seed):
     assert (minimum is None) == (ref.minimum is None)
     if minimum is not None:
         np.testing.assert_allclose(minimum, ref.minimum, rtol=0, atol=1e-12)
+
+
+def test_the_engine_context_reaches_the_methods_inner_loops():
+    # current_engine() is what chain, navfn and shortest ask before taking a compiled twin.
+    from pfnav.planners import current_engine, using_engine
+
+    assert current_engine() == "auto"
+    with using_engine("reference"):
+        assert current_engine() == "reference"
+    assert current_engine() == "auto"
+    with pytest.raises(ValueError, match="unknown engine"):
+        with using_engine("fast"):
+            pass
