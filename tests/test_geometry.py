@@ -6,7 +6,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from pfnav.geometry import (
-    Obstacle, ObstacleArrays, World, body_distance, footprint_gaps, square_corners, wall_gap,
+    Obstacle,
+    ObstacleArrays,
+    World,
+    body_distance,
+    footprint_gaps,
+    square_corners,
+    wall_gap,
 )
 
 

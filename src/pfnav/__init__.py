@@ -10,13 +10,18 @@ steepest descent along the force.
     'reached'
 """
 
-from pfnav.errors import ScenarioError
-from pfnav.planners import METHODS, Outcome, PlanResult, plan, plan_many
-from pfnav.scenarios import BUILTINS, Scenario, load_scenario, load_scenarios
+from pfnav.errors import PfnavError, ScenarioError
+from pfnav.planners.api import plan, plan_many
+from pfnav.planners.registry import METHODS, method
+from pfnav.planners.result import Outcome, PlanResult
+from pfnav.scenarios.builtin import BUILTINS
+from pfnav.scenarios.io import load_scenario, load_scenarios
+from pfnav.scenarios.model import Params, Scenario, WallParams
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "BUILTINS", "METHODS", "Outcome", "PlanResult", "Scenario", "ScenarioError",
-    "load_scenario", "load_scenarios", "plan", "plan_many", "__version__",
+    "BUILTINS", "METHODS", "Outcome", "Params", "PfnavError", "PlanResult", "Scenario",
+    "ScenarioError", "WallParams", "load_scenario", "load_scenarios", "method", "plan",
+    "plan_many", "__version__",
 ]

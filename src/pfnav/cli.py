@@ -6,7 +6,6 @@ Exit codes: 0 the goal was reached; 1 planned but not reached (the outcome says 
 
 from __future__ import annotations
 
-import csv
 import json
 import sys
 from contextlib import contextmanager
@@ -15,8 +14,8 @@ from typing import Optional
 
 import typer
 
-from pfnav.errors import PfnavError
-from pfnav.files import atomic_text
+from pfnav import report
+from pfnav.errors import PfnavError, suggest
 
 app = typer.Typer(
     add_completion=False,
@@ -32,6 +31,7 @@ EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT = 0, 1, 2
 
 
 def fail(message: str) -> typer.Exit:
+    """Print ``pfnav: error: MESSAGE`` on standard error; the Exit for bad input."""
     typer.echo(f"pfnav: error: {message}", err=True)
     return typer.Exit(EXIT_BAD_INPUT)
 
@@ -57,16 +57,6 @@ def check_writable(path: Path, suffixes: tuple[str, ...], option: str) -> None:
         raise fail(f"{path}: {option}: is a folder")
 
 
-def write_path_csv(result, path: Path) -> None:
-    from pfnav.units import to_degrees
-
-    with atomic_text(path) as fh:
-        out = csv.writer(fh)
-        out.writerow(["step", "x_m", "y_m", "theta_deg"])
-        for i, (x, y, th) in enumerate(result.path):
-            out.writerow([i, f"{x:.9g}", f"{y:.9g}", f"{to_degrees(th):.6g}"])
-
-
 @app.command("plan")
 def plan_command(
     scenario: str = typer.Argument(..., help="A built-in name (see `pfnav scenarios`) or a "
@@ -88,9 +78,9 @@ def plan_command(
     else:
         typer.echo(result.summary())
     if csv_file is not None:
-        write_path_csv(result, csv_file)
+        report.write_csv(csv_file, report.PATH_COLUMNS, report.path_rows(result))
     if plot_file is not None:
-        from pfnav.viz import save_figure, plot_plan
+        from pfnav.viz import plot_plan, save_figure
 
         fig = plot_plan(loaded, result)
         save_figure(fig, plot_file)
@@ -108,9 +98,9 @@ def figures_command(
     """Write the paper's Figures 2–7 (surfaces and the three experiments) as PNG files."""
     if out.exists() and not out.is_dir():
         raise fail(f"{out}: --out: is a file, not a folder")
-    from pfnav.viz import write_paper_figures
+    from pfnav.paper import write_figures
 
-    for written in write_paper_figures(out):
+    for written in write_figures(out):
         typer.echo(str(written))
 
 
@@ -125,7 +115,8 @@ def plot_command(
     from pfnav.viz.fields import KINDS
 
     if kind not in KINDS:
-        raise fail(f"--kind: unknown kind '{kind}'; allowed: {', '.join(KINDS)}")
+        raise fail(f"--kind: unknown kind '{kind}'; {suggest(kind, KINDS)}"
+                   f"allowed: {', '.join(KINDS)}")
     check_writable(out, (".png", ".svg"), "--out")
     loaded, result = _plan(scenario, method)
     from pfnav.viz import plot_kind, save_figure
@@ -154,7 +145,8 @@ def animate_command(
 
 
 def _plan(scenario: str, method: str | None):
-    from pfnav import load_scenario, plan
+    from pfnav.planners.api import plan
+    from pfnav.scenarios.io import load_scenario
 
     with user_errors():
         loaded = load_scenario(scenario)
@@ -176,7 +168,7 @@ def show_command(
     as_json: bool = typer.Option(False, "--json", help="JSON instead of YAML."),
 ):
     """Print a scenario with every key filled in: a template for your own files."""
-    from pfnav import load_scenario
+    from pfnav.scenarios.io import load_scenario
 
     with user_errors():
         mapping = load_scenario(scenario).to_mapping()
@@ -191,7 +183,7 @@ def show_command(
 @app.command("methods")
 def methods_command():
     """List the planning methods, a line each: the name, then what it does."""
-    from pfnav.planners import METHODS
+    from pfnav.planners.registry import METHODS
 
     for entry in METHODS.values():
         typer.echo(f"{entry.name:<18} {entry.description}")
@@ -208,51 +200,34 @@ def batch_command(
                                          "scenario (see `pfnav methods`); default: each one's."),
 ):
     """Plan many scenarios at once (in parallel on every core); exit 0 if all reached."""
-    from collections import Counter
-
-    from pfnav import METHODS, load_scenarios, plan_many
+    from pfnav.planners.api import plan_many
+    from pfnav.planners.engine import ENGINES
+    from pfnav.planners.registry import METHODS
+    from pfnav.scenarios.io import load_scenarios
 
     if method is not None and method not in METHODS:
-        raise fail(f"--method: unknown method '{method}'; allowed: {', '.join(METHODS)}")
-
+        raise fail(f"--method: unknown method '{method}'; {suggest(method, METHODS)}"
+                   f"allowed: {', '.join(METHODS)}")
     if csv_file is not None:
         check_writable(csv_file, (".csv",), "--csv")
-    if engine not in ("auto", "kernel", "reference"):
-        raise fail(f"--engine: unknown engine '{engine}'; allowed: auto, kernel, reference")
+    if engine not in ENGINES:
+        raise fail(f"--engine: unknown engine '{engine}'; {suggest(engine, ENGINES)}"
+                   f"allowed: {', '.join(ENGINES)}")
     with user_errors():
         scenarios = load_scenarios(path)
         if method is not None:
             scenarios = [s.replace(method=method) for s in scenarios]
         results = plan_many(scenarios, engine=engine)
-    counts = Counter(r.outcome.value for r in results)
     if as_json:
-        sys.stdout.write(json.dumps({
-            "count": len(results),
-            "outcomes": dict(counts),
-            "results": [r.to_dict(include_path=False) for r in results],
-        }) + "\n")
+        sys.stdout.write(json.dumps(report.batch_json(results)) + "\n")
     else:
         from rich.console import Console
-        from rich.table import Table
 
-        table = Table(title=f"{len(results)} scenarios from {path}")
-        for column in ("scenario", "outcome", "steps", "length (m)", "clearance (m)"):
-            table.add_column(column, justify="left" if column in ("scenario", "outcome")
-                             else "right")
-        for r in results:
-            clearance = "-" if r.min_clearance is None else f"{r.min_clearance:.4f}"
-            table.add_row(r.scenario, r.outcome.value, str(r.steps), f"{r.length:.3f}",
-                          clearance)
         console = Console()
-        console.print(table)
-        console.print(", ".join(f"{k}: {v}" for k, v in sorted(counts.items())))
+        console.print(report.batch_table(results, f"{len(results)} scenarios from {path}"))
+        console.print(report.counts_line(results))
     if csv_file is not None:
-        with atomic_text(csv_file) as fh:
-            out = csv.writer(fh)
-            out.writerow(["scenario", "outcome", "steps", "length_m", "min_clearance_m"])
-            for r in results:
-                out.writerow([r.scenario, r.outcome.value, r.steps, f"{r.length:.9g}",
-                              "" if r.min_clearance is None else f"{r.min_clearance:.9g}"])
+        report.write_csv(csv_file, report.BATCH_COLUMNS, report.batch_rows(results))
         if not as_json:
             typer.echo(f"wrote {csv_file}", err=True)
     raise typer.Exit(EXIT_REACHED if all(r.reached for r in results) else EXIT_NOT_REACHED)
@@ -300,16 +275,13 @@ def bench_quality_command(
 ):
     """Every method on the same random soccer scenes: success, path quality, time."""
     from pfnav.bench import quality
-    from pfnav.planners import METHODS
+    from pfnav.planners.registry import METHODS
 
     if family not in quality.FAMILIES:
-        raise fail(f"--scenes: unknown scene family '{family}'; allowed: "
-                   f"{', '.join(quality.FAMILIES)}")
-
-    try:
+        raise fail(f"--scenes: unknown scene family '{family}'; "
+                   f"{suggest(family, quality.FAMILIES)}allowed: {', '.join(quality.FAMILIES)}")
+    with user_errors():
         names = quality.check_methods(methods.split(",") if methods else list(METHODS))
-    except ValueError as exc:
-        raise fail(f"--methods: {exc}") from None
     if csv_file is not None:
         check_writable(csv_file, (".csv",), "--csv")
     if plot_file is not None:
@@ -337,48 +309,24 @@ def bench_quality_command(
         rows = quality.run_quality(n, seed, names, jobs=jobs, family=family, progress=tick)
     summary = quality.summarise(rows, names, n=n, seed=seed, family=family)
     if csv_file is not None:
-        with atomic_text(csv_file) as fh:
-            out = csv.DictWriter(fh, fieldnames=list(quality.COLUMNS))
-            out.writeheader()
-            for row in rows:
-                out.writerow({k: ("" if row[k] is None else row[k]) for k in quality.COLUMNS})
+        report.write_csv(csv_file, quality.COLUMNS, report.quality_rows(rows, quality.COLUMNS))
     if plot_file is not None:
-        quality.plot_quality(summary, rows, plot_file)
-    if as_json:
-        sys.stdout.write(json.dumps(_finite(summary), allow_nan=False) + "\n")
-    else:
-        from rich.table import Table
+        from pfnav.viz.quality import plot_quality
 
-        what = "random soccer scenes" if family == "soccer" else f"'{family}' traps"
-        table = Table(title=f"quality on {summary['scenes']} {what} (seed {seed}); "
-                            f"{summary['solvable']} with a collision-free path, "
-                            f"{summary['unsolvable']} without")
-        for h in quality.TABLE_HEADER:
-            table.add_column(h, justify="left" if h == "method" else "right")
-        for cells in quality.table_rows(summary):
-            table.add_row(*cells)
+        plot_quality(summary, rows, plot_file)
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite(summary), allow_nan=False) + "\n")
+    else:
         out = Console()
         # A pipe or a file gets the whole table rather than one squeezed into 80 columns.
-        (out if out.is_terminal else Console(width=180)).print(table)
+        (out if out.is_terminal else Console(width=180)).print(report.quality_table(summary))
     for written in (csv_file, plot_file):
         if written is not None:
             err.print(f"wrote {written}")
 
 
-def _finite(x):
-    """NaN and infinity as null: JSON has no words for them."""
-    import math
-
-    if isinstance(x, dict):
-        return {k: _finite(v) for k, v in x.items()}
-    if isinstance(x, (list, tuple)):
-        return [_finite(v) for v in x]
-    if isinstance(x, float) and not math.isfinite(x):
-        return None
-    return x
-
-
 def main() -> None:
+    """The ``pfnav`` command's entry point."""
     app()
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import difflib
+
 
 class PfnavError(ValueError):
     """Bad input of any kind. ``str()`` is one line: ``SOURCE: KEY: what is wrong and what
@@ -25,3 +27,21 @@ class ScenarioError(PfnavError):
 
 class OutputError(PfnavError):
     """An output that cannot be written as asked (a file type, a missing writer)."""
+
+
+def suggest(name: object, allowed) -> str:
+    """``"did you mean 'x'? "`` for the allowed name nearest to ``name``, or ``""``.
+
+    The one "did you mean" of the package: unknown keys, methods, engines and options
+    all go through it, so they read alike.
+    """
+    close = difflib.get_close_matches(str(name), [str(a) for a in allowed], n=1, cutoff=0.5)
+    return f"did you mean '{close[0]}'? " if close else ""
+
+
+def unknown(what: str, name: object, allowed, **where) -> PfnavError:
+    """The one-line error for an unknown name: ``unknown WHAT 'NAME'; did you mean ...?
+    allowed: ...`` (a ScenarioError, so that a caller maps it to exit code 2)."""
+    allowed = list(allowed)
+    return ScenarioError(f"unknown {what} '{name}'; {suggest(name, allowed)}allowed: "
+                         f"{', '.join(map(str, allowed))}", **where)

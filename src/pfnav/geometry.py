@@ -15,9 +15,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Literal, get_args
 
 import numpy as np
 
+from pfnav import checks
+
+#: An obstacle body's shape.
+Shape = Literal["point", "disc", "square"]
+SHAPE_NAMES: tuple[str, ...] = get_args(Shape)
 #: Shape codes, shared with the compiled kernel.
 POINT, DISC, SQUARE = 0, 1, 2
 SHAPES = {"point": POINT, "disc": DISC, "square": SQUARE}
@@ -28,16 +34,28 @@ class Obstacle:
     """A fixed obstacle body.
 
     ``size`` is the body's width: a disc's diameter, a square's side (0 for a point).
-    ``angle`` turns a square about its centre (radians).
+    ``angle`` turns a square about its centre (radians). Checked at construction: a
+    ScenarioError names the key (``obstacle.shape``, ...) and what is allowed.
     """
 
     center: tuple[float, float]
-    shape: str = "point"
+    shape: Shape = "point"
     size: float = 0.0
     angle: float = 0.0
 
+    def __post_init__(self):
+        set_ = object.__setattr__
+        set_(self, "center", checks.point(self.center, "obstacle.center", 2))
+        checks.one_of(self.shape, SHAPE_NAMES, "obstacle.shape")
+        set_(self, "size", checks.number(self.size, "obstacle.size", ge=0.0,
+                                         le=checks.MAX_LENGTH))
+        set_(self, "angle", checks.number(self.angle, "obstacle.angle",
+                                          ge=-checks.MAX_COORDINATE,
+                                          le=checks.MAX_COORDINATE))
+
     @property
     def half(self) -> float:
+        """Half the body's width: a disc's radius, a square's half side, 0 for a point."""
         return 0.0 if self.shape == "point" else 0.5 * self.size
 
     @property
@@ -58,6 +76,7 @@ class ObstacleArrays:
 
     @classmethod
     def from_obstacles(cls, obstacles) -> ObstacleArrays:
+        """The arrays of a sequence of Obstacles."""
         obstacles = tuple(obstacles)
         centers = np.array([o.center for o in obstacles], dtype=float).reshape(-1, 2)
         kinds = np.array([SHAPES[o.shape] for o in obstacles], dtype=np.int64)
@@ -70,6 +89,7 @@ class ObstacleArrays:
 
     @property
     def bounding_radius(self) -> np.ndarray:
+        """Each body's bounding radius, ``(M,)``."""
         return np.where(self.kinds == SQUARE, math.sqrt(2.0), 1.0) * self.half
 
 
@@ -118,6 +138,21 @@ def body_distance(obstacles: ObstacleArrays, q) -> tuple[np.ndarray, np.ndarray]
     d = np.where(square, box_d, disc_d)
     g = np.where(square[..., None], box_g, disc_g)
     return d, g
+
+
+def grid_body_distances(obstacles: ObstacleArrays, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """:func:`body_distance`'s distances at the nodes ``(x[i], y[j])``, ``(nx, ny, M)``.
+
+    Without the gradients, in blocks of rows so that the temporaries stay a few times the
+    size of one block's distances. ``compiled.geometry.grid_body_distances`` is its twin
+    (the same operations, so the same bits).
+    """
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    xy = np.stack(np.meshgrid(x, y, indexing="ij"), axis=-1)
+    rows = max(1, 2_000_000 // (max(len(y), 1) * max(len(obstacles), 1)))
+    return np.concatenate([body_distance(obstacles, xy[i:i + rows])[0]
+                           for i in range(0, len(x), rows)])
 
 
 def center_distance(obstacles: ObstacleArrays, q) -> tuple[np.ndarray, np.ndarray]:
@@ -216,6 +251,7 @@ class World:
 
     @property
     def robot_half(self) -> float:
+        """Half the robot's side."""
         return 0.5 * self.robot_size
 
     def collision(self, pose) -> int | None:

@@ -6,6 +6,7 @@ import math
 
 
 def to_radians(degrees: float) -> float:
+    """Radians of an angle in degrees."""
     return math.radians(degrees)
 
 

@@ -1,6 +1,6 @@
 """The honest baseline of the speed benchmark: the paper's planner as a plain pure-Python
 scalar loop (the ``math`` module only, no NumPy), doing the work the compiled kernel
-does.
+does, with the step API's pieces (``planners/step.py``: plain floats and ``math``).
 
 Each step: the goal test, F = −∇U with U = ½ ξ ‖q − q_g‖² + Σ ½ η (1/d − 1/d0)² (eq. 2–4;
 the centre or body distance, the MIN_DISTANCE floor, walls when on), the normalised step
@@ -17,8 +17,7 @@ from __future__ import annotations
 import math
 
 from pfnav.fields.repulsive import MIN_DISTANCE
-from pfnav.planners.descent import HEADING_CHORD
-from pfnav.planners.minima import DEFAULT_DETECTOR
+from pfnav.planners.step import DEFAULT_DETECTOR, ChordHeading, Goal, step
 
 _OUTCOMES = ("reached", "local_minimum", "collision", "step_limit")
 
@@ -95,18 +94,16 @@ def descend_python(scenario) -> tuple[list, str, float, float]:
     reach = rh * math.sqrt(2.0)
     xi, eta, d0, delta = p.xi, p.eta, p.d0, p.delta
     gx_, gy_ = scenario.goal
-    tolerance = scenario.tolerance
-    window = DEFAULT_DETECTOR.window
-    stuck_below = DEFAULT_DETECTOR.threshold(delta)
-    chord2 = (HEADING_CHORD * delta) ** 2
+    goal = Goal(gx_, gy_, scenario.tolerance)
 
     x, y, th = scenario.start
+    heading = ChordHeading(x, y, th, delta, capacity=None)
+    progress = DEFAULT_DETECTOR.tracker(x, y, delta)
     path = [(x, y, th)]
     rc, rs = math.cos(th), math.sin(th)
     best = math.inf
     outcome = "step_limit"
     length = 0.0
-    tail = 0
     i = 0
     while True:
         hit = None
@@ -128,11 +125,10 @@ def descend_python(scenario) -> tuple[list, str, float, float]:
             if hit is not None:
                 outcome = "collision"
                 break
-            if i >= window and ((x - path[i - window][0]) ** 2 + (y - path[i - window][1]) ** 2
-                                < stuck_below * stuck_below):
+            if progress.push(x, y):
                 outcome = "local_minimum"
                 break
-        if (x - gx_) * (x - gx_) + (y - gy_) * (y - gy_) <= tolerance * tolerance:
+        if goal.reached(x, y):
             outcome = "reached"
             break
         if i == scenario.max_steps:
@@ -158,21 +154,17 @@ def descend_python(scenario) -> tuple[list, str, float, float]:
                 - _slope(length_f - x - offset, walls.eta, walls.d0)
             gy += _slope(y - offset, walls.eta, walls.d0) \
                 - _slope(width_f - y - offset, walls.eta, walls.d0)
-        norm = math.sqrt(gx * gx + gy * gy)
-        if not (norm > 0.0 and math.isfinite(norm)):
+        moved = step(x, y, -gx, -gy, delta)
+        if moved is None:
             outcome = "local_minimum"
             break
-        nx = x - delta * gx / norm
-        ny = y - delta * gy / norm
+        nx, ny = moved
         length += math.hypot(nx - x, ny - y)
         x, y = nx, ny
         i += 1
-        while tail + 1 < i and (x - path[tail + 1][0]) ** 2 + (y - path[tail + 1][1]) ** 2 \
-                >= chord2:
-            tail += 1
-        dx, dy = x - path[tail][0], y - path[tail][1]
-        if dx * dx + dy * dy >= (0.5 * delta) ** 2:
-            th = math.atan2(dy, dx)
+        turned = heading.push(x, y)
+        if turned != th:
+            th = turned
             rc, rs = math.cos(th), math.sin(th)
         path.append((x, y, th))
     return path, outcome, length, best

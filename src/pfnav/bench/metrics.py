@@ -47,10 +47,12 @@ def smoothness(path: np.ndarray) -> float:
 
 
 def percentile(values, q: float) -> float:
+    """The q-th percentile of the finite values (NaN when there are none)."""
     values = [v for v in values if v is not None and math.isfinite(v)]
     return float(np.percentile(values, q)) if values else math.nan
 
 
 def mean(values) -> float:
+    """The mean of the finite values (NaN when there are none)."""
     values = [v for v in values if v is not None and math.isfinite(v)]
     return float(np.mean(values)) if values else math.nan

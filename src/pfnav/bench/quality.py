@@ -21,10 +21,12 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from pfnav.bench.metrics import mean, percentile, smoothness, wilson
-from pfnav.planners import METHODS
+from pfnav.errors import ScenarioError, suggest
+from pfnav.planners.registry import METHODS
 from pfnav.planners.result import Outcome
 from pfnav.planners.shortest import scenario_reference
 from pfnav.scenarios.random import random_soccer_scenes
+from pfnav.scenarios.traps import trap_scenes
 
 #: The columns of a run, in the CSV's order.
 COLUMNS = ("scene", "index", "method", "solvable", "outcome", "reached", "shortest_m",
@@ -41,11 +43,10 @@ def scenes(n: int, seed: int, family: str = "soccer"):
     if family == "soccer":
         base = random_soccer_scenes(n, seed)
     elif family in FAMILIES:
-        from pfnav.scenarios.traps import trap_scenes
-
         base = trap_scenes(family, n, seed)
     else:
-        raise ValueError(f"unknown scene family '{family}'; allowed: {', '.join(FAMILIES)}")
+        raise ScenarioError(f"unknown scene family '{family}'; {suggest(family, FAMILIES)}"
+                            f"allowed: {', '.join(FAMILIES)}", key="--scenes")
     out = []
     for i, s in enumerate(base):
         scene_seed = int(np.random.SeedSequence([seed, i]).generate_state(1)[0])
@@ -83,12 +84,13 @@ def run_scene(task) -> list[dict]:
 
 
 def check_methods(methods: Sequence[str]) -> list[str]:
-    """The method names, checked; a ValueError names the unknown ones and the allowed."""
+    """The method names, checked; a ScenarioError names the unknown ones and the allowed."""
     methods = [m.strip() for m in methods if m.strip()]
     unknown = [m for m in methods if m not in METHODS]
     if unknown or not methods:
         what = f"unknown method(s) {', '.join(unknown)}" if unknown else "no method given"
-        raise ValueError(f"{what}; allowed: {', '.join(METHODS)}")
+        hint = suggest(unknown[0], METHODS) if unknown else ""
+        raise ScenarioError(f"{what}; {hint}allowed: {', '.join(METHODS)}", key="--methods")
     return list(dict.fromkeys(methods))
 
 
@@ -158,62 +160,3 @@ def summarise(rows: list[dict], methods: Sequence[str], *, n: int, seed: int,
         "robot_model": "enclosing disc, radius robot_size*sqrt(2)/2",
         "methods": out,
     }
-
-
-def _fmt(x, spec):
-    return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else format(x, spec)
-
-
-def table_rows(summary: dict) -> list[list[str]]:
-    """The summary as the terminal table's cells."""
-    cells = []
-    for m in summary["methods"]:
-        o = m["outcomes"]
-        cells.append([
-            m["name"],
-            f"{100 * m['success_rate']:.1f}% [{_fmt(100 * m['wilson_low'], '.1f')}, "
-            f"{_fmt(100 * m['wilson_high'], '.1f')}]",
-            f"{o['reached']}/{o['local_minimum']}/{o['collision']}/{o['step_limit']}/{o['no_path']}",
-            _fmt(m["length_ratio_mean"], ".3f"),
-            _fmt(m["length_ratio_p95"], ".3f"),
-            _fmt(1000 * m["min_clearance_m"], ".1f"),
-            _fmt(m["smoothness_rad_per_m"], ".2f"),
-            _fmt(1000 * m["time_median_s"], ".3g"),
-        ])
-    return cells
-
-
-TABLE_HEADER = ["method", "success [95% Wilson]", "reached/minimum/collision/limit/no path",
-                "length ratio mean", "p95", "min clearance mm", "turn rad/m", "median ms"]
-
-
-def plot_quality(summary: dict, rows: list[dict], path) -> None:
-    """Success rates with Wilson error bars, and the length ratios as box plots."""
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    from pfnav.viz import save_figure
-
-    methods = [m["name"] for m in summary["methods"]]
-    rate = np.array([m["success_rate"] for m in summary["methods"]]) * 100
-    low = np.array([m["wilson_low"] for m in summary["methods"]]) * 100
-    high = np.array([m["wilson_high"] for m in summary["methods"]]) * 100
-    fig = Figure(figsize=(11, 4.2), layout="tight")
-    FigureCanvasAgg(fig)
-    a, b = fig.subplots(1, 2)
-    x = np.arange(len(methods))
-    a.bar(x, rate, color="#4c72b0")
-    a.errorbar(x, rate, yerr=[rate - low, high - rate], fmt="none", ecolor="k", capsize=4)
-    a.set_xticks(x, methods, rotation=30, ha="right")
-    a.set_ylabel("reached the ball, % of solvable scenes")
-    a.set_ylim(0, 105)
-    a.set_title(f"success, 95% Wilson interval (n = {summary['solvable']})")
-    ratios = [[r["length_ratio"] for r in rows if r["method"] == m and r["length_ratio"]]
-              or [math.nan] for m in methods]
-    b.boxplot(ratios, showfliers=True)
-    b.set_xticks(x + 1, methods, rotation=30, ha="right")
-    b.set_yscale("log")
-    b.set_ylabel("path length / shortest collision-free path")
-    b.set_title("path length ratio (reached runs)")
-    fig.set_dpi(120)
-    save_figure(fig, path)

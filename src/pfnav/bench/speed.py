@@ -27,7 +27,18 @@ import statistics
 import sys
 import time
 
+import numba
 import numpy as np
+
+from pfnav.bench.baseline import descend_python
+from pfnav.geometry import Obstacle
+from pfnav.planners.api import plan, plan_many
+from pfnav.planners.compiled.descent import run_problem
+from pfnav.planners.compiled.layout import GRID_MIN_OBSTACLES
+from pfnav.planners.compiled.problem import pack_scenario
+from pfnav.scenarios.io import load_scenario
+from pfnav.scenarios.model import Params, Scenario
+from pfnav.scenarios.random import random_soccer_scenes
 
 TARGETS = {
     "paper1_kernel_us": 100.0,
@@ -53,6 +64,7 @@ def _repeats(seconds_each: float, budget: float, low: int, high: int) -> int:
 
 
 def machine() -> dict:
+    """What the numbers were measured on: the processor, cores, load, versions."""
     model = platform.processor() or ""
     try:
         with open("/proc/cpuinfo", encoding="utf-8") as fh:
@@ -62,8 +74,6 @@ def machine() -> dict:
                     break
     except OSError:
         pass
-    import numba
-
     return {
         "cpu": model, "cores": os.cpu_count(), "numba_threads": numba.get_num_threads(),
         "load_average": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,
@@ -74,9 +84,6 @@ def machine() -> dict:
 
 def time_scenario(scenario, *, reference_repeat: int = 3, budget: float = 0.5) -> dict:
     """One scenario through the four implementations; times in seconds per plan."""
-    from pfnav.bench.baseline import descend_python
-    from pfnav.planners import kernel, plan
-
     result = plan(scenario, engine="kernel")  # also compiles
     steps = result.steps
     python_path, python_outcome, _, _ = descend_python(scenario)
@@ -85,8 +92,8 @@ def time_scenario(scenario, *, reference_repeat: int = 3, budget: float = 0.5) -
     one = _median_time(lambda: plan(scenario, engine="kernel"), 5)
     t_kernel = _median_time(lambda: plan(scenario, engine="kernel"),
                             _repeats(one, budget, 20, 2000))
-    problem = kernel.pack_scenario(scenario)
-    t_loop = _median_time(lambda: kernel.run_problem(problem), _repeats(one, budget, 20, 2000))
+    problem = pack_scenario(scenario)
+    t_loop = _median_time(lambda: run_problem(problem), _repeats(one, budget, 20, 2000))
     return {
         "scenario": scenario.name, "outcome": result.outcome.value, "steps": steps,
         "python_s": t_python, "reference_s": t_reference, "kernel_s": t_kernel,
@@ -111,9 +118,6 @@ def lane_world(obstacles: int, seed: int = 0, steps: int = RUN_STEPS):
     """A square field holding ``obstacles`` random points and turned 7.5 cm squares at
     DENSITY per m², none within 0.10 m (centre) of the straight line the robot runs along
     the middle, and a goal beyond the run's reach: ``steps`` steps, ending at the limit."""
-    from pfnav.geometry import Obstacle
-    from pfnav.scenarios.model import Params, Scenario
-
     rng = np.random.default_rng(seed)
     side = max(2.0, math.sqrt(obstacles / DENSITY))
     mid = 0.5 * side
@@ -132,20 +136,17 @@ def lane_world(obstacles: int, seed: int = 0, steps: int = RUN_STEPS):
 
 
 def time_lane(obstacles: int, budget: float = 0.5) -> dict:
-    from pfnav.planners import kernel, plan
-
+    """The compiled loop's time per step on a lane world, with and without the grid."""
     scenario = lane_world(obstacles)
-    problem = kernel.pack_scenario(scenario)
-    result = kernel.run_problem(problem)
+    problem = pack_scenario(scenario)
+    result = run_problem(problem)
     steps = len(result[0]) - 1
-    one = _median_time(lambda: kernel.run_problem(problem), 3)
-    t_grid = _median_time(lambda: kernel.run_problem(problem), _repeats(one, budget, 10, 500))
-    plain = lambda: kernel.run_problem(problem, grid=False)  # noqa: E731
+    one = _median_time(lambda: run_problem(problem), 3)
+    t_grid = _median_time(lambda: run_problem(problem), _repeats(one, budget, 10, 500))
+    plain = lambda: run_problem(problem, grid=False)  # noqa: E731
     one = _median_time(plain, 1)
     t_plain = _median_time(plain, _repeats(one, budget, 3, 500))
     t_plan = _median_time(lambda: plan(scenario, engine="kernel"), 5)
-    from pfnav.planners.kernel import GRID_MIN_OBSTACLES
-
     return {
         "obstacles": obstacles, "steps": steps,
         "outcome": ("reached", "local_minimum", "collision", "step_limit")[result[1]],
@@ -157,10 +158,6 @@ def time_lane(obstacles: int, budget: float = 0.5) -> dict:
 
 def run(n: int = 200, seed: int = 0, batch: int = 10_000, progress=None) -> dict:
     """Every measurement of the module's docstring, as one JSON-ready mapping."""
-    from pfnav.planners import plan_many
-    from pfnav.scenarios import load_scenario
-    from pfnav.scenarios.random import random_soccer_scenes
-
     say = progress or (lambda message: None)
     before = machine()
     say("compiling (excluded from the times)")
@@ -292,6 +289,8 @@ def render(data: dict, console=None) -> None:
 
 
 def main(n: int, seed: int, batch: int, as_json: bool) -> dict:
-    progress = (lambda message: print(f"[bench speed] {message}", file=sys.stderr,
-                                      flush=True))
+    """Run the benchmark, progress on standard error; the JSON-ready results."""
+    def progress(message: str) -> None:
+        print(f"[bench speed] {message}", file=sys.stderr, flush=True)
+
     return run(n=n, seed=seed, batch=batch, progress=progress)

@@ -17,8 +17,10 @@ class Attractive(Field):
     xi: float = 1.0
 
     def value(self, q) -> np.ndarray:
+        """U_at(q)."""
         v = np.asarray(q, dtype=float) - np.asarray(self.goal)
         return 0.5 * self.xi * np.sum(v * v, axis=-1)
 
     def gradient(self, q) -> np.ndarray:
+        """∇U_at(q)."""
         return self.xi * (np.asarray(q, dtype=float) - np.asarray(self.goal))

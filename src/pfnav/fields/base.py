@@ -27,6 +27,7 @@ class Field(ABC):
         return -self.gradient(q)
 
     def terms(self) -> tuple[Field, ...]:
+        """The terms this field is a sum of (itself, for a single term)."""
         return (self,)
 
     def __add__(self, other: Field) -> Sum:
@@ -42,9 +43,11 @@ class Sum(Field):
     parts: tuple[Field, ...]
 
     def terms(self) -> tuple[Field, ...]:
+        """The parts."""
         return self.parts
 
     def value(self, q) -> np.ndarray:
+        """Σ U_t(q)."""
         q = np.asarray(q, dtype=float)
         total = np.zeros(q.shape[:-1])
         for part in self.parts:
@@ -52,6 +55,7 @@ class Sum(Field):
         return total
 
     def gradient(self, q) -> np.ndarray:
+        """Σ ∇U_t(q)."""
         q = np.asarray(q, dtype=float)
         total = np.zeros(q.shape)
         for part in self.parts:

@@ -18,6 +18,7 @@ class Grid:
 
     @classmethod
     def over(cls, size: tuple[float, float], resolution: float) -> Grid:
+        """Cells about ``resolution`` wide over a field of ``size``."""
         length, width = size
         nx = max(2, int(round(length / resolution)))
         ny = max(2, int(round(width / resolution)))
@@ -25,6 +26,7 @@ class Grid:
 
     @property
     def points(self) -> np.ndarray:
+        """The cell centres, ``(ny, nx, 2)``."""
         xx, yy = np.meshgrid(self.x, self.y)
         return np.stack([xx, yy], axis=-1)
 

@@ -4,11 +4,17 @@ from __future__ import annotations
 
 from abc import abstractmethod
 from dataclasses import dataclass
+from typing import Literal, get_args
 
 import numpy as np
 
+from pfnav import checks
 from pfnav.fields.base import Field
 from pfnav.geometry import ObstacleArrays, body_distance, center_distance
+
+#: How d is measured: between the centres (the paper's), or from the body.
+Distance = Literal["center", "body"]
+DISTANCES: tuple[str, ...] = get_args(Distance)
 
 #: Distances are floored here so that U and ∇U stay finite even inside a body.
 MIN_DISTANCE = 1e-6
@@ -40,10 +46,14 @@ class Barrier(Field):
         """``d`` of shape ``(..., K)`` and ``∇d`` of shape ``(..., K, 2)``."""
 
     def value(self, q) -> np.ndarray:
-        return barrier(*self.distances(q), self.eta, self.d0)[0]
+        """U(q), eq. (4)."""
+        d, grad_d = self.distances(q)
+        return barrier(d, grad_d, self.eta, self.d0)[0]
 
     def gradient(self, q) -> np.ndarray:
-        return barrier(*self.distances(q), self.eta, self.d0)[1]
+        """∇U(q)."""
+        d, grad_d = self.distances(q)
+        return barrier(d, grad_d, self.eta, self.d0)[1]
 
 
 @dataclass(frozen=True, eq=False)
@@ -59,10 +69,14 @@ class Repulsive(Barrier):
     obstacles: ObstacleArrays
     eta: float = 2.82
     d0: float = 0.14
-    distance: str = "center"
+    distance: Distance = "center"
     offset: float = 0.0
 
+    def __post_init__(self):
+        checks.one_of(self.distance, DISTANCES, "distance")
+
     def distances(self, q):
+        """D and ∇d to each obstacle, by the term's distance."""
         if self.distance == "center":
             return center_distance(self.obstacles, q)
         d, g = body_distance(self.obstacles, q)
@@ -82,6 +96,7 @@ class Walls(Barrier):
     offset: float = 0.0
 
     def distances(self, q):
+        """D and ∇d to each of the four walls."""
         q = np.asarray(q, dtype=float)
         length, width = self.size
         x, y = q[..., 0], q[..., 1]

@@ -1,12 +1,12 @@
 """Many plans at once: the paper's method on the compiled kernel, across every core.
 
-The scenarios of the paper's method are packed into one set of flat arrays and run by
-``kernel.descend_batch`` (a numba ``prange`` loop: one scenario per iteration, the
-iterations shared among the threads), a chunk at a time so that the path buffers stay
-small; each chunk's paths are then gathered into one array (the results are views of it)
-and their headings computed in one vectorised pass. A path longer than the chunk's
-buffer runs again on its own. Every other scenario
-(another method, or ``engine="reference"``) is planned one by one with ``plan``.
+The scenarios are packed into one set of flat arrays and run by
+``compiled.batch.descend_batch`` (a numba ``prange`` loop: one scenario per iteration,
+the iterations shared among the threads), a chunk at a time so that the path buffers
+stay small; each chunk's paths are then gathered into one array (the descents' paths are
+views of it) and their headings computed in one vectorised pass. A path longer than the
+chunk's buffer runs again on its own. ``api.plan_many`` plans every other scenario
+(another method, or ``engine="reference"``) one by one with ``plan``.
 """
 
 from __future__ import annotations
@@ -16,9 +16,8 @@ import threading
 
 import numpy as np
 
-from pfnav.planners import kernel
-from pfnav.planners.descent import Descent
-from pfnav.scenarios import load_scenario
+from pfnav.planners.engine import compiled
+from pfnav.planners.result import Descent
 
 #: Scenarios per call of the parallel kernel, and poses per scenario in its buffer (the
 #: buffer is reused, and only the rows' used parts are ever touched).
@@ -32,15 +31,18 @@ PARALLEL_FROM = 32
 _LAUNCH = threading.Lock()
 
 
-def _descents(scenarios) -> list[Descent]:
-    """The kernel's descents of the scenarios' own fields, in parallel."""
-    from pfnav.planners import _OUTCOMES, kernel_descent
-
+def paper_descents(scenarios) -> list[Descent]:
+    """The compiled descents of the scenarios' own fields, in parallel."""
+    problem = compiled("problem")
+    descent = compiled("descent")
     if len(scenarios) < PARALLEL_FROM:
-        return [kernel_descent(kernel.pack_scenario(s)) for s in scenarios]
-    offsets, arrays = kernel.pack_scenarios(scenarios)
+        return [descent.descend_problem(problem.pack_scenario(s)) for s in scenarios]
+    layout = compiled("layout")
+    batch = compiled("batch")
+    scratch = compiled("scratch")
+    offsets, arrays = problem.pack_scenarios(scenarios)
     kinds, terms, fob, wob, scalars = arrays
-    poses = min(CHUNK_POSES, int(scalars[:, kernel.MAX_STEPS].max()) + 1)
+    poses = min(CHUNK_POSES, int(scalars[:, layout.MAX_STEPS].max()) + 1)
     tracks = np.empty((min(CHUNK, len(scenarios)), 4, poses))
     out: list[Descent] = []
     for lo in range(0, len(scenarios), CHUNK):
@@ -51,41 +53,21 @@ def _descents(scenarios) -> list[Descent]:
         t1, f1, w1 = o[-1, 1], o[-1, 3], o[-1, 5]
         o = o - np.array([t0, t0, f0, f0, w0, w0])
         with _LAUNCH:
-            steps, codes, minimum, hit, clearance, length, first = kernel.descend_batch(
+            steps, codes, minimum, hit, clearance, length, first = batch.descend_batch(
                 kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], scalars[lo:hi], o,
-                tracks, kernel.GRID_MIN_OBSTACLES)
+                tracks, layout.GRID_MIN_OBSTACLES)
             # One allocation for the chunk's paths; each result is a view of it.
-            flat, dxy, ends = kernel.gather_paths(tracks, steps, first)
-        kernel.headings_many(flat, dxy, ends - steps - 1, scalars[lo:hi, kernel.THETA])
+            flat, dxy, ends = batch.gather_paths(tracks, steps, first)
+        scratch.headings_many(flat, dxy, ends - steps - 1, scalars[lo:hi, layout.START_THETA])
         for k in range(hi - lo):
             code = int(codes[k])
-            if code == kernel.OVERFLOW:  # longer than the buffer: once more, on its own
-                out.append(kernel_descent(kernel.pack_scenario(scenarios[lo + k])))
+            if code == layout.OVERFLOW:  # longer than the buffer: once more, on its own
+                out.append(descent.descend_problem(problem.pack_scenario(scenarios[lo + k])))
                 continue
             mx, my = float(minimum[k, 0]), float(minimum[k, 1])
             out.append(Descent(
-                flat[ends[k] - steps[k] - 1: ends[k]], _OUTCOMES[code],
+                flat[ends[k] - steps[k] - 1: ends[k]], layout.OUTCOMES[code],
                 None if math.isnan(mx) else (mx, my),
-                None if hit[k] == kernel.NO_HIT else int(hit[k]),
+                None if hit[k] == layout.NO_HIT else int(hit[k]),
                 float(length[k]), float(clearance[k])))
     return out
-
-
-def plan_many(scenarios, *, engine: str = "auto") -> list:
-    """See :func:`pfnav.plan_many`."""
-    from pfnav.planners import METHODS, plan, plan_paper, result_from
-
-    scenarios = [load_scenario(s) for s in scenarios]
-    results: list = [None] * len(scenarios)
-    paper = METHODS.get("paper")
-    batch = [k for k, s in enumerate(scenarios)
-             if engine != "reference" and s.method == "paper" and paper is not None
-             and paper.run is plan_paper]
-    if batch:
-        descents = _descents([scenarios[k] for k in batch])
-        for k, d in zip(batch, descents):
-            results[k] = result_from(scenarios[k], d, "paper")
-    for k, s in enumerate(scenarios):
-        if results[k] is None:
-            results[k] = plan(s, engine=engine)
-    return results

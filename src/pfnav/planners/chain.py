@@ -9,11 +9,12 @@ bodies and the field's boundary).
 
 from __future__ import annotations
 
-
 import numpy as np
 
 from pfnav.geometry import World, footprint_gaps, wall_gap
+from pfnav.planners.engine import twin
 from pfnav.planners.result import Outcome, PlanResult, path_length
+from pfnav.planners.step import Goal
 
 
 def body_gaps(world: World, path: np.ndarray) -> np.ndarray | None:
@@ -21,13 +22,8 @@ def body_gaps(world: World, path: np.ndarray) -> np.ndarray | None:
     compiled, but for ``engine="reference"`` (then ``geometry.footprint_gaps``)."""
     if not len(world.obstacles):
         return None
-    from pfnav.planners import current_engine
-
-    if current_engine() == "reference":
-        return footprint_gaps(path, world.robot_half, world.obstacles)
-    from pfnav.planners import kernel
-
-    return kernel.footprint_gaps(path, world.robot_half, world.obstacles)
+    gaps = twin(footprint_gaps, "geometry:footprint_gaps")
+    return gaps(path, world.robot_half, world.obstacles)
 
 
 def first_collision(world: World, path: np.ndarray, gaps: np.ndarray | None = None
@@ -45,7 +41,7 @@ def first_collision(world: World, path: np.ndarray, gaps: np.ndarray | None = No
     if not bad.size:
         return None
     i = int(bad[0])
-    if bad_wall[i]:
+    if bad_wall[i] or gaps is None:
         return i, -1
     return i, int(np.flatnonzero(gaps[i] < 0.0)[0])
 
@@ -59,6 +55,7 @@ class Chain:
 
     @property
     def pose(self) -> np.ndarray:
+        """The last pose so far."""
         return self.legs[-1][-1]
 
     def add(self, leg: np.ndarray) -> None:
@@ -69,6 +66,7 @@ class Chain:
             self.steps += len(leg) - 1
 
     def path(self) -> np.ndarray:
+        """Every pose, leg after leg, ``(N, 3)``."""
         return np.concatenate(self.legs)
 
 
@@ -80,15 +78,14 @@ def finish(scenario, chain: Chain, method_name: str, unreached: Outcome,
     hit = None
     gaps = body_gaps(world, path)  # once, for the collision test and the clearance
     collided = first_collision(world, path, gaps)
-    goal = scenario.goal
+    goal = Goal(scenario.goal[0], scenario.goal[1], scenario.tolerance)
     if collided is not None:
         i, hit = collided
         path = path[: i + 1]
         gaps = gaps[: i + 1] if gaps is not None else None
         outcome = Outcome.COLLISION
         minimum = None
-    elif ((path[-1, 0] - goal[0]) ** 2 + (path[-1, 1] - goal[1]) ** 2
-          <= scenario.tolerance * scenario.tolerance):  # the descent's own goal test
+    elif goal.reached(float(path[-1, 0]), float(path[-1, 1])):
         outcome, minimum = Outcome.REACHED, None
     else:
         outcome = unreached

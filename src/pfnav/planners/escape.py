@@ -28,7 +28,8 @@ import numpy as np
 from pfnav.fields import Repulsive
 from pfnav.geometry import Obstacle, ObstacleArrays
 from pfnav.planners.chain import Chain, finish, first_collision
-from pfnav.planners import descend_scenario, method
+from pfnav.planners.engine import descend_scenario
+from pfnav.planners.registry import method
 from pfnav.planners.result import Outcome
 
 MAX_TRIES = 100
@@ -85,6 +86,7 @@ def _budget(scenario) -> int:
 @method("random-walk", "on a local minimum, a seeded random walk, then descent again "
         "(Barraquand & Latombe); bounded tries")
 def plan_random_walk(scenario):
+    """Descent, and a seeded random walk out of each local minimum it falls into."""
     rng = np.random.default_rng(scenario.seed)
     world = scenario.world()
     chain = Chain(scenario.start)
@@ -115,6 +117,7 @@ def plan_random_walk(scenario):
 @method("virtual-obstacle", "on a local minimum, a repulsive source left at the trap so "
         "the field there rises, then descent again (Chengqing et al.)")
 def plan_virtual_obstacle(scenario):
+    """Descent, and a virtual repulsive source at each trap it falls into."""
     base = scenario.potential()
     p = scenario.params
     chain = Chain(scenario.start)

@@ -41,11 +41,14 @@ import numpy as np
 
 from pfnav.fields import Field
 from pfnav.fields.repulsive import MIN_DISTANCE
-from pfnav.geometry import body_distance
-from pfnav.planners import method
+from pfnav.geometry import grid_body_distances
 from pfnav.planners.chain import Chain, finish
-from pfnav.planners.descent import Descent, descend
-from pfnav.planners.result import Outcome
+from pfnav.planners.descent import descend
+from pfnav.planners.engine import twin
+from pfnav.planners.registry import method
+from pfnav.planners.result import Descent, Outcome
+from pfnav.planners.shortest import MAX_OBSTACLES, scenario_reference
+from pfnav.planners.step import DEFAULT_DETECTOR, ProgressWindow
 
 GRID_STEP = 0.005  # m
 #: The harmonic solve is direct, O(nodes^1.5): a 1 cm grid is 0.1 s, a 5 mm grid 0.5 s.
@@ -61,8 +64,11 @@ GOAL_CONE = 2.0  # cells: inside this radius of the ball, the exact cone
 
 
 @dataclass(frozen=True, eq=False)
-class Grid:
-    """Nodes ``x_i = i·h``, ``y_j = j·h`` over the field; arrays are indexed ``[i, j]``."""
+class NodeGrid:
+    """Nodes ``x_i = i·h``, ``y_j = j·h`` over the field; arrays are indexed ``[i, j]``.
+
+    (Not ``fields.grid.Grid``, whose cell centres are indexed ``[j, i]`` for drawing.)
+    """
 
     h: float
     shape: tuple[int, int]
@@ -72,12 +78,14 @@ class Grid:
 
     @property
     def xy(self) -> np.ndarray:
+        """The nodes' coordinates, ``(nx, ny, 2)``."""
         nx, ny = self.shape
         x = np.arange(nx) * self.h
         y = np.arange(ny) * self.h
         return np.stack(np.meshgrid(x, y, indexing="ij"), axis=-1)
 
     def node(self, point) -> tuple[int, int]:
+        """The node nearest ``point``, clipped to the grid."""
         i = int(round(point[0] / self.h))
         j = int(round(point[1] / self.h))
         return min(max(i, 0), self.shape[0] - 1), min(max(j, 0), self.shape[1] - 1)
@@ -93,7 +101,7 @@ def finest_step(scenario, max_nodes: int | None = None) -> float:
     return floor
 
 
-def occupancy(scenario, h: float = GRID_STEP, max_nodes: int | None = None) -> Grid:
+def occupancy(scenario, h: float = GRID_STEP, max_nodes: int | None = None) -> NodeGrid:
     """The free nodes for the disc of radius ``robot_reach`` (``h`` no finer than the
     bounds allow)."""
     h = max(h, finest_step(scenario, max_nodes))
@@ -108,21 +116,11 @@ def occupancy(scenario, h: float = GRID_STEP, max_nodes: int | None = None) -> G
     obstacles = scenario.obstacle_arrays()
     gaps = walls
     if len(obstacles):
-        from pfnav.planners import current_engine
-
-        if current_engine() == "reference":
-            # Row blocks, so the temporaries stay a few times the size of one block's gaps.
-            rows = max(1, 2_000_000 // (ny * len(obstacles)))
-            d = np.concatenate([body_distance(obstacles, xy[i:i + rows])[0]
-                                for i in range(0, nx, rows)])
-        else:  # the same distances, compiled
-            from pfnav.planners import kernel
-
-            d = kernel.grid_body_distances(obstacles, x, y)
+        d = twin(grid_body_distances, "geometry:grid_body_distances")(obstacles, x, y)
         gaps = np.concatenate([d, walls], axis=-1)
     gaps = gaps - reach
     gap = gaps.min(axis=-1)
-    return Grid(h, (nx, ny), gap >= 0.0, gap, gaps)
+    return NodeGrid(h, (nx, ny), gap >= 0.0, gap, gaps)
 
 
 def _component(free: np.ndarray, node) -> np.ndarray:
@@ -157,6 +155,7 @@ class GridField(Field):
         return i, j, u - i, v - j
 
     def value(self, q) -> np.ndarray:
+        """The interpolated potential at ``q``."""
         q = np.asarray(q, dtype=float)
         i, j, s, t = self._locate(q)
         f = self.values
@@ -168,6 +167,7 @@ class GridField(Field):
         return out
 
     def gradient(self, q) -> np.ndarray:
+        """The interpolation's gradient at ``q``."""
         q = np.asarray(q, dtype=float)
         if q.shape == (2,):
             return self._gradient_point(float(q[0]), float(q[1]))
@@ -201,7 +201,7 @@ class GridField(Field):
                          ((1 - s) * (f01 - f00) + s * (f11 - f10)) / self.h])
 
 
-def clearance_cost(scenario, grid: Grid) -> np.ndarray:
+def clearance_cost(scenario, grid: NodeGrid) -> np.ndarray:
     """c(x) = 1 + w·(U_rep + U_walls), the paper's barrier on the disc's gap to each body."""
     p = scenario.params
     # The same barrier, eq. (3), as Repulsive(distance="body", offset=reach) +
@@ -212,7 +212,7 @@ def clearance_cost(scenario, grid: Grid) -> np.ndarray:
     return 1.0 + CLEARANCE_WEIGHT * 0.5 * p.eta * np.sum(excess * excess, axis=-1)
 
 
-def travel_time(scenario, grid: Grid, reachable: np.ndarray) -> np.ndarray:
+def travel_time(scenario, grid: NodeGrid, reachable: np.ndarray) -> np.ndarray:
     """T from the ball over ``reachable`` nodes by fast marching, extended beyond them.
 
     Outside the reachable nodes T rises steeply with the distance to the nearest reachable
@@ -249,7 +249,7 @@ def extend(values: np.ndarray, known: np.ndarray, slope: float, h: float) -> np.
     return np.where(known, values, values[ii, jj] + slope * dist * h)
 
 
-def harmonic_potential(grid: Grid, reachable: np.ndarray, goal_nodes: np.ndarray) -> np.ndarray:
+def harmonic_potential(grid: NodeGrid, reachable: np.ndarray, goal_nodes: np.ndarray) -> np.ndarray:
     """ψ: ∇²ψ = 0 on the reachable nodes, 0 elsewhere, 1 on ``goal_nodes``; direct solve."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.linalg import spsolve
@@ -284,7 +284,7 @@ def harmonic_potential(grid: Grid, reachable: np.ndarray, goal_nodes: np.ndarray
     return psi
 
 
-def _joins(grid: Grid, reach: np.ndarray, scenario) -> bool:
+def _joins(grid: NodeGrid, reach: np.ndarray, scenario) -> bool:
     """Whether the start can join the ball's component of the grid.
 
     The grid plans for the disc that holds the footprint at any heading, so a start that
@@ -313,8 +313,6 @@ def _grid_and_component(scenario, h: float = GRID_STEP, max_nodes: int | None = 
     (``shortest.scenario_reference``, for worlds small enough for its graph) says that a
     path exists for the disc, and while the bounds allow a finer step.
     """
-    from pfnav.planners.shortest import MAX_OBSTACLES, scenario_reference
-
     for refinement in range(REFINEMENTS + 1):
         grid = occupancy(scenario, h, max_nodes)
         reach = _component(grid.free, grid.node(scenario.goal))
@@ -332,37 +330,39 @@ def _grid_and_component(scenario, h: float = GRID_STEP, max_nodes: int | None = 
 class _Unchecked:
     """A stand-in world for ``descend``: nothing collides (``finish`` checks later)."""
 
-    def collision(self, pose):
+    def collision(self, pose) -> None:
+        """Nothing is hit."""
         return None
 
 
 _UNCHECKED = _Unchecked()
 
 
-def _descend_grid(scenario, field: Field, name: str, **diagnostics):
+def descend_grid(field: GridField, start, goal, *, delta: float, tolerance: float,
+                 max_steps: int, detector: ProgressWindow = DEFAULT_DETECTOR) -> Descent:
+    """The paper's descent on a grid field with no world to collide with.
+
+    The grid's field points away from occupied nodes, so collisions are rare; the grid
+    methods check the whole path at once in ``finish`` (and cut it at the first
+    collision) instead of pose by pose, which costs more than the descent itself.
+    ``compiled.gridfield.descend_grid`` is its twin.
+    """
+    return descend(field, start, goal, delta=delta, tolerance=tolerance,
+                   max_steps=max_steps, world=_UNCHECKED, detector=detector)
+
+
+def _descend_grid(scenario, field: GridField, name: str, **diagnostics):
     chain = Chain(scenario.start)
-    # The grid's field points away from occupied nodes, so collisions are rare; the whole
-    # path is checked at once in ``finish`` (and cut at the first collision) instead of
-    # pose by pose, which costs more than the descent itself.
-    from pfnav.planners import _OUTCOMES, current_engine
-
-    if current_engine() == "reference":
-        d = descend(field, scenario.start, scenario.goal, delta=scenario.params.delta,
-                    tolerance=scenario.tolerance, max_steps=scenario.max_steps,
-                    world=_UNCHECKED)
-    else:  # the same loop, compiled
-        from pfnav.planners import kernel
-
-        path, code, minimum = kernel.run_grid_field(
-            field, scenario.start, scenario.goal, delta=scenario.params.delta,
-            tolerance=scenario.tolerance, max_steps=scenario.max_steps)
-        d = Descent(path, _OUTCOMES[code], minimum)
+    d = twin(descend_grid, "gridfield:descend_grid")(
+        field, scenario.start, scenario.goal, delta=scenario.params.delta,
+        tolerance=scenario.tolerance, max_steps=scenario.max_steps)
     chain.add(d.path)
     return finish(scenario, chain, name, d.outcome if d.outcome is not Outcome.REACHED
                   else Outcome.STEP_LIMIT, minimum=d.minimum, **diagnostics)
 
 
-def navfn_field(scenario, h: float = GRID_STEP) -> tuple[GridField | None, Grid, int]:
+def navfn_field(scenario, h: float = GRID_STEP) -> tuple[GridField | None, NodeGrid, int]:
+    """The navigation function's field (None: the grid does not join start and ball)."""
     grid, reach, refinement = _grid_and_component(scenario, h)
     if reach is None:
         return None, grid, refinement
@@ -370,7 +370,9 @@ def navfn_field(scenario, h: float = GRID_STEP) -> tuple[GridField | None, Grid,
     return GridField(t, grid.h, tuple(scenario.goal), GOAL_CONE * grid.h, 1.0), grid, refinement
 
 
-def harmonic_field(scenario, h: float = HARMONIC_GRID_STEP) -> tuple[GridField | None, Grid, int]:
+def harmonic_field(scenario, h: float = HARMONIC_GRID_STEP
+                   ) -> tuple[GridField | None, NodeGrid, int]:
+    """The harmonic potential's field (None: the grid does not join start and ball)."""
     grid, reach, refinement = _grid_and_component(scenario, h, MAX_HARMONIC_NODES)
     if reach is None:
         return None, grid, refinement
@@ -410,10 +412,12 @@ def _plan_grid(scenario, build, name: str, h: float):
 @method("navfn", "navigation function: fast-marching geodesic distance to the ball on a "
         "grid of the free space (paper's repulsion as cost), then descent")
 def plan_navfn(scenario):
+    """Descent on the fast-marching navigation function."""
     return _plan_grid(scenario, navfn_field, "navfn", GRID_STEP)
 
 
 @method("harmonic", "harmonic potential: Laplace's equation on a grid of the free space, "
         "obstacles and walls high, ball low, then descent")
 def plan_harmonic(scenario):
+    """Descent on the harmonic potential."""
     return _plan_grid(scenario, harmonic_field, "harmonic", HARMONIC_GRID_STEP)

@@ -47,14 +47,17 @@ class PlanResult:
 
     @property
     def steps(self) -> int:
+        """Steps taken: the poses less the start."""
         return len(self.path) - 1
 
     @property
     def reached(self) -> bool:
+        """Whether the outcome is ``reached``."""
         return self.outcome is Outcome.REACHED
 
     @property
     def final(self) -> np.ndarray:
+        """The last pose (x, y, θ)."""
         return self.path[-1]
 
     def summary(self) -> str:
@@ -74,7 +77,7 @@ class PlanResult:
     def to_dict(self, include_path: bool = True) -> dict:
         """JSON-ready, angles in degrees."""
         x, y, th = (float(v) for v in self.final)
-        out = {
+        out: dict[str, object] = {
             "scenario": self.scenario,
             "method": self.method,
             "outcome": self.outcome.value,
@@ -93,11 +96,52 @@ class PlanResult:
         return out
 
 
+@dataclass(frozen=True, eq=False)
+class Descent:
+    """The raw result of one descent: poses, how it ended, where.
+
+    ``length`` and ``clearance`` (the smallest footprint-to-obstacle gap, inf without
+    obstacles) are filled in by a planner that measured them on the way (the compiled
+    kernel); None means "not measured", and :func:`result_from` measures them from the
+    path.
+    """
+
+    path: np.ndarray  # (N, 3)
+    outcome: Outcome
+    minimum: tuple[float, float] | None = None
+    hit: int | None = None
+    length: float | None = None
+    clearance: float | None = None
+
+
+def result_from(scenario, descent: Descent, method_name: str, **diagnostics) -> PlanResult:
+    """A PlanResult with the path's length and clearance (measured here unless the
+    descent measured them already)."""
+    if descent.clearance is None:
+        clearance = min_clearance(scenario.world(), descent.path)
+    else:
+        clearance = None if math.isinf(descent.clearance) else float(descent.clearance)
+    return PlanResult(
+        outcome=descent.outcome,
+        path=descent.path,
+        length=(path_length(descent.path) if descent.length is None
+                else float(descent.length)),
+        min_clearance=clearance,
+        scenario=scenario.name,
+        method=method_name,
+        minimum=descent.minimum,
+        hit=descent.hit,
+        diagnostics=diagnostics,
+    )
+
+
 def path_length(path: np.ndarray) -> float:
+    """The length of the path's polyline (metres)."""
     return float(np.linalg.norm(np.diff(path[:, :2], axis=0), axis=1).sum())
 
 
 def min_clearance(world, path: np.ndarray) -> float | None:
+    """The smallest footprint-to-body gap along ``path``; None without obstacles."""
     gaps = world.clearance(path)
     value = float(gaps.min()) if gaps.size else math.inf
     return None if math.isinf(value) else value

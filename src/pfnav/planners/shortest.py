@@ -31,7 +31,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from pfnav.geometry import DISC, POINT, SQUARE, ObstacleArrays
+from pfnav.errors import ScenarioError
+from pfnav.geometry import POINT, SQUARE, ObstacleArrays
+from pfnav.planners.engine import twin
 
 EPS = 1e-9
 #: The graph's cost grows as (vertices)² × obstacles: 300 robots take about 25 s, so past
@@ -41,8 +43,6 @@ MAX_OBSTACLES = 200
 
 def check_size(scenario, who: str) -> None:
     """Refuse a world too large for a visibility graph, with a one-line reason."""
-    from pfnav.errors import ScenarioError
-
     n = len(scenario.obstacles)
     if n > MAX_OBSTACLES:
         raise ScenarioError(
@@ -99,12 +99,13 @@ def grown_polygon(kind: int, center, half: float, cos: float, sin: float, grow: 
 
 def grown_polygons(obstacles: ObstacleArrays, grow: float, k: int = 8,
                    outer: bool = True) -> list[np.ndarray]:
+    """``grown_polygon`` for each obstacle."""
     return [grown_polygon(int(obstacles.kinds[i]), obstacles.centers[i], float(obstacles.half[i]),
                           float(obstacles.cos[i]), float(obstacles.sin[i]), grow, k, outer)
             for i in range(len(obstacles))]
 
 
-def _strictly_inside(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
+def strictly_inside(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
     """Which points ``(P, 2)`` lie strictly inside a convex CCW polygon."""
     a = poly
     b = np.roll(poly, -1, axis=0)
@@ -114,7 +115,8 @@ def _strictly_inside(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
     return (cross > EPS).all(axis=1)
 
 
-def _segments_blocked(p: np.ndarray, q: np.ndarray, poly: np.ndarray) -> np.ndarray:
+def _segments_blocked(p: np.ndarray, q: np.ndarray, poly: np.ndarray,
+                      eps: float = EPS) -> np.ndarray:
     """Whether segments ``p→q`` (``(S, 2)`` each) cross the open interior of ``poly``.
 
     Separating axes for two convex sets: the polygon's edge normals and the segment's.
@@ -127,15 +129,35 @@ def _segments_blocked(p: np.ndarray, q: np.ndarray, poly: np.ndarray) -> np.ndar
         rel = pts[:, None, :] - a[None, :, :]
         return e[None, :, 0] * rel[..., 1] - e[None, :, 1] * rel[..., 0]  # > 0 inside
     sp, sq = side(p), side(q)
-    clear = ((sp <= EPS) & (sq <= EPS)).any(axis=1)
+    clear = ((sp <= eps) & (sq <= eps)).any(axis=1)
     # The segment's normal as axis: clear if the polygon lies on one side of its line.
     d = q - p
     rel = poly[None, :, :] - p[:, None, :]
     cr = d[:, None, 0] * rel[..., 1] - d[:, None, 1] * rel[..., 0]
     scale = np.linalg.norm(d, axis=1)[:, None] + 1e-300
     cr = cr / scale
-    clear |= (cr >= -EPS).all(axis=1) | (cr <= EPS).all(axis=1)
+    clear |= (cr >= -eps).all(axis=1) | (cr <= eps).all(axis=1)
     return ~clear
+
+
+def visible(p: np.ndarray, q: np.ndarray, polygons: list[np.ndarray], eps: float,
+            ok: np.ndarray) -> None:
+    """Clear ``ok[k]`` for each segment p[k] → q[k] that a polygon blocks.
+
+    Polygon by polygon, only the segments still visible whose boxes meet the polygon's
+    box are tested (``_segments_blocked``). ``compiled.visibility.visible`` is its twin:
+    the same tests and arithmetic, so the same graph.
+    """
+    for poly in polygons:
+        lo = poly.min(axis=0)
+        hi = poly.max(axis=0)
+        near = ~((np.maximum(p[:, 0], q[:, 0]) < lo[0])
+                 | (np.minimum(p[:, 0], q[:, 0]) > hi[0])
+                 | (np.maximum(p[:, 1], q[:, 1]) < lo[1])
+                 | (np.minimum(p[:, 1], q[:, 1]) > hi[1]))
+        cand = np.flatnonzero(ok & near)
+        if cand.size:
+            ok[cand[_segments_blocked(p[cand], q[cand], poly, eps)]] = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -146,7 +168,8 @@ class Roadmap:
     weights: object  # scipy.sparse.csr_matrix (V, V), upper triangle
 
     def shortest(self) -> tuple[float, np.ndarray | None]:
-        from scipy.sparse.csgraph import dijkstra
+        """The shortest path's length and vertices from start to goal (inf, None: none)."""
+        from scipy.sparse.csgraph import dijkstra  # SciPy loads when a graph is searched
 
         dist, pred = dijkstra(self.weights, directed=False, indices=0, return_predecessors=True)
         if not math.isfinite(dist[1]):
@@ -162,8 +185,7 @@ def roadmap(start, goal, polygons: list[np.ndarray], bounds) -> Roadmap:
 
     ``bounds`` = (xmin, ymin, xmax, ymax), the rectangle the centre must stay in (convex,
     so a segment between two points in it stays in it). The segments are tested by
-    ``_segments_blocked`` under ``engine="reference"``, else by its compiled twin
-    ``kernel.visible`` (the same tests and arithmetic: the same graph).
+    :func:`visible`, or its compiled twin.
     """
     xmin, ymin, xmax, ymax = bounds
     verts = [np.asarray(start, float)[None, :2], np.asarray(goal, float)[None, :2]]
@@ -175,43 +197,27 @@ def roadmap(start, goal, polygons: list[np.ndarray], bounds) -> Roadmap:
                   & (nodes[:, 1] >= ymin - EPS) & (nodes[:, 1] <= ymax + EPS))
     usable[fixed:] &= inside_box[fixed:]
     for poly in polygons:
-        usable[fixed:] &= ~_strictly_inside(nodes[fixed:], poly)
+        usable[fixed:] &= ~strictly_inside(nodes[fixed:], poly)
     index = np.flatnonzero(usable)
     nodes = nodes[index]
     n = len(nodes)
     i, j = np.triu_indices(n, k=1)
     p, q = nodes[i], nodes[j]
     ok = np.ones(len(i), bool)
-    from pfnav.planners import current_engine
-
-    if current_engine() == "reference":
-        for poly in polygons:
-            lo = poly.min(axis=0)
-            hi = poly.max(axis=0)
-            # Only segments whose boxes meet the polygon's box can cross it.
-            near = ~((np.maximum(p[:, 0], q[:, 0]) < lo[0])
-                     | (np.minimum(p[:, 0], q[:, 0]) > hi[0])
-                     | (np.maximum(p[:, 1], q[:, 1]) < lo[1])
-                     | (np.minimum(p[:, 1], q[:, 1]) > hi[1]))
-            cand = np.flatnonzero(ok & near)
-            if cand.size:
-                ok[cand[_segments_blocked(p[cand], q[cand], poly)]] = False
-    elif polygons:  # the same tests, compiled
-        from pfnav.planners import kernel
-
-        kernel.visible(p, q, polygons, EPS, ok)
+    if polygons:
+        twin(visible, "visibility:visible")(p, q, polygons, EPS, ok)
     # Start or goal inside a grown body, or outside the box: nothing connects to it.
     for s in (0, 1):
         pt = nodes[s]
         bad = not (xmin - EPS <= pt[0] <= xmax + EPS and ymin - EPS <= pt[1] <= ymax + EPS)
-        bad |= any(_strictly_inside(pt[None], poly)[0] for poly in polygons)
+        bad |= any(strictly_inside(pt[None], poly)[0] for poly in polygons)
         if bad:
             ok &= (i != s) & (j != s)
     i, j = i[ok], j[ok]
     w = np.linalg.norm(nodes[i] - nodes[j], axis=1)
     # Zero-length edges (coincident vertices) still connect; keep them as tiny weights.
     w = np.maximum(w, 1e-15)
-    from scipy.sparse import csr_matrix
+    from scipy.sparse import csr_matrix  # SciPy loads when a graph is built
 
     weights = csr_matrix((w, (i, j)), shape=(n, n))
     return Roadmap(nodes, weights)
@@ -256,5 +262,5 @@ def scenario_reference(scenario, k: int = 8) -> Reference:
                   scenario.field_size, scenario.robot_reach, k=k)
 
 
-__all__ = ["MAX_OBSTACLES", "Reference", "Roadmap", "check_size", "decide", "grown_polygon", "grown_polygons", "roadmap",
-           "scenario_reference", "DISC"]
+__all__ = ["MAX_OBSTACLES", "Reference", "Roadmap", "check_size", "decide", "grown_polygon",
+           "grown_polygons", "roadmap", "scenario_reference", "strictly_inside", "visible"]

@@ -28,11 +28,12 @@ from dataclasses import replace
 
 import numpy as np
 
-from pfnav.geometry import POINT, ObstacleArrays, center_distance
-from pfnav.planners import descend_scenario, method
+from pfnav.geometry import POINT, ObstacleArrays, body_distance, center_distance
 from pfnav.planners.chain import Chain, finish
+from pfnav.planners.engine import descend_scenario
+from pfnav.planners.registry import method
 from pfnav.planners.result import Outcome
-from pfnav.planners.shortest import _strictly_inside, check_size, grown_polygons, roadmap
+from pfnav.planners.shortest import check_size, grown_polygons, roadmap, strictly_inside
 
 WAYPOINT_TOLERANCE = 0.001  # m
 ZONE_MARGIN = 0.005  # m beyond d0
@@ -66,7 +67,7 @@ def _back_out(scenario, grow: float):
     obstacles = scenario.obstacle_arrays()
     start = np.asarray(scenario.start, dtype=float)
     polys = grown_polygons(obstacles, grow, k=8, outer=True)
-    if not any(_strictly_inside(start[None, :2], poly)[0] for poly in polys):
+    if not any(strictly_inside(start[None, :2], poly)[0] for poly in polys):
         return None
     delta = scenario.params.delta
     reach = np.arange(1, int(math.ceil(2.0 * grow / delta)) + 1) * delta
@@ -76,7 +77,7 @@ def _back_out(scenario, grow: float):
         points = start[:2] + reach[:, None] * way
         free = np.ones(len(points), bool)
         for poly in polys:
-            free &= ~_strictly_inside(points, poly)
+            free &= ~strictly_inside(points, poly)
         if free.any() and (best is None or np.argmax(free) < best[0]):
             best = (int(np.argmax(free)), way)
     if best is None:
@@ -113,13 +114,11 @@ def _narrowest(scenario, path: np.ndarray) -> float:
     for a, b in zip(path[:-1], path[1:]):
         n = max(2, int(math.ceil(np.linalg.norm(b - a) / 0.001)))
         pts.append(a + np.linspace(0.0, 1.0, n)[:, None] * (b - a))
-    pts = np.vstack([np.atleast_2d(x) for x in pts])
+    points = np.vstack([np.atleast_2d(x) for x in pts])
     if scenario.distance == "center":
-        d, _ = center_distance(obstacles, pts)
+        d, _ = center_distance(obstacles, points)
     else:
-        from pfnav.geometry import body_distance
-
-        d, _ = body_distance(obstacles, pts)
+        d, _ = body_distance(obstacles, points)
         d = d - scenario.robot_reach
     return float(d.min())
 
@@ -127,6 +126,7 @@ def _narrowest(scenario, path: np.ndarray) -> float:
 @method("subgoals", "the paper's higher layer: a visibility-graph planner hands out "
         "intermediate goals, the paper's field drives from one to the next")
 def plan_subgoals(scenario):
+    """Intermediate goals from a visibility graph, the paper's descent between them."""
     check_size(scenario, "method 'subgoals'")
     path = _zone_plan(scenario)
     d0 = scenario.params.d0

@@ -30,7 +30,10 @@ def read_file(path: Path) -> object:
             f"unknown file type '{path.suffix}'; allowed: {', '.join(SUFFIXES)}", source=source)
     try:
         text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(f"not UTF-8 text (byte {exc.start}: {exc.reason}); save the "
+                            "file as UTF-8", source=source) from None
+    except OSError as exc:
         raise ScenarioError(f"cannot read: {exc.strerror or exc}", source=source) from None
     try:
         if kind == "JSON":

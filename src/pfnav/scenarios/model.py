@@ -5,7 +5,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field, replace
 
+from pfnav import checks
+from pfnav.checks import MAX_GAIN, MAX_LENGTH, MAX_STEPS_LIMIT, MIN_STEP
+from pfnav.errors import ScenarioError
 from pfnav.fields import Attractive, Field, Repulsive, Sum, Walls
+from pfnav.fields.repulsive import DISTANCES, Distance
 from pfnav.geometry import Obstacle, ObstacleArrays, World
 from pfnav.units import to_degrees
 
@@ -19,12 +23,24 @@ DEFAULT_MAX_STEPS = 20_000
 
 @dataclass(frozen=True)
 class Params:
-    """Table I: attractive gain ξ, repulsive gain η, influence distance d0, step δ."""
+    """Table I: attractive gain ξ, repulsive gain η, influence distance d0, step δ.
+
+    Checked at construction (ξ > 0, η ≥ 0, d0 > 0, δ ≥ 1 µm, each bounded so that
+    every product stays finite); a ScenarioError names the key (``params.d0``).
+    """
 
     xi: float = PAPER_XI
     eta: float = PAPER_ETA
     d0: float = PAPER_D0
     delta: float = PAPER_DELTA
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        set_(self, "xi", checks.number(self.xi, "params.xi", gt=0.0, le=MAX_GAIN))
+        set_(self, "eta", checks.number(self.eta, "params.eta", ge=0.0, le=MAX_GAIN))
+        set_(self, "d0", checks.number(self.d0, "params.d0", gt=0.0, le=MAX_LENGTH))
+        set_(self, "delta", checks.number(self.delta, "params.delta", ge=MIN_STEP,
+                                          le=MAX_LENGTH))
 
 
 @dataclass(frozen=True)
@@ -34,10 +50,23 @@ class WallParams:
     eta: float = PAPER_ETA
     d0: float = PAPER_D0
 
+    def __post_init__(self):
+        set_ = object.__setattr__
+        set_(self, "eta", checks.number(self.eta, "field.walls.eta", ge=0.0, le=MAX_GAIN))
+        set_(self, "d0", checks.number(self.d0, "field.walls.d0", gt=0.0, le=MAX_LENGTH))
+
 
 @dataclass(frozen=True)
 class Scenario:
-    """A planning problem. ``start`` is (x, y, θ) in metres and radians, ``goal`` (x, y)."""
+    """A planning problem. ``start`` is (x, y, θ) in metres and radians, ``goal`` (x, y).
+
+    Checked at construction, as a file is (``scenarios/schema.py`` checks a file's
+    structure, these checks its values): a ScenarioError names the source, the key and
+    what is allowed, so a scenario built or ``replace``-d in Python cannot hold a value
+    a file could not (a ``distance`` of ``"centre"``, a NaN start). Where the start and
+    the ball lie (inside the field, clear of the obstacles) is checked by
+    ``schema.check_placement``, which the loaders and the generators call.
+    """
 
     start: tuple[float, float, float]
     goal: tuple[float, float]
@@ -45,7 +74,7 @@ class Scenario:
     params: Params = field(default_factory=Params)
     field_size: tuple[float, float] = FIELD_SIZE
     walls: WallParams | None = None
-    distance: str = "center"
+    distance: Distance = "center"
     robot_size: float = ROBOT_SIZE
     max_steps: int = DEFAULT_MAX_STEPS
     goal_tolerance: float | None = None
@@ -54,6 +83,42 @@ class Scenario:
     name: str = "scenario"
     description: str = ""
     source: str | None = None
+
+    def __post_init__(self):
+        src = self.source
+        set_ = object.__setattr__
+        set_(self, "start", checks.point(self.start, "start", 3, source=src))
+        set_(self, "goal", checks.point(self.goal, "goal", 2, source=src))
+        obstacles = tuple(self.obstacles)
+        for k, o in enumerate(obstacles):
+            if not isinstance(o, Obstacle):
+                raise ScenarioError(f"expected an Obstacle (got {type(o).__name__})",
+                                    source=src, key=f"obstacles.{k}")
+        set_(self, "obstacles", obstacles)
+        if not isinstance(self.params, Params):
+            raise ScenarioError(f"expected Params (got {type(self.params).__name__})",
+                                source=src, key="params")
+        size = checks.point(self.field_size, "field.size", 2, source=src)
+        for k, v in enumerate(size):
+            checks.number(v, f"field.size.{k}", gt=0.0, le=MAX_LENGTH, source=src)
+        set_(self, "field_size", size)
+        if self.walls is not None and not isinstance(self.walls, WallParams):
+            raise ScenarioError(f"expected WallParams or None (got {type(self.walls).__name__})",
+                                source=src, key="field.walls")
+        checks.one_of(self.distance, DISTANCES, "distance", source=src)
+        set_(self, "robot_size", checks.number(self.robot_size, "robot.size", gt=0.0,
+                                               le=MAX_LENGTH, source=src))
+        set_(self, "max_steps", checks.integer(self.max_steps, "max_steps", ge=1,
+                                               le=MAX_STEPS_LIMIT, source=src))
+        if self.goal_tolerance is not None:
+            set_(self, "goal_tolerance", checks.number(self.goal_tolerance, "goal_tolerance",
+                                                       gt=0.0, le=MAX_LENGTH, source=src))
+        if not checks.text(self.method, "method", source=src):
+            raise ScenarioError("input should be a method's name (got '')", source=src,
+                                key="method")
+        set_(self, "seed", checks.integer(self.seed, "seed", ge=0, source=src))
+        checks.text(self.name, "name", source=src)
+        checks.text(self.description, "description", source=src)
 
     @property
     def tolerance(self) -> float:
@@ -66,6 +131,7 @@ class Scenario:
         return 0.5 * self.robot_size * math.sqrt(2.0)
 
     def obstacle_arrays(self) -> ObstacleArrays:
+        """The obstacles as arrays."""
         return ObstacleArrays.from_obstacles(self.obstacles)
 
     def attraction(self, goal=None) -> Field:
@@ -92,9 +158,11 @@ class Scenario:
         return attraction if repulsion is None else attraction + repulsion
 
     def world(self) -> World:
+        """What collides with what: the field, the obstacles, the robot."""
         return World(self.field_size, self.obstacle_arrays(), self.robot_size)
 
     def replace(self, **changes) -> Scenario:
+        """A copy with some fields changed, checked again."""
         return replace(self, **changes)
 
     def to_mapping(self) -> dict:

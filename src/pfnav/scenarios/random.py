@@ -9,11 +9,13 @@ import math
 
 import numpy as np
 
+from pfnav.errors import ScenarioError
 from pfnav.geometry import Obstacle
 from pfnav.scenarios.model import FIELD_SIZE, ROBOT_SIZE, Params, Scenario
 
 
 def as_generator(seed) -> np.random.Generator:
+    """``seed`` as a Generator (a Generator is used as it is)."""
     return seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
 
 
@@ -49,14 +51,16 @@ def random_soccer(
         if all(np.linalg.norm(c - o) > 2.0 * reach for o in centers):
             centers.append(c)
     else:
-        raise RuntimeError("could not place the robots; the field is too crowded")
+        raise ScenarioError(f"could not place {robots} robots apart in {max_tries} tries; "
+                            "the field is too crowded for them", key="robots")
 
     def free_point() -> np.ndarray:
         for _ in range(max_tries):
             p = draw()
             if all(np.linalg.norm(p - o) >= max(clearance, 2.0 * reach) for o in centers):
                 return p
-        raise RuntimeError("could not place a start or a ball clear of the robots")
+        raise ScenarioError(f"could not place a start or a ball {clearance:g} m clear of "
+                            f"the robots in {max_tries} tries", key="clearance")
 
     start, goal = free_point(), free_point()
     angles = rng.uniform(-math.pi, math.pi, size=robots)

@@ -25,27 +25,28 @@ A mapping obstacle's ``shape`` defaults to ``square`` and its ``size`` to the ro
 
 from __future__ import annotations
 
-import difflib
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Union
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from pfnav.errors import ScenarioError
-from pfnav.geometry import Obstacle, ObstacleArrays, body_distance, footprint_gaps, wall_gap
+from pfnav.checks import MAX_COORDINATE
+from pfnav.errors import ScenarioError, suggest
+from pfnav.fields.repulsive import Distance
+from pfnav.geometry import (
+    Obstacle,
+    ObstacleArrays,
+    Shape,
+    body_distance,
+    footprint_gaps,
+    wall_gap,
+)
 from pfnav.scenarios import model as m
 from pfnav.units import to_radians
 
-# Upper bounds far beyond any use keep every product in the planner finite (no input may
-# make it produce NaN or inf): gains up to 1e6, lengths up to 1 km, coordinates within ±1e4.
-Finite = Annotated[float, Field(ge=-1e4, le=1e4, allow_inf_nan=False)]
-Positive = Annotated[float, Field(gt=0, le=1e3, allow_inf_nan=False)]
-#: A step below a micron (the paper's is 0.8 mm) would only make every walk, leg and
-#: back-out millions of poses long.
-Step = Annotated[float, Field(ge=1e-6, le=1e3, allow_inf_nan=False)]
-NonNegative = Annotated[float, Field(ge=0, le=1e3, allow_inf_nan=False)]
-Gain = Annotated[float, Field(gt=0, le=1e6, allow_inf_nan=False)]
-NonNegativeGain = Annotated[float, Field(ge=0, le=1e6, allow_inf_nan=False)]
-MAX_STEPS_LIMIT = 10_000_000
+# The schema checks a file's structure and types; the values' bounds are checked by the
+# dataclasses it builds (``pfnav/checks.py``), for a file and for Python alike. A float
+# may be any number here (NaN and infinity too: the dataclasses refuse them by name).
+Number = Annotated[float, Field(allow_inf_nan=True)]
 
 
 class _Strict(BaseModel):
@@ -53,51 +54,65 @@ class _Strict(BaseModel):
 
 
 class ParamsModel(_Strict):
-    xi: Gain = m.PAPER_XI
-    eta: NonNegativeGain = m.PAPER_ETA
-    d0: Positive = m.PAPER_D0
-    delta: Step = m.PAPER_DELTA
+    """``params``: Table I's gains, influence distance and step."""
+
+    xi: Number = m.PAPER_XI
+    eta: Number = m.PAPER_ETA
+    d0: Number = m.PAPER_D0
+    delta: Number = m.PAPER_DELTA
 
 
 class WallsModel(_Strict):
-    eta: NonNegativeGain = m.PAPER_ETA
-    d0: Positive = m.PAPER_D0
+    """``field.walls`` as a mapping: the walls' own gain and influence distance."""
+
+    eta: Number = m.PAPER_ETA
+    d0: Number = m.PAPER_D0
 
 
 class FieldModel(_Strict):
-    size: Annotated[list[Positive], Field(min_length=2, max_length=2)] = list(m.FIELD_SIZE)
+    """``field``: the field's size and whether its walls repel."""
+
+    size: Annotated[list[Number], Field(min_length=2, max_length=2)] = list(m.FIELD_SIZE)
     walls: Union[bool, WallsModel] = False
 
 
 class ObstacleModel(_Strict):
-    center: Annotated[list[Finite], Field(min_length=2, max_length=2)]
-    shape: Literal["point", "disc", "square"] = "square"
-    size: NonNegative | None = None
-    angle_deg: Finite = 0.0
+    """One mapping of ``obstacles``."""
+
+    center: Annotated[list[Number], Field(min_length=2, max_length=2)]
+    shape: Shape = "square"
+    size: Number | None = None
+    # Degrees, at the edge: bounded here, in the unit the file uses.
+    angle_deg: Annotated[float, Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE,
+                                      allow_inf_nan=False)] = 0.0
 
 
 class RobotModel(_Strict):
-    size: Positive = m.ROBOT_SIZE
+    """``robot``: the footprint's side."""
+
+    size: Number = m.ROBOT_SIZE
 
 
 class ScenarioModel(_Strict):
+    """A scenario file's top level."""
+
     name: str | None = None
     description: str = ""
-    start: Annotated[list[Finite], Field(min_length=3, max_length=3)]
-    goal: Annotated[list[Finite], Field(min_length=2, max_length=2)]
+    start: Annotated[list[Number], Field(min_length=3, max_length=3)]
+    goal: Annotated[list[Number], Field(min_length=2, max_length=2)]
     obstacles: list[ObstacleModel] = []
     params: ParamsModel = ParamsModel()
     field: FieldModel = FieldModel()
-    distance: Literal["center", "body"] = "center"
+    distance: Distance = "center"
     robot: RobotModel = RobotModel()
-    max_steps: Annotated[int, Field(ge=1, le=MAX_STEPS_LIMIT)] = m.DEFAULT_MAX_STEPS
-    goal_tolerance: Positive | None = None
+    max_steps: int = m.DEFAULT_MAX_STEPS
+    goal_tolerance: Number | None = None
     method: str = "paper"
-    seed: Annotated[int, Field(ge=0)] = 0
+    seed: int = 0
 
 
 #: Which keys are allowed where, for the "did you mean" of an unknown key.
-_KEYS = {
+_KEYS: dict[tuple[str, ...], type[BaseModel]] = {
     (): ScenarioModel,
     ("params",): ParamsModel,
     ("field",): FieldModel,
@@ -140,7 +155,7 @@ def _key(loc) -> str:
     return ".".join(str(part) for part in loc) or "(top level)"
 
 
-def _explain(error: dict) -> tuple[str, str]:
+def _explain(error: Any) -> tuple[str, str]:
     loc = tuple(error["loc"])
     # A union's branch names (``bool``, ``WallsModel``) are noise to a user.
     loc = tuple(p for p in loc if not (isinstance(p, str) and (p[:1].isupper() or p == "bool")))
@@ -149,9 +164,7 @@ def _explain(error: dict) -> tuple[str, str]:
         where = tuple(p for p in loc[:-1] if not isinstance(p, int))
         allowed = list(_KEYS.get(where, ScenarioModel).model_fields)
         name = str(loc[-1])
-        close = difflib.get_close_matches(name, allowed, n=1, cutoff=0.5)
-        hint = f"did you mean '{close[0]}'? " if close else ""
-        return _key(loc), f"unknown key; {hint}allowed: {', '.join(allowed)}"
+        return _key(loc), f"unknown key; {suggest(name, allowed)}allowed: {', '.join(allowed)}"
     if kind == "missing":
         return _key(loc), "is required"
     if loc and loc[0] == "obstacles" and len(loc) == 2 and kind in ("model_type", "dict_type"):
@@ -185,25 +198,33 @@ def validate(raw: Any, source: str | None = None, name: str | None = None) -> m.
 def _build(model: ScenarioModel, source: str | None, name: str | None) -> m.Scenario:
     robot_size = model.robot.size
     obstacles = []
-    for o in model.obstacles:
+    for k, o in enumerate(model.obstacles):
         size = 0.0 if o.shape == "point" else (robot_size if o.size is None else o.size)
-        obstacles.append(Obstacle((o.center[0], o.center[1]), o.shape, size,
-                                  to_radians(o.angle_deg)))
-    walls = model.field.walls
-    if walls is True:
-        walls = m.WallParams(model.params.eta, model.params.d0)
-    elif walls is False:
-        walls = None
-    else:
-        walls = m.WallParams(walls.eta, walls.d0)
-    p = model.params
+        try:
+            obstacles.append(Obstacle((o.center[0], o.center[1]), o.shape, size,
+                                      to_radians(o.angle_deg)))
+        except ScenarioError as exc:  # its key, as the file names it
+            key = (exc.key or "obstacle").replace("obstacle.", f"obstacles.{k}.", 1)
+            raise ScenarioError(exc.message, source=source, key=key) from None
+    try:
+        walls = model.field.walls
+        p = model.params
+        params = m.Params(p.xi, p.eta, p.d0, p.delta)
+        if walls is True:
+            wall_params: m.WallParams | None = m.WallParams(params.eta, params.d0)
+        elif walls is False:
+            wall_params = None
+        else:
+            wall_params = m.WallParams(walls.eta, walls.d0)
+    except ScenarioError as exc:
+        raise ScenarioError(exc.message, source=source, key=exc.key) from None
     return m.Scenario(
         start=(model.start[0], model.start[1], to_radians(model.start[2])),
         goal=(model.goal[0], model.goal[1]),
         obstacles=tuple(obstacles),
-        params=m.Params(p.xi, p.eta, p.d0, p.delta),
+        params=params,
         field_size=(model.field.size[0], model.field.size[1]),
-        walls=walls,
+        walls=wall_params,
         distance=model.distance,
         robot_size=robot_size,
         max_steps=model.max_steps,

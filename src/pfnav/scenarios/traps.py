@@ -20,7 +20,7 @@ import math
 
 import numpy as np
 
-from pfnav.errors import ScenarioError
+from pfnav.errors import ScenarioError, unknown
 from pfnav.geometry import Obstacle
 from pfnav.scenarios.model import FIELD_SIZE, ROBOT_SIZE, Params, Scenario
 from pfnav.scenarios.random import as_generator, random_soccer
@@ -81,7 +81,7 @@ def barrier_trap(seed=0, *, name: str = "barrier") -> Scenario:
                    heading=toward + math.pi, angles=rng.uniform(-math.pi, math.pi, 5))
         if s is not None:
             return s
-    raise RuntimeError("could not place a barrier trap")
+    raise ScenarioError(f"could not place a barrier trap in {MAX_TRIES} tries", key="barrier")
 
 
 def u_trap(seed=0, *, name: str = "u") -> Scenario:
@@ -103,7 +103,7 @@ def u_trap(seed=0, *, name: str = "u") -> Scenario:
                    heading=float(toward), angles=angles)
         if s is not None:
             return s
-    raise RuntimeError("could not place a U trap")
+    raise ScenarioError(f"could not place a U trap in {MAX_TRIES} tries", key="u")
 
 
 def gap_wall(seed=0, *, gap: float | None = None, name: str = "gap-wall") -> Scenario:
@@ -138,7 +138,7 @@ def gap_wall(seed=0, *, gap: float | None = None, name: str = "gap-wall") -> Sce
                    heading=float(rng.uniform(-math.pi, math.pi)))
         if s is not None:
             return s
-    raise RuntimeError("could not place a gap wall")
+    raise ScenarioError(f"could not place a gap wall in {MAX_TRIES} tries", key="gap-wall")
 
 
 def near_ball(seed=0, *, name: str = "near-ball") -> Scenario:
@@ -168,7 +168,8 @@ def near_ball(seed=0, *, name: str = "near-ball") -> Scenario:
                    heading=base.start[2], angles=[o.angle for o in base.obstacles])
         if s is not None and not (s.start[0] == ball[0] and s.start[1] == ball[1]):
             return s
-    raise RuntimeError("could not place a ball near a robot or a wall")
+    raise ScenarioError(f"could not place a ball near a robot or a wall in {MAX_TRIES} tries",
+                        key="near-ball")
 
 
 TRAPS = {"barrier": barrier_trap, "u": u_trap, "gap-wall": gap_wall, "near-ball": near_ball}
@@ -177,5 +178,7 @@ TRAPS = {"barrier": barrier_trap, "u": u_trap, "gap-wall": gap_wall, "near-ball"
 def trap_scenes(kind: str, n: int, seed=0) -> list[Scenario]:
     """``n`` traps of one kind from one seed; scene ``i`` is named ``{kind}-{seed}-{i}``."""
     rng = as_generator(seed)
-    make = TRAPS[kind]
+    make = TRAPS.get(kind)
+    if make is None:
+        raise unknown("trap", kind, TRAPS, key="kind")
     return [make(rng, name=f"{kind}-{seed}-{i}") for i in range(n)]

@@ -32,6 +32,7 @@ class Animation:
 
     @property
     def seconds(self) -> float:
+        """How long it plays."""
         return self.frames / self.fps
 
 

@@ -1,4 +1,4 @@
-"""The paper's Figures 2–7, computed by pfnav itself."""
+"""The paper's Figures 2–7, drawn from the scenes and plans they are given."""
 
 from __future__ import annotations
 
@@ -6,11 +6,6 @@ from pathlib import Path
 
 from pfnav.viz.fields import default_ceiling, draw_surface, new_axes_3d
 from pfnav.viz.plots import plot_plan, save_figure
-
-#: The scene whose potential Figures 2–4 show: Experiment I's.
-SURFACE_SCENE = "paper-1"
-EXPERIMENTS = {5: ("paper-1", "Experiment I"), 6: ("paper-2", "Experiment II"),
-               7: ("paper-3", "Experiment III")}
 
 
 def surface_figures(scenario) -> dict[str, object]:
@@ -27,25 +22,24 @@ def surface_figures(scenario) -> dict[str, object]:
     return out
 
 
-def path_figures() -> dict[str, object]:
-    """Figures 5, 6 and 7: the experiments' paths; Figure 7's local minimum is marked."""
-    from pfnav import load_scenario, plan
-
+def path_figures(experiments) -> dict[str, object]:
+    """Figures 5, 6 and 7 from ``(number, label, scenario, result)`` entries; a local
+    minimum is marked where a plan has one (Figure 7's)."""
     out = {}
-    for number, (name, label) in EXPERIMENTS.items():
-        scenario = load_scenario(name)
-        result = plan(scenario)
+    for number, label, scenario, result in experiments:
         title = (f"Figure {number}. {label}: {result.outcome.value.replace('_', ' ')}, "
                  f"{result.steps} steps, {result.length:.3f} m")
-        out[f"fig{number}-{name}"] = plot_plan(scenario, result, title=title)
+        out[f"fig{number}-{scenario.name}"] = plot_plan(scenario, result, title=title)
     return out
 
 
-def write_paper_figures(out_dir) -> list[Path]:
-    """Write Figures 2–7 as PNG files into ``out_dir`` (made if missing)."""
-    from pfnav import load_scenario
+def write_paper_figures(out_dir, surface_scenario, experiments) -> list[Path]:
+    """Write Figures 2–7 as PNG files into ``out_dir`` (made if missing).
 
+    ``surface_scenario`` is the scene of Figures 2–4, ``experiments`` the planned
+    experiments of Figures 5–7 (``pfnav.paper.experiments()`` gives the paper's).
+    """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    figures = {**surface_figures(load_scenario(SURFACE_SCENE)), **path_figures()}
+    figures = {**surface_figures(surface_scenario), **path_figures(experiments)}
     return [save_figure(fig, out_dir / f"{stem}.png") for stem, fig in figures.items()]

@@ -8,8 +8,16 @@ import pfnav
 from pfnav.cli import app
 from pfnav.fields.grid import Grid
 from pfnav.viz import (
-    animate, draw_contour, draw_field, draw_path, draw_quiver, draw_surface, new_axes,
-    plot_kind, save_figure, write_paper_figures,
+    animate,
+    draw_contour,
+    draw_field,
+    draw_path,
+    draw_quiver,
+    draw_surface,
+    new_axes,
+    plot_kind,
+    save_figure,
+    write_paper_figures,
 )
 from pfnav.viz.fields import default_ceiling
 
@@ -80,8 +88,21 @@ def test_every_kind_writes_png_and_svg(tmp_path, paper3, kind):
         assert b"<svg" in save_figure(fig, tmp_path / "a.svg").read_bytes()[:500]
 
 
+def test_paper_figures_draw_the_plans_they_are_given(tmp_path, paper3):
+    # viz plans nothing: the figures are drawn from the scene and plans handed in.
+    s, r = paper3
+    written = write_paper_figures(tmp_path / "figs", s, [(7, "Experiment III", s, r)])
+    assert [p.name for p in written] == [
+        "fig2-attractive.png", "fig3-repulsive.png", "fig4-total.png", "fig7-paper-3.png"]
+    for p in written:
+        assert p.read_bytes()[:8] == PNG
+
+
+@pytest.mark.slow
 def test_paper_figures_are_written(tmp_path):
-    written = write_paper_figures(tmp_path / "figs")
+    from pfnav.paper import write_figures
+
+    written = write_figures(tmp_path / "figs")
     assert [p.name for p in written] == [
         "fig2-attractive.png", "fig3-repulsive.png", "fig4-total.png",
         "fig5-paper-1.png", "fig6-paper-2.png", "fig7-paper-3.png"]

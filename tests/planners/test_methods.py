@@ -13,7 +13,13 @@ from pfnav.geometry import Obstacle
 from pfnav.planners import METHODS
 from pfnav.planners.chain import first_collision
 from pfnav.planners.navfn import (
-    GRID_STEP, GridField, _grid_and_component, harmonic_field, harmonic_potential, occupancy, travel_time,
+    GRID_STEP,
+    GridField,
+    _grid_and_component,
+    harmonic_field,
+    harmonic_potential,
+    occupancy,
+    travel_time,
 )
 from pfnav.scenarios import Scenario
 

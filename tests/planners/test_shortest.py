@@ -96,8 +96,8 @@ def test_a_gap_opens_exactly_at_the_discs_diameter(gap, solvable):
 def test_compiled_visibility_equals_the_numpy_tests():
     # roadmap() runs the compiled twin of the box + separating-axis tests unless
     # engine="reference"; the two must block the very same segments.
-    from pfnav.planners import kernel
-    from pfnav.planners.shortest import EPS, _segments_blocked, grown_polygons
+    from pfnav.planners.compiled import visibility
+    from pfnav.planners.shortest import EPS, _segments_blocked, grown_polygons, visible
 
     rng = np.random.default_rng(3)
     bodies = ObstacleArrays.from_obstacles(
@@ -111,9 +111,12 @@ def test_compiled_visibility_equals_the_numpy_tests():
     for poly in polys:
         expected &= ~_segments_blocked(p, q, poly)
     got = np.ones(len(p), bool)
-    kernel.visible(p, q, polys, EPS, got)
+    visibility.visible(p, q, polys, EPS, got)
+    ref = np.ones(len(p), bool)
+    visible(p, q, polys, EPS, ref)  # the reference, with its box pre-test
     assert 0 < expected.sum() < len(p)
     np.testing.assert_array_equal(got, expected)
+    np.testing.assert_array_equal(ref, expected)
 
 
 def test_subgoals_plans_the_same_with_either_engine():

@@ -8,7 +8,7 @@ from typer.testing import CliRunner
 
 import pfnav
 from pfnav.cli import app
-from pfnav.planners import METHODS, batch, method, result_from, descend_scenario
+from pfnav.planners import METHODS, batch, descend_scenario, method, result_from
 from pfnav.scenarios import WallParams, load_scenarios
 from pfnav.scenarios.random import random_soccer_scenes
 
@@ -196,7 +196,7 @@ def test_batch_method_applies_to_every_scenario():
 
     from pfnav.cli import app
 
-    examples = str(Path(__file__).parent.parent / "examples")
+    examples = str(Path(__file__).parents[2] / "examples")
     runner = CliRunner()
     paper = json.loads(runner.invoke(app, ["batch", examples, "--json"]).stdout)
     r = runner.invoke(app, ["batch", examples, "--json", "--method", "navfn"])

@@ -172,7 +172,7 @@ def test_overrides_are_checked_like_a_file():
         pfnav.plan("paper-1", method="papr")
 
 
-EXAMPLES = sorted((__import__("pathlib").Path(__file__).parent.parent / "examples").iterdir())
+EXAMPLES = sorted((__import__("pathlib").Path(__file__).parents[2] / "examples").iterdir())
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=[p.name for p in EXAMPLES])

@@ -11,9 +11,18 @@ import pytest
 import pfnav
 from pfnav.fields import Attractive, Field
 from pfnav.geometry import Obstacle
-from pfnav.planners import descend_scenario, kernel
+from pfnav.planners.compiled import (
+    clearance,
+    descent,
+    geometry,
+    gridfield,
+    layout,
+    problem,
+    scratch,
+)
 from pfnav.planners.descent import descend
-from pfnav.planners.minima import DEFAULT_DETECTOR
+from pfnav.planners.engine import descend_scenario
+from pfnav.planners.step import DEFAULT_DETECTOR
 from pfnav.scenarios import Params, Scenario, WallParams
 from pfnav.scenarios.random import random_soccer_scenes
 
@@ -125,9 +134,9 @@ def crowd(n, seed=0, size=3.0):
 @pytest.mark.parametrize("distance", ["center", "body"])
 def test_grid_equals_brute_force_with_many_obstacles(distance):
     s = crowd(400, seed=1).replace(distance=distance)
-    p = kernel.pack_scenario(s)
-    grid = kernel.run_problem(p, grid=True)
-    plain = kernel.run_problem(p, grid=False)
+    p = problem.pack_scenario(s)
+    grid = descent.run_problem(p, grid=True)
+    plain = descent.run_problem(p, grid=False)
     assert grid[1] == plain[1] and grid[3] == plain[3] and len(grid[0]) == len(plain[0])
     assert len(grid[0]) > 100
     # Contributions are added in index order either way: the very same bits.
@@ -138,7 +147,7 @@ def test_grid_equals_brute_force_with_many_obstacles(distance):
 
 def test_grid_plan_equals_the_reference_with_many_obstacles():
     s = crowd(150, seed=2).replace(max_steps=600)
-    assert len(s.obstacles) > kernel.GRID_MIN_OBSTACLES
+    assert len(s.obstacles) > layout.GRID_MIN_OBSTACLES
     k, r = both(s)
     assert_same(k, r)
 
@@ -162,17 +171,17 @@ def test_no_obstacles_means_no_clearance():
     assert k.min_clearance is None and k.reached
 
 
-@pytest.mark.parametrize("scratch", [1 << 15, 64])
-def test_a_path_longer_than_the_first_buffer_runs_again_in_full(scratch, monkeypatch):
-    # With scratch = 64 the 100-pose first track is a new array, not the thread's buffer.
-    monkeypatch.setattr(kernel, "SCRATCH_POSES", scratch)
-    p = kernel.pack_scenario(pfnav.load_scenario("paper-1"))
-    first = kernel._scratch_track(100)
+@pytest.mark.parametrize("size", [1 << 15, 64])
+def test_a_path_longer_than_the_first_buffer_runs_again_in_full(size, monkeypatch):
+    # With size = 64 the 100-pose first track is a new array, not the thread's buffer.
+    monkeypatch.setattr(scratch, "SCRATCH_POSES", size)
+    p = problem.pack_scenario(pfnav.load_scenario("paper-1"))
+    first = scratch.scratch_track(100)
     assert first.shape == (4, 100) and first.flags.c_contiguous
-    steps, code = kernel._core_plain(*p.args(), first)[:2]
-    assert code == kernel.OVERFLOW and steps == 99  # the track is full: run again
-    short = kernel.run_problem(p, capacity=100)
-    full = kernel.run_problem(p)
+    steps, code = descent.core_plain(*p.args(), first)[:2]
+    assert code == layout.OVERFLOW and steps == 99  # the track is full: run again
+    short = descent.run_problem(p, capacity=100)
+    full = descent.run_problem(p)
     assert len(short[0]) == len(full[0]) == 2116
     np.testing.assert_array_equal(short[0], full[0])
 
@@ -183,8 +192,8 @@ SCENES_TO_PACK = [pfnav.load_scenario("paper-1"), CASES[13][1], CASES[20][1], CA
 
 @pytest.mark.parametrize("scenario", SCENES_TO_PACK)
 def test_packing_a_scenario_equals_packing_its_field(scenario):
-    fast = kernel.pack_scenario(scenario)
-    slow = kernel.pack_field(scenario.potential(), scenario.start, scenario.goal,
+    fast = problem.pack_scenario(scenario)
+    slow = problem.pack_field(scenario.potential(), scenario.start, scenario.goal,
                              delta=scenario.params.delta, tolerance=scenario.tolerance,
                              max_steps=scenario.max_steps, world=scenario.world(),
                              detector=DEFAULT_DETECTOR)
@@ -229,7 +238,7 @@ def test_a_subclass_of_a_known_term_is_not_taken_for_it():
             return 2.0 * super().gradient(q)
 
     s = pfnav.load_scenario("paper-1")
-    assert kernel.pack_field(Steeper(s.goal), s.start, s.goal, delta=s.params.delta,
+    assert problem.pack_field(Steeper(s.goal), s.start, s.goal, delta=s.params.delta,
                              tolerance=s.tolerance, max_steps=10, world=s.world(),
                              detector=DEFAULT_DETECTOR) is None
 
@@ -278,9 +287,9 @@ def test_the_benchmarks_pure_python_loop_is_the_same_method(name):
 
 def test_packing_one_scenario_equals_packing_it_among_many():
     scenes = [s for s in SCENES_TO_PACK]
-    offsets, arrays = kernel.pack_scenarios(scenes)
+    offsets, arrays = problem.pack_scenarios(scenes)
     for k, s in enumerate(scenes):
-        one = kernel.pack_scenario(s)
+        one = problem.pack_scenario(s)
         t0, t1, f0, f1, w0, w1 = offsets[k]
         expected = (arrays[0][t0:t1], arrays[1][t0:t1], arrays[2][f0:f1], arrays[3][w0:w1],
                     arrays[4][k])
@@ -312,16 +321,16 @@ def test_path_clearance_equals_every_gap_measured(seed):
         bodies.append(Obstacle(tuple(rng.uniform(0.0, 1.0, 2)), shape,
                                float(rng.uniform(0.02, 0.1)), float(rng.uniform(-3, 3))))
     arrays = ObstacleArrays.from_obstacles(bodies)
-    rows = kernel._array_rows(arrays, -1)
+    rows = layout.array_rows(arrays, -1)
     rh = 0.0375
     theta = np.arctan2(track[3], track[2])
     gaps = footprint_gaps(np.column_stack([track[0], track[1], theta]), rh, arrays)
     stride = delta * (1 + 1e-6)
     every = np.arange(len(bodies))
-    got = kernel._path_clearance(track, track.shape[1], rows, rh, stride, every, len(every))
+    got = clearance.path_clearance(track, track.shape[1], rows, rh, stride, every, len(every))
     assert got == pytest.approx(gaps.min(), abs=1e-12)
     some = rng.permutation(len(bodies))[: max(1, len(bodies) // 2)]  # the grid's candidates
-    got = kernel._path_clearance(track, track.shape[1], rows, rh, stride, some, len(some))
+    got = clearance.path_clearance(track, track.shape[1], rows, rh, stride, some, len(some))
     assert got == pytest.approx(gaps[:, some].min(), abs=1e-12)
 
 
@@ -329,9 +338,9 @@ def test_path_clearance_equals_every_gap_measured(seed):
 def test_neighbour_lists_equal_the_plain_loop(name, scenario):
     # The grid's lists (gathered again every few dozen steps) against every obstacle
     # looked at each step: the same path to the bit, the same ending and clearance.
-    p = kernel.pack_scenario(scenario)
-    plain = kernel.run_problem(p, grid=False)
-    grid = kernel.run_problem(p, grid=True)
+    p = problem.pack_scenario(scenario)
+    plain = descent.run_problem(p, grid=False)
+    grid = descent.run_problem(p, grid=True)
     np.testing.assert_array_equal(grid[0], plain[0])
     assert grid[1:4] == plain[1:4]
     assert grid[4] == pytest.approx(plain[4], abs=1e-12)
@@ -385,7 +394,7 @@ def test_compiled_footprint_gaps_equal_the_reference_geometry():
     arrays = _shapes(rng, 12)
     poses = np.column_stack([rng.uniform(0.0, 1.0, (3000, 2)), rng.uniform(-4, 4, 3000)])
     expected = footprint_gaps(poses, 0.0375, arrays)
-    got = kernel.footprint_gaps(poses, 0.0375, arrays)
+    got = geometry.footprint_gaps(poses, 0.0375, arrays)
     assert (expected < 0).any() and (expected > 0).any()  # overlaps and gaps both
     np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12)
     np.testing.assert_array_equal(got < 0, expected < 0)
@@ -397,7 +406,7 @@ def test_compiled_grid_distances_are_the_reference_geometrys_bits():
     arrays = _shapes(np.random.default_rng(12), 9)
     x, y = np.arange(101) * 0.01, np.arange(87) * 0.0115
     xy = np.stack(np.meshgrid(x, y, indexing="ij"), axis=-1)
-    np.testing.assert_array_equal(kernel.grid_body_distances(arrays, x, y),
+    np.testing.assert_array_equal(geometry.grid_body_distances(arrays, x, y),
                                   body_distance(arrays, xy)[0])
 
 
@@ -418,7 +427,7 @@ def test_grid_methods_plan_the_same_with_either_engine(name):
 def test_compiled_grid_field_descent_is_the_reference_loop(seed):
     # A bumpy sampled potential (a bowl plus random dents: some runs get stuck), with the
     # goal cone, descended from starts inside and outside the grid.
-    from pfnav.planners.navfn import _UNCHECKED, GridField
+    from pfnav.planners.navfn import GridField, descend_grid
 
     rng = np.random.default_rng(seed)
     h = 0.01
@@ -430,26 +439,13 @@ def test_compiled_grid_field_descent_is_the_reference_loop(seed):
         values -= 0.2 * np.exp(-((xy - c) ** 2).sum(-1) / 0.004)
     field = GridField(values, h, goal, 3 * h, 1.0)
     start = (*rng.uniform(-0.05, 1.25, 2), float(rng.uniform(-3, 3)))
-    ref = descend(field, start, goal, delta=0.002, tolerance=0.002, max_steps=1500,
-                  world=_UNCHECKED)
-    path, code, minimum = kernel.run_grid_field(field, start, goal, delta=0.002,
-                                                tolerance=0.002, max_steps=1500)
-    assert pfnav.planners._OUTCOMES[code] is ref.outcome and len(path) == len(ref.path)
+    ref = descend_grid(field, start, goal, delta=0.002, tolerance=0.002, max_steps=1500)
+    got = gridfield.descend_grid(field, start, goal, delta=0.002, tolerance=0.002,
+                                 max_steps=1500)
+    path, minimum = got.path, got.minimum
+    assert got.outcome is ref.outcome and len(path) == len(ref.path)
     np.testing.assert_array_equal(path[:, :2], ref.path[:, :2])
     np.testing.assert_allclose(path[:, 2], ref.path[:, 2], rtol=0, atol=1e-12)
     assert (minimum is None) == (ref.minimum is None)
     if minimum is not None:
         np.testing.assert_allclose(minimum, ref.minimum, rtol=0, atol=1e-12)
-
-
-def test_the_engine_context_reaches_the_methods_inner_loops():
-    # current_engine() is what chain, navfn and shortest ask before taking a compiled twin.
-    from pfnav.planners import current_engine, using_engine
-
-    assert current_engine() == "auto"
-    with using_engine("reference"):
-        assert current_engine() == "reference"
-    assert current_engine() == "auto"
-    with pytest.raises(ValueError, match="unknown engine"):
-        with using_engine("fast"):
-            pass

@@ -1,0 +1,83 @@
+"""The field's terms compiled: eq. (3)'s barrier and its gradient for one obstacle."""
+
+from __future__ import annotations
+
+import math
+
+import numba
+
+from pfnav.fields.repulsive import MIN_DISTANCE
+from pfnav.geometry import SQUARE
+from pfnav.planners.compiled.geometry import box_sdf
+from pfnav.planners.compiled.layout import BODY, BOUND, D0, END, FIRST, OFFSET, REPULSIVE
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def barrier_slope(d, eta, d0):
+    """Eq. (3)'s derivative in d: −η (1/d − 1/d0) / d² for d ≤ d0 (d floored), else 0."""
+    d = max(d, MIN_DISTANCE)
+    if d <= d0:
+        return -eta * (1.0 / d - 1.0 / d0) / (d * d)
+    return 0.0
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, inv_d0, body, offset):
+    """∇ of eq. (3) for one obstacle at q; (0, 0) beyond its influence radius.
+
+    −η (1/d − 1/d0) (1/d²) ∇d, with ∇d = v/r for the centre distance (v = q − c).
+    """
+    vx = qx - cx
+    vy = qy - cy
+    r2 = vx * vx + vy * vy
+    # d ≥ r − bound − offset (body) or d = r (centre): no contribution past this radius.
+    reach = d0 + offset + bound if body else d0
+    if r2 > reach * reach * (1.0 + 1e-12):
+        return 0.0, 0.0
+    if not body:
+        # The reference's operations in its order: the path is chaotic where it chatters
+        # along a d0 boundary, so a last-bit difference here can grow to millimetres.
+        r = math.sqrt(r2)
+        d = max(r, MIN_DISTANCE)
+        if not d <= d0:
+            return 0.0, 0.0
+        if r > 0.0:
+            gx = vx / r
+            gy = vy / r
+        else:
+            gx = 0.0
+            gy = 0.0
+        slope = -eta * (1.0 / d - inv_d0) / (d * d)
+        return slope * gx, slope * gy
+    if kind == SQUARE:
+        d, glx, gly = box_sdf(oc * vx + os_ * vy, -os_ * vx + oc * vy, half)
+        gx = oc * glx - os_ * gly
+        gy = os_ * glx + oc * gly
+    else:
+        r = math.sqrt(r2)
+        if r > 0.0:
+            gx = vx / r
+            gy = vy / r
+        else:
+            gx = 0.0
+            gy = 0.0
+        d = r - half
+    slope = barrier_slope(d - offset, eta, d0)
+    return slope * gx, slope * gy
+
+
+@numba.njit(cache=True, error_model="numpy")
+def field_radius(kinds, terms, fob):
+    """The largest influence radius of the repulsive terms (see the module's docstring)."""
+    radius = 0.0
+    for t in range(kinds.shape[0]):
+        if kinds[t] != REPULSIVE:
+            continue
+        r = terms[t, D0]
+        if terms[t, BODY] > 0.5:
+            bound = 0.0
+            for j in range(int(terms[t, FIRST]), int(terms[t, END])):
+                bound = max(bound, fob[j, BOUND])
+            r = terms[t, D0] + terms[t, OFFSET] + bound
+        radius = max(radius, r)
+    return radius

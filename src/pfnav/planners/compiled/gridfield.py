@@ -1,0 +1,143 @@
+"""The grid-field descent compiled: ``descend`` on a ``navfn.GridField`` with no world.
+
+The twin of ``navfn.descend_grid`` (the reference loop over the step API), the same
+operations in the same order.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from pfnav.planners.compiled.layout import (
+    DELTA,
+    LOCAL_MINIMUM,
+    MAX_STEPS,
+    OUTCOMES,
+    OVERFLOW,
+    RATIO,
+    REACHED,
+    START_THETA,
+    START_X,
+    START_Y,
+    STEP_LIMIT,
+    TOLERANCE,
+    WINDOW,
+)
+from pfnav.planners.compiled.layout import scalars as pack_scalars
+from pfnav.planners.compiled.scratch import headings, scratch_track
+from pfnav.planners.compiled.step import chord, reached, step, stuck, trap
+from pfnav.planners.result import Descent
+from pfnav.planners.step import DEFAULT_DETECTOR, HEADING_CHORD, ProgressWindow
+
+
+@numba.njit(cache=True, error_model="numpy")
+def descend_grid_field(values, h, goal_x, goal_y, cone, slope, scalars, track):
+    """``descend`` on a ``navfn.GridField`` alone, with no world to collide with.
+
+    The grid methods judge the whole path afterwards. The goal test, F = −∇U from
+    ``GridField._gradient_point``'s operations, q += δ F/‖F‖, the chord heading and the
+    stuck window, as the reference loop does them. ``scalars`` is ``Problem.scalars``
+    (the world's entries unused). Returns (steps, outcome, minimum x, minimum y, first
+    chord).
+    """
+    delta = scalars[DELTA]
+    tolerance = scalars[TOLERANCE]
+    max_steps = int(scalars[MAX_STEPS])
+    window = int(scalars[WINDOW])
+    stuck_below = scalars[RATIO] * window * delta
+    stuck2 = stuck_below * stuck_below
+    tol2 = tolerance * tolerance
+    chord2 = (HEADING_CHORD * delta) ** 2
+    half_delta2 = (0.5 * delta) ** 2
+    nx = values.shape[0]
+    ny = values.shape[1]
+    x = scalars[START_X]
+    y = scalars[START_Y]
+    track[0, 0] = x
+    track[1, 0] = y
+    cdx = math.cos(scalars[START_THETA])
+    cdy = math.sin(scalars[START_THETA])
+    track[2, 0] = cdx
+    track[3, 0] = cdy
+    first_chord = -1
+    tail = 0
+    i = 0
+    outcome = STEP_LIMIT
+    mx = math.nan
+    my = math.nan
+    while True:
+        if i > 0 and stuck(track, i, window, stuck2):
+            outcome = LOCAL_MINIMUM
+            mx, my = trap(track, i, window)
+            break
+        if reached(x, y, goal_x, goal_y, tol2):
+            outcome = REACHED
+            break
+        if i == max_steps:
+            break
+        ex = x - goal_x
+        ey = y - goal_y
+        gx = 0.0
+        gy = 0.0
+        in_cone = False
+        if cone > 0.0:
+            r = math.sqrt(ex * ex + ey * ey)
+            if r < cone:
+                in_cone = True
+                if r > 0.0:
+                    gx = slope * ex / r
+                    gy = slope * ey / r
+        if not in_cone:
+            u = x / h
+            v = y / h
+            ci = min(max(int(math.floor(u)), 0), nx - 2)
+            cj = min(max(int(math.floor(v)), 0), ny - 2)
+            s = u - ci
+            t = v - cj
+            f00 = values[ci, cj]
+            f10 = values[ci + 1, cj]
+            f01 = values[ci, cj + 1]
+            f11 = values[ci + 1, cj + 1]
+            gx = ((1 - t) * (f10 - f00) + t * (f11 - f01)) / h
+            gy = ((1 - s) * (f01 - f00) + s * (f11 - f10)) / h
+        moved, x, y = step(x, y, -gx, -gy, delta)
+        if not moved:
+            outcome = LOCAL_MINIMUM
+            mx = x
+            my = y
+            break
+        i += 1
+        if i == track.shape[1]:
+            outcome = OVERFLOW
+            i -= 1
+            break
+        track[0, i] = x
+        track[1, i] = y
+        tail, cdx, cdy, first_chord = chord(track, i, x, y, tail, cdx, cdy, first_chord,
+                                             chord2, half_delta2)
+    return i, outcome, mx, my, first_chord
+
+
+def descend_grid(field, start, goal, *, delta: float, tolerance: float, max_steps: int,
+                 detector: ProgressWindow = DEFAULT_DETECTOR,
+                 capacity: int = 1 << 15) -> Descent:
+    """``navfn.descend_grid`` compiled: the descent of a ``GridField`` with no world."""
+    values = np.ascontiguousarray(field.values, dtype=float)
+    packed = np.array(pack_scalars(
+        field_length=0.0, field_width=0.0, robot_half=0.0, shared=False, start=start,
+        goal=goal, delta=delta, tolerance=tolerance, max_steps=max_steps,
+        window=detector.window, ratio=detector.ratio), dtype=float)
+    args = (values, float(field.h), float(field.goal[0]), float(field.goal[1]),
+            float(field.cone), float(field.slope), packed)
+    track = scratch_track(min(max_steps + 1, capacity))
+    steps, outcome, mx, my, first = descend_grid_field(*args, track)
+    if outcome == OVERFLOW:
+        track = scratch_track(max_steps + 1)
+        steps, outcome, mx, my, first = descend_grid_field(*args, track)
+    n = steps + 1
+    headings(float(start[2]), first, track[2:4, :n], out=track[2, :n])
+    path = track[:3, :n].copy().T
+    return Descent(path, OUTCOMES[outcome], None if math.isnan(mx) else (float(mx), float(my)))

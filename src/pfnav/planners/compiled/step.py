@@ -1,0 +1,86 @@
+"""The step API compiled: the twins of ``planners/step.py`` for the compiled loops.
+
+The same arithmetic in the same order as :func:`~pfnav.planners.step.step`,
+:class:`~pfnav.planners.step.Goal`, :class:`~pfnav.planners.step.ChordHeading` and
+:class:`~pfnav.planners.step.Progress`, so a compiled path is the reference's to the
+bit. They read and write the loop's track (``(4, capacity)``: x, y and the heading's
+chord dx, dy of each pose) instead of keeping state of their own. Helpers take scalars
+where they can: an array passed into a helper costs an atomic reference count in the
+hot loop, unless it is inlined (as all of these are).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def reached(x, y, goal_x, goal_y, tol2):
+    """``Goal.reached``: ‖q − q_goal‖² ≤ tol² (``tol2`` is tol²)."""
+    ex = x - goal_x
+    ey = y - goal_y
+    return ex * ex + ey * ey <= tol2
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def unit(dx, dy, rc, rs, done):
+    """(dx, dy) normalised, unless ``done`` (then (rc, rs) as they are)."""
+    if done:
+        return rc, rs, True
+    inv = 1.0 / math.sqrt(dx * dx + dy * dy)
+    return dx * inv, dy * inv, True
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def step(x, y, fx, fy, delta):
+    """Eq. (6): q + δ F/‖F‖ (‖F‖ = √(Fx² + Fy²), as the reference computes it). Returns
+    (moved, x, y); not moved, and q as it was, where ‖F‖ is zero or not finite."""
+    norm = math.sqrt(fx * fx + fy * fy)
+    if not (norm > 0.0 and math.isfinite(norm)):
+        return False, x, y
+    return True, x + delta * fx / norm, y + delta * fy / norm
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def chord(track, i, x, y, tail, cdx, cdy, first_chord, chord2, half_delta2):
+    """``chord_heading`` for pose i = (x, y): the chord back to the latest point at least
+    HEADING_CHORD·δ away, into ``track[2:4, i]``; θ_i = atan2 of it (or of the last one,
+    where this one is too short to turn the heading), computed after the loop in one
+    vectorised pass. Returns (tail, cdx, cdy, first chord)."""
+    while tail + 1 < i and ((x - track[0, tail + 1]) ** 2
+                            + (y - track[1, tail + 1]) ** 2) >= chord2:
+        tail += 1
+    dx = x - track[0, tail]
+    dy = y - track[1, tail]
+    if dx * dx + dy * dy >= half_delta2:
+        cdx = dx
+        cdy = dy
+        if first_chord < 0:
+            first_chord = i
+    track[2, i] = cdx
+    track[3, i] = cdy
+    return tail, cdx, cdy, first_chord
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def stuck(track, i, window, stuck2):
+    """The ProgressWindow test at pose i: moved less than the threshold in a window."""
+    if i < window:
+        return False
+    dx = track[0, i] - track[0, i - window]
+    dy = track[1, i] - track[1, i - window]
+    return dx * dx + dy * dy < stuck2
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def trap(track, i, window):
+    """``ProgressWindow.trap_location``: the mean of the window's last quarter."""
+    tail_n = min(max(1, window // 4), i + 1)
+    sx = 0.0
+    sy = 0.0
+    for k in range(i + 1 - tail_n, i + 1):
+        sx += track[0, k]
+        sy += track[1, k]
+    return sx / tail_n, sy / tail_n

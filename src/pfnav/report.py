@@ -1,0 +1,127 @@
+"""What the command line prints and writes: tables, CSV rows and JSON, from results.
+
+The CLI parses, calls the library and hands the results here; nothing here plans.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections import Counter
+from collections.abc import Iterable, Sequence
+
+from pfnav.files import atomic_text
+from pfnav.units import to_degrees
+
+PATH_COLUMNS = ("step", "x_m", "y_m", "theta_deg")
+BATCH_COLUMNS = ("scenario", "outcome", "steps", "length_m", "min_clearance_m")
+QUALITY_HEADER = ("method", "success [95% Wilson]", "reached/minimum/collision/limit/no path",
+                  "length ratio mean", "p95", "min clearance mm", "turn rad/m", "median ms")
+
+
+def write_csv(path, header: Sequence[str], rows: Iterable[Sequence]) -> None:
+    """A CSV file with ``header`` and ``rows``, written whole or not at all."""
+    with atomic_text(path) as fh:
+        out = csv.writer(fh)
+        out.writerow(header)
+        out.writerows(rows)
+
+
+def path_rows(result) -> list[list]:
+    """A plan's path as CSV rows: step, x and y (m), θ (degrees)."""
+    return [[i, f"{x:.9g}", f"{y:.9g}", f"{to_degrees(th):.6g}"]
+            for i, (x, y, th) in enumerate(result.path)]
+
+
+def batch_rows(results) -> list[list]:
+    """A row per plan: scenario, outcome, steps, length, clearance (empty: none)."""
+    return [[r.scenario, r.outcome.value, r.steps, f"{r.length:.9g}",
+             "" if r.min_clearance is None else f"{r.min_clearance:.9g}"] for r in results]
+
+
+def outcome_counts(results) -> dict[str, int]:
+    """How many plans ended in each outcome."""
+    return dict(Counter(r.outcome.value for r in results))
+
+
+def batch_json(results) -> dict:
+    """The JSON object ``pfnav batch --json`` prints."""
+    return {
+        "count": len(results),
+        "outcomes": outcome_counts(results),
+        "results": [r.to_dict(include_path=False) for r in results],
+    }
+
+
+def batch_table(results, title: str):
+    """A rich Table of the plans, a row each."""
+    from rich.table import Table
+
+    table = Table(title=title)
+    for column in ("scenario", "outcome", "steps", "length (m)", "clearance (m)"):
+        table.add_column(column, justify="left" if column in ("scenario", "outcome")
+                         else "right")
+    for r in results:
+        clearance = "-" if r.min_clearance is None else f"{r.min_clearance:.4f}"
+        table.add_row(r.scenario, r.outcome.value, str(r.steps), f"{r.length:.3f}", clearance)
+    return table
+
+
+def counts_line(results) -> str:
+    """``local_minimum: 3, reached: 7``: the outcomes, sorted."""
+    return ", ".join(f"{k}: {v}" for k, v in sorted(outcome_counts(results).items()))
+
+
+def _fmt(x, spec: str) -> str:
+    return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else format(x, spec)
+
+
+def quality_cells(summary: dict) -> list[list[str]]:
+    """The quality summary as the terminal table's cells, a row per method."""
+    cells = []
+    for m in summary["methods"]:
+        o = m["outcomes"]
+        cells.append([
+            m["name"],
+            f"{_fmt(100 * m['success_rate'], '.1f')}% [{_fmt(100 * m['wilson_low'], '.1f')}, "
+            f"{_fmt(100 * m['wilson_high'], '.1f')}]",
+            f"{o['reached']}/{o['local_minimum']}/{o['collision']}/{o['step_limit']}/{o['no_path']}",
+            _fmt(m["length_ratio_mean"], ".3f"),
+            _fmt(m["length_ratio_p95"], ".3f"),
+            _fmt(1000 * m["min_clearance_m"], ".1f"),
+            _fmt(m["smoothness_rad_per_m"], ".2f"),
+            _fmt(1000 * m["time_median_s"], ".3g"),
+        ])
+    return cells
+
+
+def quality_table(summary: dict):
+    """A rich Table of the quality summary."""
+    from rich.table import Table
+
+    family = summary["family"]
+    what = "random soccer scenes" if family == "soccer" else f"'{family}' traps"
+    table = Table(title=f"quality on {summary['scenes']} {what} (seed {summary['seed']}); "
+                        f"{summary['solvable']} with a collision-free path, "
+                        f"{summary['unsolvable']} without")
+    for h in QUALITY_HEADER:
+        table.add_column(h, justify="left" if h == "method" else "right")
+    for cells in quality_cells(summary):
+        table.add_row(*cells)
+    return table
+
+
+def quality_rows(rows: list[dict], columns: Sequence[str]) -> list[list]:
+    """The quality runs as CSV rows (None as an empty cell)."""
+    return [["" if row[k] is None else row[k] for k in columns] for row in rows]
+
+
+def finite(x):
+    """NaN and infinity as null, all through a JSON-ready value: JSON has no words for them."""
+    if isinstance(x, dict):
+        return {k: finite(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [finite(v) for v in x]
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
