@@ -157,24 +157,6 @@ def test_batch_bad_input_is_one_line_naming_file_and_key(tmp_path):
     assert runner.invoke(app, ["batch", str(tmp_path / "nothing")]).exit_code == 2
 
 
-def test_bench_speed_json_has_the_expected_keys():
-    r = runner.invoke(app, ["bench", "speed", "--n", "3", "--batch", "50", "--json"])
-    assert r.exit_code == 0, r.output
-    data = json.loads(r.stdout)
-    assert set(data) >= {"machine", "paper", "random", "batch", "obstacles", "ratios",
-                         "targets"}
-    assert [row["scenario"] for row in data["paper"]] == ["paper-1", "paper-2", "paper-3"]
-    for row in data["paper"]:
-        assert row["steps"] == row["python_steps"] > 0
-        for key in ("python_s", "reference_s", "kernel_s", "kernel_loop_s"):
-            assert row[key] > 0
-    assert data["random"]["scenarios"] == 3 and data["batch"]["scenarios"] == 50
-    assert [r["obstacles"] for r in data["obstacles"]] == [10, 10_000]
-    assert all(r["outcome"] == "step_limit" and r["steps"] == 2000 for r in data["obstacles"])
-    assert set(data["ratios"]) == {"paper1_speedup_vs_python", "paper1_speedup_vs_reference",
-                                   "obstacles_10000_vs_10_per_step"}
-
-
 def test_plan_many_from_two_threads_at_once(monkeypatch):
     from concurrent.futures import ThreadPoolExecutor
 

@@ -130,7 +130,7 @@ def test_a_scenario_can_be_built_in_code():
        distance=st.sampled_from(["center", "body"]), walls=st.booleans(),
        obstacle=st.tuples(st.floats(0.05, 1.45), st.floats(0.05, 1.25)))
 def test_extreme_but_allowed_parameters_never_give_nan(xi, eta, d0, delta, distance, walls,
-                                                       obstacle):
+                                                       obstacle, consistent):
     raw = {"start": [0.3, 0.3, 45], "goal": [1.2, 1.0], "obstacles": [list(obstacle)],
            "params": {"xi": xi, "eta": eta, "d0": d0, "delta": delta},
            "field": {"walls": walls}, "distance": distance, "max_steps": 3000}
@@ -140,4 +140,6 @@ def test_extreme_but_allowed_parameters_never_give_nan(xi, eta, d0, delta, dista
         return  # the obstacle landed on the start or the goal: refused, as it should be
     r = pfnav.plan(s)
     assert np.all(np.isfinite(r.path)) and r.steps <= 3000
-    assert r.outcome in set(Outcome)
+    consistent(s, r)
+    if r.outcome is Outcome.STEP_LIMIT:
+        assert r.steps == 3000

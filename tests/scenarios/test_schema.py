@@ -175,9 +175,20 @@ def test_overrides_are_checked_like_a_file():
 EXAMPLES = sorted((__import__("pathlib").Path(__file__).parents[2] / "examples").iterdir())
 
 
+#: What each example does: the corridor is run straight down, the other two hold the
+#: robot in the minimum their robots' barriers make (a README example of the paper's trap).
+EXAMPLE_OUTCOMES = {"corridor": "reached", "mixed-shapes": "local_minimum",
+                    "penalty-area": "local_minimum"}
+
+
+def test_every_example_has_an_expected_outcome():
+    assert sorted(p.stem for p in EXAMPLES) == sorted(EXAMPLE_OUTCOMES)
+
+
 @pytest.mark.parametrize("path", EXAMPLES, ids=[p.name for p in EXAMPLES])
-def test_examples_load_and_plan(path):
+def test_examples_load_and_plan(path, consistent):
     s = pfnav.load_scenario(path)
     assert s.name == path.stem and s.description
     r = pfnav.plan(s)
-    assert np.all(np.isfinite(r.path)) and r.outcome in set(pfnav.Outcome)
+    assert r.outcome.value == EXAMPLE_OUTCOMES[path.stem]
+    consistent(s, r)

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from pfnav.fields.grid import Grid
-from pfnav.viz.plots import COLORS, draw_field, draw_path, new_axes
+from pfnav.viz.plots import COLORS, draw_field, draw_path, new_axes, plot_plan
 
 
 def default_ceiling(scenario) -> float:
@@ -104,8 +104,6 @@ def new_axes_3d(width: float = 7.0, dpi: int = 120):
 
 def plot_kind(scenario, result, kind: str):
     """A whole figure of one kind: ``path``, ``contour``, ``quiver`` or ``surface``."""
-    from pfnav.viz.plots import plot_plan
-
     if kind == "path":
         return plot_plan(scenario, result)
     if kind == "surface":

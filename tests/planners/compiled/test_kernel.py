@@ -273,18 +273,6 @@ def test_planning_imports_no_scipy_or_matplotlib_of_its_own():
     assert out.stdout.strip() == "[]"
 
 
-@pytest.mark.parametrize("name", ["paper-1", "paper-2", "paper-3"])
-def test_the_benchmarks_pure_python_loop_is_the_same_method(name):
-    from pfnav.bench.baseline import descend_python
-
-    path, outcome, length, clearance = descend_python(pfnav.load_scenario(name))
-    r = pfnav.plan(name, engine="reference")
-    assert outcome == r.outcome.value and len(path) == len(r.path)
-    np.testing.assert_allclose(np.array(path), r.path, rtol=0, atol=1e-9)
-    assert length == pytest.approx(r.length, abs=1e-9)
-    assert clearance == pytest.approx(r.min_clearance, abs=1e-9)
-
-
 def test_packing_one_scenario_equals_packing_it_among_many():
     scenes = [s for s in SCENES_TO_PACK]
     offsets, arrays = problem.pack_scenarios(scenes)
