@@ -6,6 +6,7 @@ import sys
 import pytest
 from typer.testing import CliRunner
 
+import pfnav
 from pfnav.cli import app
 
 runner = CliRunner()
@@ -116,3 +117,96 @@ def test_show_prints_a_scenario_that_loads_back(tmp_path):
     assert json.loads(again.stdout)["steps"] == json.loads(run("plan", "paper-2", "--json").stdout)["steps"]
     assert json.loads(run("show", "paper-1", "--json").stdout)["params"]["d0"] == 0.14
     assert run("show", "nope").exit_code == 2
+
+
+def test_version():
+    r = run("--version")
+    assert r.exit_code == 0 and r.stdout.strip() == f"pfnav {pfnav.__version__}"
+
+
+def _main(monkeypatch, capsys, *argv):
+    from pfnav import cli
+
+    monkeypatch.setattr("sys.argv", ["pfnav", *argv])
+    with pytest.raises(SystemExit) as info:
+        cli.main()
+    return info.value.code, capsys.readouterr()
+
+
+def test_an_internal_error_is_one_line_and_exit_3(monkeypatch, capsys):
+    from pfnav.planners import api
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("something inside broke\nand a second line")
+
+    monkeypatch.setattr(api, "plan", broken)
+    code, out = _main(monkeypatch, capsys, "plan", "paper-1")
+    assert code == 3 and out.out == ""
+    assert out.err.strip().splitlines() == [
+        "pfnav: internal error: RuntimeError: something inside broke (run with --debug for "
+        "the traceback)"]
+    with pytest.raises(RuntimeError, match="something inside broke"):
+        _main(monkeypatch, capsys, "--debug", "plan", "paper-1")
+
+
+def test_running_out_of_memory_is_exit_3(monkeypatch, capsys):
+    from pfnav.planners import api
+
+    def hungry(*args, **kwargs):
+        raise MemoryError
+
+    monkeypatch.setattr(api, "plan", hungry)
+    code, out = _main(monkeypatch, capsys, "plan", "paper-1")
+    assert code == 3 and "out of memory" in out.err and "Traceback" not in out.err
+
+
+def test_bad_input_through_main_is_still_exit_2(monkeypatch, capsys):
+    code, out = _main(monkeypatch, capsys, "plan", "paper-1", "--set", "d0=-1")
+    assert code == 2 and out.err.startswith("pfnav: error: paper-1: params.d0: ")
+
+
+def test_set_and_engine_change_one_run():
+    r = run("plan", "paper-1", "--set", "max_steps=300", "--json")
+    assert r.exit_code == 1 and json.loads(r.stdout)["outcome"] == "step_limit"
+    assert json.loads(r.stdout)["steps"] == 300
+    a = json.loads(run("plan", "paper-3", "--set", "d0=0.1", "--json").stdout)
+    b = json.loads(run("plan", "paper-3", "--set", "d0=0.1", "--engine", "reference",
+                       "--json").stdout)
+    assert a["steps"] == b["steps"] == pfnav.plan("paper-3", d0=0.1).steps
+    r = run("plan", "paper-1", "--set", "goal=[0.5, 0.3]", "--json")
+    assert r.exit_code == 0 and json.loads(r.stdout)["final"][:2] == pytest.approx(
+        [0.5, 0.3], abs=1e-3)
+
+
+@pytest.mark.parametrize("args,words", [
+    (["--set", "d0"], "--set: expected KEY=VALUE"),
+    (["--set", "=1"], "--set: expected KEY=VALUE"),
+    (["--set", "dd0=1"], "did you mean 'd0'"),
+    (["--set", "d0=[1"], "cannot read the value"),
+    (["--engine", "fast"], "unknown engine 'fast'"),
+    (["--method", ""], "method: input should be a method's name"),
+])
+def test_bad_options_are_one_line_and_exit_2(args, words):
+    r = run("plan", "paper-1", *args)
+    assert r.exit_code == 2 and words in r.stderr and r.stdout == ""
+    assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_an_output_that_cannot_be_written_is_exit_2(tmp_path):
+    r = run("figures", "--out", "/proc/pfnav-figures")
+    assert r.exit_code == 2 and "cannot write" in r.stderr
+    locked = tmp_path / "locked"
+    locked.mkdir()
+    locked.chmod(0o500)
+    try:
+        r = run("plan", "paper-1", "--csv", str(locked / "p.csv"))
+        if r.exit_code != 0:  # root may write there anyway
+            assert r.exit_code == 2 and "cannot write" in r.stderr
+    finally:
+        locked.chmod(0o700)
+
+
+def test_subpackages_are_reachable_from_the_top():
+    assert callable(pfnav.viz.plot_plan) and callable(pfnav.paper.write_figures)
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        pfnav.nope  # noqa: B018

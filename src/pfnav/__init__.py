@@ -20,6 +20,19 @@ from pfnav.scenarios.model import Params, Scenario, WallParams
 
 __version__ = "0.1.0"
 
+#: Subpackages loaded on first use (``pfnav.viz`` imports matplotlib, ``pfnav.bench`` the
+#: benchmarks): ``import pfnav`` stays light, and ``pfnav.viz.plot_plan`` still works.
+_LAZY = {"viz", "bench", "paper", "report", "cli", "planners", "scenarios", "fields",
+         "geometry"}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        return importlib.import_module(f"pfnav.{name}")
+    raise AttributeError(f"module 'pfnav' has no attribute '{name}'")
+
 __all__ = [
     "BUILTINS", "METHODS", "Outcome", "Params", "PfnavError", "PlanResult", "Scenario",
     "ScenarioError", "WallParams", "load_scenario", "load_scenarios", "method", "plan",

@@ -13,7 +13,7 @@ import math
 from collections.abc import Iterable
 from numbers import Integral, Real
 
-from pfnav.errors import ScenarioError
+from pfnav.errors import ScenarioError, cut
 
 #: Bounds far beyond any use keep every product in the planner finite (no input may make
 #: it produce NaN or inf): gains up to 1e6, lengths up to 1 km, coordinates within ±1e4.
@@ -29,7 +29,7 @@ MAX_STEPS_LIMIT = 10_000_000
 def show(value: object) -> str:
     """A value as a message quotes it: numbers plainly (5000, 1e-09, nan), else repr."""
     if isinstance(value, bool) or not isinstance(value, Real):
-        return repr(value)
+        return cut(repr(value))
     v = float(value)
     if math.isfinite(v) and v.is_integer() and abs(v) < 1e16:
         return str(int(v))

@@ -27,7 +27,31 @@ app = typer.Typer(
 bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: each prints its measured table.")
 app.add_typer(bench_app, name="bench")
 
-EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT = 0, 1, 2
+EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+#: Set by ``--debug``: an internal error shows its traceback.
+_DEBUG = {"on": False}
+
+
+def _version(value: bool) -> None:
+    if value:
+        from importlib.metadata import version
+
+        typer.echo(f"pfnav {version('pfnav')}")
+        raise typer.Exit(EXIT_REACHED)
+
+
+@app.callback()
+def options(
+    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
+                                 help="Print the version and exit."),
+    debug: bool = typer.Option(False, "--debug", help="Show the traceback of an internal "
+                               "error (exit code 3) instead of one line."),
+) -> None:
+    """Mobile robot navigation with artificial potential fields (Soares & Alsina).
+
+    Exit codes: 0 reached, 1 planned but not reached, 2 bad input, 3 an internal error.
+    """
+    _DEBUG["on"] = debug
 
 
 def fail(message: str) -> typer.Exit:
@@ -43,6 +67,17 @@ def user_errors():
         yield
     except PfnavError as exc:
         raise fail(str(exc)) from None
+
+
+@contextmanager
+def writing(path: Path, option: str):
+    """A file or folder that cannot be written (no permission, a read-only or virtual file
+    system, a full disk) is bad input: one line, exit code 2."""
+    try:
+        yield
+    except OSError as exc:
+        where = exc.filename or path
+        raise fail(f"{where}: {option}: cannot write: {exc.strerror or exc}") from None
 
 
 def check_writable(path: Path, suffixes: tuple[str, ...], option: str) -> None:
@@ -66,24 +101,30 @@ def plan_command(
     plot_file: Optional[Path] = typer.Option(None, "--plot", help="Draw the plan (PNG or SVG)."),
     method: Optional[str] = typer.Option(None, "--method", help="Planning method "
                                          "(see `pfnav methods`); default: the scenario's."),
+    engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
+    sets: Optional[list[str]] = typer.Option(None, "--set", help="KEY=VALUE: change a "
+                                             "scenario key for this run (d0=0.2, "
+                                             "max_steps=5000, goal=[0.5,0.5]); repeatable."),
 ):
     """Plan a path from the scenario's start to its goal."""
     if csv_file is not None:
         check_writable(csv_file, (".csv",), "--csv")
     if plot_file is not None:
         check_writable(plot_file, (".png", ".svg"), "--plot")
-    loaded, result = _plan(scenario, method)
+    overrides = _overrides(sets or [])
+    loaded, result = _plan(scenario, method, engine=engine, overrides=overrides)
     if as_json:
         sys.stdout.write(json.dumps(result.to_dict()) + "\n")
     else:
         typer.echo(result.summary())
     if csv_file is not None:
-        report.write_csv(csv_file, report.PATH_COLUMNS, report.path_rows(result))
+        with writing(csv_file, "--csv"):
+            report.write_csv(csv_file, report.PATH_COLUMNS, report.path_rows(result))
     if plot_file is not None:
         from pfnav.viz import plot_plan, save_figure
 
-        fig = plot_plan(loaded, result)
-        save_figure(fig, plot_file)
+        with writing(plot_file, "--plot"):
+            save_figure(plot_plan(loaded, result), plot_file)
     if not as_json:
         for written in (csv_file, plot_file):
             if written is not None:
@@ -100,8 +141,10 @@ def figures_command(
         raise fail(f"{out}: --out: is a file, not a folder")
     from pfnav.paper import write_figures
 
-    for written in write_figures(out):
-        typer.echo(str(written))
+    with writing(out, "--out"):
+        written = write_figures(out)
+    for path in written:
+        typer.echo(str(path))
 
 
 @app.command("plot")
@@ -121,7 +164,8 @@ def plot_command(
     loaded, result = _plan(scenario, method)
     from pfnav.viz import plot_kind, save_figure
 
-    save_figure(plot_kind(loaded, result, kind), out)
+    with writing(out, "--out"):
+        save_figure(plot_kind(loaded, result, kind), out)
     typer.echo(f"wrote {out}: {result.summary()}")
 
 
@@ -138,19 +182,45 @@ def animate_command(
     loaded, result = _plan(scenario, method)
     from pfnav.viz import animate
 
-    with user_errors():
+    with user_errors(), writing(out, "--out"):
         movie = animate(loaded, result, out, seconds=seconds, fps=fps)
     typer.echo(f"wrote {out}: {movie.frames} frames at {movie.fps} fps, "
                f"{movie.bytes / 1e6:.2f} MB; {result.summary()}")
 
 
-def _plan(scenario: str, method: str | None):
+def _overrides(sets: list[str]) -> dict:
+    """``--set KEY=VALUE`` options as plan's keyword overrides (values read as YAML)."""
+    import yaml
+
+    out = {}
+    for item in sets:
+        key, sep, text = item.partition("=")
+        if not sep or not key.strip():
+            raise fail(f"--set: expected KEY=VALUE (got '{item}')")
+        try:
+            out[key.strip()] = yaml.safe_load(text)
+        except yaml.YAMLError:
+            raise fail(f"--set: {key.strip()}: cannot read the value '{text}'") from None
+    return out
+
+
+def _plan(scenario: str, method: str | None, *, engine: str = "auto",
+          overrides: dict | None = None):
     from pfnav.planners.api import plan
     from pfnav.scenarios.io import load_scenario
 
+    changes = dict(overrides or {})
+    if method is not None:
+        changes["method"] = method
     with user_errors():
         loaded = load_scenario(scenario)
-        return loaded, plan(loaded, **({"method": method} if method else {}))
+        result = plan(loaded, engine=engine, **changes)
+    if changes:  # the scene as planned, for the drawings
+        with user_errors():
+            from pfnav.planners.api import with_overrides
+
+            loaded = with_overrides(loaded, changes)
+    return loaded, result
 
 
 @app.command("scenarios")
@@ -227,7 +297,8 @@ def batch_command(
         console.print(report.batch_table(results, f"{len(results)} scenarios from {path}"))
         console.print(report.counts_line(results))
     if csv_file is not None:
-        report.write_csv(csv_file, report.BATCH_COLUMNS, report.batch_rows(results))
+        with writing(csv_file, "--csv"):
+            report.write_csv(csv_file, report.BATCH_COLUMNS, report.batch_rows(results))
         if not as_json:
             typer.echo(f"wrote {csv_file}", err=True)
     raise typer.Exit(EXIT_REACHED if all(r.reached for r in results) else EXIT_NOT_REACHED)
@@ -309,11 +380,14 @@ def bench_quality_command(
         rows = quality.run_quality(n, seed, names, jobs=jobs, family=family, progress=tick)
     summary = quality.summarise(rows, names, n=n, seed=seed, family=family)
     if csv_file is not None:
-        report.write_csv(csv_file, quality.COLUMNS, report.quality_rows(rows, quality.COLUMNS))
+        with writing(csv_file, "--csv"):
+            report.write_csv(csv_file, quality.COLUMNS,
+                             report.quality_rows(rows, quality.COLUMNS))
     if plot_file is not None:
         from pfnav.viz.quality import plot_quality
 
-        plot_quality(summary, rows, plot_file)
+        with writing(plot_file, "--plot"):
+            plot_quality(summary, rows, plot_file)
     if as_json:
         sys.stdout.write(json.dumps(report.finite(summary), allow_nan=False) + "\n")
     else:
@@ -326,8 +400,32 @@ def bench_quality_command(
 
 
 def main() -> None:
-    """The ``pfnav`` command's entry point."""
-    app()
+    """The ``pfnav`` command's entry point.
+
+    Bad input exits 2 with one line (the commands see to it); anything else that goes
+    wrong inside pfnav is an internal error: one line on standard error and exit code 3,
+    never a traceback with the exit code of an outcome (``--debug`` shows it).
+    """
+    try:
+        app(standalone_mode=True)
+    except SystemExit:
+        raise
+    except KeyboardInterrupt:
+        typer.echo("pfnav: interrupted", err=True)
+        raise SystemExit(130) from None
+    except MemoryError:
+        if _DEBUG["on"]:
+            raise
+        typer.echo("pfnav: internal error: out of memory (run with --debug for the "
+                   "traceback)", err=True)
+        raise SystemExit(EXIT_INTERNAL) from None
+    except Exception as exc:  # noqa: BLE001 - the one place every other error lands
+        if _DEBUG["on"]:
+            raise
+        what = str(exc).splitlines()[0][:300] if str(exc) else ""
+        typer.echo(f"pfnav: internal error: {type(exc).__name__}: {what} (run with "
+                   "--debug for the traceback)", err=True)
+        raise SystemExit(EXIT_INTERNAL) from None
 
 
 if __name__ == "__main__":  # pragma: no cover

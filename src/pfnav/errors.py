@@ -18,7 +18,17 @@ class PfnavError(ValueError):
 
     def __str__(self) -> str:
         parts = [p for p in (self.source, self.key) if p]
-        return ": ".join(parts + [self.message])
+        return cut(": ".join(parts + [self.message]), MAX_LINE)
+
+
+#: An error's line at most (characters): a 10 MB key is not echoed whole.
+MAX_LINE = 500
+
+
+def cut(text: str, limit: int = 80) -> str:
+    r"""``text`` on one line (newlines shown as ``\n``) and at most ``limit`` characters."""
+    text = text.replace("\r", "\\r").replace("\n", "\\n")
+    return text if len(text) <= limit else text[: limit - 1] + "…"
 
 
 class ScenarioError(PfnavError):
@@ -35,8 +45,10 @@ def suggest(name: object, allowed) -> str:
     The one "did you mean" of the package: unknown keys, methods, engines and options
     all go through it, so they read alike.
     """
-    close = difflib.get_close_matches(str(name), [str(a) for a in allowed], n=1, cutoff=0.5)
-    return f"did you mean '{close[0]}'? " if close else ""
+    names = [str(a) for a in allowed]
+    by_lower = {n.lower(): n for n in reversed(names)}  # case does not count: Xi is xi
+    close = difflib.get_close_matches(str(name).lower(), list(by_lower), n=1, cutoff=0.6)
+    return f"did you mean '{by_lower[close[0]]}'? " if close else ""
 
 
 def unknown(what: str, name: object, allowed, **where) -> PfnavError:

@@ -23,8 +23,20 @@ def test_wilson_interval_known_values():
     low, high = wilson(0, 10)
     assert low == 0.0 and high == pytest.approx(0.2775, abs=1e-4)
     low, high = wilson(10, 10)
-    assert high == pytest.approx(1.0) and low == pytest.approx(0.7225, abs=1e-4)
+    assert high == 1.0 and low == pytest.approx(0.7225, abs=1e-4)
     assert all(math.isnan(v) for v in wilson(0, 0))
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 7, 10, 99, 1000, 6000])
+@pytest.mark.parametrize("at", ["none", "all", "one", "all but one"])
+def test_wilson_bounds_hold_the_rate_at_the_extremes(n, at):
+    # At 100 % the upper bound used to come out ~1e-14 below the rate: a negative error bar.
+    k = {"none": 0, "all": n, "one": min(1, n), "all but one": max(n - 1, 0)}[at]
+    low, high = wilson(k, n)
+    assert 0.0 <= low <= k / n <= high <= 1.0
+    assert (low == 0.0) == (k == 0)
+    if k == n:
+        assert high == 1.0
 
 
 def test_smoothness_is_heading_change_per_metre():
@@ -115,3 +127,39 @@ def test_cli_bad_input_is_one_line_and_exit_2(args, needle):
     assert r.exit_code == 2
     assert needle in r.stderr and "Traceback" not in r.output
     assert len(r.stderr.strip().splitlines()) == 1
+
+
+def _row(index, method, solvable, reached, ratio=None):
+    return {"scene": f"s{index}", "index": index, "method": method, "solvable": solvable,
+            "outcome": "reached" if reached else "local_minimum", "reached": reached,
+            "shortest_m": 1.0 if solvable else None, "length_m": 1.0, "length_ratio": ratio,
+            "min_clearance_m": 0.05, "smoothness_rad_per_m": 0.1, "steps": 10,
+            "time_s": 0.001}
+
+
+EDGES = {
+    "all reach": [_row(i, m, True, True, 1.1) for i in range(3) for m in FAST],
+    "none reach": [_row(i, m, True, False) for i in range(3) for m in FAST],
+    "one scene": [_row(0, "paper", True, False), _row(0, "subgoals", True, True, 1.0)],
+    "nothing solvable": [_row(i, m, False, False) for i in range(2) for m in FAST],
+    "no rows": [],
+}
+
+
+@pytest.mark.parametrize("case", list(EDGES))
+def test_summary_table_json_csv_and_plot_at_every_edge(case, tmp_path):
+    from pfnav import report
+    from pfnav.viz.quality import plot_quality
+
+    rows = EDGES[case]
+    summary = summarise(rows, FAST, n=3, seed=0)
+    cells = report.quality_cells(summary)
+    assert [c[0] for c in cells] == FAST
+    json.dumps(report.finite(summary), allow_nan=False)  # no NaN may reach the JSON
+    report.write_csv(tmp_path / "runs.csv", COLUMNS, report.quality_rows(rows, COLUMNS))
+    assert len(list(csv.reader(open(tmp_path / "runs.csv")))) == len(rows) + 1
+    plot_quality(summary, rows, tmp_path / "q.png")
+    assert (tmp_path / "q.png").read_bytes()[:4] == b"\x89PNG"
+    for m in summary["methods"]:
+        if m["scenes"]:
+            assert m["wilson_low"] <= m["success_rate"] <= m["wilson_high"]

@@ -9,6 +9,7 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from pfnav.errors import ScenarioError
+from pfnav.scenarios import limits
 from pfnav.scenarios.builtin import BUILTINS
 from pfnav.scenarios.model import Scenario
 from pfnav.scenarios.schema import validate
@@ -29,30 +30,50 @@ def read_file(path: Path) -> object:
         raise ScenarioError(
             f"unknown file type '{path.suffix}'; allowed: {', '.join(SUFFIXES)}", source=source)
     try:
+        limits.check_file_size(path.stat().st_size, source)
         text = path.read_text(encoding="utf-8")
     except UnicodeDecodeError as exc:
         raise ScenarioError(f"not UTF-8 text (byte {exc.start}: {exc.reason}); save the "
                             "file as UTF-8", source=source) from None
     except OSError as exc:
         raise ScenarioError(f"cannot read: {exc.strerror or exc}", source=source) from None
+    data = _parse(kind, text, source)
+    limits.check_structure(data, source)
+    return data
+
+
+def _parse(kind: str, text: str, source: str) -> object:
+    """The text as plain data; each format's own errors named as that format's."""
     try:
         if kind == "JSON":
-            return json.loads(text)
+            try:
+                return json.loads(text)
+            except json.JSONDecodeError as exc:
+                raise ScenarioError(f"malformed JSON at line {exc.lineno}: {exc.msg}",
+                                    source=source) from None
+            except ValueError as exc:  # a number past Python's digit limit, say
+                raise ScenarioError(f"malformed JSON: {exc}", source=source) from None
         if kind == "TOML":
-            return tomllib.loads(text)
+            try:
+                return tomllib.loads(text)
+            except (tomllib.TOMLDecodeError, ValueError) as exc:
+                raise ScenarioError(f"malformed TOML: {exc}", source=source) from None
         import yaml
 
-        return yaml.safe_load(text)
-    except json.JSONDecodeError as exc:
-        raise ScenarioError(f"malformed JSON at line {exc.lineno}: {exc.msg}",
+        # libyaml's loader where PyYAML has it (ten times faster), the same documents.
+        loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+        try:
+            return yaml.load(text, Loader=loader)  # noqa: S506 - a safe loader
+        except yaml.YAMLError as exc:
+            mark = getattr(exc, "problem_mark", None)
+            where = f" at line {mark.line + 1}" if mark is not None else ""
+            problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+            raise ScenarioError(f"malformed {kind}{where}: {problem}", source=source) from None
+        except ValueError as exc:  # an integer past Python's digit limit
+            raise ScenarioError(f"malformed YAML: {exc}", source=source) from None
+    except RecursionError:
+        raise ScenarioError(f"nested too deeply to read (at most {limits.MAX_DEPTH} levels)",
                             source=source) from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ScenarioError(f"malformed TOML: {exc}", source=source) from None
-    except Exception as exc:  # yaml.YAMLError; imported lazily
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise ScenarioError(f"malformed YAML{where}: {problem}", source=source) from None
 
 
 def load_scenario(x: Scenario | Mapping | str | os.PathLike) -> Scenario:
@@ -60,6 +81,7 @@ def load_scenario(x: Scenario | Mapping | str | os.PathLike) -> Scenario:
     if isinstance(x, Scenario):
         return x
     if isinstance(x, Mapping):
+        limits.check_structure(dict(x), "<mapping>")  # a mapping may nest or loop too
         return validate(dict(x), source="<mapping>")
     if not isinstance(x, (str, os.PathLike)):
         raise ScenarioError(

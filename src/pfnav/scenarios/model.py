@@ -11,6 +11,7 @@ from pfnav.errors import ScenarioError
 from pfnav.fields import Attractive, Field, Repulsive, Sum, Walls
 from pfnav.fields.repulsive import DISTANCES, Distance
 from pfnav.geometry import Obstacle, ObstacleArrays, World
+from pfnav.scenarios import limits
 from pfnav.units import to_degrees
 
 #: The paper's Table I.
@@ -90,6 +91,7 @@ class Scenario:
         set_(self, "start", checks.point(self.start, "start", 3, source=src))
         set_(self, "goal", checks.point(self.goal, "goal", 2, source=src))
         obstacles = tuple(self.obstacles)
+        limits.check_obstacle_count(len(obstacles), src)
         for k, o in enumerate(obstacles):
             if not isinstance(o, Obstacle):
                 raise ScenarioError(f"expected an Obstacle (got {type(o).__name__})",

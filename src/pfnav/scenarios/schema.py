@@ -30,7 +30,7 @@ from typing import Annotated, Any, Union
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from pfnav.checks import MAX_COORDINATE
-from pfnav.errors import ScenarioError, suggest
+from pfnav.errors import ScenarioError, cut, suggest
 from pfnav.fields.repulsive import Distance
 from pfnav.geometry import (
     Obstacle,
@@ -40,6 +40,7 @@ from pfnav.geometry import (
     footprint_gaps,
     wall_gap,
 )
+from pfnav.scenarios import limits
 from pfnav.scenarios import model as m
 from pfnav.units import to_radians
 
@@ -152,13 +153,15 @@ def _normalise(raw: dict) -> dict:
 
 
 def _key(loc) -> str:
-    return ".".join(str(part) for part in loc) or "(top level)"
+    return cut(".".join(str(part) for part in loc), 100) or "(top level)"
 
 
 def _explain(error: Any) -> tuple[str, str]:
     loc = tuple(error["loc"])
-    # A union's branch names (``bool``, ``WallsModel``) are noise to a user.
-    loc = tuple(p for p in loc if not (isinstance(p, str) and (p[:1].isupper() or p == "bool")))
+    # field.walls is a union: pydantic names its branch (``bool``, ``WallsModel``) next;
+    # that is noise to a user. Only there: any other key is the user's own.
+    if loc[:2] == ("field", "walls") and len(loc) > 2 and loc[2] in ("bool", "WallsModel"):
+        loc = loc[:2] + loc[3:]
     kind = error["type"]
     if kind == "extra_forbidden":
         where = tuple(p for p in loc[:-1] if not isinstance(p, int))
@@ -169,12 +172,12 @@ def _explain(error: Any) -> tuple[str, str]:
         return _key(loc), "is required"
     if loc and loc[0] == "obstacles" and len(loc) == 2 and kind in ("model_type", "dict_type"):
         return _key(loc), "an obstacle is [x, y] or a mapping with center, shape and size"
-    got = error.get("input")
+    got = cut(repr(error.get("input")))
     if loc in _SHAPES and kind in ("too_short", "too_long", "list_type"):
-        return _key(loc), f"expected {_SHAPES[loc]} (got {got!r})"
+        return _key(loc), f"expected {_SHAPES[loc]} (got {got})"
     if loc == ("field", "walls"):
-        return _key(loc), f"expected true, false or a mapping {{eta, d0}} (got {got!r})"
-    return _key(loc), f"{error['msg'][0].lower()}{error['msg'][1:]} (got {got!r})"
+        return _key(loc), f"expected true, false or a mapping {{eta, d0}} (got {got})"
+    return _key(loc), f"{error['msg'][0].lower()}{error['msg'][1:]} (got {got})"
 
 
 def validate(raw: Any, source: str | None = None, name: str | None = None) -> m.Scenario:
@@ -184,11 +187,17 @@ def validate(raw: Any, source: str | None = None, name: str | None = None) -> m.
             f"a scenario is a mapping of keys (start, goal, ...), got {type(raw).__name__}",
             source=source,
         )
+    obstacles = raw.get("obstacles")
+    if isinstance(obstacles, (list, tuple)):
+        limits.check_obstacle_count(len(obstacles), source)
     try:
         model = ScenarioModel.model_validate(_normalise(raw))
     except ValidationError as exc:
-        # A union reports every branch; the first error is the one that names the key.
-        key, message = _explain(exc.errors()[0])
+        # A union reports every branch; the first error is the one that names the key. A
+        # misspelt key comes first: its "did you mean" explains the missing one too.
+        errors = exc.errors()
+        first = next((e for e in errors if e["type"] == "extra_forbidden"), errors[0])
+        key, message = _explain(first)
         raise ScenarioError(message, source=source, key=key) from None
     scenario = _build(model, source, name)
     check_placement(scenario)
