@@ -85,3 +85,23 @@ def test_world_collision_names_what_was_hit():
     assert world.collision((0.02, 0.5, 0.0)) == -1
     assert world.collision((1.46, 1.26, math.pi / 4)) == -1
     assert wall_gap((0.75, 0.65, 0.0), 0.0375, (1.5, 1.3)) == pytest.approx(0.65 - 0.0375)
+
+
+def test_pose_gaps_memory_grows_with_the_path_not_with_the_path_times_the_bodies():
+    import tracemalloc
+
+    from pfnav.geometry import pose_gaps
+
+    rng = np.random.default_rng(5)
+    bodies = ObstacleArrays.from_obstacles(
+        Obstacle((float(x), float(y)), "square", 0.075, float(a))
+        for x, y, a in rng.uniform(0, 10, (2000, 3)))
+    poses = np.column_stack([rng.uniform(0, 10, (4000, 2)), rng.uniform(-3, 3, 4000)])
+    tracemalloc.start()
+    smallest, first = pose_gaps(poses, 0.0375, bodies)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    # All the gaps at once would be 4000 x 2000 x 8 B = 64 MB, and several times that
+    # in the separating-axis temporaries.
+    assert peak < 64e6, peak
+    assert smallest.shape == first.shape == (4000,)

@@ -114,7 +114,7 @@ def plan_command(
     overrides = _overrides(sets or [])
     loaded, result = _plan(scenario, method, engine=engine, overrides=overrides)
     if as_json:
-        sys.stdout.write(json.dumps(result.to_dict()) + "\n")
+        report.write_plan_json(result, sys.stdout)
     else:
         typer.echo(result.summary())
     if csv_file is not None:

@@ -228,6 +228,37 @@ def footprint_gaps(poses, robot_half: float, obstacles: ObstacleArrays) -> np.nd
     return np.where(obstacles.kinds == SQUARE, square_gap, disc_gap)
 
 
+#: Gaps computed at once at most by :func:`pose_gaps` (poses × bodies): its temporaries
+#: stay some tens of MB however long the path and however many the bodies.
+GAP_BLOCK = 50_000
+
+
+def pose_gaps(poses, robot_half: float, obstacles: ObstacleArrays
+              ) -> tuple[np.ndarray, np.ndarray]:
+    """For each pose of ``poses`` ``(N, 3)``: the smallest footprint gap to any body, and
+    the first body it overlaps (-1: none).
+
+    :func:`footprint_gaps` reduced over the bodies, block of poses after block, so that
+    memory grows with the path and the bodies, not with their product.
+    ``compiled.geometry.pose_gaps`` is its twin (the same gaps, so the same results).
+    """
+    poses = np.asarray(poses, dtype=float).reshape(-1, 3)
+    n, m = len(poses), len(obstacles)
+    smallest = np.full(n, np.inf)
+    first = np.full(n, -1, dtype=np.int64)
+    if m == 0:
+        return smallest, first
+    rows = max(1, GAP_BLOCK // m)
+    for a in range(0, n, rows):
+        gaps = footprint_gaps(poses[a:a + rows], robot_half, obstacles)
+        smallest[a:a + rows] = gaps.min(axis=1)
+        hit = gaps < 0.0
+        some = hit.any(axis=1)
+        block = first[a:a + rows]
+        block[some] = hit[some].argmax(axis=1)
+    return smallest, first
+
+
 def wall_gap(poses, robot_half: float, size) -> np.ndarray:
     """How far inside the field the robot's footprint stays (negative: it leaves)."""
     corners = square_corners(poses, robot_half)

@@ -6,9 +6,11 @@ The CLI parses, calls the library and hands the results here; nothing here plans
 from __future__ import annotations
 
 import csv
+import json
 import math
 from collections import Counter
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
+from typing import TextIO
 
 from pfnav.files import atomic_text
 from pfnav.units import to_degrees
@@ -27,10 +29,30 @@ def write_csv(path, header: Sequence[str], rows: Iterable[Sequence]) -> None:
         out.writerows(rows)
 
 
-def path_rows(result) -> list[list]:
-    """A plan's path as CSV rows: step, x and y (m), θ (degrees)."""
-    return [[i, f"{x:.9g}", f"{y:.9g}", f"{to_degrees(th):.6g}"]
-            for i, (x, y, th) in enumerate(result.path)]
+def path_rows(result) -> Iterator[list]:
+    """A plan's path as CSV rows, one at a time: step, x and y (m), θ (degrees)."""
+    for i, (x, y, th) in enumerate(result.path):
+        yield [i, f"{x:.9g}", f"{y:.9g}", f"{to_degrees(th):.6g}"]
+
+
+#: Poses turned into JSON at once when a plan is written out.
+JSON_CHUNK = 10_000
+
+
+def write_plan_json(result, out: TextIO) -> None:
+    """``result.to_dict()`` as one line of JSON on ``out``, the path streamed a chunk of
+    poses at a time: a path of millions of poses never becomes millions of lists.
+
+    The text is what ``json.dumps(result.to_dict())`` gives (the path is its last key).
+    """
+    head = json.dumps(result.to_dict(include_path=False))
+    out.write(head[:-1] + (', "path": [' if len(head) > 2 else '"path": ['))
+    path = result.path
+    for a in range(0, len(path), JSON_CHUNK):
+        chunk = path[a:a + JSON_CHUNK]
+        rows = [[float(x), float(y), to_degrees(float(th))] for x, y, th in chunk]
+        out.write((", " if a else "") + json.dumps(rows)[1:-1])
+    out.write("]}\n")
 
 
 def batch_rows(results) -> list[list]:

@@ -11,7 +11,7 @@ from pfnav.planners.registry import METHODS, Method
 #: Every compiled entry point the planners reach through the engine module.
 TWINS = [
     (problem, "pack_scenario"), (problem, "pack_field"), (problem, "pack_scenarios"),
-    (descent, "descend_problem"), (geometry, "footprint_gaps"),
+    (descent, "descend_problem"), (geometry, "pose_gaps"),
     (geometry, "grid_body_distances"), (gridfield, "descend_grid"), (visibility, "visible"),
 ]
 
@@ -82,9 +82,9 @@ def test_using_engine_sets_and_restores():
 
 
 def test_twin_picks_by_engine():
-    assert engine.twin(np.hypot, "geometry:footprint_gaps") is geometry.footprint_gaps
+    assert engine.twin(np.hypot, "geometry:pose_gaps") is geometry.pose_gaps
     with engine.using_engine("reference"):
-        assert engine.twin(np.hypot, "geometry:footprint_gaps") is np.hypot
+        assert engine.twin(np.hypot, "geometry:pose_gaps") is np.hypot
 
 
 @pytest.mark.parametrize("call", [

@@ -125,3 +125,26 @@ def test_subgoals_plans_the_same_with_either_engine():
     b = pfnav.plan(s, method="subgoals", engine="reference")
     assert a.reached and a.outcome is b.outcome
     np.testing.assert_allclose(a.path, b.path, rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 7, 50])
+@pytest.mark.parametrize("rows", [1, 3, 1000])
+def test_pair_blocks_are_the_upper_triangle_in_order(n, rows):
+    from pfnav.planners.shortest import _pair_rows
+
+    i, j = np.triu_indices(n, k=1)
+    parts = [_pair_rows(n, a, a + rows) for a in range(0, n, rows)]
+    np.testing.assert_array_equal(np.concatenate([p[0] for p in parts]), i)
+    np.testing.assert_array_equal(np.concatenate([p[1] for p in parts]), j)
+
+
+def test_small_pair_blocks_give_the_same_graph(monkeypatch):
+    from pfnav.planners import shortest
+
+    s = pfnav.load_scenario("paper-3")
+    whole, whole_ref = pfnav.plan(s, method="subgoals"), scenario_reference(s)
+    monkeypatch.setattr(shortest, "PAIRS_BLOCK", 50)
+    blocks, blocks_ref = pfnav.plan(s, method="subgoals"), scenario_reference(s)
+    np.testing.assert_array_equal(whole.path, blocks.path)
+    assert blocks_ref.solvable and blocks_ref.length == whole_ref.length
+    np.testing.assert_array_equal(blocks_ref.path, whole_ref.path)

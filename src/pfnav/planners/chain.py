@@ -11,39 +11,44 @@ from __future__ import annotations
 
 import numpy as np
 
-from pfnav.geometry import World, footprint_gaps, wall_gap
+from pfnav.geometry import World, pose_gaps, wall_gap
 from pfnav.planners.engine import twin
 from pfnav.planners.result import Outcome, PlanResult, path_length
 from pfnav.planners.step import Goal
 
+#: Poses whose footprint corners are checked against the walls at once (a block of
+#: temporaries of some tens of MB, however long the path).
+WALL_BLOCK = 500_000
 
-def body_gaps(world: World, path: np.ndarray) -> np.ndarray | None:
-    """The footprint-to-body gaps ``(N, M)`` along ``path``, or None with no bodies:
-    compiled, but for ``engine="reference"`` (then ``geometry.footprint_gaps``)."""
+
+def body_gaps(world: World, path: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    """Along ``path``: each pose's smallest footprint-to-body gap and the first body it
+    overlaps (-1: none); None with no bodies. Memory grows with the path, not with the
+    path times the bodies. Compiled, but for ``engine="reference"``."""
     if not len(world.obstacles):
         return None
-    gaps = twin(footprint_gaps, "geometry:footprint_gaps")
+    gaps = twin(pose_gaps, "geometry:pose_gaps")
     return gaps(path, world.robot_half, world.obstacles)
 
 
-def first_collision(world: World, path: np.ndarray, gaps: np.ndarray | None = None
+def first_collision(world: World, path: np.ndarray,
+                    gaps: tuple[np.ndarray, np.ndarray] | None = None
                     ) -> tuple[int, int] | None:
     """The first pose of ``path`` ``(N, 3)`` that collides, and what it hits (-1: wall);
     ``gaps`` are ``body_gaps(world, path)`` where the caller has them already."""
-    bad_wall = wall_gap(path, world.robot_half, world.size) < 0.0
+    bad_wall = np.concatenate([
+        wall_gap(path[a:a + WALL_BLOCK], world.robot_half, world.size) < 0.0
+        for a in range(0, len(path), WALL_BLOCK)]) if len(path) else np.zeros(0, bool)
     if gaps is None:
         gaps = body_gaps(world, path)
-    if gaps is not None:
-        bad_obs = (gaps < 0.0).any(axis=1)
-    else:
-        bad_obs = np.zeros(len(path), bool)
+    bad_obs = gaps[1] >= 0 if gaps is not None else np.zeros(len(path), bool)
     bad = np.flatnonzero(bad_wall | bad_obs)
     if not bad.size:
         return None
     i = int(bad[0])
     if bad_wall[i] or gaps is None:
         return i, -1
-    return i, int(np.flatnonzero(gaps[i] < 0.0)[0])
+    return i, int(gaps[1][i])
 
 
 class Chain:
@@ -82,7 +87,7 @@ def finish(scenario, chain: Chain, method_name: str, unreached: Outcome,
     if collided is not None:
         i, hit = collided
         path = path[: i + 1]
-        gaps = gaps[: i + 1] if gaps is not None else None
+        gaps = (gaps[0][: i + 1], gaps[1][: i + 1]) if gaps is not None else None
         outcome = Outcome.COLLISION
         minimum = None
     elif goal.reached(float(path[-1, 0]), float(path[-1, 1])):
@@ -95,7 +100,7 @@ def finish(scenario, chain: Chain, method_name: str, unreached: Outcome,
         outcome=outcome,
         path=path,
         length=path_length(path),
-        min_clearance=None if gaps is None else float(gaps.min()),
+        min_clearance=None if gaps is None else float(gaps[0].min()),
         scenario=scenario.name,
         method=method_name,
         minimum=None if minimum is None else (float(minimum[0]), float(minimum[1])),

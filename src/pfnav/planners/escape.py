@@ -34,6 +34,9 @@ from pfnav.planners.result import Outcome
 
 MAX_TRIES = 100
 TOTAL_STEPS_FACTOR = 10  # all legs and walks together: at most this many times max_steps
+#: ... and never more poses than this in all (10⁷ poses: a 240 MB path), whatever
+#: max_steps: past it the plan ends with the outcome ``step_limit``.
+MAX_TOTAL_POSES = 10_000_000
 WALK_PIECE = 0.05  # m: one straight piece of a random walk
 WALK_PIECES = 4  # the first bound on the number of pieces; doubles on a repeated minimum
 MAX_WALK_PIECES = 64
@@ -80,7 +83,7 @@ def _free_prefix(world, poses: np.ndarray) -> int:
 
 
 def _budget(scenario) -> int:
-    return TOTAL_STEPS_FACTOR * scenario.max_steps
+    return min(TOTAL_STEPS_FACTOR * scenario.max_steps, MAX_TOTAL_POSES)
 
 
 @method("random-walk", "on a local minimum, a seeded random walk, then descent again "

@@ -140,6 +140,20 @@ def _segments_blocked(p: np.ndarray, q: np.ndarray, poly: np.ndarray,
     return ~clear
 
 
+#: Vertex pairs tested for visibility at once.
+PAIRS_BLOCK = 2_000_000
+
+
+def _pair_rows(n: int, lo: int, hi: int) -> tuple[np.ndarray, np.ndarray]:
+    """The pairs (i, j), i < j < n, of rows lo ≤ i < hi, in ``np.triu_indices`` order."""
+    hi = min(hi, n)
+    counts = n - 1 - np.arange(lo, hi)
+    i = np.repeat(np.arange(lo, hi), counts)
+    starts = np.cumsum(counts) - counts
+    j = np.arange(len(i)) - np.repeat(starts, counts) + np.repeat(np.arange(lo, hi) + 1, counts)
+    return i, j
+
+
 def visible(p: np.ndarray, q: np.ndarray, polygons: list[np.ndarray], eps: float,
             ok: np.ndarray) -> None:
     """Clear ``ok[k]`` for each segment p[k] → q[k] that a polygon blocks.
@@ -201,19 +215,32 @@ def roadmap(start, goal, polygons: list[np.ndarray], bounds) -> Roadmap:
     index = np.flatnonzero(usable)
     nodes = nodes[index]
     n = len(nodes)
-    i, j = np.triu_indices(n, k=1)
-    p, q = nodes[i], nodes[j]
-    ok = np.ones(len(i), bool)
-    if polygons:
-        twin(visible, "visibility:visible")(p, q, polygons, EPS, ok)
     # Start or goal inside a grown body, or outside the box: nothing connects to it.
+    cut_off = []
     for s in (0, 1):
         pt = nodes[s]
         bad = not (xmin - EPS <= pt[0] <= xmax + EPS and ymin - EPS <= pt[1] <= ymax + EPS)
         bad |= any(strictly_inside(pt[None], poly)[0] for poly in polygons)
         if bad:
+            cut_off.append(s)
+    test = twin(visible, "visibility:visible")
+    # The pairs row block by row block, so that memory grows with the edges kept, not
+    # with every pair (200 robots: 23 million pairs).
+    keep_i, keep_j = [], []
+    rows = max(1, PAIRS_BLOCK // max(n, 1))
+    for a in range(0, n, rows):
+        i, j = _pair_rows(n, a, a + rows)
+        if not len(i):
+            continue
+        ok = np.ones(len(i), bool)
+        if polygons:
+            test(nodes[i], nodes[j], polygons, EPS, ok)
+        for s in cut_off:
             ok &= (i != s) & (j != s)
-    i, j = i[ok], j[ok]
+        keep_i.append(i[ok])
+        keep_j.append(j[ok])
+    i = np.concatenate(keep_i) if keep_i else np.zeros(0, np.int64)
+    j = np.concatenate(keep_j) if keep_j else np.zeros(0, np.int64)
     w = np.linalg.norm(nodes[i] - nodes[j], axis=1)
     # Zero-length edges (coincident vertices) still connect; keep them as tiny weights.
     w = np.maximum(w, 1e-15)

@@ -374,18 +374,25 @@ def _shapes(rng, n):
                  float(rng.uniform(0.02, 0.12)), float(rng.uniform(-3, 3))) for k in range(n))
 
 
-def test_compiled_footprint_gaps_equal_the_reference_geometry():
-    # What the chained methods judge their paths with (collisions and clearance).
-    from pfnav.geometry import footprint_gaps
+@pytest.mark.parametrize("block", [7, 50_000, 10**8])
+def test_compiled_pose_gaps_equal_the_reference_geometry(block, monkeypatch):
+    # What the chained methods judge their paths with (collisions and clearance): each
+    # pose's smallest gap and first body overlapped, without a poses x bodies matrix.
+    import pfnav.geometry as reference
 
+    monkeypatch.setattr(reference, "GAP_BLOCK", block)  # blocks of 1 pose, and all at once
     rng = np.random.default_rng(11)
     arrays = _shapes(rng, 12)
     poses = np.column_stack([rng.uniform(0.0, 1.0, (3000, 2)), rng.uniform(-4, 4, 3000)])
-    expected = footprint_gaps(poses, 0.0375, arrays)
-    got = geometry.footprint_gaps(poses, 0.0375, arrays)
-    assert (expected < 0).any() and (expected > 0).any()  # overlaps and gaps both
-    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12)
-    np.testing.assert_array_equal(got < 0, expected < 0)
+    every = reference.footprint_gaps(poses, 0.0375, arrays)
+    assert (every < 0).any() and (every > 0).any()  # overlaps and gaps both
+    first = np.where((every < 0).any(axis=1), (every < 0).argmax(axis=1), -1)
+    smallest, hit = reference.pose_gaps(poses, 0.0375, arrays)
+    np.testing.assert_array_equal(smallest, every.min(axis=1))
+    np.testing.assert_array_equal(hit, first)
+    got_smallest, got_hit = geometry.pose_gaps(poses, 0.0375, arrays)
+    np.testing.assert_allclose(got_smallest, smallest, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(got_hit, hit)
 
 
 def test_compiled_grid_distances_are_the_reference_geometrys_bits():

@@ -1,7 +1,7 @@
 """The geometry of ``pfnav/geometry.py`` compiled, one point at a time.
 
 The scalar forms of ``box_sdf``, ``footprint_gaps`` and ``wall_gap`` for the compiled
-loops, and two array twins: :func:`footprint_gaps` (``geometry.footprint_gaps``) and
+loops, and two array twins: :func:`pose_gaps` (``geometry.pose_gaps``) and
 :func:`grid_body_distances` (``geometry.grid_body_distances``), equal to their
 references (to rounding, and to the bit where said).
 """
@@ -128,25 +128,34 @@ def wall_gap(x, y, rc, rs, rh, length, width):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _pose_gaps(poses, wob, rh, out):
-    """``geometry.footprint_gaps`` compiled: the gap between the footprint at each pose
-    of ``poses`` ``(N, 3)`` and each body (rows of ``wob``), into ``out`` ``(N, M)``."""
+def _pose_min_gaps(poses, wob, rh, smallest, first):
+    """For each pose, the smallest gap to a body of ``wob`` and the first body overlapped
+    (-1: none), into ``smallest`` and ``first``: memory grows with the poses only."""
     for i in range(poses.shape[0]):
         rc = math.cos(poses[i, 2])
         rs = math.sin(poses[i, 2])
+        best = math.inf
+        hit = -1
         for j in range(wob.shape[0]):
-            out[i, j] = footprint_gap(poses[i, 0], poses[i, 1], rc, rs, rh, wob[j, CX],
-                                       wob[j, CY], wob[j, KIND], wob[j, HALF],
-                                       wob[j, COS], wob[j, SIN], math.inf)
+            g = footprint_gap(poses[i, 0], poses[i, 1], rc, rs, rh, wob[j, CX], wob[j, CY],
+                              wob[j, KIND], wob[j, HALF], wob[j, COS], wob[j, SIN], math.inf)
+            if g < best:
+                best = g
+            if hit < 0 and g < 0.0:
+                hit = j
+        smallest[i] = best
+        first[i] = hit
 
 
-def footprint_gaps(poses: np.ndarray, robot_half: float, obstacles) -> np.ndarray:
-    """What ``geometry.footprint_gaps`` gives for poses ``(N, 3)`` and ObstacleArrays,
-    compiled (equal to it up to rounding)."""
+def pose_gaps(poses: np.ndarray, robot_half: float, obstacles) -> tuple[np.ndarray, np.ndarray]:
+    """What ``geometry.pose_gaps`` gives, compiled: per pose the smallest gap and the first
+    body overlapped (-1: none)."""
     poses = np.ascontiguousarray(poses, dtype=float).reshape(-1, 3)
-    out = np.empty((len(poses), len(obstacles)))
-    _pose_gaps(poses, array_rows(obstacles, -1), float(robot_half), out)
-    return out
+    smallest = np.full(len(poses), np.inf)
+    first = np.full(len(poses), -1, dtype=np.int64)
+    if len(obstacles):
+        _pose_min_gaps(poses, array_rows(obstacles, -1), float(robot_half), smallest, first)
+    return smallest, first
 
 
 @numba.njit(cache=True, error_model="numpy")
