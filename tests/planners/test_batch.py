@@ -188,3 +188,31 @@ def test_batch_method_applies_to_every_scenario():
     assert r.exit_code == (0 if data["outcomes"] == {"reached": data["count"]} else 1)
     bad = runner.invoke(app, ["batch", examples, "--method", "nav"])
     assert bad.exit_code == 2 and "unknown method 'nav'" in bad.stderr
+
+
+FORK_SCRIPT = """
+import multiprocessing as mp, pfnav
+from pfnav.scenarios.random import random_soccer_scenes
+scenes = random_soccer_scenes(40, seed=1)
+first = [r.steps for r in pfnav.plan_many(scenes)]  # the parallel kernel, in the parent
+def work(k):
+    return [r.steps for r in pfnav.plan_many(scenes)]
+if __name__ == "__main__":
+    with mp.get_context("fork").Pool(2) as pool:
+        print(all(steps == first for steps in pool.map(work, range(2))))
+"""
+
+
+@pytest.mark.slow
+def test_a_pool_forked_after_plan_many_plans_and_does_not_hang(tmp_path):
+    # GNU OpenMP ends a forked child that enters a parallel region; the Pool then waited
+    # forever. A forked child now plans one scenario after another: the same results.
+    import subprocess
+    import sys
+
+    script = tmp_path / "fork.py"
+    script.write_text(FORK_SCRIPT)
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "True"

@@ -12,6 +12,7 @@ chunk's buffer runs again on its own. ``api.plan_many`` plans every other scenar
 from __future__ import annotations
 
 import math
+import os
 import threading
 
 import numpy as np
@@ -29,13 +30,33 @@ PARALLEL_FROM = 32
 #: numba's fallback threading layer (workqueue) aborts the process if two threads launch
 #: parallel work at once; batches from several threads take turns.
 _LAUNCH = threading.Lock()
+#: Whether this process has run the parallel kernel, and whether it is a child forked
+#: after its parent had: GNU OpenMP (numba's usual threading layer on Linux) ends a
+#: forked child that enters a parallel region, and a multiprocessing Pool would wait for
+#: it forever. Such a child plans one scenario after another instead, on the same
+#: compiled descent (the same results).
+_PARALLEL = {"launched": False, "forked_after_launch": False}
+
+
+def _after_fork_in_child() -> None:
+    if _PARALLEL["launched"]:
+        _PARALLEL["forked_after_launch"] = True
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_after_fork_in_child)
+
+
+def parallel_allowed() -> bool:
+    """False in a child forked after its parent ran the parallel kernel."""
+    return not _PARALLEL["forked_after_launch"]
 
 
 def paper_descents(scenarios) -> list[Descent]:
     """The compiled descents of the scenarios' own fields, in parallel."""
     problem = compiled("problem")
     descent = compiled("descent")
-    if len(scenarios) < PARALLEL_FROM:
+    if len(scenarios) < PARALLEL_FROM or not parallel_allowed():
         return [descent.descend_problem(problem.pack_scenario(s)) for s in scenarios]
     layout = compiled("layout")
     batch = compiled("batch")
@@ -53,6 +74,7 @@ def paper_descents(scenarios) -> list[Descent]:
         t1, f1, w1 = o[-1, 1], o[-1, 3], o[-1, 5]
         o = o - np.array([t0, t0, f0, f0, w0, w0])
         with _LAUNCH:
+            _PARALLEL["launched"] = True
             steps, codes, minimum, hit, clearance, length, first = batch.descend_batch(
                 kinds[t0:t1], terms[t0:t1], fob[f0:f1], wob[w0:w1], scalars[lo:hi], o,
                 tracks, layout.GRID_MIN_OBSTACLES)
