@@ -28,6 +28,7 @@ bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: each prints its 
 app.add_typer(bench_app, name="bench")
 
 EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+# (Flags are declared with metavar="": Typer would show them as taking a <bool> value.)
 #: Set by ``--debug``: an internal error shows its traceback.
 _DEBUG = {"on": False}
 
@@ -42,9 +43,9 @@ def _version(value: bool) -> None:
 
 @app.callback()
 def options(
-    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
+    version: bool = typer.Option(False, "--version", metavar="", callback=_version, is_eager=True,
                                  help="Print the version and exit."),
-    debug: bool = typer.Option(False, "--debug", help="Show the traceback of an internal "
+    debug: bool = typer.Option(False, "--debug", metavar="", help="Show the traceback of an internal "
                                "error (exit code 3) instead of one line."),
 ) -> None:
     """Mobile robot navigation with artificial potential fields (Soares & Alsina).
@@ -80,6 +81,15 @@ def writing(path: Path, option: str):
         raise fail(f"{where}: {option}: cannot write: {exc.strerror or exc}") from None
 
 
+def wide_console():
+    """A rich Console for standard output: a pipe or a file gets whole tables, not tables
+    squeezed into 80 columns."""
+    from rich.console import Console
+
+    out = Console()
+    return out if out.is_terminal else Console(width=200)
+
+
 def check_writable(path: Path, suffixes: tuple[str, ...], option: str) -> None:
     """Refuse an output before any work is done, so a mistake loses nothing."""
     if path.suffix.lower() not in suffixes:
@@ -96,7 +106,7 @@ def check_writable(path: Path, suffixes: tuple[str, ...], option: str) -> None:
 def plan_command(
     scenario: str = typer.Argument(..., help="A built-in name (see `pfnav scenarios`) or a "
                                         "YAML / TOML / JSON file."),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON object, nothing else."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, nothing else."),
     csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write the path as CSV."),
     plot_file: Optional[Path] = typer.Option(None, "--plot", help="Draw the plan (PNG or SVG)."),
     method: Optional[str] = typer.Option(None, "--method", help="Planning method "
@@ -144,7 +154,7 @@ def figures_command(
     with writing(out, "--out"):
         written = write_figures(out)
     for path in written:
-        typer.echo(str(path))
+        typer.echo(f"wrote {path}", err=True)
 
 
 @app.command("plot")
@@ -166,7 +176,8 @@ def plot_command(
 
     with writing(out, "--out"):
         save_figure(plot_kind(loaded, result, kind), out)
-    typer.echo(f"wrote {out}: {result.summary()}")
+    typer.echo(result.summary())
+    typer.echo(f"wrote {out}", err=True)
 
 
 @app.command("animate")
@@ -184,8 +195,9 @@ def animate_command(
 
     with user_errors(), writing(out, "--out"):
         movie = animate(loaded, result, out, seconds=seconds, fps=fps)
+    typer.echo(result.summary())
     typer.echo(f"wrote {out}: {movie.frames} frames at {movie.fps} fps, "
-               f"{movie.bytes / 1e6:.2f} MB; {result.summary()}")
+               f"{movie.bytes / 1e6:.2f} MB", err=True)
 
 
 def _overrides(sets: list[str]) -> dict:
@@ -235,7 +247,7 @@ def scenarios_command():
 @app.command("show")
 def show_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    as_json: bool = typer.Option(False, "--json", help="JSON instead of YAML."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="JSON instead of YAML."),
 ):
     """Print a scenario with every key filled in: a template for your own files."""
     from pfnav.scenarios.io import load_scenario
@@ -263,7 +275,7 @@ def methods_command():
 def batch_command(
     path: Path = typer.Argument(..., help="A folder of scenario files, or one file holding "
                                      "many (a list, or a `scenarios:` list / [[scenarios]])."),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON object, nothing else."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, nothing else."),
     csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write a row per scenario."),
     engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
     method: Optional[str] = typer.Option(None, "--method", help="Planning method for every "
@@ -291,9 +303,7 @@ def batch_command(
     if as_json:
         sys.stdout.write(json.dumps(report.batch_json(results)) + "\n")
     else:
-        from rich.console import Console
-
-        console = Console()
+        console = wide_console()
         console.print(report.batch_table(results, f"{len(results)} scenarios from {path}"))
         console.print(report.counts_line(results))
     if csv_file is not None:
@@ -315,7 +325,7 @@ def bench_speed_command(
     n: int = typer.Option(200, "--n", min=0, help="Random soccer scenes timed one by one."),
     seed: int = typer.Option(0, "--seed", min=0, help="Seed of the random scenes."),
     batch: int = typer.Option(10_000, "--batch", min=1, help="Scenes for plan_many."),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON object, nothing else "
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, nothing else "
                                  "(progress goes to standard error)."),
 ):
     """Pure Python vs NumPy reference vs compiled kernel, side by side, in one process."""
@@ -337,7 +347,7 @@ def bench_quality_command(
     seed: int = typer.Option(0, "--seed", min=0, help="The scenes' seed."),
     methods: Optional[str] = typer.Option(None, "--methods", help="Comma-separated method "
                                           "names (see `pfnav methods`); default: all."),
-    as_json: bool = typer.Option(False, "--json", help="Print only the JSON summary."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print only the JSON summary."),
     csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
     plot_file: Optional[Path] = typer.Option(None, "--plot", help="Plot the methods (PNG/SVG)."),
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
@@ -391,9 +401,7 @@ def bench_quality_command(
     if as_json:
         sys.stdout.write(json.dumps(report.finite(summary), allow_nan=False) + "\n")
     else:
-        out = Console()
-        # A pipe or a file gets the whole table rather than one squeezed into 80 columns.
-        (out if out.is_terminal else Console(width=180)).print(report.quality_table(summary))
+        wide_console().print(report.quality_table(summary))
     for written in (csv_file, plot_file):
         if written is not None:
             err.print(f"wrote {written}")

@@ -124,11 +124,14 @@ def test_cli_figure_commands(tmp_path):
     runner = CliRunner()
     r = runner.invoke(app, ["plot", "paper-1", "--out", str(tmp_path / "c.png"), "--kind", "quiver"])
     assert r.exit_code == 0 and (tmp_path / "c.png").read_bytes()[:8] == PNG
+    # The plan's line on standard output, "wrote" on standard error, as for every command.
+    assert r.stdout.startswith("paper-1: reached") and r.stderr == f"wrote {tmp_path / 'c.png'}\n"
     r = runner.invoke(app, ["plot", "paper-1", "--out", str(tmp_path / "c.png"), "--kind", "3d"])
     assert r.exit_code == 2 and "allowed: path, contour, quiver, surface" in r.stderr
     r = runner.invoke(app, ["animate", "paper-3", "--out", str(tmp_path / "a.gif"),
                             "--seconds", "1", "--fps", "2"])
-    assert r.exit_code == 0 and "2 frames" in r.stdout
+    assert r.exit_code == 0 and "2 frames" in r.stderr and r.stderr.startswith("wrote ")
+    assert r.stdout.startswith("paper-3: local minimum")
     r = runner.invoke(app, ["animate", "paper-3", "--out", str(tmp_path / "a.avi")])
     assert r.exit_code == 2 and "allowed: .gif, .mp4" in r.stderr
     (tmp_path / "file").write_text("")

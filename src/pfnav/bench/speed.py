@@ -205,7 +205,8 @@ def _us(seconds: float) -> str:
 
 
 def _rate(steps_per_s: float) -> str:
-    return f"{steps_per_s / 1e6:.2f} M/s" if steps_per_s >= 1e5 else f"{steps_per_s / 1e3:.1f} k/s"
+    """Steps per second in one unit for every cell (million steps a second)."""
+    return f"{steps_per_s / 1e6:.3g} M/s"
 
 
 def render(data: dict, console=None) -> None:
@@ -213,7 +214,10 @@ def render(data: dict, console=None) -> None:
     from rich.console import Console
     from rich.table import Table
 
-    console = console or Console()
+    if console is None:
+        console = Console()
+        if not console.is_terminal:  # a pipe or a file gets whole tables
+            console = Console(width=200)
     m = data["machine"]
     console.print(f"[bold]pfnav bench speed[/bold] — {m['cpu']}, {m['cores']} cores "
                   f"(numba {m['numba']}, {m['numba_threads']} threads), Python {m['python']}")
@@ -264,7 +268,7 @@ def render(data: dict, console=None) -> None:
     console.print(lanes)
     t, q = data["targets"], data["ratios"]
     p1 = data["paper"][0]
-    checks = Table(title="Targets (issue 4)")
+    checks = Table(title="Targets")
     for col in ("measure", "measured", "target", "met"):
         checks.add_column(col)
     for label, value, target, fmt, ok in (
