@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import sys
+import warnings
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Optional
@@ -196,7 +197,7 @@ def animate_command(
     with user_errors(), writing(out, "--out"):
         movie = animate(loaded, result, out, seconds=seconds, fps=fps)
     typer.echo(result.summary())
-    typer.echo(f"wrote {out}: {movie.frames} frames at {movie.fps} fps, "
+    typer.echo(f"wrote {out}: {movie.frames} frames at {movie.fps:.3g} fps, "
                f"{movie.bytes / 1e6:.2f} MB", err=True)
 
 
@@ -280,6 +281,9 @@ def batch_command(
     engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
     method: Optional[str] = typer.Option(None, "--method", help="Planning method for every "
                                          "scenario (see `pfnav methods`); default: each one's."),
+    keep_going: bool = typer.Option(False, "--keep-going", metavar="", help="Report bad "
+                                    "files on standard error and plan the rest; exit 2 if any "
+                                    "was bad."),
 ):
     """Plan many scenarios at once (in parallel on every core); exit 0 if all reached."""
     from pfnav.planners.api import plan_many
@@ -295,8 +299,11 @@ def batch_command(
     if engine not in ENGINES:
         raise fail(f"--engine: unknown engine '{engine}'; {suggest(engine, ENGINES)}"
                    f"allowed: {', '.join(ENGINES)}")
+    bad: list | None = [] if keep_going else None
     with user_errors():
-        scenarios = load_scenarios(path)
+        scenarios = load_scenarios(path, errors=bad)
+        for exc in bad or ():
+            typer.echo(f"pfnav: error: {exc}", err=True)
         if method is not None:
             scenarios = [s.replace(method=method) for s in scenarios]
         results = plan_many(scenarios, engine=engine)
@@ -311,6 +318,8 @@ def batch_command(
             report.write_csv(csv_file, report.BATCH_COLUMNS, report.batch_rows(results))
         if not as_json:
             typer.echo(f"wrote {csv_file}", err=True)
+    if bad:
+        raise typer.Exit(EXIT_BAD_INPUT)
     raise typer.Exit(EXIT_REACHED if all(r.reached for r in results) else EXIT_NOT_REACHED)
 
 
@@ -407,6 +416,11 @@ def bench_quality_command(
             err.print(f"wrote {written}")
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Warnings as one line on standard error: ``pfnav: warning: ...``."""
+    typer.echo(f"pfnav: warning: {message}", err=True)
+
+
 def main() -> None:
     """The ``pfnav`` command's entry point.
 
@@ -414,6 +428,8 @@ def main() -> None:
     wrong inside pfnav is an internal error: one line on standard error and exit code 3,
     never a traceback with the exit code of an outcome (``--debug`` shows it).
     """
+    shown = warnings.showwarning
+    warnings.showwarning = _show_warning
     try:
         app(standalone_mode=True)
     except SystemExit:
@@ -434,6 +450,8 @@ def main() -> None:
         typer.echo(f"pfnav: internal error: {type(exc).__name__}: {what} (run with "
                    "--debug for the traceback)", err=True)
         raise SystemExit(EXIT_INTERNAL) from None
+    finally:
+        warnings.showwarning = shown
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -35,6 +35,10 @@ class ScenarioError(PfnavError):
     """A scenario (file, mapping or override) that cannot be planned."""
 
 
+class PfnavWarning(UserWarning):
+    """Input that is allowed but probably not what was meant (an angle in radians)."""
+
+
 class OutputError(PfnavError):
     """An output that cannot be written as asked (a file type, a missing writer)."""
 

@@ -216,3 +216,25 @@ def test_a_pool_forked_after_plan_many_plans_and_does_not_hang(tmp_path):
                          timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "True"
+
+
+def test_batch_keep_going_plans_the_good_files_and_names_the_bad(tmp_path):
+    (tmp_path / "a.yaml").write_text("start: [0.2, 0.2, 0]\ngoal: [1.2, 1.0]\n")
+    (tmp_path / "b.yaml").write_text("start: [0.2\n")
+    (tmp_path / "c.json").write_text('[{"start": [0.2, 0.2, 0], "goal": [1, 1]}, '
+                                     '{"start": [0.2, 0.2, 0], "goal": [9, 1]}]')
+    r = runner.invoke(app, ["batch", str(tmp_path), "--keep-going", "--json"])
+    assert r.exit_code == 2
+    data = json.loads(r.stdout)
+    assert data["count"] == 2 and data["outcomes"] == {"reached": 2}
+    errors = r.stderr.strip().splitlines()
+    assert len(errors) == 2 and "b.yaml: malformed YAML" in errors[0]
+    assert "c.json[1]: goal: (9, 1) is outside the field" in errors[1]
+    # Without it, the first bad file stops everything, before any plan.
+    r = runner.invoke(app, ["batch", str(tmp_path), "--json"])
+    assert r.exit_code == 2 and r.stdout == "" and "b.yaml" in r.stderr
+    # Every file bad: nothing to plan, still one line each and exit 2.
+    (tmp_path / "a.yaml").write_text("nope: 1\n")
+    (tmp_path / "c.json").unlink()
+    r = runner.invoke(app, ["batch", str(tmp_path), "--keep-going", "--json"])
+    assert r.exit_code == 2 and json.loads(r.stdout)["count"] == 0

@@ -143,3 +143,26 @@ def test_extreme_but_allowed_parameters_never_give_nan(xi, eta, d0, delta, dista
     consistent(s, r)
     if r.outcome is Outcome.STEP_LIMIT:
         assert r.steps == 3000
+
+
+@pytest.mark.parametrize("raw,inside", [
+    ({"obstacles": [[1.21, 1.0]]}, 0),
+    ({"obstacles": [[0.5, 0.5], [1.25, 1.05]], "distance": "body"}, 1),
+    ({"goal": [1.2, 1.25], "field": {"walls": True}}, -1),
+])
+def test_a_ball_inside_a_barrier_is_named_when_it_is_not_reached(raw, inside):
+    s = pfnav.load_scenario({"start": [0.2, 0.2, 0], "goal": [1.2, 1.0], **raw})
+    r = pfnav.plan(s)
+    assert not r.reached and r.diagnostics == {"goal_in_barrier": inside}
+    what = "a wall" if inside < 0 else f"obstacle {inside}"
+    assert f"the ball lies within d0 of {what}" in r.summary()
+    # plan_many says the same as plan, on the batch kernel too.
+    from pfnav.planners import batch
+
+    many = pfnav.plan_many([s] * (batch.PARALLEL_FROM + 1))
+    assert all(m.diagnostics == r.diagnostics for m in many)
+
+
+def test_a_reached_ball_or_one_outside_every_barrier_gets_no_hint():
+    assert pfnav.plan("paper-1").diagnostics == {}
+    assert pfnav.plan("paper-3").diagnostics == {}  # trapped, but the ball is clear

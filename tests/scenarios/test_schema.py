@@ -192,3 +192,42 @@ def test_examples_load_and_plan(path, consistent):
     r = pfnav.plan(s)
     assert r.outcome.value == EXAMPLE_OUTCOMES[path.stem]
     consistent(s, r)
+
+
+@pytest.mark.parametrize("text,warns", [
+    ("start: [0.2, 0.2, 1.745]\ngoal: [1.2, 1.0]\n", True),
+    ("start: [0.2, 0.2, 0]\ngoal: [1.2, 1.0]\nobstacles: [{center: [0.6, 0.6], angle_deg: 0.5}]\n",
+     True),
+    ("start: [0.2, 0.2, 0]\ngoal: [1.2, 1.0]\n", False),          # 0 is a multiple of 15
+    ("start: [0.2, 0.2, 100]\ngoal: [1.2, 1.0]\n", False),        # past 2π: degrees
+    ("start: [0.2, 0.2, 1.745]\ngoal: [1.2, 1.0]\nobstacles: [{center: [0.6, 0.6], "
+     "angle_deg: 30}]\n", False),                                  # one angle past 2π
+])
+def test_angles_that_look_like_radians_get_one_warning(tmp_path, text, warns):
+    import warnings
+
+    from pfnav.errors import PfnavWarning
+
+    f = tmp_path / "s.yaml"
+    f.write_text(text)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        pfnav.load_scenario(f)
+    mine = [w for w in caught if issubclass(w.category, PfnavWarning)]
+    assert len(mine) == (1 if warns else 0)
+    if warns:
+        assert str(f) in str(mine[0].message) and "radians" in str(mine[0].message)
+
+
+def test_the_radians_warning_is_one_line_on_stderr_from_the_command(tmp_path, monkeypatch,
+                                                                   capsys):
+    from pfnav import cli
+
+    f = tmp_path / "s.yaml"
+    f.write_text("start: [0.2, 0.2, 1.745]\ngoal: [1.2, 1.0]\n")
+    monkeypatch.setattr("sys.argv", ["pfnav", "plan", str(f), "--json"])
+    with pytest.raises(SystemExit) as info:
+        cli.main()
+    out = capsys.readouterr()
+    assert info.value.code == 0 and json.loads(out.out)["outcome"] == "reached"
+    assert out.err.startswith("pfnav: warning: ") and len(out.err.strip().splitlines()) == 1

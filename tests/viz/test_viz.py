@@ -114,10 +114,26 @@ def test_paper_figures_are_written(tmp_path):
 def test_gif_has_the_expected_frames(tmp_path, paper3):
     s, r = paper3
     movie = animate(s, r, tmp_path / "a.gif", seconds=2, fps=3)
-    assert movie.frames == 6 and movie.fps == 3
+    assert movie.frames == 6 and movie.fps == pytest.approx(100 / 33)
     with Image.open(movie.path) as gif:
         assert gif.format == "GIF" and gif.n_frames == 6
+        assert gif.info["duration"] == 330  # ms a frame, as the file stores it
     assert movie.bytes == movie.path.stat().st_size < 5 * 1024 * 1024
+
+
+@pytest.mark.parametrize("seconds,fps", [(10, 15), (3, 10), (2, 60)])
+def test_a_gif_plays_for_the_seconds_asked(tmp_path, paper3, seconds, fps):
+    s, r = paper3
+    movie = animate(s, r, tmp_path / "a.gif", seconds=seconds, fps=fps)
+    with Image.open(movie.path) as gif:
+        played = sum(_frame_ms(gif, k) for k in range(gif.n_frames)) / 1000
+    assert played == pytest.approx(seconds, rel=0.05)
+    assert movie.seconds == pytest.approx(played, rel=1e-6)
+
+
+def _frame_ms(gif, k):
+    gif.seek(k)
+    return gif.info["duration"]
 
 
 def test_cli_figure_commands(tmp_path):

@@ -20,7 +20,7 @@ from pfnav.planners import escape, navfn, subgoals  # noqa: F401
 from pfnav.planners.batch import paper_descents
 from pfnav.planners.engine import check_engine, reset_engine, set_engine
 from pfnav.planners.registry import METHODS, lookup
-from pfnav.planners.result import PlanResult, result_from
+from pfnav.planners.result import PlanResult
 from pfnav.scenarios.io import load_scenario
 from pfnav.scenarios.model import Scenario
 from pfnav.scenarios.schema import ParamsModel, ScenarioModel, validate
@@ -77,5 +77,5 @@ def plan_many(scenarios: Iterable, *, engine: str = "auto") -> list[PlanResult]:
              and paper.run is steepest.plan_paper]
     if batch:
         for k, d in zip(batch, paper_descents([loaded[k] for k in batch])):
-            results[k] = result_from(loaded[k], d, "paper")
+            results[k] = steepest.paper_result(loaded[k], d)
     return [r if r is not None else plan(s, engine=engine) for r, s in zip(results, loaded)]

@@ -72,6 +72,11 @@ class PlanResult:
             parts.append(f"trapped at ({self.minimum[0]:.4f}, {self.minimum[1]:.4f})")
         if self.hit is not None:
             parts.append("hit the field's boundary" if self.hit < 0 else f"hit obstacle {self.hit}")
+        inside = self.diagnostics.get("goal_in_barrier")
+        if inside is not None:
+            what = "a wall" if inside < 0 else f"obstacle {inside}"
+            parts.append(f"the ball lies within d0 of {what}, where the paper's barrier "
+                         "holds the robot away")
         return f"{head}; " + ", ".join(parts)
 
     def to_dict(self, include_path: bool = True) -> dict:

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import json
+import math
 import os
 import sys
+import warnings
 from collections.abc import Mapping
 from pathlib import Path
 
-from pfnav.errors import ScenarioError
+from pfnav.errors import PfnavWarning, ScenarioError
 from pfnav.scenarios import limits
 from pfnav.scenarios.builtin import BUILTINS
 from pfnav.scenarios.model import Scenario
@@ -76,6 +78,32 @@ def _parse(kind: str, text: str, source: str) -> object:
                             source=source) from None
 
 
+def _angles(raw) -> list[float]:
+    """The angles a scenario mapping gives in degrees: the start's heading, the obstacles'."""
+    if not isinstance(raw, dict):
+        return []
+    out = []
+    start = raw.get("start")
+    if isinstance(start, list) and len(start) == 3:
+        out.append(start[2])
+    for o in raw.get("obstacles") or []:
+        if isinstance(o, dict) and "angle_deg" in o:
+            out.append(o["angle_deg"])
+    return [float(a) for a in out if isinstance(a, (int, float)) and not isinstance(a, bool)
+            and math.isfinite(a)]
+
+
+def warn_radians(raw, source: str) -> None:
+    """Warn when a file's angles look like radians: every one within ±2π, and one of them
+    not a multiple of 15° (degrees as people write them: 0, 45, 90, 100 ...)."""
+    angles = _angles(raw)
+    odd = [a for a in angles if a % 15.0 != 0.0]
+    if odd and all(abs(a) <= 2.0 * math.pi for a in angles):
+        warnings.warn(f"{source}: every angle is within ±2π and {odd[0]:g} is not a "
+                      "multiple of 15: angles are in degrees (start: [x, y, theta_deg], "
+                      "angle_deg); were they meant in radians?", PfnavWarning, stacklevel=3)
+
+
 def load_scenario(x: Scenario | Mapping | str | os.PathLike) -> Scenario:
     """A Scenario from a built-in name, a file path, or a mapping of the file's keys."""
     if isinstance(x, Scenario):
@@ -95,7 +123,9 @@ def load_scenario(x: Scenario | Mapping | str | os.PathLike) -> Scenario:
         raise ScenarioError(
             f"{what}, and not a built-in scenario (built-ins: {', '.join(BUILTINS)})",
             source=text)
-    return validate(read_file(path), source=text, name=path.stem)
+    raw = read_file(path)
+    warn_radians(raw, text)
+    return validate(raw, source=text, name=path.stem)
 
 
 def _entries(data, source: str) -> list:
@@ -113,12 +143,15 @@ def _entries(data, source: str) -> list:
     return [data]
 
 
-def load_scenarios(path: str | os.PathLike) -> list[Scenario]:
+def load_scenarios(path: str | os.PathLike, errors: list | None = None) -> list[Scenario]:
     """Every scenario in a folder (each .yaml, .yml, .toml and .json file in it, sorted by
     name) or in one file holding many (YAML / JSON: a top-level list of scenario mappings,
     or a mapping with a ``scenarios:`` list; TOML: ``[[scenarios]]`` tables). A file with
     one scenario counts as one. A nameless scenario is named after its file, with its
     position in the file where the file holds more than one.
+
+    A bad file or entry raises its ScenarioError; with ``errors`` (a list), it is
+    appended there instead and the rest are loaded.
     """
     root = Path(path)
     if root.is_dir():
@@ -135,9 +168,21 @@ def load_scenarios(path: str | os.PathLike) -> list[Scenario]:
     out: list[Scenario] = []
     for file in files:
         source = str(file)
-        entries = _entries(read_file(file), source)
+        try:
+            entries = _entries(read_file(file), source)
+        except ScenarioError as exc:
+            if errors is None:
+                raise
+            errors.append(exc)
+            continue
         for k, raw in enumerate(entries):
             where = f"{source}[{k}]" if len(entries) > 1 else source
             name = f"{file.stem}-{k}" if len(entries) > 1 else file.stem
-            out.append(validate(raw, source=where, name=name))
+            try:
+                warn_radians(raw, where)
+                out.append(validate(raw, source=where, name=name))
+            except ScenarioError as exc:
+                if errors is None:
+                    raise
+                errors.append(exc)
     return out

@@ -183,11 +183,10 @@ class Scenario:
             "distance": self.distance,
             "robot": {"size": self.robot_size},
             "max_steps": self.max_steps,
+            "goal_tolerance": self.goal_tolerance,  # null: δ
             "method": self.method,
             "seed": self.seed,
         }
-        if self.goal_tolerance is not None:
-            out["goal_tolerance"] = self.goal_tolerance
         return out
 
 

@@ -27,7 +27,7 @@ class Animation:
 
     path: Path
     frames: int
-    fps: int
+    fps: float
     bytes: int
 
     @property
@@ -87,6 +87,8 @@ def animate(scenario, result, out, *, seconds: float = 10.0, fps: int = 15,
         raise OutputError("MP4 needs ffmpeg on the PATH, and none was found; install it "
                           "(e.g. apt-get install ffmpeg) or write a .gif", source=str(out))
     count = max(2, int(round(seconds * fps)))
+    if suffix == ".gif":  # frames of whole hundredths, 2 at least: 50 frames a second at most
+        count = max(2, int(round(100.0 * seconds / max(2, round(100.0 / fps)))))
     while True:
         frames = footprint_indices(len(result.path), min(count, len(result.path)))
         ax = new_axes(5.5, dpi=dpi)
@@ -94,8 +96,16 @@ def animate(scenario, result, out, *, seconds: float = 10.0, fps: int = 15,
         _, update = draw_robot_frames(scenario, result, ax, frames)
         ax.set_title(f"{scenario.name} ({result.method})")
         movie = FuncAnimation(fig, update, frames=len(frames), blit=False)
-        rate = max(1, int(round(len(frames) / seconds)))
-        writer = PillowWriter(fps=rate) if suffix == ".gif" else FFMpegWriter(fps=rate)
+        if suffix == ".gif":
+            # A GIF holds each frame's time in hundredths of a second (and players slow
+            # anything under 2 to 10): the rate is one those can hold exactly, so the
+            # file plays for the seconds asked (15 fps would play at 16.7, in 60 ms frames).
+            hundredths = max(2, round(100.0 * seconds / len(frames)))
+            rate: float = 100.0 / hundredths
+            writer = PillowWriter(fps=rate)
+        else:
+            rate = max(1, int(round(len(frames) / seconds)))
+            writer = FFMpegWriter(fps=rate)
         try:
             with atomic_path(out) as tmp:
                 movie.save(tmp, writer=writer, dpi=dpi)
