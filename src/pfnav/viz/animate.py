@@ -6,6 +6,7 @@ import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -102,7 +103,8 @@ def animate(scenario, result, out, *, seconds: float = 10.0, fps: int = 15,
             # file plays for the seconds asked (15 fps would play at 16.7, in 60 ms frames).
             hundredths = max(2, round(100.0 * seconds / len(frames)))
             rate: float = 100.0 / hundredths
-            writer = PillowWriter(fps=rate)
+            # (matplotlib's stubs say int; the writer takes any rate: 1000 / fps ms a frame)
+            writer: Any = PillowWriter(fps=rate)  # type: ignore[arg-type]
         else:
             rate = max(1, int(round(len(frames) / seconds)))
             writer = FFMpegWriter(fps=rate)
