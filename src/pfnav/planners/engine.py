@@ -39,7 +39,7 @@ def check_engine(engine: object, *, key: str | None = "engine") -> Engine:
     """``engine`` if it is one of ENGINES, else a one-line ScenarioError."""
     if engine not in ENGINES:
         raise unknown("engine", engine, ENGINES, key=key)
-    return cast(Engine, engine)
+    return engine  # type: ignore[return-value]  # (a cast() would cost a call a plan)
 
 
 def current_engine() -> Engine:

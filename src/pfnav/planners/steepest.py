@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from pfnav.geometry import body_distance, center_distance
+from pfnav.geometry import body_distance
 from pfnav.planners.engine import descend_scenario
 from pfnav.planners.registry import method
 from pfnav.planners.result import Descent, Outcome, PlanResult, result_from
@@ -15,14 +17,14 @@ def goal_in_barrier(scenario) -> int | None:
     wall, or None. The paper's barrier then holds the robot away from the ball: the
     attraction near it is weaker than the barrier's slope."""
     p = scenario.params
-    goal = np.asarray(scenario.goal, dtype=float)
+    gx, gy = scenario.goal
     if scenario.obstacles:
-        arrays = scenario.obstacle_arrays()
-        if scenario.distance == "center":
-            d = center_distance(arrays, goal)[0]
+        if scenario.distance == "center":  # plain floats: this runs after every plan missed
+            d = [math.hypot(gx - o.center[0], gy - o.center[1]) for o in scenario.obstacles]
         else:
-            d = body_distance(arrays, goal)[0] - scenario.robot_reach
-        k = int(np.argmin(d))
+            d = list(body_distance(scenario.obstacle_arrays(), np.array([gx, gy]))[0]
+                     - scenario.robot_reach)
+        k = min(range(len(d)), key=d.__getitem__)
         if d[k] < p.d0:
             return k
     if scenario.walls is not None:

@@ -444,3 +444,16 @@ def test_compiled_grid_field_descent_is_the_reference_loop(seed):
     assert (minimum is None) == (ref.minimum is None)
     if minimum is not None:
         np.testing.assert_allclose(minimum, ref.minimum, rtol=0, atol=1e-12)
+
+
+def test_a_scenarios_settings_fill_the_named_slots():
+    from pfnav.planners.compiled.problem import _scalars
+
+    s = pfnav.load_scenario("paper-2").replace(goal_tolerance=0.002, max_steps=777)
+    named = layout.scalars(field_length=1.5, field_width=1.3, robot_half=0.0375, shared=True,
+                           start=s.start, goal=s.goal, delta=0.0008, tolerance=0.002,
+                           max_steps=777, window=200, ratio=0.05)
+    assert _scalars(s, s.start, s.goal, DEFAULT_DETECTOR) == named
+    packed = problem.pack_scenario(s).scalars
+    assert packed[layout.DELTA] == 0.0008 and packed[layout.MAX_STEPS] == 777
+    assert packed[layout.TOLERANCE] == 0.002 and packed[layout.START_THETA] == s.start[2]

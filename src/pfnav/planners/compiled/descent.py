@@ -89,7 +89,15 @@ from pfnav.planners.compiled.layout import (
 from pfnav.planners.compiled.neighbours import GEO_WIDEST, LIST_MARGIN, build_grid, gather
 from pfnav.planners.compiled.problem import Problem
 from pfnav.planners.compiled.scratch import headings, scratch_track
-from pfnav.planners.compiled.step import chord, reached, step, stuck, trap, unit
+from pfnav.planners.compiled.step import (
+    FULL,
+    NO_DIRECTION,
+    advance,
+    reached,
+    stuck,
+    trap,
+    unit,
+)
 from pfnav.planners.result import Descent
 from pfnav.planners.step import HEADING_CHORD
 
@@ -369,22 +377,17 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                 gy += wy
         px = x
         py = y
-        moved, x, y = step(px, py, -gx, -gy, delta)
-        if not moved:
+        what, i, x, y, tail, cdx, cdy, first_chord = advance(
+            track, i, x, y, -gx, -gy, delta, tail, cdx, cdy, first_chord, chord2, half_delta2)
+        if what == NO_DIRECTION:
             outcome = LOCAL_MINIMUM
             mx = x
             my = y
             break
-        i += 1
-        if i == track.shape[1]:
+        if what == FULL:
             outcome = OVERFLOW
-            i -= 1
             break
-        track[0, i] = x
-        track[1, i] = y
         length += math.sqrt((x - px) * (x - px) + (y - py) * (y - py))
-        tail, cdx, cdy, first_chord = chord(track, i, x, y, tail, cdx, cdy, first_chord,
-                                            chord2, half_delta2)
     if not use_grid:
         best = path_clearance(track, i + 1, wob, rh, stride, np.arange(nw), nw)
     else:

@@ -22,6 +22,14 @@ def barrier_slope(d, eta, d0):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
+def _direction(vx, vy, r):
+    """∇r = v / r for the distance r = ‖v‖ from a centre; (0, 0) at the centre itself."""
+    if r > 0.0:
+        return vx / r, vy / r
+    return 0.0, 0.0
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, inv_d0, body, offset):
     """∇ of eq. (3) for one obstacle at q; (0, 0) beyond its influence radius.
 
@@ -41,12 +49,7 @@ def repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, inv_d0, body, o
         d = max(r, MIN_DISTANCE)
         if not d <= d0:
             return 0.0, 0.0
-        if r > 0.0:
-            gx = vx / r
-            gy = vy / r
-        else:
-            gx = 0.0
-            gy = 0.0
+        gx, gy = _direction(vx, vy, r)
         slope = -eta * (1.0 / d - inv_d0) / (d * d)
         return slope * gx, slope * gy
     if kind == SQUARE:
@@ -55,12 +58,7 @@ def repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, inv_d0, body, o
         gy = os_ * glx + oc * gly
     else:
         r = math.sqrt(r2)
-        if r > 0.0:
-            gx = vx / r
-            gy = vy / r
-        else:
-            gx = 0.0
-            gy = 0.0
+        gx, gy = _direction(vx, vy, r)
         d = r - half
     slope = barrier_slope(d - offset, eta, d0)
     return slope * gx, slope * gy

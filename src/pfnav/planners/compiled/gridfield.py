@@ -28,7 +28,7 @@ from pfnav.planners.compiled.layout import (
 )
 from pfnav.planners.compiled.layout import scalars as pack_scalars
 from pfnav.planners.compiled.scratch import headings, scratch_track
-from pfnav.planners.compiled.step import chord, reached, step, stuck, trap
+from pfnav.planners.compiled.step import FULL, NO_DIRECTION, advance, reached, stuck, trap
 from pfnav.planners.result import Descent
 from pfnav.planners.step import DEFAULT_DETECTOR, HEADING_CHORD, ProgressWindow
 
@@ -103,21 +103,16 @@ def descend_grid_field(values, h, goal_x, goal_y, cone, slope, scalars, track):
             f11 = values[ci + 1, cj + 1]
             gx = ((1 - t) * (f10 - f00) + t * (f11 - f01)) / h
             gy = ((1 - s) * (f01 - f00) + s * (f11 - f10)) / h
-        moved, x, y = step(x, y, -gx, -gy, delta)
-        if not moved:
+        what, i, x, y, tail, cdx, cdy, first_chord = advance(
+            track, i, x, y, -gx, -gy, delta, tail, cdx, cdy, first_chord, chord2, half_delta2)
+        if what == NO_DIRECTION:
             outcome = LOCAL_MINIMUM
             mx = x
             my = y
             break
-        i += 1
-        if i == track.shape[1]:
+        if what == FULL:
             outcome = OVERFLOW
-            i -= 1
             break
-        track[0, i] = x
-        track[1, i] = y
-        tail, cdx, cdy, first_chord = chord(track, i, x, y, tail, cdx, cdy, first_chord,
-                                             chord2, half_delta2)
     return i, outcome, mx, my, first_chord
 
 

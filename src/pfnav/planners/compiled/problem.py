@@ -80,11 +80,12 @@ def _terms(s, goal):
 
 
 def _scalars(s, start, goal, detector) -> tuple:
-    # The field's obstacles are the world's (shared: one grid serves both).
-    return scalars(field_length=s.field_size[0], field_width=s.field_size[1],
-                   robot_half=0.5 * s.robot_size, shared=True, start=start, goal=goal,
-                   delta=s.params.delta, tolerance=s.tolerance, max_steps=s.max_steps,
-                   window=detector.window, ratio=detector.ratio)
+    """``layout.scalars`` for a scenario's own descent, written out in the slots' order
+    (this runs once a plan, and a call with eleven keywords costs a microsecond; a test
+    holds the two together). The field's obstacles are the world's: shared."""
+    return (s.field_size[0], s.field_size[1], 0.5 * s.robot_size, 1.0, start[0], start[1],
+            start[2], goal[0], goal[1], s.params.delta, s.tolerance, s.max_steps,
+            detector.window, detector.ratio)
 
 
 def pack_scenarios(scenarios, detector: ProgressWindow | None = None):

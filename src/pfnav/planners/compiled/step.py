@@ -64,6 +64,32 @@ def chord(track, i, x, y, tail, cdx, cdy, first_chord, chord2, half_delta2):
     return tail, cdx, cdy, first_chord
 
 
+#: What :func:`advance` did: moved to the next pose, found no direction (a local
+#: minimum: ‖F‖ zero or not finite), or found the track full.
+MOVED, NO_DIRECTION, FULL = 0, 1, 2
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def advance(track, i, x, y, fx, fy, delta, tail, cdx, cdy, first_chord, chord2, half_delta2):
+    """One step of eq. (6) along (fx, fy) from pose i, written into the track as pose
+    i + 1 with its chord: what both compiled loops do after computing the force.
+
+    Returns (what happened, i, x, y, tail, cdx, cdy, first chord); on NO_DIRECTION and
+    FULL, pose i and its (x, y) as they were.
+    """
+    moved, nx, ny = step(x, y, fx, fy, delta)
+    if not moved:
+        return NO_DIRECTION, i, x, y, tail, cdx, cdy, first_chord
+    if i + 1 == track.shape[1]:
+        return FULL, i, x, y, tail, cdx, cdy, first_chord
+    i += 1
+    track[0, i] = nx
+    track[1, i] = ny
+    tail, cdx, cdy, first_chord = chord(track, i, nx, ny, tail, cdx, cdy, first_chord,
+                                        chord2, half_delta2)
+    return MOVED, i, nx, ny, tail, cdx, cdy, first_chord
+
+
 @numba.njit(cache=True, error_model="numpy", inline="always")
 def stuck(track, i, window, stuck2):
     """The ProgressWindow test at pose i: moved less than the threshold in a window."""
