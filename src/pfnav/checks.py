@@ -45,9 +45,11 @@ def _bound(b: float) -> str:
 def number(value: object, key: str, *, gt: float | None = None, ge: float | None = None,
            le: float | None = None, source: str | None = None) -> float:
     """``value`` as a finite float within the bounds, or a ScenarioError for ``key``."""
-    if isinstance(value, bool) or not isinstance(value, Real):
-        raise ScenarioError(f"input should be a valid number (got {show(value)})",
-                            source=source, key=key)
+    kind = type(value)
+    if kind is not float and kind is not int:  # (the common case skips the ABC checks)
+        if isinstance(value, bool) or not isinstance(value, Real):
+            raise ScenarioError(f"input should be a valid number (got {show(value)})",
+                                source=source, key=key)
     v = float(value)
     if not math.isfinite(v):
         raise ScenarioError(f"input should be a finite number (got {show(value)})",
@@ -102,7 +104,9 @@ def point(value: object, key: str, size: int, *, bound: float = MAX_COORDINATE,
           source: str | None = None) -> tuple[float, ...]:
     """``value`` as a tuple of ``size`` finite floats within ±bound."""
     items: tuple = ()
-    if isinstance(value, Iterable) and not isinstance(value, (str, bytes)):
+    if type(value) is tuple or type(value) is list:
+        items = tuple(value)
+    elif isinstance(value, Iterable) and not isinstance(value, (str, bytes)):
         items = tuple(value)
     if len(items) != size:
         raise ScenarioError(f"expected {size} numbers (got {show(value)})", source=source,
