@@ -50,7 +50,7 @@ def number(value: object, key: str, *, gt: float | None = None, ge: float | None
         if isinstance(value, bool) or not isinstance(value, Real):
             raise ScenarioError(f"input should be a valid number (got {show(value)})",
                                 source=source, key=key)
-    v = float(value)
+    v = float(value)  # type: ignore[arg-type]  # a Real, by the checks above
     if not math.isfinite(v):
         raise ScenarioError(f"input should be a finite number (got {show(value)})",
                             source=source, key=key)
