@@ -93,7 +93,9 @@ def test_imports_inside_functions_only_where_start_up_needs_them():
     ("pfnav.geometry", ("pfnav.fields", "pfnav.planners", "pfnav.scenarios", "pfnav.viz")),
     ("pfnav.scenarios", ("pfnav.planners", "pfnav.viz", "pfnav.bench", "pfnav.cli")),
     ("pfnav.planners", ("pfnav.viz", "pfnav.bench", "pfnav.cli", "pfnav.report",
-                        "pfnav.paper")),
+                        "pfnav.paper", "pfnav.robot")),
+    ("pfnav.robot", ("pfnav.viz", "pfnav.bench", "pfnav.cli", "pfnav.report",
+                     "pfnav.paper")),
     # viz draws what it is given: it plans nothing.
     ("pfnav.viz", ("pfnav.planners", "pfnav.paper", "pfnav.bench", "pfnav.cli")),
 ])

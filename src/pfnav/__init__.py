@@ -14,6 +14,7 @@ from pfnav.errors import PfnavError, ScenarioError
 from pfnav.planners.api import plan, plan_many
 from pfnav.planners.registry import METHODS, method
 from pfnav.planners.result import Outcome, PlanResult
+from pfnav.robot import DiffDrive, Navigator, WheelCommand, simulate
 from pfnav.scenarios.builtin import BUILTINS
 from pfnav.scenarios.io import load_scenario, load_scenarios
 from pfnav.scenarios.model import Params, Scenario, WallParams
@@ -23,7 +24,7 @@ __version__ = "0.1.0"
 #: Subpackages loaded on first use (``pfnav.viz`` imports matplotlib, ``pfnav.bench`` the
 #: benchmarks): ``import pfnav`` stays light, and ``pfnav.viz.plot_plan`` still works.
 _LAZY = {"viz", "bench", "paper", "report", "cli", "planners", "scenarios", "fields",
-         "geometry"}
+         "geometry", "robot"}
 
 
 def __getattr__(name: str):
@@ -34,7 +35,7 @@ def __getattr__(name: str):
     raise AttributeError(f"module 'pfnav' has no attribute '{name}'")
 
 __all__ = [
-    "BUILTINS", "METHODS", "Outcome", "Params", "PfnavError", "PlanResult", "Scenario",
-    "ScenarioError", "WallParams", "load_scenario", "load_scenarios", "method", "plan",
-    "plan_many", "__version__",
+    "BUILTINS", "METHODS", "DiffDrive", "Navigator", "Outcome", "Params", "PfnavError",
+    "PlanResult", "Scenario", "ScenarioError", "WallParams", "WheelCommand", "load_scenario",
+    "load_scenarios", "method", "plan", "plan_many", "simulate", "__version__",
 ]

@@ -347,6 +347,45 @@ def bench_speed_command(
         speed.render(data)
 
 
+@bench_app.command("navigator")
+def bench_navigator_command(
+    n: int = typer.Option(200, "--n", min=1, help="Random soccer scenes for the closed loop."),
+    seed: int = typer.Option(3, "--seed", min=0, help="The scenes' seed."),
+    calls: int = typer.Option(5000, "--calls", min=1, help="Navigator.step calls timed."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object."),
+):
+    """Navigator.step's cost a call, and the closed loop on random scenes."""
+    from pfnav.bench import navigator
+
+    data = navigator.run(n=n, seed=seed, calls=calls)
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite(data)) + "\n")
+    else:
+        navigator.render(data, wide_console())
+
+
+@app.command("simulate")
+def simulate_command(
+    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, "
+                                 "every tick included."),
+    rate: float = typer.Option(60.0, "--rate", help="Frames a second (the league's: 60)."),
+    seconds: float = typer.Option(20.0, "--seconds", help="Time limit of the run."),
+):
+    """Drive the robot to the ball in closed loop: the Navigator at each camera frame."""
+    from pfnav.robot.simulate import RunOutcome, simulate
+    from pfnav.scenarios.io import load_scenario
+
+    with user_errors():
+        loaded = load_scenario(scenario)
+        run = simulate(loaded, rate_hz=rate, seconds=seconds)
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite(run.to_dict())) + "\n")
+    else:
+        typer.echo(run.summary())
+    raise typer.Exit(EXIT_REACHED if run.outcome is RunOutcome.REACHED else EXIT_NOT_REACHED)
+
+
 # --- bench quality -------------------------------------------------------------------
 
 

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -40,9 +41,11 @@ def step(x: float, y: float, fx: float, fy: float, delta: float) -> tuple[float,
     return x + delta * fx / norm, y + delta * fy / norm
 
 
-@dataclass(frozen=True)
-class Goal:
-    """The ball at (x, y), reached when the robot's centre is within ``tolerance``."""
+class Goal(NamedTuple):
+    """The ball at (x, y), reached when the robot's centre is within ``tolerance``.
+
+    (A named tuple: immutable, and cheap enough to make once a frame.)
+    """
 
     x: float
     y: float

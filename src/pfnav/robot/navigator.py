@@ -1,0 +1,287 @@
+"""The Navigator: the paper's field, evaluated at the robot's pose once a camera frame,
+turned into wheel speeds for a differential-drive robot.
+
+Each :meth:`Navigator.step`:
+
+1. **Where to go.** The ball, or, given its velocity, the point where the robot can meet
+   it: the first t > 0 with ‖g + v_g t − q‖ = s t (s the robot's cruising speed).
+2. **Where the robots will be.** Given their velocities, each obstacle is taken at its
+   closest approach within the horizon T (``REFERENCES.md``, moving obstacles):
+   t* = clamp(−Δp·Δv / ‖Δv‖², 0, T), Δp = p_obs − q, Δv = v_obs − v_robot, and repelled
+   from p_obs + v_obs t*.
+3. **The field's direction at the pose**, F = −∇U with the paper's U = U_at + U_rep
+   (eq. 2–5, the centre distance; the walls too when asked): the direction of one step of
+   eq. (6), as the descent takes it.
+4. **Heading control with two faces.** The heading error e to that direction; past 90°
+   (with a hysteresis) the robot drives backwards instead of turning round, as VSS teams
+   do. ω = k e; v = the cruising speed × cos e, slower near the ball
+   (v ≤ √(2 a d)) and near the robots (by their clearance over d0).
+5. **The limits**: wheel speeds at most ``max_speed``, changed by at most
+   ``max_accel · dt`` a tick (``drive.limit``).
+
+Everything is checked at construction; a step is plain float arithmetic on the inputs
+(no NumPy, no objects made per obstacle), and deterministic: the same inputs in the same
+order give the same commands. What it keeps between ticks is the last command, the face
+it drives with and a progress window (``trapped``: no net progress over ``stuck_s``).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from pfnav import checks
+from pfnav.errors import ScenarioError
+from pfnav.planners.step import Goal, Progress, ProgressWindow, step
+from pfnav.robot.drive import DiffDrive, limit, wheels
+from pfnav.scenarios.model import PAPER_D0, PAPER_ETA, PAPER_XI
+
+#: Distances are floored here, as in the fields (eq. 3 stays finite inside a body).
+MIN_DISTANCE = 1e-6
+
+
+@dataclass(frozen=True)
+class WheelCommand:
+    """Wheel speeds, m/s: positive drives the robot forward along its heading."""
+
+    left: float
+    right: float
+
+
+def _wrap(angle: float) -> float:
+    """An angle in (−π, π]."""
+    return math.atan2(math.sin(angle), math.cos(angle))
+
+
+class Navigator:
+    """Drives a differential-drive robot to a ball, called once a camera frame.
+
+    ``robot`` is a :class:`DiffDrive`; ``rate_hz`` the frame rate (60 in the league);
+    ``xi``, ``eta``, ``d0`` the paper's Table I; ``field_size`` and ``walls`` (the walls'
+    barrier, or None) as in a scenario; ``horizon`` the time over which the other robots'
+    paths are predicted (s); ``cruise`` the cruising speed as a fraction of the top speed;
+    ``turn_gain`` k in ω = k e (1/s).
+
+    Only the paper's field (``method="paper"``) drives a Navigator: the other methods
+    plan whole paths.
+    """
+
+    def __init__(self, robot: DiffDrive | None = None, rate_hz: float = 60.0,
+                 method: str = "paper", *, xi: float = PAPER_XI, eta: float = PAPER_ETA,
+                 d0: float = PAPER_D0, field_size: tuple[float, float] = (1.5, 1.3),
+                 walls: bool = False, horizon: float = 1.0, cruise: float = 0.8,
+                 turn_gain: float = 8.0, stuck_s: float = 2.0, brake: float = 0.5,
+                 lookahead: float = 0.05, lookahead_step: float = 0.005):
+        self.robot = DiffDrive() if robot is None else robot
+        if not isinstance(self.robot, DiffDrive):
+            raise ScenarioError(f"expected a DiffDrive (got {type(self.robot).__name__})",
+                                key="robot")
+        if method != "paper":
+            raise ScenarioError(f"the Navigator follows the paper's field; method '{method}' "
+                                "plans whole paths (use pfnav.plan)", key="method")
+        self.rate_hz = checks.number(rate_hz, "rate_hz", gt=0.0, le=10_000.0)
+        self.dt = 1.0 / self.rate_hz
+        self.xi = checks.number(xi, "params.xi", gt=0.0, le=checks.MAX_GAIN)
+        self.eta = checks.number(eta, "params.eta", ge=0.0, le=checks.MAX_GAIN)
+        self.d0 = checks.number(d0, "params.d0", gt=0.0, le=checks.MAX_LENGTH)
+        size = checks.point(field_size, "field.size", 2)
+        for k, v in enumerate(size):
+            checks.number(v, f"field.size.{k}", gt=0.0, le=checks.MAX_LENGTH)
+        self.field_size = size
+        self.walls = bool(walls)
+        self.horizon = checks.number(horizon, "horizon", ge=0.0, le=60.0)
+        self.cruise = checks.number(cruise, "cruise", gt=0.0, le=1.0) * self.robot.max_speed
+        self.turn_gain = checks.number(turn_gain, "turn_gain", gt=0.0, le=1000.0)
+        stuck = checks.number(stuck_s, "stuck_s", gt=0.0, le=3600.0)
+        # A window of frames; stuck when the robot moved less than half its size in it.
+        ticks = max(1, int(round(stuck * self.rate_hz)))
+        self._window = ProgressWindow(ticks, 0.5 * self.robot.size / (ticks * 1.0))
+        self._max_omega = 2.0 * self.robot.max_speed / self.robot.track
+        self.brake = checks.number(brake, "brake", gt=0.0, le=1.0) * self.robot.max_accel
+        self.lookahead_step = checks.number(lookahead_step, "lookahead_step",
+                                            ge=checks.MIN_STEP, le=1.0)
+        self.lookahead = checks.number(lookahead, "lookahead", ge=self.lookahead_step,
+                                       le=10.0)
+        self._steps = max(1, int(round(self.lookahead / self.lookahead_step)))
+        self._inv_d0 = 1.0 / self.d0
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the last command, the face and the progress: a new run."""
+        self.last = WheelCommand(0.0, 0.0)
+        self.forward = True
+        self.trapped = False
+        self._progress: Progress | None = None
+
+    def direction(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
+                  obstacle_velocities=None, goal_velocity=None) -> tuple[float, float, float]:
+        """Where the field leads from the pose: the vector to the point that ``lookahead``
+        / δ steps of eq. (6) reach from it (δ = ``lookahead_step``), and the smallest
+        distance from the robot's centre to an obstacle as it is taken (predicted).
+
+        Following the descent a few centimetres ahead, rather than the force at the pose
+        alone, is what lets a robot that moves a centimetre and more a frame ride a d0
+        boundary: the force there flips from side to side at each step of δ, the point a
+        few steps ahead does not.
+        """
+        x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
+        gx, gy = float(goal[0]), float(goal[1])
+        if goal_velocity is not None:
+            gx, gy = self._meet(x, y, gx, gy, float(goal_velocity[0]),
+                                float(goal_velocity[1]))
+        centres, nearest = self._predicted(x, y, theta, obstacles, obstacle_velocities)
+        target = Goal(gx, gy, self.lookahead_step)
+        force, delta = self._force, self.lookahead_step
+        px, py = x, y
+        for _ in range(self._steps):
+            if target.reached(px, py):
+                break
+            fx, fy = force(px, py, gx, gy, centres)
+            moved = step(px, py, fx, fy, delta)
+            if moved is None:
+                break
+            px, py = moved
+        return px - x, py - y, nearest
+
+    def _predicted(self, x, y, theta, obstacles, velocities) -> tuple[list[float], float]:
+        """The obstacles' centres as the field takes them (flat [x0, y0, ...]): each at
+        its closest approach to the robot within the horizon, given velocities; and the
+        nearest one's distance."""
+        flat = _flat(obstacles)
+        if velocities is not None:
+            speeds = _flat(velocities)
+            if len(speeds) != len(flat):
+                raise ScenarioError(f"{len(speeds) // 2} velocities for {len(flat) // 2} "
+                                    "obstacles", key="obstacle_velocities")
+            v_last = 0.5 * (self.last.left + self.last.right)
+            vrx, vry = v_last * math.cos(theta), v_last * math.sin(theta)
+            horizon = self.horizon
+            for k in range(0, len(flat), 2):
+                ovx, ovy = speeds[k], speeds[k + 1]
+                dvx, dvy = ovx - vrx, ovy - vry
+                dv2 = dvx * dvx + dvy * dvy
+                if dv2 > 0.0:
+                    t = -((flat[k] - x) * dvx + (flat[k + 1] - y) * dvy) / dv2
+                    t = min(max(t, 0.0), horizon)
+                    flat[k] += ovx * t
+                    flat[k + 1] += ovy * t
+        nearest = math.inf
+        for k in range(0, len(flat), 2):
+            nearest = min(nearest, math.hypot(x - flat[k], y - flat[k + 1]))
+        return flat, nearest
+
+    def _force(self, x: float, y: float, gx: float, gy: float, centres: list[float]):
+        """F = −∇U at (x, y): eq. (2) toward (gx, gy), eq. (3) about each centre (and each
+        wall when asked), d floored at MIN_DISTANCE."""
+        xi, eta, d0 = self.xi, self.eta, self.d0
+        inv_d0 = self._inv_d0
+        fx = -xi * (x - gx)
+        fy = -xi * (y - gy)
+        for k in range(0, len(centres), 2):
+            vx = x - centres[k]
+            vy = y - centres[k + 1]
+            r2 = vx * vx + vy * vy
+            if r2 > d0 * d0 or r2 == 0.0:
+                continue
+            r = math.sqrt(r2)
+            d = r if r > MIN_DISTANCE else MIN_DISTANCE
+            slope = eta * (1.0 / d - inv_d0) / (d * d * r)  # −∂U/∂d / r, eq. (3)
+            fx += slope * vx
+            fy += slope * vy
+        if self.walls:
+            length, width = self.field_size
+            for d, nx, ny in ((x, 1.0, 0.0), (length - x, -1.0, 0.0), (y, 0.0, 1.0),
+                              (width - y, 0.0, -1.0)):
+                d = max(d, MIN_DISTANCE)
+                if d <= d0:
+                    slope = eta * (1.0 / d - 1.0 / d0) / (d * d)
+                    fx += slope * nx
+                    fy += slope * ny
+        return fx, fy
+
+    def _meet(self, x: float, y: float, gx: float, gy: float, vx: float, vy: float):
+        """Where a ball rolling at (vx, vy) from (gx, gy) can be met at the cruising
+        speed: the first t > 0 with ‖g + v t − q‖ = s t, within the field; the ball's
+        place in ``horizon`` seconds when it outruns the robot."""
+        dx, dy = gx - x, gy - y
+        s = self.cruise
+        a = vx * vx + vy * vy - s * s
+        b = 2.0 * (dx * vx + dy * vy)
+        c = dx * dx + dy * dy
+        t = self.horizon
+        if abs(a) < 1e-12:
+            if b < 0.0:
+                t = min(t, -c / b)
+        else:
+            disc = b * b - 4.0 * a * c
+            if disc >= 0.0:
+                roots = [(-b - math.sqrt(disc)) / (2 * a), (-b + math.sqrt(disc)) / (2 * a)]
+                ahead = [r for r in roots if r > 0.0]
+                if ahead:
+                    t = min(t, min(ahead))
+        length, width = self.field_size
+        m = self.robot.reach
+        return (min(max(gx + vx * t, m), length - m), min(max(gy + vy * t, m), width - m))
+
+    def step(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
+             obstacle_velocities=None, goal_velocity=None) -> WheelCommand:
+        """The wheel speeds for this frame.
+
+        ``pose`` (x, y, θ) in metres and radians in the field's frame (origin at a
+        corner), ``goal`` the ball (x, y), ``obstacles`` the other robots' centres (a list
+        of pairs or an (N, 2) array), ``obstacle_velocities`` and ``goal_velocity`` their
+        velocities (m/s) where known.
+        """
+        x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
+        if self._progress is None:
+            self._progress = self._window.tracker(x, y, 1.0)
+        elif self._progress.push(x, y):
+            self.trapped = True
+        fx, fy, nearest = self.direction(pose, goal, obstacles, obstacle_velocities,
+                                         goal_velocity)
+        robot = self.robot
+        norm = math.sqrt(fx * fx + fy * fy)
+        if not (norm > 0.0 and math.isfinite(norm)):  # a minimum of U: hold still
+            left, right = limit(0.0, 0.0, self.last.left, self.last.right, robot, self.dt)
+            self.last = WheelCommand(left, right)
+            return self.last
+        error = _wrap(math.atan2(fy, fx) - theta)
+        # Two faces: drive backwards when that turn is the shorter, with 20° of hysteresis
+        # so that the face does not flicker about 90°.
+        back_error = _wrap(error - math.pi)
+        if self.forward and abs(error) > 0.5 * math.pi + 0.35:
+            self.forward = False
+        elif not self.forward and abs(back_error) > 0.5 * math.pi + 0.35:
+            self.forward = True
+        e = error if self.forward else back_error
+        omega = max(-self._max_omega, min(self._max_omega, self.turn_gain * e))
+        speed = self.cruise * max(0.0, math.cos(e))
+        # Slower near the ball (able to stop on it at half the wheels' acceleration) and
+        # among the robots (by the clearance left inside d0).
+        to_goal = math.hypot(float(goal[0]) - x, float(goal[1]) - y)
+        speed = min(speed, math.sqrt(robot.max_accel * max(to_goal - robot.half, 0.0))
+                    + 0.1 * robot.max_speed)
+        # Able to stop short of the nearest robot (two bodies' reach apart) at half the
+        # wheels' acceleration: v ≤ √(a (r − 2 reach)), and a floor so it still turns.
+        room = nearest - 2.0 * robot.reach
+        if room < self.d0:
+            speed = min(speed, max(0.15 * robot.max_speed,
+                                   math.sqrt(self.brake * max(room, 0.0))))
+        v = speed if self.forward else -speed
+        left, right = wheels(v, omega, robot.track)
+        left, right = limit(left, right, self.last.left, self.last.right, robot, self.dt)
+        self.last = WheelCommand(left, right)
+        return self.last
+
+
+def _flat(points) -> list[float]:
+    """Points as one flat list of floats: [x0, y0, x1, y1, ...] (an (N, 2) array's
+    ``ravel``, or a list of pairs), with no object made per point beyond its floats."""
+    if hasattr(points, "ravel"):
+        return points.ravel().tolist()
+    out: list[float] = []
+    for p in points:
+        out.append(float(p[0]))
+        out.append(float(p[1]))
+    return out

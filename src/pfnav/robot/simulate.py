@@ -1,0 +1,176 @@
+"""The closed loop: sense, ``Navigator.step``, move the robot by the exact arc, judge.
+
+A run of a scenario at a frame rate: each tick the Navigator sees the robot's pose, the
+ball and the other robots, its wheel speeds move the robot for one frame (``drive.arc``),
+and the run ends when the ball touches the robot's footprint (``reached``), the footprint
+overlaps a robot or leaves the field (``collision``), the robot has made no progress for
+the Navigator's ``stuck_s`` (``local_minimum``), or the time is up (``timeout``). The
+other robots may move at constant velocities, bouncing off the field's edges.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from enum import Enum
+
+import numpy as np
+
+from pfnav import checks
+from pfnav.errors import ScenarioError
+from pfnav.geometry import Obstacle, ObstacleArrays, World
+from pfnav.robot.drive import DiffDrive, arc
+from pfnav.robot.navigator import Navigator
+from pfnav.units import to_degrees
+
+#: IEEE VSSS: a golf ball.
+BALL_RADIUS = 0.0215
+
+
+class RunOutcome(str, Enum):
+    """How a simulated run ended. Only ``reached`` is a success."""
+
+    REACHED = "reached"
+    COLLISION = "collision"
+    LOCAL_MINIMUM = "local_minimum"
+    TIMEOUT = "timeout"
+
+    def __str__(self) -> str:
+        return self.value
+
+
+@dataclass(frozen=True, eq=False)
+class Run:
+    """A simulated run: how it ended, and every tick (time, pose, wheels, obstacles)."""
+
+    scenario: str
+    outcome: RunOutcome
+    rate_hz: float
+    times: np.ndarray  # (T,) s
+    poses: np.ndarray  # (T, 3): x, y, θ (rad)
+    wheels: np.ndarray  # (T, 2): left, right (m/s), the command given at that tick
+    obstacles: np.ndarray  # (T, M, 2)
+    ball: tuple[float, float]
+    min_clearance: float | None
+    collisions: int
+    diagnostics: dict = field(default_factory=dict)
+
+    @property
+    def ticks(self) -> int:
+        """Frames run."""
+        return len(self.times) - 1
+
+    @property
+    def time(self) -> float:
+        """Seconds run."""
+        return float(self.times[-1])
+
+    def summary(self) -> str:
+        """One line for a person."""
+        x, y, th = self.poses[-1]
+        clearance = ("" if self.min_clearance is None
+                     else f", min clearance {self.min_clearance:.3f} m")
+        return (f"{self.scenario}: {self.outcome.value.replace('_', ' ')} after "
+                f"{self.time:.2f} s ({self.ticks} frames at {self.rate_hz:g} Hz){clearance}, "
+                f"final ({x:.4f}, {y:.4f}, {to_degrees(th):.1f}°)")
+
+    def to_dict(self, include_ticks: bool = True) -> dict:
+        """JSON-ready, angles in degrees."""
+        out: dict[str, object] = {
+            "scenario": self.scenario,
+            "outcome": self.outcome.value,
+            "time_s": self.time,
+            "ticks": self.ticks,
+            "rate_hz": self.rate_hz,
+            "collisions": self.collisions,
+            "min_clearance_m": self.min_clearance,
+            "arrival_heading_error_deg": None,
+        }
+        if include_ticks:
+            out["per_tick"] = [
+                {"t": float(t), "robot": [float(p[0]), float(p[1]), to_degrees(float(p[2]))],
+                 "wheels": [float(w[0]), float(w[1])],
+                 "obstacles": o.tolist(), "ball": list(self.ball)}
+                for t, p, w, o in zip(self.times, self.poses, self.wheels, self.obstacles)]
+        return out
+
+
+def _ball_gap(x: float, y: float, c: float, s: float, half: float, bx: float,
+              by: float) -> float:
+    """The gap between the robot's square (centre (x, y), heading (c, s), half side) and
+    the ball's disc."""
+    vx, vy = bx - x, by - y
+    lx = abs(c * vx + s * vy) - half
+    ly = abs(-s * vx + c * vy) - half
+    outside = math.hypot(max(lx, 0.0), max(ly, 0.0))
+    return outside + min(max(lx, ly), 0.0) - BALL_RADIUS
+
+
+def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float = 60.0,
+             seconds: float = 20.0, obstacle_velocities=None) -> Run:
+    """Run the closed loop on a scenario (its start, ball, obstacles and field).
+
+    ``navigator`` defaults to one with the scenario's Table I; ``obstacle_velocities``
+    (M, 2) moves the other robots at constant velocities, bouncing off the field's edges.
+    """
+    rate_hz = checks.number(rate_hz, "--rate", gt=0.0, le=10_000.0)
+    seconds = checks.number(seconds, "--seconds", gt=0.0, le=3600.0)
+    robot = DiffDrive(size=scenario.robot_size)
+    p = scenario.params
+    nav = navigator or Navigator(robot, rate_hz, xi=p.xi, eta=p.eta, d0=p.d0,
+                                 field_size=scenario.field_size,
+                                 walls=scenario.walls is not None)
+    if abs(nav.rate_hz - rate_hz) > 1e-9:
+        raise ScenarioError(f"the Navigator runs at {nav.rate_hz:g} Hz, the run at "
+                            f"{rate_hz:g} Hz", key="--rate")
+    nav.reset()
+    robot = nav.robot
+    dt = 1.0 / rate_hz
+    world = scenario.world()
+    centers = np.array([o.center for o in scenario.obstacles], dtype=float).reshape(-1, 2)
+    speeds = (np.zeros_like(centers) if obstacle_velocities is None
+              else np.asarray(obstacle_velocities, dtype=float).reshape(centers.shape))
+    moving = obstacle_velocities is not None
+    length, width = scenario.field_size
+    bx, by = scenario.goal
+    x, y, th = scenario.start
+    ticks = int(math.ceil(seconds * rate_hz))
+    times, poses, commands, seen = [0.0], [(x, y, th)], [], [centers.copy()]
+    outcome = RunOutcome.TIMEOUT
+    collisions = 0
+    best = math.inf
+    for k in range(1, ticks + 1):
+        cmd = nav.step((x, y, th), (bx, by), centers,
+                       obstacle_velocities=speeds if moving else None)
+        commands.append((cmd.left, cmd.right))
+        x, y, th = arc(x, y, th, cmd.left, cmd.right, robot.track, dt)
+        if moving:
+            centers = centers + speeds * dt
+            for axis, top in ((0, length), (1, width)):
+                out = (centers[:, axis] < 0.0) | (centers[:, axis] > top)
+                speeds[out, axis] *= -1.0
+                centers[:, axis] = np.clip(centers[:, axis], 0.0, top)
+            world = World(world.size, ObstacleArrays.from_obstacles(
+                Obstacle((c[0], c[1]), o.shape, o.size, o.angle)
+                for o, c in zip(scenario.obstacles, centers.tolist())), world.robot_size)
+        times.append(k * dt)
+        poses.append((x, y, th))
+        seen.append(centers.copy())
+        if len(world.obstacles):
+            best = min(best, float(world.clearance(np.array([x, y, th]))))
+        if world.collision((x, y, th)) is not None:
+            collisions += 1
+            outcome = RunOutcome.COLLISION
+            break
+        if _ball_gap(x, y, math.cos(th), math.sin(th), robot.half, bx, by) <= 0.0:
+            outcome = RunOutcome.REACHED
+            break
+        if nav.trapped:
+            outcome = RunOutcome.LOCAL_MINIMUM
+            break
+    commands.append(commands[-1] if commands else (0.0, 0.0))
+    return Run(
+        scenario=scenario.name, outcome=outcome, rate_hz=rate_hz, times=np.array(times),
+        poses=np.array(poses), wheels=np.array(commands), obstacles=np.array(seen),
+        ball=(float(bx), float(by)), min_clearance=None if math.isinf(best) else best,
+        collisions=collisions)

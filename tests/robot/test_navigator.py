@@ -1,0 +1,159 @@
+"""The Navigator in the closed loop: it reaches the ball, respects the limits, avoids the
+robots, and is deterministic."""
+
+import math
+
+import numpy as np
+import pytest
+
+import pfnav
+from pfnav.robot import DiffDrive, Navigator, RunOutcome, simulate
+from pfnav.robot.drive import arc
+from pfnav.scenarios.random import random_soccer_scenes
+
+
+@pytest.mark.parametrize("name", ["paper-1", "paper-2"])
+def test_the_paper_scenes_are_driven_to_the_ball_without_a_collision(name):
+    run = simulate(pfnav.load_scenario(name))
+    assert run.outcome is RunOutcome.REACHED and run.collisions == 0
+    assert run.min_clearance > 0.0 and run.time < 5.0
+
+
+def test_the_papers_trap_holds_the_robot_too():
+    run = simulate(pfnav.load_scenario("paper-3"))
+    assert run.outcome is RunOutcome.LOCAL_MINIMUM and run.collisions == 0
+
+
+def test_the_limits_hold_at_every_tick():
+    s = pfnav.load_scenario("paper-2")
+    run = simulate(s)
+    robot = DiffDrive()
+    w = run.wheels[:-1]
+    assert np.abs(w).max() <= robot.max_speed + 1e-12
+    change = np.abs(np.diff(np.vstack([[0.0, 0.0], w]), axis=0))
+    assert change.max() <= robot.max_accel / run.rate_hz + 1e-12
+    # Each pose is the exact arc of the command given at the tick before it.
+    for k in range(len(w)):
+        assert run.poses[k + 1] == pytest.approx(
+            arc(*run.poses[k], w[k, 0], w[k, 1], robot.track, 1 / run.rate_hz), abs=1e-12)
+
+
+def test_the_same_inputs_give_the_same_commands():
+    a = simulate(pfnav.load_scenario("paper-1"))
+    b = simulate(pfnav.load_scenario("paper-1"))
+    np.testing.assert_array_equal(a.poses, b.poses)
+    np.testing.assert_array_equal(a.wheels, b.wheels)
+    nav = Navigator()
+    first = [nav.step((0.2, 0.2, 0.3), (1.0, 1.0), [(0.6, 0.6)]) for _ in range(5)]
+    nav.reset()
+    again = [nav.step((0.2, 0.2, 0.3), (1.0, 1.0), [(0.6, 0.6)]) for _ in range(5)]
+    assert first == again
+
+
+def test_random_soccer_scenes_are_reached_without_collisions():
+    runs = [simulate(s) for s in random_soccer_scenes(40, seed=3)]
+    outcomes = [r.outcome for r in runs]
+    assert RunOutcome.COLLISION not in outcomes
+    assert outcomes.count(RunOutcome.REACHED) >= 32  # 183 of 200 with seed 3
+
+
+def test_it_drives_backwards_when_that_is_the_shorter_turn():
+    nav = Navigator()
+    cmds = [nav.step((0.75, 0.65, 0.0), (0.35, 0.65), []) for _ in range(30)]
+    assert all(c.left < 0 and c.right < 0 for c in cmds[5:])  # the ball is behind it
+    assert not nav.forward
+
+
+@pytest.mark.parametrize("x0,y0,speed", [(0.6, 1.15, 0.8), (0.7, 1.25, 0.8),
+                                         (0.6, 1.25, 1.0)])
+def test_a_robot_crossing_its_way_is_avoided_with_prediction(x0, y0, speed):
+    # A robot comes down across the straight line to the ball: taken where it is now it
+    # runs into ours; taken at its closest approach, it is let pass.
+    s = pfnav.load_scenario({"start": [0.2, 0.65, 0], "goal": [1.3, 0.65],
+                             "obstacles": [[x0, y0]]})
+    crossing = [(0.0, -speed)]
+    blind = simulate(s, Navigator(horizon=0.0), obstacle_velocities=crossing)
+    seeing = simulate(s, Navigator(horizon=1.0), obstacle_velocities=crossing)
+    assert blind.outcome is RunOutcome.COLLISION
+    assert seeing.outcome is RunOutcome.REACHED and seeing.collisions == 0
+
+
+def test_a_rolling_ball_is_met_where_it_will_be():
+    nav = Navigator()
+    # A ball rolling up the field: aim ahead of it, not at it.
+    fx, fy, _ = nav.direction((0.3, 0.3, 0.0), (1.0, 0.3), [], goal_velocity=(0.0, 0.5))
+    assert fy > 0.0 and math.atan2(fy, fx) > math.radians(10)
+    fx, fy, _ = nav.direction((0.3, 0.3, 0.0), (1.0, 0.3), [])
+    assert abs(fy) < 1e-12
+
+
+@pytest.mark.parametrize("kwargs,key", [
+    ({"rate_hz": 0}, "rate_hz"), ({"rate_hz": math.nan}, "rate_hz"),
+    ({"d0": -1}, "params.d0"), ({"eta": -2}, "params.eta"), ({"xi": 0}, "params.xi"),
+    ({"horizon": -1}, "horizon"), ({"cruise": 1.5}, "cruise"), ({"method": "navfn"}, "method"),
+    ({"robot": "vss"}, "robot"), ({"field_size": (0, 1)}, "field.size.0"),
+    ({"lookahead_step": 0}, "lookahead_step"),
+])
+def test_bad_navigator_settings_are_refused_at_construction(kwargs, key):
+    with pytest.raises(pfnav.ScenarioError) as info:
+        Navigator(**kwargs)
+    assert info.value.key == key
+
+
+def test_velocities_must_match_the_obstacles():
+    with pytest.raises(pfnav.ScenarioError, match="1 velocities for 2 obstacles"):
+        Navigator().step((0.2, 0.2, 0), (1, 1), [(0.5, 0.5), (0.7, 0.7)],
+                         obstacle_velocities=[(0.1, 0.0)])
+
+
+def test_the_simulate_command(tmp_path):
+    import json
+
+    from typer.testing import CliRunner
+
+    from pfnav.cli import app
+
+    runner = CliRunner()
+    r = runner.invoke(app, ["simulate", "paper-2", "--json"])
+    assert r.exit_code == 0
+    data = json.loads(r.stdout)
+    assert data["outcome"] == "reached" and data["collisions"] == 0
+    assert data["arrival_heading_error_deg"] is None
+    ticks = data["per_tick"]
+    assert len(ticks) == data["ticks"] + 1 and set(ticks[0]) == {"t", "robot", "wheels",
+                                                                 "obstacles", "ball"}
+    assert ticks[-1]["t"] == pytest.approx(data["time_s"])
+    r = runner.invoke(app, ["simulate", "paper-3"])
+    assert r.exit_code == 1 and "local minimum" in r.stdout
+    for bad in (["--rate", "0"], ["--seconds", "-1"], ["--rate", "nan"]):
+        r = runner.invoke(app, ["simulate", "paper-1", *bad])
+        assert r.exit_code == 2 and len(r.stderr.strip().splitlines()) == 1
+
+
+@pytest.mark.slow
+def test_the_navigator_benchmark_reports_every_measurement():
+    import json
+
+    from typer.testing import CliRunner
+
+    from pfnav.cli import app
+
+    r = CliRunner().invoke(app, ["bench", "navigator", "--n", "5", "--calls", "200", "--json"])
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)
+    assert [s["calls"] for s in data["steps"]] == [200, 200, 200]
+    assert all(s["median_us"] > 0 for s in data["steps"])
+    assert sum(data["scenes"]["outcomes"].values()) == 5
+
+
+def test_the_readme_control_loop_runs_and_reaches_the_ball():
+    from pathlib import Path
+
+    readme = (Path(__file__).parents[2] / "README.md").read_text(encoding="utf-8")
+    code = readme.split("## The robot in motion", 1)[1].split("```python", 1)[1]
+    code = code.split("```", 1)[0]
+    assert len(code.strip().splitlines()) <= 16
+    space: dict = {}
+    exec(compile(code, "README.md", "exec"), space)  # noqa: S102 - our own README
+    assert space["frame"] < 599  # it broke out of the loop: the ball was reached
+    assert math.hypot(space["x"] - 0.1, space["y"] - 1.2) < 0.06
