@@ -369,8 +369,10 @@ def simulate_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
     as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, "
                                  "every tick included."),
-    rate: float = typer.Option(60.0, "--rate", help="Frames a second (the league's: 60)."),
-    seconds: float = typer.Option(20.0, "--seconds", help="Time limit of the run."),
+    rate: Optional[float] = typer.Option(None, "--rate", help="Frames a second; default: "
+                                         "the scenario's sim.rate_hz (60, the league's)."),
+    seconds: Optional[float] = typer.Option(None, "--seconds", help="Time limit of the run; "
+                                            "default: the scenario's sim.time_limit_s (20)."),
 ):
     """Drive the robot to the ball in closed loop: the Navigator at each camera frame."""
     from pfnav.robot.simulate import RunOutcome, simulate

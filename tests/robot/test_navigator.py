@@ -2,6 +2,7 @@
 robots, and is deterministic."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -157,3 +158,27 @@ def test_the_readme_control_loop_runs_and_reaches_the_ball():
     exec(compile(code, "README.md", "exec"), space)  # noqa: S102 - our own README
     assert space["frame"] < 599  # it broke out of the loop: the ball was reached
     assert math.hypot(space["x"] - 0.1, space["y"] - 1.2) < 0.06
+
+
+def test_a_scenario_with_moving_robots_and_a_rolling_ball_is_run_as_written(tmp_path):
+    s = pfnav.load_scenario(Path(__file__).parents[2] / "examples" / "moving-robots.yaml")
+    run = simulate(s)
+    assert run.outcome is RunOutcome.REACHED and run.collisions == 0
+    assert run.rate_hz == 60.0
+    # The robots and the ball moved as the file says (the first robot down at 0.8 m/s).
+    assert run.obstacles[1, 0, 1] == pytest.approx(1.15 - 0.8 / 60)
+    slower = 1.0 - 0.3 / 60 / math.hypot(0.1, 0.5)  # one frame of rolling friction
+    assert run.balls[1] == pytest.approx((1.0 + 0.1 * slower / 60, 0.4 + 0.5 * slower / 60))
+    # The camera's noise is seeded: the same run again; another seed, another run.
+    again = simulate(s)
+    np.testing.assert_array_equal(run.poses, again.poses)
+    other = simulate(s.replace(seed=1))
+    assert not np.array_equal(run.poses, other.poses)
+
+
+def test_a_late_camera_changes_the_run():
+    s = pfnav.load_scenario("paper-1")
+    prompt = simulate(s)
+    late = simulate(s.replace(sim=type(s.sim)(delay_ticks=6)))
+    assert late.outcome in (RunOutcome.REACHED, RunOutcome.COLLISION, RunOutcome.LOCAL_MINIMUM)
+    assert not np.array_equal(prompt.poses[:len(late.poses)][-10:], late.poses[-10:])

@@ -149,3 +149,46 @@ def test_a_file_that_is_not_utf8_is_one_line_and_exit_2(tmp_path):
         pfnav.load_scenario(f)
     r = CliRunner().invoke(app, ["plan", str(f)])
     assert r.exit_code == 2 and "Traceback" not in r.output
+
+
+MOVING = {"start": [0.15, 0.65, 0], "goal": [1.0, 0.4], "goal_velocity": [0.1, 0.5],
+          "goal_deceleration": 0.3,
+          "obstacles": [{"center": [0.6, 1.15], "velocity": [0.0, -0.8]}, [1.3, 1.1]],
+          "robot": {"wheel_track": 0.08, "max_speed": 1.0, "max_accel": 5.0},
+          "sim": {"rate_hz": 40, "time_limit_s": 5, "noise_m": 0.001, "delay_ticks": 1}}
+
+
+def test_the_motion_keys_are_read_and_round_trip():
+    s = pfnav.load_scenario(MOVING)
+    assert s.obstacle_velocities == ((0.0, -0.8), (0.0, 0.0))
+    assert s.goal_velocity == (0.1, 0.5) and s.goal_deceleration == 0.3
+    assert (s.wheel_track, s.max_speed, s.max_accel) == (0.08, 1.0, 5.0)
+    assert (s.sim.rate_hz, s.sim.time_limit_s, s.sim.noise_m, s.sim.delay_ticks) == (
+        40.0, 5.0, 0.001, 1)
+    again = pfnav.load_scenario(s.to_mapping())
+    assert again == s.replace(source="<mapping>")
+    still = pfnav.load_scenario({"start": [0.2, 0.2, 0], "goal": [1, 1]})
+    assert still.obstacle_velocities == () and still.goal_velocity is None
+
+
+@pytest.mark.parametrize("change,key", [
+    ({"goal_velocity": [math.nan, 0]}, "goal_velocity.0"),
+    ({"goal_velocity": [1e3, 0]}, "goal_velocity.0"),
+    ({"goal_velocity": [1]}, "goal_velocity"),
+    ({"goal_deceleration": -1}, "goal_deceleration"),
+    ({"obstacles": [{"center": [0.6, 1.15], "velocity": [0, "x"]}]}, "obstacles.0.velocity.1"),
+    ({"obstacles": [{"center": [0.6, 1.15], "velocity": [0, math.inf]}]},
+     "obstacles.0.velocity.1"),
+    ({"obstacles": [{"center": [0.6, 1.15], "velocity": [1, 2, 3]}]}, "obstacles.0.velocity"),
+    ({"sim": {"rate_hz": -60}}, "sim.rate_hz"), ({"sim": {"rate_hz": 0}}, "sim.rate_hz"),
+    ({"sim": {"time_limit_s": 0}}, "sim.time_limit_s"), ({"sim": {"noise_m": -0.1}}, "sim.noise_m"),
+    ({"sim": {"delay_ticks": 1.5}}, "sim.delay_ticks"), ({"sim": {"delay_ticks": -1}},
+                                                         "sim.delay_ticks"),
+    ({"sim": {"rate": 60}}, "sim.rate"), ({"robot": {"max_speed": 0}}, "robot.max_speed"),
+    ({"robot": {"wheel_track": math.nan}}, "robot.wheel_track"),
+    ({"robot": {"max_accel": -1}}, "robot.max_accel"),
+])
+def test_bad_motion_values_are_one_line_naming_the_key(change, key):
+    with pytest.raises(pfnav.ScenarioError) as info:
+        pfnav.load_scenario({**MOVING, **change})
+    assert info.value.key == key and "\n" not in str(info.value)

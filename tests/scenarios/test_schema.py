@@ -178,7 +178,7 @@ EXAMPLES = sorted((__import__("pathlib").Path(__file__).parents[2] / "examples")
 #: What each example does: the corridor is run straight down, the other two hold the
 #: robot in the minimum their robots' barriers make (a README example of the paper's trap).
 EXAMPLE_OUTCOMES = {"corridor": "reached", "mixed-shapes": "local_minimum",
-                    "penalty-area": "local_minimum"}
+                    "penalty-area": "local_minimum", "moving-robots": "reached"}
 
 
 def test_every_example_has_an_expected_outcome():

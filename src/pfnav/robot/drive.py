@@ -20,6 +20,7 @@ import math
 from dataclasses import dataclass
 
 from pfnav import checks
+from pfnav.scenarios.model import MAX_WHEEL_ACCEL, MAX_WHEEL_SPEED, ROBOT_SIZE, WHEEL_TRACK
 
 #: Below this |ω dt| the arc is computed by its limit, the chord at the mid heading
 #: (the exact arc's formula loses its digits to cancellation there).
@@ -43,11 +44,11 @@ class DiffDrive:
     40 Hz in the rSoccer gym. Checked at construction: a ScenarioError names the key.
     """
 
-    size: float = 0.075
-    track: float = 0.075
+    size: float = ROBOT_SIZE
+    track: float = WHEEL_TRACK
     wheel_radius: float = 0.026
-    max_speed: float = 1.2
-    max_accel: float = 7.6
+    max_speed: float = MAX_WHEEL_SPEED
+    max_accel: float = MAX_WHEEL_ACCEL
 
     def __post_init__(self):
         set_ = object.__setattr__

@@ -50,7 +50,7 @@ class Run:
     poses: np.ndarray  # (T, 3): x, y, θ (rad)
     wheels: np.ndarray  # (T, 2): left, right (m/s), the command given at that tick
     obstacles: np.ndarray  # (T, M, 2)
-    ball: tuple[float, float]
+    balls: np.ndarray  # (T, 2)
     min_clearance: float | None
     collisions: int
     diagnostics: dict = field(default_factory=dict)
@@ -90,8 +90,9 @@ class Run:
             out["per_tick"] = [
                 {"t": float(t), "robot": [float(p[0]), float(p[1]), to_degrees(float(p[2]))],
                  "wheels": [float(w[0]), float(w[1])],
-                 "obstacles": o.tolist(), "ball": list(self.ball)}
-                for t, p, w, o in zip(self.times, self.poses, self.wheels, self.obstacles)]
+                 "obstacles": o.tolist(), "ball": [float(b[0]), float(b[1])]}
+                for t, p, w, o, b in zip(self.times, self.poses, self.wheels, self.obstacles,
+                                         self.balls)]
         return out
 
 
@@ -106,20 +107,40 @@ def _ball_gap(x: float, y: float, c: float, s: float, half: float, bx: float,
     return outside + min(max(lx, ly), 0.0) - BALL_RADIUS
 
 
-def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float = 60.0,
-             seconds: float = 20.0, obstacle_velocities=None) -> Run:
-    """Run the closed loop on a scenario (its start, ball, obstacles and field).
+def _bounce(x: float, y: float, vx: float, vy: float, length: float, width: float):
+    """A point moved on by its velocity, reflected off the field's edges."""
+    if x < 0.0 or x > length:
+        vx = -vx
+        x = min(max(x, 0.0), length)
+    if y < 0.0 or y > width:
+        vy = -vy
+        y = min(max(y, 0.0), width)
+    return x, y, vx, vy
 
-    ``navigator`` defaults to one with the scenario's Table I; ``obstacle_velocities``
-    (M, 2) moves the other robots at constant velocities, bouncing off the field's edges.
+
+def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | None = None,
+             seconds: float | None = None, obstacle_velocities=None) -> Run:
+    """Run the closed loop on a scenario: its start, ball, obstacles, field and motion.
+
+    The other robots move at the scenario's ``obstacle_velocities`` (or the ones given
+    here, (M, 2)) and the ball at its ``goal_velocity``, slowing by ``goal_deceleration``;
+    both bounce off the field's edges. The Navigator sees each frame as a camera would:
+    with ``sim.noise_m`` of Gaussian noise on every position (seeded by the scenario's
+    ``seed``) and ``sim.delay_ticks`` frames late; it is told the velocities as they are.
+    ``rate_hz`` and ``seconds`` default to ``sim.rate_hz`` and ``sim.time_limit_s``;
+    ``navigator`` to one with the scenario's robot and Table I.
     """
-    rate_hz = checks.number(rate_hz, "--rate", gt=0.0, le=10_000.0)
-    seconds = checks.number(seconds, "--seconds", gt=0.0, le=3600.0)
-    robot = DiffDrive(size=scenario.robot_size)
+    sim = scenario.sim
+    rate_hz = sim.rate_hz if rate_hz is None else checks.number(rate_hz, "--rate", gt=0.0,
+                                                                 le=10_000.0)
+    seconds = sim.time_limit_s if seconds is None else checks.number(
+        seconds, "--seconds", gt=0.0, le=3600.0)
     p = scenario.params
-    nav = navigator or Navigator(robot, rate_hz, xi=p.xi, eta=p.eta, d0=p.d0,
-                                 field_size=scenario.field_size,
-                                 walls=scenario.walls is not None)
+    nav = navigator or Navigator(
+        DiffDrive(size=scenario.robot_size, track=scenario.wheel_track,
+                  max_speed=scenario.max_speed, max_accel=scenario.max_accel),
+        rate_hz, xi=p.xi, eta=p.eta, d0=p.d0, field_size=scenario.field_size,
+        walls=scenario.walls is not None)
     if abs(nav.rate_hz - rate_hz) > 1e-9:
         raise ScenarioError(f"the Navigator runs at {nav.rate_hz:g} Hz, the run at "
                             f"{rate_hz:g} Hz", key="--rate")
@@ -128,20 +149,34 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float = 6
     dt = 1.0 / rate_hz
     world = scenario.world()
     centers = np.array([o.center for o in scenario.obstacles], dtype=float).reshape(-1, 2)
-    speeds = (np.zeros_like(centers) if obstacle_velocities is None
-              else np.asarray(obstacle_velocities, dtype=float).reshape(centers.shape))
+    if obstacle_velocities is None and scenario.obstacle_velocities:
+        obstacle_velocities = scenario.obstacle_velocities
     moving = obstacle_velocities is not None
+    speeds = (np.zeros_like(centers) if not moving
+              else np.array(obstacle_velocities, dtype=float).reshape(centers.shape))
     length, width = scenario.field_size
     bx, by = scenario.goal
+    bvx, bvy = scenario.goal_velocity or (0.0, 0.0)
+    rolling = scenario.goal_velocity is not None
+    rng = np.random.default_rng(scenario.seed)
+    noise = sim.noise_m
     x, y, th = scenario.start
+    frames = [((x, y, th), centers.copy(), (bx, by))]  # what the camera saw, oldest first
     ticks = int(math.ceil(seconds * rate_hz))
-    times, poses, commands, seen = [0.0], [(x, y, th)], [], [centers.copy()]
+    times, poses, commands, seen, balls = [0.0], [(x, y, th)], [], [centers.copy()], []
+    balls.append((bx, by))
     outcome = RunOutcome.TIMEOUT
     collisions = 0
     best = math.inf
     for k in range(1, ticks + 1):
-        cmd = nav.step((x, y, th), (bx, by), centers,
-                       obstacle_velocities=speeds if moving else None)
+        (sx, sy, sth), scentres, (sbx, sby) = frames[max(0, len(frames) - 1 - sim.delay_ticks)]
+        if noise > 0.0:
+            jitter = rng.normal(0.0, noise, 4 + scentres.size)
+            sx, sy, sbx, sby = sx + jitter[0], sy + jitter[1], sbx + jitter[2], sby + jitter[3]
+            scentres = scentres + jitter[4:].reshape(scentres.shape)
+        cmd = nav.step((sx, sy, sth), (sbx, sby), scentres,
+                       obstacle_velocities=speeds if moving else None,
+                       goal_velocity=(bvx, bvy) if rolling else None)
         commands.append((cmd.left, cmd.right))
         x, y, th = arc(x, y, th, cmd.left, cmd.right, robot.track, dt)
         if moving:
@@ -153,9 +188,19 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float = 6
             world = World(world.size, ObstacleArrays.from_obstacles(
                 Obstacle((c[0], c[1]), o.shape, o.size, o.angle)
                 for o, c in zip(scenario.obstacles, centers.tolist())), world.robot_size)
+        if rolling:
+            speed = math.hypot(bvx, bvy)
+            if speed > 0.0:
+                slower = max(0.0, speed - scenario.goal_deceleration * dt) / speed
+                bvx, bvy = bvx * slower, bvy * slower
+            bx, by, bvx, bvy = _bounce(bx + bvx * dt, by + bvy * dt, bvx, bvy, length, width)
+        frames.append(((x, y, th), centers.copy(), (bx, by)))
+        if len(frames) > sim.delay_ticks + 1:
+            frames.pop(0)
         times.append(k * dt)
         poses.append((x, y, th))
         seen.append(centers.copy())
+        balls.append((bx, by))
         if len(world.obstacles):
             best = min(best, float(world.clearance(np.array([x, y, th]))))
         if world.collision((x, y, th)) is not None:
@@ -172,5 +217,5 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float = 6
     return Run(
         scenario=scenario.name, outcome=outcome, rate_hz=rate_hz, times=np.array(times),
         poses=np.array(poses), wheels=np.array(commands), obstacles=np.array(seen),
-        ball=(float(bx), float(by)), min_clearance=None if math.isinf(best) else best,
+        balls=np.array(balls), min_clearance=None if math.isinf(best) else best,
         collisions=collisions)

@@ -20,6 +20,11 @@ PAPER_XI, PAPER_ETA, PAPER_D0, PAPER_DELTA = 1.00, 2.82, 0.14, 0.0008
 FIELD_SIZE = (1.5, 1.3)
 ROBOT_SIZE = 0.075
 DEFAULT_MAX_STEPS = 20_000
+#: The robot in motion (IEEE VSSS; rSoccer's VSS robot): wheel track (m), a wheel's top
+#: speed (m/s) and largest acceleration (m/s²).
+WHEEL_TRACK, MAX_WHEEL_SPEED, MAX_WHEEL_ACCEL = 0.075, 1.2, 7.6
+#: Speeds (m/s) of robots and balls at most: far past any in the league.
+MAX_SPEED = 100.0
 
 
 @dataclass(frozen=True)
@@ -58,6 +63,26 @@ class WallParams:
 
 
 @dataclass(frozen=True)
+class SimParams:
+    """The closed loop of ``pfnav simulate``: frames a second, the time limit, the
+    camera's Gaussian noise on positions (m, standard deviation) and its delay (frames)."""
+
+    rate_hz: float = 60.0
+    time_limit_s: float = 20.0
+    noise_m: float = 0.0
+    delay_ticks: int = 0
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        set_(self, "rate_hz", checks.number(self.rate_hz, "sim.rate_hz", gt=0.0, le=10_000.0))
+        set_(self, "time_limit_s", checks.number(self.time_limit_s, "sim.time_limit_s",
+                                                 gt=0.0, le=3600.0))
+        set_(self, "noise_m", checks.number(self.noise_m, "sim.noise_m", ge=0.0, le=1.0))
+        set_(self, "delay_ticks", checks.integer(self.delay_ticks, "sim.delay_ticks", ge=0,
+                                                 le=600))
+
+
+@dataclass(frozen=True)
 class Scenario:
     """A planning problem. ``start`` is (x, y, θ) in metres and radians, ``goal`` (x, y).
 
@@ -84,6 +109,16 @@ class Scenario:
     name: str = "scenario"
     description: str = ""
     source: str | None = None
+    #: The robot in motion (``pfnav simulate``, the Navigator); the planner ignores them.
+    wheel_track: float = WHEEL_TRACK
+    max_speed: float = MAX_WHEEL_SPEED
+    max_accel: float = MAX_WHEEL_ACCEL
+    #: Each obstacle's velocity (m/s), or () when they all stand still.
+    obstacle_velocities: tuple[tuple[float, float], ...] = ()
+    goal_velocity: tuple[float, float] | None = None
+    #: The ball's rolling friction: its speed drops by this much a second (m/s²).
+    goal_deceleration: float = 0.0
+    sim: SimParams = field(default_factory=SimParams)
 
     def __post_init__(self):
         src = self.source
@@ -121,6 +156,25 @@ class Scenario:
         set_(self, "seed", checks.integer(self.seed, "seed", ge=0, source=src))
         checks.text(self.name, "name", source=src)
         checks.text(self.description, "description", source=src)
+        for key in ("wheel_track", "max_speed", "max_accel"):
+            set_(self, key, checks.number(getattr(self, key), f"robot.{key}", gt=0.0,
+                                          le=MAX_LENGTH, source=src))
+        velocities = tuple(self.obstacle_velocities)
+        if velocities and len(velocities) != len(obstacles):
+            raise ScenarioError(f"{len(velocities)} velocities for {len(obstacles)} obstacles",
+                                source=src, key="obstacles")
+        set_(self, "obstacle_velocities", tuple(
+            checks.point(v, f"obstacles.{k}.velocity", 2, bound=MAX_SPEED, source=src)
+            for k, v in enumerate(velocities)))
+        if self.goal_velocity is not None:
+            set_(self, "goal_velocity", checks.point(self.goal_velocity, "goal_velocity", 2,
+                                                     bound=MAX_SPEED, source=src))
+        set_(self, "goal_deceleration", checks.number(self.goal_deceleration,
+                                                      "goal_deceleration", ge=0.0,
+                                                      le=MAX_LENGTH, source=src))
+        if not isinstance(self.sim, SimParams):
+            raise ScenarioError(f"expected SimParams (got {type(self.sim).__name__})",
+                                source=src, key="sim")
 
     @property
     def tolerance(self) -> float:
@@ -174,26 +228,36 @@ class Scenario:
             "description": self.description,
             "start": [self.start[0], self.start[1], to_degrees(self.start[2])],
             "goal": list(self.goal),
-            "obstacles": [_obstacle_mapping(o) for o in self.obstacles],
+            "obstacles": [_obstacle_mapping(o, v) for o, v in
+                          zip(self.obstacles, self.obstacle_velocities or
+                              [None] * len(self.obstacles))],
             "params": {"xi": self.params.xi, "eta": self.params.eta,
                        "d0": self.params.d0, "delta": self.params.delta},
             "field": {"size": list(self.field_size),
                       "walls": False if self.walls is None
                       else {"eta": self.walls.eta, "d0": self.walls.d0}},
             "distance": self.distance,
-            "robot": {"size": self.robot_size},
+            "robot": {"size": self.robot_size, "wheel_track": self.wheel_track,
+                      "max_speed": self.max_speed, "max_accel": self.max_accel},
             "max_steps": self.max_steps,
             "goal_tolerance": self.goal_tolerance,  # null: δ
             "method": self.method,
             "seed": self.seed,
+            "goal_velocity": None if self.goal_velocity is None else list(self.goal_velocity),
+            "goal_deceleration": self.goal_deceleration,
+            "sim": {"rate_hz": self.sim.rate_hz, "time_limit_s": self.sim.time_limit_s,
+                    "noise_m": self.sim.noise_m, "delay_ticks": self.sim.delay_ticks},
         }
         return out
 
 
-def _obstacle_mapping(o: Obstacle) -> dict | list:
-    if o.shape == "point":
+def _obstacle_mapping(o: Obstacle, velocity=None) -> dict | list:
+    moving = velocity is not None and (velocity[0] or velocity[1])
+    if o.shape == "point" and not moving:
         return [o.center[0], o.center[1]]
-    out = {"center": list(o.center), "shape": o.shape, "size": o.size}
+    out: dict = {"center": list(o.center), "shape": o.shape, "size": o.size}
     if o.shape == "square" and o.angle:
         out["angle_deg"] = to_degrees(o.angle)
+    if moving:
+        out["velocity"] = list(velocity)
     return out

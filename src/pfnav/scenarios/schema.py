@@ -83,15 +83,29 @@ class ObstacleModel(_Strict):
     center: Annotated[list[Number], Field(min_length=2, max_length=2)]
     shape: Shape = "square"
     size: Number | None = None
+    #: m/s; the robot moves at it in ``pfnav simulate``, bouncing off the field's edges.
+    velocity: Annotated[list[Number], Field(min_length=2, max_length=2)] | None = None
     # Degrees, at the edge: bounded here, in the unit the file uses.
     angle_deg: Annotated[float, Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE,
                                       allow_inf_nan=False)] = 0.0
 
 
 class RobotModel(_Strict):
-    """``robot``: the footprint's side."""
+    """``robot``: the footprint's side, and the drive of the robot in motion."""
 
     size: Number = m.ROBOT_SIZE
+    wheel_track: Number = m.WHEEL_TRACK
+    max_speed: Number = m.MAX_WHEEL_SPEED
+    max_accel: Number = m.MAX_WHEEL_ACCEL
+
+
+class SimModel(_Strict):
+    """``sim``: the closed loop's rate, time limit, camera noise and delay."""
+
+    rate_hz: Number = 60.0
+    time_limit_s: Number = 20.0
+    noise_m: Number = 0.0
+    delay_ticks: int = 0
 
 
 class ScenarioModel(_Strict):
@@ -110,6 +124,9 @@ class ScenarioModel(_Strict):
     goal_tolerance: Number | None = None
     method: str = "paper"
     seed: int = 0
+    goal_velocity: Annotated[list[Number], Field(min_length=2, max_length=2)] | None = None
+    goal_deceleration: Number = 0.0
+    sim: SimModel = SimModel()
 
 
 #: Which keys are allowed where, for the "did you mean" of an unknown key.
@@ -119,6 +136,7 @@ _KEYS: dict[tuple[str, ...], type[BaseModel]] = {
     ("field",): FieldModel,
     ("field", "walls"): WallsModel,
     ("robot",): RobotModel,
+    ("sim",): SimModel,
     ("obstacles",): ObstacleModel,
 }
 
@@ -225,8 +243,14 @@ def _build(model: ScenarioModel, source: str | None, name: str | None) -> m.Scen
             wall_params = None
         else:
             wall_params = m.WallParams(walls.eta, walls.d0)
+        sim = m.SimParams(model.sim.rate_hz, model.sim.time_limit_s, model.sim.noise_m,
+                          model.sim.delay_ticks)
     except ScenarioError as exc:
         raise ScenarioError(exc.message, source=source, key=exc.key) from None
+    velocities: tuple = ()
+    if any(o.velocity is not None for o in model.obstacles):
+        velocities = tuple((0.0, 0.0) if o.velocity is None else tuple(o.velocity)
+                           for o in model.obstacles)
     return m.Scenario(
         start=(model.start[0], model.start[1], to_radians(model.start[2])),
         goal=(model.goal[0], model.goal[1]),
@@ -243,6 +267,14 @@ def _build(model: ScenarioModel, source: str | None, name: str | None) -> m.Scen
         name=model.name or name or "scenario",
         description=model.description,
         source=source,
+        wheel_track=model.robot.wheel_track,
+        max_speed=model.robot.max_speed,
+        max_accel=model.robot.max_accel,
+        obstacle_velocities=velocities,
+        goal_velocity=(None if model.goal_velocity is None
+                       else (model.goal_velocity[0], model.goal_velocity[1])),
+        goal_deceleration=model.goal_deceleration,
+        sim=sim,
     )
 
 
