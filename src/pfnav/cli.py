@@ -403,6 +403,8 @@ def bench_quality_command(
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
     family: str = typer.Option("soccer", "--scenes", help="Scene family: soccer (random "
                                "soccer scenes) or a trap: barrier, u, gap-wall, near-ball."),
+    sets: Optional[list[str]] = typer.Option(None, "--set", help="KEY=VALUE for every scene "
+                                             "(barrier=goal-near-2, d0=0.2); repeatable."),
 ):
     """Every method on the same random soccer scenes: success, path quality, time."""
     from pfnav.bench import quality
@@ -411,8 +413,10 @@ def bench_quality_command(
     if family not in quality.FAMILIES:
         raise fail(f"--scenes: unknown scene family '{family}'; "
                    f"{suggest(family, quality.FAMILIES)}allowed: {', '.join(quality.FAMILIES)}")
+    overrides = _overrides(sets or [])
     with user_errors():
         names = quality.check_methods(methods.split(",") if methods else list(METHODS))
+        quality.scenes(1, seed, family, overrides)  # a bad --set is refused before any work
     if csv_file is not None:
         check_writable(csv_file, (".csv",), "--csv")
     if plot_file is not None:
@@ -427,6 +431,7 @@ def bench_quality_command(
                       transient=as_json) as bar:
             task = bar.add_task("scenes", total=n)
             rows = quality.run_quality(n, seed, names, jobs=jobs, family=family,
+                                       overrides=overrides,
                                        progress=lambda k: bar.advance(task, k))
     else:
         # A log file gets a line every 5 % instead of a bar it cannot redraw.
@@ -437,7 +442,8 @@ def bench_quality_command(
             if done[0] == n or done[0] % max(1, n // 20) == 0:
                 err.print(f"scenes {done[0]}/{n}")
 
-        rows = quality.run_quality(n, seed, names, jobs=jobs, family=family, progress=tick)
+        rows = quality.run_quality(n, seed, names, jobs=jobs, family=family, progress=tick,
+                                   overrides=overrides)
     summary = quality.summarise(rows, names, n=n, seed=seed, family=family)
     if csv_file is not None:
         with writing(csv_file, "--csv"):

@@ -65,6 +65,8 @@ SAME = [
      {**BASE, "seed": -1}, "seed"),
     (lambda: Scenario(start=(0.2, 0.2, 0.0), goal=(1.2, 1.0), distance="edge"),
      {**BASE, "distance": "edge"}, "distance"),
+    (lambda: Scenario(start=(0.2, 0.2, 0.0), goal=(1.2, 1.0), barrier="gnron"),
+     {**BASE, "barrier": "gnron"}, "barrier"),
 ]
 
 

@@ -22,6 +22,7 @@ import numpy as np
 
 from pfnav.bench.metrics import mean, percentile, smoothness, wilson
 from pfnav.errors import ScenarioError, suggest
+from pfnav.planners.api import with_overrides
 from pfnav.planners.registry import METHODS
 from pfnav.planners.result import Outcome
 from pfnav.planners.shortest import scenario_reference
@@ -38,8 +39,9 @@ COLUMNS = ("scene", "index", "method", "solvable", "outcome", "reached", "shorte
 FAMILIES = ("soccer", "barrier", "u", "gap-wall", "near-ball")
 
 
-def scenes(n: int, seed: int, family: str = "soccer"):
-    """The benchmark's scenes, each with its own seed for the random methods."""
+def scenes(n: int, seed: int, family: str = "soccer", overrides: dict | None = None):
+    """The benchmark's scenes, each with its own seed for the random methods, and the
+    keyword overrides (``barrier="goal-near-2"``, ``d0=0.2``) applied to each."""
     if family == "soccer":
         base = random_soccer_scenes(n, seed)
     elif family in FAMILIES:
@@ -49,6 +51,8 @@ def scenes(n: int, seed: int, family: str = "soccer"):
                             f"allowed: {', '.join(FAMILIES)}", key="--scenes")
     out = []
     for i, s in enumerate(base):
+        if overrides:
+            s = with_overrides(s, overrides)
         scene_seed = int(np.random.SeedSequence([seed, i]).generate_state(1)[0])
         out.append(s.replace(seed=scene_seed))
     return out
@@ -95,11 +99,12 @@ def check_methods(methods: Sequence[str]) -> list[str]:
 
 
 def run_quality(n: int, seed: int, methods: Sequence[str] | None = None, *, jobs: int = 1,
+                overrides: dict | None = None,
                 progress: Callable[[int], None] | None = None,
                 family: str = "soccer") -> list[dict]:
     """All rows, scene by scene in order. ``progress(k)`` is called after each scene."""
     methods = check_methods(methods or list(METHODS))
-    tasks = [(i, s, methods) for i, s in enumerate(scenes(n, seed, family))]
+    tasks = [(i, s, methods) for i, s in enumerate(scenes(n, seed, family, overrides))]
     rows: list[dict] = []
     if jobs <= 1:
         for task in tasks:

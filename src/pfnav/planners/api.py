@@ -73,8 +73,8 @@ def plan_many(scenarios: Iterable, *, engine: str = "auto") -> list[PlanResult]:
     results: list[PlanResult | None] = [None] * len(loaded)
     paper = METHODS.get("paper")
     batch = [k for k, s in enumerate(loaded)
-             if engine != "reference" and s.method == "paper" and paper is not None
-             and paper.run is steepest.plan_paper]
+             if engine != "reference" and s.method == "paper" and s.barrier == "paper"
+             and paper is not None and paper.run is steepest.plan_paper]
     if batch:
         for k, d in zip(batch, paper_descents([loaded[k] for k in batch])):
             results[k] = steepest.paper_result(loaded[k], d)

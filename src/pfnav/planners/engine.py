@@ -23,7 +23,7 @@ from contextlib import contextmanager
 from types import ModuleType
 from typing import Literal, TypeVar, cast, get_args
 
-from pfnav.errors import unknown
+from pfnav.errors import ScenarioError, unknown
 from pfnav.planners.descent import descend
 from pfnav.planners.result import Descent
 from pfnav.planners.step import DEFAULT_DETECTOR
@@ -105,6 +105,8 @@ def descend_scenario(scenario, goal=None, start=None, *, field=None,
     engine = check_engine(_ENGINE.get() if engine is None else engine)
     start = scenario.start if start is None else start
     goal = scenario.goal if goal is None else goal
+    if field is None and scenario.barrier != "paper":
+        field = scenario.potential(goal)  # a term the kernel does not pack from a scenario
     if engine != "reference":
         problem_module = compiled("problem")
         if field is None:
@@ -118,8 +120,8 @@ def descend_scenario(scenario, goal=None, start=None, *, field=None,
             return compiled("descent").descend_problem(problem)
         if engine == "kernel":
             names = ", ".join(type(t).__name__ for t in field.terms())
-            raise ValueError(f"engine 'kernel' cannot run this field ({names}); "
-                             "it covers Attractive, Repulsive and Walls terms")
+            raise ScenarioError(f"engine 'kernel' cannot run this field ({names}); it "
+                                "covers Attractive, Repulsive and Walls terms", key="engine")
     return descend(
         scenario.potential(goal) if field is None else field,
         start,

@@ -47,7 +47,7 @@ def plan_paper(scenario) -> PlanResult:
 
 def paper_result(scenario, descent: Descent) -> PlanResult:
     """The PlanResult of the paper's descent (one by one, or from plan_many's batch)."""
-    if descent.outcome is not Outcome.REACHED:
+    if descent.outcome is not Outcome.REACHED and scenario.barrier == "paper":
         inside = goal_in_barrier(scenario)
         if inside is not None:
             return result_from(scenario, descent, "paper", goal_in_barrier=inside)

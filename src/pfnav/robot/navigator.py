@@ -35,7 +35,7 @@ from pfnav import checks
 from pfnav.errors import ScenarioError
 from pfnav.planners.step import Goal, Progress, ProgressWindow, step
 from pfnav.robot.drive import DiffDrive, limit, wheels
-from pfnav.scenarios.model import PAPER_D0, PAPER_ETA, PAPER_XI
+from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 
 #: Distances are floored here, as in the fields (eq. 3 stays finite inside a body).
 MIN_DISTANCE = 1e-6
@@ -72,7 +72,8 @@ class Navigator:
                  d0: float = PAPER_D0, field_size: tuple[float, float] = (1.5, 1.3),
                  walls: bool = False, horizon: float = 1.0, cruise: float = 0.8,
                  turn_gain: float = 8.0, stuck_s: float = 2.0, brake: float = 0.5,
-                 lookahead: float = 0.05, lookahead_step: float = 0.005):
+                 lookahead: float = 0.05, lookahead_step: float = 0.005,
+                 barrier: str = "paper"):
         self.robot = DiffDrive() if robot is None else robot
         if not isinstance(self.robot, DiffDrive):
             raise ScenarioError(f"expected a DiffDrive (got {type(self.robot).__name__})",
@@ -105,6 +106,8 @@ class Navigator:
                                        le=10.0)
         self._steps = max(1, int(round(self.lookahead / self.lookahead_step)))
         self._inv_d0 = 1.0 / self.d0
+        self.barrier = checks.one_of(barrier, BARRIERS, "barrier")
+        self._n = 0 if self.barrier == "paper" else int(self.barrier[-1])
         self.reset()
 
     def reset(self) -> None:
@@ -187,6 +190,16 @@ class Navigator:
             r = math.sqrt(r2)
             d = r if r > MIN_DISTANCE else MIN_DISTANCE
             slope = eta * (1.0 / d - inv_d0) / (d * d * r)  # −∂U/∂d / r, eq. (3)
+            if self._n:  # Ge & Cui: F1 n_OR + F2 n_RG, the barrier scaled by ρgⁿ
+                ex, ey = gx - x, gy - y
+                rho_g = math.sqrt(ex * ex + ey * ey)
+                if rho_g > 0.0:
+                    n = self._n
+                    excess = 1.0 / d - inv_d0
+                    f2 = 0.5 * n * eta * excess * excess * rho_g ** (n - 1) / rho_g
+                    fx += slope * rho_g ** n * vx + f2 * ex
+                    fy += slope * rho_g ** n * vy + f2 * ey
+                continue
             fx += slope * vx
             fy += slope * vy
         if self.walls:

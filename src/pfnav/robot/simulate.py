@@ -140,7 +140,7 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
         DiffDrive(size=scenario.robot_size, track=scenario.wheel_track,
                   max_speed=scenario.max_speed, max_accel=scenario.max_accel),
         rate_hz, xi=p.xi, eta=p.eta, d0=p.d0, field_size=scenario.field_size,
-        walls=scenario.walls is not None)
+        walls=scenario.walls is not None, barrier=scenario.barrier)
     if abs(nav.rate_hz - rate_hz) > 1e-9:
         raise ScenarioError(f"the Navigator runs at {nav.rate_hz:g} Hz, the run at "
                             f"{rate_hz:g} Hz", key="--rate")

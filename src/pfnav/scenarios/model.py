@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from typing import Literal, get_args
 
 from pfnav import checks
 from pfnav.checks import MAX_GAIN, MAX_LENGTH, MAX_STEPS_LIMIT, MIN_STEP
 from pfnav.errors import ScenarioError
-from pfnav.fields import Attractive, Field, Repulsive, Sum, Walls
+from pfnav.fields import Attractive, Field, GoalNearRepulsive, Repulsive, Sum, Walls
 from pfnav.fields.repulsive import DISTANCES, Distance
 from pfnav.geometry import Obstacle, ObstacleArrays, World
 from pfnav.scenarios import limits
@@ -25,6 +26,10 @@ DEFAULT_MAX_STEPS = 20_000
 WHEEL_TRACK, MAX_WHEEL_SPEED, MAX_WHEEL_ACCEL = 0.075, 1.2, 7.6
 #: Speeds (m/s) of robots and balls at most: far past any in the league.
 MAX_SPEED = 100.0
+#: The obstacles' barrier: the paper's eq. (3), or Ge & Cui's, scaled by ‖q − q_goal‖ⁿ
+#: (n = 1 or 2) so that a ball near an obstacle stays the global minimum.
+Barrier = Literal["paper", "goal-near-1", "goal-near-2"]
+BARRIERS: tuple[str, ...] = get_args(Barrier)
 
 
 @dataclass(frozen=True)
@@ -119,6 +124,7 @@ class Scenario:
     #: The ball's rolling friction: its speed drops by this much a second (m/s²).
     goal_deceleration: float = 0.0
     sim: SimParams = field(default_factory=SimParams)
+    barrier: Barrier = "paper"
 
     def __post_init__(self):
         src = self.source
@@ -172,6 +178,7 @@ class Scenario:
         set_(self, "goal_deceleration", checks.number(self.goal_deceleration,
                                                       "goal_deceleration", ge=0.0,
                                                       le=MAX_LENGTH, source=src))
+        checks.one_of(self.barrier, BARRIERS, "barrier", source=src)
         if not isinstance(self.sim, SimParams):
             raise ScenarioError(f"expected SimParams (got {type(self.sim).__name__})",
                                 source=src, key="sim")
@@ -194,13 +201,18 @@ class Scenario:
         """The attractive valley, eq. (2), toward ``goal`` (by default the scenario's)."""
         return Attractive(tuple(self.goal if goal is None else goal), self.params.xi)
 
-    def repulsion(self) -> Field | None:
-        """Every barrier, eq. (3)–(4): the obstacles' and, when asked, the walls'."""
+    def repulsion(self, goal=None) -> Field | None:
+        """Every barrier, eq. (3)–(4): the obstacles' (the paper's, or Ge & Cui's scaled
+        to vanish at ``goal``, the scenario's by default) and, when asked, the walls'."""
         p = self.params
         offset = self.robot_reach if self.distance == "body" else 0.0
         terms: list[Field] = []
-        if self.obstacles:
+        if self.obstacles and self.barrier == "paper":
             terms.append(Repulsive(self.obstacle_arrays(), p.eta, p.d0, self.distance, offset))
+        elif self.obstacles:
+            terms.append(GoalNearRepulsive(
+                self.obstacle_arrays(), tuple(self.goal if goal is None else goal), p.eta,
+                p.d0, int(self.barrier[-1]), self.distance, offset))
         if self.walls is not None:
             terms.append(Walls(self.field_size, self.walls.eta, self.walls.d0, offset))
         if not terms:
@@ -209,7 +221,7 @@ class Scenario:
 
     def potential(self, goal=None) -> Field:
         """The total potential, eq. (1): U = U_at + U_rep."""
-        repulsion = self.repulsion()
+        repulsion = self.repulsion(goal)
         attraction = self.attraction(goal)
         return attraction if repulsion is None else attraction + repulsion
 
@@ -243,6 +255,7 @@ class Scenario:
             "goal_tolerance": self.goal_tolerance,  # null: δ
             "method": self.method,
             "seed": self.seed,
+            "barrier": self.barrier,
             "goal_velocity": None if self.goal_velocity is None else list(self.goal_velocity),
             "goal_deceleration": self.goal_deceleration,
             "sim": {"rate_hz": self.sim.rate_hz, "time_limit_s": self.sim.time_limit_s,

@@ -127,6 +127,7 @@ class ScenarioModel(_Strict):
     goal_velocity: Annotated[list[Number], Field(min_length=2, max_length=2)] | None = None
     goal_deceleration: Number = 0.0
     sim: SimModel = SimModel()
+    barrier: m.Barrier = "paper"
 
 
 #: Which keys are allowed where, for the "did you mean" of an unknown key.
@@ -275,6 +276,7 @@ def _build(model: ScenarioModel, source: str | None, name: str | None) -> m.Scen
                        else (model.goal_velocity[0], model.goal_velocity[1])),
         goal_deceleration=model.goal_deceleration,
         sim=sim,
+        barrier=model.barrier,
     )
 
 

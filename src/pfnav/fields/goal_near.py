@@ -1,0 +1,78 @@
+"""The repulsion that keeps the goal the global minimum when it lies near an obstacle.
+
+The paper's barrier, eq. (3), stops the robot short of a ball inside an obstacle's
+influence distance: the attraction there is weaker than the barrier's slope (GNRON, "goal
+nonreachable with obstacles nearby"). Ge & Cui (IEEE TRA 16(5), 2000) scale the barrier
+by the distance to the goal, so that it vanishes at the goal:
+
+    U_rep(q) = ½ η (1/ρ − 1/ρ0)² ρgⁿ   for ρ ≤ ρ0, else 0,
+
+ρ the distance to the obstacle (as the paper's: centre to centre, or from the body),
+ρg = ‖q − q_goal‖, n = 1 or 2 (0 < n < 1 is singular at the goal). Its force is
+
+    F = F1 n_OR + F2 n_RG,   F1 = η (1/ρ − 1/ρ0) ρgⁿ / ρ²,
+                             F2 = (n/2) η (1/ρ − 1/ρ0)² ρg^(n−1),
+
+n_OR the unit vector from the obstacle to the robot, n_RG the one from the robot to the
+goal: away from the obstacle, and toward the goal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from pfnav import checks
+from pfnav.errors import ScenarioError
+from pfnav.fields.base import Field
+from pfnav.fields.repulsive import DISTANCES, MIN_DISTANCE, Distance
+from pfnav.geometry import ObstacleArrays, body_distance, center_distance
+
+
+@dataclass(frozen=True, eq=False)
+class GoalNearRepulsive(Field):
+    """Ge & Cui's goal-scaled barrier about each obstacle (the module's formula)."""
+
+    obstacles: ObstacleArrays
+    goal: tuple[float, float]
+    eta: float = 2.82
+    d0: float = 0.14
+    n: int = 2
+    distance: Distance = "center"
+    offset: float = 0.0
+
+    def __post_init__(self):
+        checks.one_of(self.distance, DISTANCES, "distance")
+        if self.n not in (1, 2):
+            raise ScenarioError(f"input should be 1 or 2 (got {checks.show(self.n)})", key="n")
+
+    def _parts(self, q):
+        q = np.asarray(q, dtype=float)
+        if self.distance == "center":
+            d, grad_d = center_distance(self.obstacles, q)
+        else:
+            d, grad_d = body_distance(self.obstacles, q)
+            d = d - self.offset
+        d = np.maximum(d, MIN_DISTANCE)
+        excess = np.where(d <= self.d0, 1.0 / d - 1.0 / self.d0, 0.0)  # (..., M)
+        to_goal = q - np.asarray(self.goal, dtype=float)  # (..., 2)
+        rho_g = np.linalg.norm(to_goal, axis=-1)[..., None]  # (..., 1)
+        return d, grad_d, excess, to_goal, rho_g
+
+    def value(self, q) -> np.ndarray:
+        """U(q), summed over the obstacles."""
+        _, _, excess, _, rho_g = self._parts(q)
+        return 0.5 * self.eta * np.sum(excess * excess * rho_g ** self.n, axis=-1)
+
+    def gradient(self, q) -> np.ndarray:
+        """∇U(q) = −(F1 n_OR + F2 n_RG), summed over the obstacles."""
+        d, grad_d, excess, to_goal, rho_g = self._parts(q)
+        f1 = self.eta * excess * rho_g ** self.n / (d * d)  # (..., M)
+        f2 = 0.5 * self.n * self.eta * excess * excess * rho_g ** (self.n - 1)  # (..., M)
+        safe = np.where(rho_g > 0.0, rho_g, 1.0)
+        toward_goal = -to_goal / safe  # n_RG, (..., 2); zero at the goal itself
+        toward_goal = np.where(rho_g > 0.0, toward_goal, 0.0)
+        force = (np.sum(f1[..., None] * grad_d, axis=-2)
+                 + np.sum(f2, axis=-1)[..., None] * toward_goal)
+        return -force
