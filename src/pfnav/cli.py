@@ -1,7 +1,8 @@
 """The ``pfnav`` command. Thin: parse, call the library, print or write, map to exit codes.
 
 Exit codes: 0 the goal was reached; 1 planned but not reached (the outcome says why);
-2 bad input (one line on standard error, no traceback).
+2 bad input (one line on standard error, no traceback); 3 an internal error. The shared
+pieces are in ``cliutil.py``, the ``pfnav bench`` commands in ``benchcli.py``.
 """
 
 from __future__ import annotations
@@ -9,14 +10,26 @@ from __future__ import annotations
 import json
 import sys
 import warnings
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Optional
 
 import typer
 
 from pfnav import report
-from pfnav.errors import PfnavError, suggest
+from pfnav.benchcli import bench_app
+from pfnav.cliutil import (
+    EXIT_BAD_INPUT,
+    EXIT_INTERNAL,
+    EXIT_NOT_REACHED,
+    EXIT_REACHED,
+    check_writable,
+    fail,
+    overrides_from,
+    user_errors,
+    wide_console,
+    writing,
+)
+from pfnav.errors import suggest
 
 app = typer.Typer(
     add_completion=False,
@@ -25,10 +38,8 @@ app = typer.Typer(
     help="Mobile robot navigation with artificial potential fields (Soares & Alsina).",
 )
 
-bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: each prints its measured table.")
 app.add_typer(bench_app, name="bench")
 
-EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 # (Flags are declared with metavar="": Typer would show them as taking a <bool> value.)
 #: Set by ``--debug``: an internal error shows its traceback.
 _DEBUG = {"on": False}
@@ -56,53 +67,6 @@ def options(
     _DEBUG["on"] = debug
 
 
-def fail(message: str) -> typer.Exit:
-    """Print ``pfnav: error: MESSAGE`` on standard error; the Exit for bad input."""
-    typer.echo(f"pfnav: error: {message}", err=True)
-    return typer.Exit(EXIT_BAD_INPUT)
-
-
-@contextmanager
-def user_errors():
-    """Bad input becomes one line and exit code 2."""
-    try:
-        yield
-    except PfnavError as exc:
-        raise fail(str(exc)) from None
-
-
-@contextmanager
-def writing(path: Path, option: str):
-    """A file or folder that cannot be written (no permission, a read-only or virtual file
-    system, a full disk) is bad input: one line, exit code 2."""
-    try:
-        yield
-    except OSError as exc:
-        where = exc.filename or path
-        raise fail(f"{where}: {option}: cannot write: {exc.strerror or exc}") from None
-
-
-def wide_console():
-    """A rich Console for standard output: a pipe or a file gets whole tables, not tables
-    squeezed into 80 columns."""
-    from rich.console import Console
-
-    out = Console()
-    return out if out.is_terminal else Console(width=200)
-
-
-def check_writable(path: Path, suffixes: tuple[str, ...], option: str) -> None:
-    """Refuse an output before any work is done, so a mistake loses nothing."""
-    if path.suffix.lower() not in suffixes:
-        raise fail(f"{path}: {option}: unknown file type '{path.suffix}'; allowed: "
-                   f"{', '.join(suffixes)}")
-    parent = path.parent if str(path.parent) else Path(".")
-    if not parent.is_dir():
-        raise fail(f"{path}: {option}: folder '{parent}' does not exist")
-    if path.is_dir():
-        raise fail(f"{path}: {option}: is a folder")
-
-
 @app.command("plan")
 def plan_command(
     scenario: str = typer.Argument(..., help="A built-in name (see `pfnav scenarios`) or a "
@@ -122,7 +86,7 @@ def plan_command(
         check_writable(csv_file, (".csv",), "--csv")
     if plot_file is not None:
         check_writable(plot_file, (".png", ".svg"), "--plot")
-    overrides = _overrides(sets or [])
+    overrides = overrides_from(sets or [])
     loaded, result = _plan(scenario, method, engine=engine, overrides=overrides)
     if as_json:
         report.write_plan_json(result, sys.stdout)
@@ -201,25 +165,9 @@ def animate_command(
                f"{movie.bytes / 1e6:.2f} MB", err=True)
 
 
-def _overrides(sets: list[str]) -> dict:
-    """``--set KEY=VALUE`` options as plan's keyword overrides (values read as YAML)."""
-    import yaml
-
-    out = {}
-    for item in sets:
-        key, sep, text = item.partition("=")
-        if not sep or not key.strip():
-            raise fail(f"--set: expected KEY=VALUE (got '{item}')")
-        try:
-            out[key.strip()] = yaml.safe_load(text)
-        except yaml.YAMLError:
-            raise fail(f"--set: {key.strip()}: cannot read the value '{text}'") from None
-    return out
-
-
 def _plan(scenario: str, method: str | None, *, engine: str = "auto",
           overrides: dict | None = None):
-    from pfnav.planners.api import plan
+    from pfnav.planners.api import plan, with_overrides
     from pfnav.scenarios.io import load_scenario
 
     changes = dict(overrides or {})
@@ -230,8 +178,6 @@ def _plan(scenario: str, method: str | None, *, engine: str = "auto",
         result = plan(loaded, engine=engine, **changes)
     if changes:  # the scene as planned, for the drawings
         with user_errors():
-            from pfnav.planners.api import with_overrides
-
             loaded = with_overrides(loaded, changes)
     return loaded, result
 
@@ -323,47 +269,6 @@ def batch_command(
     raise typer.Exit(EXIT_REACHED if all(r.reached for r in results) else EXIT_NOT_REACHED)
 
 
-# Benchmark commands register on ``bench_app`` below, each in its own section.
-
-
-# --- speed (issue 4) -------------------------------------------------------------------
-
-
-@bench_app.command("speed")
-def bench_speed_command(
-    n: int = typer.Option(200, "--n", min=0, help="Random soccer scenes timed one by one."),
-    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the random scenes."),
-    batch: int = typer.Option(10_000, "--batch", min=1, help="Scenes for plan_many."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, nothing else "
-                                 "(progress goes to standard error)."),
-):
-    """Pure Python vs NumPy reference vs compiled kernel, side by side, in one process."""
-    from pfnav.bench import speed
-
-    data = speed.main(n=n, seed=seed, batch=batch, as_json=as_json)
-    if as_json:
-        sys.stdout.write(json.dumps(data) + "\n")
-    else:
-        speed.render(data)
-
-
-@bench_app.command("navigator")
-def bench_navigator_command(
-    n: int = typer.Option(200, "--n", min=1, help="Random soccer scenes for the closed loop."),
-    seed: int = typer.Option(3, "--seed", min=0, help="The scenes' seed."),
-    calls: int = typer.Option(5000, "--calls", min=1, help="Navigator.step calls timed."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object."),
-):
-    """Navigator.step's cost a call, and the closed loop on random scenes."""
-    from pfnav.bench import navigator
-
-    data = navigator.run(n=n, seed=seed, calls=calls)
-    if as_json:
-        sys.stdout.write(json.dumps(report.finite(data)) + "\n")
-    else:
-        navigator.render(data, wide_console())
-
-
 @app.command("simulate")
 def simulate_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
@@ -386,81 +291,6 @@ def simulate_command(
     else:
         typer.echo(run.summary())
     raise typer.Exit(EXIT_REACHED if run.outcome is RunOutcome.REACHED else EXIT_NOT_REACHED)
-
-
-# --- bench quality -------------------------------------------------------------------
-
-
-@bench_app.command("quality")
-def bench_quality_command(
-    n: int = typer.Option(100, "--n", min=1, help="How many random soccer scenes."),
-    seed: int = typer.Option(0, "--seed", min=0, help="The scenes' seed."),
-    methods: Optional[str] = typer.Option(None, "--methods", help="Comma-separated method "
-                                          "names (see `pfnav methods`); default: all."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print only the JSON summary."),
-    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
-    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Plot the methods (PNG/SVG)."),
-    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
-    family: str = typer.Option("soccer", "--scenes", help="Scene family: soccer (random "
-                               "soccer scenes) or a trap: barrier, u, gap-wall, near-ball."),
-    sets: Optional[list[str]] = typer.Option(None, "--set", help="KEY=VALUE for every scene "
-                                             "(barrier=goal-near-2, d0=0.2); repeatable."),
-):
-    """Every method on the same random soccer scenes: success, path quality, time."""
-    from pfnav.bench import quality
-    from pfnav.planners.registry import METHODS
-
-    if family not in quality.FAMILIES:
-        raise fail(f"--scenes: unknown scene family '{family}'; "
-                   f"{suggest(family, quality.FAMILIES)}allowed: {', '.join(quality.FAMILIES)}")
-    overrides = _overrides(sets or [])
-    with user_errors():
-        names = quality.check_methods(methods.split(",") if methods else list(METHODS))
-        quality.scenes(1, seed, family, overrides)  # a bad --set is refused before any work
-    if csv_file is not None:
-        check_writable(csv_file, (".csv",), "--csv")
-    if plot_file is not None:
-        check_writable(plot_file, (".png", ".svg"), "--plot")
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
-
-    err = Console(stderr=True)
-    if err.is_terminal:
-        with Progress("[progress.description]{task.description}", BarColumn(),
-                      MofNCompleteColumn(), TimeRemainingColumn(), console=err,
-                      transient=as_json) as bar:
-            task = bar.add_task("scenes", total=n)
-            rows = quality.run_quality(n, seed, names, jobs=jobs, family=family,
-                                       overrides=overrides,
-                                       progress=lambda k: bar.advance(task, k))
-    else:
-        # A log file gets a line every 5 % instead of a bar it cannot redraw.
-        done = [0]
-
-        def tick(k):
-            done[0] += k
-            if done[0] == n or done[0] % max(1, n // 20) == 0:
-                err.print(f"scenes {done[0]}/{n}")
-
-        rows = quality.run_quality(n, seed, names, jobs=jobs, family=family, progress=tick,
-                                   overrides=overrides)
-    summary = quality.summarise(rows, names, n=n, seed=seed, family=family)
-    if csv_file is not None:
-        with writing(csv_file, "--csv"):
-            report.write_csv(csv_file, quality.COLUMNS,
-                             report.quality_rows(rows, quality.COLUMNS))
-    if plot_file is not None:
-        from pfnav.viz.quality import plot_quality
-
-        with writing(plot_file, "--plot"):
-            plot_quality(summary, rows, plot_file)
-    if as_json:
-        sys.stdout.write(json.dumps(report.finite(summary), allow_nan=False) + "\n")
-    else:
-        wide_console().print(report.quality_table(summary))
-    for written in (csv_file, plot_file):
-        if written is not None:
-            err.print(f"wrote {written}")
 
 
 def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:

@@ -182,3 +182,60 @@ def test_a_late_camera_changes_the_run():
     late = simulate(s.replace(sim=type(s.sim)(delay_ticks=6)))
     assert late.outcome in (RunOutcome.REACHED, RunOutcome.COLLISION, RunOutcome.LOCAL_MINIMUM)
     assert not np.array_equal(prompt.poses[:len(late.poses)][-10:], late.poses[-10:])
+
+
+@pytest.mark.parametrize("approach", [0.0, 1.0, -2.5, math.pi])
+def test_the_univector_field_arrives_along_the_approach(approach):
+    nav = Navigator()
+    c, s = math.cos(approach), math.sin(approach)
+    ball = (0.75, 0.65)
+    back = nav.robot.half + 0.0215
+    target = (ball[0] - back * c, ball[1] - back * s)
+    # On the approach line behind the ball: straight along the approach.
+    for dist in (0.02, 0.1, 0.4):
+        p = (target[0] - dist * c, target[1] - dist * s, 0.0)
+        ux, uy, _ = nav.approach_direction(p, ball, approach)
+        assert abs(_wrap(math.atan2(uy, ux) - approach)) < 1e-9
+    # Beside the line, either side: turned toward it, mirror images of each other.
+    n = (-s, c)
+    for side in (1.0, -1.0):
+        p = (target[0] - 0.1 * c + side * 0.1 * n[0], target[1] - 0.1 * s + side * 0.1 * n[1])
+        ux, uy, _ = nav.approach_direction((*p, 0.0), ball, approach)
+        lateral = ux * n[0] + uy * n[1]
+        assert lateral * side < 0.0  # back toward the line
+
+
+def _wrap(a):
+    return math.atan2(math.sin(a), math.cos(a))
+
+
+def test_a_run_with_an_approach_arrives_along_it():
+    s = pfnav.load_scenario({"start": [0.3, 0.3, 0], "goal": [1.0, 0.8], "approach_deg": -90})
+    run = simulate(s)
+    assert run.outcome is RunOutcome.REACHED
+    assert run.arrival_heading_error is not None and run.arrival_heading_error < 10.0
+    plain = simulate(s.replace(approach=None))
+    assert plain.arrival_heading_error is None
+
+
+@pytest.mark.slow
+def test_the_motion_benchmark_compares_every_navigator(tmp_path):
+    import json
+
+    from typer.testing import CliRunner
+
+    from pfnav.cli import app
+
+    r = CliRunner().invoke(app, ["bench", "motion", "--n", "4", "--json", "--csv",
+                                 str(tmp_path / "m.csv")])
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)
+    assert [s["name"] for s in data["navigators"]] == ["paper", "prediction", "univector",
+                                                       "ditch"]
+    assert all(s["runs"] == 4 for s in data["navigators"])
+    for s in data["navigators"][:2]:
+        assert s["heading_error_median_deg"] is None  # no approach asked of them
+    assert len((tmp_path / "m.csv").read_text().splitlines()) == 1 + 4 * 4
+    from pfnav.bench.motion import scene
+
+    assert scene(3, 0) == scene(3, 0) and scene(3, 0) != scene(4, 0)

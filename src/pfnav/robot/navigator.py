@@ -39,6 +39,12 @@ from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 
 #: Distances are floored here, as in the fields (eq. 3 stays finite inside a body).
 MIN_DISTANCE = 1e-6
+#: IEEE VSSS: a golf ball's radius (m).
+BALL_RADIUS = 0.0215
+#: How the Navigator arrives along an approach direction: a univector field (Kim et al.,
+#: Lim et al.), or the paper's own proposal, a ditch on the approach side and a barrier
+#: beyond the ball added to its field.
+APPROACHES = ("univector", "ditch")
 
 
 @dataclass(frozen=True)
@@ -71,9 +77,12 @@ class Navigator:
                  method: str = "paper", *, xi: float = PAPER_XI, eta: float = PAPER_ETA,
                  d0: float = PAPER_D0, field_size: tuple[float, float] = (1.5, 1.3),
                  walls: bool = False, horizon: float = 1.0, cruise: float = 0.8,
-                 turn_gain: float = 8.0, stuck_s: float = 2.0, brake: float = 0.5,
+                 turn_gain: float = 15.0, stuck_s: float = 2.0, brake: float = 0.5,
                  lookahead: float = 0.05, lookahead_step: float = 0.005,
-                 barrier: str = "paper"):
+                 barrier: str = "paper", spiral_radius: float = 0.0537,
+                 spiral_gain: float = 0.0415, avoid_distance: float = 0.0348,
+                 avoid_width: float = 0.0457, approach_speed: float = 0.25,
+                 approach_method: str = "univector", ditch_gain: float = 40.0):
         self.robot = DiffDrive() if robot is None else robot
         if not isinstance(self.robot, DiffDrive):
             raise ScenarioError(f"expected a DiffDrive (got {type(self.robot).__name__})",
@@ -108,6 +117,14 @@ class Navigator:
         self._inv_d0 = 1.0 / self.d0
         self.barrier = checks.one_of(barrier, BARRIERS, "barrier")
         self._n = 0 if self.barrier == "paper" else int(self.barrier[-1])
+        # The univector field's constants, evolved by Lim et al. 2008: de, kr, dmin, σ.
+        self.spiral_radius = checks.number(spiral_radius, "spiral_radius", gt=0.0, le=10.0)
+        self.spiral_gain = checks.number(spiral_gain, "spiral_gain", gt=0.0, le=10.0)
+        self.avoid_distance = checks.number(avoid_distance, "avoid_distance", ge=0.0, le=10.0)
+        self.avoid_width = checks.number(avoid_width, "avoid_width", gt=0.0, le=10.0)
+        self.approach_speed = checks.number(approach_speed, "approach_speed", gt=0.0, le=1.0)
+        self.approach_method = checks.one_of(approach_method, APPROACHES, "approach_method")
+        self.ditch_gain = checks.number(ditch_gain, "ditch_gain", ge=0.0, le=checks.MAX_GAIN)
         self.reset()
 
     def reset(self) -> None:
@@ -118,7 +135,8 @@ class Navigator:
         self._progress: Progress | None = None
 
     def direction(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
-                  obstacle_velocities=None, goal_velocity=None) -> tuple[float, float, float]:
+                  obstacle_velocities=None, goal_velocity=None,
+                  approach: float | None = None) -> tuple[float, float, float]:
         """Where the field leads from the pose: the vector to the point that ``lookahead``
         / δ steps of eq. (6) reach from it (δ = ``lookahead_step``), and the smallest
         distance from the robot's centre to an obstacle as it is taken (predicted).
@@ -134,6 +152,17 @@ class Navigator:
             gx, gy = self._meet(x, y, gx, gy, float(goal_velocity[0]),
                                 float(goal_velocity[1]))
         centres, nearest = self._predicted(x, y, theta, obstacles, obstacle_velocities)
+        if approach is not None:
+            # The paper's proposal (section 4): the goal where the robot's centre is when
+            # its face meets the ball along the approach; a ditch, ½ k (distance from the
+            # approach line)², on the approach side; a barrier, eq. (3), about a point
+            # beyond the ball, so that the robot does not come round it from the front.
+            ux, uy = math.cos(approach), math.sin(approach)
+            back = self.robot.half + BALL_RADIUS
+            bx, by = gx + back * ux, gy + back * uy
+            gx, gy = gx - back * ux, gy - back * uy
+            # Its reach stops short of the goal (2 back away), or the goal would lie in it.
+            d0b = 1.5 * back
         target = Goal(gx, gy, self.lookahead_step)
         force, delta = self._force, self.lookahead_step
         px, py = x, y
@@ -141,6 +170,20 @@ class Navigator:
             if target.reached(px, py):
                 break
             fx, fy = force(px, py, gx, gy, centres)
+            if approach is not None:
+                ax, ay = px - gx, py - gy
+                along = ax * ux + ay * uy
+                if along < 0.0:  # behind the goal, on the approach side: the ditch
+                    k = self.ditch_gain
+                    fx -= k * (ax - along * ux)
+                    fy -= k * (ay - along * uy)
+                vx, vy = px - bx, py - by
+                r = math.sqrt(vx * vx + vy * vy)
+                if 0.0 < r <= d0b:
+                    d = max(r, MIN_DISTANCE)
+                    slope = self.eta * (1.0 / d - 1.0 / d0b) / (d * d * r)
+                    fx += slope * vx
+                    fy += slope * vy
             moved = step(px, py, fx, fy, delta)
             if moved is None:
                 break
@@ -237,22 +280,93 @@ class Navigator:
         m = self.robot.reach
         return (min(max(gx + vx * t, m), length - m), min(max(gy + vy * t, m), width - m))
 
+    def approach_direction(self, pose: Sequence[float], goal: Sequence[float],
+                           approach: float, obstacles=(), obstacle_velocities=None,
+                           goal_velocity=None) -> tuple[float, float, float]:
+        """The univector field's direction at the pose, to arrive at the ball moving along
+        ``approach`` (radians), composed with the avoidance of the nearest robot (Kim et
+        al. 2001; Lim et al. 2008, ``REFERENCES.md``), as a unit vector; and the nearest
+        robot's distance.
+
+        In the ball's frame (x along the approach), a hyperbolic spiral about (0, +de),
+        anticlockwise, holds the points above it and one about (0, −de), clockwise, those
+        below: both arrive at the ball along +x; between them the two directions are
+        blended by height. Spiral: φ = θ ± (π/2)(2 − (de + kr)/(ρ + kr)) for ρ > de,
+        θ ± (π/2)√(ρ/de) within, about the spiral's centre. A robot at distance R (taken
+        at its closest approach, as the field's are) turns the direction away from it by
+        the weight G = exp(−(R − dmin)² / 2σ²) (1 within dmin).
+        """
+        x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
+        gx, gy = float(goal[0]), float(goal[1])
+        if goal_velocity is not None:
+            gx, gy = self._meet(x, y, gx, gy, float(goal_velocity[0]),
+                                float(goal_velocity[1]))
+        c, s = math.cos(approach), math.sin(approach)
+        # The spirals meet where the robot's centre is when its front face touches the
+        # ball moving along the approach: half a body and the ball's radius behind it.
+        back = self.robot.half + BALL_RADIUS
+        tx, ty = gx - back * c, gy - back * s
+        px = c * (x - tx) + s * (y - ty)
+        py = -s * (x - tx) + c * (y - ty)
+        de = self.spiral_radius
+        if py >= de:
+            phi = self._spiral(px, py - de, 1.0)
+        elif py < -de:
+            phi = self._spiral(px, py + de, -1.0)
+        else:
+            up = self._spiral(px, py - de, 1.0)
+            down = self._spiral(px, py + de, -1.0)
+            w = (py + de) / (2.0 * de)
+            phi = math.atan2(w * math.sin(up) + (1 - w) * math.sin(down),
+                             w * math.cos(up) + (1 - w) * math.cos(down))
+        phi += approach
+        centres, nearest = self._predicted(x, y, theta, obstacles, obstacle_velocities)
+        if centres:
+            k = min(range(0, len(centres), 2),
+                    key=lambda j: (x - centres[j]) ** 2 + (y - centres[j + 1]) ** 2)
+            away = math.atan2(y - centres[k + 1], x - centres[k])
+            # R: the gap between the two robots' faces (centres a body's side apart).
+            r = math.hypot(x - centres[k], y - centres[k + 1]) - self.robot.size
+            dmin, sigma = self.avoid_distance, self.avoid_width
+            g = 1.0 if r <= dmin else math.exp(-((r - dmin) ** 2) / (2.0 * sigma * sigma))
+            phi += g * _wrap(away - phi)
+        return math.cos(phi), math.sin(phi), nearest
+
+    def _spiral(self, px: float, py: float, sign: float) -> float:
+        """The hyperbolic spiral's direction at (px, py) from its centre: +1
+        anticlockwise, −1 clockwise."""
+        rho = math.hypot(px, py)
+        theta = math.atan2(py, px)
+        de, kr = self.spiral_radius, self.spiral_gain
+        if rho > de:
+            return theta + sign * 0.5 * math.pi * (2.0 - (de + kr) / (rho + kr))
+        return theta + sign * 0.5 * math.pi * math.sqrt(rho / de)
+
     def step(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
-             obstacle_velocities=None, goal_velocity=None) -> WheelCommand:
+             obstacle_velocities=None, goal_velocity=None,
+             approach: float | None = None) -> WheelCommand:
         """The wheel speeds for this frame.
 
         ``pose`` (x, y, θ) in metres and radians in the field's frame (origin at a
         corner), ``goal`` the ball (x, y), ``obstacles`` the other robots' centres (a list
         of pairs or an (N, 2) array), ``obstacle_velocities`` and ``goal_velocity`` their
-        velocities (m/s) where known.
+        velocities (m/s) where known; ``approach`` the direction (radians) the robot
+        should move in when it meets the ball, or None: then the paper's field alone.
         """
         x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
         if self._progress is None:
             self._progress = self._window.tracker(x, y, 1.0)
         elif self._progress.push(x, y):
             self.trapped = True
-        fx, fy, nearest = self.direction(pose, goal, obstacles, obstacle_velocities,
-                                         goal_velocity)
+        if approach is None:
+            fx, fy, nearest = self.direction(pose, goal, obstacles, obstacle_velocities,
+                                             goal_velocity)
+        elif self.approach_method == "ditch":
+            fx, fy, nearest = self.direction(pose, goal, obstacles, obstacle_velocities,
+                                             goal_velocity, approach=float(approach))
+        else:
+            fx, fy, nearest = self.approach_direction(pose, goal, float(approach), obstacles,
+                                                      obstacle_velocities, goal_velocity)
         robot = self.robot
         norm = math.sqrt(fx * fx + fy * fy)
         if not (norm > 0.0 and math.isfinite(norm)):  # a minimum of U: hold still
@@ -275,6 +389,12 @@ class Navigator:
         to_goal = math.hypot(float(goal[0]) - x, float(goal[1]) - y)
         speed = min(speed, math.sqrt(robot.max_accel * max(to_goal - robot.half, 0.0))
                     + 0.1 * robot.max_speed)
+        if approach is not None:
+            # On the spirals: no faster than the turn their curvature asks can follow,
+            # ω = v / de within the wheels' reach, near the ball.
+            near = max(0.0, to_goal - 3.0 * self.spiral_radius)
+            speed = min(speed, self.approach_speed * robot.max_speed
+                        + math.sqrt(robot.max_accel * near))
         # Able to stop short of the nearest robot (two bodies' reach apart) at half the
         # wheels' acceleration: v ≤ √(a (r − 2 reach)), and a floor so it still turns.
         room = nearest - 2.0 * robot.reach

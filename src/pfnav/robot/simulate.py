@@ -53,6 +53,9 @@ class Run:
     balls: np.ndarray  # (T, 2)
     min_clearance: float | None
     collisions: int
+    #: |the direction of travel at the ball − the approach asked|, degrees; None without
+    #: an approach direction or when the ball was not reached.
+    arrival_heading_error: float | None = None
     diagnostics: dict = field(default_factory=dict)
 
     @property
@@ -84,7 +87,7 @@ class Run:
             "rate_hz": self.rate_hz,
             "collisions": self.collisions,
             "min_clearance_m": self.min_clearance,
-            "arrival_heading_error_deg": None,
+            "arrival_heading_error_deg": self.arrival_heading_error,
         }
         if include_ticks:
             out["per_tick"] = [
@@ -166,6 +169,7 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
     times, poses, commands, seen, balls = [0.0], [(x, y, th)], [], [centers.copy()], []
     balls.append((bx, by))
     outcome = RunOutcome.TIMEOUT
+    heading_error: float | None = None
     collisions = 0
     best = math.inf
     for k in range(1, ticks + 1):
@@ -176,7 +180,8 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
             scentres = scentres + jitter[4:].reshape(scentres.shape)
         cmd = nav.step((sx, sy, sth), (sbx, sby), scentres,
                        obstacle_velocities=speeds if moving else None,
-                       goal_velocity=(bvx, bvy) if rolling else None)
+                       goal_velocity=(bvx, bvy) if rolling else None,
+                       approach=scenario.approach)
         commands.append((cmd.left, cmd.right))
         x, y, th = arc(x, y, th, cmd.left, cmd.right, robot.track, dt)
         if moving:
@@ -209,6 +214,11 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
             break
         if _ball_gap(x, y, math.cos(th), math.sin(th), robot.half, bx, by) <= 0.0:
             outcome = RunOutcome.REACHED
+            if scenario.approach is not None:  # the way it moved when it met the ball
+                moving_dir = th if cmd.left + cmd.right >= 0.0 else th + math.pi
+                heading_error = abs(math.degrees(math.atan2(
+                    math.sin(moving_dir - scenario.approach),
+                    math.cos(moving_dir - scenario.approach))))
             break
         if nav.trapped:
             outcome = RunOutcome.LOCAL_MINIMUM
@@ -218,4 +228,4 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
         scenario=scenario.name, outcome=outcome, rate_hz=rate_hz, times=np.array(times),
         poses=np.array(poses), wheels=np.array(commands), obstacles=np.array(seen),
         balls=np.array(balls), min_clearance=None if math.isinf(best) else best,
-        collisions=collisions)
+        collisions=collisions, arrival_heading_error=heading_error)

@@ -125,6 +125,8 @@ class Scenario:
     goal_deceleration: float = 0.0
     sim: SimParams = field(default_factory=SimParams)
     barrier: Barrier = "paper"
+    #: The direction (radians) the robot should move in when it meets the ball, or None.
+    approach: float | None = None
 
     def __post_init__(self):
         src = self.source
@@ -179,6 +181,10 @@ class Scenario:
                                                       "goal_deceleration", ge=0.0,
                                                       le=MAX_LENGTH, source=src))
         checks.one_of(self.barrier, BARRIERS, "barrier", source=src)
+        if self.approach is not None:
+            set_(self, "approach", checks.number(self.approach, "approach_deg",
+                                                 ge=-checks.MAX_COORDINATE,
+                                                 le=checks.MAX_COORDINATE, source=src))
         if not isinstance(self.sim, SimParams):
             raise ScenarioError(f"expected SimParams (got {type(self.sim).__name__})",
                                 source=src, key="sim")
@@ -256,6 +262,7 @@ class Scenario:
             "method": self.method,
             "seed": self.seed,
             "barrier": self.barrier,
+            "approach_deg": None if self.approach is None else to_degrees(self.approach),
             "goal_velocity": None if self.goal_velocity is None else list(self.goal_velocity),
             "goal_deceleration": self.goal_deceleration,
             "sim": {"rate_hz": self.sim.rate_hz, "time_limit_s": self.sim.time_limit_s,

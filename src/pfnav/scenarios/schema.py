@@ -128,6 +128,7 @@ class ScenarioModel(_Strict):
     goal_deceleration: Number = 0.0
     sim: SimModel = SimModel()
     barrier: m.Barrier = "paper"
+    approach_deg: Number | None = None
 
 
 #: Which keys are allowed where, for the "did you mean" of an unknown key.
@@ -277,6 +278,7 @@ def _build(model: ScenarioModel, source: str | None, name: str | None) -> m.Scen
         goal_deceleration=model.goal_deceleration,
         sim=sim,
         barrier=model.barrier,
+        approach=None if model.approach_deg is None else to_radians(model.approach_deg),
     )
 
 

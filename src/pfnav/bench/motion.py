@@ -1,0 +1,154 @@
+"""The motion benchmark: the Navigator in closed loop among moving robots, to a rolling ball.
+
+``pfnav bench motion``: N seeded scenes, each a random soccer scene whose five robots
+move at up to 0.8 m/s (bouncing off the field's edges) and whose ball rolls at up to
+1 m/s (slowing by 0.3 m/s²), and an approach direction drawn for it. Each scene is run
+by four Navigators:
+
+* ``paper``: the paper's field with the robots taken where they are now (no prediction),
+  no approach direction: the paper as it stands;
+* ``prediction``: the same with each robot taken at its closest approach (horizon 1 s);
+* ``univector`` and ``ditch``: prediction, and the approach direction, by a univector
+  field or by the paper's ditch and barrier.
+
+Per Navigator: the share of runs that reach the ball (Wilson 95 % interval), the scenes
+with any collision, the time to the ball (median, p95, and its median ratio to the
+straight distance over the top speed), the arrival heading error (median, p95; the
+approach runs only) and the µs a ``Navigator.step`` call. Scene i of seed S depends on
+(S, i) only.
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+import time
+from collections import Counter
+
+import numpy as np
+
+from pfnav.bench.metrics import percentile, wilson
+from pfnav.robot.navigator import Navigator
+from pfnav.robot.simulate import RunOutcome, simulate
+from pfnav.scenarios.random import random_soccer
+
+#: The Navigators compared: name → (Navigator settings, whether it is given the approach).
+NAVIGATORS: dict[str, tuple[dict, bool]] = {
+    "paper": ({"horizon": 0.0}, False),
+    "prediction": ({"horizon": 1.0}, False),
+    "univector": ({"horizon": 1.0, "approach_method": "univector"}, True),
+    "ditch": ({"horizon": 1.0, "approach_method": "ditch"}, True),
+}
+ROBOT_SPEED = 0.8  # m/s at most
+BALL_SPEED = 1.0  # m/s at most
+BALL_FRICTION = 0.3  # m/s²
+SECONDS = 10.0
+
+
+def scene(i: int, seed: int):
+    """Scene i of seed S: a random soccer scene, its robots' and ball's velocities and an
+    approach direction, from ``SeedSequence([S, i])``."""
+    rng = np.random.default_rng(np.random.SeedSequence([seed, i]))
+    s = random_soccer(rng, name=f"motion-{seed}-{i}")
+    m = len(s.obstacles)
+    speed = rng.uniform(0.0, ROBOT_SPEED, m)
+    heading = rng.uniform(-math.pi, math.pi, m)
+    velocities = tuple((float(v * math.cos(a)), float(v * math.sin(a)))
+                       for v, a in zip(speed, heading))
+    ball_speed, ball_heading = rng.uniform(0.0, BALL_SPEED), rng.uniform(-math.pi, math.pi)
+    return s.replace(
+        obstacle_velocities=velocities,
+        goal_velocity=(float(ball_speed * math.cos(ball_heading)),
+                       float(ball_speed * math.sin(ball_heading))),
+        goal_deceleration=BALL_FRICTION,
+        approach=float(rng.uniform(-math.pi, math.pi)))
+
+
+class _Timed(Navigator):
+    """A Navigator that adds up the time of its step calls."""
+
+    calls = 0
+    seconds = 0.0
+
+    def step(self, *args, **kwargs):
+        t = time.perf_counter()
+        out = super().step(*args, **kwargs)
+        self.seconds += time.perf_counter() - t
+        self.calls += 1
+        return out
+
+
+def run_motion(n: int, seed: int, names=None, progress=None) -> list[dict]:
+    """A row per (scene, Navigator)."""
+    names = list(names or NAVIGATORS)
+    rows = []
+    for i in range(n):
+        base = scene(i, seed)
+        straight = math.dist(base.start[:2], base.goal)
+        for name in names:
+            settings, with_approach = NAVIGATORS[name]
+            s = base if with_approach else base.replace(approach=None)
+            nav = _Timed(**settings)
+            run = simulate(s, nav, seconds=SECONDS)
+            rows.append({
+                "scene": s.name, "index": i, "navigator": name, "outcome": run.outcome.value,
+                "reached": run.outcome is RunOutcome.REACHED,
+                "collided": run.outcome is RunOutcome.COLLISION,
+                "time_s": run.time, "straight_m": straight,
+                "time_ratio": run.time / (straight / nav.robot.max_speed) if straight else None,
+                "heading_error_deg": run.arrival_heading_error,
+                "step_us": 1e6 * nav.seconds / max(1, nav.calls),
+            })
+        if progress:
+            progress(1)
+    return rows
+
+
+def summarise(rows: list[dict], names, *, n: int, seed: int) -> dict:
+    """Per Navigator: success, collisions, times, heading errors, µs a call."""
+    out = []
+    for name in names:
+        mine = [r for r in rows if r["navigator"] == name]
+        reached = [r for r in mine if r["reached"]]
+        k, m = len(reached), len(mine)
+        low, high = wilson(k, m)
+        errors = [r["heading_error_deg"] for r in reached if r["heading_error_deg"] is not None]
+        out.append({
+            "name": name, "runs": m, "reached": k,
+            "success_rate": k / m if m else math.nan, "wilson_low": low, "wilson_high": high,
+            "outcomes": dict(Counter(r["outcome"] for r in mine)),
+            "collision_scenes": sum(r["collided"] for r in mine),
+            "time_median_s": percentile([r["time_s"] for r in reached], 50),
+            "time_p95_s": percentile([r["time_s"] for r in reached], 95),
+            "time_ratio_median": percentile([r["time_ratio"] for r in reached], 50),
+            "heading_error_median_deg": percentile(errors, 50),
+            "heading_error_p95_deg": percentile(errors, 95),
+            "step_us_median": (statistics.median(r["step_us"] for r in mine) if mine
+                               else math.nan),
+        })
+    return {"benchmark": "motion", "n": n, "seed": seed, "navigators": out}
+
+
+def table(summary: dict):
+    """A rich Table of the summary."""
+    from rich.table import Table
+
+    def fmt(v, spec):
+        return "-" if v is None or (isinstance(v, float) and not math.isfinite(v)) \
+            else format(v, spec)
+
+    t = Table(title=f"motion on {summary['n']} scenes (seed {summary['seed']}): five robots "
+                    f"at up to {ROBOT_SPEED} m/s, a ball at up to {BALL_SPEED} m/s")
+    for col in ("navigator", "reached [95% Wilson]", "collision scenes", "time median",
+                "p95", "time / (distance / top speed)", "heading error median", "p95",
+                "µs a step"):
+        t.add_column(col, justify="left" if col == "navigator" else "right")
+    for s in summary["navigators"]:
+        t.add_row(s["name"],
+                  f"{fmt(100 * s['success_rate'], '.1f')}% [{fmt(100 * s['wilson_low'], '.1f')}"
+                  f", {fmt(100 * s['wilson_high'], '.1f')}]",
+                  f"{s['collision_scenes']}/{s['runs']}", fmt(s["time_median_s"], ".2f") + " s",
+                  fmt(s["time_p95_s"], ".2f") + " s", fmt(s["time_ratio_median"], ".2f"),
+                  fmt(s["heading_error_median_deg"], ".1f") + "°",
+                  fmt(s["heading_error_p95_deg"], ".1f") + "°", fmt(s["step_us_median"], ".1f"))
+    return t

@@ -1,0 +1,156 @@
+"""The ``pfnav bench`` commands: each runs a benchmark and prints the table it measured."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from pfnav import report
+from pfnav.cliutil import check_writable, fail, overrides_from, user_errors, wide_console, writing
+from pfnav.errors import suggest
+
+bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: each prints its measured table.")
+
+
+
+
+# --- speed (issue 4) -------------------------------------------------------------------
+
+
+@bench_app.command("speed")
+def bench_speed_command(
+    n: int = typer.Option(200, "--n", min=0, help="Random soccer scenes timed one by one."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the random scenes."),
+    batch: int = typer.Option(10_000, "--batch", min=1, help="Scenes for plan_many."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, nothing else "
+                                 "(progress goes to standard error)."),
+):
+    """Pure Python vs NumPy reference vs compiled kernel, side by side, in one process."""
+    from pfnav.bench import speed
+
+    data = speed.main(n=n, seed=seed, batch=batch, as_json=as_json)
+    if as_json:
+        sys.stdout.write(json.dumps(data) + "\n")
+    else:
+        speed.render(data)
+
+
+@bench_app.command("navigator")
+def bench_navigator_command(
+    n: int = typer.Option(200, "--n", min=1, help="Random soccer scenes for the closed loop."),
+    seed: int = typer.Option(3, "--seed", min=0, help="The scenes' seed."),
+    calls: int = typer.Option(5000, "--calls", min=1, help="Navigator.step calls timed."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object."),
+):
+    """Navigator.step's cost a call, and the closed loop on random scenes."""
+    from pfnav.bench import navigator
+
+    data = navigator.run(n=n, seed=seed, calls=calls)
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite(data)) + "\n")
+    else:
+        navigator.render(data, wide_console())
+
+
+@bench_app.command("motion")
+def bench_motion_command(
+    n: int = typer.Option(100, "--n", min=1, help="Seeded scenes of moving robots."),
+    seed: int = typer.Option(0, "--seed", min=0, help="The scenes' seed."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print only the JSON "
+                                 "summary."),
+    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
+):
+    """The Navigator among moving robots, to a rolling ball: the paper, prediction, approach."""
+    from pfnav.bench import motion
+
+    if csv_file is not None:
+        check_writable(csv_file, (".csv",), "--csv")
+    rows = motion.run_motion(n, seed)
+    summary = motion.summarise(rows, list(motion.NAVIGATORS), n=n, seed=seed)
+    if csv_file is not None:
+        columns = list(rows[0]) if rows else ["scene"]
+        with writing(csv_file, "--csv"):
+            report.write_csv(csv_file, columns, report.quality_rows(rows, columns))
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite(summary), allow_nan=False) + "\n")
+    else:
+        wide_console().print(motion.table(summary))
+
+
+# --- bench quality -------------------------------------------------------------------
+
+
+@bench_app.command("quality")
+def bench_quality_command(
+    n: int = typer.Option(100, "--n", min=1, help="How many random soccer scenes."),
+    seed: int = typer.Option(0, "--seed", min=0, help="The scenes' seed."),
+    methods: Optional[str] = typer.Option(None, "--methods", help="Comma-separated method "
+                                          "names (see `pfnav methods`); default: all."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print only the JSON summary."),
+    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
+    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Plot the methods (PNG/SVG)."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
+    family: str = typer.Option("soccer", "--scenes", help="Scene family: soccer (random "
+                               "soccer scenes) or a trap: barrier, u, gap-wall, near-ball."),
+    sets: Optional[list[str]] = typer.Option(None, "--set", help="KEY=VALUE for every scene "
+                                             "(barrier=goal-near-2, d0=0.2); repeatable."),
+):
+    """Every method on the same random soccer scenes: success, path quality, time."""
+    from pfnav.bench import quality
+    from pfnav.planners.registry import METHODS
+
+    if family not in quality.FAMILIES:
+        raise fail(f"--scenes: unknown scene family '{family}'; "
+                   f"{suggest(family, quality.FAMILIES)}allowed: {', '.join(quality.FAMILIES)}")
+    overrides = overrides_from(sets or [])
+    with user_errors():
+        names = quality.check_methods(methods.split(",") if methods else list(METHODS))
+        quality.scenes(1, seed, family, overrides)  # a bad --set is refused before any work
+    if csv_file is not None:
+        check_writable(csv_file, (".csv",), "--csv")
+    if plot_file is not None:
+        check_writable(plot_file, (".png", ".svg"), "--plot")
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+
+    err = Console(stderr=True)
+    if err.is_terminal:
+        with Progress("[progress.description]{task.description}", BarColumn(),
+                      MofNCompleteColumn(), TimeRemainingColumn(), console=err,
+                      transient=as_json) as bar:
+            task = bar.add_task("scenes", total=n)
+            rows = quality.run_quality(n, seed, names, jobs=jobs, family=family,
+                                       overrides=overrides,
+                                       progress=lambda k: bar.advance(task, k))
+    else:
+        # A log file gets a line every 5 % instead of a bar it cannot redraw.
+        done = [0]
+
+        def tick(k):
+            done[0] += k
+            if done[0] == n or done[0] % max(1, n // 20) == 0:
+                err.print(f"scenes {done[0]}/{n}")
+
+        rows = quality.run_quality(n, seed, names, jobs=jobs, family=family, progress=tick,
+                                   overrides=overrides)
+    summary = quality.summarise(rows, names, n=n, seed=seed, family=family)
+    if csv_file is not None:
+        with writing(csv_file, "--csv"):
+            report.write_csv(csv_file, quality.COLUMNS,
+                             report.quality_rows(rows, quality.COLUMNS))
+    if plot_file is not None:
+        from pfnav.viz.quality import plot_quality
+
+        with writing(plot_file, "--plot"):
+            plot_quality(summary, rows, plot_file)
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite(summary), allow_nan=False) + "\n")
+    else:
+        wide_console().print(report.quality_table(summary))
+    for written in (csv_file, plot_file):
+        if written is not None:
+            err.print(f"wrote {written}")

@@ -1,0 +1,75 @@
+"""What every command shares: one-line errors, exit codes, writable outputs, wide tables."""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+from pathlib import Path
+
+import typer
+
+from pfnav.errors import PfnavError
+
+EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
+
+
+def fail(message: str) -> typer.Exit:
+    """Print ``pfnav: error: MESSAGE`` on standard error; the Exit for bad input."""
+    typer.echo(f"pfnav: error: {message}", err=True)
+    return typer.Exit(EXIT_BAD_INPUT)
+
+
+@contextmanager
+def user_errors():
+    """Bad input becomes one line and exit code 2."""
+    try:
+        yield
+    except PfnavError as exc:
+        raise fail(str(exc)) from None
+
+
+@contextmanager
+def writing(path: Path, option: str):
+    """A file or folder that cannot be written (no permission, a read-only or virtual file
+    system, a full disk) is bad input: one line, exit code 2."""
+    try:
+        yield
+    except OSError as exc:
+        where = exc.filename or path
+        raise fail(f"{where}: {option}: cannot write: {exc.strerror or exc}") from None
+
+
+def wide_console():
+    """A rich Console for standard output: a pipe or a file gets whole tables, not tables
+    squeezed into 80 columns."""
+    from rich.console import Console
+
+    out = Console()
+    return out if out.is_terminal else Console(width=200)
+
+
+def check_writable(path: Path, suffixes: tuple[str, ...], option: str) -> None:
+    """Refuse an output before any work is done, so a mistake loses nothing."""
+    if path.suffix.lower() not in suffixes:
+        raise fail(f"{path}: {option}: unknown file type '{path.suffix}'; allowed: "
+                   f"{', '.join(suffixes)}")
+    parent = path.parent if str(path.parent) else Path(".")
+    if not parent.is_dir():
+        raise fail(f"{path}: {option}: folder '{parent}' does not exist")
+    if path.is_dir():
+        raise fail(f"{path}: {option}: is a folder")
+
+
+def overrides_from(sets: list[str]) -> dict:
+    """``--set KEY=VALUE`` options as plan's keyword overrides (values read as YAML)."""
+    import yaml
+
+    out = {}
+    for item in sets:
+        key, sep, text = item.partition("=")
+        if not sep or not key.strip():
+            raise fail(f"--set: expected KEY=VALUE (got '{item}')")
+        try:
+            out[key.strip()] = yaml.safe_load(text)
+        except yaml.YAMLError:
+            raise fail(f"--set: {key.strip()}: cannot read the value '{text}'") from None
+    return out
