@@ -230,12 +230,27 @@ def test_the_motion_benchmark_compares_every_navigator(tmp_path):
                                  str(tmp_path / "m.csv")])
     assert r.exit_code == 0, r.output
     data = json.loads(r.stdout)
-    assert [s["name"] for s in data["navigators"]] == ["paper", "prediction", "univector",
+    assert [s["name"] for s in data["navigators"]] == ["paper", "prediction",
+                                                       "relative-velocity", "univector",
                                                        "ditch"]
     assert all(s["runs"] == 4 for s in data["navigators"])
-    for s in data["navigators"][:2]:
+    for s in data["navigators"][:3]:
         assert s["heading_error_median_deg"] is None  # no approach asked of them
-    assert len((tmp_path / "m.csv").read_text().splitlines()) == 1 + 4 * 4
+    assert len((tmp_path / "m.csv").read_text().splitlines()) == 1 + 4 * 5
     from pfnav.bench.motion import scene
 
     assert scene(3, 0) == scene(3, 0) and scene(3, 0) != scene(4, 0)
+
+
+def test_the_relative_velocity_barrier_is_felt_earlier_only_while_closing():
+    # A robot 20 cm ahead, out of d0's reach: felt only when the two are closing.
+    plain = Navigator()
+    rv = Navigator(relative_velocity=True)
+    for nav in (plain, rv):
+        nav.last = type(nav.last)(1.0, 1.0)  # driving forward at 1 m/s along +x
+    pose, ball, other = (0.3, 0.65, 0.0), (1.3, 0.65), [(0.5, 0.66)]
+    fx_plain, fy_plain, _ = plain.direction(pose, ball, other, obstacle_velocities=[(-0.5, 0)])
+    fx_rv, fy_rv, _ = rv.direction(pose, ball, other, obstacle_velocities=[(-0.5, 0.0)])
+    assert abs(math.atan2(fy_rv, fx_rv)) > abs(math.atan2(fy_plain, fx_plain)) + 0.05
+    rv.direction(pose, ball, other, obstacle_velocities=[(1.5, 0.0)])  # it runs away
+    assert rv._margins == [0.0]

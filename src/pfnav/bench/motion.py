@@ -8,6 +8,8 @@ by four Navigators:
 * ``paper``: the paper's field with the robots taken where they are now (no prediction),
   no approach direction: the paper as it stands;
 * ``prediction``: the same with each robot taken at its closest approach (horizon 1 s);
+* ``relative-velocity``: the robots where they are, each barrier felt earlier by the
+  braking distance of the speed at which it comes closer (Ge & Cui 2002);
 * ``univector`` and ``ditch``: prediction, and the approach direction, by a univector
   field or by the paper's ditch and barrier.
 
@@ -36,6 +38,7 @@ from pfnav.scenarios.random import random_soccer
 NAVIGATORS: dict[str, tuple[dict, bool]] = {
     "paper": ({"horizon": 0.0}, False),
     "prediction": ({"horizon": 1.0}, False),
+    "relative-velocity": ({"horizon": 0.0, "relative_velocity": True}, False),
     "univector": ({"horizon": 1.0, "approach_method": "univector"}, True),
     "ditch": ({"horizon": 1.0, "approach_method": "ditch"}, True),
 }

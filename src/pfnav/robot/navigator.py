@@ -82,7 +82,8 @@ class Navigator:
                  barrier: str = "paper", spiral_radius: float = 0.0537,
                  spiral_gain: float = 0.0415, avoid_distance: float = 0.0348,
                  avoid_width: float = 0.0457, approach_speed: float = 0.25,
-                 approach_method: str = "univector", ditch_gain: float = 40.0):
+                 approach_method: str = "univector", ditch_gain: float = 40.0,
+                 relative_velocity: bool = False):
         self.robot = DiffDrive() if robot is None else robot
         if not isinstance(self.robot, DiffDrive):
             raise ScenarioError(f"expected a DiffDrive (got {type(self.robot).__name__})",
@@ -125,6 +126,8 @@ class Navigator:
         self.approach_speed = checks.number(approach_speed, "approach_speed", gt=0.0, le=1.0)
         self.approach_method = checks.one_of(approach_method, APPROACHES, "approach_method")
         self.ditch_gain = checks.number(ditch_gain, "ditch_gain", ge=0.0, le=checks.MAX_GAIN)
+        self.relative_velocity = bool(relative_velocity)
+        self._margins: list[float] | None = None
         self.reset()
 
     def reset(self) -> None:
@@ -166,10 +169,11 @@ class Navigator:
         target = Goal(gx, gy, self.lookahead_step)
         force, delta = self._force, self.lookahead_step
         px, py = x, y
+        margins = self._margins
         for _ in range(self._steps):
             if target.reached(px, py):
                 break
-            fx, fy = force(px, py, gx, gy, centres)
+            fx, fy = force(px, py, gx, gy, centres, margins)
             if approach is not None:
                 ax, ay = px - gx, py - gy
                 along = ax * ux + ay * uy
@@ -193,8 +197,25 @@ class Navigator:
     def _predicted(self, x, y, theta, obstacles, velocities) -> tuple[list[float], float]:
         """The obstacles' centres as the field takes them (flat [x0, y0, ...]): each at
         its closest approach to the robot within the horizon, given velocities; and the
-        nearest one's distance."""
+        nearest one's distance. With ``relative_velocity``, ``self._margins`` gets each
+        one's braking distance ρm = v_RO² / 2a while it comes closer (Ge & Cui 2002: v_RO
+        the speed at which robot and obstacle approach, a the braking deceleration)."""
         flat = _flat(obstacles)
+        self._margins = None
+        if velocities is not None and self.relative_velocity:
+            speeds = _flat(velocities)
+            if len(speeds) == len(flat):
+                v_last = 0.5 * (self.last.left + self.last.right)
+                vrx, vry = v_last * math.cos(theta), v_last * math.sin(theta)
+                margins = []
+                for k in range(0, len(flat), 2):
+                    ox, oy = flat[k] - x, flat[k + 1] - y
+                    r = math.hypot(ox, oy)
+                    closing = ((vrx - speeds[k]) * ox + (vry - speeds[k + 1]) * oy) / r \
+                        if r > 0.0 else 0.0
+                    margins.append(closing * closing / (2.0 * self.brake) if closing > 0.0
+                                   else 0.0)
+                self._margins = margins
         if velocities is not None:
             speeds = _flat(velocities)
             if len(speeds) != len(flat):
@@ -217,9 +238,11 @@ class Navigator:
             nearest = min(nearest, math.hypot(x - flat[k], y - flat[k + 1]))
         return flat, nearest
 
-    def _force(self, x: float, y: float, gx: float, gy: float, centres: list[float]):
+    def _force(self, x: float, y: float, gx: float, gy: float, centres: list[float],
+               margins: list[float] | None = None):
         """F = −∇U at (x, y): eq. (2) toward (gx, gy), eq. (3) about each centre (and each
-        wall when asked), d floored at MIN_DISTANCE."""
+        wall when asked), d floored at MIN_DISTANCE. With ``margins`` (one a centre), each
+        barrier is felt that much earlier: d = r − margin (Ge & Cui's braking distance)."""
         xi, eta, d0 = self.xi, self.eta, self.d0
         inv_d0 = self._inv_d0
         fx = -xi * (x - gx)
@@ -228,10 +251,12 @@ class Navigator:
             vx = x - centres[k]
             vy = y - centres[k + 1]
             r2 = vx * vx + vy * vy
-            if r2 > d0 * d0 or r2 == 0.0:
+            margin = 0.0 if margins is None else margins[k >> 1]
+            if r2 > (d0 + margin) * (d0 + margin) or r2 == 0.0:
                 continue
             r = math.sqrt(r2)
-            d = r if r > MIN_DISTANCE else MIN_DISTANCE
+            d = r - margin
+            d = d if d > MIN_DISTANCE else MIN_DISTANCE
             slope = eta * (1.0 / d - inv_d0) / (d * d * r)  # −∂U/∂d / r, eq. (3)
             if self._n:  # Ge & Cui: F1 n_OR + F2 n_RG, the barrier scaled by ρgⁿ
                 ex, ey = gx - x, gy - y
