@@ -278,11 +278,19 @@ def simulate_command(
                                          "the scenario's sim.rate_hz (60, the league's)."),
     seconds: Optional[float] = typer.Option(None, "--seconds", help="Time limit of the run; "
                                             "default: the scenario's sim.time_limit_s (20)."),
+
+    gif_file: Optional[Path] = typer.Option(None, "--gif", help="Write the run as a GIF."),
+    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Draw the run, its tracks "
+                                             "coloured by time (PNG or SVG)."),
 ):
     """Drive the robot to the ball in closed loop: the Navigator at each camera frame."""
     from pfnav.robot.simulate import RunOutcome, simulate
     from pfnav.scenarios.io import load_scenario
 
+    if gif_file is not None:
+        check_writable(gif_file, (".gif",), "--gif")
+    if plot_file is not None:
+        check_writable(plot_file, (".png", ".svg"), "--plot")
     with user_errors():
         loaded = load_scenario(scenario)
         run = simulate(loaded, rate_hz=rate, seconds=seconds)
@@ -290,6 +298,19 @@ def simulate_command(
         sys.stdout.write(json.dumps(report.finite(run.to_dict())) + "\n")
     else:
         typer.echo(run.summary())
+    if plot_file is not None:
+        from pfnav.viz import save_figure
+        from pfnav.viz.run import plot_run
+
+        with writing(plot_file, "--plot"):
+            save_figure(plot_run(loaded, run), plot_file)
+        typer.echo(f"wrote {plot_file}", err=True)
+    if gif_file is not None:
+        from pfnav.viz.run import animate_run
+
+        with user_errors(), writing(gif_file, "--gif"):
+            animate_run(loaded, run, gif_file)
+        typer.echo(f"wrote {gif_file}", err=True)
     raise typer.Exit(EXIT_REACHED if run.outcome is RunOutcome.REACHED else EXIT_NOT_REACHED)
 
 

@@ -176,3 +176,37 @@ def test_mp4_without_ffmpeg_is_a_clear_error(tmp_path, paper3, monkeypatch):
     with pytest.raises(OutputError, match="MP4 needs ffmpeg on the PATH"):
         animate(s, r, tmp_path / "a.mp4")
     assert not (tmp_path / "a.mp4").exists()
+
+
+def test_a_run_is_drawn_with_its_tracks_coloured_by_time(tmp_path):
+    from matplotlib.collections import LineCollection
+
+    from pfnav.robot import simulate
+    from pfnav.viz.run import animate_run, draw_run, plot_run
+
+    s = pfnav.load_scenario({"start": [0.2, 0.65, 0], "goal": [1.2, 0.65],
+                             "obstacles": [{"center": [0.7, 1.0], "velocity": [0.0, -0.5]}]})
+    run = simulate(s)
+    drawn = draw_run(s, run)
+    track = drawn["robot_track"]
+    assert isinstance(track, LineCollection) and len(track.get_segments()) == run.ticks
+    np.testing.assert_allclose(track.get_array(), run.times[:-1])
+    np.testing.assert_allclose(track.get_segments()[0], run.poses[:2, :2])
+    assert len(drawn["obstacle_tracks"]) == 1 and drawn["colorbar"] is not None
+    assert save_figure(plot_run(s, run), tmp_path / "run.png").read_bytes()[:8] == PNG
+    gif = animate_run(s, run, tmp_path / "run.gif")
+    with Image.open(gif) as im:
+        played = 0
+        for k in range(im.n_frames):
+            im.seek(k)
+            played += im.info["duration"]
+    assert played / 1000 == pytest.approx(run.time, rel=0.1, abs=0.05)
+
+
+def test_simulate_writes_its_plot_and_gif(tmp_path):
+    r = CliRunner().invoke(app, ["simulate", "paper-1", "--plot", str(tmp_path / "r.svg"),
+                                 "--gif", str(tmp_path / "r.gif")])
+    assert r.exit_code == 0 and "wrote" in r.stderr
+    assert (tmp_path / "r.gif").read_bytes()[:3] == b"GIF"
+    r = CliRunner().invoke(app, ["simulate", "paper-1", "--gif", str(tmp_path / "r.avi")])
+    assert r.exit_code == 2 and "allowed: .gif" in r.stderr

@@ -155,6 +155,7 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
     if obstacle_velocities is None and scenario.obstacle_velocities:
         obstacle_velocities = scenario.obstacle_velocities
     moving = obstacle_velocities is not None
+    halves = np.array([o.half for o in scenario.obstacles], dtype=float)
     speeds = (np.zeros_like(centers) if not moving
               else np.array(obstacle_velocities, dtype=float).reshape(centers.shape))
     length, width = scenario.field_size
@@ -184,12 +185,12 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
                        approach=scenario.approach)
         commands.append((cmd.left, cmd.right))
         x, y, th = arc(x, y, th, cmd.left, cmd.right, robot.track, dt)
-        if moving:
+        if moving:  # each robot's body bounces off the walls
             centers = centers + speeds * dt
             for axis, top in ((0, length), (1, width)):
-                out = (centers[:, axis] < 0.0) | (centers[:, axis] > top)
+                out = (centers[:, axis] < halves) | (centers[:, axis] > top - halves)
                 speeds[out, axis] *= -1.0
-                centers[:, axis] = np.clip(centers[:, axis], 0.0, top)
+                centers[:, axis] = np.clip(centers[:, axis], halves, top - halves)
             world = World(world.size, ObstacleArrays.from_obstacles(
                 Obstacle((c[0], c[1]), o.shape, o.size, o.angle)
                 for o, c in zip(scenario.obstacles, centers.tolist())), world.robot_size)
