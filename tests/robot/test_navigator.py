@@ -20,9 +20,25 @@ def test_the_paper_scenes_are_driven_to_the_ball_without_a_collision(name):
     assert run.min_clearance > 0.0 and run.time < 5.0
 
 
-def test_the_papers_trap_holds_the_robot_too():
-    run = simulate(pfnav.load_scenario("paper-3"))
-    assert run.outcome is RunOutcome.LOCAL_MINIMUM and run.collisions == 0
+def test_the_papers_trap_holds_the_field_and_the_higher_layer_gets_it_out():
+    s = pfnav.load_scenario("paper-3")
+    held = simulate(s, Navigator(escape=False))
+    assert held.outcome is RunOutcome.LOCAL_MINIMUM and held.collisions == 0
+    nav = Navigator()
+    out = simulate(s, nav)
+    assert out.outcome is RunOutcome.REACHED and out.collisions == 0
+    assert nav.escapes == 1 and out.time > held.time - 1.0
+
+
+def test_no_escape_is_planned_among_moving_robots():
+    s = pfnav.load_scenario("paper-3")
+    nav = Navigator()
+    run = simulate(s, nav, obstacle_velocities=[(0.0, 0.01)] * 5)  # nearly still: planned
+    assert nav.escapes == 1 and run.outcome is RunOutcome.REACHED
+    nav = Navigator()
+    moving = [(0.3, 0.0), (-0.3, 0.0), (0.0, 0.3), (0.0, -0.3), (0.2, 0.2)]
+    simulate(s, nav, obstacle_velocities=moving, seconds=4)
+    assert nav.escapes == 0
 
 
 def test_the_limits_hold_at_every_tick():
@@ -54,8 +70,7 @@ def test_the_same_inputs_give_the_same_commands():
 def test_random_soccer_scenes_are_reached_without_collisions():
     runs = [simulate(s) for s in random_soccer_scenes(40, seed=3)]
     outcomes = [r.outcome for r in runs]
-    assert RunOutcome.COLLISION not in outcomes
-    assert outcomes.count(RunOutcome.REACHED) >= 32  # 183 of 200 with seed 3
+    assert outcomes == [RunOutcome.REACHED] * 40  # 200 of 200 with seed 3
 
 
 def test_it_drives_backwards_when_that_is_the_shorter_turn():
@@ -124,8 +139,8 @@ def test_the_simulate_command(tmp_path):
     assert len(ticks) == data["ticks"] + 1 and set(ticks[0]) == {"t", "robot", "wheels",
                                                                  "obstacles", "ball"}
     assert ticks[-1]["t"] == pytest.approx(data["time_s"])
-    r = runner.invoke(app, ["simulate", "paper-3"])
-    assert r.exit_code == 1 and "local minimum" in r.stdout
+    r = runner.invoke(app, ["simulate", "paper-3", "--seconds", "0.5"])
+    assert r.exit_code == 1 and "timeout after 0.50 s" in r.stdout
     for bad in (["--rate", "0"], ["--seconds", "-1"], ["--rate", "nan"]):
         r = runner.invoke(app, ["simulate", "paper-1", *bad])
         assert r.exit_code == 2 and len(r.stderr.strip().splitlines()) == 1

@@ -35,12 +35,18 @@ from pfnav import checks
 from pfnav.errors import ScenarioError
 from pfnav.planners.step import Goal, Progress, ProgressWindow, step
 from pfnav.robot.drive import DiffDrive, limit, wheels
+from pfnav.robot.escape import plan_escape, pursue
+from pfnav.robot.univector import move_to_goal
 from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 
 #: Distances are floored here, as in the fields (eq. 3 stays finite inside a body).
 MIN_DISTANCE = 1e-6
 #: IEEE VSSS: a golf ball's radius (m).
 BALL_RADIUS = 0.0215
+#: Escapes by the higher layer's plan at most, in one run.
+MAX_ESCAPES = 3
+#: Robots slower than this (m/s) count as standing still.
+STILL = 0.05
 #: How the Navigator arrives along an approach direction: a univector field (Kim et al.,
 #: Lim et al.), or the paper's own proposal, a ditch on the approach side and a barrier
 #: beyond the ball added to its field.
@@ -83,7 +89,8 @@ class Navigator:
                  spiral_gain: float = 0.0415, avoid_distance: float = 0.0348,
                  avoid_width: float = 0.0457, approach_speed: float = 0.25,
                  approach_method: str = "univector", ditch_gain: float = 40.0,
-                 relative_velocity: bool = False):
+                 relative_velocity: bool = False, escape: bool = True,
+                 escape_speed: float = 0.4):
         self.robot = DiffDrive() if robot is None else robot
         if not isinstance(self.robot, DiffDrive):
             raise ScenarioError(f"expected a DiffDrive (got {type(self.robot).__name__})",
@@ -127,15 +134,37 @@ class Navigator:
         self.approach_method = checks.one_of(approach_method, APPROACHES, "approach_method")
         self.ditch_gain = checks.number(ditch_gain, "ditch_gain", ge=0.0, le=checks.MAX_GAIN)
         self.relative_velocity = bool(relative_velocity)
+        self.escape = bool(escape)
+        self.escape_speed = checks.number(escape_speed, "escape_speed", gt=0.0, le=1.0)
         self._margins: list[float] | None = None
         self.reset()
 
     def reset(self) -> None:
-        """Forget the last command, the face and the progress: a new run."""
+        """Forget the last command, the face, the progress and any escape: a new run."""
         self.last = WheelCommand(0.0, 0.0)
         self.forward = True
         self.trapped = False
         self._progress: Progress | None = None
+        self.escapes = 0
+        self._escape: list[tuple[float, float]] | None = None
+        self._escape_at = 0
+
+    def _plan_escape(self, x: float, y: float, theta: float, goal, obstacles) -> bool:
+        """Plan the higher layer's escape (``escape.plan_escape``); False where none."""
+        path = plan_escape(self, x, y, theta, goal, _flat(obstacles))
+        self._escape, self._escape_at = path, 0
+        return path is not None
+
+    def _follow(self, x: float, y: float) -> tuple[float, float] | None:
+        """Pursue the escape path (``escape.pursue``); None once it is run out, and the
+        field takes over again."""
+        if self._escape is None:
+            return None
+        aim, self._escape_at = pursue(self._escape, self._escape_at, x, y, self.lookahead)
+        if aim is None:
+            self._escape = None
+            self._progress = None
+        return aim
 
     def direction(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
                   obstacle_velocities=None, goal_velocity=None,
@@ -333,18 +362,7 @@ class Navigator:
         tx, ty = gx - back * c, gy - back * s
         px = c * (x - tx) + s * (y - ty)
         py = -s * (x - tx) + c * (y - ty)
-        de = self.spiral_radius
-        if py >= de:
-            phi = self._spiral(px, py - de, 1.0)
-        elif py < -de:
-            phi = self._spiral(px, py + de, -1.0)
-        else:
-            up = self._spiral(px, py - de, 1.0)
-            down = self._spiral(px, py + de, -1.0)
-            w = (py + de) / (2.0 * de)
-            phi = math.atan2(w * math.sin(up) + (1 - w) * math.sin(down),
-                             w * math.cos(up) + (1 - w) * math.cos(down))
-        phi += approach
+        phi = move_to_goal(px, py, self.spiral_radius, self.spiral_gain) + approach
         centres, nearest = self._predicted(x, y, theta, obstacles, obstacle_velocities)
         if centres:
             k = min(range(0, len(centres), 2),
@@ -356,16 +374,6 @@ class Navigator:
             g = 1.0 if r <= dmin else math.exp(-((r - dmin) ** 2) / (2.0 * sigma * sigma))
             phi += g * _wrap(away - phi)
         return math.cos(phi), math.sin(phi), nearest
-
-    def _spiral(self, px: float, py: float, sign: float) -> float:
-        """The hyperbolic spiral's direction at (px, py) from its centre: +1
-        anticlockwise, −1 clockwise."""
-        rho = math.hypot(px, py)
-        theta = math.atan2(py, px)
-        de, kr = self.spiral_radius, self.spiral_gain
-        if rho > de:
-            return theta + sign * 0.5 * math.pi * (2.0 - (de + kr) / (rho + kr))
-        return theta + sign * 0.5 * math.pi * math.sqrt(rho / de)
 
     def step(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
              obstacle_velocities=None, goal_velocity=None,
@@ -382,8 +390,21 @@ class Navigator:
         if self._progress is None:
             self._progress = self._window.tracker(x, y, 1.0)
         elif self._progress.push(x, y):
-            self.trapped = True
-        if approach is None:
+            # Held by the field: escape by the higher layer's plan, a few times at most,
+            # where the robots stand still (a plan among moving ones is stale at once).
+            still = obstacle_velocities is None or max(
+                (abs(v) for v in _flat(obstacle_velocities)), default=0.0) < STILL
+            if (self.escape and still and self.escapes < MAX_ESCAPES
+                    and self._plan_escape(x, y, theta, goal, obstacles)):
+                self.escapes += 1
+                self._progress = self._window.tracker(x, y, 1.0)
+            else:
+                self.trapped = True
+        follow = self._follow(x, y) if self._escape is not None else None
+        if follow is not None:
+            fx, fy = follow
+            _, nearest = self._predicted(x, y, theta, obstacles, obstacle_velocities)
+        elif approach is None:
             fx, fy, nearest = self.direction(pose, goal, obstacles, obstacle_velocities,
                                              goal_velocity)
         elif self.approach_method == "ditch":
@@ -414,7 +435,10 @@ class Navigator:
         to_goal = math.hypot(float(goal[0]) - x, float(goal[1]) - y)
         speed = min(speed, math.sqrt(robot.max_accel * max(to_goal - robot.half, 0.0))
                     + 0.1 * robot.max_speed)
-        if approach is not None:
+        if follow is not None:
+            # The escape path passes close to the robots it goes round: at a walk.
+            speed = min(speed, self.escape_speed * robot.max_speed)
+        elif approach is not None:
             # On the spirals: no faster than the turn their curvature asks can follow,
             # ω = v / de within the wheels' reach, near the ball.
             near = max(0.0, to_goal - 3.0 * self.spiral_radius)

@@ -1,0 +1,41 @@
+"""The univector field's move-to-goal direction (Kim et al., IEEE SMC-B 31(3), 2001).
+
+In the goal's frame (x along the direction the robot should arrive in), a hyperbolic
+spiral about (0, +de), anticlockwise, holds the points above it and one about (0, −de),
+clockwise, those below; both arrive at the origin along +x, and between them the two
+directions are blended by height. About its centre a spiral's direction is
+
+    φ = θ ± (π/2)(2 − (de + kr)/(ρ + kr))   for ρ > de,
+    φ = θ ± (π/2)√(ρ/de)                     within,
+
+θ and ρ the point's angle and distance from the centre. Lim, Choi, Kim & Kim (IFAC 2008)
+evolved de = 5.37 cm and kr = 4.15 cm for VSS robots.
+"""
+
+from __future__ import annotations
+
+import math
+
+
+def spiral(px: float, py: float, sign: float, de: float, kr: float) -> float:
+    """A hyperbolic spiral's direction at (px, py) from its centre: sign +1
+    anticlockwise, −1 clockwise."""
+    rho = math.hypot(px, py)
+    theta = math.atan2(py, px)
+    if rho > de:
+        return theta + sign * 0.5 * math.pi * (2.0 - (de + kr) / (rho + kr))
+    return theta + sign * 0.5 * math.pi * math.sqrt(rho / de)
+
+
+def move_to_goal(px: float, py: float, de: float, kr: float) -> float:
+    """The direction (radians, in the goal's frame) at (px, py) that arrives at the
+    origin moving along +x."""
+    if py >= de:
+        return spiral(px, py - de, 1.0, de, kr)
+    if py < -de:
+        return spiral(px, py + de, -1.0, de, kr)
+    up = spiral(px, py - de, 1.0, de, kr)
+    down = spiral(px, py + de, -1.0, de, kr)
+    w = (py + de) / (2.0 * de)
+    return math.atan2(w * math.sin(up) + (1 - w) * math.sin(down),
+                      w * math.cos(up) + (1 - w) * math.cos(down))
