@@ -269,3 +269,23 @@ def test_the_relative_velocity_barrier_is_felt_earlier_only_while_closing():
     assert abs(math.atan2(fy_rv, fx_rv)) > abs(math.atan2(fy_plain, fx_plain)) + 0.05
     rv.direction(pose, ball, other, obstacle_velocities=[(1.5, 0.0)])  # it runs away
     assert rv._margins == [0.0]
+
+
+def test_a_routed_robot_drives_its_loop_and_the_navigator_knows_its_velocity():
+    s = pfnav.load_scenario({"start": [0.2, 0.2, 0], "goal": [1.3, 1.1],
+                             "obstacles": [{"center": [0.7, 0.9], "speed": 0.6,
+                                            "waypoints": [[0.7, 0.4], [0.9, 0.4]]}]})
+    run = simulate(s, seconds=3)
+    # 0.6 m/s down from (0.7, 0.9): 0.2 m in 20 frames, the corner at 0.5 m, then along x.
+    np.testing.assert_allclose(run.obstacles[20, 0], (0.7, 0.7), atol=1e-9)
+    if len(run.obstacles) > 60:
+        np.testing.assert_allclose(run.obstacles[60, 0], (0.8, 0.4), atol=1e-9)
+    seen = []
+
+    class Spy(Navigator):
+        def step(self, *args, **kwargs):
+            seen.append(kwargs.get("obstacle_velocities"))
+            return super().step(*args, **kwargs)
+
+    simulate(s, Spy(), seconds=0.2)
+    np.testing.assert_allclose(seen[0][0], (0.0, -0.6))

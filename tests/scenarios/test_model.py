@@ -194,3 +194,35 @@ def test_bad_motion_values_are_one_line_naming_the_key(change, key):
     with pytest.raises(pfnav.ScenarioError) as info:
         pfnav.load_scenario({**MOVING, **change})
     assert info.value.key == key and "\n" not in str(info.value)
+
+
+ROUTED = {"start": [0.2, 0.65, 0], "goal": [1.3, 0.65],
+          "obstacles": [{"center": [0.7, 0.9], "waypoints": [[0.7, 0.4], [0.9, 0.4]],
+                         "speed": 0.6}, [1.2, 1.1]]}
+
+
+def test_routes_are_read_and_round_trip():
+    s = pfnav.load_scenario(ROUTED)
+    assert s.obstacle_routes == ((((0.7, 0.4), (0.9, 0.4)), 0.6), ((), 0.0))
+    assert pfnav.load_scenario(s.to_mapping()) == s.replace(source="<mapping>")
+
+
+@pytest.mark.parametrize("obstacle,key,words", [
+    ({"center": [0.7, 0.9], "waypoints": [[0.7, 0.4]]}, "obstacles.0.speed",
+     "waypoints and a speed"),
+    ({"center": [0.7, 0.9], "speed": 0.5}, "obstacles.0.waypoints", "waypoints and a speed"),
+    ({"center": [0.7, 0.9], "waypoints": [[0.7, 0.4]], "speed": 0}, "obstacles.0.speed",
+     "above 0"),
+    ({"center": [0.7, 0.9], "waypoints": [[0.7, math.nan]], "speed": 1},
+     "obstacles.0.waypoints.0.1", "finite"),
+    ({"center": [0.7, 0.9], "waypoints": [[0.7, 0.4]], "speed": 1, "velocity": [1, 0]},
+     "obstacles.0", "not both"),
+    ({"center": [0.7, 0.9], "waypoints": [[0.7, 0.4]] * 1001, "speed": 1},
+     "obstacles.0.waypoints", "at most 1000"),
+    ({"center": [0.7, 0.9], "waypoints": [[0.7, 0.4, 1]], "speed": 1},
+     "obstacles.0.waypoints.0", "at most 2 items"),
+])
+def test_bad_routes_are_one_line_naming_the_key(obstacle, key, words):
+    with pytest.raises(pfnav.ScenarioError) as info:
+        pfnav.load_scenario({**ROUTED, "obstacles": [obstacle]})
+    assert info.value.key == key and words in info.value.message

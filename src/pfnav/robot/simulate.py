@@ -110,6 +110,30 @@ def _ball_gap(x: float, y: float, c: float, s: float, half: float, bx: float,
     return outside + min(max(lx, ly), 0.0) - BALL_RADIUS
 
 
+def _toward(a, b, speed: float) -> np.ndarray:
+    """The velocity from point a toward point b at ``speed`` (0 where they coincide)."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    d = math.hypot(dx, dy)
+    return np.array([speed * dx / d, speed * dy / d]) if d > 0.0 else np.zeros(2)
+
+
+def _drive(loop, target: int, at: np.ndarray, speed: float, dt: float):
+    """A routed robot's move for one frame from ``at``: ``speed · dt`` along its loop,
+    on past a waypoint it reaches. Returns (position, velocity now, next waypoint)."""
+    left = speed * dt
+    x, y = float(at[0]), float(at[1])
+    for _ in range(len(loop) + 1):  # a frame passes a whole loop at most
+        tx, ty = loop[target]
+        d = math.hypot(tx - x, ty - y)
+        if d > left:
+            x += (tx - x) * left / d
+            y += (ty - y) * left / d
+            break
+        x, y, left = tx, ty, left - d
+        target = (target + 1) % len(loop)
+    return np.array([x, y]), _toward((x, y), loop[target], speed), target
+
+
 def _bounce(x: float, y: float, vx: float, vy: float, length: float, width: float):
     """A point moved on by its velocity, reflected off the field's edges."""
     if x < 0.0 or x > length:
@@ -154,10 +178,18 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
     centers = np.array([o.center for o in scenario.obstacles], dtype=float).reshape(-1, 2)
     if obstacle_velocities is None and scenario.obstacle_velocities:
         obstacle_velocities = scenario.obstacle_velocities
-    moving = obstacle_velocities is not None
+    routes = scenario.obstacle_routes
+    moving = obstacle_velocities is not None or bool(routes)
     halves = np.array([o.half for o in scenario.obstacles], dtype=float)
-    speeds = (np.zeros_like(centers) if not moving
+    speeds = (np.zeros_like(centers) if obstacle_velocities is None
               else np.array(obstacle_velocities, dtype=float).reshape(centers.shape))
+    # A routed robot drives its loop: from its centre through its waypoints and back.
+    loops = [[tuple(c)] + list(points) if points else []
+             for c, (points, _) in zip(centers.tolist(), routes)]
+    heading_for = [1] * len(loops)
+    for j, loop in enumerate(loops):
+        if loop:
+            speeds[j] = _toward(loop[0], loop[1 % len(loop)], routes[j][1])
     length, width = scenario.field_size
     bx, by = scenario.goal
     bvx, bvy = scenario.goal_velocity or (0.0, 0.0)
@@ -185,8 +217,12 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
                        approach=scenario.approach)
         commands.append((cmd.left, cmd.right))
         x, y, th = arc(x, y, th, cmd.left, cmd.right, robot.track, dt)
-        if moving:  # each robot's body bounces off the walls
+        if moving:  # each robot's body bounces off the walls; a routed one drives on
             centers = centers + speeds * dt
+            for j, loop in enumerate(loops):
+                if loop:
+                    centers[j], speeds[j], heading_for[j] = _drive(
+                        loop, heading_for[j], centers[j] - speeds[j] * dt, routes[j][1], dt)
             for axis, top in ((0, length), (1, width)):
                 out = (centers[:, axis] < halves) | (centers[:, axis] > top - halves)
                 speeds[out, axis] *= -1.0

@@ -26,6 +26,8 @@ DEFAULT_MAX_STEPS = 20_000
 WHEEL_TRACK, MAX_WHEEL_SPEED, MAX_WHEEL_ACCEL = 0.075, 1.2, 7.6
 #: Speeds (m/s) of robots and balls at most: far past any in the league.
 MAX_SPEED = 100.0
+#: Waypoints of one obstacle's route at most.
+MAX_WAYPOINTS = 1000
 #: The obstacles' barrier: the paper's eq. (3), or Ge & Cui's, scaled by ‖q − q_goal‖ⁿ
 #: (n = 1 or 2) so that a ball near an obstacle stays the global minimum.
 Barrier = Literal["paper", "goal-near-1", "goal-near-2"]
@@ -120,6 +122,9 @@ class Scenario:
     max_accel: float = MAX_WHEEL_ACCEL
     #: Each obstacle's velocity (m/s), or () when they all stand still.
     obstacle_velocities: tuple[tuple[float, float], ...] = ()
+    #: Each obstacle's route, or () when none has one: the points it drives through, in a
+    #: loop back to where it started, at its speed (m/s); ((), 0.0) for one without.
+    obstacle_routes: tuple[tuple[tuple[tuple[float, float], ...], float], ...] = ()
     goal_velocity: tuple[float, float] | None = None
     #: The ball's rolling friction: its speed drops by this much a second (m/s²).
     goal_deceleration: float = 0.0
@@ -174,6 +179,27 @@ class Scenario:
         set_(self, "obstacle_velocities", tuple(
             checks.point(v, f"obstacles.{k}.velocity", 2, bound=MAX_SPEED, source=src)
             for k, v in enumerate(velocities)))
+        routes = tuple(self.obstacle_routes)
+        if routes and len(routes) != len(obstacles):
+            raise ScenarioError(f"{len(routes)} routes for {len(obstacles)} obstacles",
+                                source=src, key="obstacles")
+        checked: list = []
+        for k, (raw_points, speed) in enumerate(routes):
+            points: tuple = tuple(checks.point(p, f"obstacles.{k}.waypoints.{j}", 2, source=src)
+                                  for j, p in enumerate(raw_points))
+            if len(points) > MAX_WAYPOINTS:
+                raise ScenarioError(f"{len(points)} waypoints; at most {MAX_WAYPOINTS}",
+                                    source=src, key=f"obstacles.{k}.waypoints")
+            speed = checks.number(speed, f"obstacles.{k}.speed", ge=0.0, le=MAX_SPEED,
+                                  source=src)
+            if points and not speed > 0.0:
+                raise ScenarioError("a route needs a speed above 0 (m/s)", source=src,
+                                    key=f"obstacles.{k}.speed")
+            if points and velocities and any(velocities[k]):
+                raise ScenarioError("give a velocity or waypoints, not both", source=src,
+                                    key=f"obstacles.{k}")
+            checked.append((points, speed))
+        set_(self, "obstacle_routes", tuple(checked))
         if self.goal_velocity is not None:
             set_(self, "goal_velocity", checks.point(self.goal_velocity, "goal_velocity", 2,
                                                      bound=MAX_SPEED, source=src))
@@ -246,9 +272,10 @@ class Scenario:
             "description": self.description,
             "start": [self.start[0], self.start[1], to_degrees(self.start[2])],
             "goal": list(self.goal),
-            "obstacles": [_obstacle_mapping(o, v) for o, v in
+            "obstacles": [_obstacle_mapping(o, v, r) for o, v, r in
                           zip(self.obstacles, self.obstacle_velocities or
-                              [None] * len(self.obstacles))],
+                              [None] * len(self.obstacles),
+                              self.obstacle_routes or [None] * len(self.obstacles))],
             "params": {"xi": self.params.xi, "eta": self.params.eta,
                        "d0": self.params.d0, "delta": self.params.delta},
             "field": {"size": list(self.field_size),
@@ -271,13 +298,17 @@ class Scenario:
         return out
 
 
-def _obstacle_mapping(o: Obstacle, velocity=None) -> dict | list:
+def _obstacle_mapping(o: Obstacle, velocity=None, route=None) -> dict | list:
     moving = velocity is not None and (velocity[0] or velocity[1])
-    if o.shape == "point" and not moving:
+    routed = route is not None and len(route[0]) > 0
+    if o.shape == "point" and not moving and not routed:
         return [o.center[0], o.center[1]]
     out: dict = {"center": list(o.center), "shape": o.shape, "size": o.size}
     if o.shape == "square" and o.angle:
         out["angle_deg"] = to_degrees(o.angle)
     if moving:
         out["velocity"] = list(velocity)
+    if routed:
+        out["waypoints"] = [list(p) for p in route[0]]
+        out["speed"] = route[1]
     return out

@@ -85,6 +85,9 @@ class ObstacleModel(_Strict):
     size: Number | None = None
     #: m/s; the robot moves at it in ``pfnav simulate``, bouncing off the field's edges.
     velocity: Annotated[list[Number], Field(min_length=2, max_length=2)] | None = None
+    #: ... or a route: it drives through these points, and back to its centre, at speed.
+    waypoints: list[Annotated[list[Number], Field(min_length=2, max_length=2)]] | None = None
+    speed: Number | None = None
     # Degrees, at the edge: bounded here, in the unit the file uses.
     angle_deg: Annotated[float, Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE,
                                       allow_inf_nan=False)] = 0.0
@@ -253,6 +256,14 @@ def _build(model: ScenarioModel, source: str | None, name: str | None) -> m.Scen
     if any(o.velocity is not None for o in model.obstacles):
         velocities = tuple((0.0, 0.0) if o.velocity is None else tuple(o.velocity)
                            for o in model.obstacles)
+    routes: tuple = ()
+    for k, o in enumerate(model.obstacles):
+        if (o.waypoints is None) != (o.speed is None):
+            raise ScenarioError("a route takes waypoints and a speed", source=source,
+                                key=f"obstacles.{k}.{'speed' if o.speed is None else 'waypoints'}")
+    if any(o.waypoints is not None for o in model.obstacles):
+        routes = tuple((tuple(tuple(p) for p in (o.waypoints or ())), o.speed or 0.0)
+                       for o in model.obstacles)
     return m.Scenario(
         start=(model.start[0], model.start[1], to_radians(model.start[2])),
         goal=(model.goal[0], model.goal[1]),
@@ -273,6 +284,7 @@ def _build(model: ScenarioModel, source: str | None, name: str | None) -> m.Scen
         max_speed=model.robot.max_speed,
         max_accel=model.robot.max_accel,
         obstacle_velocities=velocities,
+        obstacle_routes=routes,
         goal_velocity=(None if model.goal_velocity is None
                        else (model.goal_velocity[0], model.goal_velocity[1])),
         goal_deceleration=model.goal_deceleration,
