@@ -88,8 +88,8 @@ def test_a_robot_crossing_its_way_is_avoided_with_prediction(x0, y0, speed):
     s = pfnav.load_scenario({"start": [0.2, 0.65, 0], "goal": [1.3, 0.65],
                              "obstacles": [[x0, y0]]})
     crossing = [(0.0, -speed)]
-    blind = simulate(s, Navigator(horizon=0.0), obstacle_velocities=crossing)
-    seeing = simulate(s, Navigator(horizon=1.0), obstacle_velocities=crossing)
+    blind = simulate(s, Navigator(horizon=0.0, dodge=False), obstacle_velocities=crossing)
+    seeing = simulate(s, Navigator(horizon=1.0, dodge=False), obstacle_velocities=crossing)
     assert blind.outcome is RunOutcome.COLLISION
     assert seeing.outcome is RunOutcome.REACHED and seeing.collisions == 0
 
@@ -246,12 +246,12 @@ def test_the_motion_benchmark_compares_every_navigator(tmp_path):
     assert r.exit_code == 0, r.output
     data = json.loads(r.stdout)
     assert [s["name"] for s in data["navigators"]] == ["paper", "prediction",
-                                                       "relative-velocity", "univector",
-                                                       "ditch"]
+                                                       "relative-velocity", "dodge",
+                                                       "univector", "ditch"]
     assert all(s["runs"] == 4 for s in data["navigators"])
-    for s in data["navigators"][:3]:
+    for s in data["navigators"][:4]:
         assert s["heading_error_median_deg"] is None  # no approach asked of them
-    assert len((tmp_path / "m.csv").read_text().splitlines()) == 1 + 4 * 5
+    assert len((tmp_path / "m.csv").read_text().splitlines()) == 1 + 4 * 6
     from pfnav.bench.motion import scene
 
     assert scene(3, 0) == scene(3, 0) and scene(3, 0) != scene(4, 0)
@@ -289,3 +289,23 @@ def test_a_routed_robot_drives_its_loop_and_the_navigator_knows_its_velocity():
 
     simulate(s, Spy(), seconds=0.2)
     np.testing.assert_allclose(seen[0][0], (0.0, -0.6))
+
+
+@pytest.mark.parametrize("i", [10, 23, 31])
+def test_a_robot_about_to_run_into_ours_is_dodged(i):
+    # Motion-benchmark scenes (seed 0) where a robot runs into ours unless it gets out of
+    # the way.
+    from pfnav.bench.motion import scene
+
+    s = scene(i, 0).replace(approach=None)
+    assert simulate(s, Navigator(dodge=False), seconds=10).outcome is RunOutcome.COLLISION
+    run = simulate(s, Navigator(), seconds=10)
+    assert run.outcome is RunOutcome.REACHED and run.collisions == 0
+
+
+def test_nothing_is_dodged_when_no_robot_comes_close():
+    nav = Navigator()
+    assert nav._threat(0.3, 0.3, 0.0, [(1.0, 1.0)], [(0.5, 0.0)]) is None  # passes far
+    assert nav._threat(0.3, 0.3, 0.0, [(0.8, 0.3)], [(0.5, 0.0)]) is None  # moves away
+    way = nav._threat(0.3, 0.3, 0.0, [(0.8, 0.3)], [(-0.8, 0.0)])  # head on, 0.6 s away
+    assert way is not None and abs(way[0]) < 1e-12 and way[1] != 0.0  # across its path

@@ -10,6 +10,8 @@ by four Navigators:
 * ``prediction``: the same with each robot taken at its closest approach (horizon 1 s);
 * ``relative-velocity``: the robots where they are, each barrier felt earlier by the
   braking distance of the speed at which it comes closer (Ge & Cui 2002);
+* ``dodge``: prediction, and out of the way, at full speed, of a robot that will come
+  within contact in the next second (the Navigator's default);
 * ``univector`` and ``ditch``: prediction, and the approach direction, by a univector
   field or by the paper's ditch and barrier.
 
@@ -36,9 +38,10 @@ from pfnav.scenarios.random import random_soccer
 
 #: The Navigators compared: name → (Navigator settings, whether it is given the approach).
 NAVIGATORS: dict[str, tuple[dict, bool]] = {
-    "paper": ({"horizon": 0.0}, False),
-    "prediction": ({"horizon": 1.0}, False),
-    "relative-velocity": ({"horizon": 0.0, "relative_velocity": True}, False),
+    "paper": ({"horizon": 0.0, "dodge": False}, False),
+    "prediction": ({"horizon": 1.0, "dodge": False}, False),
+    "relative-velocity": ({"horizon": 0.0, "relative_velocity": True, "dodge": False}, False),
+    "dodge": ({"horizon": 1.0}, False),
     "univector": ({"horizon": 1.0, "approach_method": "univector"}, True),
     "ditch": ({"horizon": 1.0, "approach_method": "ditch"}, True),
 }

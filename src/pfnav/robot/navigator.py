@@ -34,6 +34,7 @@ from dataclasses import dataclass
 from pfnav import checks
 from pfnav.errors import ScenarioError
 from pfnav.planners.step import Goal, Progress, ProgressWindow, step
+from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
 from pfnav.robot.escape import plan_escape, pursue
 from pfnav.robot.univector import move_to_goal
@@ -90,7 +91,8 @@ class Navigator:
                  avoid_width: float = 0.0457, approach_speed: float = 0.25,
                  approach_method: str = "univector", ditch_gain: float = 40.0,
                  relative_velocity: bool = False, escape: bool = True,
-                 escape_speed: float = 0.4):
+                 escape_speed: float = 0.4, dodge: bool = True, dodge_s: float = 1.0,
+                 dodge_margin: float = 0.02):
         self.robot = DiffDrive() if robot is None else robot
         if not isinstance(self.robot, DiffDrive):
             raise ScenarioError(f"expected a DiffDrive (got {type(self.robot).__name__})",
@@ -136,6 +138,9 @@ class Navigator:
         self.relative_velocity = bool(relative_velocity)
         self.escape = bool(escape)
         self.escape_speed = checks.number(escape_speed, "escape_speed", gt=0.0, le=1.0)
+        self.dodge = bool(dodge)
+        self.dodge_s = checks.number(dodge_s, "dodge_s", gt=0.0, le=10.0)
+        self.dodge_margin = checks.number(dodge_margin, "dodge_margin", ge=0.0, le=1.0)
         self._margins: list[float] | None = None
         self.reset()
 
@@ -375,6 +380,13 @@ class Navigator:
             phi += g * _wrap(away - phi)
         return math.cos(phi), math.sin(phi), nearest
 
+    def _threat(self, x, y, theta, obstacles, velocities) -> tuple[float, float] | None:
+        """The way out of a moving robot's path (``dodge.way_out``), or None."""
+        v_last = 0.5 * (self.last.left + self.last.right)
+        return way_out(x, y, v_last * math.cos(theta), v_last * math.sin(theta),
+                       _flat(obstacles), _flat(velocities),
+                       2.0 * self.robot.reach + self.dodge_margin, self.dodge_s, STILL)
+
     def step(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
              obstacle_velocities=None, goal_velocity=None,
              approach: float | None = None) -> WheelCommand:
@@ -414,6 +426,11 @@ class Navigator:
             fx, fy, nearest = self.approach_direction(pose, goal, float(approach), obstacles,
                                                       obstacle_velocities, goal_velocity)
         robot = self.robot
+        threat = None
+        if self.dodge and obstacle_velocities is not None:
+            threat = self._threat(x, y, theta, obstacles, obstacle_velocities)
+            if threat is not None:
+                fx, fy = threat
         norm = math.sqrt(fx * fx + fy * fy)
         if not (norm > 0.0 and math.isfinite(norm)):  # a minimum of U: hold still
             left, right = limit(0.0, 0.0, self.last.left, self.last.right, robot, self.dt)
@@ -450,6 +467,8 @@ class Navigator:
         if room < self.d0:
             speed = min(speed, max(0.15 * robot.max_speed,
                                    math.sqrt(self.brake * max(room, 0.0))))
+        if threat is not None:  # out of the way at full speed
+            speed = self.cruise * max(0.0, math.cos(e))
         v = speed if self.forward else -speed
         left, right = wheels(v, omega, robot.track)
         left, right = limit(left, right, self.last.left, self.last.right, robot, self.dt)
