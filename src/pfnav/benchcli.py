@@ -74,7 +74,7 @@ def bench_motion_command(
     if csv_file is not None:
         columns = list(rows[0]) if rows else ["scene"]
         with writing(csv_file, "--csv"):
-            report.write_csv(csv_file, columns, report.quality_rows(rows, columns))
+            report.write_csv(csv_file, columns, report.dict_rows(rows, columns))
     if as_json:
         sys.stdout.write(json.dumps(report.finite(summary), allow_nan=False) + "\n")
     else:
@@ -141,7 +141,7 @@ def bench_quality_command(
     if csv_file is not None:
         with writing(csv_file, "--csv"):
             report.write_csv(csv_file, quality.COLUMNS,
-                             report.quality_rows(rows, quality.COLUMNS))
+                             report.dict_rows(rows, quality.COLUMNS))
     if plot_file is not None:
         from pfnav.viz.quality import plot_quality
 

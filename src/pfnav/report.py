@@ -133,8 +133,8 @@ def quality_table(summary: dict):
     return table
 
 
-def quality_rows(rows: list[dict], columns: Sequence[str]) -> list[list]:
-    """The quality runs as CSV rows (None as an empty cell)."""
+def dict_rows(rows: list[dict], columns: Sequence[str]) -> list[list]:
+    """Benchmark runs (mappings) as CSV rows in ``columns`` order (None as an empty cell)."""
     return [["" if row[k] is None else row[k] for k in columns] for row in rows]
 
 

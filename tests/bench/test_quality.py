@@ -156,7 +156,7 @@ def test_summary_table_json_csv_and_plot_at_every_edge(case, tmp_path):
     cells = report.quality_cells(summary)
     assert [c[0] for c in cells] == FAST
     json.dumps(report.finite(summary), allow_nan=False)  # no NaN may reach the JSON
-    report.write_csv(tmp_path / "runs.csv", COLUMNS, report.quality_rows(rows, COLUMNS))
+    report.write_csv(tmp_path / "runs.csv", COLUMNS, report.dict_rows(rows, COLUMNS))
     assert len(list(csv.reader(open(tmp_path / "runs.csv")))) == len(rows) + 1
     plot_quality(summary, rows, tmp_path / "q.png")
     assert (tmp_path / "q.png").read_bytes()[:4] == b"\x89PNG"

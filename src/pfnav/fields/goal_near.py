@@ -19,15 +19,15 @@ goal: away from the obstacle, and toward the goal.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from pfnav import checks
 from pfnav.errors import ScenarioError
 from pfnav.fields.base import Field
-from pfnav.fields.repulsive import DISTANCES, MIN_DISTANCE, Distance
-from pfnav.geometry import ObstacleArrays, body_distance, center_distance
+from pfnav.fields.repulsive import MIN_DISTANCE, Distance, Repulsive
+from pfnav.geometry import ObstacleArrays
 
 
 @dataclass(frozen=True, eq=False)
@@ -41,19 +41,18 @@ class GoalNearRepulsive(Field):
     n: int = 2
     distance: Distance = "center"
     offset: float = 0.0
+    _barrier: Repulsive = field(init=False, repr=False)
 
     def __post_init__(self):
-        checks.one_of(self.distance, DISTANCES, "distance")
         if self.n not in (1, 2):
             raise ScenarioError(f"input should be 1 or 2 (got {checks.show(self.n)})", key="n")
+        # ρ and ∇ρ are the paper's barrier's own (which checks the distance mode).
+        object.__setattr__(self, "_barrier", Repulsive(self.obstacles, self.eta, self.d0,
+                                                       self.distance, self.offset))
 
     def _parts(self, q):
         q = np.asarray(q, dtype=float)
-        if self.distance == "center":
-            d, grad_d = center_distance(self.obstacles, q)
-        else:
-            d, grad_d = body_distance(self.obstacles, q)
-            d = d - self.offset
+        d, grad_d = self._barrier.distances(q)
         d = np.maximum(d, MIN_DISTANCE)
         excess = np.where(d <= self.d0, 1.0 / d - 1.0 / self.d0, 0.0)  # (..., M)
         to_goal = q - np.asarray(self.goal, dtype=float)  # (..., 2)

@@ -141,7 +141,6 @@ class Navigator:
         self.dodge = bool(dodge)
         self.dodge_s = checks.number(dodge_s, "dodge_s", gt=0.0, le=10.0)
         self.dodge_margin = checks.number(dodge_margin, "dodge_margin", ge=0.0, le=1.0)
-        self._margins: list[float] | None = None
         self.reset()
 
     def reset(self) -> None:
@@ -154,9 +153,9 @@ class Navigator:
         self._escape: list[tuple[float, float]] | None = None
         self._escape_at = 0
 
-    def _plan_escape(self, x: float, y: float, theta: float, goal, obstacles) -> bool:
+    def _plan_escape(self, x: float, y: float, theta: float, goal, flat) -> bool:
         """Plan the higher layer's escape (``escape.plan_escape``); False where none."""
-        path = plan_escape(self, x, y, theta, goal, _flat(obstacles))
+        path = plan_escape(self, x, y, theta, goal, flat)
         self._escape, self._escape_at = path, 0
         return path is not None
 
@@ -181,14 +180,32 @@ class Navigator:
         Following the descent a few centimetres ahead, rather than the force at the pose
         alone, is what lets a robot that moves a centimetre and more a frame ride a d0
         boundary: the force there flips from side to side at each step of δ, the point a
-        few steps ahead does not.
+        few steps ahead does not. With ``approach``, the paper's ditch (``_field``).
         """
+        x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
+                                                         obstacle_velocities, goal_velocity)
+        return self._field(x, y, theta, gx, gy, flat, speeds, approach)
+
+    def _inputs(self, pose, goal, obstacles, obstacle_velocities, goal_velocity):
+        """A frame's inputs as plain floats, once: the pose, the aim point (where a rolling
+        ball can be met), the obstacles and their velocities as flat lists."""
         x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
         gx, gy = float(goal[0]), float(goal[1])
         if goal_velocity is not None:
             gx, gy = self._meet(x, y, gx, gy, float(goal_velocity[0]),
                                 float(goal_velocity[1]))
-        centres, nearest = self._predicted(x, y, theta, obstacles, obstacle_velocities)
+        flat = _flat(obstacles)
+        speeds = None
+        if obstacle_velocities is not None:
+            speeds = _flat(obstacle_velocities)
+            if len(speeds) != len(flat):
+                raise ScenarioError(f"{len(speeds) // 2} velocities for {len(flat) // 2} "
+                                    "obstacles", key="obstacle_velocities")
+        return x, y, theta, gx, gy, flat, speeds
+
+    def _field(self, x, y, theta, gx, gy, flat, speeds, approach):
+        """``direction`` on a frame's plain inputs."""
+        centres, nearest, margins = self._predicted(x, y, theta, flat, speeds)
         if approach is not None:
             # The paper's proposal (section 4): the goal where the robot's centre is when
             # its face meets the ball along the approach; a ditch, ½ k (distance from the
@@ -203,7 +220,6 @@ class Navigator:
         target = Goal(gx, gy, self.lookahead_step)
         force, delta = self._force, self.lookahead_step
         px, py = x, y
-        margins = self._margins
         for _ in range(self._steps):
             if target.reached(px, py):
                 break
@@ -228,19 +244,18 @@ class Navigator:
             px, py = moved
         return px - x, py - y, nearest
 
-    def _predicted(self, x, y, theta, obstacles, velocities) -> tuple[list[float], float]:
+    def _predicted(self, x, y, theta, flat, speeds):
         """The obstacles' centres as the field takes them (flat [x0, y0, ...]): each at
-        its closest approach to the robot within the horizon, given velocities; and the
-        nearest one's distance. With ``relative_velocity``, ``self._margins`` gets each
-        one's braking distance ρm = v_RO² / 2a while it comes closer (Ge & Cui 2002: v_RO
-        the speed at which robot and obstacle approach, a the braking deceleration)."""
-        flat = _flat(obstacles)
-        self._margins = None
-        if velocities is not None and self.relative_velocity:
-            speeds = _flat(velocities)
-            if len(speeds) == len(flat):
-                v_last = 0.5 * (self.last.left + self.last.right)
-                vrx, vry = v_last * math.cos(theta), v_last * math.sin(theta)
+        its closest approach to the robot within the horizon, given velocities; the
+        nearest one's distance; and, with ``relative_velocity``, each one's braking
+        distance ρm = v_RO² / 2a while it comes closer (Ge & Cui 2002: v_RO the speed at
+        which robot and obstacle approach, a the braking deceleration), else None."""
+        centres = list(flat)
+        margins = None
+        if speeds is not None:
+            v_last = 0.5 * (self.last.left + self.last.right)
+            vrx, vry = v_last * math.cos(theta), v_last * math.sin(theta)
+            if self.relative_velocity:
                 margins = []
                 for k in range(0, len(flat), 2):
                     ox, oy = flat[k] - x, flat[k + 1] - y
@@ -249,14 +264,6 @@ class Navigator:
                         if r > 0.0 else 0.0
                     margins.append(closing * closing / (2.0 * self.brake) if closing > 0.0
                                    else 0.0)
-                self._margins = margins
-        if velocities is not None:
-            speeds = _flat(velocities)
-            if len(speeds) != len(flat):
-                raise ScenarioError(f"{len(speeds) // 2} velocities for {len(flat) // 2} "
-                                    "obstacles", key="obstacle_velocities")
-            v_last = 0.5 * (self.last.left + self.last.right)
-            vrx, vry = v_last * math.cos(theta), v_last * math.sin(theta)
             horizon = self.horizon
             for k in range(0, len(flat), 2):
                 ovx, ovy = speeds[k], speeds[k + 1]
@@ -265,12 +272,12 @@ class Navigator:
                 if dv2 > 0.0:
                     t = -((flat[k] - x) * dvx + (flat[k + 1] - y) * dvy) / dv2
                     t = min(max(t, 0.0), horizon)
-                    flat[k] += ovx * t
-                    flat[k + 1] += ovy * t
+                    centres[k] += ovx * t
+                    centres[k + 1] += ovy * t
         nearest = math.inf
-        for k in range(0, len(flat), 2):
-            nearest = min(nearest, math.hypot(x - flat[k], y - flat[k + 1]))
-        return flat, nearest
+        for k in range(0, len(centres), 2):
+            nearest = min(nearest, math.hypot(x - centres[k], y - centres[k + 1]))
+        return centres, nearest, margins
 
     def _force(self, x: float, y: float, gx: float, gy: float, centres: list[float],
                margins: list[float] | None = None):
@@ -355,11 +362,12 @@ class Navigator:
         at its closest approach, as the field's are) turns the direction away from it by
         the weight G = exp(−(R − dmin)² / 2σ²) (1 within dmin).
         """
-        x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
-        gx, gy = float(goal[0]), float(goal[1])
-        if goal_velocity is not None:
-            gx, gy = self._meet(x, y, gx, gy, float(goal_velocity[0]),
-                                float(goal_velocity[1]))
+        x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
+                                                         obstacle_velocities, goal_velocity)
+        return self._univector(x, y, theta, gx, gy, float(approach), flat, speeds)
+
+    def _univector(self, x, y, theta, gx, gy, approach, flat, speeds):
+        """``approach_direction`` on a frame's plain inputs."""
         c, s = math.cos(approach), math.sin(approach)
         # The spirals meet where the robot's centre is when its front face touches the
         # ball moving along the approach: half a body and the ball's radius behind it.
@@ -368,7 +376,7 @@ class Navigator:
         px = c * (x - tx) + s * (y - ty)
         py = -s * (x - tx) + c * (y - ty)
         phi = move_to_goal(px, py, self.spiral_radius, self.spiral_gain) + approach
-        centres, nearest = self._predicted(x, y, theta, obstacles, obstacle_velocities)
+        centres, nearest, _ = self._predicted(x, y, theta, flat, speeds)
         if centres:
             k = min(range(0, len(centres), 2),
                     key=lambda j: (x - centres[j]) ** 2 + (y - centres[j + 1]) ** 2)
@@ -380,12 +388,12 @@ class Navigator:
             phi += g * _wrap(away - phi)
         return math.cos(phi), math.sin(phi), nearest
 
-    def _threat(self, x, y, theta, obstacles, velocities) -> tuple[float, float] | None:
+    def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
         """The way out of a moving robot's path (``dodge.way_out``), or None."""
         v_last = 0.5 * (self.last.left + self.last.right)
-        return way_out(x, y, v_last * math.cos(theta), v_last * math.sin(theta),
-                       _flat(obstacles), _flat(velocities),
-                       2.0 * self.robot.reach + self.dodge_margin, self.dodge_s, STILL)
+        return way_out(x, y, v_last * math.cos(theta), v_last * math.sin(theta), flat,
+                       speeds, 2.0 * self.robot.reach + self.dodge_margin, self.dodge_s,
+                       STILL)
 
     def step(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
              obstacle_velocities=None, goal_velocity=None,
@@ -398,16 +406,16 @@ class Navigator:
         velocities (m/s) where known; ``approach`` the direction (radians) the robot
         should move in when it meets the ball, or None: then the paper's field alone.
         """
-        x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
+        x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
+                                                         obstacle_velocities, goal_velocity)
         if self._progress is None:
             self._progress = self._window.tracker(x, y, 1.0)
         elif self._progress.push(x, y):
             # Held by the field: escape by the higher layer's plan, a few times at most,
             # where the robots stand still (a plan among moving ones is stale at once).
-            still = obstacle_velocities is None or max(
-                (abs(v) for v in _flat(obstacle_velocities)), default=0.0) < STILL
+            still = speeds is None or max(map(abs, speeds), default=0.0) < STILL
             if (self.escape and still and self.escapes < MAX_ESCAPES
-                    and self._plan_escape(x, y, theta, goal, obstacles)):
+                    and self._plan_escape(x, y, theta, goal, flat)):
                 self.escapes += 1
                 self._progress = self._window.tracker(x, y, 1.0)
             else:
@@ -415,20 +423,18 @@ class Navigator:
         follow = self._follow(x, y) if self._escape is not None else None
         if follow is not None:
             fx, fy = follow
-            _, nearest = self._predicted(x, y, theta, obstacles, obstacle_velocities)
+            _, nearest, _ = self._predicted(x, y, theta, flat, speeds)
         elif approach is None:
-            fx, fy, nearest = self.direction(pose, goal, obstacles, obstacle_velocities,
-                                             goal_velocity)
+            fx, fy, nearest = self._field(x, y, theta, gx, gy, flat, speeds, None)
         elif self.approach_method == "ditch":
-            fx, fy, nearest = self.direction(pose, goal, obstacles, obstacle_velocities,
-                                             goal_velocity, approach=float(approach))
+            fx, fy, nearest = self._field(x, y, theta, gx, gy, flat, speeds, float(approach))
         else:
-            fx, fy, nearest = self.approach_direction(pose, goal, float(approach), obstacles,
-                                                      obstacle_velocities, goal_velocity)
+            fx, fy, nearest = self._univector(x, y, theta, gx, gy, float(approach), flat,
+                                              speeds)
         robot = self.robot
         threat = None
-        if self.dodge and obstacle_velocities is not None:
-            threat = self._threat(x, y, theta, obstacles, obstacle_velocities)
+        if self.dodge and speeds is not None:
+            threat = self._threat(x, y, theta, flat, speeds)
             if threat is not None:
                 fx, fy = threat
         norm = math.sqrt(fx * fx + fy * fy)

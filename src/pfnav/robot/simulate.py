@@ -18,7 +18,7 @@ import numpy as np
 
 from pfnav import checks
 from pfnav.errors import ScenarioError
-from pfnav.geometry import Obstacle, ObstacleArrays, World
+from pfnav.geometry import ObstacleArrays, World
 from pfnav.robot.drive import DiffDrive, arc
 from pfnav.robot.navigator import Navigator
 from pfnav.units import to_degrees
@@ -227,9 +227,11 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
                 out = (centers[:, axis] < halves) | (centers[:, axis] > top - halves)
                 speeds[out, axis] *= -1.0
                 centers[:, axis] = np.clip(centers[:, axis], halves, top - halves)
-            world = World(world.size, ObstacleArrays.from_obstacles(
-                Obstacle((c[0], c[1]), o.shape, o.size, o.angle)
-                for o, c in zip(scenario.obstacles, centers.tolist())), world.robot_size)
+            # The bodies as they were, at their new centres (no objects made per robot).
+            bodies = world.obstacles
+            world = World(world.size, ObstacleArrays(centers.copy(), bodies.kinds,
+                                                     bodies.half, bodies.cos, bodies.sin),
+                          world.robot_size)
         if rolling:
             speed = math.hypot(bvx, bvy)
             if speed > 0.0:
