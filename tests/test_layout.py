@@ -95,7 +95,9 @@ def test_imports_inside_functions_only_where_start_up_needs_them():
     ("pfnav.planners", ("pfnav.viz", "pfnav.bench", "pfnav.cli", "pfnav.report",
                         "pfnav.paper", "pfnav.robot")),
     ("pfnav.robot", ("pfnav.viz", "pfnav.bench", "pfnav.cli", "pfnav.report",
-                     "pfnav.paper")),
+                     "pfnav.paper", "pfnav.soccer")),
+    ("pfnav.soccer", ("pfnav.viz", "pfnav.bench", "pfnav.cli", "pfnav.report",
+                      "pfnav.paper")),
     # viz draws what it is given: it plans nothing.
     ("pfnav.viz", ("pfnav.planners", "pfnav.paper", "pfnav.bench", "pfnav.cli")),
 ])

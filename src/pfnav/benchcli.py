@@ -81,6 +81,30 @@ def bench_motion_command(
         wide_console().print(motion.table(summary))
 
 
+@bench_app.command("match")
+def bench_match_command(
+    n: int = typer.Option(20, "--n", min=1, help="Matches."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the matches."),
+    seconds: float = typer.Option(60.0, "--seconds", help="Length of each match (s)."),
+    blue: str = typer.Option("pfnav", "--blue", help="Strategy A."),
+    yellow: str = typer.Option("chaser", "--yellow", help="Strategy B."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the summary and "
+                                 "every match as one JSON object."),
+):
+    """N seeded matches between two strategies, ends swapped in half of them."""
+    from pfnav.bench import match
+    from pfnav.cli import match_config
+
+    with user_errors():
+        match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow)
+        rows = match.run_matches(n, seed, seconds, blue, yellow)
+    summary = match.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds)
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite({**summary, "matches": rows})) + "\n")
+    else:
+        wide_console().print(match.table(summary))
+
+
 # --- bench quality -------------------------------------------------------------------
 
 

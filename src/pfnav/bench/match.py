@@ -1,0 +1,105 @@
+"""The match benchmark: N seeded matches between two strategies, ends swapped in half.
+
+``pfnav bench match``: match i of seed S is seeded from (S, i) alone; strategy A plays blue
+and B yellow, blue defending the goal at x = 0 in the even matches and the other end in the
+odd ones. Per match: the score, the contacts each side's robots drove into, the real-time
+factor. In all: A's wins, draws and losses, the mean goal difference (A − B) with its 95 %
+Student-t interval, each side's contacts a minute, and the real-time factor (median, and
+the slowest match).
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+
+import numpy as np
+
+from pfnav.soccer.match import MatchConfig, play
+
+
+def match_seed(seed: int, i: int) -> int:
+    """Match i's seed, from (seed, i) alone."""
+    return int(np.random.SeedSequence([seed, i]).generate_state(1, dtype=np.uint64)[0] >> 1)
+
+
+def run_matches(n: int, seed: int, seconds: float = 60.0, a: str = "pfnav",
+                b: str = "chaser", progress=None, **config) -> list[dict]:
+    """One row a match: who played which end, the score, contacts, timing."""
+    rows = []
+    for i in range(n):
+        c = MatchConfig(seconds=seconds, seed=match_seed(seed, i), blue=a, yellow=b,
+                        blue_left=(i % 2 == 0), **config)
+        r = play(c, record=False)
+        rows.append({"match": i, "seed": c.seed, "a_left": c.blue_left,
+                     "a_goals": r.score[0], "b_goals": r.score[1],
+                     "a_contacts_per_min": r.per_minute(0),
+                     "b_contacts_per_min": r.per_minute(1),
+                     "contacts": len(r.contacts), "free_balls": len(r.free_balls),
+                     "real_time_factor": r.real_time_factor})
+        if progress is not None:
+            progress(i + 1)
+    return rows
+
+
+def t_interval(values: list[float], level: float = 0.95) -> tuple[float, float, float]:
+    """The mean and its Student-t interval; the interval is the mean itself for one value
+    and (nan, nan, nan) for none."""
+    if not values:
+        return math.nan, math.nan, math.nan
+    m = statistics.fmean(values)
+    if len(values) < 2:
+        return m, m, m
+    from scipy.stats import t
+
+    half = t.ppf(0.5 + 0.5 * level, len(values) - 1) * statistics.stdev(values) \
+        / math.sqrt(len(values))
+    return m, m - half, m + half
+
+
+def summarise(rows: list[dict], *, a: str, b: str, n: int, seed: int,
+              seconds: float) -> dict:
+    """Wins, draws, losses (A's), goal difference with its interval, contacts a minute,
+    real-time factor."""
+    diff = [float(r["a_goals"] - r["b_goals"]) for r in rows]
+    mean, low, high = t_interval(diff)
+    rtf = [r["real_time_factor"] for r in rows]
+    return {
+        "benchmark": "match", "n": n, "seed": seed, "seconds": seconds, "a": a, "b": b,
+        "wins": sum(d > 0 for d in diff), "draws": sum(d == 0 for d in diff),
+        "losses": sum(d < 0 for d in diff),
+        "win_rate": sum(d > 0 for d in diff) / len(diff) if diff else math.nan,
+        "goal_difference_mean": mean, "goal_difference_low": low,
+        "goal_difference_high": high,
+        "a_goals": sum(r["a_goals"] for r in rows), "b_goals": sum(r["b_goals"] for r in rows),
+        "a_contacts_per_min": statistics.fmean(r["a_contacts_per_min"] for r in rows)
+        if rows else math.nan,
+        "b_contacts_per_min": statistics.fmean(r["b_contacts_per_min"] for r in rows)
+        if rows else math.nan,
+        "real_time_factor_median": statistics.median(rtf) if rtf else math.nan,
+        "real_time_factor_min": min(rtf) if rtf else math.nan,
+    }
+
+
+def table(summary: dict):
+    """A rich Table of the summary."""
+    from rich.table import Table
+
+    def fmt(v, spec):
+        return "-" if v is None or (isinstance(v, float) and not math.isfinite(v)) \
+            else format(v, spec)
+
+    s = summary
+    t = Table(title=f"{s['n']} matches of {s['seconds']:g} s (seed {s['seed']}): "
+                    f"{s['a']} (A) v {s['b']} (B), ends swapped in half")
+    for col in ("A wins", "draws", "A losses", "goals A : B", "goal difference [95% t]",
+                "A contacts/min", "B contacts/min", "real-time factor (median, slowest)"):
+        t.add_column(col, justify="right")
+    t.add_row(str(s["wins"]), str(s["draws"]), str(s["losses"]),
+              f"{s['a_goals']} : {s['b_goals']}",
+              f"{fmt(s['goal_difference_mean'], '+.2f')} [{fmt(s['goal_difference_low'], '+.2f')}"
+              f", {fmt(s['goal_difference_high'], '+.2f')}]",
+              fmt(s["a_contacts_per_min"], ".2f"), fmt(s["b_contacts_per_min"], ".2f"),
+              f"{fmt(s['real_time_factor_median'], '.0f')}x, "
+              f"{fmt(s['real_time_factor_min'], '.0f')}x")
+    return t

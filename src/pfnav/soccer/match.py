@@ -1,0 +1,268 @@
+"""A 3 v 3 match: the physics, the camera, the referee and two strategies, tick by tick.
+
+Blue's robots are 0–2 and yellow's 3–5 everywhere (the physics, the record). Blue defends
+the goal at x = 0 unless ``blue_left`` is False. Each team sees the camera's frame in its
+own view (``strategy.TeamFrame``). The seed draws the camera's noise and a small jitter of
+the places at each restart (±1 cm, ±0.2 rad), so that two seeds give two matches; the same
+seed gives the same match, to the bit.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+
+from pfnav import checks
+from pfnav.robot.drive import DiffDrive
+from pfnav.soccer.camera import Camera
+from pfnav.soccer.field import LENGTH, WIDTH
+from pfnav.soccer.physics import Physics
+from pfnav.soccer.referee import FREE_BALL, GOAL_LEFT, GOAL_RIGHT, Referee, free_ball, kick_off
+from pfnav.soccer.strategy import TeamFrame
+from pfnav.soccer.teams import make
+
+TEAMS = ("blue", "yellow")
+#: A match's length at most (s): an hour of play, 216,000 ticks at 60 Hz.
+MAX_SECONDS = 3600.0
+JITTER_M = 0.01
+JITTER_RAD = 0.2
+
+
+@dataclass(frozen=True)
+class MatchConfig:
+    """A match: its length, seed, the two strategies (registered names or module:Class),
+    the camera's noise (m) and delay (frames), one or two periods, and which end blue
+    defends."""
+
+    seconds: float = 60.0
+    seed: int = 0
+    blue: str = "pfnav"
+    yellow: str = "chaser"
+    rate_hz: float = 60.0
+    noise_m: float = 0.0
+    delay_ticks: int = 0
+    periods: int = 1
+    blue_left: bool = True
+    substeps: int = 4
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        set_(self, "seconds", checks.number(self.seconds, "seconds", gt=0.0, le=MAX_SECONDS))
+        set_(self, "seed", checks.integer(self.seed, "seed", ge=0, le=2**63 - 1))
+        set_(self, "rate_hz", checks.number(self.rate_hz, "rate_hz", ge=10.0, le=1000.0))
+        set_(self, "noise_m", checks.number(self.noise_m, "noise_m", ge=0.0, le=0.1))
+        set_(self, "delay_ticks", checks.integer(self.delay_ticks, "delay_ticks", ge=0,
+                                                 le=60))
+        set_(self, "periods", checks.integer(self.periods, "periods", ge=1, le=2))
+        set_(self, "substeps", checks.integer(self.substeps, "substeps", ge=1, le=20))
+        for key in ("blue", "yellow"):
+            if not isinstance(getattr(self, key), str):
+                raise checks.ScenarioError("expected a strategy name or module:Class", key=key)
+
+    @property
+    def ticks(self) -> int:
+        """Ticks in the match."""
+        return max(1, int(round(self.seconds * self.rate_hz)))
+
+
+@dataclass
+class MatchResult:
+    """What happened: the score (blue, yellow), the goals (time, team), the free balls'
+    times, the robot–robot contacts (tick, a, b, at fault: a robot or −1 for both), the
+    distance each robot ran (m), the time the ball was slower than the referee's stuck
+    speed (s), and how fast it ran (``wall_s``, not part of the record)."""
+
+    config: MatchConfig
+    score: list[int]
+    goals: list[tuple[float, str]]
+    free_balls: list[float]
+    contacts: list[tuple[int, int, int, int]]
+    distance_m: list[float]
+    ball_stuck_s: float
+    wall_s: float = 0.0
+    ticks: list[tuple] = field(default_factory=list, repr=False)
+
+    @property
+    def time_s(self) -> float:
+        """Match time played (s)."""
+        return self.config.ticks / self.config.rate_hz
+
+    @property
+    def real_time_factor(self) -> float:
+        """Match time over the wall time it took."""
+        return self.time_s / self.wall_s if self.wall_s > 0.0 else math.inf
+
+    def caused(self, team: int) -> int:
+        """Contacts a team's robots drove into (both at fault counts for each)."""
+        span = range(3 * team, 3 * team + 3)
+        return sum(1 for c in self.contacts if c[3] in span or (c[3] == -1 and (
+            c[1] in span or c[2] in span)))
+
+    def per_minute(self, team: int) -> float:
+        """``caused(team)`` a minute of play."""
+        return self.caused(team) * 60.0 / self.time_s
+
+    def report(self, timing: bool = True) -> dict:
+        """The report as a mapping (the JSON's); without ``timing``, nothing that depends
+        on the machine (the record's, equal byte for byte for a seed)."""
+        c = self.config
+        out = {
+            "blue": c.blue, "yellow": c.yellow, "seed": c.seed, "seconds": self.time_s,
+            "rate_hz": c.rate_hz, "noise_m": c.noise_m, "delay_ticks": c.delay_ticks,
+            "periods": c.periods, "blue_left": c.blue_left,
+            "score": {"blue": self.score[0], "yellow": self.score[1]},
+            "goals": [{"t": round(t, 4), "team": team} for t, team in self.goals],
+            "free_balls": [round(t, 4) for t in self.free_balls],
+            "contacts": {
+                "total": len(self.contacts),
+                "blue_caused": self.caused(0), "yellow_caused": self.caused(1),
+                "blue_per_minute": round(self.per_minute(0), 3),
+                "yellow_per_minute": round(self.per_minute(1), 3),
+            },
+            "ball_stuck_s": round(self.ball_stuck_s, 4),
+            "distance_m": {TEAMS[k // 3] + str(k % 3): round(d, 4)
+                           for k, d in enumerate(self.distance_m)},
+        }
+        if timing:
+            out["wall_s"] = round(self.wall_s, 4)
+            out["real_time_factor"] = round(self.real_time_factor, 2)
+        return out
+
+    def summary(self) -> str:
+        """A few lines for the terminal."""
+        c = self.config
+        lines = [f"blue ({c.blue}) {self.score[0]} : {self.score[1]} yellow ({c.yellow})"
+                 f"   {self.time_s:g} s, seed {c.seed}"]
+        for t, team in self.goals:
+            lines.append(f"  goal  {t:7.2f} s  {team}")
+        for t in self.free_balls:
+            lines.append(f"  free ball  {t:7.2f} s")
+        lines.append(f"robot contacts: {len(self.contacts)} (blue drove into "
+                     f"{self.caused(0)}, yellow {self.caused(1)}); ball stuck "
+                     f"{self.ball_stuck_s:.1f} s")
+        lines.append("distance run (m): " + ", ".join(
+            f"{TEAMS[k // 3]}{k % 3} {d:.1f}" for k, d in enumerate(self.distance_m)))
+        lines.append(f"real-time factor: {self.real_time_factor:.0f}x "
+                     f"({self.wall_s:.2f} s wall)")
+        return "\n".join(lines)
+
+    def to_dict(self) -> dict:
+        """The report, with the config."""
+        out = self.report()
+        out["config"] = asdict(self.config)
+        return out
+
+
+def _mirror(poses):
+    out = []
+    for x, y, th in poses:
+        th = th + math.pi
+        out.append((LENGTH - x, WIDTH - y, math.atan2(math.sin(th), math.cos(th))))
+    return out
+
+
+def _frame(t, poses, ball, speeds, ball_speed, score, team: int, left: bool) -> TeamFrame:
+    """The frame in team ``team``'s view (turned half round for the team on the right)."""
+    own, opp = slice(3 * team, 3 * team + 3), slice(3 * (1 - team), 3 * (1 - team) + 3)
+    mine, theirs = (score[team], score[1 - team])
+    if left:
+        return TeamFrame(t, poses[own], poses[opp], speeds[own], speeds[opp], ball,
+                         ball_speed, (mine, theirs))
+    return TeamFrame(t, _mirror(poses[own]), _mirror(poses[opp]),
+                     [(-u, -v) for u, v in speeds[own]], [(-u, -v) for u, v in speeds[opp]],
+                     (LENGTH - ball[0], WIDTH - ball[1]), (-ball_speed[0], -ball_speed[1]),
+                     (mine, theirs))
+
+
+def play(config: MatchConfig | None = None, *, robot: DiffDrive | None = None,
+         record: bool = True, start=None) -> MatchResult:
+    """Play a match; with ``record``, every tick is kept (``MatchResult.ticks``: time,
+    poses, ball, wheel commands, score). ``start`` = (poses, ball[, ball velocity]) sets
+    up a scene in place of the kick-off (six poses, blue's first, in the field's frame; no
+    jitter): a drill."""
+    c = MatchConfig() if config is None else config
+    robot = DiffDrive() if robot is None else robot
+    teams = [make(c.blue, c.rate_hz, robot, option="blue"),
+             make(c.yellow, c.rate_hz, robot, option="yellow")]
+    seeds = np.random.SeedSequence(c.seed).spawn(2)
+    jitter = np.random.default_rng(seeds[0])
+    camera = Camera(c.rate_hz, c.noise_m, c.delay_ticks, seed=int(seeds[1].generate_state(1)[0]))
+    physics = Physics(robot, c.rate_hz, substeps=c.substeps)
+    referee = Referee(c.rate_hz)
+    dt = 1.0 / c.rate_hz
+    left_team = 0 if c.blue_left else 1
+    score = [0, 0]
+    goals: list[tuple[float, str]] = []
+    frees: list[float] = []
+    distance = [0.0] * 6
+    slow = 0
+
+    def restart(places, ball) -> None:
+        # places: the left team's three, then the right team's; to blue-then-yellow order.
+        ordered = places if left_team == 0 else places[3:] + places[:3]
+        shake = jitter.uniform(-1.0, 1.0, size=(6, 3)) * (JITTER_M, JITTER_M, JITTER_RAD)
+        physics.place(np.asarray(ordered) + shake, ball)
+        camera.reset()
+        referee.restart()
+        for team in teams:
+            team.reset()
+
+    if start is None:
+        restart(*kick_off(left_kicks=True))
+    else:
+        if len(start[0]) != 6:
+            raise checks.ScenarioError(f"expected 6 poses (got {len(start[0])})",
+                                       key="start.poses")
+        given = [checks.point(p, f"start.poses.{k}", 3) for k, p in enumerate(start[0])]
+        physics.place(np.asarray(given), checks.point(start[1], "start.ball", 2),
+                      checks.point(start[2], "start.ball_velocity", 2) if len(start) > 2
+                      else (0.0, 0.0))
+    poses, ball, ball_v = physics.state()
+    ticks: list[tuple] = []
+    half = c.ticks // 2 if c.periods == 2 else -1
+    started = time.perf_counter()
+    for tick in range(c.ticks):
+        t = tick * dt
+        seen, seen_ball, speeds, seen_ball_v = camera.see(poses, ball)
+        commands: list[tuple[float, float]] = []
+        for team in (0, 1):
+            frame = _frame(t, seen, seen_ball, speeds, seen_ball_v, score, team,
+                           left=(team == left_team))
+            wheels = teams[team].act(frame)
+            if len(wheels) != 3:
+                raise checks.ScenarioError(f"act() returned {len(wheels)} commands for 3 "
+                                           "robots", key=TEAMS[team])
+            commands.extend((float(w[0]), float(w[1])) for w in wheels)
+        physics.step(commands)
+        last = poses
+        poses, ball, ball_v = physics.state()
+        for k in range(6):
+            distance[k] += math.hypot(poses[k][0] - last[k][0], poses[k][1] - last[k][1])
+        if ball_v[0] * ball_v[0] + ball_v[1] * ball_v[1] < referee.stuck_speed ** 2:
+            slow += 1
+        call = referee.judge(ball, ball_v)
+        now = (tick + 1) * dt
+        if record:
+            ticks.append((now, poses, ball, commands, tuple(score)))
+        if call in (GOAL_LEFT, GOAL_RIGHT):
+            # The team defending the goal the ball is in concedes, and kicks off.
+            scorer = (1 - left_team) if call == GOAL_LEFT else left_team
+            score[scorer] += 1
+            goals.append((now, TEAMS[scorer]))
+            restart(*kick_off(left_kicks=(call == GOAL_LEFT)))
+            poses, ball, ball_v = physics.state()
+        elif call == FREE_BALL:
+            frees.append(now)
+            placed, spot = free_ball(poses if left_team == 0 else poses[3:] + poses[:3],
+                                     ball)
+            restart(placed, spot)
+            poses, ball, ball_v = physics.state()
+        elif tick + 1 == half:  # half time: the other team kicks off
+            restart(*kick_off(left_kicks=False))
+            poses, ball, ball_v = physics.state()
+    wall = time.perf_counter() - started
+    return MatchResult(c, score, goals, frees, list(physics.contacts), distance,
+                       slow * dt, wall, ticks)

@@ -1,0 +1,201 @@
+"""The match's physics on pymunk (Chipmunk2D): the walls, the ball and six
+differential-drive robots, stepped at the camera's rate in a few substeps.
+
+A robot is driven through its wheel speeds, as a real one is: each tick the commands are
+held to the top speed and the wheels' acceleration (``drive.limit``) and become the
+velocity v = (v_R + v_L)/2 along the heading and the turn ω = (v_R − v_L)/W of a
+kinematic *control* body, to which the robot is tied by a pivot joint and a gear joint
+with no bias and a bounded force and torque (pymunk's top-down friction, as in its tank
+example). The wheels' grip is that bound: a robot follows its commands in free space, is
+held back when it pushes another, and is not driven sideways. Contacts, friction and
+restitution are the engine's, so that no robot passes through a wall or another robot.
+
+Units are SI (metres, kilograms, seconds); the engine's tolerances are set for metres
+(``collision_slop`` 0.5 mm, not the pixel-sized default of 0.1).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+import pymunk
+
+from pfnav.robot.drive import DiffDrive, limit
+from pfnav.soccer.field import BALL_RADIUS, outline
+
+#: Collision types.
+WALL, BALL, ROBOT = 1, 2, 3
+#: The walls' thickness (m): thick segments laid outside the field's outline, so that a
+#: fast ball cannot pass through in one substep.
+WALL_RADIUS = 0.02
+#: A golf ball (kg); a VSSS robot with its batteries (kg, an assumption: 0.15–0.25 kg).
+BALL_MASS = 0.046
+ROBOT_MASS = 0.2
+#: The engine's allowed overlap (m).
+SLOP = 0.0005
+#: The deepest overlap of two bodies the engine lets stand for a moment (m): two robots
+#: closing at twice the top speed move 10 mm in a 240 Hz substep before the contact is
+#: found, and it is pushed out over the next few. A match of chasers, the roughest play,
+#: reaches 3.1 mm (tests/soccer/test_physics.py).
+TOLERANCE = 0.006
+
+
+class Physics:
+    """The walls, the ball and the robots (blue 0–2, then yellow 3–5) in a pymunk space.
+
+    ``rolling`` is the ball's rolling friction as a deceleration (m/s², an assumption for
+    a golf ball on the league's carpet); ``substeps`` engine steps make one tick.
+    """
+
+    def __init__(self, robot: DiffDrive | None = None, rate_hz: float = 60.0,
+                 substeps: int = 4, rolling: float = 0.3, robots: int = 6):
+        self.robot = DiffDrive() if robot is None else robot
+        self.dt = 1.0 / rate_hz
+        self.substeps = substeps
+        self.rolling = rolling
+        space = pymunk.Space()
+        space.iterations = 10
+        space.collision_slop = SLOP
+        # Overlaps are pushed out fast: half of one is left after 1/60 s (the default,
+        # 90 %, is soft for bodies that close at 2.4 m/s).
+        space.collision_bias = 0.5 ** 60
+        self.space = space
+        pts = outline()
+        n = len(pts)
+        for k in range(n):
+            (x1, y1), (x2, y2) = pts[k], pts[(k + 1) % n]
+            # The outline runs anticlockwise: the outside is on the right of each edge.
+            length = math.hypot(x2 - x1, y2 - y1)
+            ox, oy = (y2 - y1) / length * WALL_RADIUS, -(x2 - x1) / length * WALL_RADIUS
+            seg = pymunk.Segment(space.static_body, (x1 + ox, y1 + oy), (x2 + ox, y2 + oy),
+                                 WALL_RADIUS)
+            seg.elasticity, seg.friction, seg.collision_type = 0.6, 0.2, WALL
+            space.add(seg)
+        ball = pymunk.Body(BALL_MASS, math.inf)
+        circle = pymunk.Circle(ball, BALL_RADIUS)
+        circle.elasticity, circle.friction, circle.collision_type = 0.7, 0.1, BALL
+        space.add(ball, circle)
+        self.ball = ball
+        side = self.robot.size
+        mass = ROBOT_MASS
+        moment = pymunk.moment_for_box(mass, (side, side))
+        force = 2.0 * mass * self.robot.max_accel
+        torque = moment * 2.0 * (2.0 * self.robot.max_accel / self.robot.track)
+        self.bodies: list[pymunk.Body] = []
+        self.controls: list[pymunk.Body] = []
+        self.shapes: dict[pymunk.Shape, int] = {}
+        for k in range(robots):
+            body = pymunk.Body(mass, moment)
+            box = pymunk.Poly.create_box(body, (side, side))
+            box.elasticity, box.friction, box.collision_type = 0.2, 0.4, ROBOT
+            control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+            pivot = pymunk.PivotJoint(control, body, (0.0, 0.0), (0.0, 0.0))
+            pivot.max_bias, pivot.max_force = 0.0, force
+            gear = pymunk.GearJoint(control, body, 0.0, 1.0)
+            gear.error_bias, gear.max_bias, gear.max_force = 0.0, 0.0, torque
+            space.add(body, box, control, pivot, gear)
+            self.bodies.append(body)
+            self.controls.append(control)
+            self.shapes[box] = k
+        self.wheels = np.zeros((robots, 2))
+        #: Robot–robot contacts as they begin: (tick, a, b, at fault: a, b or −1 for both).
+        self.contacts: list[tuple[int, int, int, int]] = []
+        self.tick = 0
+        space.on_collision(ROBOT, ROBOT, begin=self._contact)
+
+    def _contact(self, arbiter: pymunk.Arbiter, space, data) -> None:
+        """Count a robot–robot contact as it begins, and who drove into whom: the robot
+        whose surface closed on the other the faster along the contact normal, at the
+        point of contact (both, within 5 cm/s)."""
+        sa, sb = arbiter.shapes
+        a, b = self.shapes[sa], self.shapes[sb]
+        body_a, body_b = sa.body, sb.body
+        assert body_a is not None and body_b is not None
+        nx, ny = arbiter.normal
+        points = arbiter.contact_point_set.points
+        if points:  # the surfaces' velocities where they touch: a spinning robot hits too
+            at = points[0].point_a
+            va = body_a.velocity_at_world_point(at)
+            vb = body_b.velocity_at_world_point(at)
+        else:
+            va, vb = body_a.velocity, body_b.velocity
+        close_a = va.x * nx + va.y * ny
+        close_b = -(vb.x * nx + vb.y * ny)
+        fault = -1 if abs(close_a - close_b) < 0.05 else (a if close_a > close_b else b)
+        self.contacts.append((self.tick, a, b, fault))
+
+    def place(self, poses, ball: Sequence[float],
+              ball_velocity: Sequence[float] = (0.0, 0.0)) -> None:
+        """Put the robots and the ball down, at rest (the ball rolling at
+        ``ball_velocity``)."""
+        for k, body in enumerate(self.bodies):
+            x, y, theta = (float(v) for v in poses[k])
+            body.position = (x, y)
+            body.angle = theta
+            body.velocity = (0.0, 0.0)
+            body.angular_velocity = 0.0
+            control = self.controls[k]
+            control.position, control.angle = (x, y), theta
+            control.velocity, control.angular_velocity = (0.0, 0.0), 0.0
+        self.ball.position = (float(ball[0]), float(ball[1]))
+        self.ball.velocity = (float(ball_velocity[0]), float(ball_velocity[1]))
+        self.wheels[:] = 0.0
+        for body in self.bodies + [self.ball]:
+            self.space.reindex_shapes_for_body(body)
+
+    def step(self, commands) -> None:
+        """One tick: the wheel commands (robots × 2, left and right, m/s) held to the
+        robot's limits, then ``substeps`` steps of the engine."""
+        robot, dt = self.robot, self.dt
+        track = robot.track
+        wheels = self.wheels
+        speeds = []
+        for k in range(len(self.bodies)):
+            left, right = limit(float(commands[k][0]), float(commands[k][1]),
+                                wheels[k, 0], wheels[k, 1], robot, dt)
+            wheels[k, 0], wheels[k, 1] = left, right
+            speeds.append((0.5 * (left + right), (right - left) / track))
+        # The control bodies move along the chord of each robot's arc over the tick (the
+        # heading θ + ω dt / 2): set once a tick, not once a substep, for speed.
+        for body, control, (v, omega) in zip(self.bodies, self.controls, speeds):
+            a = body.angle + 0.5 * omega * dt
+            control.velocity = (v * math.cos(a), v * math.sin(a))
+            control.angular_velocity = omega
+        h = dt / self.substeps
+        ball = self.ball
+        slow = self.rolling * h
+        step = self.space.step
+        for _ in range(self.substeps):
+            step(h)
+            bvx, bvy = ball.velocity
+            s = math.hypot(bvx, bvy)
+            if s > 0.0:
+                kept = (s - slow) / s
+                ball.velocity = (bvx * kept, bvy * kept) if kept > 0.0 else (0.0, 0.0)
+        self.tick += 1
+
+    def state(self) -> tuple[list[tuple[float, float, float]], tuple[float, float],
+                             tuple[float, float]]:
+        """The robots' poses [(x, y, θ), ...] (θ in (−π, π]), the ball's position and its
+        velocity, as plain floats."""
+        poses = []
+        for b in self.bodies:
+            x, y = b.position
+            a = b.angle
+            poses.append((x, y, math.atan2(math.sin(a), math.cos(a))))
+        ball = self.ball
+        (bx, by), (vx, vy) = ball.position, ball.velocity
+        return poses, (bx, by), (vx, vy)
+
+    def overlap(self) -> float:
+        """The deepest overlap now between a robot and a wall or another robot (m; 0 where
+        none): what the engine's contact tolerance must bound."""
+        deepest = 0.0
+        for box in self.shapes:
+            for hit in self.space.shape_query(box):
+                if hit.shape.collision_type in (WALL, ROBOT):
+                    for point in hit.contact_point_set.points:
+                        deepest = max(deepest, -point.distance)
+        return deepest

@@ -1,0 +1,203 @@
+"""The ``pfnav`` strategy: roles, each an intermediate goal and an approach direction,
+each robot driven there by a :class:`pfnav.Navigator` among the other five robots.
+
+In the team's own view (its goal at x = 0, attacking +x):
+
+- **attacker**: the ball, met along the line from the ball to the opponent goal (the
+  Navigator's approach direction, so that it arrives behind the ball facing the goal); once
+  behind the ball and lined up, it drives through the ball at the goal. While it is on the
+  wrong side of the ball the ball is an obstacle too, so that it goes round it rather than
+  push it back.
+- **goalkeeper**: on its goal line between the posts, where the ball would cross it (its
+  path if it rolls at the goal, else level with it); it clears a ball lying in its goal
+  area outward.
+- **defender**: on the line from its goal to the ball (the shot lane), 0.35 m out or half
+  way, whichever is nearer the goal.
+
+Roles are assigned each tick by the cheapest of the six assignments (each robot's distance
+to its role's place, the attacker's counted from behind the ball), with hysteresis: the
+assignment changes only when another is cheaper by ``switch_m`` and it has held for
+``hold_s``.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+from pfnav.robot.drive import DiffDrive, wheels
+from pfnav.robot.navigator import Navigator
+from pfnav.soccer.field import BALL_RADIUS, LENGTH, POST_HIGH, POST_LOW, WIDTH, in_goal_area
+from pfnav.soccer.strategy import TeamFrame, drive_at, strategy
+
+ROLES = ("goalkeeper", "defender", "attacker")
+_ORDERS = list(itertools.permutations(range(3)))
+#: The goalkeeper's line, its centre's x (m): just in front of the goal line.
+KEEPER_X = 0.04
+#: The defender's distance from its goal centre (m), at most.
+DEFENDER_R = 0.35
+
+
+@strategy("pfnav")
+class Roles:
+    """Goalkeeper, defender and attacker, each a Navigator (see the module)."""
+
+    def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
+                 switch_m: float = 0.1, hold_s: float = 0.5, far: float = 0.3,
+                 contest: float = 0.12, cruise: float = 1.0, dodge: bool = False,
+                 strike: float = 0.25, clear: float = 0.5, spin: bool = True):
+        self.robot = DiffDrive() if robot is None else robot
+        self.navigators = [Navigator(self.robot, rate_hz, escape=False, cruise=cruise, dodge=dodge)
+                           for _ in range(3)]
+        self.runners = [Navigator(self.robot, rate_hz, escape=False, cruise=cruise,
+                                  dodge=dodge) for _ in range(3)]
+        self.far = far
+        self.strike = strike
+        self.spin = spin
+        self.clear = clear * LENGTH
+        self.contest = contest
+        self.switch_m = switch_m
+        self.hold = max(1, int(round(hold_s * rate_hz)))
+        self.reset()
+
+    def reset(self) -> None:
+        """A new play: roles by robot order (as at kick-off) and fresh Navigators."""
+        self.roles = [0, 1, 2]  # robot k plays ROLES[self.roles[k]]
+        self.held = self.hold
+        for nav in self.navigators:
+            nav.reset()
+        for nav in self.runners:
+            nav.reset()
+
+    def places(self, frame: TeamFrame) -> tuple[tuple[float, float], ...]:
+        """The goalkeeper's, the defender's and the attacker's places now."""
+        bx, by = frame.ball
+        vx, vy = frame.ball_velocity
+        if vx < -0.05 and bx > KEEPER_X:  # rolling at our end: where it crosses our line
+            ky = by + vy * (KEEPER_X - bx) / vx
+        else:
+            ky = by
+        margin = 0.5 * self.robot.half
+        ky = min(max(ky, POST_LOW + margin), POST_HIGH - margin)
+        gx, gy = 0.0, 0.5 * WIDTH
+        dx, dy = bx - gx, by - gy
+        dist = math.hypot(dx, dy) or 1.0
+        r = min(DEFENDER_R, 0.5 * dist)
+        ax, ay = self._behind(bx, by)
+        return (KEEPER_X, ky), (gx + r * dx / dist, gy + r * dy / dist), (ax, ay)
+
+    def _behind(self, bx: float, by: float) -> tuple[float, float]:
+        """Behind the ball on the line to the opponent goal, a body's reach back."""
+        ux, uy = LENGTH - bx, 0.5 * WIDTH - by
+        n = math.hypot(ux, uy) or 1.0
+        back = self.robot.half + BALL_RADIUS
+        return bx - back * ux / n, by - back * uy / n
+
+    def assign(self, frame: TeamFrame) -> list[int]:
+        """Each robot's role (an index into ROLES), with hysteresis."""
+        places = self.places(frame)
+        own = frame.own
+        cost = [[math.hypot(p[0] - q[0], p[1] - q[1]) for q in places] for p in own]
+        bx = frame.ball[0]
+        for k, p in enumerate(own):  # ahead of the ball: the way round it is longer
+            if p[0] > bx:
+                cost[k][2] += 2.0 * (p[0] - bx)
+
+        def total(order) -> float:
+            return sum(cost[k][order[k]] for k in range(3))
+
+        best = min(_ORDERS, key=total)
+        self.held += 1
+        if (list(best) != self.roles and self.held >= self.hold
+                and total(best) < total(self.roles) - self.switch_m):
+            self.roles = list(best)
+            self.held = 0
+        return self.roles
+
+    def act(self, frame: TeamFrame) -> list[tuple[float, float]]:
+        """The wheel speeds of the three robots, each by its role."""
+        roles = self.assign(frame)
+        places = self.places(frame)
+        out = []
+        everyone = frame.own + frame.opponents
+        speeds = frame.own_velocities + frame.opponent_velocities
+        for k, pose in enumerate(frame.own):
+            others = [(p[0], p[1]) for j, p in enumerate(everyone) if j != k]
+            velocities = [v for j, v in enumerate(speeds) if j != k]
+            role = ROLES[roles[k]]
+            out.append(self._play(k, role, pose, places[roles[k]], frame, others, velocities))
+        return out
+
+    def _play(self, k, role, pose, place, frame, others, velocities):
+        nav = self.navigators[k]
+        bx, by = frame.ball
+        robot = self.robot
+        if self.spin and (role != "attacker" or bx < self.clear):
+            rx, ry = bx - pose[0], by - pose[1]
+            if rx * rx + ry * ry < (robot.reach + BALL_RADIUS + 0.01) ** 2 and rx > -0.02:
+                # The ball against it in its own half: spin, so that the face that meets
+                # the ball sweeps it toward the other end (ω × r along +x).
+                top = robot.max_speed
+                return (top, -top) if ry > 0.0 else (-top, top)
+        if role == "attacker" or (role == "defender" and self.clear and bx < self.clear
+                                  and pose[0] < bx and not in_goal_area(bx, by, left=True)):
+            return self._attack(k, pose, frame, others, velocities)
+        if role == "goalkeeper" and in_goal_area(bx, by, left=True) and bx > pose[0] \
+                and math.hypot(*frame.ball_velocity) < 0.3:
+            # Clear the ball out of the goal area, away from the goal.
+            cmd = nav.step(pose, frame.ball, others, velocities, frame.ball_velocity,
+                           approach=math.atan2(by - 0.5 * WIDTH, bx))
+            return cmd.left, cmd.right
+        if role == "goalkeeper" and abs(pose[0] - place[0]) < 0.03 \
+                and abs(math.cos(pose[2])) < 0.5:
+            nav.reset()
+            return self._keep_line(pose, place[1])
+        cmd = nav.step(pose, place, others, velocities)
+        return cmd.left, cmd.right
+
+    def _attack(self, k, pose, frame, others, velocities):
+        """The attacker's play: through the ball when lined up behind it, else round to
+        behind it by the Navigator's approach."""
+        nav, runner = self.navigators[k], self.runners[k]
+        bx, by = frame.ball
+        robot = self.robot
+        ux, uy = LENGTH - bx, 0.5 * WIDTH - by
+        n = math.hypot(ux, uy) or 1.0
+        ux, uy = ux / n, uy / n
+        ex, ey = pose[0] - bx, pose[1] - by
+        along, across = ex * ux + ey * uy, -ex * uy + ey * ux
+        if -self.strike < along < 0.0 and abs(across) < 0.02 - 0.3 * along:
+            # Behind the ball, within about 17° of its line to the goal: at the ball,
+            # at full speed, so that it goes on toward the goal.
+            return drive_at(pose, frame.ball, robot.max_speed, robot)
+        # Robots at the ball are contested, not avoided: the others are obstacles.
+        near = self.contest * self.contest
+        keep = [j for j, o in enumerate(others)
+                if (o[0] - bx) ** 2 + (o[1] - by) ** 2 > near]
+        others = [others[j] for j in keep]
+        velocities = [velocities[j] for j in keep]
+        if along > -0.02:  # on the wrong side: go round the ball, not through it
+            others = others + [frame.ball]
+            velocities = velocities + [frame.ball_velocity]
+        behind = self._behind(bx, by)
+        if math.hypot(pose[0] - behind[0], pose[1] - behind[1]) > self.far:
+            # Far from the ball: straight to where it can be met, at full speed.
+            cmd = runner.step(pose, behind, others, velocities, frame.ball_velocity)
+            nav.reset()
+        else:
+            cmd = nav.step(pose, frame.ball, others, velocities, frame.ball_velocity,
+                           approach=math.atan2(uy, ux))
+        return cmd.left, cmd.right
+
+    def _keep_line(self, pose, y: float) -> tuple[float, float]:
+        """On its line and facing along it: slide to ``y`` with either face, turning
+        back to face along the line (a proportional control on both)."""
+        robot = self.robot
+        sign = 1.0 if math.sin(pose[2]) >= 0.0 else -1.0  # the face along +y or −y
+        v = max(-robot.max_speed, min(robot.max_speed, 12.0 * (y - pose[1]))) * sign
+        error = math.atan2(math.sin(0.5 * math.pi * sign - pose[2]),
+                           math.cos(0.5 * math.pi * sign - pose[2]))
+        # Back onto the line: steer by the x offset while sliding.
+        error += max(-0.5, min(0.5, 8.0 * (pose[0] - KEEPER_X))) * (1.0 if v > 0.0
+                                                                  else -1.0) * sign
+        return wheels(v, 10.0 * error, robot.track)

@@ -1,0 +1,116 @@
+"""Strategies: what a team does with a camera frame. The paper's "higher hierarchy control
+instance" that sets each robot's intermediate goal above its fields.
+
+A strategy is a class with this interface (see :class:`Strategy`), registered by name with
+``@strategy("name")`` or given as ``module:Class``::
+
+    class MyTeam:
+        def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None): ...
+        def reset(self) -> None: ...              # a kick-off or a free ball: a new play
+        def act(self, frame: TeamFrame) -> list[tuple[float, float]]: ...
+
+``act`` gets the frame as the team sees it, in its own view: its goal at x = 0, attacking
++x (the field turned half round for the team on the right; wheel speeds need no change).
+It returns the (left, right) wheel speeds (m/s) of its three robots, in the order of
+``frame.own``. It runs 60 times a second: keep it lean.
+
+Built in: ``pfnav`` (roles, each driven by a :class:`pfnav.Navigator`; ``soccer/roles``),
+``chaser`` (every robot straight at the ball, no fields: the naive baseline) and ``idle``
+(robots that stand still, for drills).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from typing import NamedTuple, Protocol
+
+from pfnav.robot.drive import DiffDrive, wheels
+
+Pose = tuple[float, float, float]
+Point = tuple[float, float]
+
+
+class TeamFrame(NamedTuple):
+    """One camera frame as a team sees it (its own view; plain floats): the time (s), its
+    robots' and the opponents' poses and velocities, the ball and its velocity, and the
+    score (its own first)."""
+
+    t: float
+    own: list[Pose]
+    opponents: list[Pose]
+    own_velocities: list[Point]
+    opponent_velocities: list[Point]
+    ball: Point
+    ball_velocity: Point
+    score: tuple[int, int]
+
+
+class Strategy(Protocol):
+    """What a match asks of a strategy."""
+
+    def reset(self) -> None:
+        """A kick-off or a free ball: forget the play so far."""
+
+    def act(self, frame: TeamFrame) -> list[tuple[float, float]]:
+        """The (left, right) wheel speeds of each own robot, m/s."""
+
+
+STRATEGIES: dict[str, Callable[..., Strategy]] = {}
+
+
+def strategy(name: str):
+    """Register a strategy class under ``name``."""
+    def register(cls):
+        STRATEGIES[name] = cls
+        return cls
+    return register
+
+
+def _wrap(a: float) -> float:
+    return math.atan2(math.sin(a), math.cos(a))
+
+
+def drive_at(pose: Pose, target: Point, speed: float, robot: DiffDrive,
+             gain: float = 10.0) -> tuple[float, float]:
+    """Wheel speeds that head straight for ``target`` at ``speed`` with either face: ω the
+    heading error times ``gain``, v the speed times its cosine."""
+    x, y, theta = pose
+    error = _wrap(math.atan2(target[1] - y, target[0] - x) - theta)
+    forward = abs(error) <= 0.5 * math.pi
+    e = error if forward else _wrap(error - math.pi)
+    top = 2.0 * robot.max_speed / robot.track
+    omega = max(-top, min(top, gain * e))
+    v = speed * max(0.0, math.cos(e)) * (1.0 if forward else -1.0)
+    return wheels(v, omega, robot.track)
+
+
+@strategy("chaser")
+class Chaser:
+    """Every robot drives straight at the ball at full speed: no fields, no roles."""
+
+    def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None):
+        self.robot = DiffDrive() if robot is None else robot
+
+    def reset(self) -> None:
+        """Nothing is kept."""
+
+    def act(self, frame: TeamFrame) -> list[tuple[float, float]]:
+        """Each robot at the ball."""
+        top = self.robot.max_speed
+        return [drive_at(pose, frame.ball, top, self.robot) for pose in frame.own]
+
+
+@strategy("idle")
+class Idle:
+    """Every robot stands still: a sparring partner for drills and tests."""
+
+    def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None):
+        pass
+
+    def reset(self) -> None:
+        """Nothing is kept."""
+
+    def act(self, frame: TeamFrame) -> list[tuple[float, float]]:
+        """No wheel turns."""
+        return [(0.0, 0.0)] * len(frame.own)

@@ -1,0 +1,67 @@
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from pfnav.cli import app
+
+runner = CliRunner()
+
+
+def run(*args):
+    return runner.invoke(app, list(args))
+
+
+def test_match_prints_the_score_and_report():
+    r = run("match", "--seconds", "3", "--seed", "2")
+    assert r.exit_code == 0, r.output
+    assert "blue (pfnav)" in r.stdout and "yellow (chaser)" in r.stdout
+    assert "robot contacts" in r.stdout and "real-time factor" in r.stdout
+
+
+def test_match_json_record_replay_and_gif(tmp_path):
+    rec, gif = tmp_path / "m.jsonl", tmp_path / "m.gif"
+    r = run("match", "--seconds", "2", "--json", "--record", str(rec), "--blue", "chaser",
+            "--noise", "0.002", "--delay", "1")
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)
+    for key in ("score", "goals", "free_balls", "contacts", "ball_stuck_s", "distance_m",
+                "real_time_factor"):
+        assert key in data
+    assert data["blue"] == "chaser" and data["noise_m"] == 0.002
+    r = run("replay", str(rec), "--gif", str(gif))
+    assert r.exit_code == 0, r.output
+    assert "120 ticks" in r.stdout and gif.read_bytes()[:6] == b"GIF89a"
+    r = run("replay", str(rec), "--json")
+    assert json.loads(r.stdout)["ticks"] == 120
+
+
+@pytest.mark.parametrize("args,words", [
+    (["match", "--seconds", "-1"], "--seconds: input should be greater than 0"),
+    (["match", "--seconds", "nan"], "--seconds"),
+    (["match", "--blue", "chasr"], "--blue: unknown strategy 'chasr'; did you mean 'chaser'"),
+    (["match", "--yellow", "nope.nothing:Team"], "--yellow: cannot import module"),
+    (["match", "--periods", "3"], "--periods"),
+    (["match", "--noise", "-1"], "--noise-m"),
+    (["match", "--record", "x.txt"], "--record: unknown file type"),
+    (["match", "--gif", "no/such/folder/m.gif"], "does not exist"),
+    (["replay", "no-such-file.jsonl"], "cannot read"),
+    (["bench", "match", "--blue", "nobody"], "--blue: unknown strategy"),
+    (["bench", "match", "--seconds", "0"], "--seconds"),
+])
+def test_bad_input_is_one_line_and_exit_2(args, words):
+    r = run(*args)
+    assert r.exit_code == 2, r.output
+    lines = [line for line in r.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and words in lines[0] and "Traceback" not in r.output
+
+
+def test_bench_match_prints_its_table_and_json():
+    r = run("bench", "match", "--n", "2", "--seconds", "2", "--json")
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)
+    assert data["n"] == 2 and len(data["matches"]) == 2
+    assert data["wins"] + data["draws"] + data["losses"] == 2
+    assert [m["a_left"] for m in data["matches"]] == [True, False]  # ends swapped
+    r = run("bench", "match", "--n", "1", "--seconds", "1")
+    assert r.exit_code == 0 and "goal difference" in r.stdout

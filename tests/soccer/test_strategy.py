@@ -1,0 +1,105 @@
+import math
+import textwrap
+
+import pytest
+
+from pfnav.errors import PfnavError
+from pfnav.robot.drive import DiffDrive
+from pfnav.soccer.referee import kick_off
+from pfnav.soccer.roles import ROLES, Roles
+from pfnav.soccer.strategy import STRATEGIES, Chaser, TeamFrame, drive_at
+from pfnav.soccer.teams import make
+
+
+def frame(own, opponents, ball, ball_velocity=(0.0, 0.0)):
+    still = [(0.0, 0.0)] * 3
+    return TeamFrame(0.0, list(own), list(opponents), still, still, ball, ball_velocity,
+                     (0, 0))
+
+
+def test_drive_at_goes_forward_at_a_target_ahead_and_backward_at_one_behind():
+    robot = DiffDrive()
+    left, right = drive_at((0.5, 0.5, 0.0), (0.9, 0.5), 1.0, robot)
+    assert left == pytest.approx(1.0) and right == pytest.approx(1.0)
+    left, right = drive_at((0.5, 0.5, 0.0), (0.1, 0.5), 1.0, robot)
+    assert left == pytest.approx(-1.0) and right == pytest.approx(-1.0)
+    left, right = drive_at((0.5, 0.5, 0.0), (0.5, 0.9), 1.0, robot)  # 90° off: turn only
+    assert left == pytest.approx(-right) and right > 0.0
+
+
+def test_the_chaser_drives_every_robot_at_the_ball():
+    poses, ball = kick_off(True)
+    out = Chaser().act(frame(poses[:3], poses[3:], ball))
+    assert len(out) == 3 and all(a == pytest.approx(1.2) and b == pytest.approx(1.2)
+                                 for a, b in out)
+
+
+def test_roles_at_kick_off_follow_the_places_and_do_not_flicker_in_a_still_scene():
+    poses, ball = kick_off(True)
+    team = Roles()
+    f = frame(poses[:3], poses[3:], ball)
+    seen = {tuple(team.assign(f)) for _ in range(300)}
+    assert seen == {(0, 1, 2)}  # goalkeeper, defender, attacker as they stand
+
+
+def test_roles_hold_against_jitter_and_change_when_the_game_does():
+    team = Roles()
+    own = [(0.05, 0.65, 0.0), (0.4, 0.65, 0.0), (0.6, 0.65, 0.0)]
+    opponents = [(1.4, 0.65, 0.0), (1.2, 0.3, 0.0), (1.2, 1.0, 0.0)]
+    roles = set()
+    for k in range(300):  # the camera's noise: 2 mm back and forth on the ball
+        d = 0.002 * (1 if k % 2 else -1)
+        roles.add(tuple(team.assign(frame(own, opponents, (0.75 + d, 0.65 - d)))))
+    assert roles == {(0, 1, 2)}
+    # The ball behind the defender, near our goal: the defender, nearest behind it, attacks.
+    for _ in range(60):
+        out = team.assign(frame(own, opponents, (0.3, 0.3)))
+    assert ROLES[out[0]] == "goalkeeper" and ROLES[out[1]] == "attacker"
+
+
+def test_the_pfnav_team_gives_three_finite_commands_within_the_wheels_limits():
+    poses, ball = kick_off(True)
+    team = make("pfnav")
+    for _ in range(30):
+        out = team.act(frame(poses[:3], poses[3:], ball, (0.3, -0.2)))
+        assert len(out) == 3
+        for a, b in out:
+            assert math.isfinite(a) and math.isfinite(b)
+            assert abs(a) <= 1.2 + 1e-9 and abs(b) <= 1.2 + 1e-9
+
+
+def test_registered_names_and_a_module_class(tmp_path, monkeypatch):
+    assert {"pfnav", "chaser", "idle"} <= set(STRATEGIES)
+    (tmp_path / "myteam.py").write_text(textwrap.dedent("""
+        class Forward:
+            def __init__(self, rate_hz=60.0, robot=None):
+                self.calls = 0
+            def reset(self):
+                pass
+            def act(self, frame):
+                self.calls += 1
+                return [(0.5, 0.5)] * 3
+        class NoAct:
+            def __init__(self, rate_hz=60.0, robot=None):
+                pass
+            def reset(self):
+                pass
+    """))
+    monkeypatch.syspath_prepend(str(tmp_path))
+    team = make("myteam:Forward")
+    assert team.act(None) == [(0.5, 0.5)] * 3
+    with pytest.raises(PfnavError, match="has no act"):
+        make("myteam:NoAct")
+    with pytest.raises(PfnavError, match="has no 'Missing'"):
+        make("myteam:Missing")
+
+
+@pytest.mark.parametrize("spec,words", [
+    ("chasr", "did you mean 'chaser'"), ("", "unknown strategy ''"),
+    ("no_such_module_x:Team", "cannot import module"),
+    ("math:pi", "cannot be made as a strategy"),
+])
+def test_bad_strategies_are_one_line(spec, words):
+    with pytest.raises(PfnavError, match=words) as info:
+        make(spec, option="--blue")
+    assert "\n" not in str(info.value) and str(info.value).startswith("--blue: ")
