@@ -24,7 +24,7 @@ __version__ = "0.1.0"
 #: Subpackages loaded on first use (``pfnav.viz`` imports matplotlib, ``pfnav.bench`` the
 #: benchmarks): ``import pfnav`` stays light, and ``pfnav.viz.plot_plan`` still works.
 _LAZY = {"viz", "bench", "paper", "report", "cli", "planners", "scenarios", "fields",
-         "geometry", "robot"}
+         "geometry", "robot", "soccer"}
 
 
 def __getattr__(name: str):

@@ -172,7 +172,9 @@ def test_overrides_are_checked_like_a_file():
         pfnav.plan("paper-1", method="papr")
 
 
-EXAMPLES = sorted((__import__("pathlib").Path(__file__).parents[2] / "examples").iterdir())
+#: The example scenario files (examples/ also holds a strategy, my_team.py).
+EXAMPLES = sorted(p for p in (__import__("pathlib").Path(__file__).parents[2] / "examples")
+                  .iterdir() if p.suffix in (".yaml", ".yml", ".toml", ".json"))
 
 
 #: What each example does: the corridor is run straight down, the other two hold the

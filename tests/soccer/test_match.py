@@ -17,12 +17,14 @@ def test_the_attacker_meets_the_ball_facing_the_opponent_goal_and_scores():
              (1.4, 1.15, 0.0), (1.2, 1.15, 0.0), (1.0, 1.15, 0.0)]
     r = play(MatchConfig(seconds=4.0, blue="pfnav", yellow="idle"), start=(poses, (1.05, 0.55)))
     assert r.goals and r.goals[0][1] == "blue" and r.goals[0][0] < 3.0
-    first = next(i for i, (_, p, b, _, _) in enumerate(r.ticks)
-                 if math.hypot(p[0][0] - b[0], p[0][1] - b[1]) < 0.0375 + BALL_RADIUS + 0.005)
+    # The first touch: the tick the ball starts to move, the attacker's body on it.
+    first = next(i for i, (_, _, b, _, _) in enumerate(r.ticks)
+                 if math.hypot(b[0] - 1.05, b[1] - 0.55) > 1e-3)
     _, p, b, _, _ = r.ticks[first]
+    assert math.hypot(p[0][0] - b[0], p[0][1] - b[1]) < 0.0375 * math.sqrt(2) + BALL_RADIUS + 0.005
     to_goal = math.atan2(0.5 * WIDTH - b[1], LENGTH - b[0])
     off = abs(math.sin(p[0][2] - to_goal))  # either face
-    assert off < math.sin(math.radians(30))
+    assert off < math.sin(math.radians(20))
 
 
 def test_a_ball_in_a_goal_scores_for_the_other_end_and_the_conceding_side_kicks_off():

@@ -58,12 +58,14 @@ def test_a_rolling_ball_slows_by_its_friction_and_bounces_off_the_walls():
     _, _, v = p.state()
     assert v[0] == pytest.approx(1.0 - 0.3 * 0.5, abs=0.01)
     p.place(np.array(FAR), (1.2, 1.0), (3.0, 0.0))  # hard into the right wall, off the goal
-    xs = []
-    for _ in range(60):
+    xs, vs = [], []
+    for _ in range(30):
         p.step([(0.0, 0.0)] * 6)
         xs.append(p.state()[1][0])
+        vs.append(p.state()[2][0])
     assert max(xs) <= field.LENGTH - field.BALL_RADIUS + TOLERANCE
-    assert p.state()[2][0] < 0.0  # it came back
+    back = [v for v in vs if v < 0.0]  # it came back, slower: the wall's restitution 0.6
+    assert back and 0.4 * 3.0 < -back[0] < 0.8 * 3.0
 
 
 def test_a_contact_is_counted_once_and_laid_on_the_robot_that_drove_into_the_other():

@@ -190,7 +190,8 @@ def play(config: MatchConfig | None = None, *, robot: DiffDrive | None = None,
     seeds = np.random.SeedSequence(c.seed).spawn(2)
     jitter = np.random.default_rng(seeds[0])
     camera = Camera(c.rate_hz, c.noise_m, c.delay_ticks, seed=int(seeds[1].generate_state(1)[0]))
-    physics = Physics(robot, c.rate_hz, substeps=c.substeps)
+    physics = Physics(robot, c.rate_hz, substeps=c.substeps,
+                      first=(0, 1, 2) if c.blue_left else (3, 4, 5))
     referee = Referee(c.rate_hz)
     dt = 1.0 / c.rate_hz
     left_team = 0 if c.blue_left else 1

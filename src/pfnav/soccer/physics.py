@@ -10,6 +10,11 @@ example). The wheels' grip is that bound: a robot follows its commands in free s
 held back when it pushes another, and is not driven sideways. Contacts, friction and
 restitution are the engine's, so that no robot passes through a wall or another robot.
 
+Restitution (the engine multiplies the two shapes'): ball 1.0, robot 0.5, wall 0.6, so a
+ball comes off a robot at 0.5 and off a wall at 0.6, a robot off a robot at 0.25 (a golf
+ball off hard plastic and wood; assumptions, as the robot's 0.2 kg is). The ball does not
+spin (infinite moment): it rolls, slowed by ``rolling``.
+
 Units are SI (metres, kilograms, seconds); the engine's tolerances are set for metres
 (``collision_slop`` 0.5 mm, not the pixel-sized default of 0.1).
 """
@@ -33,6 +38,9 @@ WALL_RADIUS = 0.02
 #: A golf ball (kg); a VSSS robot with its batteries (kg, an assumption: 0.15–0.25 kg).
 BALL_MASS = 0.046
 ROBOT_MASS = 0.2
+#: Two robots that touch again within this time of parting (s) touch once: in a scrum
+#: contacts flicker from substep to substep.
+DEBOUNCE_S = 0.25
 #: The engine's allowed overlap (m).
 SLOP = 0.0005
 #: The deepest overlap of two bodies the engine lets stand for a moment (m): two robots
@@ -50,7 +58,8 @@ class Physics:
     """
 
     def __init__(self, robot: DiffDrive | None = None, rate_hz: float = 60.0,
-                 substeps: int = 4, rolling: float = 0.3, robots: int = 6):
+                 substeps: int = 4, rolling: float = 0.3, robots: int = 6,
+                 first: Sequence[int] = ()):
         self.robot = DiffDrive() if robot is None else robot
         self.dt = 1.0 / rate_hz
         self.substeps = substeps
@@ -75,7 +84,7 @@ class Physics:
             space.add(seg)
         ball = pymunk.Body(BALL_MASS, math.inf)
         circle = pymunk.Circle(ball, BALL_RADIUS)
-        circle.elasticity, circle.friction, circle.collision_type = 0.7, 0.1, BALL
+        circle.elasticity, circle.friction, circle.collision_type = 1.0, 0.1, BALL
         space.add(ball, circle)
         self.ball = ball
         side = self.robot.size
@@ -86,24 +95,34 @@ class Physics:
         self.bodies: list[pymunk.Body] = []
         self.controls: list[pymunk.Body] = []
         self.shapes: dict[pymunk.Shape, int] = {}
-        for k in range(robots):
+        # The engine solves contacts in the order bodies were added, which can favour the
+        # first in a pushing match: ``first`` are added first (the match adds the team on
+        # the left first, so that the order goes with the end, which the benchmark swaps).
+        order = list(first) + [k for k in range(robots) if k not in first]
+        made = {}
+        for k in order:
             body = pymunk.Body(mass, moment)
             box = pymunk.Poly.create_box(body, (side, side))
-            box.elasticity, box.friction, box.collision_type = 0.2, 0.4, ROBOT
+            box.elasticity, box.friction, box.collision_type = 0.5, 0.4, ROBOT
             control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
             pivot = pymunk.PivotJoint(control, body, (0.0, 0.0), (0.0, 0.0))
             pivot.max_bias, pivot.max_force = 0.0, force
             gear = pymunk.GearJoint(control, body, 0.0, 1.0)
             gear.error_bias, gear.max_bias, gear.max_force = 0.0, 0.0, torque
             space.add(body, box, control, pivot, gear)
-            self.bodies.append(body)
-            self.controls.append(control)
+            made[k] = (body, control)
             self.shapes[box] = k
+        for k in range(robots):
+            self.bodies.append(made[k][0])
+            self.controls.append(made[k][1])
         self.wheels = np.zeros((robots, 2))
-        #: Robot–robot contacts as they begin: (tick, a, b, at fault: a, b or −1 for both).
+        #: Robot–robot touches as they begin (tick, a, b, at fault: a, b or −1 for both);
+        #: a pair that touches again within DEBOUNCE_S of parting counts once.
         self.contacts: list[tuple[int, int, int, int]] = []
         self.tick = 0
-        space.on_collision(ROBOT, ROBOT, begin=self._contact)
+        self._apart: dict[tuple[int, int], int] = {}
+        self.debounce = max(1, int(round(DEBOUNCE_S * rate_hz)))
+        space.on_collision(ROBOT, ROBOT, begin=self._contact, separate=self._separate)
 
     def _contact(self, arbiter: pymunk.Arbiter, space, data) -> None:
         """Count a robot–robot contact as it begins, and who drove into whom: the robot
@@ -111,6 +130,9 @@ class Physics:
         point of contact (both, within 5 cm/s)."""
         sa, sb = arbiter.shapes
         a, b = self.shapes[sa], self.shapes[sb]
+        parted = self._apart.get((min(a, b), max(a, b)))
+        if parted is not None and self.tick - parted < self.debounce:
+            return  # the same touch: apart for a moment in a scrum
         body_a, body_b = sa.body, sb.body
         assert body_a is not None and body_b is not None
         nx, ny = arbiter.normal
@@ -125,6 +147,13 @@ class Physics:
         close_b = -(vb.x * nx + vb.y * ny)
         fault = -1 if abs(close_a - close_b) < 0.05 else (a if close_a > close_b else b)
         self.contacts.append((self.tick, a, b, fault))
+
+    def _separate(self, arbiter: pymunk.Arbiter, space, data) -> None:
+        """Note when two robots part, so that a touch again at once is the same one."""
+        sa, sb = arbiter.shapes
+        a, b = self.shapes.get(sa), self.shapes.get(sb)
+        if a is not None and b is not None:
+            self._apart[(min(a, b), max(a, b))] = self.tick
 
     def place(self, poses, ball: Sequence[float],
               ball_velocity: Sequence[float] = (0.0, 0.0)) -> None:
@@ -142,6 +171,7 @@ class Physics:
         self.ball.position = (float(ball[0]), float(ball[1]))
         self.ball.velocity = (float(ball_velocity[0]), float(ball_velocity[1]))
         self.wheels[:] = 0.0
+        self._apart.clear()  # carried, not driven: the next touch is a new one
         for body in self.bodies + [self.ball]:
             self.space.reindex_shapes_for_body(body)
 

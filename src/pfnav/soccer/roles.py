@@ -3,21 +3,27 @@ each robot driven there by a :class:`pfnav.Navigator` among the other five robot
 
 In the team's own view (its goal at x = 0, attacking +x):
 
-- **attacker**: the ball, met along the line from the ball to the opponent goal (the
-  Navigator's approach direction, so that it arrives behind the ball facing the goal); once
-  behind the ball and lined up, it drives through the ball at the goal. While it is on the
-  wrong side of the ball the ball is an obstacle too, so that it goes round it rather than
-  push it back.
+- **attacker**: the ball, met along its line to the opponent goal's centre (the
+  Navigator's approach direction, by the univector field: it arrives behind the ball
+  facing the goal; along the wall where the ball lies against one). Lined up behind the
+  ball, within ``strike`` of it and about 17° of the line, it drives at the ball at full
+  speed. Opponents within ``contest`` of the ball are contested, not avoided; teammates
+  always are; on the wrong side of the ball the ball is an obstacle too, so that it goes
+  round rather than push it back. More than ``far`` from the ball it runs to the place
+  behind it by the paper's field alone.
 - **goalkeeper**: on its goal line between the posts, where the ball would cross it (its
-  path if it rolls at the goal, else level with it); it clears a ball lying in its goal
-  area outward.
+  path if it rolls at the goal, else level with it); there, facing along the line, it
+  slides with either face; it clears a slow ball in its goal area outward.
 - **defender**: on the line from its goal to the ball (the shot lane), 0.35 m out or half
-  way, whichever is nearer the goal.
+  way, whichever is nearer the goal; in its own half (``clear``), behind the ball and the
+  team's nearest to it, it attacks the ball instead.
+- A robot with the ball against it in its own half **spins** so that the face meeting the
+  ball sweeps it toward the other end (``spin``).
 
 Roles are assigned each tick by the cheapest of the six assignments (each robot's distance
-to its role's place, the attacker's counted from behind the ball), with hysteresis: the
-assignment changes only when another is cheaper by ``switch_m`` and it has held for
-``hold_s``.
+to its role's place; the attacker's counted longer from ahead of the ball), with
+hysteresis: the assignment changes only when another is cheaper by ``switch_m`` and the
+last has held ``hold_s``.
 """
 
 from __future__ import annotations
@@ -40,15 +46,17 @@ DEFENDER_R = 0.35
 
 @strategy("pfnav")
 class Roles:
-    """Goalkeeper, defender and attacker, each a Navigator (see the module)."""
+    """Goalkeeper, defender and attacker, each a Navigator (see the module); the
+    Navigators cruise at ``cruise`` of the top speed, without the dodge (robots at the
+    ball are met, not fled) or the escape (a goal that moves every frame is no trap)."""
 
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
-                 switch_m: float = 0.1, hold_s: float = 0.5, far: float = 0.3,
+                 switch_m: float = 0.1, hold_s: float = 0.5, far: float = 1.0,
                  contest: float = 0.12, cruise: float = 1.0, dodge: bool = False,
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True):
         self.robot = DiffDrive() if robot is None else robot
-        self.navigators = [Navigator(self.robot, rate_hz, escape=False, cruise=cruise, dodge=dodge)
-                           for _ in range(3)]
+        self.navigators = [Navigator(self.robot, rate_hz, escape=False, cruise=cruise,
+                                     dodge=dodge) for _ in range(3)]
         self.runners = [Navigator(self.robot, rate_hz, escape=False, cruise=cruise,
                                   dodge=dodge) for _ in range(3)]
         self.far = far
@@ -86,12 +94,23 @@ class Roles:
         ax, ay = self._behind(bx, by)
         return (KEEPER_X, ky), (gx + r * dx / dist, gy + r * dy / dist), (ax, ay)
 
-    def _behind(self, bx: float, by: float) -> tuple[float, float]:
-        """Behind the ball on the line to the opponent goal, a body's reach back."""
+    def aim(self, bx: float, by: float) -> tuple[float, float]:
+        """The unit direction to push the ball in: at the opponent goal's centre, or, with
+        the ball against a side wall (nearer it than a robot's half side), along the wall
+        toward the other end, since the place behind it on the line to the goal would be
+        inside the wall."""
         ux, uy = LENGTH - bx, 0.5 * WIDTH - by
+        wall = self.robot.half + BALL_RADIUS
+        if (by < wall and uy > 0.0) or (by > WIDTH - wall and uy < 0.0):
+            return 1.0, 0.0
         n = math.hypot(ux, uy) or 1.0
+        return ux / n, uy / n
+
+    def _behind(self, bx: float, by: float) -> tuple[float, float]:
+        """Behind the ball on the line it is to be pushed along, a body's reach back."""
+        ux, uy = self.aim(bx, by)
         back = self.robot.half + BALL_RADIUS
-        return bx - back * ux / n, by - back * uy / n
+        return bx - back * ux, by - back * uy
 
     def assign(self, frame: TeamFrame) -> list[int]:
         """Each robot's role (an index into ROLES), with hysteresis."""
@@ -122,25 +141,28 @@ class Roles:
         everyone = frame.own + frame.opponents
         speeds = frame.own_velocities + frame.opponent_velocities
         for k, pose in enumerate(frame.own):
-            others = [(p[0], p[1]) for j, p in enumerate(everyone) if j != k]
-            velocities = [v for j, v in enumerate(speeds) if j != k]
+            others = everyone[:k] + everyone[k + 1:]  # the poses as they are: x, y read
+            velocities = speeds[:k] + speeds[k + 1:]
             role = ROLES[roles[k]]
             out.append(self._play(k, role, pose, places[roles[k]], frame, others, velocities))
         return out
 
     def _play(self, k, role, pose, place, frame, others, velocities):
+        """Robot k's wheel speeds in its role."""
         nav = self.navigators[k]
         bx, by = frame.ball
         robot = self.robot
         if self.spin and (role != "attacker" or bx < self.clear):
             rx, ry = bx - pose[0], by - pose[1]
-            if rx * rx + ry * ry < (robot.reach + BALL_RADIUS + 0.01) ** 2 and rx > -0.02:
+            if rx * rx + ry * ry < (robot.reach + BALL_RADIUS + 0.01) ** 2 and rx > -0.02 \
+                    and not self._mate_near(k, frame, 2.0 * robot.reach + 0.01):
                 # The ball against it in its own half: spin, so that the face that meets
                 # the ball sweeps it toward the other end (ω × r along +x).
                 top = robot.max_speed
                 return (top, -top) if ry > 0.0 else (-top, top)
         if role == "attacker" or (role == "defender" and self.clear and bx < self.clear
-                                  and pose[0] < bx and not in_goal_area(bx, by, left=True)):
+                                  and pose[0] < bx and not in_goal_area(bx, by, left=True)
+                                  and self._nearest_to_ball(k, frame)):
             return self._attack(k, pose, frame, others, velocities)
         if role == "goalkeeper" and in_goal_area(bx, by, left=True) and bx > pose[0] \
                 and math.hypot(*frame.ball_velocity) < 0.3:
@@ -155,25 +177,36 @@ class Roles:
         cmd = nav.step(pose, place, others, velocities)
         return cmd.left, cmd.right
 
+    def _mate_near(self, k: int, frame: TeamFrame, r: float) -> bool:
+        """Whether a teammate of robot k is within r of it (centres)."""
+        x, y = frame.own[k][0], frame.own[k][1]
+        return any((p[0] - x) ** 2 + (p[1] - y) ** 2 < r * r
+                   for j, p in enumerate(frame.own) if j != k)
+
+    def _nearest_to_ball(self, k: int, frame: TeamFrame) -> bool:
+        """Whether robot k is the team's nearest to the ball."""
+        bx, by = frame.ball
+        d = [(p[0] - bx) ** 2 + (p[1] - by) ** 2 for p in frame.own]
+        return d[k] <= min(d)
+
     def _attack(self, k, pose, frame, others, velocities):
         """The attacker's play: through the ball when lined up behind it, else round to
         behind it by the Navigator's approach."""
         nav, runner = self.navigators[k], self.runners[k]
         bx, by = frame.ball
         robot = self.robot
-        ux, uy = LENGTH - bx, 0.5 * WIDTH - by
-        n = math.hypot(ux, uy) or 1.0
-        ux, uy = ux / n, uy / n
+        ux, uy = self.aim(bx, by)
         ex, ey = pose[0] - bx, pose[1] - by
         along, across = ex * ux + ey * uy, -ex * uy + ey * ux
         if -self.strike < along < 0.0 and abs(across) < 0.02 - 0.3 * along:
             # Behind the ball, within about 17° of its line to the goal: at the ball,
             # at full speed, so that it goes on toward the goal.
             return drive_at(pose, frame.ball, robot.max_speed, robot)
-        # Robots at the ball are contested, not avoided: the others are obstacles.
+        # Opponents at the ball are contested, not avoided; teammates (the first two of
+        # ``others``) and the rest are obstacles.
         near = self.contest * self.contest
         keep = [j for j, o in enumerate(others)
-                if (o[0] - bx) ** 2 + (o[1] - by) ** 2 > near]
+                if j < 2 or (o[0] - bx) ** 2 + (o[1] - by) ** 2 > near]
         others = [others[j] for j in keep]
         velocities = [velocities[j] for j in keep]
         if along > -0.02:  # on the wrong side: go round the ball, not through it

@@ -27,7 +27,7 @@ from pfnav.viz.plots import COLORS, new_axes
 TEAM_COLORS = ("#1f5fd1", "#e8c21a")
 #: Frames a second in a match GIF, and frames in one at most.
 GIF_FPS = 10
-MAX_MATCH_FRAMES = 3000
+MAX_MATCH_FRAMES = 1200
 
 
 def draw_pitch(ax) -> None:
@@ -89,7 +89,7 @@ def animate_match(recording, out, *, fps: int = GIF_FPS, size: float = 0.075,
             robots[k].set_xy(corners)
             faces[k].set_data(corners[[0, 3], 0], corners[[0, 3], 1])  # the front face
         ball.set_center(recording.balls[i])
-        b, y = recording.scores[i]
+        b, y = (int(v) for v in recording.scores[i])
         text.set_text(f"blue ({blue}) {b} : {y} ({yellow}) yellow   "
                       f"{recording.times[i]:5.1f} s")
         return [*robots, *faces, ball, text]

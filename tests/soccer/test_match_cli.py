@@ -65,3 +65,12 @@ def test_bench_match_prints_its_table_and_json():
     assert [m["a_left"] for m in data["matches"]] == [True, False]  # ends swapped
     r = run("bench", "match", "--n", "1", "--seconds", "1")
     assert r.exit_code == 0 and "goal difference" in r.stdout
+
+
+def test_the_example_strategy_plays_by_module_and_class(monkeypatch):
+    from pathlib import Path
+
+    monkeypatch.syspath_prepend(str(Path(__file__).parents[2] / "examples"))
+    r = run("match", "--seconds", "2", "--blue", "my_team:Swarm", "--json")
+    assert r.exit_code == 0, r.output
+    assert json.loads(r.stdout)["blue"] == "my_team:Swarm"
