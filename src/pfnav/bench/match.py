@@ -93,7 +93,7 @@ def table(summary: dict):
     t = Table(title=f"{s['n']} matches of {s['seconds']:g} s (seed {s['seed']}): "
                     f"{s['a']} (A) v {s['b']} (B), ends swapped in half")
     for col in ("A wins", "draws", "A losses", "goals A : B", "goal difference [95% t]",
-                "A contacts/min", "B contacts/min", "real-time factor (median, slowest)"):
+                "A touches/min", "B touches/min", "real-time factor (median, slowest)"):
         t.add_column(col, justify="right")
     t.add_row(str(s["wins"]), str(s["draws"]), str(s["losses"]),
               f"{s['a_goals']} : {s['b_goals']}",
