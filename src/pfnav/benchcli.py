@@ -63,22 +63,33 @@ def bench_motion_command(
     as_json: bool = typer.Option(False, "--json", metavar="", help="Print only the JSON "
                                  "summary."),
     csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
+    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Plot success, collisions "
+                                             "and heading errors (PNG/SVG)."),
 ):
     """The Navigator among moving robots, to a rolling ball: the paper, prediction, approach."""
     from pfnav.bench import motion
 
     if csv_file is not None:
         check_writable(csv_file, (".csv",), "--csv")
+    if plot_file is not None:
+        check_writable(plot_file, (".png", ".svg"), "--plot")
     rows = motion.run_motion(n, seed)
     summary = motion.summarise(rows, list(motion.NAVIGATORS), n=n, seed=seed)
     if csv_file is not None:
         columns = list(rows[0]) if rows else ["scene"]
         with writing(csv_file, "--csv"):
             report.write_csv(csv_file, columns, report.dict_rows(rows, columns))
+    if plot_file is not None:
+        from pfnav.viz.motion import plot_motion
+
+        with writing(plot_file, "--plot"):
+            plot_motion(summary, rows, plot_file)
     if as_json:
         sys.stdout.write(json.dumps(report.finite(summary), allow_nan=False) + "\n")
     else:
         wide_console().print(motion.table(summary))
+    if plot_file is not None:
+        typer.echo(f"wrote {plot_file}", err=True)
 
 
 @bench_app.command("match")

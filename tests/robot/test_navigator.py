@@ -244,7 +244,7 @@ def test_the_motion_benchmark_compares_every_navigator(tmp_path):
     from pfnav.cli import app
 
     r = CliRunner().invoke(app, ["bench", "motion", "--n", "4", "--json", "--csv",
-                                 str(tmp_path / "m.csv")])
+                                 str(tmp_path / "m.csv"), "--plot", str(tmp_path / "m.png")])
     assert r.exit_code == 0, r.output
     data = json.loads(r.stdout)
     assert [s["name"] for s in data["navigators"]] == ["paper", "prediction",
@@ -254,6 +254,7 @@ def test_the_motion_benchmark_compares_every_navigator(tmp_path):
     for s in data["navigators"][:4]:
         assert s["heading_error_median_deg"] is None  # no approach asked of them
     assert len((tmp_path / "m.csv").read_text().splitlines()) == 1 + 4 * 6
+    assert (tmp_path / "m.png").read_bytes()[:4] == b"\x89PNG"
     from pfnav.bench.motion import scene
 
     assert scene(3, 0) == scene(3, 0) and scene(3, 0) != scene(4, 0)
