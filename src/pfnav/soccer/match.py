@@ -177,93 +177,128 @@ def _frame(t, poses, ball, speeds, ball_speed, score, team: int, left: bool) -> 
                      (mine, theirs))
 
 
+class Game:
+    """A match one tick at a time: ``tick()`` asks both strategies for their commands (any
+    robot's may be given instead: a learner's, in ``envs``), steps the physics and judges.
+    ``play`` runs one to its end. Blue's robots are 0–2, yellow's 3–5."""
+
+    def __init__(self, config: MatchConfig | None = None, *, robot: DiffDrive | None = None,
+                 start=None):
+        c = self.config = MatchConfig() if config is None else config
+        robot = self.robot = DiffDrive() if robot is None else robot
+        self.teams = [make(c.blue, c.rate_hz, robot, option="blue"),
+                      make(c.yellow, c.rate_hz, robot, option="yellow")]
+        seeds = np.random.SeedSequence(c.seed).spawn(2)
+        self._jitter = np.random.default_rng(seeds[0])
+        self.camera = Camera(c.rate_hz, c.noise_m, c.delay_ticks,
+                             seed=int(seeds[1].generate_state(1)[0]))
+        self.physics = Physics(robot, c.rate_hz, substeps=c.substeps,
+                               first=(0, 1, 2) if c.blue_left else (3, 4, 5))
+        self.referee = Referee(c.rate_hz)
+        self.dt = 1.0 / c.rate_hz
+        self.left_team = 0 if c.blue_left else 1
+        self.score = [0, 0]
+        self.goals: list[tuple[float, str]] = []
+        self.frees: list[float] = []
+        self.distance = [0.0] * 6
+        self.slow = 0
+        self.ticks = 0
+        self._half = c.ticks // 2 if c.periods == 2 else -1
+        if start is None:
+            self._restart(*kick_off(left_kicks=True))
+        else:
+            if len(start[0]) != 6:
+                raise checks.ScenarioError(f"expected 6 poses (got {len(start[0])})",
+                                           key="start.poses")
+            given = [checks.point(p, f"start.poses.{k}", 3) for k, p in enumerate(start[0])]
+            self.physics.place(np.asarray(given), checks.point(start[1], "start.ball", 2),
+                               checks.point(start[2], "start.ball_velocity", 2)
+                               if len(start) > 2 else (0.0, 0.0))
+        self.poses, self.ball, self.ball_velocity = self.physics.state()
+        self.commands: list[tuple[float, float]] = [(0.0, 0.0)] * 6
+
+    def _restart(self, places, ball) -> None:
+        """Places (the left team's three, then the right team's) put down, jittered."""
+        ordered = places if self.left_team == 0 else places[3:] + places[:3]
+        shake = self._jitter.uniform(-1.0, 1.0, size=(6, 3)) * (JITTER_M, JITTER_M,
+                                                                 JITTER_RAD)
+        self.physics.place(np.asarray(ordered) + shake, ball)
+        self.camera.reset()
+        self.referee.restart()
+        for team in self.teams:
+            team.reset()
+
+    def tick(self, given: dict[int, tuple[float, float]] | None = None) -> str | None:
+        """One tick; ``given`` maps robot indices to wheel commands used in place of their
+        strategy's. The referee's call (GOAL_LEFT, GOAL_RIGHT, FREE_BALL or None)."""
+        t = self.ticks * self.dt
+        seen, seen_ball, speeds, seen_ball_v = self.camera.see(self.poses, self.ball)
+        commands: list[tuple[float, float]] = []
+        for team in (0, 1):
+            frame = _frame(t, seen, seen_ball, speeds, seen_ball_v, self.score, team,
+                           left=(team == self.left_team))
+            wheels = self.teams[team].act(frame)
+            if len(wheels) != 3:
+                raise checks.ScenarioError(f"act() returned {len(wheels)} commands for 3 "
+                                           "robots", key=TEAMS[team])
+            commands.extend((float(w[0]), float(w[1])) for w in wheels)
+        if given:
+            for k, w in given.items():
+                commands[k] = (float(w[0]), float(w[1]))
+        physics = self.physics
+        physics.step(commands)
+        self.commands = commands
+        last = self.poses
+        poses, ball, ball_v = self.poses, self.ball, self.ball_velocity = physics.state()
+        for k in range(6):
+            self.distance[k] += math.hypot(poses[k][0] - last[k][0],
+                                           poses[k][1] - last[k][1])
+        if ball_v[0] * ball_v[0] + ball_v[1] * ball_v[1] < self.referee.stuck_speed ** 2:
+            self.slow += 1
+        self.ticks += 1
+        return self.referee.judge(ball, ball_v)
+
+    def settle(self, call: str | None) -> None:
+        """Act on the referee's call (and half time): the score, a kick-off, a free ball."""
+        now = self.ticks * self.dt
+        left = self.left_team
+        if call in (GOAL_LEFT, GOAL_RIGHT):
+            # The team defending the goal the ball is in concedes, and kicks off.
+            scorer = (1 - left) if call == GOAL_LEFT else left
+            self.score[scorer] += 1
+            self.goals.append((now, TEAMS[scorer]))
+            self._restart(*kick_off(left_kicks=(call == GOAL_LEFT)))
+        elif call == FREE_BALL:
+            self.frees.append(now)
+            poses = self.poses
+            placed, spot = free_ball(poses if left == 0 else poses[3:] + poses[:3], self.ball)
+            self._restart(placed, spot)
+        elif self.ticks == self._half:  # half time: the other team kicks off
+            self._restart(*kick_off(left_kicks=False))
+        else:
+            return
+        self.poses, self.ball, self.ball_velocity = self.physics.state()
+
+    def result(self, wall: float = 0.0, ticks: list[tuple] | None = None) -> MatchResult:
+        """What happened so far."""
+        return MatchResult(self.config, list(self.score), list(self.goals), list(self.frees),
+                           list(self.physics.contacts), list(self.distance),
+                           self.slow * self.dt, wall, ticks or [])
+
+
 def play(config: MatchConfig | None = None, *, robot: DiffDrive | None = None,
          record: bool = True, start=None) -> MatchResult:
     """Play a match; with ``record``, every tick is kept (``MatchResult.ticks``: time,
     poses, ball, wheel commands, score). ``start`` = (poses, ball[, ball velocity]) sets
     up a scene in place of the kick-off (six poses, blue's first, in the field's frame; no
     jitter): a drill."""
-    c = MatchConfig() if config is None else config
-    robot = DiffDrive() if robot is None else robot
-    teams = [make(c.blue, c.rate_hz, robot, option="blue"),
-             make(c.yellow, c.rate_hz, robot, option="yellow")]
-    seeds = np.random.SeedSequence(c.seed).spawn(2)
-    jitter = np.random.default_rng(seeds[0])
-    camera = Camera(c.rate_hz, c.noise_m, c.delay_ticks, seed=int(seeds[1].generate_state(1)[0]))
-    physics = Physics(robot, c.rate_hz, substeps=c.substeps,
-                      first=(0, 1, 2) if c.blue_left else (3, 4, 5))
-    referee = Referee(c.rate_hz)
-    dt = 1.0 / c.rate_hz
-    left_team = 0 if c.blue_left else 1
-    score = [0, 0]
-    goals: list[tuple[float, str]] = []
-    frees: list[float] = []
-    distance = [0.0] * 6
-    slow = 0
-
-    def restart(places, ball) -> None:
-        # places: the left team's three, then the right team's; to blue-then-yellow order.
-        ordered = places if left_team == 0 else places[3:] + places[:3]
-        shake = jitter.uniform(-1.0, 1.0, size=(6, 3)) * (JITTER_M, JITTER_M, JITTER_RAD)
-        physics.place(np.asarray(ordered) + shake, ball)
-        camera.reset()
-        referee.restart()
-        for team in teams:
-            team.reset()
-
-    if start is None:
-        restart(*kick_off(left_kicks=True))
-    else:
-        if len(start[0]) != 6:
-            raise checks.ScenarioError(f"expected 6 poses (got {len(start[0])})",
-                                       key="start.poses")
-        given = [checks.point(p, f"start.poses.{k}", 3) for k, p in enumerate(start[0])]
-        physics.place(np.asarray(given), checks.point(start[1], "start.ball", 2),
-                      checks.point(start[2], "start.ball_velocity", 2) if len(start) > 2
-                      else (0.0, 0.0))
-    poses, ball, ball_v = physics.state()
+    game = Game(config, robot=robot, start=start)
     ticks: list[tuple] = []
-    half = c.ticks // 2 if c.periods == 2 else -1
     started = time.perf_counter()
-    for tick in range(c.ticks):
-        t = tick * dt
-        seen, seen_ball, speeds, seen_ball_v = camera.see(poses, ball)
-        commands: list[tuple[float, float]] = []
-        for team in (0, 1):
-            frame = _frame(t, seen, seen_ball, speeds, seen_ball_v, score, team,
-                           left=(team == left_team))
-            wheels = teams[team].act(frame)
-            if len(wheels) != 3:
-                raise checks.ScenarioError(f"act() returned {len(wheels)} commands for 3 "
-                                           "robots", key=TEAMS[team])
-            commands.extend((float(w[0]), float(w[1])) for w in wheels)
-        physics.step(commands)
-        last = poses
-        poses, ball, ball_v = physics.state()
-        for k in range(6):
-            distance[k] += math.hypot(poses[k][0] - last[k][0], poses[k][1] - last[k][1])
-        if ball_v[0] * ball_v[0] + ball_v[1] * ball_v[1] < referee.stuck_speed ** 2:
-            slow += 1
-        call = referee.judge(ball, ball_v)
-        now = (tick + 1) * dt
+    for _ in range(game.config.ticks):
+        call = game.tick()
         if record:
-            ticks.append((now, poses, ball, commands, tuple(score)))
-        if call in (GOAL_LEFT, GOAL_RIGHT):
-            # The team defending the goal the ball is in concedes, and kicks off.
-            scorer = (1 - left_team) if call == GOAL_LEFT else left_team
-            score[scorer] += 1
-            goals.append((now, TEAMS[scorer]))
-            restart(*kick_off(left_kicks=(call == GOAL_LEFT)))
-            poses, ball, ball_v = physics.state()
-        elif call == FREE_BALL:
-            frees.append(now)
-            placed, spot = free_ball(poses if left_team == 0 else poses[3:] + poses[:3],
-                                     ball)
-            restart(placed, spot)
-            poses, ball, ball_v = physics.state()
-        elif tick + 1 == half:  # half time: the other team kicks off
-            restart(*kick_off(left_kicks=False))
-            poses, ball, ball_v = physics.state()
-    wall = time.perf_counter() - started
-    return MatchResult(c, score, goals, frees, list(physics.contacts), distance,
-                       slow * dt, wall, ticks)
+            ticks.append((game.ticks * game.dt, game.poses, game.ball, game.commands,
+                          tuple(game.score)))
+        game.settle(call)
+    return game.result(time.perf_counter() - started, ticks)

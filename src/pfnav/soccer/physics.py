@@ -219,6 +219,14 @@ class Physics:
         (bx, by), (vx, vy) = ball.position, ball.velocity
         return poses, (bx, by), (vx, vy)
 
+    def velocities(self) -> list[tuple[float, float, float]]:
+        """Each robot's velocity (vx, vy, m/s) and turn rate (ω, rad/s)."""
+        out = []
+        for b in self.bodies:
+            vx, vy = b.velocity
+            out.append((vx, vy, b.angular_velocity))
+        return out
+
     def overlap(self) -> float:
         """The deepest overlap now between a robot and a wall or another robot (m; 0 where
         none): what the engine's contact tolerance must bound."""
