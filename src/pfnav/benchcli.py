@@ -116,6 +116,40 @@ def bench_match_command(
         wide_console().print(match.table(summary))
 
 
+@bench_app.command("envs")
+def bench_envs_command(
+    episodes: int = typer.Option(50, "--episodes", min=1, help="Episodes a policy."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Episode i is reset(seed=SEED + i)."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object."),
+):
+    """The Gymnasium environments' baselines (pfnav's Navigator, the pfnav strategy)
+    against random actions: mean return over seeded episodes."""
+    try:
+        from pfnav.envs import MatchEnv, NavigatorPolicy, ReachEnv, RolesPolicy, evaluate
+    except ImportError as exc:  # gymnasium is an extra
+        raise fail(f"the environments need gymnasium: pip install \".[envs]\" ({exc})") from None
+    rows = []
+    for name, env, policy in (("pfnav/Reach-v0", ReachEnv(), NavigatorPolicy()),
+                              ("pfnav/Match-v0", MatchEnv(), RolesPolicy())):
+        for label, pol in (("baseline", policy), ("random", None)):
+            rows.append({"env": name, "policy": label, **evaluate(env, pol, episodes, seed)})
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite({"episodes": episodes, "seed": seed,
+                                                   "rows": rows})) + "\n")
+        return
+    from rich.table import Table
+
+    table = Table(title=f"{episodes} episodes a policy (seeds {seed}-{seed + episodes - 1})")
+    for col in ("environment", "policy", "mean return", "stdev", "mean steps", "ends"):
+        table.add_column(col, justify="left" if col in ("environment", "policy", "ends")
+                         else "right")
+    for r in rows:
+        table.add_row(r["env"], r["policy"], f"{r['mean_return']:.2f}",
+                      f"{r['stdev_return']:.2f}", f"{r['mean_steps']:.0f}",
+                      ", ".join(f"{k} {v}" for k, v in sorted(r["ends"].items())))
+    wide_console().print(table)
+
+
 # --- bench quality -------------------------------------------------------------------
 
 

@@ -1,0 +1,139 @@
+"""``pfnav/Match-v0``: 3 v 3, the agent plays blue robot 0 at the left end; its teammates
+run ``teammates`` (the ``pfnav`` strategy by default, its command for robot 0 unused) and
+yellow runs ``opponents`` (``chaser``). 40 Hz, 1,200 steps (30 s), ended early by a goal,
+as rSoccer's ``VSS-v0``.
+
+Observation (40 values, ``obs.py``'s scaling, as ``VSS-v0``): the ball's x, y, vx, vy;
+each blue robot's x, y, sin θ, cos θ, vx, vy, ω; each yellow robot's x, y, vx, vy, ω.
+Action: robot 0's two wheel speeds in [−1, 1]. Reward: +10 for a blue goal, −10 for a
+yellow one (terminated); each step, the metres the ball came nearer the yellow goal than
+the blue one (× 2), and the metres robot 0 closed on the ball (× 0.5). A free ball puts
+the ball on its mark and play goes on.
+"""
+
+from __future__ import annotations
+
+import math
+
+import gymnasium
+import numpy as np
+from gymnasium import spaces
+
+from pfnav.envs import obs as o
+from pfnav.soccer.field import CENTRE, LENGTH
+from pfnav.soccer.match import Game, MatchConfig
+from pfnav.soccer.referee import GOAL_LEFT, GOAL_RIGHT
+from pfnav.soccer.strategy import TeamFrame
+from pfnav.soccer.teams import make
+
+
+def _potential(ball, agent) -> tuple[float, float]:
+    """(ball nearer their goal than ours, m), (the agent's distance to the ball, m)."""
+    bx, by = ball
+    ours = math.hypot(bx, by - CENTRE[1])
+    theirs = math.hypot(LENGTH - bx, by - CENTRE[1])
+    return ours - theirs, math.hypot(agent[0] - bx, agent[1] - by)
+
+
+class MatchEnv(gymnasium.Env):
+    """3 v 3 with the agent as blue robot 0 (see the module)."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 40}
+
+    def __init__(self, render_mode: str | None = None, teammates: str = "pfnav",
+                 opponents: str = "chaser", rate_hz: float = 40.0, max_steps: int = 1200):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode: expected 'rgb_array' or None (got {render_mode!r})")
+        self.render_mode = render_mode
+        make(teammates, rate_hz, option="teammates")  # a bad name fails here, not in reset
+        make(opponents, rate_hz, option="opponents")
+        self.teammates, self.opponents = teammates, opponents
+        self.rate_hz = float(rate_hz)
+        self.max_steps = int(max_steps)
+        self.observation_space = spaces.Box(-o.CLIP, o.CLIP, (40,), np.float32)
+        self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
+        self.game: Game | None = None
+
+    def _observe(self) -> np.ndarray:
+        game = self.game
+        assert game is not None
+        poses, (bx, by), (bvx, bvy) = game.poses, game.ball, game.ball_velocity
+        vel = game.physics.velocities()
+        out = [*o.pos(bx, by), bvx / o.SPEED, bvy / o.SPEED]
+        for k in range(3):
+            x, y, th = poses[k]
+            out += [*o.pos(x, y), math.sin(th), math.cos(th), vel[k][0] / o.SPEED,
+                    vel[k][1] / o.SPEED, vel[k][2] / o.TURN]
+        for k in range(3, 6):
+            out += [*o.pos(poses[k][0], poses[k][1]), vel[k][0] / o.SPEED,
+                    vel[k][1] / o.SPEED, vel[k][2] / o.TURN]
+        return o.clipped(out)
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        """A kick-off (by blue), the places jittered from the seed."""
+        super().reset(seed=seed)
+        seconds = (self.max_steps + 1) / self.rate_hz
+        config = MatchConfig(seconds=seconds, seed=int(self.np_random.integers(2**62)),
+                             blue=self.teammates, yellow=self.opponents, rate_hz=self.rate_hz)
+        self.game = Game(config)
+        self.steps = 0
+        self._last = _potential(self.game.ball, self.game.poses[0])
+        return self._observe(), {}
+
+    def step(self, action):
+        """One frame with robot 0's wheels."""
+        game = self.game
+        assert game is not None, "call reset() first"
+        call = game.tick({0: o.wheels(action)})
+        self.steps += 1
+        ball_gain, near = _potential(game.ball, game.poses[0])
+        reward = 2.0 * (ball_gain - self._last[0]) + 0.5 * (self._last[1] - near)
+        terminated = call in (GOAL_LEFT, GOAL_RIGHT)
+        if terminated:
+            reward += 10.0 if call == GOAL_RIGHT else -10.0
+        else:
+            game.settle(call)  # a free ball: put down, play on
+        self._last = _potential(game.ball, game.poses[0])
+        truncated = not terminated and self.steps >= self.max_steps
+        info = {"goal": {GOAL_RIGHT: "blue", GOAL_LEFT: "yellow"}.get(call or "")}
+        return self._observe(), float(reward), bool(terminated), bool(truncated), info
+
+    def render(self):
+        """The field from above (``render_mode="rgb_array"``); the agent in red."""
+        if self.render_mode != "rgb_array" or self.game is None:
+            return None
+        from pfnav.envs.render import rgb_array
+
+        colors = ["#d62728", "#1f5fd1", "#1f5fd1"] + ["#e8c21a"] * 3
+        return rgb_array(self.game.poses, self.game.ball, colors=colors)
+
+
+class RolesPolicy:
+    """The baseline: the ``pfnav`` strategy's command for robot 0, from the observation
+    alone (yellow's headings, which it does not give, taken as 0)."""
+
+    def __init__(self, rate_hz: float = 40.0):
+        self.team = make("pfnav", rate_hz)
+
+    def reset(self) -> None:
+        """A new episode."""
+        self.team.reset()
+
+    def __call__(self, observation) -> np.ndarray:
+        """The action for this observation."""
+        v = [float(a) for a in observation]
+        ball, ball_v = o.unpos(v[0], v[1]), (v[2] * o.SPEED, v[3] * o.SPEED)
+        own, own_v, opp, opp_v = [], [], [], []
+        for k in range(3):
+            j = 4 + 7 * k
+            x, y = o.unpos(v[j], v[j + 1])
+            own.append((x, y, math.atan2(v[j + 2], v[j + 3])))
+            own_v.append((v[j + 4] * o.SPEED, v[j + 5] * o.SPEED))
+        for k in range(3):
+            j = 25 + 5 * k
+            x, y = o.unpos(v[j], v[j + 1])
+            opp.append((x, y, 0.0))
+            opp_v.append((v[j + 2] * o.SPEED, v[j + 3] * o.SPEED))
+        frame = TeamFrame(0.0, own, opp, own_v, opp_v, ball, ball_v, (0, 0))
+        left, right = self.team.act(frame)[0]
+        return o.action(left, right)

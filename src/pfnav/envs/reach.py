@@ -1,0 +1,184 @@
+"""``pfnav/Reach-v0``: one robot to a rolling ball among five moving robots.
+
+The world is the match's (``soccer``: pymunk, the walls, 40 Hz by default as in rSoccer);
+the agent is blue robot 0, the five others wander (each drives to random points of the
+field at up to 0.8 m/s, seeded). Observation (31 values, ``obs.py``'s scaling): the ball's
+x, y, vx, vy; the agent's x, y, sin θ, cos θ, vx, vy, ω; each other robot's x, y, vx, vy.
+Action: the two wheel speeds in [−1, 1]. Reward: the metres the agent closed on the ball
+this step × 5, +10 when the ball touches it (terminated), −10 when it touches a robot
+(terminated); truncated at ``seconds``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import gymnasium
+import numpy as np
+from gymnasium import spaces
+
+from pfnav.envs import obs as o
+from pfnav.robot.drive import DiffDrive
+from pfnav.robot.navigator import Navigator
+from pfnav.soccer.field import BALL_RADIUS, LENGTH, WIDTH
+from pfnav.soccer.match import Game, MatchConfig
+from pfnav.soccer.strategy import TeamFrame, drive_at
+
+WANDER = "pfnav.envs.reach:Wander"
+#: The agent's touch of the ball: the ball's centre within its radius (and 2 mm) of the
+#: footprint.
+TOUCH = BALL_RADIUS + 0.002
+
+
+class Wander:
+    """Robots that drive to random points of the field at random speeds up to 0.8 m/s;
+    ``rng`` (a numpy Generator) is set by the environment."""
+
+    def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None):
+        self.robot = DiffDrive() if robot is None else robot
+        self.rng = np.random.default_rng(0)
+        self.targets: list = [None, None, None]
+
+    def reset(self) -> None:
+        """New targets at the next frame."""
+        self.targets = [None, None, None]
+
+    def act(self, frame: TeamFrame) -> list[tuple[float, float]]:
+        """Each robot toward its point; a new one within 5 cm of it."""
+        out = []
+        for k, pose in enumerate(frame.own):
+            t = self.targets[k]
+            if t is None or math.hypot(pose[0] - t[0], pose[1] - t[1]) < 0.05:
+                t = self.targets[k] = (float(self.rng.uniform(0.1, LENGTH - 0.1)),
+                                       float(self.rng.uniform(0.1, WIDTH - 0.1)),
+                                       float(self.rng.uniform(0.2, 0.8)))
+            out.append(drive_at(pose, (t[0], t[1]), t[2], self.robot))
+        return out
+
+
+def ball_gap(pose, ball) -> float:
+    """The distance from the ball's centre to the robot's square footprint (m)."""
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    dx, dy = ball[0] - pose[0], ball[1] - pose[1]
+    u, v = c * dx + s * dy, -s * dx + c * dy
+    half = DiffDrive().half
+    return math.hypot(max(abs(u) - half, 0.0), max(abs(v) - half, 0.0))
+
+
+def scatter(rng: np.random.Generator, count: int, gap: float = 0.15,
+            margin: float = 0.1) -> list[tuple[float, float]]:
+    """``count`` points in the field, ``gap`` apart and ``margin`` off the walls."""
+    points: list[tuple[float, float]] = []
+    while len(points) < count:
+        p = (float(rng.uniform(margin, LENGTH - margin)),
+             float(rng.uniform(margin, WIDTH - margin)))
+        if all(math.hypot(p[0] - q[0], p[1] - q[1]) >= gap for q in points):
+            points.append(p)
+    return points
+
+
+class ReachEnv(gymnasium.Env):
+    """One robot to the ball among five wandering robots (see the module)."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 40}
+
+    def __init__(self, render_mode: str | None = None, rate_hz: float = 40.0,
+                 seconds: float = 10.0, ball_speed: float = 1.0):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode: expected 'rgb_array' or None (got {render_mode!r})")
+        self.render_mode = render_mode
+        self.rate_hz = float(rate_hz)
+        self.seconds = float(seconds)
+        self.ball_speed = float(ball_speed)
+        self.max_steps = int(round(self.seconds * self.rate_hz))
+        self.observation_space = spaces.Box(-o.CLIP, o.CLIP, (31,), np.float32)
+        self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
+        self.game: Game | None = None
+
+    def _observe(self) -> np.ndarray:
+        game = self.game
+        assert game is not None
+        poses, (bx, by), (bvx, bvy) = game.poses, game.ball, game.ball_velocity
+        vel = game.physics.velocities()
+        x, y, th = poses[0]
+        out = [*o.pos(bx, by), bvx / o.SPEED, bvy / o.SPEED, *o.pos(x, y), math.sin(th),
+               math.cos(th), vel[0][0] / o.SPEED, vel[0][1] / o.SPEED, vel[0][2] / o.TURN]
+        for k in range(1, 6):
+            out += [*o.pos(poses[k][0], poses[k][1]), vel[k][0] / o.SPEED,
+                    vel[k][1] / o.SPEED]
+        return o.clipped(out)
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        """A new scene: seven places ``scatter``-ed, headings at random, the ball rolling
+        at up to ``ball_speed``."""
+        super().reset(seed=seed)
+        rng = self.np_random
+        points = scatter(rng, 7)
+        poses = [(p[0], p[1], float(rng.uniform(-math.pi, math.pi))) for p in points[:6]]
+        angle, speed = rng.uniform(-math.pi, math.pi), rng.uniform(0.0, self.ball_speed)
+        ball_v = (float(speed * math.cos(angle)), float(speed * math.sin(angle)))
+        config = MatchConfig(seconds=self.seconds + 1.0, seed=int(rng.integers(2**62)),
+                             blue=WANDER, yellow=WANDER, rate_hz=self.rate_hz)
+        self.game = Game(config, start=(poses, points[6], ball_v))
+        for team in self.game.teams:
+            team.rng = np.random.default_rng(int(rng.integers(2**62)))  # type: ignore[attr-defined]
+        self.steps = 0
+        self._gap = ball_gap(self.game.poses[0], self.game.ball)
+        return self._observe(), {}
+
+    def step(self, action):
+        """One frame with the agent's wheels."""
+        game = self.game
+        assert game is not None, "call reset() first"
+        touches = len(game.physics.contacts)
+        call = game.tick({0: o.wheels(action)})
+        self.steps += 1
+        gap = ball_gap(game.poses[0], game.ball)
+        reward = 5.0 * (self._gap - gap)
+        self._gap = gap
+        hit = any(0 in c[1:3] for c in game.physics.contacts[touches:])
+        reached = gap <= TOUCH
+        terminated = reached or hit or call is not None and call.startswith("goal")
+        if reached:
+            reward += 10.0
+        elif hit:
+            reward -= 10.0
+        truncated = not terminated and self.steps >= self.max_steps
+        info = {"reached": reached, "collision": hit and not reached}
+        return self._observe(), float(reward), bool(terminated), bool(truncated), info
+
+    def render(self):
+        """The field from above (``render_mode="rgb_array"``)."""
+        if self.render_mode != "rgb_array" or self.game is None:
+            return None
+        from pfnav.envs.render import rgb_array
+
+        colors = ["#d62728"] + ["#7f7f7f"] * 5
+        return rgb_array(self.game.poses, self.game.ball, colors=colors)
+
+
+class NavigatorPolicy:
+    """The baseline: pfnav's Navigator, from the observation alone (the scaled positions
+    and velocities read back), to the ball among the five robots."""
+
+    def __init__(self, rate_hz: float = 40.0):
+        self.navigator = Navigator(DiffDrive(), rate_hz, escape=False)
+
+    def reset(self) -> None:
+        """A new episode."""
+        self.navigator.reset()
+
+    def __call__(self, observation) -> np.ndarray:
+        """The action for this observation."""
+        v = [float(a) for a in observation]
+        ball = o.unpos(v[0], v[1])
+        ball_v = (v[2] * o.SPEED, v[3] * o.SPEED)
+        x, y = o.unpos(v[4], v[5])
+        pose = (x, y, math.atan2(v[6], v[7]))
+        others, speeds = [], []
+        for k in range(5):
+            j = 11 + 4 * k
+            others.append(o.unpos(v[j], v[j + 1]))
+            speeds.append((v[j + 2] * o.SPEED, v[j + 3] * o.SPEED))
+        cmd = self.navigator.step(pose, ball, others, speeds, ball_v)
+        return o.action(cmd.left, cmd.right)

@@ -1,0 +1,125 @@
+import math
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import pfnav.envs
+from pfnav.envs import MatchEnv, NavigatorPolicy, ReachEnv, RolesPolicy
+from pfnav.envs import obs as o
+from pfnav.errors import PfnavError
+
+IDS = ["pfnav/Reach-v0", "pfnav/Match-v0"]
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_check_env_passes_and_render_draws_the_field(env_id):
+    env = gymnasium.make(env_id, render_mode="rgb_array")
+    check_env(env.unwrapped)
+    env.reset(seed=0)
+    image = env.render()
+    assert image.dtype == np.uint8 and image.ndim == 3 and image.shape[2] == 3
+    assert image.std() > 10  # a drawing, not a blank
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_reset_with_a_seed_is_deterministic_and_seeds_differ(env_id):
+    env = gymnasium.make(env_id)
+    a, _ = env.reset(seed=3)
+    steps_a = [env.step(np.array([0.5, 0.3], dtype=np.float32))[0] for _ in range(20)]
+    b, _ = env.reset(seed=3)
+    steps_b = [env.step(np.array([0.5, 0.3], dtype=np.float32))[0] for _ in range(20)]
+    assert np.array_equal(a, b) and all(np.array_equal(x, y) for x, y in zip(steps_a, steps_b))
+    c, _ = env.reset(seed=4)
+    assert not np.array_equal(a, c)
+
+
+def test_observations_follow_the_vss_v0_scaling():
+    env = ReachEnv()
+    ob, _ = env.reset(seed=1)
+    game = env.game
+    assert ob.shape == (31,) and ob.dtype == np.float32
+    assert ob[0] == pytest.approx((game.ball[0] - 0.75) / 0.9, abs=1e-6)
+    x, y, th = game.poses[0]
+    assert ob[4:8] == pytest.approx([(x - 0.75) / 0.9, (y - 0.65) / 0.9, math.sin(th),
+                                     math.cos(th)], abs=1e-6)
+    assert o.wheels([1.0, -0.02]) == (pytest.approx(1.198), 0.0)  # the dead band
+    assert o.unpos(*o.pos(0.2, 1.1)) == pytest.approx((0.2, 1.1))
+
+
+def test_reach_terminates_on_the_ball_and_keeps_truncation_apart():
+    env = ReachEnv(seconds=0.5)
+    env.reset(seed=0)
+    done = None
+    for _ in range(100):
+        _, _, terminated, truncated, info = env.step(np.zeros(2, dtype=np.float32))
+        if terminated or truncated:
+            done = (terminated, truncated, info)
+            break
+    assert done is not None
+    terminated, truncated, info = done
+    assert terminated != truncated
+    if truncated:
+        assert env.steps == 20 and not info["reached"]
+
+
+def test_the_navigator_baseline_beats_random_actions_on_reach():
+    env, policy = ReachEnv(), NavigatorPolicy()
+    space = env.action_space
+    space.seed(0)
+
+    def mean_return(act, reset=lambda: None):
+        total = 0.0
+        for seed in range(8):
+            ob, _ = env.reset(seed=seed)
+            reset()
+            while True:
+                ob, r, terminated, truncated, _ = env.step(act(ob))
+                total += r
+                if terminated or truncated:
+                    break
+        return total / 8
+
+    assert mean_return(policy, policy.reset) > mean_return(lambda ob: space.sample()) + 5.0
+
+
+def test_the_match_env_runs_the_baseline_and_scores_goals_for_the_right_side():
+    env, policy = MatchEnv(), RolesPolicy()
+    ob, _ = env.reset(seed=0)
+    policy.reset()
+    rewards = []
+    for _ in range(300):
+        ob, r, terminated, truncated, info = env.step(policy(ob))
+        rewards.append(r)
+        if terminated:
+            assert info["goal"] in ("blue", "yellow")
+            assert (r > 5) == (info["goal"] == "blue")
+            break
+    assert all(math.isfinite(r) for r in rewards)
+
+
+def test_bad_settings_fail_at_construction():
+    with pytest.raises(PfnavError, match="opponents: unknown strategy"):
+        MatchEnv(opponents="nobody")
+    with pytest.raises(ValueError, match="render_mode"):
+        ReachEnv(render_mode="human")
+    assert "pfnav/Reach-v0" in gymnasium.registry and pfnav.envs.ReachEnv is ReachEnv
+
+
+def test_evaluate_and_the_bench_command():
+    import json
+
+    from typer.testing import CliRunner
+
+    from pfnav.cli import app
+    from pfnav.envs import evaluate
+
+    out = evaluate(ReachEnv(seconds=0.5), None, episodes=2, seed=5)
+    assert out["episodes"] == 2 and sum(out["ends"].values()) == 2
+    r = CliRunner().invoke(app, ["bench", "envs", "--episodes", "1", "--json"])
+    assert r.exit_code == 0, r.output
+    rows = json.loads(r.stdout)["rows"]
+    assert [(x["env"], x["policy"]) for x in rows] == [
+        ("pfnav/Reach-v0", "baseline"), ("pfnav/Reach-v0", "random"),
+        ("pfnav/Match-v0", "baseline"), ("pfnav/Match-v0", "random")]
