@@ -104,7 +104,7 @@ def bench_match_command(
 ):
     """N seeded matches between two strategies, ends swapped in half of them."""
     from pfnav.bench import match
-    from pfnav.cli import match_config
+    from pfnav.soccercli import match_config
 
     with user_errors():
         match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow)
@@ -148,6 +148,34 @@ def bench_envs_command(
                       f"{r['stdev_return']:.2f}", f"{r['mean_steps']:.0f}",
                       ", ".join(f"{k} {v}" for k, v in sorted(r["ends"].items())))
     wide_console().print(table)
+
+
+@bench_app.command("vss")
+def bench_vss_command(
+    seconds: float = typer.Option(20.0, "--seconds", min=0.1, max=600.0,
+                                  help="Match time played through the sockets."),
+    seed: int = typer.Option(0, "--seed", min=0, help="The match's seed."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object."),
+):
+    """The FIRASim client's latency, through real sockets on 127.0.0.1 against the fake
+    simulator, and that match beside the same match in-process."""
+    try:
+        from pfnav.bench import vss
+    except ImportError as exc:  # protobuf is an extra
+        raise fail(f"the protocol needs protobuf: pip install \".[vss]\" ({exc})") from None
+    data = vss.run(seconds=seconds, seed=seed)
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite(data)) + "\n")
+        return
+    typer.echo(f"{data['frames']} frames through the sockets ({data['replies']} replies, "
+               f"{data['waits']} frames without one) in {data['wall_s']:.2f} s")
+    typer.echo(f"vision packet in to three commands out: median "
+               f"{data['latency_median_ms']:.3f} ms, p99 {data['latency_p99_ms']:.3f} ms, "
+               f"max {data['latency_max_ms']:.3f} ms")
+    typer.echo(f"score through the sockets {data['score_sockets']}, in-process "
+               f"{data['score_in_process']}; positions apart by at most "
+               f"{data['drift_1s_m']:.2g} m in the first second, {data['drift_max_m']:.2g} m "
+               "in all")
 
 
 # --- bench quality -------------------------------------------------------------------

@@ -30,6 +30,7 @@ from pfnav.cliutil import (
     writing,
 )
 from pfnav.errors import suggest
+from pfnav.soccercli import register as register_soccer
 
 app = typer.Typer(
     add_completion=False,
@@ -39,6 +40,7 @@ app = typer.Typer(
 )
 
 app.add_typer(bench_app, name="bench")
+register_soccer(app)
 
 # (Flags are declared with metavar="": Typer would show them as taking a <bool> value.)
 #: Set by ``--debug``: an internal error shows its traceback.
@@ -312,109 +314,6 @@ def simulate_command(
             animate_run(loaded, run, gif_file)
         typer.echo(f"wrote {gif_file}", err=True)
     raise typer.Exit(EXIT_REACHED if run.outcome is RunOutcome.REACHED else EXIT_NOT_REACHED)
-
-
-def match_config(**options):
-    """A MatchConfig from the command's options, and both strategies checked: bad input is
-    one line naming the option (``--seconds``, ``--blue``), before anything is played."""
-    from pfnav.errors import PfnavError
-    from pfnav.soccer.match import MatchConfig
-    from pfnav.soccer.teams import make
-
-    try:
-        config = MatchConfig(**options)
-    except PfnavError as exc:
-        if exc.key:
-            exc.key = "--" + exc.key.replace("_", "-")
-        raise
-    make(config.blue, config.rate_hz, option="--blue")
-    make(config.yellow, config.rate_hz, option="--yellow")
-    return config
-
-
-@app.command("match")
-def match_command(
-    seconds: float = typer.Option(60.0, "--seconds", help="Length of the match (s)."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the camera's noise and the places' "
-                             "jitter at each restart."),
-    blue: str = typer.Option("pfnav", "--blue", help="Blue's strategy: a registered name "
-                             "(pfnav, chaser) or module:Class."),
-    yellow: str = typer.Option("chaser", "--yellow", help="Yellow's strategy."),
-    noise: float = typer.Option(0.0, "--noise", help="The camera's noise on positions (m)."),
-    delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
-    periods: int = typer.Option(1, "--periods", help="1, or 2 halves (the other team kicks "
-                                "off the second)."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the report as one "
-                                 "JSON object."),
-    gif_file: Optional[Path] = typer.Option(None, "--gif", help="Draw the match from above "
-                                            "as a GIF."),
-    record_file: Optional[Path] = typer.Option(None, "--record", help="Write every tick to "
-                                               "a JSON Lines file (pfnav replay reads it)."),
-):
-    """Play a 3 v 3 match in simulation (pymunk physics, the VSSS referee) and report it."""
-    from pfnav.soccer.match import play
-    from pfnav.soccer.record import read_record, write_record
-
-    if gif_file is not None:
-        check_writable(gif_file, (".gif",), "--gif")
-    if record_file is not None:
-        check_writable(record_file, (".jsonl",), "--record")
-    with user_errors():
-        config = match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow,
-                              noise_m=noise, delay_ticks=delay, periods=periods)
-        result = play(config, record=record_file is not None or gif_file is not None)
-    if as_json:
-        sys.stdout.write(json.dumps(report.finite(result.report())) + "\n")
-    else:
-        typer.echo(result.summary())
-    if record_file is not None:
-        with writing(record_file, "--record"):
-            write_record(result, record_file)
-        typer.echo(f"wrote {record_file}", err=True)
-    if gif_file is not None:
-        import tempfile
-
-        from pfnav.viz.match import animate_match
-
-        with tempfile.TemporaryDirectory() as tmp, user_errors(), writing(gif_file, "--gif"):
-            recording = read_record(write_record(result, Path(tmp) / "match.jsonl"))
-            animate_match(recording, gif_file)
-        typer.echo(f"wrote {gif_file}", err=True)
-
-
-@app.command("replay")
-def replay_command(
-    record_file: Path = typer.Argument(..., help="A match record (pfnav match --record)."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the recorded "
-                                 "report as one JSON object."),
-    gif_file: Optional[Path] = typer.Option(None, "--gif", help="Draw the match as a GIF."),
-):
-    """Read a match record back: its score and report, and its GIF."""
-    from pfnav.soccer.record import read_record
-
-    if gif_file is not None:
-        check_writable(gif_file, (".gif",), "--gif")
-    with user_errors():
-        recording = read_record(record_file)
-    head, rep = recording.header, recording.report
-    if as_json:
-        sys.stdout.write(json.dumps(report.finite({"header": head, "report": rep,
-                                                   "ticks": len(recording.times)})) + "\n")
-    else:
-        blue, yellow = recording.teams
-        b, y = (recording.scores[-1].astype(int).tolist() if len(recording.scores)
-                else [0, 0])
-        typer.echo(f"blue ({blue}) {b} : {y} yellow ({yellow})   {len(recording.times)} "
-                   f"ticks, {recording.times[-1] if len(recording.times) else 0:g} s, seed "
-                   f"{head.get('seed')}")
-        for goal in rep.get("goals", []):
-            typer.echo(f"  goal  {goal.get('t', 0):7.2f} s  {goal.get('team')}")
-    if gif_file is not None:
-        from pfnav.viz.match import animate_match
-
-        with user_errors(), writing(gif_file, "--gif"):
-            animate_match(recording, gif_file)
-        typer.echo(f"wrote {gif_file}", err=True)
 
 
 def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:

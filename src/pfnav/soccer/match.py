@@ -216,6 +216,7 @@ class Game:
                                if len(start) > 2 else (0.0, 0.0))
         self.poses, self.ball, self.ball_velocity = self.physics.state()
         self.commands: list[tuple[float, float]] = [(0.0, 0.0)] * 6
+        self._view = None
 
     def _restart(self, places, ball) -> None:
         """Places (the left team's three, then the right team's) put down, jittered."""
@@ -228,11 +229,20 @@ class Game:
         for team in self.teams:
             team.reset()
 
+    def view(self):
+        """What the camera shows this tick (poses, ball, robot velocities, ball velocity,
+        in the field's frame): taken once a tick, so that a caller (the fake simulator)
+        and the strategies see the same frame."""
+        if self._view is None:
+            self._view = self.camera.see(self.poses, self.ball)
+        return self._view
+
     def tick(self, given: dict[int, tuple[float, float]] | None = None) -> str | None:
         """One tick; ``given`` maps robot indices to wheel commands used in place of their
         strategy's. The referee's call (GOAL_LEFT, GOAL_RIGHT, FREE_BALL or None)."""
         t = self.ticks * self.dt
-        seen, seen_ball, speeds, seen_ball_v = self.camera.see(self.poses, self.ball)
+        seen, seen_ball, speeds, seen_ball_v = self.view()
+        self._view = None
         commands: list[tuple[float, float]] = []
         for team in (0, 1):
             frame = _frame(t, seen, seen_ball, speeds, seen_ball_v, self.score, team,

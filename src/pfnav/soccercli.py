@@ -1,0 +1,205 @@
+"""The match's commands: ``pfnav match``, ``replay``, and the league's protocol, ``vss``
+and ``fake-sim``. Thin, as ``cli.py``: parse, call the library, print or write."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from pfnav import report
+from pfnav.cliutil import check_writable, fail, user_errors, writing
+
+
+def match_config(**options):
+    """A MatchConfig from the command's options, and both strategies checked: bad input is
+    one line naming the option (``--seconds``, ``--blue``), before anything is played."""
+    from pfnav.errors import PfnavError
+    from pfnav.soccer.match import MatchConfig
+    from pfnav.soccer.teams import make
+
+    try:
+        config = MatchConfig(**options)
+    except PfnavError as exc:
+        if exc.key:
+            exc.key = "--" + exc.key.replace("_", "-")
+        raise
+    make(config.blue, config.rate_hz, option="--blue")
+    make(config.yellow, config.rate_hz, option="--yellow")
+    return config
+
+
+def match_command(
+    seconds: float = typer.Option(60.0, "--seconds", help="Length of the match (s)."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the camera's noise and the places' "
+                             "jitter at each restart."),
+    blue: str = typer.Option("pfnav", "--blue", help="Blue's strategy: a registered name "
+                             "(pfnav, chaser) or module:Class."),
+    yellow: str = typer.Option("chaser", "--yellow", help="Yellow's strategy."),
+    noise: float = typer.Option(0.0, "--noise", help="The camera's noise on positions (m)."),
+    delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
+    periods: int = typer.Option(1, "--periods", help="1, or 2 halves (the other team kicks "
+                                "off the second)."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the report as one "
+                                 "JSON object."),
+    gif_file: Optional[Path] = typer.Option(None, "--gif", help="Draw the match from above "
+                                            "as a GIF."),
+    record_file: Optional[Path] = typer.Option(None, "--record", help="Write every tick to "
+                                               "a JSON Lines file (pfnav replay reads it)."),
+):
+    """Play a 3 v 3 match in simulation (pymunk physics, the VSSS referee) and report it."""
+    from pfnav.soccer.match import play
+    from pfnav.soccer.record import read_record, write_record
+
+    if gif_file is not None:
+        check_writable(gif_file, (".gif",), "--gif")
+    if record_file is not None:
+        check_writable(record_file, (".jsonl",), "--record")
+    with user_errors():
+        config = match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow,
+                              noise_m=noise, delay_ticks=delay, periods=periods)
+        result = play(config, record=record_file is not None or gif_file is not None)
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite(result.report())) + "\n")
+    else:
+        typer.echo(result.summary())
+    if record_file is not None:
+        with writing(record_file, "--record"):
+            write_record(result, record_file)
+        typer.echo(f"wrote {record_file}", err=True)
+    if gif_file is not None:
+        import tempfile
+
+        from pfnav.viz.match import animate_match
+
+        with tempfile.TemporaryDirectory() as tmp, user_errors(), writing(gif_file, "--gif"):
+            recording = read_record(write_record(result, Path(tmp) / "match.jsonl"))
+            animate_match(recording, gif_file)
+        typer.echo(f"wrote {gif_file}", err=True)
+
+
+def replay_command(
+    record_file: Path = typer.Argument(..., help="A match record (pfnav match --record)."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the recorded "
+                                 "report as one JSON object."),
+    gif_file: Optional[Path] = typer.Option(None, "--gif", help="Draw the match as a GIF."),
+):
+    """Read a match record back: its score and report, and its GIF."""
+    from pfnav.soccer.record import read_record
+
+    if gif_file is not None:
+        check_writable(gif_file, (".gif",), "--gif")
+    with user_errors():
+        recording = read_record(record_file)
+    head, rep = recording.header, recording.report
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite({"header": head, "report": rep,
+                                                   "ticks": len(recording.times)})) + "\n")
+    else:
+        blue, yellow = recording.teams
+        b, y = (recording.scores[-1].astype(int).tolist() if len(recording.scores)
+                else [0, 0])
+        typer.echo(f"blue ({blue}) {b} : {y} yellow ({yellow})   {len(recording.times)} "
+                   f"ticks, {recording.times[-1] if len(recording.times) else 0:g} s, seed "
+                   f"{head.get('seed')}")
+        for goal in rep.get("goals", []):
+            typer.echo(f"  goal  {goal.get('t', 0):7.2f} s  {goal.get('team')}")
+    if gif_file is not None:
+        from pfnav.viz.match import animate_match
+
+        with user_errors(), writing(gif_file, "--gif"):
+            animate_match(recording, gif_file)
+        typer.echo(f"wrote {gif_file}", err=True)
+
+
+def vss_command(
+    team: str = typer.Option("blue", "--team", help="blue or yellow."),
+    strategy: str = typer.Option("pfnav", "--strategy", help="A registered strategy or "
+                                 "module:Class."),
+    vision: str = typer.Option("127.0.0.1:10002", "--vision", help="Where to listen for "
+                               "vision (unicast; FIRASim's default is multicast 224.0.0.1:"
+                               "10002: point it at 127.0.0.1)."),
+    commands: str = typer.Option("127.0.0.1:20011", "--commands", help="Where to send "
+                                 "commands (FIRASim's default)."),
+    seconds: Optional[float] = typer.Option(None, "--seconds", help="Stop after this long "
+                                            "(default: until interrupted)."),
+    silence: float = typer.Option(0.5, "--silence", help="Stop the robots when vision is "
+                                  "silent this long (s)."),
+    rate: float = typer.Option(60.0, "--rate", help="The simulator's frame rate."),
+):
+    """Play a team on FIRASim's protocol: vision packets in, wheel commands out."""
+    from pfnav.vss.client import VssClient, address
+
+    with user_errors():
+        if seconds is not None and not seconds > 0:
+            raise fail(f"--seconds: expected a positive number (got {seconds})")
+        if not 0.0 < silence <= 60.0:
+            raise fail(f"--silence: expected a number of seconds in (0, 60] (got {silence})")
+        client = VssClient(team, strategy, address(vision, "--vision"),
+                           address(commands, "--commands"), rate_hz=rate, silence_s=silence)
+        client.open()
+    try:
+        stats = client.run(seconds)
+    except KeyboardInterrupt:
+        stats = dict(client.stats)
+    finally:
+        client.close()
+    typer.echo(_vss_line(stats, client.latency))
+
+
+def _vss_line(stats: dict, latency: list[float]) -> str:
+    """The client's counts and latency, one line."""
+    import statistics
+
+    line = ", ".join(f"{k} {v}" for k, v in stats.items())
+    if latency:
+        ordered = sorted(latency)
+        p99 = ordered[min(len(ordered) - 1, int(0.99 * len(ordered)))]
+        line += (f"; latency median {1e3 * statistics.median(ordered):.3f} ms, p99 "
+                 f"{1e3 * p99:.3f} ms")
+    return line
+
+
+def fake_sim_command(
+    remote: str = typer.Option("blue", "--remote", help="The team a client plays over the "
+                               "sockets: blue or yellow."),
+    opponent: str = typer.Option("chaser", "--opponent", help="The other team's strategy, "
+                                 "played in-process."),
+    seconds: float = typer.Option(60.0, "--seconds", help="Length of the match (s)."),
+    seed: int = typer.Option(0, "--seed", help="The match's seed."),
+    vision: str = typer.Option("127.0.0.1:10002", "--vision", help="Where to send vision."),
+    commands: str = typer.Option("127.0.0.1:20011", "--commands", help="Where to listen for "
+                                 "commands."),
+    wait: float = typer.Option(0.5, "--wait", help="How long to wait a frame for commands."),
+):
+    """A fake FIRASim: pfnav's match on the league's protocol, in lockstep with a client."""
+    from pfnav.vss.client import address
+    from pfnav.vss.fake import FakeSimulator
+
+    with user_errors():
+        if remote not in ("blue", "yellow"):
+            raise fail(f"--remote: expected 'blue' or 'yellow' (got '{remote}')")
+        if not 0.0 < wait <= 60.0:
+            raise fail(f"--wait: expected a number of seconds in (0, 60] (got {wait})")
+        sides = {"blue": "idle", "yellow": "idle"}
+        sides["yellow" if remote == "blue" else "blue"] = opponent
+        config = match_config(seconds=seconds, seed=seed, **sides)
+        fake = FakeSimulator(config, remote, address(vision, "--vision"),
+                             address(commands, "--commands"), wait_s=wait)
+    try:
+        result = fake.play()
+    finally:
+        fake.close()
+    typer.echo(result.summary())
+    typer.echo(", ".join(f"{k} {v}" for k, v in fake.stats.items()))
+
+
+def register(app: typer.Typer) -> None:
+    """Add the commands to the ``pfnav`` app."""
+    app.command("match")(match_command)
+    app.command("replay")(replay_command)
+    app.command("vss")(vss_command)
+    app.command("fake-sim")(fake_sim_command)

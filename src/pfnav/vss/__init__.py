@@ -1,0 +1,1 @@
+"""The league's simulator protocol (FIRASim): messages, frames, a client, a fake."""

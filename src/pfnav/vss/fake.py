@@ -1,0 +1,124 @@
+"""A fake FIRASim for tests and benchmarks: pfnav's own match, speaking the protocol.
+
+Each tick it sends an ``Environment`` (the frame the camera shows, in FIRASim's frame:
+centre origin; blue defends −x) to the vision address, waits up to ``wait_s`` for a
+``Packet`` on its commands address, drives the remote team's robots by the latest one
+(rad/s → m/s; the last commands held where none came) and plays the other team by its
+strategy in-process. It runs in lockstep with its client, not against the clock, so that
+a match through the sockets is the match in-process. Unicast 127.0.0.1 by default.
+"""
+
+from __future__ import annotations
+
+import select
+import socket
+import time
+
+from google.protobuf.message import DecodeError
+
+from pfnav.errors import PfnavError
+from pfnav.soccer.field import GOAL_DEPTH, GOAL_WIDTH, LENGTH, WIDTH
+from pfnav.soccer.match import Game, MatchConfig, MatchResult
+from pfnav.vss import messages as m
+from pfnav.vss.client import MAX_PACKET
+from pfnav.vss.frames import from_field, to_m_s
+
+
+class FakeSimulator:
+    """pfnav's match as a FIRASim: ``remote`` (blue or yellow) is played by a client over
+    the sockets; the config's strategy for that team is not used."""
+
+    def __init__(self, config: MatchConfig, remote: str = "blue",
+                 vision: tuple[str, int] = ("127.0.0.1", 10002),
+                 commands: tuple[str, int] = ("127.0.0.1", 20011), wait_s: float = 0.5):
+        if remote not in ("blue", "yellow"):
+            raise PfnavError(f"--remote: expected 'blue' or 'yellow' (got '{remote}')")
+        if not config.blue_left:
+            raise PfnavError("blue_left: FIRASim's blue defends −x, the left end")
+        self.game = Game(config)
+        self.remote = remote
+        self.robots = range(0, 3) if remote == "blue" else range(3, 6)
+        self.vision, self.commands = vision, commands
+        self.wait_s = wait_s
+        self.held = {k: (0.0, 0.0) for k in self.robots}
+        self.stats = {"frames": 0, "packets": 0, "dropped": 0, "waits": 0}
+        self.done = False
+        self._in = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self._in.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            self._in.bind(commands)
+        except OSError as exc:
+            self._in.close()
+            raise PfnavError(f"--commands: cannot listen on {commands[0]}:{commands[1]} "
+                             f"({exc.strerror or exc})") from None
+        self._out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+
+    def environment(self) -> bytes:
+        """This tick's vision packet."""
+        game = self.game
+        poses, ball, speeds, ball_v = game.view()
+        env = m.Environment(step=game.ticks, goals_blue=game.score[0],
+                            goals_yellow=game.score[1])
+        env.field.length, env.field.width = LENGTH, WIDTH
+        env.field.goal_width, env.field.goal_depth = GOAL_WIDTH, GOAL_DEPTH
+        bx, by, _ = from_field(ball[0], ball[1], 0.0)
+        env.frame.ball.x, env.frame.ball.y = bx, by
+        env.frame.ball.vx, env.frame.ball.vy = ball_v
+        for k, (pose, v) in enumerate(zip(poses, speeds)):
+            x, y, th = from_field(*pose)
+            team = env.frame.robots_blue if k < 3 else env.frame.robots_yellow
+            team.add(robot_id=k % 3, x=x, y=y, orientation=th, vx=v[0], vy=v[1])
+        return env.SerializeToString()
+
+    def _take(self, data: bytes) -> bool:
+        """A command packet for the remote team: hold its wheels; False if not one."""
+        try:
+            packet = m.Packet.FromString(data)
+        except (DecodeError, ValueError, RuntimeError):
+            return False
+        yellow = self.remote == "yellow"
+        taken = False
+        for c in packet.cmd.robot_commands:
+            if c.yellowteam == yellow and c.id < 3:
+                k = c.id + (3 if yellow else 0)
+                self.held[k] = (to_m_s(c.wheel_left), to_m_s(c.wheel_right))
+                taken = True
+        return taken
+
+    def play(self, record: bool = False) -> MatchResult:
+        """The whole match, in lockstep with the client."""
+        game = self.game
+        ticks: list[tuple] = []
+        started = time.perf_counter()
+        try:
+            for _ in range(game.config.ticks):
+                self._out.sendto(self.environment(), self.vision)
+                self.stats["frames"] += 1
+                deadline = time.monotonic() + self.wait_s
+                got = False
+                while True:
+                    left = deadline - time.monotonic() if not got else 0.0
+                    ready, _, _ = select.select([self._in], [], [], max(0.0, left))
+                    if not ready:
+                        break
+                    data = self._in.recv(MAX_PACKET)
+                    if self._take(data):
+                        self.stats["packets"] += 1
+                        got = True
+                    else:
+                        self.stats["dropped"] += 1
+                if not got:
+                    self.stats["waits"] += 1
+                call = game.tick(dict(self.held))
+                if record:
+                    ticks.append((game.ticks * game.dt, game.poses, game.ball,
+                                  game.commands, tuple(game.score)))
+                game.settle(call)
+        finally:
+            self.done = True
+        return game.result(time.perf_counter() - started, ticks)
+
+    def close(self) -> None:
+        """Close the sockets."""
+        self._in.close()
+        self._out.close()
