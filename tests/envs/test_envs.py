@@ -123,3 +123,14 @@ def test_evaluate_and_the_bench_command():
     assert [(x["env"], x["policy"]) for x in rows] == [
         ("pfnav/Reach-v0", "baseline"), ("pfnav/Reach-v0", "random"),
         ("pfnav/Match-v0", "baseline"), ("pfnav/Match-v0", "random")]
+
+
+def test_the_readme_example_runs():
+    from pathlib import Path
+
+    readme = (Path(__file__).parents[2] / "README.md").read_text(encoding="utf-8")
+    code = readme.split("## Learning environments (Gymnasium)", 1)[1].split("```python", 1)[1]
+    code = code.split("```", 1)[0]
+    scope: dict = {}
+    exec(compile(code, "README", "exec"), scope)  # noqa: S102 - the README's own example
+    assert scope["frame"].shape[2] == 3 and (scope["terminated"] or scope["truncated"])
