@@ -15,6 +15,7 @@ import statistics
 
 import numpy as np
 
+from pfnav.bench.dispatch import run_chunks
 from pfnav.soccer.match import MatchConfig, play
 
 
@@ -23,23 +24,33 @@ def match_seed(seed: int, i: int) -> int:
     return int(np.random.SeedSequence([seed, i]).generate_state(1, dtype=np.uint64)[0] >> 1)
 
 
+def match_row(task) -> dict:
+    """One match: ``task`` = (index, seed, seconds, strategy A, strategy B, config keys)."""
+    i, seed, seconds, a, b, config = task
+    c = MatchConfig(seconds=seconds, seed=match_seed(seed, i), blue=a, yellow=b,
+                    blue_left=(i % 2 == 0), **config)
+    r = play(c, record=False)
+    return {"match": i, "seed": c.seed, "a_left": c.blue_left,
+            "a_goals": r.score[0], "b_goals": r.score[1],
+            "a_contacts_per_min": r.per_minute(0), "b_contacts_per_min": r.per_minute(1),
+            "contacts": len(r.contacts), "free_balls": len(r.free_balls),
+            "real_time_factor": r.real_time_factor}
+
+
+def match_chunk(tasks: list) -> list[dict]:
+    """``match_row`` over a chunk of matches (what one worker does)."""
+    return [match_row(t) for t in tasks]
+
+
 def run_matches(n: int, seed: int, seconds: float = 60.0, a: str = "pfnav",
-                b: str = "chaser", progress=None, **config) -> list[dict]:
-    """One row a match: who played which end, the score, contacts, timing."""
-    rows = []
-    for i in range(n):
-        c = MatchConfig(seconds=seconds, seed=match_seed(seed, i), blue=a, yellow=b,
-                        blue_left=(i % 2 == 0), **config)
-        r = play(c, record=False)
-        rows.append({"match": i, "seed": c.seed, "a_left": c.blue_left,
-                     "a_goals": r.score[0], "b_goals": r.score[1],
-                     "a_contacts_per_min": r.per_minute(0),
-                     "b_contacts_per_min": r.per_minute(1),
-                     "contacts": len(r.contacts), "free_balls": len(r.free_balls),
-                     "real_time_factor": r.real_time_factor})
-        if progress is not None:
-            progress(i + 1)
-    return rows
+                b: str = "chaser", progress=None, *, jobs: int = 1, scheduler=None,
+                **config) -> list[dict]:
+    """One row a match, in order: here, on ``jobs`` local processes or a Dask
+    ``scheduler`` (a match a task). The real-time factor is each match's own, in the
+    process that played it."""
+    tasks = [(i, seed, seconds, a, b, config) for i in range(n)]
+    return run_chunks(match_chunk, tasks, chunk=1, jobs=jobs, scheduler=scheduler,
+                      progress=progress)
 
 
 def t_interval(values: list[float], level: float = 0.95) -> tuple[float, float, float]:

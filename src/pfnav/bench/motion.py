@@ -31,6 +31,7 @@ from collections import Counter
 
 import numpy as np
 
+from pfnav.bench.dispatch import run_chunks
 from pfnav.bench.metrics import percentile, wilson
 from pfnav.robot.navigator import Navigator
 from pfnav.robot.simulate import RunOutcome, simulate
@@ -84,30 +85,42 @@ class _Timed(Navigator):
         return out
 
 
-def run_motion(n: int, seed: int, names=None, progress=None) -> list[dict]:
-    """A row per (scene, Navigator)."""
-    names = list(names or NAVIGATORS)
-    rows = []
-    for i in range(n):
-        base = scene(i, seed)
-        straight = math.dist(base.start[:2], base.goal)
-        for name in names:
-            settings, with_approach = NAVIGATORS[name]
-            s = base if with_approach else base.replace(approach=None)
-            nav = _Timed(**settings)
-            run = simulate(s, nav, seconds=SECONDS)
-            rows.append({
-                "scene": s.name, "index": i, "navigator": name, "outcome": run.outcome.value,
-                "reached": run.outcome is RunOutcome.REACHED,
-                "collided": run.outcome is RunOutcome.COLLISION,
-                "time_s": run.time, "straight_m": straight,
-                "time_ratio": run.time / (straight / nav.robot.max_speed) if straight else None,
-                "heading_error_deg": run.arrival_heading_error,
-                "step_us": 1e6 * nav.seconds / max(1, nav.calls),
-            })
-        if progress:
-            progress(1)
-    return rows
+def motion_row(task) -> dict:
+    """One run: ``task`` = (scene index, seed, Navigator name, its settings, whether it is
+    given the approach direction)."""
+    i, seed, name, settings, with_approach = task
+    base = scene(i, seed)
+    straight = math.dist(base.start[:2], base.goal)
+    s = base if with_approach else base.replace(approach=None)
+    nav = _Timed(**settings)
+    run = simulate(s, nav, seconds=SECONDS)
+    return {
+        "scene": s.name, "index": i, "navigator": name, "outcome": run.outcome.value,
+        "reached": run.outcome is RunOutcome.REACHED,
+        "collided": run.outcome is RunOutcome.COLLISION,
+        "time_s": run.time, "straight_m": straight,
+        "time_ratio": run.time / (straight / nav.robot.max_speed) if straight else None,
+        "heading_error_deg": run.arrival_heading_error,
+        "step_us": 1e6 * nav.seconds / max(1, nav.calls),
+    }
+
+
+def motion_chunk(tasks: list) -> list[dict]:
+    """``motion_row`` over a chunk of tasks (what one worker does)."""
+    return [motion_row(t) for t in tasks]
+
+
+def run_motion(n: int, seed: int, names=None, progress=None, *, jobs: int = 1,
+               scheduler=None, navigators: dict | None = None) -> list[dict]:
+    """A row per (scene, Navigator), in that order; on a local pool of ``jobs`` processes
+    or a Dask ``scheduler`` by chunks of 10 scenes. ``navigators`` replaces NAVIGATORS
+    (name → (settings, with approach))."""
+    table = NAVIGATORS if navigators is None else navigators
+    names = list(names or table)
+    tasks = [(i, seed, name, *table[name]) for i in range(n) for name in names]
+    step = len(names) * 10
+    return run_chunks(motion_chunk, tasks, chunk=step, jobs=jobs, scheduler=scheduler,
+                      progress=(lambda k: progress(k // len(names))) if progress else None)
 
 
 def summarise(rows: list[dict], names, *, n: int, seed: int) -> dict:

@@ -20,6 +20,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from pfnav.bench.dispatch import run_chunks
 from pfnav.bench.metrics import mean, percentile, smoothness, wilson
 from pfnav.errors import ScenarioError, suggest
 from pfnav.planners.api import with_overrides
@@ -98,28 +99,21 @@ def check_methods(methods: Sequence[str]) -> list[str]:
     return list(dict.fromkeys(methods))
 
 
+def scene_chunk(tasks: list) -> list[dict]:
+    """``run_scene`` over a chunk of scenes (what one worker does), rows in order."""
+    return [row for task in tasks for row in run_scene(task)]
+
+
 def run_quality(n: int, seed: int, methods: Sequence[str] | None = None, *, jobs: int = 1,
                 overrides: dict | None = None,
                 progress: Callable[[int], None] | None = None,
-                family: str = "soccer") -> list[dict]:
-    """All rows, scene by scene in order. ``progress(k)`` is called after each scene."""
+                family: str = "soccer", scheduler=None, chunk: int = 1) -> list[dict]:
+    """All rows, scene by scene in order: here, on a local pool of ``jobs`` processes, or
+    on a Dask ``scheduler``, ``chunk`` scenes a task. ``progress(k)`` after each task."""
     methods = check_methods(methods or list(METHODS))
     tasks = [(i, s, methods) for i, s in enumerate(scenes(n, seed, family, overrides))]
-    rows: list[dict] = []
-    if jobs <= 1:
-        for task in tasks:
-            rows.extend(run_scene(task))
-            if progress:
-                progress(1)
-        return rows
-    from concurrent.futures import ProcessPoolExecutor
-
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
-        for scene_rows in pool.map(run_scene, tasks, chunksize=1):
-            rows.extend(scene_rows)
-            if progress:
-                progress(1)
-    return rows
+    return run_chunks(scene_chunk, tasks, chunk=chunk, jobs=jobs, scheduler=scheduler,
+                      progress=progress)
 
 
 def summarise(rows: list[dict], methods: Sequence[str], *, n: int, seed: int,

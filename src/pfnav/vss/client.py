@@ -57,6 +57,19 @@ def address(text: str, option: str) -> tuple[str, int]:
     return host, int(port)
 
 
+def listen(where: tuple[str, int], option: str) -> socket.socket:
+    """A UDP socket bound to ``where``; a PfnavError naming ``option`` if it cannot be."""
+    sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+    try:
+        sock.bind(where)
+    except OSError as exc:
+        sock.close()
+        raise PfnavError(f"{option}: cannot listen on {where[0]}:{where[1]} "
+                         f"({exc.strerror or exc})") from None
+    return sock
+
+
 def _finite(*values: float) -> bool:
     return all(math.isfinite(v) for v in values)
 
@@ -154,14 +167,7 @@ class VssClient:
 
     def open(self) -> None:
         """Bind the vision address; a socket to send from."""
-        self._in = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self._in.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-        try:
-            self._in.bind(self.vision)
-        except OSError as exc:
-            self._in.close()
-            raise PfnavError(f"--vision: cannot listen on {self.vision[0]}:{self.vision[1]}"
-                             f" ({exc.strerror or exc})") from None
+        self._in = listen(self.vision, "--vision")
         self._out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
 
     def close(self) -> None:

@@ -20,7 +20,7 @@ from pfnav.errors import PfnavError
 from pfnav.soccer.field import GOAL_DEPTH, GOAL_WIDTH, LENGTH, WIDTH
 from pfnav.soccer.match import Game, MatchConfig, MatchResult
 from pfnav.vss import messages as m
-from pfnav.vss.client import MAX_PACKET
+from pfnav.vss.client import MAX_PACKET, listen
 from pfnav.vss.frames import from_field, to_m_s
 
 
@@ -43,14 +43,7 @@ class FakeSimulator:
         self.held = {k: (0.0, 0.0) for k in self.robots}
         self.stats = {"frames": 0, "packets": 0, "dropped": 0, "waits": 0}
         self.done = False
-        self._in = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self._in.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-        try:
-            self._in.bind(commands)
-        except OSError as exc:
-            self._in.close()
-            raise PfnavError(f"--commands: cannot listen on {commands[0]}:{commands[1]} "
-                             f"({exc.strerror or exc})") from None
+        self._in = listen(commands, "--commands")
         self._out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
 
     def environment(self) -> bytes:
