@@ -15,7 +15,8 @@ MODULES = {
 PACKAGES = {name for name, p in MODULES.items() if p.name == "__init__.py"}
 #: Where a pfnav import inside a function is allowed, and why: the CLI loads only what a
 #: command needs (start-up time), and pfnav.paper loads matplotlib only to draw.
-LAZY_OK = {"pfnav.cli", "pfnav.benchcli", "pfnav.cliutil", "pfnav.soccercli", "pfnav.paper",
+LAZY_OK = {"pfnav.cli", "pfnav.benchcli", "pfnav.cliutil", "pfnav.soccercli", "pfnav.tunecli",
+           "pfnav.paper",
            # an environment draws itself (matplotlib) only when asked to render
            "pfnav.envs.render", "pfnav.envs.reach", "pfnav.envs.match"}
 

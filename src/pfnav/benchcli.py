@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import sys
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Optional
 
@@ -14,6 +15,26 @@ from pfnav.cliutil import check_writable, fail, overrides_from, user_errors, wid
 from pfnav.errors import suggest
 
 bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: each prints its measured table.")
+
+SCHEDULER_HELP = ("A Dask scheduler, tcp://HOST:PORT, to run on (default: here, or on "
+                  "--jobs local processes).")
+
+
+@contextmanager
+def cluster(scheduler: Optional[str]):
+    """A Dask client for ``--scheduler`` (None without one), closed after; an unreachable
+    scheduler is one line, exit 2, within seconds."""
+    if scheduler is None:
+        yield None
+        return
+    from pfnav.bench.dispatch import connect
+
+    with user_errors():
+        client = connect(scheduler)
+    try:
+        yield client
+    finally:
+        client.close()
 
 
 
@@ -65,6 +86,8 @@ def bench_motion_command(
     csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
     plot_file: Optional[Path] = typer.Option(None, "--plot", help="Plot success, collisions "
                                              "and heading errors (PNG/SVG)."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
 ):
     """The Navigator among moving robots, to a rolling ball: the paper, prediction, approach."""
     from pfnav.bench import motion
@@ -73,7 +96,8 @@ def bench_motion_command(
         check_writable(csv_file, (".csv",), "--csv")
     if plot_file is not None:
         check_writable(plot_file, (".png", ".svg"), "--plot")
-    rows = motion.run_motion(n, seed)
+    with cluster(scheduler) as client:
+        rows = motion.run_motion(n, seed, jobs=jobs, scheduler=client)
     summary = motion.summarise(rows, list(motion.NAVIGATORS), n=n, seed=seed)
     if csv_file is not None:
         columns = list(rows[0]) if rows else ["scene"]
@@ -99,6 +123,9 @@ def bench_match_command(
     seconds: float = typer.Option(60.0, "--seconds", help="Length of each match (s)."),
     blue: str = typer.Option("pfnav", "--blue", help="Strategy A."),
     yellow: str = typer.Option("chaser", "--yellow", help="Strategy B."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes (each match's "
+                             "real-time factor is then measured beside the others)."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
     as_json: bool = typer.Option(False, "--json", metavar="", help="Print the summary and "
                                  "every match as one JSON object."),
 ):
@@ -108,7 +135,8 @@ def bench_match_command(
 
     with user_errors():
         match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow)
-        rows = match.run_matches(n, seed, seconds, blue, yellow)
+    with cluster(scheduler) as client, user_errors():
+        rows = match.run_matches(n, seed, seconds, blue, yellow, jobs=jobs, scheduler=client)
     summary = match.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds)
     if as_json:
         sys.stdout.write(json.dumps(report.finite({**summary, "matches": rows})) + "\n")
@@ -178,6 +206,39 @@ def bench_vss_command(
                "in all")
 
 
+@bench_app.command("scale")
+def bench_scale_command(
+    n: int = typer.Option(400, "--n", min=1, max=100_000, help="Scenes."),
+    seed: int = typer.Option(0, "--seed", min=0, help="The scenes' seed."),
+    chunk: int = typer.Option(25, "--chunk", min=1, help="Scenes a task."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object."),
+):
+    """Scenes a second in this process, on 2 local processes and on Dask (1 and 2
+    workers), the same results each way, and Dask's overhead per task."""
+    try:
+        from pfnav.bench import scale
+    except ImportError as exc:
+        raise fail(f'the scale benchmark needs dask.distributed: pip install ".[tune]" '
+                   f"({exc})") from None
+    data = scale.run(n=n, seed=seed, chunk=chunk)
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite(data)) + "\n")
+        return
+    from rich.table import Table
+
+    t = Table(title=f"the quality benchmark's work (reference + paper) on {n} scenes, "
+                    f"{chunk} a task")
+    for col in ("where", "wall", "scenes/s", "× this process"):
+        t.add_column(col, justify="left" if col == "where" else "right")
+    for r in data["rows"]:
+        t.add_row(r["where"], f"{r['wall_s']:.2f} s", f"{r['scenes_per_s']:.1f}",
+                  f"{r['speedup']:.2f}")
+    wide_console().print(t)
+    typer.echo(f"same results each way: {data['same_results']}; Dask 2 workers / 1: "
+               f"{data['dask_2_over_1']:.2f}x; Dask overhead "
+               f"{data['dask_overhead_ms_per_task']:.2f} ms a task")
+
+
 # --- bench quality -------------------------------------------------------------------
 
 
@@ -191,6 +252,7 @@ def bench_quality_command(
     csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
     plot_file: Optional[Path] = typer.Option(None, "--plot", help="Plot the methods (PNG/SVG)."),
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
     family: str = typer.Option("soccer", "--scenes", help="Scene family: soccer (random "
                                "soccer scenes) or a trap: barrier, u, gap-wall, near-ball."),
     sets: Optional[list[str]] = typer.Option(None, "--set", help="KEY=VALUE for every scene "
@@ -212,29 +274,43 @@ def bench_quality_command(
     if plot_file is not None:
         check_writable(plot_file, (".png", ".svg"), "--plot")
     from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
 
     err = Console(stderr=True)
+    with cluster(scheduler) as client:
+        rows = _quality_rows(quality, err, n, seed, names, jobs, family, overrides, as_json,
+                             client)
+    summary = quality.summarise(rows, names, n=n, seed=seed, family=family)
+    _quality_out(quality, summary, rows, csv_file, plot_file, as_json, err)
+
+
+def _quality_rows(quality, err, n, seed, names, jobs, family, overrides, as_json, client):
+    """The quality rows, with a progress bar (a line every 5 % in a log)."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+
+    chunk = 1 if client is None else max(1, n // 40)
     if err.is_terminal:
         with Progress("[progress.description]{task.description}", BarColumn(),
                       MofNCompleteColumn(), TimeRemainingColumn(), console=err,
                       transient=as_json) as bar:
             task = bar.add_task("scenes", total=n)
-            rows = quality.run_quality(n, seed, names, jobs=jobs, family=family,
-                                       overrides=overrides,
+            return quality.run_quality(n, seed, names, jobs=jobs, family=family,
+                                       overrides=overrides, scheduler=client, chunk=chunk,
                                        progress=lambda k: bar.advance(task, k))
-    else:
-        # A log file gets a line every 5 % instead of a bar it cannot redraw.
-        done = [0]
+    # A log file gets a line every 5 % instead of a bar it cannot redraw.
+    done = [0, 0]
 
-        def tick(k):
-            done[0] += k
-            if done[0] == n or done[0] % max(1, n // 20) == 0:
-                err.print(f"scenes {done[0]}/{n}")
+    def tick(k):
+        done[0] += k
+        if done[0] == n or done[0] >= done[1] + max(1, n // 20):
+            done[1] = done[0]
+            err.print(f"scenes {done[0]}/{n}")
 
-        rows = quality.run_quality(n, seed, names, jobs=jobs, family=family, progress=tick,
-                                   overrides=overrides)
-    summary = quality.summarise(rows, names, n=n, seed=seed, family=family)
+    return quality.run_quality(n, seed, names, jobs=jobs, family=family, progress=tick,
+                               overrides=overrides, scheduler=client, chunk=chunk)
+
+
+def _quality_out(quality, summary, rows, csv_file, plot_file, as_json, err):
+    """The quality benchmark's files and table."""
     if csv_file is not None:
         with writing(csv_file, "--csv"):
             report.write_csv(csv_file, quality.COLUMNS,

@@ -31,6 +31,7 @@ from pfnav.cliutil import (
 )
 from pfnav.errors import suggest
 from pfnav.soccercli import register as register_soccer
+from pfnav.tunecli import register as register_tune
 
 app = typer.Typer(
     add_completion=False,
@@ -41,6 +42,7 @@ app = typer.Typer(
 
 app.add_typer(bench_app, name="bench")
 register_soccer(app)
+register_tune(app)
 
 # (Flags are declared with metavar="": Typer would show them as taking a <bool> value.)
 #: Set by ``--debug``: an internal error shows its traceback.

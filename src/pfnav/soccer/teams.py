@@ -4,6 +4,8 @@
 from __future__ import annotations
 
 import importlib
+import math
+import re
 from collections.abc import Callable
 
 import pfnav.soccer.roles  # noqa: F401 - registers "pfnav"
@@ -12,11 +14,33 @@ from pfnav.robot.drive import DiffDrive
 from pfnav.soccer.strategy import STRATEGIES, Strategy
 
 
+def settings(text: str, spec: str, option: str) -> dict[str, float]:
+    """``k=v,k=v`` as keyword numbers."""
+    out: dict[str, float] = {}
+    for item in filter(None, (t.strip() for t in text.split(","))):
+        key, sep, value = item.partition("=")
+        try:
+            number = float(value)
+        except ValueError:
+            number = math.nan
+        if not sep or not key.strip() or not math.isfinite(number):
+            raise PfnavError(f"{option}: '{spec}': expected NAME[key=number,...] (got "
+                             f"'{item}')")
+        out[key.strip()] = number
+    return out
+
+
 def make(spec: str, rate_hz: float = 60.0, robot: DiffDrive | None = None,
          option: str = "strategy") -> Strategy:
-    """A strategy by registered name or ``module:Class``; a PfnavError naming ``option``
-    when there is none such."""
+    """A strategy by registered name or ``module:Class``, with keyword settings as
+    ``NAME[key=number,...]`` (``pfnav[far=0.5,contest=0.1]``); a PfnavError naming
+    ``option`` when there is none such."""
     cls: Callable[..., Strategy]
+    kwargs: dict[str, float] = {}
+    given = spec
+    bracket = re.fullmatch(r"(.+)\[(.*)\]", spec)
+    if bracket:
+        spec, kwargs = bracket.group(1), settings(bracket.group(2), given, option)
     if ":" in spec:
         module, _, name = spec.partition(":")
         try:
@@ -31,9 +55,9 @@ def make(spec: str, rate_hz: float = 60.0, robot: DiffDrive | None = None,
     else:
         raise unknown("strategy", spec, [*sorted(STRATEGIES), "module:Class"], key=option)
     try:
-        made = cls(rate_hz=rate_hz, robot=robot)
+        made = cls(rate_hz=rate_hz, robot=robot, **kwargs)
     except TypeError as exc:
-        raise PfnavError(f"{option}: '{spec}' cannot be made as a strategy: {exc}") from None
+        raise PfnavError(f"{option}: '{given}' cannot be made as a strategy: {exc}") from None
     if not callable(getattr(made, "act", None)):
         raise PfnavError(f"{option}: '{spec}' has no act(frame) method")
     if not callable(getattr(made, "reset", None)):

@@ -1,0 +1,127 @@
+"""``pfnav tune``: an Optuna study over a benchmark's parameters. Thin, as ``cli.py``."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from pfnav import report
+from pfnav.cliutil import check_writable, fail, user_errors, wide_console, writing
+
+
+def tune_command(
+    bench: str = typer.Option("quality", "--bench", help="quality, motion or match."),
+    objectives: str = typer.Option("success,length_ratio", "--objectives",
+                                   help="Comma-separated: quality: success, length_ratio, "
+                                   "clearance; motion: success, time, collisions; match: "
+                                   "goal_difference, touches."),
+    trials: int = typer.Option(20, "--trials", help="Trials to run (added to a stored "
+                               "study)."),
+    n: int = typer.Option(100, "--n", help="Scenes (or matches) a trial is scored on."),
+    seed: int = typer.Option(0, "--seed", help="The scenes' and the sampler's seed."),
+    method: str = typer.Option("nsga2", "--method", help="nsga2 or tpe."),
+    storage: Optional[str] = typer.Option(None, "--storage", help="sqlite:///study.db: "
+                                          "resumable."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", help="A Dask scheduler, "
+                                            "tcp://HOST:PORT."),
+    jobs: int = typer.Option(1, "--jobs", help="Local processes (without --scheduler)."),
+    check_n: Optional[int] = typer.Option(None, "--check-n", help="Held-out scenes "
+                                          "(default: --n)."),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the report as one "
+                                 "JSON object."),
+    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Draw the front "
+                                             "(PNG/SVG)."),
+    params_file: Optional[Path] = typer.Option(None, "--params", help="Write the chosen "
+                                               "setting as YAML (quality: a params: block "
+                                               "a scenario file takes)."),
+):
+    """Tune a benchmark's parameters (Optuna), report the Pareto front and check it on
+    held-out scenes."""
+    from pfnav.tune.space import check
+
+    for value, name, low, high in ((trials, "--trials", 1, 10_000), (n, "--n", 1, 100_000),
+                                   (jobs, "--jobs", 1, 256), (seed, "--seed", 0, 2**31)):
+        if not low <= value <= high:
+            raise fail(f"{name}: expected a whole number from {low} to {high} (got {value})")
+    if check_n is not None and not 1 <= check_n <= 100_000:
+        raise fail(f"--check-n: expected a whole number from 1 to 100000 (got {check_n})")
+    if plot_file is not None:
+        check_writable(plot_file, (".png", ".svg"), "--plot")
+    if params_file is not None:
+        check_writable(params_file, (".yaml", ".yml"), "--params")
+    with user_errors():
+        names = check(bench, objectives.split(","))
+        client = None
+        if scheduler is not None:
+            from pfnav.bench.dispatch import connect
+
+            client = connect(scheduler)
+        from pfnav.tune.study import run_study
+
+        try:
+            rep = run_study(bench, names, trials=trials, n=n, seed=seed, method=method,
+                            storage=storage, jobs=jobs, scheduler=client, check_n=check_n)
+        finally:
+            if client is not None:
+                client.close()
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite(rep)) + "\n")
+    else:
+        wide_console().print(front_table(rep))
+        typer.echo(params_block(rep))
+    if plot_file is not None:
+        from pfnav.viz.tune import plot_front
+
+        with writing(plot_file, "--plot"):
+            plot_front(rep, plot_file)
+        typer.echo(f"wrote {plot_file}", err=True)
+    if params_file is not None:
+        with writing(params_file, "--params"):
+            params_file.write_text(params_block(rep) + "\n", encoding="utf-8")
+        typer.echo(f"wrote {params_file}", err=True)
+
+
+def params_block(rep: dict) -> str:
+    """The chosen setting as YAML: for quality a scenario's ``params:`` block."""
+    key = {"quality": "params", "motion": "navigator", "match": "strategy"}[rep["bench"]]
+    lines = [f"# pfnav tune --bench {rep['bench']} --objectives {','.join(rep['objectives'])}"
+             f": trial {rep['chosen']['trial']}", f"{key}:"]
+    lines += [f"  {k}: {v:.6g}" for k, v in rep["chosen"]["params"].items()]
+    return "\n".join(lines)
+
+
+def front_table(rep: dict):
+    """The front and the defaults, on the tuning scenes and the held-out ones."""
+    from rich.table import Table
+
+    def fmt(v):
+        return "-" if v is None or (isinstance(v, float) and not math.isfinite(v)) \
+            else f"{v:.4g}"
+
+    t = Table(title=f"tune {rep['bench']} ({rep['method']}): {rep['trials']} trials on "
+                    f"{rep['n']} scenes (seed {rep['seed']}); held out: {rep['held_out_n']} "
+                    f"(seed {rep['held_out_seed']})")
+    t.add_column("trial")
+    names = list(rep["defaults"]["params"])
+    for k in names:
+        t.add_column(k, justify="right")
+    for o in rep["objectives"]:
+        t.add_column(f"{o} (tuning)", justify="right")
+        t.add_column(f"{o} (held out)", justify="right")
+    for row in [rep["defaults"]] + rep["front"]:
+        mark = " *" if row is rep["chosen"] else ""
+        cells = [str(row["trial"]) + mark] + [fmt(row["params"][k]) for k in names]
+        for o in rep["objectives"]:
+            cells += [fmt((row["tuning"] or {}).get(o)), fmt(row["held_out"].get(o))]
+        t.add_row(*cells)
+    return t
+
+
+def register(app: typer.Typer) -> None:
+    """Add the command to the ``pfnav`` app."""
+    app.command("tune")(tune_command)

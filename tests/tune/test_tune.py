@@ -1,0 +1,122 @@
+import json
+import time
+
+import pytest
+from typer.testing import CliRunner
+
+from pfnav.bench import match as match_bench
+from pfnav.bench import motion as motion_bench
+from pfnav.bench.dispatch import chunks, connect, run_chunks
+from pfnav.cli import app
+from pfnav.errors import PfnavError
+from pfnav.tune.score import QualityScorer
+from pfnav.tune.space import check, defaults, within
+from pfnav.tune.study import front_of, run_study
+
+
+def _square(part):
+    return [x * x for x in part]
+
+
+def test_chunks_and_the_local_runs_keep_the_order():
+    assert chunks(list(range(7)), 3) == [[0, 1, 2], [3, 4, 5], [6]]
+    assert chunks([], 3) == []
+    items = list(range(23))
+    assert run_chunks(_square, items, chunk=4) == [x * x for x in items]
+    assert run_chunks(_square, items, chunk=4, jobs=2) == [x * x for x in items]
+    seen = []
+    run_chunks(_square, items, chunk=10, progress=seen.append)
+    assert seen == [10, 10, 3]
+
+
+def test_the_pareto_front_is_the_non_dominated_points():
+    points = [[1.0, 5.0], [2.0, 2.0], [3.0, 3.0], [5.0, 1.0], [2.0, 2.0]]
+    assert front_of(points, ["minimize", "minimize"]) == [0, 1, 3, 4]
+    assert front_of(points, ["maximize", "maximize"]) == [0, 2, 3]
+
+
+def test_a_small_study_runs_resumes_from_sqlite_and_its_front_is_non_dominated(tmp_path):
+    storage = f"sqlite:///{tmp_path / 'study.db'}"
+    first = run_study("quality", ["success", "length_ratio"], trials=3, n=12, seed=0,
+                      storage=storage)
+    assert first["trials"] == 3 and first["all"][0]["params"] == defaults("quality")
+    again = run_study("quality", ["success", "length_ratio"], trials=2, n=12, seed=0,
+                      storage=storage)
+    assert again["trials"] == 5
+    assert [t["params"] for t in again["all"][:3]] == [t["params"] for t in first["all"]]
+    values = [t["values"] for t in again["all"]]
+    on_front = set(front_of(values, ["maximize", "minimize"]))
+    assert {t["trial"] for t in again["front"]} <= {again["all"][i]["trial"]
+                                                   for i in on_front}
+    assert again["defaults"]["held_out"]["scenes"] == 12
+    assert again["chosen"] in again["front"]
+
+
+def test_objectives_and_parameters_are_checked():
+    with pytest.raises(PfnavError, match="unknown objective for quality 'speed'"):
+        check("quality", ["speed"])
+    with pytest.raises(PfnavError, match="unknown benchmark 'qualty'"):
+        check("qualty", ["success"])
+    with pytest.raises(PfnavError, match=r"d0: expected a number in \[0.05, 0.35\]"):
+        within("quality", {"d0": 2.0})
+    with pytest.raises(PfnavError, match="unknown parameter for motion"):
+        within("motion", {"xi": 1.0})
+    assert within("quality", {"xi": 2.0})["xi"] == 2.0
+
+
+def test_an_unreachable_scheduler_is_one_line_within_seconds():
+    started = time.monotonic()
+    with pytest.raises(PfnavError, match="--scheduler: cannot reach"):
+        connect("tcp://127.0.0.1:9")
+    assert time.monotonic() - started < 15.0
+    with pytest.raises(PfnavError, match="expected tcp://HOST:PORT"):
+        connect("127.0.0.1:8786")
+
+
+@pytest.mark.parametrize("args,words", [
+    (["tune", "--objectives", "success,speed"], "unknown objective"),
+    (["tune", "--bench", "nope"], "unknown benchmark"),
+    (["tune", "--trials", "0"], "--trials"),
+    (["tune", "--method", "grid", "--trials", "1", "--n", "2"], "--method"),
+    (["tune", "--scheduler", "tcp://127.0.0.1:9", "--trials", "1"], "--scheduler"),
+    (["tune", "--storage", "nosuch://x", "--trials", "1", "--n", "2"], "--storage"),
+    (["bench", "motion", "--n", "1", "--scheduler", "tcp://127.0.0.1:9"], "--scheduler"),
+])
+def test_bad_tune_input_is_one_line_and_exit_2(args, words):
+    r = CliRunner().invoke(app, args)
+    assert r.exit_code == 2, r.output
+    lines = [line for line in r.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and words in lines[0]
+
+
+def test_tune_prints_the_front_and_writes_the_params_block(tmp_path):
+    out, plot = tmp_path / "tuned.yaml", tmp_path / "front.png"
+    r = CliRunner().invoke(app, ["tune", "--trials", "3", "--n", "8", "--params", str(out),
+                                 "--plot", str(plot), "--json"])
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)
+    assert data["bench"] == "quality" and data["trials"] == 3
+    text = out.read_text()
+    assert text.splitlines()[1] == "params:" and "  xi:" in text
+    assert plot.read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.slow
+def test_dask_and_local_give_the_same_numbers():
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        drop = ("step_us",)
+        local = motion_bench.run_motion(4, 1, ["paper", "dodge"])
+        far = motion_bench.run_motion(4, 1, ["paper", "dodge"], scheduler=client)
+        strip = [[{k: v for k, v in r.items() if k not in drop} for r in rows]
+                 for rows in (local, far)]
+        assert strip[0] == strip[1]
+        m_local = match_bench.run_matches(2, 0, 5.0)
+        m_far = match_bench.run_matches(2, 0, 5.0, scheduler=client)
+        for a, b in zip(m_local, m_far):
+            a.pop("real_time_factor"), b.pop("real_time_factor")
+        assert m_local == m_far
+        params = {"xi": 1.5, "eta": 2.0, "d0": 0.12, "delta": 0.001}
+        assert QualityScorer(20, 3)(params) == QualityScorer(20, 3, scheduler=client)(params)
