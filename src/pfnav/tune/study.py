@@ -89,7 +89,7 @@ def run_study(bench: str, objectives: list[str], *, trials: int = 20, n: int = 1
         checked.append({"trial": t.number, "params": dict(t.params),
                         "tuning": {o: t.user_attrs.get(o) for o in OBJECTIVES[bench]},
                         "held_out": held(dict(t.params))})
-    chosen = choose(checked[1:] or checked, objectives, bench)
+    chosen = choose(checked[1:] or checked, objectives, bench, baseline=checked[0])
     return {"bench": bench, "objectives": objectives, "method": method, "n": n,
             "seed": seed, "held_out_seed": seed + HELD_OUT, "held_out_n": check_n or n,
             "trials": len(study.trials), "front": checked[1:], "defaults": checked[0],
@@ -98,17 +98,26 @@ def run_study(bench: str, objectives: list[str], *, trials: int = 20, n: int = 1
                     for t in study.trials if t.values is not None]}
 
 
-def choose(rows: list[dict], objectives: list[str], bench: str) -> dict:
-    """The front's setting best on held-out scenes by the first objective, ties broken
-    by the next."""
+def choose(rows: list[dict], objectives: list[str], bench: str,
+           baseline: dict | None = None) -> dict:
+    """The front's setting best on held-out scenes by the first objective among those no
+    worse than ``baseline`` (the defaults' held-out scores) on the others; where none is,
+    the best by the first objective alone. Ties go to the next objective."""
+    sense = OBJECTIVES[bench]
+
+    def value(row, o):
+        v = row["held_out"].get(o, math.nan)
+        v = v if math.isfinite(v) else math.inf
+        return -v if sense[o] == "maximize" else v
+
     def key(row):
-        out = []
-        for o in objectives:
-            v = row["held_out"].get(o, math.nan)
-            v = v if math.isfinite(v) else math.inf
-            out.append(-v if OBJECTIVES[bench][o] == "maximize" else v)
-        return out
-    return min(rows, key=key)
+        return [value(row, o) for o in objectives]
+
+    keep = rows
+    if baseline is not None:
+        keep = [r for r in rows
+                if all(value(r, o) <= value(baseline, o) + 1e-12 for o in objectives[1:])]
+    return min(keep or rows, key=key)
 
 
 def front_of(points: list[list[float]], directions: list[str]) -> list[int]:
