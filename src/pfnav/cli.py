@@ -318,6 +318,40 @@ def simulate_command(
     raise typer.Exit(EXIT_REACHED if run.outcome is RunOutcome.REACHED else EXIT_NOT_REACHED)
 
 
+@app.command("serve")
+def serve_command(
+    host: str = typer.Option("127.0.0.1", "--host", help="The address to listen on "
+                             "(127.0.0.1: this machine only)."),
+    port: int = typer.Option(8000, "--port", help="The port."),
+    open_page: bool = typer.Option(False, "--open", metavar="", help="Open the page in a "
+                                   "browser."),
+):
+    """The browser viewer: drag the robots and the ball, see the field and the path live,
+    watch a match."""
+    if not 1 <= port <= 65535:
+        raise fail(f"--port: expected a port from 1 to 65535 (got {port})")
+    try:
+        import uvicorn
+
+        from pfnav.server.app import app as web
+    except ImportError as exc:
+        raise fail(f'the viewer needs FastAPI and uvicorn: pip install ".[viewer]" ({exc})') \
+            from None
+    url = f"http://{host}:{port}/"
+    where = "this machine only" if host in ("127.0.0.1", "localhost") else \
+        "every machine that can reach this address"
+    typer.echo(f"pfnav viewer on {url} (listening on {host}: {where}); Ctrl-C stops it")
+    if open_page:
+        import threading
+        import webbrowser
+
+        threading.Timer(1.0, webbrowser.open, args=(url,)).start()
+    try:
+        uvicorn.run(web, host=host, port=port, log_level="warning")
+    except OSError as exc:
+        raise fail(f"--port: cannot listen on {host}:{port} ({exc.strerror or exc})") from None
+
+
 def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
     """Warnings as one line on standard error: ``pfnav: warning: ...``."""
     typer.echo(f"pfnav: warning: {message}", err=True)

@@ -78,6 +78,12 @@ def _parse(kind: str, text: str, source: str) -> object:
                             source=source) from None
 
 
+def read_text(text: str, source: str, kind: str = "YAML") -> object:
+    """A file's text (YAML, which JSON is too, or TOML) as plain data, as a file is read;
+    a ScenarioError naming ``source`` where it is malformed."""
+    return _parse(kind, text, source)
+
+
 def _angles(raw) -> list[float]:
     """The angles a scenario mapping gives in degrees: the start's heading, the obstacles'."""
     if not isinstance(raw, dict):

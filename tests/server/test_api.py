@@ -1,0 +1,94 @@
+import asyncio
+import json
+
+import httpx
+import pytest
+import schemathesis
+from fastapi.testclient import TestClient
+from hypothesis import settings
+from schemathesis.checks import not_a_server_error
+
+from pfnav.server.app import LIMITS, app
+
+client = TestClient(app)
+SCENE = {"start": [0.2, 0.2, 0], "goal": [1.2, 1.0], "obstacles": [[0.7, 0.5]]}
+
+
+def test_the_page_and_its_assets_come_from_the_package():
+    page = client.get("/")
+    assert page.status_code == 200 and "/static/app.js" in page.text
+    assert client.get("/static/app.js").headers["content-type"].startswith("text/javascript")
+    assert client.get("/static/style.css").status_code == 200
+    assert client.get("/static/../app.py").status_code == 404
+    assert client.get("/static/nope.js").status_code == 404
+    assert "http" not in page.text.replace("http-equiv", "")  # nothing from the network
+
+
+def test_plan_field_methods_and_builtins():
+    assert {"paper", "subgoals"} <= {m["name"] for m in client.get("/api/methods").json()}
+    assert "paper-2" in client.get("/api/scenarios").json()
+    s = client.get("/api/scenarios/paper-2").json()
+    r = client.post("/api/plan", json={"scenario": s}).json()
+    assert r["outcome"] == "reached" and r["path"][0] == pytest.approx(s["start"][:2])
+    r3 = client.post("/api/plan", json={"scenario": client.get("/api/scenarios/paper-3")
+                                        .json()}).json()
+    assert r3["outcome"] == "local_minimum" and r3["minimum"] is not None
+    f = client.post("/api/field", json={"scenario": SCENE, "nx": 30, "ny": 26,
+                                        "forces": True}).json()
+    assert len(f["u"]) == 26 and len(f["u"][0]) == 30 and len(f["fx"][0]) == 30
+    assert max(max(row) for row in f["u"]) <= f["ceiling"] + 1e-9
+
+
+def test_yaml_out_and_back():
+    text = client.post("/api/yaml", json={"scenario": SCENE}).json()["yaml"]
+    back = client.post("/api/load", json={"text": text}).json()["scenario"]
+    first = back["obstacles"][0]
+    assert back["goal"] == [1.2, 1.0]
+    assert (first["center"] if isinstance(first, dict) else first) == [0.7, 0.5]
+
+
+@pytest.mark.parametrize("path,body,words", [
+    ("/api/plan", {"scenario": {"start": [0.2, 0.2, 0]}}, "goal: is required"),
+    ("/api/plan", {"scenario": SCENE, "method": "papr"}, "unknown method 'papr'"),
+    ("/api/plan", {"scenario": {**SCENE, "obstacles": [[0.02 * k + 0.1, 0.6]
+                                                       for k in range(51)]}}, "at most 50"),
+    ("/api/plan", {"scenario": {**SCENE, "max_steps": 10**6}}, "max_steps: at most"),
+    ("/api/plan", {"scenario": "paper-1"}, None),        # a name or a path is not taken
+    ("/api/plan", {"scenario": "/etc/passwd"}, None),
+    ("/api/field", {"scenario": SCENE, "nx": 500}, None),
+    ("/api/load", {"text": "start: [0, 0"}, "malformed YAML"),
+    ("/api/load", {"text": "[1, 2]"}, "expected a mapping"),
+    ("/api/load", {"text": "x" * (LIMITS["yaml_bytes"] + 1)}, None),
+    ("/api/scenarios/nope", None, "unknown built-in"),
+])
+def test_bad_or_over_bound_requests_are_422_with_a_message(path, body, words):
+    r = client.post(path, json=body) if body is not None else client.get(path)
+    assert r.status_code == 422, r.text
+    detail = r.json()["detail"]
+    if words is not None:
+        assert words in detail
+
+
+def test_200_concurrent_plans_on_loopback_none_lost_none_500(server_url):
+    async def many():
+        async with httpx.AsyncClient(base_url=server_url, timeout=60.0) as http:
+            bodies = [{"scenario": {**SCENE, "goal": [1.2, 0.5 + 0.002 * k]}}
+                      for k in range(200)]
+            return await asyncio.gather(*(http.post("/api/plan", json=b) for b in bodies))
+
+    answers = asyncio.run(many())
+    assert len(answers) == 200 and all(a.status_code == 200 for a in answers)
+    assert all(json.loads(a.text)["outcome"] for a in answers)
+
+
+def test_the_server_listens_on_127_0_0_1(server_url):
+    assert server_url.startswith("http://127.0.0.1:")
+
+
+schema = schemathesis.openapi.from_asgi("/openapi.json", app)
+
+
+@schema.parametrize()
+@settings(max_examples=40, deadline=None)
+def test_the_api_never_answers_500(case):
+    case.call_and_validate(checks=[not_a_server_error])

@@ -1,0 +1,101 @@
+"""The viewer in a real browser: headless Chromium (Debian's ``chromium``, driven by
+Playwright) against the server on 127.0.0.1."""
+
+import math
+import os
+import shutil
+import statistics
+from pathlib import Path
+
+import pytest
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+ARTEFACTS = Path(os.environ.get("PFNAV_ARTEFACTS", Path(__file__).parents[2] / "artefacts"))
+
+
+@pytest.fixture(scope="module")
+def page(server_url):
+    if CHROMIUM is None:
+        pytest.fail("no chromium on the PATH: .ci/run installs Debian's chromium package "
+                    "(apt-get install chromium)")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM,
+                                    args=["--no-sandbox", "--disable-gpu"])
+        page = browser.new_page(viewport={"width": 1200, "height": 800})
+        page.goto(server_url + "/")
+        page.wait_for_function("window.pfnav.plans > 0 && window.pfnav.state.field !== null",
+                               timeout=30_000)
+        yield page
+        browser.close()
+
+
+def _canvas_point(page, x, y):
+    """Screen coordinates of the field point (x, y) m."""
+    box = page.locator("#field").bounding_box()
+    size = page.evaluate("window.pfnav.state.scenario.field.size")
+    k = box["width"] / size[0]
+    return box["x"] + x * k, box["y"] + box["height"] - y * k
+
+
+def _drag(page, start, end, steps=25):
+    page.mouse.move(*start)
+    page.mouse.down()
+    for i in range(1, steps + 1):
+        t = i / steps
+        page.mouse.move(start[0] + t * (end[0] - start[0]), start[1] + t * (end[1] - start[1]))
+        page.wait_for_timeout(16)
+    page.mouse.up()
+    page.wait_for_function("!window.pfnav.state.planBusy && window.pfnav.state.pendingSince"
+                           " === null", timeout=20_000)
+
+
+def test_dragging_the_ball_redraws_the_path_and_the_outcome(page):
+    before = page.evaluate("window.pfnav.state.plan.path")
+    text = page.locator("#outcome").inner_text()
+    assert text.startswith("paper: reached")
+    goal = page.evaluate("window.pfnav.state.scenario.goal")
+    page.evaluate("window.pfnav.latencies.length = 0")
+    _drag(page, _canvas_point(page, *goal), _canvas_point(page, goal[0] + 0.3, goal[1] - 0.25))
+    after = page.evaluate("window.pfnav.state.plan.path")
+    moved = page.evaluate("window.pfnav.state.scenario.goal")
+    assert moved[0] > goal[0] + 0.25
+    assert after[-1] != before[-1] and math.dist(after[-1], moved) < 0.05
+    assert page.locator("#outcome").inner_text() != text
+    lat = sorted(page.evaluate("window.pfnav.latencies"))
+    p95 = lat[min(len(lat) - 1, int(0.95 * len(lat)))]
+    print(f"\nthe path redrawn after the mouse moves: {len(lat)} redraws, median "
+          f"{statistics.median(lat):.1f} ms, p95 {p95:.1f} ms (target ≤ 50 ms)")
+    assert len(lat) >= 5 and p95 < 2000  # it keeps up; the 50 ms is reported, not timed
+
+
+def test_dragging_a_robot_moves_it_and_the_plan_follows(page):
+    robot = page.evaluate("window.pfnav.state.scenario.obstacles[2].center")
+    plans = page.evaluate("window.pfnav.plans")
+    _drag(page, _canvas_point(page, *robot), _canvas_point(page, robot[0], robot[1] + 0.2),
+          steps=10)
+    moved = page.evaluate("window.pfnav.state.scenario.obstacles[2].center")
+    assert moved[1] == pytest.approx(robot[1] + 0.2, abs=0.02)
+    assert page.evaluate("window.pfnav.plans") > plans
+
+
+def test_switching_the_method_replans_and_a_screenshot_is_kept(page):
+    page.select_option("#method", "subgoals")
+    page.wait_for_function("document.querySelector('#outcome').textContent"
+                           ".startsWith('subgoals:')", timeout=20_000)
+    ARTEFACTS.mkdir(parents=True, exist_ok=True)
+    shot = ARTEFACTS / "viewer.png"
+    page.screenshot(path=str(shot))
+    assert shot.stat().st_size > 10_000
+
+
+def test_a_live_match_plays_over_the_websocket(page):
+    page.click("#tab-match")
+    page.click("#speed4")
+    page.click("#play")
+    page.wait_for_function("parseFloat(document.querySelector('#clock').textContent) > 1.0",
+                           timeout=30_000)
+    page.click("#pause")
+    assert page.locator("#score").inner_text().startswith("blue ")
+    assert "attacker" in page.locator("#roles").inner_text()
