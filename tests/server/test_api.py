@@ -39,6 +39,15 @@ def test_plan_field_methods_and_builtins():
     assert max(max(row) for row in f["u"]) <= f["ceiling"] + 1e-9
 
 
+def test_a_simulated_run_comes_back_tick_by_tick():
+    s = client.get("/api/scenarios/paper-1").json()
+    r = client.post("/api/simulate", json={"scenario": s}).json()
+    assert r["outcome"] == "reached" and len(r["per_tick"]) == r["ticks"] + 1  # and t = 0
+    bad = client.post("/api/simulate", json={"scenario": {**s, "sim": {"rate_hz": 5000}}})
+    assert bad.status_code == 422 and "rate_hz: at most 240" in bad.json()["detail"]
+    assert client.post("/api/simulate", json={"scenario": s, "seconds": 31}).status_code == 422
+
+
 def test_yaml_out_and_back():
     text = client.post("/api/yaml", json={"scenario": SCENE}).json()["yaml"]
     back = client.post("/api/load", json={"text": text}).json()["scenario"]

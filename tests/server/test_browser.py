@@ -99,3 +99,14 @@ def test_a_live_match_plays_over_the_websocket(page):
     page.click("#pause")
     assert page.locator("#score").inner_text().startswith("blue ")
     assert "attacker" in page.locator("#roles").inner_text()
+
+
+def test_a_simulated_run_plays_back(page):
+    page.click("#tab-run")
+    page.click("#run-speed4")
+    page.click("#simulate")
+    page.wait_for_function("document.querySelector('#run-outcome').textContent.length > 0",
+                           timeout=30_000)
+    assert page.locator("#run-outcome").inner_text().split()[0] in (
+        "reached", "collision", "local", "timeout")
+    assert float(page.locator("#run-clock").inner_text().split()[0]) > 0.0

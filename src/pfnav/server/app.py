@@ -6,6 +6,7 @@ FastAPI serves (``/openapi.json``, ``/docs``).
 - ``POST /api/plan``: a scenario (a mapping of a file's keys) planned by a method.
 - ``POST /api/field``: U on a grid (clipped, as the figures are) and, if asked, the force
   directions.
+- ``POST /api/simulate``: the closed loop on the scenario, every tick (``pfnav simulate``).
 - ``POST /api/yaml`` / ``POST /api/load``: a scenario to the YAML ``pfnav plan`` reads, and
   such a text back to a mapping (to save and load in the browser; nothing touches the
   server's files).
@@ -33,6 +34,7 @@ from pfnav.errors import PfnavError
 from pfnav.fields.grid import Grid
 from pfnav.planners.api import plan
 from pfnav.planners.registry import METHODS
+from pfnav.robot.simulate import simulate
 from pfnav.scenarios.builtin import BUILTINS
 from pfnav.scenarios.io import load_scenario, read_text
 from pfnav.scenarios.model import Scenario
@@ -40,7 +42,7 @@ from pfnav.soccer.match import Game, MatchConfig
 
 LIMITS: dict[str, int] = {"obstacles": 50, "max_steps": 20_000, "grid_cells": 120 * 120,
                           "path_points": 2_000, "match_seconds": 600, "ticks_per_message": 240,
-                          "yaml_bytes": 256 * 1024}
+                          "yaml_bytes": 256 * 1024, "rate_hz": 240}
 ASSETS = {"app.js": "text/javascript", "style.css": "text/css"}
 
 
@@ -62,6 +64,14 @@ class FieldBody(ScenarioBody):
     nx: int = Field(default=60, ge=2, le=120, description="Cells along x.")
     ny: int = Field(default=52, ge=2, le=120, description="Cells along y.")
     forces: bool = Field(default=False, description="Also the force directions.")
+
+
+class RunBody(ScenarioBody):
+    """A scenario to run in closed loop (``pfnav simulate``), for at most 30 s."""
+
+    seconds: float | None = Field(default=None, gt=0.0, le=30.0,
+                                  description="The run's time limit (default: the "
+                                  "scenario's, at most 30 s).")
 
 
 class TextBody(BaseModel):
@@ -88,6 +98,17 @@ def scenario_of(mapping: dict) -> Scenario:
     if s.max_steps > LIMITS["max_steps"]:
         raise BadInput(f"max_steps: at most {LIMITS['max_steps']} here (got {s.max_steps})")
     return s
+
+
+def json_safe(value):
+    """NaN and ±∞ as None, all the way down."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(v) for v in value]
+    return value
 
 
 def _finite(values) -> list:
@@ -183,6 +204,24 @@ def create_app() -> FastAPI:
                 out["fx"] = (f[..., 0] / norm).round(4).tolist()
                 out["fy"] = (f[..., 1] / norm).round(4).tolist()
         return out
+
+    @app.post("/api/simulate")
+    def simulate_route(body: RunBody) -> dict:
+        """The closed loop (the Navigator at each camera frame), every tick: as
+        ``pfnav simulate --json``."""
+        s = scenario_of(body.scenario)
+        if s.sim.rate_hz > LIMITS["rate_hz"]:
+            raise BadInput(f"sim.rate_hz: at most {LIMITS['rate_hz']} here (got "
+                           f"{s.sim.rate_hz:g})")
+        seconds = min(body.seconds or s.sim.time_limit_s, 30.0)
+        try:
+            run = simulate(s, seconds=seconds)
+        except PfnavError as exc:
+            raise BadInput(str(exc)) from None
+        out = run.to_dict()
+        out["per_tick"] = [{k: v for k, v in tick.items() if k != "wheels"}
+                           for tick in out["per_tick"]]
+        return json_safe(out)
 
     @app.post("/api/yaml")
     def to_yaml(body: ScenarioBody) -> dict:

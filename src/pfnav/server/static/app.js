@@ -50,9 +50,14 @@ async function refield() {
   if (state.fieldAgain) { state.fieldAgain = false; refield(); }
 }
 
+// While dragging, the heat map follows at most every 150 ms, so that the path (what the
+// eye follows) does not wait behind it; on release it catches up.
+let fieldAt = 0;
 function changed() {
   if (state.pendingSince === null) state.pendingSince = performance.now();
-  replan(); refield();
+  replan();
+  const now = performance.now();
+  if (!state.drag || now - fieldAt > 150) { fieldAt = now; refield(); }
 }
 
 function heat(v) {  // 0..1 → a viridis-like ramp
@@ -141,7 +146,7 @@ canvas.addEventListener("pointermove", (e) => {
   else s.obstacles[d.index].center = [x, y];
   draw(); changed();
 });
-canvas.addEventListener("pointerup", () => { state.drag = null; });
+canvas.addEventListener("pointerup", () => { if (state.drag) { state.drag = null; refield(); } });
 canvas.addEventListener("dblclick", (e) => {
   const [x, y] = clampToField(...toField(e.offsetX, e.offsetY));
   state.scenario.obstacles.push({ center: [x, y], shape: "square", size: 0.075 }); changed();
@@ -228,10 +233,53 @@ $("pause").addEventListener("click", () => { live.playing = false; });
 $("speed1").addEventListener("click", () => { live.speed = 1; });
 $("speed4").addEventListener("click", () => { live.speed = 4; });
 
-for (const [tab, view] of [["tab-plan", "plan-view"], ["tab-match", "match-view"]]) {
+// --- the run view: a simulated run of the plan view's scene, played back -----------------
+const road = $("road"), rctx = road.getContext("2d");
+const run = { data: null, i: 0, playing: false, speed: 1 };
+
+function drawRun() {
+  const d = run.data; if (!d) return;
+  const size = state.scenario.field.size, k = road.width / size[0], H = road.height;
+  const tick = d.per_tick[Math.min(run.i, d.per_tick.length - 1)];
+  rctx.clearRect(0, 0, road.width, H);
+  rctx.strokeStyle = "#c0392b"; rctx.lineWidth = 2; rctx.beginPath();
+  d.per_tick.slice(0, run.i + 1).forEach((t, j) => { const x = t.robot[0] * k, y = H - t.robot[1] * k; j ? rctx.lineTo(x, y) : rctx.moveTo(x, y); });
+  rctx.stroke();
+  rctx.fillStyle = "#3b4a6b";
+  for (const [x, y] of tick.obstacles) rctx.fillRect(x * k - 0.0375 * k, H - y * k - 0.0375 * k, 0.075 * k, 0.075 * k);
+  rctx.fillStyle = "#f08a24"; rctx.beginPath(); rctx.arc(tick.ball[0] * k, H - tick.ball[1] * k, 0.0215 * k, 0, 2 * Math.PI); rctx.fill();
+  const [x, y, deg] = tick.robot;
+  rctx.save(); rctx.translate(x * k, H - y * k); rctx.rotate(-deg * Math.PI / 180);
+  rctx.fillStyle = "#1f6fb2"; rctx.fillRect(-0.0375 * k, -0.0375 * k, 0.075 * k, 0.075 * k);
+  rctx.fillStyle = "#000"; rctx.fillRect(0.03 * k, -0.0375 * k, 0.0075 * k, 0.075 * k); rctx.restore();
+  $("run-clock").textContent = `${tick.t.toFixed(2)} s`;
+  if (run.i >= d.per_tick.length - 1) $("run-outcome").textContent = `${d.outcome.replace("_", " ")} in ${d.time_s.toFixed(2)} s`;
+}
+
+function stepRun() {
+  if (!run.playing || !run.data) return;
+  run.i = Math.min(run.i + run.speed, run.data.per_tick.length - 1);
+  drawRun();
+  if (run.i >= run.data.per_tick.length - 1) { run.playing = false; return; }
+  requestAnimationFrame(stepRun);
+}
+
+$("simulate").addEventListener("click", async () => {
+  try {
+    run.data = await api("/api/simulate", { scenario: state.scenario });
+    run.i = 0; $("run-outcome").textContent = ""; run.playing = true; requestAnimationFrame(stepRun);
+  } catch (e) { $("run-outcome").textContent = String(e.message || e); }
+});
+$("run-play").addEventListener("click", () => { if (!run.playing) { run.playing = true; requestAnimationFrame(stepRun); } });
+$("run-pause").addEventListener("click", () => { run.playing = false; });
+$("run-speed1").addEventListener("click", () => { run.speed = 1; });
+$("run-speed4").addEventListener("click", () => { run.speed = 4; });
+
+const VIEWS = [["tab-plan", "plan-view"], ["tab-run", "run-view"], ["tab-match", "match-view"]];
+for (const [tab, view] of VIEWS) {
   $(tab).addEventListener("click", () => {
     document.querySelectorAll(".tab").forEach((t) => t.classList.toggle("active", t.id === tab));
-    $("plan-view").hidden = view !== "plan-view"; $("match-view").hidden = view !== "match-view";
+    for (const [, v] of VIEWS) $(v).hidden = v !== view;
   });
 }
 
