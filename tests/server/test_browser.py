@@ -84,6 +84,8 @@ def test_switching_the_method_replans_and_a_screenshot_is_kept(page):
     page.select_option("#method", "subgoals")
     page.wait_for_function("document.querySelector('#outcome').textContent"
                            ".startsWith('subgoals:')", timeout=20_000)
+    assert not page.locator("#run-view").is_visible()  # one view at a time
+    assert not page.locator("#match-view").is_visible()
     ARTEFACTS.mkdir(parents=True, exist_ok=True)
     shot = ARTEFACTS / "viewer.png"
     page.screenshot(path=str(shot))

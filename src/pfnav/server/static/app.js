@@ -66,6 +66,27 @@ function heat(v) {  // 0..1 → a viridis-like ramp
   return stops[i].map((c, k) => Math.round(c + f * (stops[i + 1][k] - c)));
 }
 
+// Contour lines of the clipped potential: marching squares over the grid, 12 levels.
+function drawContours(f, lo, hi) {
+  const nx = f.x.length, ny = f.y.length, u = (i, j) => (f.u[j][i] === null ? hi : f.u[j][i]);
+  ctx.strokeStyle = "rgba(255,255,255,0.55)"; ctx.lineWidth = 0.8; ctx.beginPath();
+  for (let l = 1; l < 12; l++) {
+    const level = lo + (hi - lo) * l / 12;
+    for (let j = 0; j < ny - 1; j++) for (let i = 0; i < nx - 1; i++) {
+      const c = [[i, j], [i + 1, j], [i + 1, j + 1], [i, j + 1]], v = c.map(([a, b]) => u(a, b)), pts = [];
+      for (let e = 0; e < 4; e++) {
+        const a = v[e], b = v[(e + 1) % 4];
+        if ((a < level) !== (b < level)) {
+          const t = (level - a) / (b - a), [i0, j0] = c[e], [i1, j1] = c[(e + 1) % 4];
+          pts.push(toCanvas(f.x[i0] + t * (f.x[i1] - f.x[i0]), f.y[j0] + t * (f.y[j1] - f.y[j0])));
+        }
+      }
+      for (let q = 0; q + 1 < pts.length; q += 2) { ctx.moveTo(...pts[q]); ctx.lineTo(...pts[q + 1]); }
+    }
+  }
+  ctx.stroke();
+}
+
 function draw() {
   const s = state.scenario; if (!s) return;
   ctx.clearRect(0, 0, canvas.width, canvas.height);
@@ -81,6 +102,7 @@ function draw() {
     const off = document.createElement("canvas"); off.width = nx; off.height = ny;
     off.getContext("2d").putImageData(img, 0, 0);
     ctx.imageSmoothingEnabled = true; ctx.drawImage(off, 0, 0, canvas.width, canvas.height);
+    drawContours(f, lo, hi);
     if (f.fx) {
       ctx.strokeStyle = "rgba(255,255,255,0.8)"; ctx.lineWidth = 1;
       for (let j = 0; j < ny; j += 3) for (let i = 0; i < nx; i += 3) {
