@@ -90,8 +90,21 @@ def test_200_concurrent_plans_on_loopback_none_lost_none_500(server_url):
     assert all(json.loads(a.text)["outcome"] for a in answers)
 
 
-def test_the_server_listens_on_127_0_0_1(server_url):
-    assert server_url.startswith("http://127.0.0.1:")
+def test_pfnav_serve_binds_127_0_0_1_unless_told_and_says_so(monkeypatch):
+    import uvicorn
+    from typer.testing import CliRunner
+
+    from pfnav.cli import app as cli
+
+    seen = {}
+    monkeypatch.setattr(uvicorn, "run", lambda web, host, port, **kw: seen.update(
+        host=host, port=port))
+    r = CliRunner().invoke(cli, ["serve"])
+    assert r.exit_code == 0, r.output
+    assert seen == {"host": "127.0.0.1", "port": 8000}
+    assert "listening on 127.0.0.1: this machine only" in r.stdout
+    r = CliRunner().invoke(cli, ["serve", "--port", "70000"])
+    assert r.exit_code == 2 and "--port" in r.stderr
 
 
 schema = schemathesis.openapi.from_asgi("/openapi.json", app)

@@ -31,11 +31,11 @@ def test_inside_with_a_margin_keeps_off_the_walls():
 
 
 def test_the_mirror_is_a_half_turn_and_its_own_inverse():
-    poses = np.array([[0.2, 0.3, 0.5], [1.4, 1.2, -2.0]])
+    poses = [(0.2, 0.3, 0.5), (1.4, 1.2, -2.0)]
     once = field.mirror_poses(poses)
-    assert once[0, :2] == pytest.approx([1.3, 1.0])
-    assert once[0, 2] == pytest.approx(0.5 - math.pi)
-    assert field.mirror_poses(once) == pytest.approx(poses)
+    assert once[0][:2] == pytest.approx((1.3, 1.0))
+    assert once[0][2] == pytest.approx(0.5 - math.pi)
+    assert np.array(field.mirror_poses(once)) == pytest.approx(np.array(poses))
 
 
 def test_goal_areas():

@@ -20,14 +20,15 @@ from gymnasium import spaces
 from pfnav.envs import obs as o
 from pfnav.robot.drive import DiffDrive
 from pfnav.robot.navigator import Navigator
-from pfnav.soccer.field import BALL_RADIUS, LENGTH, WIDTH
+from pfnav.robot.simulate import ball_gap
+from pfnav.soccer.field import LENGTH, WIDTH
 from pfnav.soccer.match import Game, MatchConfig
 from pfnav.soccer.strategy import TeamFrame, drive_at
 
 WANDER = "pfnav.envs.reach:Wander"
-#: The agent's touch of the ball: the ball's centre within its radius (and 2 mm) of the
-#: footprint.
-TOUCH = BALL_RADIUS + 0.002
+#: The agent's touch of the ball: the ball within 2 mm of its footprint.
+TOUCH = 0.002
+HALF = DiffDrive().half
 
 
 class Wander:
@@ -56,13 +57,10 @@ class Wander:
         return out
 
 
-def ball_gap(pose, ball) -> float:
-    """The distance from the ball's centre to the robot's square footprint (m)."""
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    dx, dy = ball[0] - pose[0], ball[1] - pose[1]
-    u, v = c * dx + s * dy, -s * dx + c * dy
-    half = DiffDrive().half
-    return math.hypot(max(abs(u) - half, 0.0), max(abs(v) - half, 0.0))
+def gap(pose, ball) -> float:
+    """The distance between the ball's disc and the robot's square footprint (m)."""
+    return ball_gap(pose[0], pose[1], math.cos(pose[2]), math.sin(pose[2]), HALF, ball[0],
+                    ball[1])
 
 
 def scatter(rng: np.random.Generator, count: int, gap: float = 0.15,
@@ -123,7 +121,7 @@ class ReachEnv(gymnasium.Env):
         for team in self.game.teams:
             team.rng = np.random.default_rng(int(rng.integers(2**62)))  # type: ignore[attr-defined]
         self.steps = 0
-        self._gap = ball_gap(self.game.poses[0], self.game.ball)
+        self._gap = gap(self.game.poses[0], self.game.ball)
         return self._observe(), {}
 
     def step(self, action):
@@ -133,11 +131,11 @@ class ReachEnv(gymnasium.Env):
         touches = len(game.physics.contacts)
         call = game.tick({0: o.wheels(action)})
         self.steps += 1
-        gap = ball_gap(game.poses[0], game.ball)
-        reward = 5.0 * (self._gap - gap)
-        self._gap = gap
+        now = gap(game.poses[0], game.ball)
+        reward = 5.0 * (self._gap - now)
+        self._gap = now
         hit = any(0 in c[1:3] for c in game.physics.contacts[touches:])
-        reached = gap <= TOUCH
+        reached = now <= TOUCH
         terminated = reached or hit or call is not None and call.startswith("goal")
         if reached:
             reward += 10.0

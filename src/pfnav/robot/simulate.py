@@ -99,7 +99,7 @@ class Run:
         return out
 
 
-def _ball_gap(x: float, y: float, c: float, s: float, half: float, bx: float,
+def ball_gap(x: float, y: float, c: float, s: float, half: float, bx: float,
               by: float) -> float:
     """The gap between the robot's square (centre (x, y), heading (c, s), half side) and
     the ball's disc."""
@@ -251,7 +251,7 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
             collisions += 1
             outcome = RunOutcome.COLLISION
             break
-        if _ball_gap(x, y, math.cos(th), math.sin(th), robot.half, bx, by) <= 0.0:
+        if ball_gap(x, y, math.cos(th), math.sin(th), robot.half, bx, by) <= 0.0:
             outcome = RunOutcome.REACHED
             if scenario.approach is not None:  # the way it moved when it met the ball
                 moving_dir = th if cmd.left + cmd.right >= 0.0 else th + math.pi

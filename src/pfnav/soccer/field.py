@@ -12,8 +12,6 @@ from __future__ import annotations
 
 import math
 
-import numpy as np
-
 LENGTH = 1.5
 WIDTH = 1.3
 GOAL_WIDTH = 0.4
@@ -70,18 +68,12 @@ def in_goal_area(x: float, y: float, left: bool) -> bool:
     return -GOAL_DEPTH <= depth <= AREA_DEPTH and abs(y - CENTRE[1]) <= 0.5 * AREA_WIDTH
 
 
-def mirror_points(points: np.ndarray) -> np.ndarray:
-    """Points (..., 2) seen from the other end: the half turn about the centre,
-    (x, y) → (L − x, W − y). A half turn keeps left and right, so wheel speeds are the
-    same in both views."""
-    out = np.array(points, dtype=float)
-    out[..., 0] = LENGTH - out[..., 0]
-    out[..., 1] = WIDTH - out[..., 1]
-    return out
-
-
-def mirror_poses(poses: np.ndarray) -> np.ndarray:
-    """Poses (..., 3) seen from the other end: the points turned half round, θ + π."""
-    out = mirror_points(poses)
-    out[..., 2] = np.arctan2(np.sin(out[..., 2] + math.pi), np.cos(out[..., 2] + math.pi))
+def mirror_poses(poses) -> list[tuple[float, float, float]]:
+    """Poses (x, y, θ) seen from the other end: the half turn about the centre,
+    (L − x, W − y, θ + π). A half turn keeps left and right, so wheel speeds are the same
+    in both views. Plain floats: it runs each tick for the team on the right."""
+    out = []
+    for x, y, th in poses:
+        th = th + math.pi
+        out.append((LENGTH - x, WIDTH - y, math.atan2(math.sin(th), math.cos(th))))
     return out

@@ -18,7 +18,7 @@ import numpy as np
 from pfnav import checks
 from pfnav.robot.drive import DiffDrive
 from pfnav.soccer.camera import Camera
-from pfnav.soccer.field import LENGTH, WIDTH
+from pfnav.soccer.field import LENGTH, WIDTH, mirror_poses
 from pfnav.soccer.physics import Physics
 from pfnav.soccer.referee import FREE_BALL, GOAL_LEFT, GOAL_RIGHT, Referee, free_ball, kick_off
 from pfnav.soccer.strategy import TeamFrame
@@ -156,14 +156,6 @@ class MatchResult:
         return out
 
 
-def _mirror(poses):
-    out = []
-    for x, y, th in poses:
-        th = th + math.pi
-        out.append((LENGTH - x, WIDTH - y, math.atan2(math.sin(th), math.cos(th))))
-    return out
-
-
 def _frame(t, poses, ball, speeds, ball_speed, score, team: int, left: bool) -> TeamFrame:
     """The frame in team ``team``'s view (turned half round for the team on the right)."""
     own, opp = slice(3 * team, 3 * team + 3), slice(3 * (1 - team), 3 * (1 - team) + 3)
@@ -171,7 +163,7 @@ def _frame(t, poses, ball, speeds, ball_speed, score, team: int, left: bool) -> 
     if left:
         return TeamFrame(t, poses[own], poses[opp], speeds[own], speeds[opp], ball,
                          ball_speed, (mine, theirs))
-    return TeamFrame(t, _mirror(poses[own]), _mirror(poses[opp]),
+    return TeamFrame(t, mirror_poses(poses[own]), mirror_poses(poses[opp]),
                      [(-u, -v) for u, v in speeds[own]], [(-u, -v) for u, v in speeds[opp]],
                      (LENGTH - ball[0], WIDTH - ball[1]), (-ball_speed[0], -ball_speed[1]),
                      (mine, theirs))

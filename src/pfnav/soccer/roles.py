@@ -112,9 +112,10 @@ class Roles:
         back = self.robot.half + BALL_RADIUS
         return bx - back * ux, by - back * uy
 
-    def assign(self, frame: TeamFrame) -> list[int]:
-        """Each robot's role (an index into ROLES), with hysteresis."""
-        places = self.places(frame)
+    def assign(self, frame: TeamFrame, places=None) -> list[int]:
+        """Each robot's role (an index into ROLES), with hysteresis (``places``: this
+        frame's, where the caller has them)."""
+        places = self.places(frame) if places is None else places
         own = frame.own
         cost = [[math.hypot(p[0] - q[0], p[1] - q[1]) for q in places] for p in own]
         bx = frame.ball[0]
@@ -135,8 +136,8 @@ class Roles:
 
     def act(self, frame: TeamFrame) -> list[tuple[float, float]]:
         """The wheel speeds of the three robots, each by its role."""
-        roles = self.assign(frame)
         places = self.places(frame)
+        roles = self.assign(frame, places)
         out = []
         everyone = frame.own + frame.opponents
         speeds = frame.own_velocities + frame.opponent_velocities
