@@ -88,8 +88,10 @@ def test_a_robot_crossing_its_way_is_avoided_with_prediction(x0, y0, speed):
     s = pfnav.load_scenario({"start": [0.2, 0.65, 0], "goal": [1.3, 0.65],
                              "obstacles": [[x0, y0]]})
     crossing = [(0.0, -speed)]
-    blind = simulate(s, Navigator(horizon=0.0, dodge=False), obstacle_velocities=crossing)
-    seeing = simulate(s, Navigator(horizon=1.0, dodge=False), obstacle_velocities=crossing)
+    blind = simulate(s, Navigator(horizon=0.0, dodge=False, safety=False),
+                     obstacle_velocities=crossing)
+    seeing = simulate(s, Navigator(horizon=1.0, dodge=False, safety=False),
+                      obstacle_velocities=crossing)
     assert blind.outcome is RunOutcome.COLLISION
     assert seeing.outcome is RunOutcome.REACHED and seeing.collisions == 0
 
@@ -248,12 +250,13 @@ def test_the_motion_benchmark_compares_every_navigator(tmp_path):
     assert r.exit_code == 0, r.output
     data = json.loads(r.stdout)
     assert [s["name"] for s in data["navigators"]] == ["paper", "prediction",
-                                                       "relative-velocity", "dodge",
-                                                       "univector", "ditch"]
+                                                       "relative-velocity", "dodge", "window",
+                                                       "univector", "ditch", "stage"]
     assert all(s["runs"] == 4 for s in data["navigators"])
-    for s in data["navigators"][:4]:
+    for s in data["navigators"][:5]:
         assert s["heading_error_median_deg"] is None  # no approach asked of them
-    assert len((tmp_path / "m.csv").read_text().splitlines()) == 1 + 4 * 6
+        assert s["approach_allowed_runs"] == 0
+    assert len((tmp_path / "m.csv").read_text().splitlines()) == 1 + 4 * 8
     assert (tmp_path / "m.png").read_bytes()[:4] == b"\x89PNG"
     from pfnav.bench.motion import scene
 
@@ -303,8 +306,9 @@ def test_a_robot_about_to_run_into_ours_is_dodged(i):
     from pfnav.bench.motion import scene
 
     s = scene(i, 0).replace(approach=None)
-    assert simulate(s, Navigator(dodge=False), seconds=10).outcome is RunOutcome.COLLISION
-    run = simulate(s, Navigator(), seconds=10)
+    assert simulate(s, Navigator(dodge=False, safety=False), seconds=10).outcome \
+        is RunOutcome.COLLISION
+    run = simulate(s, Navigator(safety=False), seconds=10)
     assert run.outcome is RunOutcome.REACHED and run.collisions == 0
 
 

@@ -3,7 +3,7 @@
 ``pfnav bench motion``: N seeded scenes, each a random soccer scene whose five robots
 move at up to 0.8 m/s (bouncing off the field's edges) and whose ball rolls at up to
 1 m/s (slowing by 0.3 m/s²), and an approach direction drawn for it. Each scene is run
-by four Navigators:
+by these Navigators:
 
 * ``paper``: the paper's field with the robots taken where they are now (no prediction),
   no approach direction: the paper as it stands;
@@ -11,9 +11,13 @@ by four Navigators:
 * ``relative-velocity``: the robots where they are, each barrier felt earlier by the
   braking distance of the speed at which it comes closer (Ge & Cui 2002);
 * ``dodge``: prediction, and out of the way, at full speed, of a robot that will come
-  within contact in the next second (the Navigator's default);
-* ``univector`` and ``ditch``: prediction, and the approach direction, by a univector
-  field or by the paper's ditch and barrier.
+  within contact in the next second;
+* ``window``: the dodge, and every command checked over the next 0.6 s against the
+  robots' and the walls' contact, a safe one of a grid of wheel speeds taken where it
+  fails (a dynamic window, ``robot/safety.py``): the Navigator's default;
+* ``univector``, ``ditch`` and ``stage``: the default, and the approach direction, by a
+  univector field, by the paper's ditch and barrier, or staged behind the ball and
+  along the line through it.
 
 Per Navigator: the share of runs that reach the ball (Wilson 95 % interval), the scenes
 with any collision, the time to the ball (median, p95, and its median ratio to the
@@ -33,18 +37,22 @@ import numpy as np
 
 from pfnav.bench.dispatch import run_chunks
 from pfnav.bench.metrics import percentile, wilson
-from pfnav.robot.navigator import Navigator
+from pfnav.robot.navigator import BALL_RADIUS, Navigator
 from pfnav.robot.simulate import RunOutcome, simulate
+from pfnav.robot.univector import feasible_approach
 from pfnav.scenarios.random import random_soccer
 
 #: The Navigators compared: name → (Navigator settings, whether it is given the approach).
 NAVIGATORS: dict[str, tuple[dict, bool]] = {
-    "paper": ({"horizon": 0.0, "dodge": False}, False),
-    "prediction": ({"horizon": 1.0, "dodge": False}, False),
-    "relative-velocity": ({"horizon": 0.0, "relative_velocity": True, "dodge": False}, False),
-    "dodge": ({"horizon": 1.0}, False),
+    "paper": ({"horizon": 0.0, "dodge": False, "safety": False}, False),
+    "prediction": ({"horizon": 1.0, "dodge": False, "safety": False}, False),
+    "relative-velocity": ({"horizon": 0.0, "relative_velocity": True, "dodge": False,
+                           "safety": False}, False),
+    "dodge": ({"horizon": 1.0, "safety": False}, False),
+    "window": ({"horizon": 1.0}, False),
     "univector": ({"horizon": 1.0, "approach_method": "univector"}, True),
     "ditch": ({"horizon": 1.0, "approach_method": "ditch"}, True),
+    "stage": ({"horizon": 1.0, "approach_method": "stage"}, True),
 }
 ROBOT_SPEED = 0.8  # m/s at most
 BALL_SPEED = 1.0  # m/s at most
@@ -94,6 +102,13 @@ def motion_row(task) -> dict:
     s = base if with_approach else base.replace(approach=None)
     nav = _Timed(**settings)
     run = simulate(s, nav, seconds=SECONDS)
+    allowed = None
+    if s.approach is not None:  # could the walls let any robot meet the ball so?
+        bx, by = run.balls[-1]
+        robot = nav.robot
+        allowed = feasible_approach(float(bx), float(by), s.approach,
+                                    robot.half + BALL_RADIUS, 0.0, robot.half,
+                                    *s.field_size) == s.approach
     return {
         "scene": s.name, "index": i, "navigator": name, "outcome": run.outcome.value,
         "reached": run.outcome is RunOutcome.REACHED,
@@ -101,6 +116,7 @@ def motion_row(task) -> dict:
         "time_s": run.time, "straight_m": straight,
         "time_ratio": run.time / (straight / nav.robot.max_speed) if straight else None,
         "heading_error_deg": run.arrival_heading_error,
+        "approach_allowed": allowed,
         "step_us": 1e6 * nav.seconds / max(1, nav.calls),
     }
 
@@ -132,6 +148,8 @@ def summarise(rows: list[dict], names, *, n: int, seed: int) -> dict:
         k, m = len(reached), len(mine)
         low, high = wilson(k, m)
         errors = [r["heading_error_deg"] for r in reached if r["heading_error_deg"] is not None]
+        allowed = [r["heading_error_deg"] for r in reached
+                   if r["heading_error_deg"] is not None and r.get("approach_allowed")]
         out.append({
             "name": name, "runs": m, "reached": k,
             "success_rate": k / m if m else math.nan, "wilson_low": low, "wilson_high": high,
@@ -142,6 +160,9 @@ def summarise(rows: list[dict], names, *, n: int, seed: int) -> dict:
             "time_ratio_median": percentile([r["time_ratio"] for r in reached], 50),
             "heading_error_median_deg": percentile(errors, 50),
             "heading_error_p95_deg": percentile(errors, 95),
+            "approach_allowed_runs": len(allowed),
+            "heading_error_allowed_median_deg": percentile(allowed, 50),
+            "heading_error_allowed_p95_deg": percentile(allowed, 95),
             "step_us_median": (statistics.median(r["step_us"] for r in mine) if mine
                                else math.nan),
         })

@@ -34,16 +34,18 @@ from dataclasses import dataclass
 from pfnav import checks
 from pfnav.errors import ScenarioError
 from pfnav.planners.step import Goal, Progress, ProgressWindow, step
+from pfnav.robot import approach as approaches
+from pfnav.robot.approach import BALL_RADIUS, intercept
+from pfnav.robot.approach import wrap as _wrap
 from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
 from pfnav.robot.escape import plan_escape, pursue
-from pfnav.robot.univector import move_to_goal
+from pfnav.robot.safety import Window
+from pfnav.robot.univector import feasible_approach
 from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 
 #: Distances are floored here, as in the fields (eq. 3 stays finite inside a body).
 MIN_DISTANCE = 1e-6
-#: IEEE VSSS: a golf ball's radius (m).
-BALL_RADIUS = 0.0215
 #: Escapes by the higher layer's plan at most, in one run.
 MAX_ESCAPES = 3
 #: Robots slower than this (m/s) count as standing still.
@@ -51,7 +53,7 @@ STILL = 0.05
 #: How the Navigator arrives along an approach direction: a univector field (Kim et al.,
 #: Lim et al.), or the paper's own proposal, a ditch on the approach side and a barrier
 #: beyond the ball added to its field.
-APPROACHES = ("univector", "ditch")
+APPROACHES = ("univector", "ditch", "stage")
 
 
 @dataclass(frozen=True)
@@ -60,11 +62,6 @@ class WheelCommand:
 
     left: float
     right: float
-
-
-def _wrap(angle: float) -> float:
-    """An angle in (−π, π]."""
-    return math.atan2(math.sin(angle), math.cos(angle))
 
 
 class Navigator:
@@ -92,7 +89,11 @@ class Navigator:
                  approach_method: str = "univector", ditch_gain: float = 40.0,
                  relative_velocity: bool = False, escape: bool = True,
                  escape_speed: float = 0.4, dodge: bool = True, dodge_s: float = 1.0,
-                 dodge_margin: float = 0.02):
+                 dodge_margin: float = 0.02, safety: bool = True, safety_s: float = 0.6,
+                 safety_steps: int = 24, safety_margin: float = 0.01,
+                 safety_walls_s: float = 0.2, approach_fit: bool = True,
+                 approach_run_up: float = 0.1, engine: str = "auto", stage_distance: float = 0.12,
+                 stage_clear: float = 0.1, line_width: float = 0.04):
         self.robot = DiffDrive() if robot is None else robot
         if not isinstance(self.robot, DiffDrive):
             raise ScenarioError(f"expected a DiffDrive (got {type(self.robot).__name__})",
@@ -141,6 +142,16 @@ class Navigator:
         self.dodge = bool(dodge)
         self.dodge_s = checks.number(dodge_s, "dodge_s", gt=0.0, le=10.0)
         self.dodge_margin = checks.number(dodge_margin, "dodge_margin", ge=0.0, le=1.0)
+        self.safety = bool(safety)
+        self.approach_fit = bool(approach_fit)
+        self.stage_distance = checks.number(stage_distance, "stage_distance", ge=0.0, le=10.0)
+        self.stage_clear = checks.number(stage_clear, "stage_clear", ge=0.0, le=10.0)
+        self.line_width = checks.number(line_width, "line_width", gt=0.0, le=10.0)
+        self.approach_run_up = checks.number(approach_run_up, "approach_run_up", ge=0.0,
+                                             le=10.0)
+        self.window = (Window(self.robot, self.field_size, horizon=safety_s,
+                              steps=safety_steps, margin=safety_margin, walls=safety_walls_s,
+                              engine=engine) if self.safety else None)
         self.reset()
 
     def reset(self) -> None:
@@ -152,6 +163,7 @@ class Navigator:
         self.escapes = 0
         self._escape: list[tuple[float, float]] | None = None
         self._escape_at = 0
+        self.lined_up = False
 
     def _plan_escape(self, x: float, y: float, theta: float, goal, flat) -> bool:
         """Plan the higher layer's escape (``escape.plan_escape``); False where none."""
@@ -192,8 +204,9 @@ class Navigator:
         x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
         gx, gy = float(goal[0]), float(goal[1])
         if goal_velocity is not None:
-            gx, gy = self._meet(x, y, gx, gy, float(goal_velocity[0]),
-                                float(goal_velocity[1]))
+            gx, gy = intercept(x, y, gx, gy, float(goal_velocity[0]),
+                               float(goal_velocity[1]), self.cruise, self.horizon,
+                               self.field_size, self.robot.reach)
         flat = _flat(obstacles)
         speeds = None
         if obstacle_velocities is not None:
@@ -322,30 +335,6 @@ class Navigator:
                     fy += slope * ny
         return fx, fy
 
-    def _meet(self, x: float, y: float, gx: float, gy: float, vx: float, vy: float):
-        """Where a ball rolling at (vx, vy) from (gx, gy) can be met at the cruising
-        speed: the first t > 0 with ‖g + v t − q‖ = s t, within the field; the ball's
-        place in ``horizon`` seconds when it outruns the robot."""
-        dx, dy = gx - x, gy - y
-        s = self.cruise
-        a = vx * vx + vy * vy - s * s
-        b = 2.0 * (dx * vx + dy * vy)
-        c = dx * dx + dy * dy
-        t = self.horizon
-        if abs(a) < 1e-12:
-            if b < 0.0:
-                t = min(t, -c / b)
-        else:
-            disc = b * b - 4.0 * a * c
-            if disc >= 0.0:
-                roots = [(-b - math.sqrt(disc)) / (2 * a), (-b + math.sqrt(disc)) / (2 * a)]
-                ahead = [r for r in roots if r > 0.0]
-                if ahead:
-                    t = min(t, min(ahead))
-        length, width = self.field_size
-        m = self.robot.reach
-        return (min(max(gx + vx * t, m), length - m), min(max(gy + vy * t, m), width - m))
-
     def approach_direction(self, pose: Sequence[float], goal: Sequence[float],
                            approach: float, obstacles=(), obstacle_velocities=None,
                            goal_velocity=None) -> tuple[float, float, float]:
@@ -364,29 +353,8 @@ class Navigator:
         """
         x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
                                                          obstacle_velocities, goal_velocity)
-        return self._univector(x, y, theta, gx, gy, float(approach), flat, speeds)
-
-    def _univector(self, x, y, theta, gx, gy, approach, flat, speeds):
-        """``approach_direction`` on a frame's plain inputs."""
-        c, s = math.cos(approach), math.sin(approach)
-        # The spirals meet where the robot's centre is when its front face touches the
-        # ball moving along the approach: half a body and the ball's radius behind it.
-        back = self.robot.half + BALL_RADIUS
-        tx, ty = gx - back * c, gy - back * s
-        px = c * (x - tx) + s * (y - ty)
-        py = -s * (x - tx) + c * (y - ty)
-        phi = move_to_goal(px, py, self.spiral_radius, self.spiral_gain) + approach
-        centres, nearest, _ = self._predicted(x, y, theta, flat, speeds)
-        if centres:
-            k = min(range(0, len(centres), 2),
-                    key=lambda j: (x - centres[j]) ** 2 + (y - centres[j + 1]) ** 2)
-            away = math.atan2(y - centres[k + 1], x - centres[k])
-            # R: the gap between the two robots' faces (centres a body's side apart).
-            r = math.hypot(x - centres[k], y - centres[k + 1]) - self.robot.size
-            dmin, sigma = self.avoid_distance, self.avoid_width
-            g = 1.0 if r <= dmin else math.exp(-((r - dmin) ** 2) / (2.0 * sigma * sigma))
-            phi += g * _wrap(away - phi)
-        return math.cos(phi), math.sin(phi), nearest
+        return approaches.univector(self, x, y, theta, gx, gy, float(approach), flat,
+                                    speeds)
 
     def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
         """The way out of a moving robot's path (``dodge.way_out``), or None."""
@@ -420,16 +388,26 @@ class Navigator:
                 self._progress = self._window.tracker(x, y, 1.0)
             else:
                 self.trapped = True
+        if approach is not None and self.approach_fit:
+            # The approach the walls allow nearest the one asked (None: the field alone).
+            length, width = self.field_size
+            approach = feasible_approach(gx, gy, float(approach), self.robot.half + BALL_RADIUS,
+                                         self.approach_run_up, self.robot.reach, length, width)
         follow = self._follow(x, y) if self._escape is not None else None
+        if approach is not None and self.approach_method != "stage":
+            approaches.line_up(self, x, y, theta, gx, gy, approach)
         if follow is not None:
             fx, fy = follow
             _, nearest, _ = self._predicted(x, y, theta, flat, speeds)
         elif approach is None:
             fx, fy, nearest = self._field(x, y, theta, gx, gy, flat, speeds, None)
+        elif self.approach_method == "stage":
+            fx, fy, nearest = approaches.stage(self, x, y, theta, gx, gy, approach, flat,
+                                               speeds)
         elif self.approach_method == "ditch":
             fx, fy, nearest = self._field(x, y, theta, gx, gy, flat, speeds, float(approach))
         else:
-            fx, fy, nearest = self._univector(x, y, theta, gx, gy, float(approach), flat,
+            fx, fy, nearest = approaches.univector(self, x, y, theta, gx, gy, approach, flat,
                                               speeds)
         robot = self.robot
         threat = None
@@ -477,6 +455,16 @@ class Navigator:
             speed = self.cruise * max(0.0, math.cos(e))
         v = speed if self.forward else -speed
         left, right = wheels(v, omega, robot.track)
+        if self.window is not None and speeds is not None:
+            gv = (0.0, 0.0) if goal_velocity is None else goal_velocity
+            # The ball ends the rollout where it may be met: without an approach, or lined
+            # up behind it; else it is one more body to keep clear of.
+            meet = approach is None or self.lined_up
+            ball = (float(goal[0]), float(goal[1]), float(gv[0]), float(gv[1]),
+                    robot.half + BALL_RADIUS if meet else robot.reach + BALL_RADIUS
+                    + self.window.margin, meet)
+            left, right = self.window.wheels(x, y, theta, self.last.left, self.last.right,
+                                             left, right, fx, fy, flat, speeds, ball)
         left, right = limit(left, right, self.last.left, self.last.right, robot, self.dt)
         self.last = WheelCommand(left, right)
         return self.last

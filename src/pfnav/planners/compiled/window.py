@@ -1,0 +1,124 @@
+"""The dynamic window's twin (``robot/safety.py``): the same rollouts and the same choice,
+compiled, so that a Navigator among moving robots stays cheap enough for a team at 60 Hz.
+
+``params`` packs what a Navigator fixes at construction (``PARAMS`` names the slots, as
+``safety.rollout`` reads them); ``ball`` is (x, y, vx, vy, touch, meet); the obstacles
+come as (M, 2) arrays.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+#: The slots of ``params``.
+PARAMS = ("horizon", "steps", "accel", "track", "top", "contact", "half", "walls",
+          "x_lo", "x_hi", "y_lo", "y_hi", "length", "width", "reach", "room_cap")
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _fold(p, lo, hi):
+    if p < lo:
+        p = 2.0 * lo - p
+    elif p > hi:
+        p = 2.0 * hi - p
+    return min(max(p, lo), hi)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def rollout(x, y, theta, left, right, goal_left, goal_right, others, speeds, n, params,
+            ball):
+    """``safety.rollout`` on the first ``n`` obstacles of ``others``/``speeds`` ((M, 2))."""
+    steps = int(params[1])
+    dt = params[0] / steps
+    change = params[2] * dt
+    track, contact, half, walls = params[3], params[5], params[6], params[7]
+    x_lo, x_hi, y_lo, y_hi, length, width = params[8], params[9], params[10], params[11], \
+        params[12], params[13]
+    bx, by, bvx, bvy, touch, meet = ball[0], ball[1], ball[2], ball[3], ball[4], ball[5]
+    touch2 = touch * touch
+    contact2 = contact * contact
+    nearest = math.inf
+    for i in range(1, steps + 1):
+        dl = goal_left - left
+        dr = goal_right - right
+        big = max(abs(dl), abs(dr))
+        if big > change:
+            dl = dl * change / big
+            dr = dr * change / big
+        left += dl
+        right += dr
+        v = 0.5 * (left + right)
+        theta += (right - left) / track * dt
+        c = math.cos(theta)
+        s = math.sin(theta)
+        x += v * dt * c
+        y += v * dt * s
+        t = i * dt
+        extent = half * (abs(c) + abs(s))
+        if x < extent or y < extent or x > length - extent or y > width - extent:
+            return t, (2 if t <= walls else 1), math.sqrt(nearest), x, y
+        ex = bx + bvx * t - x
+        ey = by + bvy * t - y
+        if ex * ex + ey * ey <= touch2:
+            if meet > 0.0:
+                return math.inf, 0, math.sqrt(nearest), x, y
+            return t, 2, math.sqrt(nearest), x, y
+        for k in range(n):
+            ox = _fold(others[k, 0] + speeds[k, 0] * t, x_lo, x_hi)
+            oy = _fold(others[k, 1] + speeds[k, 1] * t, y_lo, y_hi)
+            d2 = (ox - x) * (ox - x) + (oy - y) * (oy - y)
+            if d2 < nearest:
+                nearest = d2
+            if d2 < contact2:
+                return t, 2, math.sqrt(nearest), x, y
+    return math.inf, 0, math.sqrt(nearest), x, y
+
+
+@numba.njit(cache=True, error_model="numpy")
+def safe_wheels(x, y, theta, left, right, want_left, want_right, dx, dy, centres, velocities,
+                params, ball, levels):
+    """``safety.safe_wheels`` (the obstacles within ``params``' reach kept, in order):
+    (changed, left, right); changed 0 where the wanted wheels are safe."""
+    m = centres.shape[0]
+    others = np.empty((m, 2))
+    speeds = np.empty((m, 2))
+    reach = params[14]
+    n = 0
+    for k in range(m):
+        if abs(centres[k, 0] - x) < reach and abs(centres[k, 1] - y) < reach:
+            others[n, 0] = centres[k, 0]
+            others[n, 1] = centres[k, 1]
+            speeds[n, 0] = velocities[k, 0]
+            speeds[n, 1] = velocities[k, 1]
+            n += 1
+    _, kind, _, _, _ = rollout(x, y, theta, left, right, want_left, want_right, others,
+                               speeds, n, params, ball)
+    if kind != 2:
+        return 0, want_left, want_right
+    norm = math.sqrt(dx * dx + dy * dy)
+    ux = dx / norm if norm > 0.0 else 0.0
+    uy = dy / norm if norm > 0.0 else 0.0
+    top = params[4]
+    best_l = 0.0
+    best_r = 0.0
+    best_safe = -1
+    best_score = -math.inf
+    for a in levels:
+        for b in levels:
+            gl = a * top
+            gr = b * top
+            t, kind, near, ex, ey = rollout(x, y, theta, left, right, gl, gr, others,
+                                            speeds, n, params, ball)
+            room = min(near, params[15])
+            if kind != 2:
+                safe = 2 - kind
+                score = (ex - x) * ux + (ey - y) * uy + 0.1 * room
+            else:
+                safe = 0
+                score = t + 0.01 * room
+            if safe > best_safe or (safe == best_safe and score > best_score):
+                best_safe, best_score, best_l, best_r = safe, score, gl, gr
+    return 1, best_l, best_r
