@@ -134,3 +134,21 @@ def test_the_staged_approach_arrives_along_it_from_in_front_of_the_ball():
     run = simulate(s, Navigator(approach_method="stage"), seconds=10)
     assert run.outcome is RunOutcome.REACHED
     assert run.arrival_heading_error is not None and run.arrival_heading_error < 15.0
+
+
+@pytest.mark.parametrize("settings", [{}, {"walls": True}, {"barrier": "goal-near-1"},
+                                      {"barrier": "goal-near-2", "walls": True},
+                                      {"relative_velocity": True}])
+def test_the_compiled_look_ahead_equals_the_reference(settings):
+    rng = np.random.default_rng(11)
+    kernel = Navigator(**settings)
+    reference = Navigator(engine="reference", **settings)
+    for _ in range(200):
+        pose = (float(rng.uniform(0.05, 1.45)), float(rng.uniform(0.05, 1.25)),
+                float(rng.uniform(-3.1, 3.1)))
+        goal = (float(rng.uniform(0.1, 1.4)), float(rng.uniform(0.1, 1.2)))
+        others = rng.uniform(0.0, 1.3, (5, 2))
+        speeds = rng.uniform(-0.8, 0.8, (5, 2)) if settings.get("relative_velocity") else None
+        a = kernel.direction(pose, goal, others, obstacle_velocities=speeds)
+        b = reference.direction(pose, goal, others, obstacle_velocities=speeds)
+        assert a == b  # to the bit

@@ -103,3 +103,20 @@ def test_bad_strategies_are_one_line(spec, words):
     with pytest.raises(PfnavError, match=words) as info:
         make(spec, option="--blue")
     assert "\n" not in str(info.value) and str(info.value).startswith("--blue: ")
+
+
+def test_the_attackers_strike_is_checked_by_its_window_against_a_robot_beside_its_way():
+    # Robot 2 (the attacker) is lined up 12 cm behind the ball; an opponent stands beside
+    # its run, farther than ``contest`` from the ball (so not contested): at full speed
+    # the strike would pass within the two robots' contact of it.
+    own = [(0.04, 0.65, math.pi / 2), (0.3, 0.4, 0.0), (0.45, 0.65, 0.0)]
+    opponents = [(0.50, 0.755, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)]
+    ball = (0.57, 0.65)
+    f = frame(own, opponents, ball)
+    bare = Roles(guard=False).act(f)[2]
+    assert bare == pytest.approx(drive_at(own[2], ball, 1.2, DiffDrive()))
+    guarded = Roles().act(f)[2]
+    assert guarded != pytest.approx(bare)
+    # With the opponent gone, the guarded strike is the bare one.
+    clear = frame(own, [(1.3, 0.65, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)], ball)
+    assert Roles().act(clear)[2] == pytest.approx(Roles(guard=False).act(clear)[2])

@@ -31,8 +31,11 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from pfnav import checks
 from pfnav.errors import ScenarioError
+from pfnav.planners.engine import check_engine, compiled
 from pfnav.planners.step import Goal, Progress, ProgressWindow, step
 from pfnav.robot import approach as approaches
 from pfnav.robot.approach import BALL_RADIUS, intercept
@@ -46,6 +49,8 @@ from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 
 #: Distances are floored here, as in the fields (eq. 3 stays finite inside a body).
 MIN_DISTANCE = 1e-6
+#: No margins (the compiled look-ahead's stand-in for None).
+_NONE = np.zeros(0)
 #: Escapes by the higher layer's plan at most, in one run.
 MAX_ESCAPES = 3
 #: Robots slower than this (m/s) count as standing still.
@@ -86,7 +91,7 @@ class Navigator:
                  barrier: str = "paper", spiral_radius: float = 0.0537,
                  spiral_gain: float = 0.0415, avoid_distance: float = 0.0348,
                  avoid_width: float = 0.0457, approach_speed: float = 0.25,
-                 approach_method: str = "univector", ditch_gain: float = 40.0,
+                 approach_method: str = "stage", ditch_gain: float = 40.0,
                  relative_velocity: bool = False, escape: bool = True,
                  escape_speed: float = 0.4, dodge: bool = True, dodge_s: float = 1.0,
                  dodge_margin: float = 0.02, safety: bool = True, safety_s: float = 0.6,
@@ -149,6 +154,8 @@ class Navigator:
         self.line_width = checks.number(line_width, "line_width", gt=0.0, le=10.0)
         self.approach_run_up = checks.number(approach_run_up, "approach_run_up", ge=0.0,
                                              le=10.0)
+        self.engine = "reference" if check_engine(engine) == "reference" else "kernel"
+        self._lookahead = None
         self.window = (Window(self.robot, self.field_size, horizon=safety_s,
                               steps=safety_steps, margin=safety_margin, walls=safety_walls_s,
                               engine=engine) if self.safety else None)
@@ -230,6 +237,17 @@ class Navigator:
             gx, gy = gx - back * ux, gy - back * uy
             # Its reach stops short of the goal (2 back away), or the goal would lie in it.
             d0b = 1.5 * back
+        elif self.engine == "kernel":  # the compiled twin of the loop below
+            kernel = self._lookahead
+            if kernel is None:
+                kernel = self._lookahead = compiled("lookahead").lookahead
+            length, width = self.field_size
+            px, py = kernel(x, y, gx, gy, np.array(centres, dtype=np.float64).reshape(-1, 2),
+                            _NONE if margins is None else np.array(margins, dtype=np.float64),
+                            margins is not None, self.xi, self.eta, self.d0, self._n,
+                            self.walls, length, width, self._steps, self.lookahead_step,
+                            MIN_DISTANCE)
+            return px - x, py - y, nearest
         target = Goal(gx, gy, self.lookahead_step)
         force, delta = self._force, self.lookahead_step
         px, py = x, y

@@ -43,7 +43,7 @@ def move_to_goal(px: float, py: float, de: float, kr: float) -> float:
 
 def feasible_approach(bx: float, by: float, approach: float, back: float, run_up: float,
                       half: float, length: float, width: float,
-                      turn: float = math.radians(5.0)) -> float | None:
+                      turn: float = math.radians(10.0)) -> float | None:
     """The approach direction nearest ``approach`` that the field's walls allow.
 
     To meet the ball at (bx, by) moving along a direction u, the robot's centre runs up
@@ -52,12 +52,15 @@ def feasible_approach(bx: float, by: float, approach: float, back: float, run_up
     half (|u_x| + |u_y|) about the centre. Against a wall that line may lie outside the
     field: then the direction is turned by ``turn`` at a time, either way, until it fits;
     None where no direction does (the ball deep in a corner)."""
+    far = back + run_up
+    room = far + half * math.sqrt(2.0)
+    if room <= bx <= length - room and room <= by <= width - room:
+        return approach  # far enough from every wall for any direction
     for k in range(int(math.pi / turn) + 1):
         for sign in ((1.0,) if k == 0 else (1.0, -1.0)):
             a = approach + sign * k * turn
             ux, uy = math.cos(a), math.sin(a)
             e = half * (abs(ux) + abs(uy))
-            far = back + run_up
             if (e <= bx - far * ux <= length - e and e <= by - far * uy <= width - e
                     and e <= bx - back * ux <= length - e and e <= by - back * uy <= width - e):
                 return a

@@ -4,13 +4,14 @@ each robot driven there by a :class:`pfnav.Navigator` among the other five robot
 In the team's own view (its goal at x = 0, attacking +x):
 
 - **attacker**: the ball, met along its line to the opponent goal's centre (the
-  Navigator's approach direction, by the univector field: it arrives behind the ball
-  facing the goal; along the wall where the ball lies against one). Lined up behind the
-  ball, within ``strike`` of it and about 17° of the line, it drives at the ball at full
-  speed. Opponents within ``contest`` of the ball are contested, not avoided; teammates
-  always are; on the wrong side of the ball the ball is an obstacle too, so that it goes
-  round rather than push it back. More than ``far`` from the ball it runs to the place
-  behind it by the paper's field alone.
+  Navigator's approach direction, staged: it arrives behind the ball facing the goal;
+  along the wall where the ball lies against one). Lined up behind the ball, within
+  ``strike`` of it and about 17° of the line, it drives at the ball at full speed (with
+  ``guard``, through its Navigator's dynamic window, so that the run does not ram a
+  robot beside its way). Opponents within ``contest`` of the ball are contested, not
+  avoided; teammates always are; on the wrong side of the ball the ball is an obstacle
+  too, so that it goes round rather than push it back. More than ``far`` from the ball
+  it runs to the place behind it by the paper's field alone.
 - **goalkeeper**: on its goal line between the posts, where the ball would cross it (its
   path if it rolls at the goal, else level with it); there, facing along the line, it
   slides with either face; it clears a slow ball in its goal area outward.
@@ -47,13 +48,15 @@ DEFENDER_R = 0.35
 @strategy("pfnav")
 class Roles:
     """Goalkeeper, defender and attacker, each a Navigator (see the module); the
-    Navigators cruise at ``cruise`` of the top speed, without the dodge (robots at the
-    ball are met, not fled) or the escape (a goal that moves every frame is no trap)."""
+    Navigators cruise at ``cruise`` of the top speed, with their dynamic window, without
+    the dodge (robots at the ball are met, not fled) or the escape (a goal that moves
+    every frame is no trap)."""
 
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
                  switch_m: float = 0.1, hold_s: float = 0.5, far: float = 1.0,
                  contest: float = 0.12, cruise: float = 1.0, dodge: bool = False,
-                 strike: float = 0.25, clear: float = 0.5, spin: bool = True):
+                 strike: float = 0.25, clear: float = 0.5, spin: bool = True,
+                 guard: bool = True):
         self.robot = DiffDrive() if robot is None else robot
         self.navigators = [Navigator(self.robot, rate_hz, escape=False, cruise=cruise,
                                      dodge=dodge) for _ in range(3)]
@@ -62,6 +65,7 @@ class Roles:
         self.far = far
         self.strike = strike
         self.spin = spin
+        self.guard = bool(guard)
         self.clear = clear * LENGTH
         self.contest = contest
         self.switch_m = switch_m
@@ -199,10 +203,6 @@ class Roles:
         ux, uy = self.aim(bx, by)
         ex, ey = pose[0] - bx, pose[1] - by
         along, across = ex * ux + ey * uy, -ex * uy + ey * ux
-        if -self.strike < along < 0.0 and abs(across) < 0.02 - 0.3 * along:
-            # Behind the ball, within about 17° of its line to the goal: at the ball,
-            # at full speed, so that it goes on toward the goal.
-            return drive_at(pose, frame.ball, robot.max_speed, robot)
         # Opponents at the ball are contested, not avoided; teammates (the first two of
         # ``others``) and the rest are obstacles.
         near = self.contest * self.contest
@@ -210,6 +210,18 @@ class Roles:
                 if j < 2 or (o[0] - bx) ** 2 + (o[1] - by) ** 2 > near]
         others = [others[j] for j in keep]
         velocities = [velocities[j] for j in keep]
+        if -self.strike < along < 0.0 and abs(across) < 0.02 - 0.3 * along:
+            # Behind the ball, within about 17° of its line to the goal: at the ball,
+            # at full speed, so that it goes on toward the goal; through the Navigator's
+            # window (the ball met), so that the run does not ram a robot beside it.
+            left, right = drive_at(pose, frame.ball, robot.max_speed, robot)
+            if self.guard and nav.window is not None:
+                left, right = nav.window.wheels(
+                    pose[0], pose[1], pose[2], nav.last.left, nav.last.right, left, right,
+                    bx - pose[0], by - pose[1], _flat(others), _flat(velocities),
+                    (bx, by, frame.ball_velocity[0], frame.ball_velocity[1],
+                     robot.half + BALL_RADIUS, True))
+            return left, right
         if along > -0.02:  # on the wrong side: go round the ball, not through it
             others = others + [frame.ball]
             velocities = velocities + [frame.ball_velocity]
@@ -235,3 +247,11 @@ class Roles:
         error += max(-0.5, min(0.5, 8.0 * (pose[0] - KEEPER_X))) * (1.0 if v > 0.0
                                                                   else -1.0) * sign
         return wheels(v, 10.0 * error, robot.track)
+
+
+def _flat(points) -> list[float]:
+    """Points as one flat list of floats, [x0, y0, x1, y1, ...]."""
+    out: list[float] = []
+    for p in points:
+        out += (float(p[0]), float(p[1]))
+    return out
