@@ -5,7 +5,7 @@ and B yellow, blue defending the goal at x = 0 in the even matches and the other
 odd ones. Per match: the score, the contacts each side's robots drove into, the real-time
 factor. In all: A's wins, draws and losses, the mean goal difference (A − B) with its 95 %
 Student-t interval, each side's contacts a minute, and the real-time factor (median, and
-the slowest match).
+the slowest match; each process warms up once first, untimed).
 """
 
 from __future__ import annotations
@@ -24,9 +24,18 @@ def match_seed(seed: int, i: int) -> int:
     return int(np.random.SeedSequence([seed, i]).generate_state(1, dtype=np.uint64)[0] >> 1)
 
 
+#: The strategy pairs this process has warmed up (``match_row``).
+_WARM: set[tuple[str, str]] = set()
+
+
 def match_row(task) -> dict:
-    """One match: ``task`` = (index, seed, seconds, strategy A, strategy B, config keys)."""
+    """One match: ``task`` = (index, seed, seconds, strategy A, strategy B, config keys).
+    The first of a pair in a process follows a half-second match, not timed: what loads
+    once a process (numba's compiled Navigator code) is not a match's speed."""
     i, seed, seconds, a, b, config = task
+    if (a, b) not in _WARM:
+        play(MatchConfig(seconds=0.5, blue=a, yellow=b, **config), record=False)
+        _WARM.add((a, b))
     c = MatchConfig(seconds=seconds, seed=match_seed(seed, i), blue=a, yellow=b,
                     blue_left=(i % 2 == 0), **config)
     r = play(c, record=False)
