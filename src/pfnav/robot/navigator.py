@@ -16,13 +16,21 @@ Each :meth:`Navigator.step`:
    (with a hysteresis) the robot drives backwards instead of turning round, as VSS teams
    do. ω = k e; v = the cruising speed × cos e, slower near the ball
    (v ≤ √(2 a d)) and near the robots (by their clearance over d0).
-5. **The limits**: wheel speeds at most ``max_speed``, changed by at most
+5. **The dynamic window** (``robot/safety.py``), given the robots' velocities: the
+   command rolled 0.6 s forward against them and the walls, and one of a grid of wheel
+   speeds taken instead where it comes within contact.
+6. **The limits**: wheel speeds at most ``max_speed``, changed by at most
    ``max_accel · dt`` a tick (``drive.limit``).
 
-Everything is checked at construction; a step is plain float arithmetic on the inputs
-(no NumPy, no objects made per obstacle), and deterministic: the same inputs in the same
-order give the same commands. What it keeps between ticks is the last command, the face
-it drives with and a progress window (``trapped``: no net progress over ``stuck_s``).
+With an approach direction, step 3 is the staged approach, the univector field or the
+paper's ditch (``approach_method``; ``robot/approach.py``), fitted to the walls.
+
+Everything is checked at construction; a step is plain float arithmetic on the inputs and
+two compiled calls (the look-ahead of step 3 and the window, each a twin of its reference
+here, ``engine="reference"``), no objects made per obstacle, and deterministic: the same
+inputs in the same order give the same commands. What it keeps between ticks is the last
+command, the face it drives with, whether it is lined up behind the ball, and a progress
+window (``trapped``: no net progress over ``stuck_s``).
 """
 
 from __future__ import annotations
@@ -44,6 +52,7 @@ from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
 from pfnav.robot.escape import plan_escape, pursue
 from pfnav.robot.safety import Window
+from pfnav.robot.safety import flat as _flat
 from pfnav.robot.univector import feasible_approach
 from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 
@@ -76,7 +85,9 @@ class Navigator:
     ``xi``, ``eta``, ``d0`` the paper's Table I; ``field_size`` and ``walls`` (the walls'
     barrier, or None) as in a scenario; ``horizon`` the time over which the other robots'
     paths are predicted (s); ``cruise`` the cruising speed as a fraction of the top speed;
-    ``turn_gain`` k in ω = k e (1/s).
+    ``turn_gain`` k in ω = k e (1/s); ``safety``, ``safety_*`` the dynamic window's
+    (``safety.Window``); ``approach_method`` and its settings (``stage_*``, ``line_width``,
+    ``spiral_*``, ``avoid_*``, ``ditch_gain``, ``approach_fit``, ``approach_run_up``).
 
     Only the paper's field (``method="paper"``) drives a Navigator: the other methods
     plan whole paths.
@@ -487,14 +498,3 @@ class Navigator:
         self.last = WheelCommand(left, right)
         return self.last
 
-
-def _flat(points) -> list[float]:
-    """Points as one flat list of floats: [x0, y0, x1, y1, ...] (an (N, 2) array's
-    ``ravel``, or a list of pairs), with no object made per point beyond its floats."""
-    if hasattr(points, "ravel"):
-        return points.ravel().tolist()
-    out: list[float] = []
-    for p in points:
-        out.append(float(p[0]))
-        out.append(float(p[1]))
-    return out

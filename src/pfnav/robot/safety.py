@@ -143,6 +143,18 @@ def safe_wheels(x: float, y: float, theta: float, left: float, right: float,
     return 1, best[0], best[1]
 
 
+def flat(points) -> list[float]:
+    """Points as one flat list of floats: [x0, y0, x1, y1, ...] (an (N, 2) array's
+    ``ravel``, or a list of pairs), with no object made per point beyond its floats."""
+    if hasattr(points, "ravel"):
+        return points.ravel().tolist()
+    out: list[float] = []
+    for p in points:
+        out.append(float(p[0]))
+        out.append(float(p[1]))
+    return out
+
+
 class Window:
     """The dynamic window of one Navigator: its settings, checked and packed once, and
     the call a frame (the compiled twin, or this reference with ``engine="reference"``).

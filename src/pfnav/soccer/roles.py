@@ -35,6 +35,7 @@ import math
 
 from pfnav.robot.drive import DiffDrive, wheels
 from pfnav.robot.navigator import Navigator
+from pfnav.robot.safety import flat
 from pfnav.soccer.field import BALL_RADIUS, LENGTH, POST_HIGH, POST_LOW, WIDTH, in_goal_area
 from pfnav.soccer.strategy import TeamFrame, drive_at, strategy
 
@@ -219,7 +220,7 @@ class Roles:
             if self.guard and nav.window is not None:
                 left, right = nav.window.wheels(
                     pose[0], pose[1], pose[2], nav.last.left, nav.last.right, left, right,
-                    bx - pose[0], by - pose[1], _flat(others), _flat(velocities),
+                    bx - pose[0], by - pose[1], flat(others), flat(velocities),
                     (bx, by, frame.ball_velocity[0], frame.ball_velocity[1],
                      robot.half + BALL_RADIUS, True))
             return left, right
@@ -249,10 +250,3 @@ class Roles:
                                                                   else -1.0) * sign
         return wheels(v, 10.0 * error, robot.track)
 
-
-def _flat(points) -> list[float]:
-    """Points as one flat list of floats, [x0, y0, x1, y1, ...]."""
-    out: list[float] = []
-    for p in points:
-        out += (float(p[0]), float(p[1]))
-    return out
