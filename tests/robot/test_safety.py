@@ -93,9 +93,10 @@ def test_the_compiled_window_equals_the_reference():
                                        ("safety_margin", -0.1), ("safety_walls_s", -1.0),
                                        ("engine", "fast")])
 def test_bad_window_settings_are_one_line_errors(key, value):
-    with pytest.raises(ScenarioError) as e:
-        Navigator(**{key: value})
-    assert "\n" not in str(e.value)
+    for safety in (True, False):  # checked even where the window is off
+        with pytest.raises(ScenarioError) as e:
+            Navigator(safety=safety, **{key: value})
+        assert "\n" not in str(e.value)
 
 
 @pytest.mark.parametrize("i", [1, 27, 52])

@@ -167,9 +167,9 @@ class Navigator:
                                              le=10.0)
         self.engine = "reference" if check_engine(engine) == "reference" else "kernel"
         self._lookahead = None
-        self.window = (Window(self.robot, self.field_size, horizon=safety_s,
-                              steps=safety_steps, margin=safety_margin, walls=safety_walls_s,
-                              engine=engine) if self.safety else None)
+        # Built (and so checked) even where it is off: a bad setting is an error either way.
+        self.window = Window(self.robot, self.field_size, horizon=safety_s, steps=safety_steps,
+                             margin=safety_margin, walls=safety_walls_s, engine=engine)
         self.reset()
 
     def reset(self) -> None:
@@ -484,7 +484,7 @@ class Navigator:
             speed = self.cruise * max(0.0, math.cos(e))
         v = speed if self.forward else -speed
         left, right = wheels(v, omega, robot.track)
-        if self.window is not None and speeds is not None:
+        if self.safety and speeds is not None:
             gv = (0.0, 0.0) if goal_velocity is None else goal_velocity
             # The ball ends the rollout where it may be met: without an approach, or lined
             # up behind it; else it is one more body to keep clear of.

@@ -217,7 +217,7 @@ class Roles:
             # at full speed, so that it goes on toward the goal; through the Navigator's
             # window (the ball met), so that the run does not ram a robot beside it.
             left, right = drive_at(pose, frame.ball, robot.max_speed, robot)
-            if self.guard and nav.window is not None:
+            if self.guard and nav.safety:
                 left, right = nav.window.wheels(
                     pose[0], pose[1], pose[2], nav.last.left, nav.last.right, left, right,
                     bx - pose[0], by - pose[1], flat(others), flat(velocities),
