@@ -28,7 +28,6 @@ def wrap(angle: float) -> float:
     return math.atan2(math.sin(angle), math.cos(angle))
 
 
-
 def intercept(x: float, y: float, gx: float, gy: float, vx: float, vy: float, speed: float,
               horizon: float, field_size: Sequence[float], margin: float):
     """Where a ball rolling at (vx, vy) from (gx, gy) can be met from (x, y) at ``speed``:
@@ -78,7 +77,6 @@ def univector(nav, x, y, theta, gx, gy, approach, flat, speeds):
     return math.cos(phi), math.sin(phi), nearest
 
 
-
 def line_up(nav, x, y, theta, gx, gy, approach):
     """Whether the robot is lined up behind the ball (``lined_up``, with hysteresis):
     within a cone behind where its face meets the ball along the approach, and turned
@@ -96,7 +94,6 @@ def line_up(nav, x, y, theta, gx, gy, approach):
         nav.lined_up = (depth >= -0.01 and abs(lateral) <= 0.015 + 0.47 * depth
                          and (heading < 0.6 or depth > 0.04))
     return along, lateral
-
 
 
 def stage(nav, x, y, theta, gx, gy, approach, flat, speeds):

@@ -64,9 +64,9 @@ _NONE = np.zeros(0)
 MAX_ESCAPES = 3
 #: Robots slower than this (m/s) count as standing still.
 STILL = 0.05
-#: How the Navigator arrives along an approach direction: a univector field (Kim et al.,
-#: Lim et al.), or the paper's own proposal, a ditch on the approach side and a barrier
-#: beyond the ball added to its field.
+#: How the Navigator arrives along an approach direction: staged behind the ball, a
+#: univector field (Kim et al., Lim et al.), or the paper's own proposal, a ditch on the
+#: approach side and a barrier beyond the ball added to its field (``robot/approach.py``).
 APPROACHES = ("univector", "ditch", "stage")
 
 
@@ -108,8 +108,9 @@ class Navigator:
                  dodge_margin: float = 0.02, safety: bool = True, safety_s: float = 0.6,
                  safety_steps: int = 24, safety_margin: float = 0.01,
                  safety_walls_s: float = 0.2, approach_fit: bool = True,
-                 approach_run_up: float = 0.1, engine: str = "auto", stage_distance: float = 0.12,
-                 stage_clear: float = 0.1, line_width: float = 0.04):
+                 approach_run_up: float = 0.1, engine: str = "auto",
+                 stage_distance: float = 0.12, stage_clear: float = 0.1,
+                 line_width: float = 0.04):
         self.robot = DiffDrive() if robot is None else robot
         if not isinstance(self.robot, DiffDrive):
             raise ScenarioError(f"expected a DiffDrive (got {type(self.robot).__name__})",
@@ -382,8 +383,7 @@ class Navigator:
         """
         x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
                                                          obstacle_velocities, goal_velocity)
-        return approaches.univector(self, x, y, theta, gx, gy, float(approach), flat,
-                                    speeds)
+        return approaches.univector(self, x, y, theta, gx, gy, float(approach), flat, speeds)
 
     def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
         """The way out of a moving robot's path (``dodge.way_out``), or None."""
@@ -419,9 +419,9 @@ class Navigator:
                 self.trapped = True
         if approach is not None and self.approach_fit:
             # The approach the walls allow nearest the one asked (None: the field alone).
-            length, width = self.field_size
             approach = feasible_approach(gx, gy, float(approach), self.robot.half + BALL_RADIUS,
-                                         self.approach_run_up, self.robot.reach, length, width)
+                                         self.approach_run_up, self.robot.reach,
+                                         *self.field_size)
         follow = self._follow(x, y) if self._escape is not None else None
         if approach is not None and self.approach_method != "stage":
             approaches.line_up(self, x, y, theta, gx, gy, approach)
@@ -436,8 +436,8 @@ class Navigator:
         elif self.approach_method == "ditch":
             fx, fy, nearest = self._field(x, y, theta, gx, gy, flat, speeds, float(approach))
         else:
-            fx, fy, nearest = approaches.univector(self, x, y, theta, gx, gy, approach, flat,
-                                              speeds)
+            fx, fy, nearest = approaches.univector(self, x, y, theta, gx, gy, approach,
+                                                   flat, speeds)
         robot = self.robot
         threat = None
         if self.dodge and speeds is not None:

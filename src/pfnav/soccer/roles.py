@@ -10,9 +10,9 @@ In the team's own view (its goal at x = 0, attacking +x):
   ``guard``, through its Navigator's dynamic window, so that the run does not ram a
   robot beside its way). Opponents within ``contest`` of the ball are contested, not
   avoided (``contest=0``: none, half the touches, and more matches lost); teammates
-  always are avoided; on the wrong side of the ball the ball is an obstacle
-  too, so that it goes round rather than push it back. More than ``far`` from the ball
-  it runs to the place behind it by the paper's field alone.
+  always are avoided; on the wrong side of the ball the ball is an obstacle too, so
+  that it goes round rather than push it back. More than ``far`` from the ball it runs
+  to the place behind it by the paper's field alone.
 - **goalkeeper**: on its goal line between the posts, where the ball would cross it (its
   path if it rolls at the goal, else level with it); there, facing along the line, it
   slides with either face; it clears a slow ball in its goal area outward.
@@ -249,4 +249,3 @@ class Roles:
         error += max(-0.5, min(0.5, 8.0 * (pose[0] - KEEPER_X))) * (1.0 if v > 0.0
                                                                   else -1.0) * sign
         return wheels(v, 10.0 * error, robot.track)
-
