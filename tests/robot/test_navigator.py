@@ -110,7 +110,8 @@ def test_a_rolling_ball_is_met_where_it_will_be():
     ({"d0": -1}, "params.d0"), ({"eta": -2}, "params.eta"), ({"xi": 0}, "params.xi"),
     ({"horizon": -1}, "horizon"), ({"cruise": 1.5}, "cruise"), ({"method": "navfn"}, "method"),
     ({"robot": "vss"}, "robot"), ({"field_size": (0, 1)}, "field.size.0"),
-    ({"lookahead_step": 0}, "lookahead_step"),
+    ({"lookahead_step": 0}, "lookahead_step"), ({"approach_retry": -0.1}, "approach_retry"),
+    ({"approach_retry": math.nan}, "approach_retry"), ({"approach_run_up": -1}, "approach_run_up"),
 ])
 def test_bad_navigator_settings_are_refused_at_construction(kwargs, key):
     with pytest.raises(pfnav.ScenarioError) as info:
@@ -258,9 +259,12 @@ def test_the_motion_benchmark_compares_every_navigator(tmp_path):
         assert s["approach_allowed_runs"] == 0
     assert len((tmp_path / "m.csv").read_text().splitlines()) == 1 + 4 * 8
     assert (tmp_path / "m.png").read_bytes()[:4] == b"\x89PNG"
-    from pfnav.bench.motion import scene
+    from pfnav.bench.motion import START_GAP, scene
 
     assert scene(3, 0) == scene(3, 0) and scene(3, 0) != scene(4, 0)
+    # No scene starts with the ball at the robot (seed 1's scene 35 was drawn so once).
+    assert all(math.dist(s.start[:2], s.goal) >= START_GAP
+               for s in (scene(i, seed) for i in range(60) for seed in (0, 1)))
 
 
 def test_the_relative_velocity_barrier_is_felt_earlier_only_while_closing():

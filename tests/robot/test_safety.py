@@ -153,3 +153,90 @@ def test_the_compiled_look_ahead_equals_the_reference(settings):
         a = kernel.direction(pose, goal, others, obstacle_velocities=speeds)
         b = reference.direction(pose, goal, others, obstacle_velocities=speeds)
         assert a == b  # to the bit
+
+
+def _lined(depth: float, lateral: float):
+    """The staged approach's direction for a robot lined up behind a ball at (0.75, 0.65)
+    to be met along +x, ``depth`` behind where its face meets it, ``lateral`` off the
+    line."""
+    from pfnav.robot import approach as approaches
+
+    nav = Navigator()
+    nav.lined_up = True
+    back = ROBOT.half + approaches.BALL_RADIUS + depth
+    fx, fy, _ = approaches.stage(nav, 0.75 - back, 0.65 + lateral, 0.0, 0.75, 0.65, 0.0,
+                                 [], None)
+    return math.degrees(math.atan2(fy, fx))
+
+
+def test_on_the_line_the_pull_back_onto_it_fades_at_the_ball():
+    from pfnav.robot.approach import LINE_FADE
+
+    # Far back, 2 cm off the line: turned onto it, atan(2 / 4 cm) = 26.6°.
+    assert _lined(0.2, 0.02) == pytest.approx(-math.degrees(math.atan(0.5)), abs=0.01)
+    # Half the fade away: half the pull; at the ball: none, so that it meets the ball
+    # heading along the approach, off centre but on its face.
+    assert _lined(0.5 * LINE_FADE, 0.02) == pytest.approx(-math.degrees(math.atan(0.25)),
+                                                          abs=0.01)
+    assert _lined(0.0, 0.02) == pytest.approx(0.0, abs=1e-9)
+    assert _lined(0.2, 0.0) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_the_staged_approach_goes_round_the_ball_by_the_side_inside_the_field():
+    from pfnav.robot import approach as approaches
+
+    nav = Navigator()
+    # The ball 9 cm off the bottom wall, to be met along +x; the robot in front of it and
+    # below the line. Its own side's detour (10 cm below the ball) is inside the wall:
+    # it goes round by the top instead.
+    fx, fy, _ = approaches.stage(nav, 0.9, 0.06, math.pi, 0.75, 0.09, 0.0, [], None)
+    assert fy > 0.0
+    # Mid-field the same place goes round by its own side, below.
+    fx, fy, _ = approaches.stage(nav, 0.9, 0.6, math.pi, 0.75, 0.65, 0.0, [], None)
+    assert fy < 0.0
+
+
+def test_the_point_behind_the_ball_is_no_further_back_than_the_wall():
+    from pfnav.robot import approach as approaches
+
+    nav = Navigator()
+    # The ball 10 cm from the left wall, to be met along +x, the robot behind it: the
+    # point 12 cm behind its contact point is in the wall; the one it drives to is
+    # inside, so the way leads along −x only as far as the field goes.
+    x, y = 0.09, 0.5
+    fx, fy, _ = approaches.stage(nav, x, y, 0.0, 0.1, 0.65, 0.0, [], None)
+    # Driven there by the field in a few steps: it ends inside the field.
+    for _ in range(200):
+        fx, fy, _ = approaches.stage(nav, x, y, 0.0, 0.1, 0.65, 0.0, [], None)
+        n = math.hypot(fx, fy)
+        if n < 1e-9 or nav.lined_up:
+            break
+        x, y = x + 0.005 * fx / n, y + 0.005 * fy / n
+    assert x >= ROBOT.half - 1e-9
+
+
+def test_held_on_an_approach_the_walls_barely_allow_it_retries_with_a_longer_run_up():
+    # The ball 13 cm off the bottom wall, to be met moving up (from below, 10° off): the
+    # square fits behind it with no run-up, not with 20 cm of one. The robot is held (it
+    # is fed the same pose): after stuck_s it retries with the turned approach, not
+    # trapped; held again, it is trapped. Without a retry it is trapped at once.
+    ball, approach = (0.75, 0.13), math.radians(80.0)
+    assert feasible_approach(*ball, approach, 0.059, 0.0, ROBOT.reach, 1.5, 1.3) == approach
+    assert feasible_approach(*ball, approach, 0.059, 0.2, ROBOT.reach, 1.5, 1.3) != approach
+    for retry, trapped_after in ((0.2, 2), (None, 1)):
+        nav = Navigator(approach_retry=retry, stuck_s=0.5)
+        stalls = 0
+        for _ in range(200):
+            nav.step((0.75, 0.4, 0.0), ball, [], approach=approach)
+            if nav.trapped:
+                break
+            stalls = 1 if nav.retried else 0
+        assert nav.trapped and stalls + 1 == trapped_after
+        assert nav.retried == (retry is not None)
+    # A retry that turns nothing (mid-field) is no second chance: trapped at once.
+    nav = Navigator(stuck_s=0.5)
+    for _ in range(200):
+        nav.step((0.3, 0.4, 0.0), (0.75, 0.65), [], approach=0.0)
+        if nav.trapped:
+            break
+    assert nav.trapped and not nav.retried

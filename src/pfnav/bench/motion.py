@@ -22,8 +22,10 @@ by these Navigators:
 Per Navigator: the share of runs that reach the ball (Wilson 95 % interval), the scenes
 with any collision, the time to the ball (median, p95, and its median ratio to the
 straight distance over the top speed), the arrival heading error (median, p95; the
-approach runs only) and the µs a ``Navigator.step`` call. Scene i of seed S depends on
-(S, i) only.
+approach runs only), the same over the runs where the walls allow the asked approach (a
+robot's square fits behind the ball where it ended, heading along it) and the µs a
+``Navigator.step`` call. Scene i of seed S depends on (S, i) only; its ball starts
+``START_GAP`` at least from the robot.
 """
 
 from __future__ import annotations
@@ -58,13 +60,19 @@ ROBOT_SPEED = 0.8  # m/s at most
 BALL_SPEED = 1.0  # m/s at most
 BALL_FRICTION = 0.3  # m/s²
 SECONDS = 10.0
+#: The ball starts at least this far from the robot's centre (m): a scene whose ball
+#: touches the robot at once leaves nothing to drive (the scene is drawn again).
+START_GAP = 0.15
 
 
 def scene(i: int, seed: int):
     """Scene i of seed S: a random soccer scene, its robots' and ball's velocities and an
-    approach direction, from ``SeedSequence([S, i])``."""
+    approach direction, from ``SeedSequence([S, i])``; the ball ``START_GAP`` at least
+    from the robot."""
     rng = np.random.default_rng(np.random.SeedSequence([seed, i]))
     s = random_soccer(rng, name=f"motion-{seed}-{i}")
+    while math.dist(s.start[:2], s.goal) < START_GAP:
+        s = random_soccer(rng, name=f"motion-{seed}-{i}")
     m = len(s.obstacles)
     speed = rng.uniform(0.0, ROBOT_SPEED, m)
     heading = rng.uniform(-math.pi, math.pi, m)
@@ -181,7 +189,7 @@ def table(summary: dict):
                     f"at up to {ROBOT_SPEED} m/s, a ball at up to {BALL_SPEED} m/s")
     for col in ("navigator", "reached [95% Wilson]", "collision scenes", "time median",
                 "p95", "time / (distance / top speed)", "heading error median", "p95",
-                "µs a step"):
+                "walls allow: runs", "median", "p95", "µs a step"):
         t.add_column(col, justify="left" if col == "navigator" else "right")
     for s in summary["navigators"]:
         t.add_row(s["name"],
@@ -190,5 +198,8 @@ def table(summary: dict):
                   f"{s['collision_scenes']}/{s['runs']}", fmt(s["time_median_s"], ".2f") + " s",
                   fmt(s["time_p95_s"], ".2f") + " s", fmt(s["time_ratio_median"], ".2f"),
                   fmt(s["heading_error_median_deg"], ".1f") + "°",
-                  fmt(s["heading_error_p95_deg"], ".1f") + "°", fmt(s["step_us_median"], ".1f"))
+                  fmt(s["heading_error_p95_deg"], ".1f") + "°", str(s["approach_allowed_runs"]),
+                  fmt(s["heading_error_allowed_median_deg"], ".1f") + "°",
+                  fmt(s["heading_error_allowed_p95_deg"], ".1f") + "°",
+                  fmt(s["step_us_median"], ".1f"))
     return t

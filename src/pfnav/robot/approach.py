@@ -17,10 +17,14 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from pfnav.robot.univector import move_to_goal
+from pfnav.robot.univector import feasible_approach, move_to_goal
 
 #: IEEE VSSS: a golf ball's radius (m).
 BALL_RADIUS = 0.0215
+#: On the line behind the ball, the pull back onto it fades over the last this much of
+#: the way (m): met off centre, the ball is still met by the face, but met turned, it is
+#: not.
+LINE_FADE = 0.05
 
 
 def wrap(angle: float) -> float:
@@ -55,7 +59,15 @@ def intercept(x: float, y: float, gx: float, gy: float, vx: float, vy: float, sp
 
 def univector(nav, x, y, theta, gx, gy, approach, flat, speeds):
     """``Navigator.approach_direction`` on a frame's plain inputs: the univector field's
-    direction, turned away from the nearest robot (Lim et al. 2008)."""
+    direction, turned away from the nearest robot (Lim et al. 2008).
+
+    In the ball's frame (x along the approach), a hyperbolic spiral about (0, +de),
+    anticlockwise, holds the points above it and one about (0, −de), clockwise, those
+    below: both arrive at the ball along +x; between them the two directions are blended
+    by height. Spiral: φ = θ ± (π/2)(2 − (de + kr)/(ρ + kr)) for ρ > de, θ ± (π/2)√(ρ/de)
+    within, about the spiral's centre. A robot at distance R (taken at its closest
+    approach, as the field's are) turns the direction away from it by the weight
+    G = exp(−(R − dmin)² / 2σ²) (1 within dmin)."""
     c, s = math.cos(approach), math.sin(approach)
     # The spirals meet where the robot's centre is when its front face touches the
     # ball moving along the approach: half a body and the ball's radius behind it.
@@ -75,6 +87,19 @@ def univector(nav, x, y, theta, gx, gy, approach, flat, speeds):
         g = 1.0 if r <= dmin else math.exp(-((r - dmin) ** 2) / (2.0 * sigma * sigma))
         phi += g * wrap(away - phi)
     return math.cos(phi), math.sin(phi), nearest
+
+
+def fit(nav, gx: float, gy: float, approach: float, retry: bool) -> float | None:
+    """The approach the walls allow nearest ``approach`` (``univector.feasible_approach``)
+    with the Navigator's first run-up, or its retry's."""
+    run_up = nav.approach_retry if retry else nav.approach_run_up
+    return feasible_approach(gx, gy, float(approach), nav.robot.half + BALL_RADIUS, run_up,
+                             nav.robot.reach, *nav.field_size)
+
+
+def _inside(nav, px: float, py: float, margin: float) -> bool:
+    length, width = nav.field_size
+    return margin <= px <= length - margin and margin <= py <= width - margin
 
 
 def line_up(nav, x, y, theta, gx, gy, approach):
@@ -101,20 +126,37 @@ def stage(nav, x, y, theta, gx, gy, approach, flat, speeds):
     ``stage_distance`` behind where its face meets the ball, by the paper's field
     (which keeps every robot's repulsion); from within the cone behind the ball, along
     the line through it (``lined_up``), a line-following field: u − n (lateral /
-    ``line_width``)."""
+    ``line_width``), the pull fading over the last ``LINE_FADE``. The places it goes by
+    are kept inside the field: the other side of the ball where the robot's own is
+    against a wall, and the point behind it no further back than the walls allow."""
     ux, uy = math.cos(approach), math.sin(approach)
     nx, ny = -uy, ux
     along, lateral = line_up(nav, x, y, theta, gx, gy, approach)
     if nav.lined_up:
-        fx, fy = ux - nx * lateral / nav.line_width, uy - ny * lateral / nav.line_width
+        depth = -along - (nav.robot.half + BALL_RADIUS)
+        pull = lateral / nav.line_width * min(1.0, max(depth, 0.0) / LINE_FADE)
+        fx, fy = ux - nx * pull, uy - ny * pull
         _, nearest, _ = nav._predicted(x, y, theta, flat, speeds)
         return fx, fy, nearest
     side = 1.0 if lateral >= 0.0 else -1.0
     if along > -0.02:  # in front of the ball: to beside it, a little behind, first
-        c = nav.stage_clear
+        c, m = nav.stage_clear, nav.robot.reach
         tx, ty = gx + side * c * nx - 0.05 * ux, gy + side * c * ny - 0.05 * uy
+        if not _inside(nav, tx, ty, m):  # against a wall: by the other side, or inside
+            ox, oy = gx - side * c * nx - 0.05 * ux, gy - side * c * ny - 0.05 * uy
+            length, width = nav.field_size
+            tx, ty = (ox, oy) if _inside(nav, ox, oy, m) else (
+                min(max(tx, m), length - m), min(max(ty, m), width - m))
     else:
+        # No further back than the walls leave room for its square along the approach.
+        e, (length, width) = nav.robot.half * (abs(ux) + abs(uy)), nav.field_size
         back = nav.robot.half + BALL_RADIUS + nav.stage_distance
+        for g, u, top in ((gx, ux, length), (gy, uy, width)):
+            if u > 1e-9:
+                back = min(back, (g - e) / u)
+            elif u < -1e-9:
+                back = min(back, (g - (top - e)) / u)
+        back = max(back, nav.robot.half + BALL_RADIUS)
         tx, ty = gx - back * ux, gy - back * uy
     return nav._field(x, y, theta, tx, ty, flat, speeds, None)
 

@@ -53,7 +53,6 @@ from pfnav.robot.drive import DiffDrive, limit, wheels
 from pfnav.robot.escape import plan_escape, pursue
 from pfnav.robot.safety import Window
 from pfnav.robot.safety import flat as _flat
-from pfnav.robot.univector import feasible_approach
 from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 
 #: Distances are floored here, as in the fields (eq. 3 stays finite inside a body).
@@ -87,7 +86,8 @@ class Navigator:
     paths are predicted (s); ``cruise`` the cruising speed as a fraction of the top speed;
     ``turn_gain`` k in ω = k e (1/s); ``safety``, ``safety_*`` the dynamic window's
     (``safety.Window``); ``approach_method`` and its settings (``stage_*``, ``line_width``,
-    ``spiral_*``, ``avoid_*``, ``ditch_gain``, ``approach_fit``, ``approach_run_up``).
+    ``spiral_*``, ``avoid_*``, ``ditch_gain``, ``approach_fit``, ``approach_run_up``,
+    ``approach_retry``).
 
     Only the paper's field (``method="paper"``) drives a Navigator: the other methods
     plan whole paths.
@@ -108,9 +108,9 @@ class Navigator:
                  dodge_margin: float = 0.02, safety: bool = True, safety_s: float = 0.6,
                  safety_steps: int = 24, safety_margin: float = 0.01,
                  safety_walls_s: float = 0.2, approach_fit: bool = True,
-                 approach_run_up: float = 0.1, engine: str = "auto",
-                 stage_distance: float = 0.12, stage_clear: float = 0.1,
-                 line_width: float = 0.04):
+                 approach_run_up: float = 0.0, approach_retry: float | None = 0.2,
+                 engine: str = "auto", stage_distance: float = 0.12,
+                 stage_clear: float = 0.1, line_width: float = 0.04):
         self.robot = DiffDrive() if robot is None else robot
         if not isinstance(self.robot, DiffDrive):
             raise ScenarioError(f"expected a DiffDrive (got {type(self.robot).__name__})",
@@ -164,8 +164,9 @@ class Navigator:
         self.stage_distance = checks.number(stage_distance, "stage_distance", ge=0.0, le=10.0)
         self.stage_clear = checks.number(stage_clear, "stage_clear", ge=0.0, le=10.0)
         self.line_width = checks.number(line_width, "line_width", gt=0.0, le=10.0)
-        self.approach_run_up = checks.number(approach_run_up, "approach_run_up", ge=0.0,
-                                             le=10.0)
+        self.approach_run_up = checks.number(approach_run_up, "approach_run_up", ge=0.0, le=10)
+        self.approach_retry = None if approach_retry is None else checks.number(
+            approach_retry, "approach_retry", ge=0.0, le=10.0)
         self.engine = "reference" if check_engine(engine) == "reference" else "kernel"
         self._lookahead = None
         # Built (and so checked) even where it is off: a bad setting is an error either way.
@@ -183,6 +184,7 @@ class Navigator:
         self._escape: list[tuple[float, float]] | None = None
         self._escape_at = 0
         self.lined_up = False
+        self.retried = False
 
     def _plan_escape(self, x: float, y: float, theta: float, goal, flat) -> bool:
         """Plan the higher layer's escape (``escape.plan_escape``); False where none."""
@@ -370,17 +372,8 @@ class Navigator:
                            goal_velocity=None) -> tuple[float, float, float]:
         """The univector field's direction at the pose, to arrive at the ball moving along
         ``approach`` (radians), composed with the avoidance of the nearest robot (Kim et
-        al. 2001; Lim et al. 2008, ``REFERENCES.md``), as a unit vector; and the nearest
-        robot's distance.
-
-        In the ball's frame (x along the approach), a hyperbolic spiral about (0, +de),
-        anticlockwise, holds the points above it and one about (0, −de), clockwise, those
-        below: both arrive at the ball along +x; between them the two directions are
-        blended by height. Spiral: φ = θ ± (π/2)(2 − (de + kr)/(ρ + kr)) for ρ > de,
-        θ ± (π/2)√(ρ/de) within, about the spiral's centre. A robot at distance R (taken
-        at its closest approach, as the field's are) turns the direction away from it by
-        the weight G = exp(−(R − dmin)² / 2σ²) (1 within dmin).
-        """
+        al. 2001; Lim et al. 2008, ``REFERENCES.md``; how: ``approach.univector``), as a
+        unit vector; and the nearest robot's distance."""
         x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
                                                          obstacle_velocities, goal_velocity)
         return approaches.univector(self, x, y, theta, gx, gy, float(approach), flat, speeds)
@@ -405,23 +398,30 @@ class Navigator:
         """
         x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
                                                          obstacle_velocities, goal_velocity)
+        asked, fit = approach, approach is not None and self.approach_fit
+        if self.retried and (gx - x) ** 2 + (gy - y) ** 2 < self.robot.reach ** 2 * 4.0:
+            self.retried = False  # the ball met: the next approach is tried afresh
+        if fit:  # the approach the walls allow nearest the one asked (None: the field alone)
+            approach = approaches.fit(self, gx, gy, asked, self.retried)
         if self._progress is None:
             self._progress = self._window.tracker(x, y, 1.0)
         elif self._progress.push(x, y):
             # Held by the field: escape by the higher layer's plan, a few times at most,
             # where the robots stand still (a plan among moving ones is stale at once).
+            # Held on an approach the walls barely allow: once, the one they allow with
+            # the ``approach_retry`` run-up, where that is another.
             still = speeds is None or max(map(abs, speeds), default=0.0) < STILL
-            if (self.escape and still and self.escapes < MAX_ESCAPES
+            again = approaches.fit(self, gx, gy, asked, True) if (
+                fit and not self.retried and self.approach_retry is not None) else approach
+            if again != approach:
+                self.retried, approach = True, again
+                self._progress = self._window.tracker(x, y, 1.0)
+            elif (self.escape and still and self.escapes < MAX_ESCAPES
                     and self._plan_escape(x, y, theta, goal, flat)):
                 self.escapes += 1
                 self._progress = self._window.tracker(x, y, 1.0)
             else:
                 self.trapped = True
-        if approach is not None and self.approach_fit:
-            # The approach the walls allow nearest the one asked (None: the field alone).
-            approach = feasible_approach(gx, gy, float(approach), self.robot.half + BALL_RADIUS,
-                                         self.approach_run_up, self.robot.reach,
-                                         *self.field_size)
         follow = self._follow(x, y) if self._escape is not None else None
         if approach is not None and self.approach_method != "stage":
             approaches.line_up(self, x, y, theta, gx, gy, approach)
