@@ -89,9 +89,11 @@ def univector(nav, x, y, theta, gx, gy, approach, flat, speeds):
     return math.cos(phi), math.sin(phi), nearest
 
 
-def fit(nav, gx: float, gy: float, approach: float, retry: bool) -> float | None:
+def fit(nav, gx: float, gy: float, approach: float | None, retry: bool) -> float | None:
     """The approach the walls allow nearest ``approach`` (``univector.feasible_approach``)
-    with the Navigator's first run-up, or its retry's."""
+    with the Navigator's first run-up, or its retry's (None: none asked)."""
+    if approach is None:
+        return None
     run_up = nav.approach_retry if retry else nav.approach_run_up
     return feasible_approach(gx, gy, float(approach), nav.robot.half + BALL_RADIUS, run_up,
                              nav.robot.reach, *nav.field_size)
