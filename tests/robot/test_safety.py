@@ -18,6 +18,21 @@ def _window(**kw):
     return Window(ROBOT, (1.5, 1.3), **kw)
 
 
+def test_in_a_goal_only_going_further_out_is_a_contact():
+    w = _window()
+    ball = (1.0, 0.65, 0.0, 0.0, 0.059, True)
+    # Inside the left goal's pocket (x < 0, its back 0.1 m behind the line), facing +x:
+    # out into the field is free, deeper in is the wall.
+    for x in (-0.06, 0.0, 0.02):
+        assert rollout(x, 0.65, 0.0, 0.0, 0.0, 1.0, 1.0, [], [], w.params, ball)[1] == NONE
+        assert rollout(x, 0.65, 0.0, 0.0, 0.0, -1.0, -1.0, [], [], w.params, ball)[1] == HARD
+    # And so the window does not pin it against the back of the goal.
+    nav = Navigator()
+    for _ in range(30):
+        cmd = nav.step((-0.06, 0.6, 0.0), (0.04, 0.5), [(1.0, 1.0)], [(0.0, 0.0)])
+    assert 0.5 * (cmd.left + cmd.right) > 0.3
+
+
 def test_a_robot_head_on_is_a_contact_and_one_moving_away_is_not():
     w = _window()
     ball = (1.4, 0.65, 0.0, 0.0, 0.059, True)
@@ -71,8 +86,10 @@ def test_the_compiled_window_equals_the_reference():
     rng = np.random.default_rng(7)
     kernel, reference = _window(), _window(engine="reference")
     changed = 0
-    for _ in range(300):
+    for i in range(300):
         x, y = rng.uniform(0.1, 1.4), rng.uniform(0.1, 1.2)
+        if i % 5 == 0:  # in a goal's pocket, beyond the field's rectangle
+            x = float(rng.choice([-1.0, 1.0]) * rng.uniform(0.0, 0.06)) % 1.5
         theta = rng.uniform(-math.pi, math.pi)
         left, right = rng.uniform(-1.2, 1.2, 2)
         want = rng.uniform(-1.2, 1.2, 2)

@@ -18,7 +18,10 @@ centre distance that counts as touching it, and whether that is a meeting).
 Plain float arithmetic on flat lists: this is the readable reference of the compiled
 twin (``planners/compiled/window.py``), which the Navigator runs and the tests hold
 equal to it. A robot is taken as the disc that holds its body (the camera gives no
-heading); the walls are kept by the robot's own square at each heading.
+heading); the walls are kept by the robot's own square at each heading. A robot already
+beyond a wall's line (in a goal's pocket, which the field's rectangle leaves out) is held
+only from going further out: else every pair would touch the wall at once, and the window
+would pin it there.
 """
 
 from __future__ import annotations
@@ -72,6 +75,9 @@ def rollout(x: float, y: float, theta: float, left: float, right: float, goal_le
     contact2 = contact * contact
     change = accel * dt
     nearest = math.inf
+    # Already beyond a wall line (in a goal's pocket): only going further out counts.
+    e0 = half * (abs(math.cos(theta)) + abs(math.sin(theta)))
+    out0 = max(0.0, e0 - x, e0 - y, x - length + e0, y - width + e0)
     for i in range(1, steps + 1):
         dl, dr = goal_left - left, goal_right - right
         big = max(abs(dl), abs(dr))
@@ -86,7 +92,7 @@ def rollout(x: float, y: float, theta: float, left: float, right: float, goal_le
         y += v * dt * s
         t = i * dt
         extent = half * (abs(c) + abs(s))
-        if x < extent or y < extent or x > length - extent or y > width - extent:
+        if max(extent - x, extent - y, x - length + extent, y - width + extent) > out0:
             # Out of the field: soon, a contact; later, one that a turn may still avoid.
             return t, (HARD if t <= walls else SOFT), math.sqrt(nearest), x, y
         ex, ey = bx + bvx * t - x, by + bvy * t - y
@@ -125,9 +131,10 @@ def safe_wheels(x: float, y: float, theta: float, left: float, right: float,
         return 0, want_left, want_right
     norm = math.hypot(dx, dy)
     ux, uy = (dx / norm, dy / norm) if norm > 0.0 else (0.0, 0.0)
-    top = params[4]
+    top, first = params[4], 1.5 * params[0] / params[1]
+    length, width, reach_self = params[12], params[13], params[6] * math.sqrt(2.0)
     best = (0.0, 0.0)
-    best_key = (-1, -math.inf)
+    best_key = (-1, -math.inf, -math.inf)
     for a in levels:
         for b in levels:
             gl, gr = a * top, b * top
@@ -135,9 +142,13 @@ def safe_wheels(x: float, y: float, theta: float, left: float, right: float,
                                             speeds, params, ball)
             room = min(near, params[15])
             # Safe first, then the walls far off, by the most progress; else the latest
-            # contact, then room.
-            key = ((2 - kind, (ex - x) * ux + (ey - y) * uy + 0.1 * room) if kind != HARD
-                   else (0, t + 0.01 * room))
+            # contact, then room; a wall's at the first step, which no pair puts off (a
+            # robot held against it), by progress: off the wall the way the field leads,
+            # not on into it.
+            score = (ex - x) * ux + (ey - y) * uy + 0.1 * room
+            wall = min(ex, ey, length - ex, width - ey) < reach_self
+            key = ((2 - kind, -math.inf, score) if kind != HARD
+                   else (0, t, score) if t <= first and wall else (0, t + 0.01 * room, 0.0))
             if key > best_key:
                 best, best_key = (gl, gr), key
     return 1, best[0], best[1]

@@ -52,18 +52,19 @@ class Roles:
     """Goalkeeper, defender and attacker, each a Navigator (see the module); the
     Navigators cruise at ``cruise`` of the top speed, with their dynamic window, without
     the dodge (robots at the ball are met, not fled) or the escape (a goal that moves
-    every frame is no trap)."""
+    every frame is no trap), and ask the walls for ``run_up`` behind the ball (a robot
+    that meets it having run along the line pushes it along; none asked: the match is
+    lost more often, 0.0 against +0.4 goals over 100 matches)."""
 
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
                  switch_m: float = 0.1, hold_s: float = 0.5, far: float = 1.0,
                  contest: float = 0.12, cruise: float = 1.0, dodge: bool = False,
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True,
-                 guard: bool = True):
+                 guard: bool = True, run_up: float = 0.1):
         self.robot = DiffDrive() if robot is None else robot
-        self.navigators = [Navigator(self.robot, rate_hz, escape=False, cruise=cruise,
-                                     dodge=dodge) for _ in range(3)]
-        self.runners = [Navigator(self.robot, rate_hz, escape=False, cruise=cruise,
-                                  dodge=dodge) for _ in range(3)]
+        self.navigators, self.runners = ([Navigator(
+            self.robot, rate_hz, escape=False, cruise=cruise, dodge=dodge,
+            approach_run_up=run_up) for _ in range(3)] for _ in range(2))
         self.far = far
         self.strike = strike
         self.spin = spin

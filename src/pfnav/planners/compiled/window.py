@@ -41,6 +41,9 @@ def rollout(x, y, theta, left, right, goal_left, goal_right, others, speeds, n, 
     touch2 = touch * touch
     contact2 = contact * contact
     nearest = math.inf
+    # Already beyond a wall line (in a goal's pocket): only going further out counts.
+    e0 = half * (abs(math.cos(theta)) + abs(math.sin(theta)))
+    out0 = max(0.0, e0 - x, e0 - y, x - length + e0, y - width + e0)
     for i in range(1, steps + 1):
         dl = goal_left - left
         dr = goal_right - right
@@ -58,7 +61,7 @@ def rollout(x, y, theta, left, right, goal_left, goal_right, others, speeds, n, 
         y += v * dt * s
         t = i * dt
         extent = half * (abs(c) + abs(s))
-        if x < extent or y < extent or x > length - extent or y > width - extent:
+        if max(extent - x, extent - y, x - length + extent, y - width + extent) > out0:
             return t, (2 if t <= walls else 1), math.sqrt(nearest), x, y
         ex = bx + bvx * t - x
         ey = by + bvy * t - y
@@ -102,9 +105,14 @@ def safe_wheels(x, y, theta, left, right, want_left, want_right, dx, dy, centres
     ux = dx / norm if norm > 0.0 else 0.0
     uy = dy / norm if norm > 0.0 else 0.0
     top = params[4]
+    first = 1.5 * params[0] / params[1]
+    length = params[12]
+    width = params[13]
+    reach_self = params[6] * math.sqrt(2.0)
     best_l = 0.0
     best_r = 0.0
     best_safe = -1
+    best_t = -math.inf
     best_score = -math.inf
     for a in levels:
         for b in levels:
@@ -113,12 +121,15 @@ def safe_wheels(x, y, theta, left, right, want_left, want_right, dx, dy, centres
             t, kind, near, ex, ey = rollout(x, y, theta, left, right, gl, gr, others,
                                             speeds, n, params, ball)
             room = min(near, params[15])
-            if kind != 2:
-                safe = 2 - kind
-                score = (ex - x) * ux + (ey - y) * uy + 0.1 * room
-            else:
-                safe = 0
-                score = t + 0.01 * room
-            if safe > best_safe or (safe == best_safe and score > best_score):
-                best_safe, best_score, best_l, best_r = safe, score, gl, gr
+            score = (ex - x) * ux + (ey - y) * uy + 0.1 * room
+            safe = 2 - kind if kind != 2 else 0
+            when = -math.inf
+            if kind == 2:
+                when = t
+                if t > first or min(ex, ey, length - ex, width - ey) >= reach_self:
+                    when = t + 0.01 * room
+                    score = 0.0
+            if safe > best_safe or (safe == best_safe and (
+                    when > best_t or (when == best_t and score > best_score))):
+                best_safe, best_t, best_score, best_l, best_r = safe, when, score, gl, gr
     return 1, best_l, best_r
