@@ -120,3 +120,22 @@ def test_the_attackers_strike_is_checked_by_its_window_against_a_robot_beside_it
     # With the opponent gone, the guarded strike is the bare one.
     clear = frame(own, [(1.3, 0.65, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)], ball)
     assert Roles().act(clear)[2] == pytest.approx(Roles(guard=False).act(clear)[2])
+
+
+def test_the_keeper_goes_where_a_ball_rolling_at_the_goal_crosses_and_level_with_one_along_it():
+    from pfnav.soccer.field import POST_HIGH, POST_LOW
+    from pfnav.soccer.roles import KEEPER_X, Roles
+
+    team = Roles()
+    own = [(0.04, 0.65, 1.57), (0.3, 0.65, 0.0), (0.6, 0.65, 0.0)]
+    away = [(1.2, 0.3, 0.0), (1.2, 0.65, 0.0), (1.2, 1.0, 0.0)]
+    # Rolling at the goal from 0.5 m out, aimed 10 cm above its centre: there.
+    (kx, ky), _, _ = team.places(frame(own, away, (0.54, 0.65), (-1.0, 0.2)))
+    assert kx == KEEPER_X and ky == pytest.approx(0.75)
+    # Rolling down along the goal line, 4 cm in front of it (a corner's bounce): level
+    # with it, not at the far post, where its crossing far off would send the keeper.
+    (_, ky), _, _ = team.places(frame(own, away, (0.08, 0.8), (-0.1, -1.2)))
+    assert ky == pytest.approx(0.8)
+    # Level with a ball that rolls away, held between the posts.
+    (_, ky), _, _ = team.places(frame(own, away, (0.6, 1.1), (0.5, 0.0)))
+    assert POST_LOW < ky < POST_HIGH and ky == pytest.approx(POST_HIGH - 0.5 * 0.0375)

@@ -88,7 +88,10 @@ class Roles:
         """The goalkeeper's, the defender's and the attacker's places now."""
         bx, by = frame.ball
         vx, vy = frame.ball_velocity
-        if vx < -0.05 and bx > KEEPER_X:  # rolling at our end: where it crosses our line
+        if vx < -0.05 and -vx > 0.5 * math.hypot(vx, vy) and bx > KEEPER_X + 0.05:
+            # Rolling at our end, within 60° of straight: where it crosses our line (a
+            # ball rolling along the line, or at it already, is met level with it: its
+            # crossing, far off or ill defined, sent the keeper to the other post).
             ky = by + vy * (KEEPER_X - bx) / vx
         else:
             ky = by
