@@ -9,9 +9,9 @@ In the team's own view (its goal at x = 0, attacking +x):
   ``strike`` of it and about 17° of the line, it drives at the ball at full speed (with
   ``guard``, through its Navigator's dynamic window, so that the run does not ram a
   robot beside its way). Opponents within ``contest`` of the ball are contested, not
-  avoided (``contest=0``: none, half the touches, and more matches lost); teammates
-  always are avoided; on the wrong side of the ball the ball is an obstacle too, so
-  that it goes round rather than push it back. More than ``far`` from the ball it runs
+  avoided (the default, 0, contests none: 0.12 m gave twice the touches and no more
+  goals); teammates always are avoided; on the wrong side of the ball the ball is an
+  obstacle too, so that it goes round rather than push it back. More than ``far`` from the ball it runs
   to the place behind it by the paper's field alone.
 - **goalkeeper**: on its goal line between the posts, where the ball would cross it (its
   path if it rolls at the goal, else level with it); there, facing along the line, it
@@ -58,7 +58,7 @@ class Roles:
 
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
                  switch_m: float = 0.1, hold_s: float = 0.5, far: float = 1.0,
-                 contest: float = 0.12, cruise: float = 1.0, dodge: bool = False,
+                 contest: float = 0.0, cruise: float = 1.0, dodge: bool = False,
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True,
                  guard: bool = True, run_up: float = 0.1):
         self.robot = DiffDrive() if robot is None else robot
