@@ -120,3 +120,17 @@ def test_dask_and_local_give_the_same_numbers():
         assert m_local == m_far
         params = {"xi": 1.5, "eta": 2.0, "d0": 0.12, "delta": 0.001}
         assert QualityScorer(20, 3)(params) == QualityScorer(20, 3, scheduler=client)(params)
+
+
+def test_each_space_starts_from_the_defaults_it_tunes():
+    import inspect
+
+    from pfnav.robot.navigator import Navigator
+    from pfnav.soccer.roles import Roles
+    from pfnav.tune.space import SPACES
+
+    for bench, cls in (("motion", Navigator), ("match", Roles)):
+        defaults = {k: p.default for k, p in inspect.signature(cls).parameters.items()}
+        for name, (low, high, _, default) in SPACES[bench].items():
+            assert default == pytest.approx(defaults[name]), (bench, name)
+            assert low <= default <= high

@@ -24,7 +24,7 @@ SPACES: dict[str, dict[str, tuple[float, float, bool, float]]] = {
                "turn_gain": (4.0, 30.0, True, 15.0), "lookahead": (0.01, 0.15, False, 0.05),
                "d0": (0.06, 0.3, False, 0.14), "dodge_s": (0.2, 2.0, False, 1.0),
                "dodge_margin": (0.0, 0.06, False, 0.02)},
-    "match": {"far": (0.1, 2.0, False, 1.0), "contest": (0.0, 0.3, False, 0.12),
+    "match": {"far": (0.1, 2.0, False, 1.0), "contest": (0.0, 0.3, False, 0.0),
               "strike": (0.05, 0.5, False, 0.25), "clear": (0.0, 1.0, False, 0.5),
               "switch_m": (0.0, 0.3, False, 0.1)},
 }
