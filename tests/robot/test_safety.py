@@ -33,6 +33,24 @@ def test_in_a_goal_only_going_further_out_is_a_contact():
     assert 0.5 * (cmd.left + cmd.right) > 0.3
 
 
+@pytest.mark.parametrize("engine", ["auto", "reference"])
+def test_a_robot_held_against_a_wall_drives_off_it_the_way_the_field_leads(engine):
+    # At the back of the left goal, wheels last at full reverse (held there, not moving):
+    # every pair's rollout goes further in at its first step. The field leads out, +x:
+    # frame by frame the window takes the pairs that go furthest out, so the wheels,
+    # held to their acceleration, come round to forward; the full reverse, which every
+    # pair ties with on the latest contact, would pin it there.
+    from pfnav.robot.drive import limit
+
+    w = _window(engine=engine)
+    ball = (1.0, 0.65, 0.0, 0.0, 0.085, False)
+    left, right = -1.2, -1.2
+    for _ in range(30):
+        want = w.wheels(-0.062, 0.6, 0.0, left, right, 1.2, 1.2, 1.0, 0.0, [], [], ball)
+        left, right = limit(*want, left, right, ROBOT, 1 / 60)
+    assert left > 0.5 and right > 0.5
+
+
 def test_a_robot_head_on_is_a_contact_and_one_moving_away_is_not():
     w = _window()
     ball = (1.4, 0.65, 0.0, 0.0, 0.059, True)

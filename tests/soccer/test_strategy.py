@@ -98,6 +98,9 @@ def test_registered_names_and_a_module_class(tmp_path, monkeypatch):
     ("chasr", "did you mean 'chaser'"), ("", "unknown strategy ''"),
     ("no_such_module_x:Team", "cannot import module"),
     ("math:pi", "cannot be made as a strategy"),
+    ("pfnav[contest=-1]", r"contest: .*greater than or equal to 0"),
+    ("pfnav[run_up=-0.1]", "approach_run_up"), ("pfnav[hold_s=1e9]", "hold_s"),
+    ("pfnav[clear=2]", "clear"),
 ])
 def test_bad_strategies_are_one_line(spec, words):
     with pytest.raises(PfnavError, match=words) as info:

@@ -11,8 +11,8 @@ In the team's own view (its goal at x = 0, attacking +x):
   robot beside its way). Opponents within ``contest`` of the ball are contested, not
   avoided (the default, 0, contests none: 0.12 m gave twice the touches and no more
   goals); teammates always are avoided; on the wrong side of the ball the ball is an
-  obstacle too, so that it goes round rather than push it back. More than ``far`` from the ball it runs
-  to the place behind it by the paper's field alone.
+  obstacle too, so that it goes round rather than push it back. More than ``far`` from
+  the ball it runs to the place behind it by the paper's field alone.
 - **goalkeeper**: on its goal line between the posts, where the ball would cross it (its
   path if it rolls at the goal, else level with it); there, facing along the line, it
   slides with either face; it clears a slow ball in its goal area outward.
@@ -33,6 +33,7 @@ from __future__ import annotations
 import itertools
 import math
 
+from pfnav import checks
 from pfnav.robot.drive import DiffDrive, wheels
 from pfnav.robot.navigator import Navigator
 from pfnav.robot.safety import flat
@@ -53,8 +54,9 @@ class Roles:
     Navigators cruise at ``cruise`` of the top speed, with their dynamic window, without
     the dodge (robots at the ball are met, not fled) or the escape (a goal that moves
     every frame is no trap), and ask the walls for ``run_up`` behind the ball (a robot
-    that meets it having run along the line pushes it along; none asked: the match is
-    lost more often, 0.0 against +0.4 goals over 100 matches)."""
+    that meets it having run along the line pushes it along; none asked: −0.04 against
+    +0.38 goals a match over 100 matches). The settings are checked here: a bad one is a
+    one-line error naming it."""
 
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
                  switch_m: float = 0.1, hold_s: float = 0.5, far: float = 1.0,
@@ -65,13 +67,14 @@ class Roles:
         self.navigators, self.runners = ([Navigator(
             self.robot, rate_hz, escape=False, cruise=cruise, dodge=dodge,
             approach_run_up=run_up) for _ in range(3)] for _ in range(2))
-        self.far = far
-        self.strike = strike
-        self.spin = spin
+        self.far = checks.number(far, "far", ge=0.0, le=10.0)
+        self.strike = checks.number(strike, "strike", ge=0.0, le=LENGTH)
+        self.spin = bool(spin)
         self.guard = bool(guard)
-        self.clear = clear * LENGTH
-        self.contest = contest
-        self.switch_m = switch_m
+        self.clear = checks.number(clear, "clear", ge=0.0, le=1.0) * LENGTH
+        self.contest = checks.number(contest, "contest", ge=0.0, le=LENGTH)
+        self.switch_m = checks.number(switch_m, "switch_m", ge=0.0, le=10.0)
+        hold_s = checks.number(hold_s, "hold_s", ge=0.0, le=60.0)
         self.hold = max(1, int(round(hold_s * rate_hz)))
         self.reset()
 

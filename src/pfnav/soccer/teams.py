@@ -58,6 +58,8 @@ def make(spec: str, rate_hz: float = 60.0, robot: DiffDrive | None = None,
         made = cls(rate_hz=rate_hz, robot=robot, **kwargs)
     except TypeError as exc:
         raise PfnavError(f"{option}: '{given}' cannot be made as a strategy: {exc}") from None
+    except PfnavError as exc:  # a setting out of bounds, named by the strategy
+        raise PfnavError(f"{option}: '{given}': {exc}") from None
     if not callable(getattr(made, "act", None)):
         raise PfnavError(f"{option}: '{spec}' has no act(frame) method")
     if not callable(getattr(made, "reset", None)):
