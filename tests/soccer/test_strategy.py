@@ -100,7 +100,7 @@ def test_registered_names_and_a_module_class(tmp_path, monkeypatch):
     ("math:pi", "cannot be made as a strategy"),
     ("pfnav[contest=-1]", r"contest: .*greater than or equal to 0"),
     ("pfnav[run_up=-0.1]", "approach_run_up"), ("pfnav[hold_s=1e9]", "hold_s"),
-    ("pfnav[clear=2]", "clear"),
+    ("pfnav[clear=2]", "clear"), ("pfnav[push=-0.1]", "push"), ("pfnav[keeper_r=9]", "keeper_r"),
 ])
 def test_bad_strategies_are_one_line(spec, words):
     with pytest.raises(PfnavError, match=words) as info:
@@ -142,3 +142,50 @@ def test_the_keeper_goes_where_a_ball_rolling_at_the_goal_crosses_and_level_with
     # Level with a ball that rolls away, held between the posts.
     (_, ky), _, _ = team.places(frame(own, away, (0.6, 1.1), (0.5, 0.0)))
     assert POST_LOW < ky < POST_HIGH and ky == pytest.approx(POST_HIGH - 0.5 * 0.0375)
+
+
+def test_the_attacker_pushes_a_ball_ahead_of_it_at_once_under_pressure_where_the_way_is_clear():
+    # The attacker 14 cm from the ball, the ball ahead of it (toward the opponent end) but
+    # 45° off its line to the goal: not lined up, so without ``push`` it goes round. An
+    # opponent 0.25 m from the ball, behind it: pressure, not in the way.
+    own = [(0.04, 0.65, math.pi / 2), (0.3, 0.4, 0.0), (0.6, 0.5, 0.8)]
+    ball = (0.7, 0.6)
+    away = [(0.75, 0.35, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)]
+    through = drive_at(own[2], ball, 1.2, DiffDrive())
+    assert Roles().act(frame(own, away, ball))[2] == pytest.approx(through)
+    assert Roles(push=0.0).act(frame(own, away, ball))[2] != pytest.approx(through)
+    # An opponent 15 cm beyond the ball on the push's line: no push, the approach as
+    # without one.
+    for opponents in ([(0.85, 0.7, 0.0)] + away[1:],
+                      [(1.3, 0.65, 0.0)] + away[1:]):  # no opponent near: time to line up
+        f = frame(own, opponents, ball)
+        assert Roles().act(f)[2] == pytest.approx(Roles(push=0.0).act(f)[2])
+    # The ball behind it (toward its own goal): no push either.
+    f = frame(own[:2] + [(0.8, 0.7, 0.8)], away, ball)
+    assert Roles().act(f)[2] == pytest.approx(Roles(push=0.0).act(f)[2])
+    # The nearest opponent 0.65 m off, still: no pressure; coming at the ball at 1 m/s
+    # (there in 0.65 s): pressure, a push.
+    far = [(0.7, 1.25, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)]
+    for speed, pushed in ((0.0, False), (1.0, True)):
+        f = frame(own, far, ball)._replace(
+            opponent_velocities=[(0.0, -speed), (0.0, 0.0), (0.0, 0.0)])
+        assert (Roles().act(f)[2] == pytest.approx(through)) is pushed
+
+
+def test_the_goalkeeper_keeps_its_role_near_its_goal():
+    # A ball in our corner, the keeper near its post: by distances alone the keeper's role
+    # goes to the robot 0.25 m out and the keeper attacks (and leaves its goal).
+    own = [(0.053, 0.508, 3.0), (0.272, 0.639, -2.2), (0.35, 0.9, 0.0)]
+    opponents = [(0.25, 0.15, 0.0), (0.35, 0.2, 0.0), (0.4, 0.25, 0.0)]
+    f = frame(own, opponents, (0.137, 0.022))
+    for keeper_r, keeper in ((0.0, 2), (0.4, 0)):
+        team = Roles(keeper_r=keeper_r)
+        for _ in range(60):
+            roles = team.assign(f)
+        assert ROLES[roles[keeper]] == "goalkeeper"
+    # Out of its goal (0.6 m from the centre), the keeper's role goes by the distances.
+    out = [(0.6, 0.65, 0.0), (0.05, 0.65, 0.0), (0.9, 0.65, 0.0)]
+    team = Roles()
+    for _ in range(60):
+        roles = team.assign(frame(out, opponents, (1.0, 0.65)))
+    assert ROLES[roles[1]] == "goalkeeper"

@@ -8,10 +8,14 @@ In the team's own view (its goal at x = 0, attacking +x):
   along the wall where the ball lies against one). Lined up behind the ball, within
   ``strike`` of it and about 17° of the line, it drives at the ball at full speed (with
   ``guard``, through its Navigator's dynamic window, so that the run does not ram a
-  robot beside its way). Opponents within ``contest`` of the ball are contested, not
-  avoided (the default, 0, contests none: 0.12 m gave twice the touches and no more
-  goals); teammates always are avoided; on the wrong side of the ball the ball is an
-  obstacle too, so that it goes round rather than push it back. More than ``far`` from
+  robot beside its way). Within ``push`` of the ball, with the ball ahead of it (nearer
+  the opponent end) and no opponent in the way (``LANE`` beyond the ball, a robot's
+  width), it pushes the ball at once, the way it stands, through the window: a ball sent
+  on past the opponents is one they chase toward their own goal. Opponents within
+  ``contest`` of the ball are contested, not avoided (the default, 0, contests none:
+  0.12 m gave twice the touches and no more goals); teammates always are avoided; on the
+  wrong side of the ball the ball is an obstacle too, so that it goes round rather than
+  push it back. More than ``far`` from
   the ball it runs to the place behind it by the paper's field alone.
 - **goalkeeper**: on its goal line between the posts, where the ball would cross it (its
   path if it rolls at the goal, else level with it); there, facing along the line, it
@@ -25,7 +29,9 @@ In the team's own view (its goal at x = 0, attacking +x):
 Roles are assigned each tick by the cheapest of the six assignments (each robot's distance
 to its role's place; the attacker's counted longer from ahead of the ball), with
 hysteresis: the assignment changes only when another is cheaper by ``switch_m`` and the
-last has held ``hold_s``.
+last has held ``hold_s``. The goalkeeper keeps its role while within ``keeper_r`` of its
+goal's centre: only the other two swap (a keeper sent out of its goal by the sum of
+distances let in the ball it had been about to meet).
 """
 
 from __future__ import annotations
@@ -46,6 +52,15 @@ _ORDERS = list(itertools.permutations(range(3)))
 KEEPER_X = 0.04
 #: The defender's distance from its goal centre (m), at most.
 DEFENDER_R = 0.35
+#: How far beyond the ball a push's way must be clear of opponents, and how near to its
+#: line (m): a robot's half and the ball's radius, and 1 cm.
+LANE = 0.3
+LANE_HALF = 0.07
+#: A push is made only under pressure: an opponent within ``PRESSURE`` of the ball (m),
+#: or one coming at it that would be there within ``PRESSURE_S`` (s). With none, there
+#: is time to line up on the goal.
+PRESSURE = 0.5
+PRESSURE_S = 2.0
 
 
 @strategy("pfnav")
@@ -62,7 +77,8 @@ class Roles:
                  switch_m: float = 0.1, hold_s: float = 0.5, far: float = 1.0,
                  contest: float = 0.0, cruise: float = 1.0, dodge: bool = False,
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True,
-                 guard: bool = True, run_up: float = 0.1):
+                 guard: bool = True, run_up: float = 0.1, push: float = 0.3,
+                 keeper_r: float = 0.4):
         self.robot = DiffDrive() if robot is None else robot
         self.navigators, self.runners = ([Navigator(
             self.robot, rate_hz, escape=False, cruise=cruise, dodge=dodge,
@@ -73,6 +89,8 @@ class Roles:
         self.guard = bool(guard)
         self.clear = checks.number(clear, "clear", ge=0.0, le=1.0) * LENGTH
         self.contest = checks.number(contest, "contest", ge=0.0, le=LENGTH)
+        self.push = checks.number(push, "push", ge=0.0, le=LENGTH)
+        self.keeper_r = checks.number(keeper_r, "keeper_r", ge=0.0, le=LENGTH)
         self.switch_m = checks.number(switch_m, "switch_m", ge=0.0, le=10.0)
         hold_s = checks.number(hold_s, "hold_s", ge=0.0, le=60.0)
         self.hold = max(1, int(round(hold_s * rate_hz)))
@@ -139,7 +157,11 @@ class Roles:
         def total(order) -> float:
             return sum(cost[k][order[k]] for k in range(3))
 
-        best = min(_ORDERS, key=total)
+        keeper = self.roles.index(0)
+        kx, ky = own[keeper][0], own[keeper][1] - 0.5 * WIDTH
+        orders = _ORDERS if kx * kx + ky * ky > self.keeper_r ** 2 else \
+            [o for o in _ORDERS if o[keeper] == 0]
+        best = min(orders, key=total)
         self.held += 1
         if (list(best) != self.roles and self.held >= self.hold
                 and total(best) < total(self.roles) - self.switch_m):
@@ -208,7 +230,6 @@ class Roles:
         behind it by the Navigator's approach."""
         nav, runner = self.navigators[k], self.runners[k]
         bx, by = frame.ball
-        robot = self.robot
         ux, uy = self.aim(bx, by)
         ex, ey = pose[0] - bx, pose[1] - by
         along, across = ex * ux + ey * uy, -ex * uy + ey * ux
@@ -219,18 +240,14 @@ class Roles:
                 if j < 2 or (o[0] - bx) ** 2 + (o[1] - by) ** 2 > near]
         others = [others[j] for j in keep]
         velocities = [velocities[j] for j in keep]
+        dx, dy = -ex, -ey
+        if 0.0 < dx and dx * dx + dy * dy < self.push * self.push \
+                and self._pushing(bx, by, dx, dy, frame.opponents, frame.opponent_velocities):
+            return self._through(nav, pose, frame, others, velocities)
         if -self.strike < along < 0.0 and abs(across) < 0.02 - 0.3 * along:
             # Behind the ball, within about 17° of its line to the goal: at the ball,
-            # at full speed, so that it goes on toward the goal; through the Navigator's
-            # window (the ball met), so that the run does not ram a robot beside it.
-            left, right = drive_at(pose, frame.ball, robot.max_speed, robot)
-            if self.guard and nav.safety:
-                left, right = nav.window.wheels(
-                    pose[0], pose[1], pose[2], nav.last.left, nav.last.right, left, right,
-                    bx - pose[0], by - pose[1], flat(others), flat(velocities),
-                    (bx, by, frame.ball_velocity[0], frame.ball_velocity[1],
-                     robot.half + BALL_RADIUS, True))
-            return left, right
+            # at full speed, so that it goes on toward the goal.
+            return self._through(nav, pose, frame, others, velocities)
         if along > -0.02:  # on the wrong side: go round the ball, not through it
             others = others + [frame.ball]
             velocities = velocities + [frame.ball_velocity]
@@ -243,6 +260,38 @@ class Roles:
             cmd = nav.step(pose, frame.ball, others, velocities, frame.ball_velocity,
                            approach=math.atan2(uy, ux))
         return cmd.left, cmd.right
+
+    def _through(self, nav, pose, frame, others, velocities) -> tuple[float, float]:
+        """At the ball at full speed; with ``guard``, through the Navigator's window (the
+        ball met), so that the run does not ram a robot beside it."""
+        robot = self.robot
+        bx, by = frame.ball
+        left, right = drive_at(pose, frame.ball, robot.max_speed, robot)
+        if self.guard and nav.safety:
+            left, right = nav.window.wheels(
+                pose[0], pose[1], pose[2], nav.last.left, nav.last.right, left, right,
+                bx - pose[0], by - pose[1], flat(others), flat(velocities),
+                (bx, by, frame.ball_velocity[0], frame.ball_velocity[1],
+                 robot.half + BALL_RADIUS, True))
+        return left, right
+
+    @staticmethod
+    def _pushing(bx: float, by: float, dx: float, dy: float, opponents, speeds) -> bool:
+        """Whether to push along (dx, dy) through the ball: under pressure (an opponent
+        within ``PRESSURE`` of it, or coming at it to be there within ``PRESSURE_S``),
+        and no opponent in the way, from just behind it to ``LANE`` beyond, within
+        ``LANE_HALF`` of the line."""
+        n = math.hypot(dx, dy)
+        cx, cy = dx / n, dy / n
+        pressed = False
+        for o, (u, v) in zip(opponents, speeds):
+            ox, oy = o[0] - bx, o[1] - by
+            if -0.05 < ox * cx + oy * cy < LANE and abs(oy * cx - ox * cy) < LANE_HALF:
+                return False
+            d2 = ox * ox + oy * oy
+            closing = -(ox * u + oy * v)  # the speed at the ball times the distance
+            pressed = pressed or d2 < PRESSURE * PRESSURE or closing * PRESSURE_S > d2
+        return pressed
 
     def _keep_line(self, pose, y: float) -> tuple[float, float]:
         """On its line and facing along it: slide to ``y`` with either face, turning

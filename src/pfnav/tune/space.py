@@ -9,7 +9,7 @@ their directions.
   its prediction horizon, cruise, turn gain, lookahead, d0 and dodge; objectives
   ``success``, ``time`` (median time to the ball, s), ``collisions`` (share of scenes).
 - ``match``: the ``pfnav`` strategy against ``chaser``: far, contest, strike, clear,
-  switch_m; objectives ``goal_difference`` (mean) and ``touches`` (pfnav's a minute).
+  switch_m, push, keeper_r; objectives ``goal_difference`` (mean) and ``touches`` (pfnav's a minute).
 """
 
 from __future__ import annotations
@@ -26,7 +26,8 @@ SPACES: dict[str, dict[str, tuple[float, float, bool, float]]] = {
                "dodge_margin": (0.0, 0.06, False, 0.02)},
     "match": {"far": (0.1, 2.0, False, 1.0), "contest": (0.0, 0.3, False, 0.0),
               "strike": (0.05, 0.5, False, 0.25), "clear": (0.0, 1.0, False, 0.5),
-              "switch_m": (0.0, 0.3, False, 0.1)},
+              "switch_m": (0.0, 0.3, False, 0.1), "push": (0.0, 0.5, False, 0.3),
+              "keeper_r": (0.0, 0.8, False, 0.4)},
 }
 #: name → "maximize" or "minimize"
 OBJECTIVES: dict[str, dict[str, str]] = {
