@@ -189,3 +189,15 @@ def test_the_goalkeeper_keeps_its_role_near_its_goal():
     for _ in range(60):
         roles = team.assign(frame(out, opponents, (1.0, 0.65)))
     assert ROLES[roles[1]] == "goalkeeper"
+
+
+def test_the_goalkeeper_sliding_on_its_line_stops_short_of_a_teammate_in_its_way():
+    # The keeper on its line facing +y, the ball level with y = 0.75 further up.
+    keeper = (0.04, 0.6, math.pi / 2)
+    away = [(1.3, 0.65, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)]
+    ball = (0.5, 0.75)
+    free = Roles().act(frame([keeper, (0.3, 0.3, 0.0), (0.6, 0.65, 0.0)], away, ball))[0]
+    assert 0.5 * (free[0] + free[1]) > 0.5  # up the line, toward 0.75
+    # A teammate on the line 8 cm up: the keeper slides no nearer it.
+    held = Roles().act(frame([keeper, (0.05, 0.68, 0.0), (0.6, 0.65, 0.0)], away, ball))[0]
+    assert 0.5 * (held[0] + held[1]) <= 0.0

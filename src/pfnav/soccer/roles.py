@@ -209,7 +209,7 @@ class Roles:
         if role == "goalkeeper" and abs(pose[0] - place[0]) < 0.03 \
                 and abs(math.cos(pose[2])) < 0.5:
             nav.reset()
-            return self._keep_line(pose, place[1])
+            return self._keep_line(pose, self._short_of_mates(k, pose, place[1], frame.own))
         cmd = nav.step(pose, place, others, velocities)
         return cmd.left, cmd.right
 
@@ -292,6 +292,19 @@ class Roles:
             closing = -(ox * u + oy * v)  # the speed at the ball times the distance
             pressed = pressed or d2 < PRESSURE * PRESSURE or closing * PRESSURE_S > d2
         return pressed
+
+    def _short_of_mates(self, k: int, pose, y: float, own) -> float:
+        """``y`` on the keeper's line, or short of a teammate that stands on its way
+        there (a slide along the line does not look, and drove into teammates)."""
+        robot = self.robot
+        gap = robot.half + robot.reach + 0.005
+        for j, p in enumerate(own):
+            if j != k and abs(p[0] - pose[0]) < gap:
+                if pose[1] <= p[1] < y + gap:
+                    y = min(y, p[1] - gap)
+                elif y - gap < p[1] < pose[1]:
+                    y = max(y, p[1] + gap)
+        return y
 
     def _keep_line(self, pose, y: float) -> tuple[float, float]:
         """On its line and facing along it: slide to ``y`` with either face, turning
