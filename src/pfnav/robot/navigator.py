@@ -164,7 +164,7 @@ class Navigator:
         self.stage_distance = checks.number(stage_distance, "stage_distance", ge=0.0, le=10.0)
         self.stage_clear = checks.number(stage_clear, "stage_clear", ge=0.0, le=10.0)
         self.line_width = checks.number(line_width, "line_width", gt=0.0, le=10.0)
-        self.approach_run_up = checks.number(approach_run_up, "approach_run_up", ge=0.0, le=10)
+        self.approach_run_up = checks.number(approach_run_up, "approach_run_up", ge=0.0, le=10.0)
         self.approach_retry = None if approach_retry is None else checks.number(
             approach_retry, "approach_retry", ge=0.0, le=10.0)
         self.engine = "reference" if check_engine(engine) == "reference" else "kernel"

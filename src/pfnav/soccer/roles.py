@@ -15,11 +15,12 @@ In the team's own view (its goal at x = 0, attacking +x):
   ``contest`` of the ball are contested, not avoided (the default, 0, contests none:
   0.12 m gave twice the touches and no more goals); teammates always are avoided; on the
   wrong side of the ball the ball is an obstacle too, so that it goes round rather than
-  push it back. More than ``far`` from
-  the ball it runs to the place behind it by the paper's field alone.
+  push it back. More than ``far`` from the ball it runs to the place behind it by the
+  paper's field alone.
 - **goalkeeper**: on its goal line between the posts, where the ball would cross it (its
   path if it rolls at the goal, else level with it); there, facing along the line, it
-  slides with either face; it clears a slow ball in its goal area outward.
+  slides with either face, stopping short of a teammate in its way; it clears a slow
+  ball in its goal area outward.
 - **defender**: on the line from its goal to the ball (the shot lane), 0.35 m out or half
   way, whichever is nearer the goal; in its own half (``clear``), behind the ball and the
   team's nearest to it, it attacks the ball instead.
