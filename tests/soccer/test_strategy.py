@@ -5,6 +5,7 @@ import pytest
 
 from pfnav.errors import PfnavError
 from pfnav.robot.drive import DiffDrive
+from pfnav.soccer.field import BALL_RADIUS, LENGTH, WIDTH
 from pfnav.soccer.referee import kick_off
 from pfnav.soccer.roles import ROLES, Roles
 from pfnav.soccer.strategy import STRATEGIES, Chaser, TeamFrame, drive_at
@@ -201,3 +202,61 @@ def test_the_goalkeeper_sliding_on_its_line_stops_short_of_a_teammate_in_its_way
     # A teammate on the line 8 cm up: the keeper slides no nearer it.
     held = Roles().act(frame([keeper, (0.05, 0.68, 0.0), (0.6, 0.65, 0.0)], away, ball))[0]
     assert 0.5 * (held[0] + held[1]) <= 0.0
+
+
+def test_a_rolling_ball_is_deflected_at_the_opponent_goal_from_where_it_will_be():
+    # The ball rolls toward our end at 0.8 m/s with an opponent dribbling it from behind;
+    # a robot 0.3 m to the side of its way.
+    ball, rolling = (0.8, 0.9), (-0.8, 0.0)
+    opponents = [(0.87, 0.9, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)]
+    pose = (0.5, 0.6, 0.0)
+    team = Roles()
+    x, y, normal = team.deflection(pose, frame([pose] * 3, opponents, ball, rolling))
+    nx, ny = math.cos(normal), math.sin(normal)
+    # The face meets the ball on its way, ahead of it...
+    off = team.robot.half + BALL_RADIUS
+    px, py = x + off * nx, y + off * ny
+    assert py == pytest.approx(0.9) and px < ball[0]
+    # ...and a ball glancing off it (mirrored about its normal) goes at the goal's centre.
+    ux, uy = -1.0, 0.0
+    rx, ry = ux - 2.0 * (ux * nx + uy * ny) * nx, uy - 2.0 * (ux * nx + uy * ny) * ny
+    gx, gy = LENGTH - px, 0.5 * WIDTH - py
+    assert rx * gy - ry * gx == pytest.approx(0.0, abs=1e-9) and rx * gx + ry * gy > 0.0
+    # No deflection: a slow ball; one rolling at the opponent end, or into its goal; no
+    # opponent behind it; a robot too far off to get there in time.
+    at = (0.5, 0.6, 0.0)
+    for b, v, o, p in [(ball, (-0.2, 0.0), opponents, at),
+                       ((1.0, 0.6), (0.8, 0.1), opponents, at),
+                       ((1.2, 0.45), (0.6, 0.6), [(1.1, 0.35, 0.0)] + opponents[1:], at),
+                       (ball, rolling, [(0.6, 0.9, 0.0), (0.3, 0.3, 0.0), (0.2, 1.0, 0.0)], at),
+                       (ball, (-1.5, 0.0), opponents, (1.4, 0.1, 0.0))]:
+        assert team.deflection(p, frame([p] * 3, o, b, v)) is None
+
+
+def test_the_deflecting_robot_stands_still_there_turning_its_face_to_the_normal():
+    ball, rolling = (0.8, 0.9), (-0.8, 0.0)
+    opponents = [(0.87, 0.9, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)]
+    team = Roles()
+    # The place depends on where the robot is (the nearest it reaches in time): a robot
+    # at its place has it there.
+    x, y = 0.5, 0.6
+    for _ in range(10):
+        x, y, normal = team.deflection((x, y, 0.0), frame([(x, y, 0.0)] * 3, opponents,
+                                                           ball, rolling))
+    assert team.deflection((x, y, 0.0), frame([(x, y, 0.0)] * 3, opponents, ball,
+                                              rolling)) == pytest.approx((x, y, normal))
+    keeper, defender = (0.04, 0.65, math.pi / 2), (0.2, 0.3, 0.0)
+    for heading, turning in ((normal, False), (normal + math.pi, False),
+                             (normal + 0.4, True)):
+        own = [keeper, defender, (x, y, heading)]
+        left, right = Roles().act(frame(own, opponents, ball, rolling))[2]
+        assert left == pytest.approx(-right)  # no way made: still, or turning in place
+        assert (abs(left) > 0.1) is turning
+    # Without ``deflect`` (``pfnav[deflect=0]``) the attacker goes for the ball instead.
+    off = make("pfnav[deflect=0]")
+    left, right = off.act(frame(own, opponents, ball, rolling))[2]
+    assert left != pytest.approx(-right)
+    # Away from its place, it runs there.
+    own = [keeper, defender, (x - 0.2, y, 0.0)]
+    left, right = Roles().act(frame(own, opponents, ball, rolling))[2]
+    assert 0.5 * (left + right) > 0.1

@@ -26,6 +26,13 @@ In the team's own view (its goal at x = 0, attacking +x):
   team's nearest to it, it attacks the ball instead.
 - A robot with the ball against it in its own half **spins** so that the face meeting the
   ball sweeps it toward the other end (``spin``).
+- **The deflection** (``deflect``): the attacker and the defender meet a rolling ball in
+  its way, where it will be, and stand there with a face set to send it on at the
+  opponent goal (the face's normal halfway between the ball's way back and the goal). A
+  chaser's ball is a dribble: it runs behind it, pushes it wherever it rolls, and turns
+  after it when it glances off, so a dribble turned toward the opponent goal is pushed
+  on there by the opponent that was dribbling it. The robot stands still, so the
+  dribbler that runs into it drove into it.
 
 Roles are assigned each tick by the cheapest of the six assignments (each robot's distance
 to its role's place; the attacker's counted longer from ahead of the ball), with
@@ -62,6 +69,22 @@ LANE_HALF = 0.07
 #: is time to line up on the goal.
 PRESSURE = 0.5
 PRESSURE_S = 2.0
+#: A ball is deflected when it rolls faster than ``DEFLECT_V`` (m/s), not within about 37°
+#: of straight at the opponent end (its direction's x at most ``DEFLECT_X``) nor on its way
+#: into the opponent goal, with an opponent behind it; it is met at the first of
+#: ``DEFLECT_AHEAD`` (m ahead of it) that the robot reaches in time: a straight run at the
+#: top speed and ``DEFLECT_S`` (s) to turn, within ``DEFLECT_F`` of the ball's time there
+#: at its speed now (it slows, and the dribbler behind it is held up by it).
+DEFLECT_V = 0.3
+DEFLECT_X = 0.8
+DEFLECT_AHEAD = (0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8)
+DEFLECT_S = 0.15
+DEFLECT_F = 1.2
+#: Within this of its place (m) the deflecting robot stops and turns its face; the place
+#: where the ball is met is at least ``DEFLECT_WALL`` inside the walls (m): nearer, the
+#: ball meets the wall first.
+DEFLECT_AT = 0.03
+DEFLECT_WALL = 0.08
 
 
 @strategy("pfnav")
@@ -79,7 +102,7 @@ class Roles:
                  contest: float = 0.0, cruise: float = 1.0, dodge: bool = False,
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True,
                  guard: bool = True, run_up: float = 0.1, push: float = 0.3,
-                 keeper_r: float = 0.4):
+                 keeper_r: float = 0.4, deflect: bool = True):
         self.robot = DiffDrive() if robot is None else robot
         self.navigators, self.runners = ([Navigator(
             self.robot, rate_hz, escape=False, cruise=cruise, dodge=dodge,
@@ -88,6 +111,7 @@ class Roles:
         self.strike = checks.number(strike, "strike", ge=0.0, le=LENGTH)
         self.spin = bool(spin)
         self.guard = bool(guard)
+        self.deflect = bool(deflect)
         self.clear = checks.number(clear, "clear", ge=0.0, le=1.0) * LENGTH
         self.contest = checks.number(contest, "contest", ge=0.0, le=LENGTH)
         self.push = checks.number(push, "push", ge=0.0, le=LENGTH)
@@ -189,6 +213,10 @@ class Roles:
         nav = self.navigators[k]
         bx, by = frame.ball
         robot = self.robot
+        if self.deflect and role != "goalkeeper":
+            way = self.deflection(pose, frame)
+            if way is not None:
+                return self._stand_in(nav, pose, way, others, velocities)
         if self.spin and (role != "attacker" or bx < self.clear):
             rx, ry = bx - pose[0], by - pose[1]
             if rx * rx + ry * ry < (robot.reach + BALL_RADIUS + 0.01) ** 2 and rx > -0.02 \
@@ -213,6 +241,55 @@ class Roles:
             return self._keep_line(pose, self._short_of_mates(k, pose, place[1], frame.own))
         cmd = nav.step(pose, place, others, velocities)
         return cmd.left, cmd.right
+
+    def deflection(self, pose, frame: TeamFrame) -> tuple[float, float, float] | None:
+        """Where a robot at ``pose`` stands to deflect the rolling ball at the opponent
+        goal, and the normal of the face to meet it with: (x, y, angle), or None where
+        the ball is not to be deflected or the robot would not get there in time (see
+        ``DEFLECT_V``)."""
+        bx, by = frame.ball
+        vx, vy = frame.ball_velocity
+        speed = math.hypot(vx, vy)
+        if speed < DEFLECT_V:
+            return None
+        ux, uy = vx / speed, vy / speed
+        if ux > DEFLECT_X or (ux > 0.0 and POST_LOW < by + uy * (LENGTH - bx) / ux < POST_HIGH):
+            return None  # on its way there already
+        if not any((o[0] - bx) * ux + (o[1] - by) * uy < 0.0 for o in frame.opponents):
+            return None  # nobody to push it on
+        robot = self.robot
+        off = robot.half + BALL_RADIUS
+        for ahead in DEFLECT_AHEAD:
+            px, py = bx + ux * ahead, by + uy * ahead
+            if not (DEFLECT_WALL < px < LENGTH - DEFLECT_WALL
+                    and DEFLECT_WALL < py < WIDTH - DEFLECT_WALL):
+                return None  # it meets a wall first
+            gx, gy = LENGTH - px, 0.5 * WIDTH - py
+            g = math.hypot(gx, gy)
+            nx, ny = gx / g - ux, gy / g - uy
+            n = math.hypot(nx, ny)
+            if n < 1e-6:
+                return None
+            nx, ny = nx / n, ny / n
+            cx, cy = px - off * nx, py - off * ny
+            run = math.hypot(cx - pose[0], cy - pose[1]) / robot.max_speed + DEFLECT_S
+            if run < DEFLECT_F * ahead / speed:
+                return cx, cy, math.atan2(ny, nx)
+        return None
+
+    def _stand_in(self, nav: Navigator, pose, way, others, velocities) -> tuple[float, float]:
+        """To the deflection's place (``way``: x, y and the face's normal) by the
+        Navigator; there, still, turning the nearer face (front or back) to the
+        normal."""
+        x, y, normal = way
+        if math.hypot(x - pose[0], y - pose[1]) > DEFLECT_AT:
+            cmd = nav.step(pose, (x, y), others, velocities)
+            return cmd.left, cmd.right
+        nav.reset()
+        error = math.atan2(math.sin(normal - pose[2]), math.cos(normal - pose[2]))
+        if abs(error) > 0.5 * math.pi:  # the back face is the nearer
+            error -= math.copysign(math.pi, error)
+        return wheels(0.0, max(-20.0, min(20.0, 12.0 * error)), self.robot.track)
 
     def _mate_near(self, k: int, frame: TeamFrame, r: float) -> bool:
         """Whether a teammate of robot k is within r of it (centres)."""
