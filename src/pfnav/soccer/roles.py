@@ -29,10 +29,10 @@ In the team's own view (its goal at x = 0, attacking +x):
 - **The deflection** (``deflect``): the attacker and the defender meet a rolling ball in
   its way, where it will be, and stand there with a face set to send it on at the
   opponent goal (the face's normal halfway between the ball's way back and the goal). A
-  chaser's ball is a dribble: it runs behind it, pushes it wherever it rolls, and turns
-  after it when it glances off, so a dribble turned toward the opponent goal is pushed
-  on there by the opponent that was dribbling it. The robot stands still, so the
-  dribbler that runs into it drove into it.
+  chaser dribbles: it runs behind the ball, pushes it wherever it rolls and turns after
+  it when it glances off, so a dribble turned toward the opponent goal is pushed on
+  there by the opponent that was dribbling it. The robot stands still, so a dribbler
+  that runs into it is the one that drove (the touch is laid on the dribbler).
 
 Roles are assigned each tick by the cheapest of the six assignments (each robot's distance
 to its role's place; the attacker's counted longer from ahead of the ball), with
@@ -74,7 +74,7 @@ PRESSURE_S = 2.0
 #: into the opponent goal, with an opponent behind it; it is met at the first of
 #: ``DEFLECT_AHEAD`` (m ahead of it) that the robot reaches in time: a straight run at the
 #: top speed and ``DEFLECT_S`` (s) to turn, within ``DEFLECT_F`` of the ball's time there
-#: at its speed now (it slows, and the dribbler behind it is held up by it).
+#: at its speed now (more than that time: the ball slows on its way).
 DEFLECT_V = 0.3
 DEFLECT_X = 0.8
 DEFLECT_AHEAD = (0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8)
