@@ -256,7 +256,10 @@ def test_the_deflecting_robot_stands_still_there_turning_its_face_to_the_normal(
     off = make("pfnav[deflect=0]")
     left, right = off.act(frame(own, opponents, ball, rolling))[2]
     assert left != pytest.approx(-right)
-    # Away from its place, it runs there.
+    # 0.2 m short of its place, facing it: it runs straight there (without ``deflect``
+    # it turns toward the ball).
     own = [keeper, defender, (x - 0.2, y, 0.0)]
     left, right = Roles().act(frame(own, opponents, ball, rolling))[2]
-    assert 0.5 * (left + right) > 0.1
+    assert 0.5 * (left + right) > 0.1 and abs(left - right) < 0.01
+    left, right = off.act(frame(own, opponents, ball, rolling))[2]
+    assert abs(left - right) > 0.05

@@ -56,6 +56,8 @@ from pfnav.soccer.strategy import TeamFrame, drive_at, strategy
 
 ROLES = ("goalkeeper", "defender", "attacker")
 _ORDERS = list(itertools.permutations(range(3)))
+#: The assignments that keep robot k the goalkeeper (role 0), for each k.
+_KEEPING = [[o for o in _ORDERS if o[k] == 0] for k in range(3)]
 #: The goalkeeper's line, its centre's x (m): just in front of the goal line.
 KEEPER_X = 0.04
 #: The defender's distance from its goal centre (m), at most.
@@ -184,8 +186,7 @@ class Roles:
 
         keeper = self.roles.index(0)
         kx, ky = own[keeper][0], own[keeper][1] - 0.5 * WIDTH
-        orders = _ORDERS if kx * kx + ky * ky > self.keeper_r ** 2 else \
-            [o for o in _ORDERS if o[keeper] == 0]
+        orders = _ORDERS if kx * kx + ky * ky > self.keeper_r ** 2 else _KEEPING[keeper]
         best = min(orders, key=total)
         self.held += 1
         if (list(best) != self.roles and self.held >= self.hold

@@ -9,7 +9,8 @@ their directions.
   its prediction horizon, cruise, turn gain, lookahead, d0 and dodge; objectives
   ``success``, ``time`` (median time to the ball, s), ``collisions`` (share of scenes).
 - ``match``: the ``pfnav`` strategy against ``chaser``: far, contest, strike, clear,
-  switch_m, push, keeper_r; objectives ``goal_difference`` (mean) and ``touches`` (pfnav's a minute).
+  switch_m, push, keeper_r; objectives ``goal_difference`` (mean) and ``touches``
+  (pfnav's a minute).
 """
 
 from __future__ import annotations
