@@ -1,13 +1,15 @@
 import math
 import textwrap
 
+import numpy as np
 import pytest
 
 from pfnav.errors import PfnavError
 from pfnav.robot.drive import DiffDrive
-from pfnav.soccer.field import BALL_RADIUS, LENGTH, WIDTH
-from pfnav.soccer.referee import kick_off
-from pfnav.soccer.roles import ROLES, Roles
+from pfnav.soccer.field import BALL_RADIUS, LENGTH, POST_HIGH, WIDTH
+from pfnav.soccer.match import Game, MatchConfig
+from pfnav.soccer.referee import free_ball, kick_off
+from pfnav.soccer.roles import FREE_BALL_PLAY, KICK_OFF_PLAY, ROLES, Roles
 from pfnav.soccer.strategy import STRATEGIES, Chaser, TeamFrame, drive_at
 from pfnav.soccer.teams import make
 
@@ -263,3 +265,88 @@ def test_the_deflecting_robot_stands_still_there_turning_its_face_to_the_normal(
     assert 0.5 * (left + right) > 0.1 and abs(left - right) < 0.01
     left, right = off.act(frame(own, opponents, ball, rolling))[2]
     assert abs(left - right) > 0.05
+
+
+def test_the_kicker_runs_the_kick_off_play_at_its_own_kick_off_only():
+    script = [(left, right) for left, right, ticks in KICK_OFF_PLAY for _ in range(ticks)]
+    ours, ball = kick_off(True)  # our attacker 0.1 m from the ball
+    theirs, _ = kick_off(False)  # ours 0.2 m off, theirs 0.1 m
+    team = Roles()
+    played = [team.act(frame(ours[:3], ours[3:], ball))[2] for _ in range(len(script) + 1)]
+    assert played[:-1] == script and played[-1] != script[-1]  # then it plays
+    team.reset()  # the next kick-off: again
+    assert team.act(frame(ours[:3], ours[3:], ball))[2] == script[0]
+    # Not with ``kickoff`` off, not at the other side's kick-off, not with the ball off the
+    # mark or rolling; and the play is decided at the play's first frame, not later.
+    assert make("pfnav[kickoff=0]").act(frame(ours[:3], ours[3:], ball))[2] != script[0]
+    for own, opponents, b, v in [(theirs[:3], theirs[3:], ball, (0.0, 0.0)),
+                                 (ours[:3], ours[3:], (0.78, 0.65), (0.0, 0.0)),
+                                 (ours[:3], ours[3:], ball, (0.3, 0.0))]:
+        late = Roles()
+        assert late.act(frame(own, opponents, b, v))[2] != script[0]
+        assert late.act(frame(ours[:3], ours[3:], ball))[2] != script[0]
+    # At 30 Hz the play lasts as long, to a tick: about half the ticks.
+    assert abs(len(Roles(rate_hz=30.0).kick_off_play) / 30.0 - len(script) / 60.0) <= 1.0 / 30.0
+
+
+@pytest.mark.parametrize("blue_left", [True, False])
+def test_the_kick_off_play_sends_the_ball_back_to_the_kickers_left_corner(blue_left):
+    # Against chaser, pfnav (blue) kicking off from either end, the places jittered as the
+    # match does (±1 cm, ±0.2 rad): 0.8 s on, the ball is deep in the kicker's own half on
+    # its left (+y in its view), beside its goal mouth; without the play it is not, in
+    # most of the same kick-offs.
+    def where(spec, seed):
+        places, ball = kick_off(left_kicks=blue_left)
+        if not blue_left:  # blue's first: the right team's
+            places = places[3:] + places[:3]
+        rng = np.random.default_rng(seed)
+        shaken = np.asarray(places) + rng.uniform(-1.0, 1.0, (6, 3)) * (0.01, 0.01, 0.2)
+        game = Game(MatchConfig(seed=seed, blue=spec, yellow="chaser", blue_left=blue_left),
+                    start=(shaken.tolist(), ball))
+        for _ in range(48):
+            game.tick()
+        x, y = game.ball
+        return (x, y) if blue_left else (LENGTH - x, WIDTH - y)
+
+    seeds = range(6)
+    played = [where("pfnav", s) for s in seeds]
+    assert all(x < 0.3 and y > POST_HIGH for x, y in played)
+    plain = [where("pfnav[kickoff=0]", s) for s in seeds]
+    assert sum(x < 0.3 and y > POST_HIGH for x, y in plain) <= 1
+
+
+def test_the_free_ball_play_runs_in_our_half_mirrored_on_the_right_mark():
+    script = [(left, right) for left, right, ticks in FREE_BALL_PLAY for _ in range(ticks)]
+    keeper = (0.075, 0.65, 0.0)
+    opponents = [(1.425, 0.65, math.pi), (0.575, 1.05, math.pi), (0.575, 0.25, math.pi)]
+    on_left = frame([keeper, (0.175, 1.05, 0.0), (0.175, 0.25, 0.0)], opponents,
+                    (0.375, 1.05))
+    team = Roles()
+    assert [team.act(on_left)[1] for _ in range(len(script))] == script
+    on_right = frame([keeper, (0.175, 1.05, 0.0), (0.175, 0.25, 0.0)], opponents,
+                     (0.375, 0.25))
+    assert Roles().act(on_right)[2] == (script[0][1], script[0][0])
+    # Not in the opponent half, nor with ``free_ball`` off.
+    there = frame([keeper, (0.925, 1.05, 0.0), (0.925, 0.25, 0.0)], opponents,
+                  (1.125, 1.05))
+    assert Roles().act(there)[1] != script[0]
+    assert make("pfnav[free_ball=0]").act(on_left)[1] != script[0]
+
+
+def test_the_free_ball_play_has_chasers_carry_the_ball_out_of_our_half():
+    # A free ball called near our left corner: the referee's places, jittered. 1.5 s on,
+    # with the play the ball has been carried out along the wall past the centre line in
+    # most kick-offs; without it, in few.
+    def where(spec, seed):
+        places, ball = free_ball(kick_off(True)[0], (0.2, 1.2))
+        rng = np.random.default_rng(seed)
+        shaken = np.asarray(places) + rng.uniform(-1.0, 1.0, (6, 3)) * (0.01, 0.01, 0.2)
+        game = Game(MatchConfig(seed=seed, blue=spec, yellow="chaser"),
+                    start=(shaken.tolist(), ball))
+        for _ in range(90):
+            game.tick()
+        return game.ball[0]
+
+    seeds = range(12)
+    assert sum(where("pfnav", s) > 0.7 for s in seeds) >= 9
+    assert sum(where("pfnav[free_ball=0]", s) > 0.7 for s in seeds) <= 3

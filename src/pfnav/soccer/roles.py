@@ -33,13 +33,19 @@ In the team's own view (its goal at x = 0, attacking +x):
   it when it glances off, so a dribble turned toward the opponent goal is pushed on
   there by the opponent that was dribbling it. The robot stands still, so a dribbler
   that runs into it is the one that drove (the touch is laid on the dribbler).
-
-Roles are assigned each tick by the cheapest of the six assignments (each robot's distance
-to its role's place; the attacker's counted longer from ahead of the ball), with
-hysteresis: the assignment changes only when another is cheaper by ``switch_m`` and the
-last has held ``hold_s``. The goalkeeper keeps its role while within ``keeper_r`` of its
-goal's centre: only the other two swap (a keeper sent out of its goal by the sum of
-distances let in the ball it had been about to meet).
+- **Set plays** at a restart, run by the robot beside the ball: a short script of wheel
+  speeds, open loop, then open play. At its own kick-off (``kickoff``, ``KICK_OFF_PLAY``,
+  0.25 s) the kicker turns sharply right, catching the ball with its front corner, then
+  arcs left: the ball goes back into the kicker's own left corner, beside its goal, and
+  chasers that follow it there stand on the wrong side of it and bring it out along the
+  wall toward their own end. At a free ball in its own half (``free_ball``,
+  ``FREE_BALL_PLAY``, 0.35 s, written for the mark on its left and mirrored on its
+  right) the robot beside the ball turns toward the near wall, then runs on: the chasers
+  carry the ball out of that corner in the same way. Both were found by a random search
+  of two-phase scripts against ``chaser``, then cut short where the rest only ran into
+  the opponent (see the README): set pieces against that kind of opponent. The other
+  side's kick-off and a free ball in the opponent half are played as open play (no
+  script found better there).
 """
 
 from __future__ import annotations
@@ -51,7 +57,16 @@ from pfnav import checks
 from pfnav.robot.drive import DiffDrive, wheels
 from pfnav.robot.navigator import Navigator
 from pfnav.robot.safety import flat
-from pfnav.soccer.field import BALL_RADIUS, LENGTH, POST_HIGH, POST_LOW, WIDTH, in_goal_area
+from pfnav.soccer.field import (
+    BALL_RADIUS,
+    FREE_BALL_X,
+    FREE_BALL_Y,
+    LENGTH,
+    POST_HIGH,
+    POST_LOW,
+    WIDTH,
+    in_goal_area,
+)
 from pfnav.soccer.strategy import TeamFrame, drive_at, strategy
 
 ROLES = ("goalkeeper", "defender", "attacker")
@@ -87,6 +102,20 @@ DEFLECT_F = 1.2
 #: ball meets the wall first.
 DEFLECT_AT = 0.03
 DEFLECT_WALL = 0.08
+#: Set plays: (left, right) wheel speeds (m/s) held for so many ticks at 60 Hz (scaled to
+#: the rate). The kick-off play is run at the team's own kick-off by its robot within
+#: ``KICKER_R`` of the ball, still on the centre mark (within ``MARK_R``); the free-ball
+#: play at a free ball on a mark in its own half, by its robot within ``BESIDE_R`` (the
+#: referee puts one 0.2 m beside it), as written on the mark on its left (+y), mirrored
+#: (the wheels swapped) on its right.
+KICK_OFF_PLAY = ((1.2, -0.6, 5), (0.15, 0.85, 10))
+FREE_BALL_PLAY = ((-0.4, 1.2, 16), (1.1, 0.95, 5))
+KICKER_R = 0.13
+BESIDE_R = 0.23
+MARK_R = 0.02
+#: A ball slower than this (m/s) counts as put down: with 2 mm of the camera's noise, a
+#: still ball reads about 0.1 m/s once there are frames to take its velocity from.
+STILL = 0.25
 
 
 @strategy("pfnav")
@@ -104,7 +133,8 @@ class Roles:
                  contest: float = 0.0, cruise: float = 1.0, dodge: bool = False,
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True,
                  guard: bool = True, run_up: float = 0.1, push: float = 0.3,
-                 keeper_r: float = 0.4, deflect: bool = True):
+                 keeper_r: float = 0.4, deflect: bool = True, kickoff: bool = True,
+                 free_ball: bool = True):
         self.robot = DiffDrive() if robot is None else robot
         self.navigators, self.runners = ([Navigator(
             self.robot, rate_hz, escape=False, cruise=cruise, dodge=dodge,
@@ -114,6 +144,14 @@ class Roles:
         self.spin = bool(spin)
         self.guard = bool(guard)
         self.deflect = bool(deflect)
+        #: The set plays as one command a tick (empty where turned off).
+        def ticks(play, on: bool) -> list[tuple[float, float]]:
+            return [(left, right) for left, right, n in play
+                    for _ in range(max(1, int(round(n * rate_hz / 60.0))))] if on else []
+
+        self.kick_off_play = ticks(KICK_OFF_PLAY, kickoff)
+        self.free_ball_play = ticks(FREE_BALL_PLAY, free_ball)
+        self.free_ball_mirrored = [(right, left) for left, right in self.free_ball_play]
         self.clear = checks.number(clear, "clear", ge=0.0, le=1.0) * LENGTH
         self.contest = checks.number(contest, "contest", ge=0.0, le=LENGTH)
         self.push = checks.number(push, "push", ge=0.0, le=LENGTH)
@@ -127,6 +165,9 @@ class Roles:
         """A new play: roles by robot order (as at kick-off) and fresh Navigators."""
         self.roles = [0, 1, 2]  # robot k plays ROLES[self.roles[k]]
         self.held = self.hold
+        self.kicker: int | None = None  # the set play's robot; −1: none this play
+        self.script: list[tuple[float, float]] = []
+        self.played = 0  # the set play's ticks run
         for nav in self.navigators:
             nav.reset()
         for nav in self.runners:
@@ -207,7 +248,38 @@ class Roles:
             velocities = speeds[:k] + speeds[k + 1:]
             role = ROLES[roles[k]]
             out.append(self._play(k, role, pose, places[roles[k]], frame, others, velocities))
+        if self.kicker is None:
+            self.kicker, self.script = self._set_play(frame)
+        if self.played < len(self.script):
+            out[self.kicker] = self.script[self.played]
+            self.played += 1
         return out
+
+    def _set_play(self, frame: TeamFrame) -> tuple[int, list[tuple[float, float]]]:
+        """At the first frame of a play, the set play to run and its robot: the kick-off
+        play at our kick-off, the free-ball play at a free ball in our half (see
+        ``KICK_OFF_PLAY``), or (−1, [])."""
+        bx, by = frame.ball
+        vx, vy = frame.ball_velocity
+        cx, cy = 0.5 * LENGTH, 0.5 * WIDTH
+        none: tuple[int, list[tuple[float, float]]] = (-1, [])
+        if vx * vx + vy * vy > STILL ** 2:
+            return none
+        if math.hypot(bx - cx, by - cy) <= MARK_R:
+            script, reach = self.kick_off_play, KICKER_R
+        elif math.hypot(bx - (cx - FREE_BALL_X), abs(by - cy) - FREE_BALL_Y) <= MARK_R:
+            script = self.free_ball_play if by > cy else self.free_ball_mirrored
+            reach = BESIDE_R
+        else:
+            return none
+        for k, p in enumerate(frame.own):
+            if script and (p[0] - bx) ** 2 + (p[1] - by) ** 2 < reach * reach:
+                return k, script
+        return none
+        for k, p in enumerate(frame.own):
+            if (p[0] - bx) ** 2 + (p[1] - by) ** 2 < KICKER_R ** 2:
+                return k
+        return -1
 
     def _play(self, k, role, pose, place, frame, others, velocities):
         """Robot k's wheel speeds in its role."""
