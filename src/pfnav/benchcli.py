@@ -144,6 +144,35 @@ def bench_match_command(
         wide_console().print(match.table(summary))
 
 
+@bench_app.command("restarts")
+def bench_restarts_command(
+    n: int = typer.Option(200, "--n", min=1, help="Restarts of each kind."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the restarts."),
+    seconds: float = typer.Option(10.0, "--seconds", help="How long each is played, at most "
+                                  "(s): it ends at its first goal."),
+    blue: str = typer.Option("pfnav", "--blue", help="Strategy A."),
+    yellow: str = typer.Option("chaser", "--yellow", help="Strategy B."),
+    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
+    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the summary and "
+                                 "every restart as one JSON object."),
+):
+    """Who scores first after each kind of restart (kick-offs, free balls): set plays."""
+    from pfnav.bench import restarts
+    from pfnav.soccercli import match_config
+
+    with user_errors():
+        match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow)
+    with cluster(scheduler) as client, user_errors():
+        rows = restarts.run_restarts(n, seed, seconds, blue, yellow, jobs=jobs,
+                                     scheduler=client)
+    summary = restarts.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds)
+    if as_json:
+        sys.stdout.write(json.dumps(report.finite({**summary, "restarts": rows})) + "\n")
+    else:
+        wide_console().print(restarts.table(summary))
+
+
 @bench_app.command("envs")
 def bench_envs_command(
     episodes: int = typer.Option(50, "--episodes", min=1, help="Episodes a policy."),

@@ -1,8 +1,10 @@
 import json
+import math
 
 import pytest
 from typer.testing import CliRunner
 
+from pfnav.bench.restarts import KINDS, places
 from pfnav.cli import app
 
 runner = CliRunner()
@@ -48,6 +50,8 @@ def test_match_json_record_replay_and_gif(tmp_path):
     (["replay", "no-such-file.jsonl"], "cannot read"),
     (["bench", "match", "--blue", "nobody"], "--blue: unknown strategy"),
     (["bench", "match", "--seconds", "0"], "--seconds"),
+    (["bench", "restarts", "--blue", "nobody"], "--blue: unknown strategy"),
+    (["bench", "restarts", "--seconds", "-1"], "--seconds"),
 ])
 def test_bad_input_is_one_line_and_exit_2(args, words):
     r = run(*args)
@@ -65,6 +69,46 @@ def test_bench_match_prints_its_table_and_json():
     assert [m["a_left"] for m in data["matches"]] == [True, False]  # ends swapped
     r = run("bench", "match", "--n", "1", "--seconds", "1")
     assert r.exit_code == 0 and "goal difference" in r.stdout
+
+
+def test_bench_restarts_counts_who_scores_first_after_each_kind():
+    r = run("bench", "restarts", "--n", "2", "--seconds", "3", "--json")
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)
+    assert [k["kind"] for k in data["kinds"]] == list(KINDS)
+    assert len(data["restarts"]) == 8
+    for k in data["kinds"]:
+        assert k["restarts"] == 2 and k["a_first"] + k["b_first"] + k["neither"] == 2
+        rows = [x for x in data["restarts"] if x["kind"] == k["kind"]]
+        assert sum(x["first"] == "A" for x in rows) == k["a_first"]
+        assert all(x["t"] is None or 0.0 < x["t"] <= 3.0 for x in rows)
+    r = run("bench", "restarts", "--n", "1", "--seconds", "1")
+    assert r.exit_code == 0 and "A scores first" in r.stdout
+
+
+@pytest.mark.parametrize("kind", range(4))
+def test_each_restart_is_the_referees_places_for_its_kind(kind):
+    # A's kicker 0.1 m from the ball at its kick-off (B's 0.2 m), B's at B's; at a free ball
+    # one of each 0.2 m beside it, on a mark in the half named; A at the left end in the
+    # even restarts, and both sides of the field by turns.
+    sides = set()
+    for i in range(4):
+        poses, ball, a_left = places(kind, i, seed=3)
+        assert a_left == (i % 2 == 0)
+        near_a, near_b = (min(math.dist(p[:2], ball) for p in team)
+                          for team in (poses[:3], poses[3:]))
+        if kind == 0:
+            assert near_a == pytest.approx(0.1, abs=0.02) and near_b > 0.17
+        elif kind == 1:
+            assert near_b == pytest.approx(0.1, abs=0.02) and near_a > 0.17
+        else:
+            assert near_a == pytest.approx(0.2, abs=0.02) == near_b
+            in_a_half = (ball[0] < 0.75) == a_left
+            assert in_a_half == (kind == 2) and abs(abs(ball[0] - 0.75) - 0.375) < 1e-9
+            sides.add(ball[1] > 0.65)
+    assert kind < 2 or sides == {True, False}
+    # Each is its own: seeded by (seed, kind, i), not by the order it is played in.
+    assert places(kind, 1, seed=3) == places(kind, 1, seed=3) != places(kind, 1, seed=4)
 
 
 def test_the_example_strategy_plays_by_module_and_class(monkeypatch):
