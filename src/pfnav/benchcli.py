@@ -131,17 +131,26 @@ def bench_match_command(
 ):
     """N seeded matches between two strategies, ends swapped in half of them."""
     from pfnav.bench import match
+
+    _soccer_bench(match, match.run_matches, "matches", n, seed, seconds, blue, yellow,
+                  jobs, scheduler, as_json)
+
+
+def _soccer_bench(module, run, key: str, n: int, seed: int, seconds: float, blue: str,
+                  yellow: str, jobs: int, scheduler: Optional[str], as_json: bool) -> None:
+    """A soccer benchmark's run: the options checked (one line, exit 2), ``run`` here or on
+    Dask, then ``module``'s summary as its table, or as JSON with the rows under ``key``."""
     from pfnav.soccercli import match_config
 
     with user_errors():
         match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow)
     with cluster(scheduler) as client, user_errors():
-        rows = match.run_matches(n, seed, seconds, blue, yellow, jobs=jobs, scheduler=client)
-    summary = match.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds)
+        rows = run(n, seed, seconds, blue, yellow, jobs=jobs, scheduler=client)
+    summary = module.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds)
     if as_json:
-        sys.stdout.write(json.dumps(report.finite({**summary, "matches": rows})) + "\n")
+        sys.stdout.write(json.dumps(report.finite({**summary, key: rows})) + "\n")
     else:
-        wide_console().print(match.table(summary))
+        wide_console().print(module.table(summary))
 
 
 @bench_app.command("restarts")
@@ -159,18 +168,9 @@ def bench_restarts_command(
 ):
     """Who scores first after each kind of restart (kick-offs, free balls): set plays."""
     from pfnav.bench import restarts
-    from pfnav.soccercli import match_config
 
-    with user_errors():
-        match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow)
-    with cluster(scheduler) as client, user_errors():
-        rows = restarts.run_restarts(n, seed, seconds, blue, yellow, jobs=jobs,
-                                     scheduler=client)
-    summary = restarts.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds)
-    if as_json:
-        sys.stdout.write(json.dumps(report.finite({**summary, "restarts": rows})) + "\n")
-    else:
-        wide_console().print(restarts.table(summary))
+    _soccer_bench(restarts, restarts.run_restarts, "restarts", n, seed, seconds, blue,
+                  yellow, jobs, scheduler, as_json)
 
 
 @bench_app.command("envs")
