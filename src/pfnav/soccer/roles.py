@@ -46,6 +46,13 @@ In the team's own view (its goal at x = 0, attacking +x):
   the opponent (see the README): set pieces against that kind of opponent. The other
   side's kick-off and a free ball in the opponent half are played as open play (no
   script found better there).
+
+Roles are assigned each tick by the cheapest of the six assignments (each robot's distance
+to its role's place; the attacker's counted longer from ahead of the ball), with
+hysteresis: the assignment changes only when another is cheaper by ``switch_m`` and the
+last has held ``hold_s``. The goalkeeper keeps its role while within ``keeper_r`` of its
+goal's centre: only the other two swap (a keeper sent out of its goal by the sum of
+distances let in the ball it had been about to meet).
 """
 
 from __future__ import annotations
@@ -276,10 +283,6 @@ class Roles:
             if script and (p[0] - bx) ** 2 + (p[1] - by) ** 2 < reach * reach:
                 return k, script
         return none
-        for k, p in enumerate(frame.own):
-            if (p[0] - bx) ** 2 + (p[1] - by) ** 2 < KICKER_R ** 2:
-                return k
-        return -1
 
     def _play(self, k, role, pose, place, frame, others, velocities):
         """Robot k's wheel speeds in its role."""
