@@ -279,9 +279,10 @@ class Roles:
             reach = BESIDE_R
         else:
             return none
-        for k, p in enumerate(frame.own):
-            if script and (p[0] - bx) ** 2 + (p[1] - by) ** 2 < reach * reach:
-                return k, script
+        if script:  # none where turned off
+            for k, p in enumerate(frame.own):
+                if (p[0] - bx) ** 2 + (p[1] - by) ** 2 < reach * reach:
+                    return k, script
         return none
 
     def _play(self, k, role, pose, place, frame, others, velocities):
