@@ -88,16 +88,22 @@ def wheels(v: float, omega: float, track: float) -> tuple[float, float]:
     return v - half, v + half
 
 
+def held(left: float, right: float, top: float) -> tuple[float, float]:
+    """Wheel speeds of at most ``top`` each: both scaled by one factor where one is
+    over, so that the arc's curvature is kept."""
+    most = max(abs(left), abs(right))
+    if most > top:
+        scale = top / most
+        return left * scale, right * scale
+    return left, right
+
+
 def limit(left: float, right: float, last_left: float, last_right: float,
           robot: DiffDrive, dt: float) -> tuple[float, float]:
-    """Wheel speeds within the robot's limits: at most ``max_speed`` each (both scaled
-    by one factor, so the arc's curvature is kept), and changed from the last command by
-    at most ``max_accel · dt`` each (both by one factor too)."""
-    top = max(abs(left), abs(right))
-    if top > robot.max_speed:
-        scale = robot.max_speed / top
-        left *= scale
-        right *= scale
+    """Wheel speeds within the robot's limits: at most ``max_speed`` each (``held``), and
+    changed from the last command by at most ``max_accel · dt`` each (both by one factor
+    too)."""
+    left, right = held(left, right, robot.max_speed)
     step = robot.max_accel * dt
     dl = left - last_left
     dr = right - last_right

@@ -61,7 +61,7 @@ import itertools
 import math
 
 from pfnav import checks
-from pfnav.robot.drive import DiffDrive, wheels
+from pfnav.robot.drive import DiffDrive, held, wheels
 from pfnav.robot.navigator import Navigator
 from pfnav.robot.safety import flat
 from pfnav.soccer.field import (
@@ -472,4 +472,5 @@ class Roles:
         # Back onto the line: steer by the x offset while sliding.
         error += max(-0.5, min(0.5, 8.0 * (pose[0] - KEEPER_X))) * (1.0 if v > 0.0
                                                                   else -1.0) * sign
-        return wheels(v, 10.0 * error, robot.track)
+        left, right = wheels(v, 10.0 * error, robot.track)
+        return held(left, right, robot.max_speed)

@@ -25,7 +25,7 @@ import math
 from collections.abc import Callable
 from typing import NamedTuple, Protocol
 
-from pfnav.robot.drive import DiffDrive, wheels
+from pfnav.robot.drive import DiffDrive, held, wheels
 
 Pose = tuple[float, float, float]
 Point = tuple[float, float]
@@ -74,7 +74,8 @@ def _wrap(a: float) -> float:
 def drive_at(pose: Pose, target: Point, speed: float, robot: DiffDrive,
              gain: float = 10.0) -> tuple[float, float]:
     """Wheel speeds that head straight for ``target`` at ``speed`` with either face: ω the
-    heading error times ``gain``, v the speed times its cosine."""
+    heading error times ``gain``, v the speed times its cosine; both wheels held to the
+    top speed (``held``: a turn while at full speed asks one wheel for more)."""
     x, y, theta = pose
     error = _wrap(math.atan2(target[1] - y, target[0] - x) - theta)
     forward = abs(error) <= 0.5 * math.pi
@@ -82,7 +83,8 @@ def drive_at(pose: Pose, target: Point, speed: float, robot: DiffDrive,
     top = 2.0 * robot.max_speed / robot.track
     omega = max(-top, min(top, gain * e))
     v = speed * max(0.0, math.cos(e)) * (1.0 if forward else -1.0)
-    return wheels(v, omega, robot.track)
+    left, right = wheels(v, omega, robot.track)
+    return held(left, right, robot.max_speed)
 
 
 @strategy("chaser")
