@@ -47,6 +47,11 @@ In the team's own view (its goal at x = 0, attacking +x):
   side's kick-off and a free ball in the opponent half are played as open play (no
   script found better there).
 
+- **A late camera** (``lead``): each frame is brought ``lead`` ticks ahead before it is
+  played (``soccer/lead``: own robots along the commands sent, the rest along their
+  velocities); set it to the camera's delay in frames, plus one. 0, the default, plays
+  the frame as it is.
+
 Roles are assigned each tick by the cheapest of the six assignments (each robot's distance
 to its role's place; the attacker's counted longer from ahead of the ball), with
 hysteresis: the assignment changes only when another is cheaper by ``switch_m`` and the
@@ -61,6 +66,7 @@ import itertools
 import math
 
 from pfnav import checks
+from pfnav.errors import ScenarioError
 from pfnav.robot.drive import DiffDrive, held, wheels
 from pfnav.robot.navigator import Navigator
 from pfnav.robot.safety import flat
@@ -74,6 +80,7 @@ from pfnav.soccer.field import (
     WIDTH,
     in_goal_area,
 )
+from pfnav.soccer.lead import Lead
 from pfnav.soccer.strategy import TeamFrame, drive_at, strategy
 
 ROLES = ("goalkeeper", "defender", "attacker")
@@ -132,8 +139,9 @@ class Roles:
     the dodge (robots at the ball are met, not fled) or the escape (a goal that moves
     every frame is no trap), and ask the walls for ``run_up`` behind the ball (a robot
     that meets it having run along the line pushes it along; none asked: −0.04 against
-    +0.38 goals a match over 100 matches). The settings are checked here: a bad one is a
-    one-line error naming it."""
+    +0.38 goals a match over 100 matches). Each tick's frame is brought ``lead`` ticks
+    ahead (``soccer/lead``: the camera's delay in frames, plus one). The settings are
+    checked here: a bad one is a one-line error naming it."""
 
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
                  switch_m: float = 0.1, hold_s: float = 0.5, far: float = 1.0,
@@ -141,8 +149,13 @@ class Roles:
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True,
                  guard: bool = True, run_up: float = 0.1, push: float = 0.3,
                  keeper_r: float = 0.4, deflect: bool = True, kickoff: bool = True,
-                 free_ball: bool = True):
+                 free_ball: bool = True, lead: float = 0):
         self.robot = DiffDrive() if robot is None else robot
+        ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
+        if ahead != int(ahead):
+            raise ScenarioError(f"expected a whole number of frames (got {lead})",
+                                       key="lead")
+        self.lead = Lead(self.robot, rate_hz, int(ahead))
         self.navigators, self.runners = ([Navigator(
             self.robot, rate_hz, escape=False, cruise=cruise, dodge=dodge,
             approach_run_up=run_up) for _ in range(3)] for _ in range(2))
@@ -175,6 +188,7 @@ class Roles:
         self.kicker: int | None = None  # the set play's robot; −1: none this play
         self.script: list[tuple[float, float]] = []
         self.played = 0  # the set play's ticks run
+        self.lead.reset()
         for nav in self.navigators:
             nav.reset()
         for nav in self.runners:
@@ -244,7 +258,9 @@ class Roles:
         return self.roles
 
     def act(self, frame: TeamFrame) -> list[tuple[float, float]]:
-        """The wheel speeds of the three robots, each by its role."""
+        """The wheel speeds of the three robots, each by its role, played on the frame
+        brought ``lead`` ticks ahead."""
+        frame = self.lead.ahead(frame)
         places = self.places(frame)
         roles = self.assign(frame, places)
         out = []
@@ -260,6 +276,7 @@ class Roles:
         if self.played < len(self.script):
             out[self.kicker] = self.script[self.played]
             self.played += 1
+        self.lead.sent_now(out)
         return out
 
     def _set_play(self, frame: TeamFrame) -> tuple[int, list[tuple[float, float]]]:
