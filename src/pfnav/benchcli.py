@@ -126,6 +126,8 @@ def bench_match_command(
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes (each match's "
                              "real-time factor is then measured beside the others)."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
+    noise: float = typer.Option(0.0, "--noise", help="The camera's noise on positions (m)."),
+    delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
     as_json: bool = typer.Option(False, "--json", metavar="", help="Print the summary and "
                                  "every match as one JSON object."),
 ):
@@ -133,20 +135,23 @@ def bench_match_command(
     from pfnav.bench import match
 
     _soccer_bench(match, match.run_matches, "matches", n, seed, seconds, blue, yellow,
-                  jobs, scheduler, as_json)
+                  jobs, scheduler, as_json, noise, delay)
 
 
 def _soccer_bench(module, run, key: str, n: int, seed: int, seconds: float, blue: str,
-                  yellow: str, jobs: int, scheduler: Optional[str], as_json: bool) -> None:
+                  yellow: str, jobs: int, scheduler: Optional[str], as_json: bool,
+                  noise: float, delay: int) -> None:
     """A soccer benchmark's run: the options checked (one line, exit 2), ``run`` here or on
     Dask, then ``module``'s summary as its table, or as JSON with the rows under ``key``."""
     from pfnav.soccercli import match_config
 
+    camera = {"noise_m": noise, "delay_ticks": delay}
     with user_errors():
-        match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow)
+        match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow, **camera)
     with cluster(scheduler) as client, user_errors():
-        rows = run(n, seed, seconds, blue, yellow, jobs=jobs, scheduler=client)
-    summary = module.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds)
+        rows = run(n, seed, seconds, blue, yellow, jobs=jobs, scheduler=client, **camera)
+    summary = module.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds,
+                               **camera)
     if as_json:
         sys.stdout.write(json.dumps(report.finite({**summary, key: rows})) + "\n")
     else:
@@ -163,6 +168,8 @@ def bench_restarts_command(
     yellow: str = typer.Option("chaser", "--yellow", help="Strategy B."),
     jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
+    noise: float = typer.Option(0.0, "--noise", help="The camera's noise on positions (m)."),
+    delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
     as_json: bool = typer.Option(False, "--json", metavar="", help="Print the summary and "
                                  "every restart as one JSON object."),
 ):
@@ -170,7 +177,7 @@ def bench_restarts_command(
     from pfnav.bench import restarts
 
     _soccer_bench(restarts, restarts.run_restarts, "restarts", n, seed, seconds, blue,
-                  yellow, jobs, scheduler, as_json)
+                  yellow, jobs, scheduler, as_json, noise, delay)
 
 
 @bench_app.command("envs")

@@ -13,6 +13,9 @@ import typer
 from pfnav import report
 from pfnav.cliutil import check_writable, fail, user_errors, writing
 
+#: The options whose names are not their MatchConfig key's.
+OPTIONS = {"noise_m": "--noise", "delay_ticks": "--delay"}
+
 
 def match_config(**options):
     """A MatchConfig from the command's options, and both strategies checked: bad input is
@@ -24,8 +27,8 @@ def match_config(**options):
     try:
         config = MatchConfig(**options)
     except PfnavError as exc:
-        if exc.key:
-            exc.key = "--" + exc.key.replace("_", "-")
+        if exc.key:  # the config's key as the option that sets it
+            exc.key = OPTIONS.get(exc.key, "--" + exc.key.replace("_", "-"))
         raise
     make(config.blue, config.rate_hz, option="--blue")
     make(config.yellow, config.rate_hz, option="--yellow")

@@ -44,7 +44,12 @@ def test_match_json_record_replay_and_gif(tmp_path):
     (["match", "--blue", "chasr"], "--blue: unknown strategy 'chasr'; did you mean 'chaser'"),
     (["match", "--yellow", "nope.nothing:Team"], "--yellow: cannot import module"),
     (["match", "--periods", "3"], "--periods"),
-    (["match", "--noise", "-1"], "--noise-m"),
+    (["match", "--noise", "-1"], "--noise: input should be greater than or equal to 0"),
+    (["match", "--delay", "-1"], "--delay: input should be greater than or equal to 0"),
+    (["bench", "match", "--delay", "61"], "--delay: input should be less than or equal"),
+    (["bench", "match", "--noise", "nan"], "--noise"),
+    (["bench", "restarts", "--noise", "-0.1"], "--noise: input should be greater"),
+    (["bench", "match", "--blue", "pfnav[lead=0.5]"], "lead: expected a whole number"),
     (["match", "--record", "x.txt"], "--record: unknown file type"),
     (["match", "--gif", "no/such/folder/m.gif"], "does not exist"),
     (["replay", "no-such-file.jsonl"], "cannot read"),
@@ -84,6 +89,37 @@ def test_bench_restarts_counts_who_scores_first_after_each_kind():
         assert all(x["t"] is None or 0.0 < x["t"] <= 3.0 for x in rows)
     r = run("bench", "restarts", "--n", "1", "--seconds", "1")
     assert r.exit_code == 0 and "A scores first" in r.stdout
+
+
+def test_the_benches_play_through_the_camera_they_are_given(monkeypatch):
+    import pfnav.bench.match as match_bench
+    import pfnav.bench.restarts as restarts_bench
+    from pfnav.soccer.match import Game, play
+
+    seen = []
+
+    def played(config, **kw):
+        seen.append((config.noise_m, config.delay_ticks))
+        return play(config, **kw)
+
+    def game(config, **kw):
+        seen.append((config.noise_m, config.delay_ticks))
+        return Game(config, **kw)
+
+    monkeypatch.setattr(match_bench, "play", played)
+    monkeypatch.setattr(restarts_bench, "Game", game)
+    r = run("bench", "match", "--n", "1", "--seconds", "1", "--noise", "0.002", "--delay",
+            "3", "--json")
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)
+    assert data["noise_m"] == 0.002 and data["delay_ticks"] == 3
+    assert seen and set(seen) == {(0.002, 3)}  # the warm-up too
+    seen.clear()
+    r = run("bench", "restarts", "--n", "1", "--seconds", "1", "--delay", "2")
+    assert r.exit_code == 0 and "camera" in r.stdout and "late" in r.stdout
+    assert len(seen) == 4 and set(seen) == {(0.0, 2)}
+    r = run("bench", "match", "--n", "1", "--seconds", "1")
+    assert r.exit_code == 0 and "late" not in r.stdout  # a perfect camera: not named
 
 
 @pytest.mark.parametrize("kind", range(4))

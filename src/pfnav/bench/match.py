@@ -77,15 +77,16 @@ def t_interval(values: list[float], level: float = 0.95) -> tuple[float, float, 
     return m, m - half, m + half
 
 
-def summarise(rows: list[dict], *, a: str, b: str, n: int, seed: int,
-              seconds: float) -> dict:
+def summarise(rows: list[dict], *, a: str, b: str, n: int, seed: int, seconds: float,
+              noise_m: float = 0.0, delay_ticks: int = 0) -> dict:
     """Wins, draws, losses (A's), goal difference with its interval, contacts a minute,
-    real-time factor."""
+    real-time factor; the camera's noise and delay as given."""
     diff = [float(r["a_goals"] - r["b_goals"]) for r in rows]
     mean, low, high = t_interval(diff)
     rtf = [r["real_time_factor"] for r in rows]
     return {
         "benchmark": "match", "n": n, "seed": seed, "seconds": seconds, "a": a, "b": b,
+        "noise_m": noise_m, "delay_ticks": delay_ticks,
         "wins": sum(d > 0 for d in diff), "draws": sum(d == 0 for d in diff),
         "losses": sum(d < 0 for d in diff),
         "win_rate": sum(d > 0 for d in diff) / len(diff) if diff else math.nan,
@@ -101,6 +102,12 @@ def summarise(rows: list[dict], *, a: str, b: str, n: int, seed: int,
     }
 
 
+def camera(summary: dict) -> str:
+    """The camera's noise and delay for a table's title (nothing for a perfect one)."""
+    noise, delay = summary.get("noise_m", 0.0), summary.get("delay_ticks", 0)
+    return f"; camera {noise:g} m noise, {delay} frames late" if noise or delay else ""
+
+
 def table(summary: dict):
     """A rich Table of the summary."""
     from rich.table import Table
@@ -110,7 +117,7 @@ def table(summary: dict):
             else format(v, spec)
 
     s = summary
-    t = Table(title=f"{s['n']} matches of {s['seconds']:g} s (seed {s['seed']}): "
+    t = Table(title=f"{s['n']} matches of {s['seconds']:g} s (seed {s['seed']}{camera(s)}): "
                     f"{s['a']} (A) v {s['b']} (B), ends swapped in half")
     for col in ("A wins", "draws", "A losses", "goals A : B", "goal difference [95% t]",
                 "A touches/min", "B touches/min", "real-time factor (median, slowest)"):

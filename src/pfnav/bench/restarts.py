@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from pfnav.bench.dispatch import run_chunks
+from pfnav.bench.match import camera
 from pfnav.soccer.field import CENTRE, FREE_BALL_X, FREE_BALL_Y
 from pfnav.soccer.match import JITTER_M, JITTER_RAD, Game, MatchConfig
 from pfnav.soccer.referee import GOAL_LEFT, GOAL_RIGHT, free_ball, kick_off
@@ -41,12 +42,12 @@ def places(kind: int, i: int, seed: int):
 
 
 def restart_row(task) -> dict:
-    """One restart: ``task`` = (kind, index, seed, seconds, strategy A, strategy B).
-    Who scores first (``A``, ``B`` or None) and when (s)."""
-    kind, i, seed, seconds, a, b = task
+    """One restart: ``task`` = (kind, index, seed, seconds, strategy A, strategy B, config
+    keys: the camera's). Who scores first (``A``, ``B`` or None) and when (s)."""
+    kind, i, seed, seconds, a, b, config = task
     poses, ball, a_left = places(kind, i, seed)
-    game = Game(MatchConfig(seconds=seconds, seed=seed, blue=a, yellow=b, blue_left=a_left),
-                start=(poses, ball))
+    game = Game(MatchConfig(seconds=seconds, seed=seed, blue=a, yellow=b, blue_left=a_left,
+                            **config), start=(poses, ball))
     for tick in range(game.config.ticks):
         call = game.tick()
         if call in (GOAL_LEFT, GOAL_RIGHT):
@@ -63,15 +64,17 @@ def restart_chunk(tasks: list) -> list[dict]:
 
 def run_restarts(n: int, seed: int, seconds: float = 10.0, a: str = "pfnav",
                  b: str = "chaser", *, jobs: int = 1, scheduler=None,
-                 progress=None) -> list[dict]:
-    """One row a restart, kind by kind, in order."""
-    tasks = [(kind, i, seed, seconds, a, b) for kind in range(len(KINDS)) for i in range(n)]
+                 progress=None, **config) -> list[dict]:
+    """One row a restart, kind by kind, in order; ``config``: MatchConfig keys (the
+    camera's ``noise_m``, ``delay_ticks``)."""
+    tasks = [(kind, i, seed, seconds, a, b, config) for kind in range(len(KINDS))
+             for i in range(n)]
     return run_chunks(restart_chunk, tasks, chunk=10, jobs=jobs, scheduler=scheduler,
                       progress=progress)
 
 
-def summarise(rows: list[dict], *, a: str, b: str, n: int, seed: int,
-              seconds: float) -> dict:
+def summarise(rows: list[dict], *, a: str, b: str, n: int, seed: int, seconds: float,
+              noise_m: float = 0.0, delay_ticks: int = 0) -> dict:
     """For each kind: restarts, A first, B first, neither, and (A − B) a restart."""
     kinds = []
     for kind in KINDS:
@@ -82,7 +85,7 @@ def summarise(rows: list[dict], *, a: str, b: str, n: int, seed: int,
                       "b_first": first_b, "neither": len(mine) - first_a - first_b,
                       "net": (first_a - first_b) / len(mine) if mine else 0.0})
     return {"benchmark": "restarts", "n": n, "seed": seed, "seconds": seconds, "a": a,
-            "b": b, "kinds": kinds}
+            "b": b, "noise_m": noise_m, "delay_ticks": delay_ticks, "kinds": kinds}
 
 
 def table(summary: dict):
@@ -91,7 +94,7 @@ def table(summary: dict):
 
     s = summary
     t = Table(title=f"{s['n']} restarts of each kind, {s['seconds']:g} s or to the first "
-                    f"goal (seed {s['seed']}): {s['a']} (A) v {s['b']} (B)")
+                    f"goal (seed {s['seed']}{camera(s)}): {s['a']} (A) v {s['b']} (B)")
     for col in ("restart", "n", "A scores first", "B scores first", "neither",
                 "(A − B) a restart"):
         t.add_column(col, justify="left" if col == "restart" else "right")
