@@ -7,13 +7,14 @@ it turns too late, overshoots and runs into robots it thought clear. :class:`Lea
 brings a :class:`~pfnav.soccer.strategy.TeamFrame` ``ticks`` ahead (a Smith predictor):
 
 - each own robot along the wheel speeds the team sent over the last ``ticks`` ticks (as
-  the robot's limits let them act: ``limit``), the unicycle's arc tick by tick; its
-  velocity, that of the last;
+  the robot's limits let them act: ``limit``), a chord a tick at the heading half way
+  through it, as the physics moves a robot; its velocity, that of the last;
 - each opponent and the ball along its velocity as seen, for as long.
 
 ``ticks`` is the camera's delay plus one, the tick the command takes: 1 for a frame on
-time. After a restart it looks only as far back as the commands it has (the robots were
-carried there, not driven). Plain floats, no objects per robot: it runs every tick.
+time (``pfnav[lead=N]``; its default, 0, plays the frame as it is). After a restart it
+looks only as far back as the commands it has (the robots were carried there, not
+driven). Plain floats, no objects per robot: it runs every tick.
 """
 
 from __future__ import annotations
