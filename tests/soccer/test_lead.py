@@ -3,6 +3,7 @@ from collections import deque
 
 import pytest
 
+from pfnav.errors import PfnavError
 from pfnav.robot.drive import DiffDrive, limit, wheels
 from pfnav.soccer.lead import Lead
 from pfnav.soccer.match import MatchConfig, play
@@ -111,7 +112,7 @@ def test_looking_ahead_by_the_delay_and_the_tick_takes_the_overshoot_out():
 def test_the_lead_setting_is_checked_and_a_match_with_it_is_the_same_each_time():
     for bad, says in (("pfnav[lead=1.5]", "whole number"), ("pfnav[lead=-1]", "greater"),
                       ("pfnav[lead=61]", "less")):
-        with pytest.raises(Exception, match=says):
+        with pytest.raises(PfnavError, match=says):
             make(bad)
     config = MatchConfig(seconds=4.0, seed=3, blue="pfnav[lead=3]", noise_m=0.002,
                          delay_ticks=2)

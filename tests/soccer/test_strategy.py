@@ -335,8 +335,8 @@ def test_the_free_ball_play_runs_in_our_half_mirrored_on_the_right_mark():
 
 def test_the_free_ball_play_has_chasers_carry_the_ball_out_of_our_half():
     # A free ball called near our left corner: the referee's places, jittered. 1.5 s on,
-    # with the play the ball has been carried out along the wall past the centre line in
-    # most kick-offs; without it, in few.
+    # with the play the ball has been carried out along the wall 0.7 m or more up the
+    # field in most of them; without it, in few.
     def where(spec, seed):
         places, ball = free_ball(kick_off(True)[0], (0.2, 1.2))
         rng = np.random.default_rng(seed)

@@ -46,7 +46,6 @@ In the team's own view (its goal at x = 0, attacking +x):
   the opponent (see the README): set pieces against that kind of opponent. The other
   side's kick-off and a free ball in the opponent half are played as open play (no
   script found better there).
-
 - **A late camera** (``lead``): each frame is brought ``lead`` ticks ahead before it is
   played (``soccer/lead``: own robots along the commands sent, the rest along their
   velocities); set it to the camera's delay in frames, plus one. 0, the default, plays
@@ -154,7 +153,7 @@ class Roles:
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
             raise ScenarioError(f"expected a whole number of frames (got {lead})",
-                                       key="lead")
+                                key="lead")
         self.lead = Lead(self.robot, rate_hz, int(ahead))
         self.navigators, self.runners = ([Navigator(
             self.robot, rate_hz, escape=False, cruise=cruise, dodge=dodge,
