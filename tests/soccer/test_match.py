@@ -27,6 +27,23 @@ def test_the_attacker_meets_the_ball_facing_the_opponent_goal_and_scores():
     assert off < math.sin(math.radians(20))
 
 
+def test_the_attacker_does_not_rock_short_of_the_ball():
+    # A start where the strike began facing away from the ball and ended as the robot
+    # turned: the strike and the approach took turns, and the attacker drove back and
+    # forth short of the ball (12 reversals, the first touch at 2.9 s, the goal at 3.8 s).
+    poses = [(0.939, 0.33, 1.117), (0.2, 0.65, 0.0), (0.05, 0.65, math.pi / 2),
+             (1.4, 1.15, 0.0), (1.2, 1.15, 0.0), (1.0, 1.15, 0.0)]
+    r = play(MatchConfig(seconds=4.0, blue="pfnav", yellow="idle"),
+             start=(poses, (1.017, 0.515)))
+    first = next(i for i, (_, _, b, _, _) in enumerate(r.ticks)
+                 if math.hypot(b[0] - 1.017, b[1] - 0.515) > 1e-3)
+    ways = [math.copysign(1.0, c[0][0] + c[0][1]) for _, _, _, c, _ in r.ticks[:first]
+            if abs(c[0][0] + c[0][1]) > 0.2]  # driving forward or back, not turning
+    assert sum(1 for a, b in zip(ways, ways[1:]) if a != b) <= 1
+    assert first < 60  # within a second
+    assert r.goals and r.goals[0][1] == "blue" and r.goals[0][0] < 2.0
+
+
 def test_a_ball_in_a_goal_scores_for_the_other_end_and_the_conceding_side_kicks_off():
     r = play(MatchConfig(seconds=2.0, blue="idle", yellow="idle"),
              start=(AWAY, (0.15, 0.65), (-1.5, 0.0)))

@@ -6,17 +6,19 @@ In the team's own view (its goal at x = 0, attacking +x):
 - **attacker**: the ball, met along its line to the opponent goal's centre (the
   Navigator's approach direction, staged: it arrives behind the ball facing the goal;
   along the wall where the ball lies against one). Lined up behind the ball, within
-  ``strike`` of it and about 17° of the line, it drives at the ball at full speed (with
-  ``guard``, through its Navigator's dynamic window, so that the run does not ram a
-  robot beside its way). Within ``push`` of the ball, with the ball ahead of it (nearer
-  the opponent end) and no opponent in the way (``LANE`` beyond the ball, a robot's
-  width), it pushes the ball at once, the way it stands, through the window: a ball sent
-  on past the opponents is one they chase toward their own goal. Opponents within
-  ``contest`` of the ball are contested, not avoided (the default, 0, contests none:
-  0.12 m gave twice the touches and no more goals); teammates always are avoided; on the
-  wrong side of the ball the ball is an obstacle too, so that it goes round rather than
-  push it back. More than ``far`` from the ball it runs to the place behind it by the
-  paper's field alone.
+  ``strike`` of it and about 17° of the line, a face within ``STRIKE_FACE`` of the ball,
+  it drives at the ball at full speed (with ``guard``, through its Navigator's dynamic
+  window, so that the run does not ram a robot beside its way); once begun, the run
+  holds on in a wider cone (a run begun facing away, or ended as it turned, took turns
+  with the approach, and the robot rocked short of the ball). Within ``push`` of the
+  ball, with the ball ahead of it (nearer the opponent end) and no opponent in the way
+  (``LANE`` beyond the ball, a robot's width), it pushes the ball at once, the way it
+  stands, through the window: a ball sent on past the opponents is one they chase
+  toward their own goal. Opponents within ``contest`` of the ball are contested, not
+  avoided (the default, 0, contests none: 0.12 m gave twice the touches and no more
+  goals); teammates always are avoided; on the wrong side of the ball the ball is an
+  obstacle too, so that it goes round rather than push it back. More than ``far`` from
+  the ball it runs to the place behind it by the paper's field alone.
 - **goalkeeper**: on its goal line between the posts, where the ball would cross it (its
   path if it rolls at the goal, else level with it); there, facing along the line, it
   slides with either face, stopping short of a teammate in its way; it clears a slow
@@ -115,6 +117,9 @@ DEFLECT_F = 1.2
 #: ball meets the wall first.
 DEFLECT_AT = 0.03
 DEFLECT_WALL = 0.08
+#: A strike begins with a face within this of the ball, then holds on within
+#: ``STRIKE_HOLD`` of the ball's line (m, and a share of the way back).
+STRIKE_FACE, STRIKE_HOLD = math.radians(15.0), (0.05, 0.5)
 #: Set plays: (left, right) wheel speeds (m/s) held for so many ticks at 60 Hz (scaled to
 #: the rate). The kick-off play is run at the team's own kick-off by its robot within
 #: ``KICKER_R`` of the ball, still on the centre mark (within ``MARK_R``); the free-ball
@@ -152,17 +157,14 @@ class Roles:
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
-            raise ScenarioError(f"expected a whole number of frames (got {lead})",
-                                key="lead")
+            raise ScenarioError(f"expected a whole number of frames (got {lead})", key="lead")
         self.lead = Lead(self.robot, rate_hz, int(ahead))
         self.navigators, self.runners = ([Navigator(
             self.robot, rate_hz, escape=False, cruise=cruise, dodge=dodge,
             approach_run_up=run_up) for _ in range(3)] for _ in range(2))
         self.far = checks.number(far, "far", ge=0.0, le=10.0)
         self.strike = checks.number(strike, "strike", ge=0.0, le=LENGTH)
-        self.spin = bool(spin)
-        self.guard = bool(guard)
-        self.deflect = bool(deflect)
+        self.spin, self.guard, self.deflect = bool(spin), bool(guard), bool(deflect)
         #: The set plays as one command a tick (empty where turned off).
         def ticks(play, on: bool) -> list[tuple[float, float]]:
             return [(left, right) for left, right, n in play
@@ -185,6 +187,7 @@ class Roles:
         self.roles = [0, 1, 2]  # robot k plays ROLES[self.roles[k]]
         self.held = self.hold
         self.kicker: int | None = None  # the set play's robot; −1: none this play
+        self.striking = [False] * 3  # robot k's strike begun
         self.script: list[tuple[float, float]] = []
         self.played = 0  # the set play's ticks run
         self.lead.reset()
@@ -415,9 +418,14 @@ class Roles:
         if 0.0 < dx and dx * dx + dy * dy < self.push * self.push \
                 and self._pushing(bx, by, dx, dy, frame.opponents, frame.opponent_velocities):
             return self._through(nav, pose, frame, others, velocities)
-        if -self.strike < along < 0.0 and abs(across) < 0.02 - 0.3 * along:
-            # Behind the ball, within about 17° of its line to the goal: at the ball,
-            # at full speed, so that it goes on toward the goal.
+        # Behind the ball, within about 17° of its line to the goal, facing it: at the
+        # ball at full speed, so that it goes on toward the goal.
+        held_on = self.striking[k]
+        cone = STRIKE_HOLD[0] - STRIKE_HOLD[1] * along if held_on else 0.02 - 0.3 * along
+        self.striking[k] = (-self.strike - (0.05 if held_on else 0.0) < along < 0.0
+                            and abs(across) < cone and (held_on or abs(math.sin(
+                                math.atan2(-ey, -ex) - pose[2])) < math.sin(STRIKE_FACE)))
+        if self.striking[k]:
             return self._through(nav, pose, frame, others, velocities)
         if along > -0.02:  # on the wrong side: go round the ball, not through it
             others = others + [frame.ball]
