@@ -117,9 +117,9 @@ DEFLECT_F = 1.2
 #: ball meets the wall first.
 DEFLECT_AT = 0.03
 DEFLECT_WALL = 0.08
-#: A strike begins with a face within this of the ball, then holds on within
-#: ``STRIKE_HOLD`` of the ball's line (m, and a share of the way back).
-STRIKE_FACE, STRIKE_HOLD = math.radians(15.0), (0.05, 0.5)
+#: A strike begins with either face within this of the ball, then holds on within
+#: ``STRIKE_HOLD`` of the ball's line (m, and a share of the way back) and as far back.
+STRIKE_FACE, STRIKE_HOLD = math.radians(15.0), (0.05, 0.5, 0.05)
 #: Set plays: (left, right) wheel speeds (m/s) held for so many ticks at 60 Hz (scaled to
 #: the rate). The kick-off play is run at the team's own kick-off by its robot within
 #: ``KICKER_R`` of the ball, still on the centre mark (within ``MARK_R``); the free-ball
@@ -422,7 +422,7 @@ class Roles:
         # ball at full speed, so that it goes on toward the goal.
         held_on = self.striking[k]
         cone = STRIKE_HOLD[0] - STRIKE_HOLD[1] * along if held_on else 0.02 - 0.3 * along
-        self.striking[k] = (-self.strike - (0.05 if held_on else 0.0) < along < 0.0
+        self.striking[k] = (-self.strike - (STRIKE_HOLD[2] if held_on else 0.0) < along < 0.0
                             and abs(across) < cone and (held_on or abs(math.sin(
                                 math.atan2(-ey, -ex) - pose[2])) < math.sin(STRIKE_FACE)))
         if self.striking[k]:
