@@ -165,6 +165,31 @@ def test_bad_input_through_main_is_still_exit_2(monkeypatch, capsys):
     assert code == 2 and out.err.startswith("pfnav: error: paper-1: params.d0: ")
 
 
+@pytest.mark.parametrize("argv, line", [
+    (("plan", "paper-1", "--bogus"),
+     "pfnav: error: plan: No such option: --bogus (see pfnav plan --help)"),
+    (("plan",), "pfnav: error: plan: Missing argument 'scenario'. (see pfnav plan --help)"),
+    (("bench", "match", "--n", "0"), "pfnav: error: bench match: Invalid value for '--n': "),
+    (("nosuch",), "pfnav: error: No such command 'nosuch'. (see pfnav --help)"),
+])
+def test_a_usage_error_is_one_line_and_exit_2(monkeypatch, capsys, argv, line):
+    # typer's own checks (an unknown option, a missing argument, a value out of its
+    # range) printed the usage and a boxed panel; through main they are one line.
+    code, out = _main(monkeypatch, capsys, *argv)
+    assert code == 2 and out.out == ""
+    lines = out.err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(line), lines
+
+
+def test_no_command_shows_the_help_and_help_is_exit_0(monkeypatch, capsys):
+    code, out = _main(monkeypatch, capsys)
+    assert code == 2 and "Usage" in out.out and "plan" in out.out and out.err == ""
+    code, out = _main(monkeypatch, capsys, "--help")
+    assert code == 0 and "Usage" in out.out
+    code, out = _main(monkeypatch, capsys, "plan", "paper-3")  # an outcome's exit code
+    assert code == 1 and "paper-3" in out.out
+
+
 def test_set_and_engine_change_one_run():
     r = run("plan", "paper-1", "--set", "max_steps=300", "--json")
     assert r.exit_code == 1 and json.loads(r.stdout)["outcome"] == "step_limit"

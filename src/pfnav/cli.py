@@ -357,6 +357,24 @@ def _show_warning(message, category, filename, lineno, file=None, line=None) -> 
     typer.echo(f"pfnav: warning: {message}", err=True)
 
 
+def _is(exc: BaseException, name: str) -> bool:
+    """Whether ``exc`` is click's exception of that name (typer bundles its own click in
+    newer releases, so the class is matched by name)."""
+    return any(k.__name__ == name for k in type(exc).__mro__)
+
+
+def _usage_line(exc) -> str:
+    """A usage error as one line: the command, what was wrong (click's message, with its
+    suggestion where it has one), and where the help is."""
+    what = " ".join(exc.format_message().split())
+    ctx = getattr(exc, "ctx", None)
+    if ctx is None:
+        return what
+    path = ctx.command_path
+    where = path.split(" ", 1)[1] + ": " if " " in path else ""
+    return f"{where}{what} (see {path} --help)"
+
+
 def main() -> None:
     """The ``pfnav`` command's entry point.
 
@@ -367,7 +385,8 @@ def main() -> None:
     shown = warnings.showwarning
     warnings.showwarning = _show_warning
     try:
-        app(standalone_mode=True)
+        code = app(standalone_mode=False, prog_name="pfnav")
+        raise SystemExit(code if isinstance(code, int) else 0)
     except SystemExit:
         raise
     except KeyboardInterrupt:
@@ -380,6 +399,13 @@ def main() -> None:
                    "traceback)", err=True)
         raise SystemExit(EXIT_INTERNAL) from None
     except Exception as exc:  # noqa: BLE001 - the one place every other error lands
+        if _is(exc, "ClickException"):  # a usage error: one line, not typer's panel
+            if not _is(exc, "NoArgsIsHelpError"):  # that one has shown the help
+                typer.echo(f"pfnav: error: {_usage_line(exc)}", err=True)
+            raise SystemExit(getattr(exc, "exit_code", 2)) from None
+        if _is(exc, "Abort"):
+            typer.echo("pfnav: aborted", err=True)
+            raise SystemExit(1) from None
         if _DEBUG["on"]:
             raise
         what = str(exc).splitlines()[0][:300] if str(exc) else ""
