@@ -347,7 +347,9 @@ def serve_command(
 
         threading.Timer(1.0, webbrowser.open, args=(url,)).start()
     try:
-        uvicorn.run(web, host=host, port=port, log_level="warning")
+        # No lifespan: the app has no start-up or shut-down work, and its task, cancelled
+        # by a second Ctrl-C (uvicorn's forced exit), logged a traceback.
+        uvicorn.run(web, host=host, port=port, log_level="warning", lifespan="off")
     except OSError as exc:
         raise fail(f"--port: cannot listen on {host}:{port} ({exc.strerror or exc})") from None
 

@@ -114,3 +114,36 @@ schema = schemathesis.openapi.from_asgi("/openapi.json", app)
 @settings(max_examples=40, deadline=None)
 def test_the_api_never_answers_500(case):
     case.call_and_validate(checks=[not_a_server_error])
+
+
+def test_ctrl_c_stops_pfnav_serve_without_a_traceback():
+    # Ctrl-C pressed twice (uvicorn's forced exit) cancelled its lifespan task (the app
+    # has no start-up or shut-down work) mid-wait, and it logged a traceback; three
+    # runs, at different moments of the start.
+    import signal
+    import socket
+    import subprocess
+    import sys
+    import time
+
+    code = "import sys; sys.argv[0] = 'pfnav'; from pfnav.cli import main; main()"
+    for wait in (0.2, 0.5, 1.0):
+        s = socket.socket()
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+        s.close()
+        p = subprocess.Popen([sys.executable, "-c", code, "serve", "--port", str(port)],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            assert p.stdout is not None
+            first = p.stdout.readline()  # said where it listens: uvicorn starts
+            time.sleep(wait)
+            p.send_signal(signal.SIGINT)
+            time.sleep(0.05)
+            p.send_signal(signal.SIGINT)  # pressed twice: uvicorn's forced exit
+            out, err = p.communicate(timeout=20.0)
+        finally:
+            p.kill()
+        assert "pfnav viewer on" in first
+        assert "Traceback" not in err and "ERROR" not in err, err
+        assert p.returncode in (0, 130), (p.returncode, err)
