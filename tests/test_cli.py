@@ -235,3 +235,15 @@ def test_subpackages_are_reachable_from_the_top():
     assert callable(pfnav.viz.plot_plan) and callable(pfnav.paper.write_figures)
     with pytest.raises(AttributeError, match="no attribute 'nope'"):
         pfnav.nope  # noqa: B018
+
+
+@pytest.mark.parametrize("args", [["--help"], ["bench", "--help"]])
+def test_each_command_is_summed_up_in_one_line_of_the_list(args):
+    # Typer's rich help kept the docstring's line breaks: "check it on" ended a line
+    # with room to spare, and "held-out scenes." began the next.
+    result = runner.invoke(app, args, env={"COLUMNS": "200"}, terminal_width=200)
+    assert result.exit_code == 0
+    rows = [line for line in result.output.splitlines() if line.startswith("│ ")]
+    names = [r.split()[1] for r in rows if len(r) > 3 and r[2] != " "]
+    continued = [r for r in rows if len(r) > 3 and r[2] == " " and r.strip("│ ")]
+    assert len(names) >= 8 and not continued, continued

@@ -7,6 +7,7 @@ pieces are in ``cliutil.py``, the ``pfnav bench`` commands in ``benchcli.py``.
 
 from __future__ import annotations
 
+import inspect
 import json
 import sys
 import warnings
@@ -43,6 +44,17 @@ app = typer.Typer(
 app.add_typer(bench_app, name="bench")
 register_soccer(app)
 register_tune(app)
+
+
+def _one_line_summaries(*apps: typer.Typer) -> None:
+    """Give each command its summary (its docstring's first paragraph) as one line: in
+    the list of commands Typer's rich help keeps the line breaks of the source."""
+    for group in apps:
+        for info in group.registered_commands:
+            doc = info.help or inspect.getdoc(info.callback) or ""
+            if info.short_help is None and doc:
+                info.short_help = " ".join(doc.split("\n\n")[0].split())
+
 
 # (Flags are declared with metavar="": Typer would show them as taking a <bool> value.)
 #: Set by ``--debug``: an internal error shows its traceback.
@@ -375,6 +387,9 @@ def _usage_line(exc) -> str:
     path = ctx.command_path
     where = path.split(" ", 1)[1] + ": " if " " in path else ""
     return f"{where}{what} (see {path} --help)"
+
+
+_one_line_summaries(app, bench_app)  # every command registered by now
 
 
 def main() -> None:
