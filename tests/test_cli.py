@@ -247,3 +247,12 @@ def test_each_command_is_summed_up_in_one_line_of_the_list(args):
     names = [r.split()[1] for r in rows if len(r) > 3 and r[2] != " "]
     continued = [r for r in rows if len(r) > 3 and r[2] == " " and r.strip("│ ")]
     assert len(names) >= 8 and not continued, continued
+
+
+@pytest.mark.parametrize("args", [[], ["bench"], ["plan"], ["bench", "match"], ["match"]])
+def test_help_is_shown_as_a_flag(args):
+    # Newer Typer shows a flag's type, "--help <bool>", as if it took a value.
+    result = runner.invoke(app, [*args, "--help"], env={"COLUMNS": "200"})
+    assert result.exit_code == 0
+    line = next(x for x in result.output.splitlines() if "--help " in x)
+    assert "Show this message" in line and "<" not in line, line

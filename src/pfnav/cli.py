@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Optional
 
 import typer
+from typer.core import TyperCommand, TyperGroup
 
 from pfnav import report
 from pfnav.benchcli import bench_app
@@ -46,14 +47,37 @@ register_soccer(app)
 register_tune(app)
 
 
-def _one_line_summaries(*apps: typer.Typer) -> None:
-    """Give each command its summary (its docstring's first paragraph) as one line: in
-    the list of commands Typer's rich help keeps the line breaks of the source."""
+class _FlagHelp:
+    """``--help`` shown with no value type (newer Typer shows ``<bool>``)."""
+
+    def get_help_option(self, ctx):
+        option = super().get_help_option(ctx)  # type: ignore[misc]
+        if option is not None:
+            option.metavar = ""
+        return option
+
+
+class _Command(_FlagHelp, TyperCommand):
+    """A command, its ``--help`` shown as a flag."""
+
+
+class _Group(_FlagHelp, TyperGroup):
+    """A group of commands, its ``--help`` shown as a flag."""
+
+
+def _tidy_help(*apps: typer.Typer) -> None:
+    """Each command's summary (its docstring's first paragraph) as one line, since in the
+    list of commands Typer's rich help keeps the source's line breaks; and ``--help``
+    shown as the flag it is."""
     for group in apps:
+        if getattr(group.info.cls, "value", group.info.cls) in (None, TyperGroup):
+            group.info.cls = _Group
         for info in group.registered_commands:
             doc = info.help or inspect.getdoc(info.callback) or ""
             if info.short_help is None and doc:
                 info.short_help = " ".join(doc.split("\n\n")[0].split())
+            if info.cls in (None, TyperCommand):
+                info.cls = _Command
 
 
 # (Flags are declared with metavar="": Typer would show them as taking a <bool> value.)
@@ -389,7 +413,7 @@ def _usage_line(exc) -> str:
     return f"{where}{what} (see {path} --help)"
 
 
-_one_line_summaries(app, bench_app)  # every command registered by now
+_tidy_help(app, bench_app)  # every command registered by now
 
 
 def main() -> None:
