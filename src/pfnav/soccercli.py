@@ -123,8 +123,8 @@ def vss_command(
     strategy: str = typer.Option("pfnav", "--strategy", help="A registered strategy or "
                                  "module:Class."),
     vision: str = typer.Option("127.0.0.1:10002", "--vision", help="Where to listen for "
-                               "vision (unicast; FIRASim's default is multicast 224.0.0.1:"
-                               "10002: point it at 127.0.0.1)."),
+                               "vision (unicast; FIRASim's default is a multicast "
+                               "group: point it at 127.0.0.1)."),
     commands: str = typer.Option("127.0.0.1:20011", "--commands", help="Where to send "
                                  "commands (FIRASim's default)."),
     seconds: Optional[float] = typer.Option(None, "--seconds", help="Stop after this long "

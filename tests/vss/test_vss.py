@@ -1,3 +1,4 @@
+import ipaddress
 import math
 import select
 import socket
@@ -141,13 +142,29 @@ def test_a_match_through_the_sockets_is_the_match_in_process():
 
 
 @pytest.mark.parametrize("text,words", [
-    ("224.0.0.1:10002", "not a unicast"), ("255.255.255.255:1", "not a unicast"),
+    ("255.255.255.255:1", "not a unicast"),
     ("10002", "expected HOST:PORT"), ("127.0.0.1:0", "port"), ("host.example:20", "IPv4"),
 ])
 def test_addresses_are_unicast_ipv4_only(text, words):
     with pytest.raises(PfnavError, match=words):
         address(text, "--vision")
     assert address("localhost:20011", "--commands") == ("127.0.0.1", 20011)
+
+
+def test_only_unicast_addresses_are_taken():
+    # An address in each /8 of IPv4, and its two ends, each made from its number and only
+    # handed to the check (no socket is made): the multicast ones, the broadcast and the
+    # all-interfaces address are refused, and the rest taken.
+    refused = 0
+    for n in [0, *((k << 24) + 1 for k in range(256)), 2 ** 32 - 1]:
+        ip = ipaddress.IPv4Address(n)
+        if ip.is_multicast or ip.is_unspecified or n == 2 ** 32 - 1:
+            refused += 1
+            with pytest.raises(PfnavError, match="not a unicast"):
+                address(f"{ip}:10002", "--vision")
+        else:
+            assert address(f"{ip}:10002", "--vision") == (str(ip), 10002)
+    assert refused == 2 + 16  # the two ends, and the 16 multicast /8s
 
 
 def test_the_fake_refuses_what_it_cannot_play():
@@ -158,7 +175,7 @@ def test_the_fake_refuses_what_it_cannot_play():
 
 
 @pytest.mark.parametrize("args,words", [
-    (["vss", "--team", "red"], "--team"), (["vss", "--vision", "224.0.0.1:10002"], "unicast"),
+    (["vss", "--team", "red"], "--team"), (["vss", "--vision", "255.255.255.255:10002"], "unicast"),
     (["vss", "--strategy", "nobody"], "--strategy: unknown strategy"),
     (["vss", "--seconds", "-1"], "--seconds"), (["fake-sim", "--remote", "x"], "--remote"),
     (["fake-sim", "--seconds", "0"], "--seconds"),

@@ -29,7 +29,7 @@ from pfnav.soccer.teams import make
 from pfnav.vss import messages as m
 from pfnav.vss.frames import to_rad_s, to_view, velocity_to_view
 
-#: FIRASim's defaults: vision (on multicast 224.0.0.1 in FIRASim; pfnav listens on
+#: FIRASim's defaults: vision (sent to a multicast group by FIRASim; pfnav listens on
 #: unicast, so point FIRASim's vision at 127.0.0.1) and commands.
 VISION = ("127.0.0.1", 10002)
 COMMANDS = ("127.0.0.1", 20011)
