@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import math
 import socket
-import statistics
 import threading
 import time
 
@@ -51,15 +50,14 @@ def run(seconds: float = 20.0, seed: int = 0, strategy: str = "pfnav",
     result, fake_stats, client = through_sockets(config, "blue", strategy)
     wall = time.perf_counter() - started
     local = play(config)
-    lat = sorted(client.latency)
-    p99 = lat[min(len(lat) - 1, int(0.99 * len(lat)))] if lat else math.nan
+    lat = client.latency
     drift = [max(math.hypot(p[0] - q[0], p[1] - q[1]) for p, q in zip(a[1], b[1]))
              for a, b in zip(result.ticks, local.ticks)]
     return {
         "seconds": seconds, "seed": seed, "frames": fake_stats["frames"],
         "replies": fake_stats["packets"], "waits": fake_stats["waits"],
-        "latency_median_ms": 1e3 * statistics.median(lat) if lat else math.nan,
-        "latency_p99_ms": 1e3 * p99, "latency_max_ms": 1e3 * lat[-1] if lat else math.nan,
+        "latency_median_ms": 1e3 * lat.median, "latency_p99_ms": 1e3 * lat.quantile(0.99),
+        "latency_max_ms": 1e3 * lat.max if lat.count else math.nan,
         "wall_s": wall, "score_sockets": result.score, "score_in_process": local.score,
         "goals_sockets": result.goals, "goals_in_process": local.goals,
         "drift_1s_m": max(drift[:60], default=0.0), "drift_max_m": max(drift, default=0.0),

@@ -3,11 +3,19 @@
 Each ``Environment`` packet received on the vision address becomes the team's
 ``TeamFrame`` (``frames.py``); the strategy's wheel speeds go back as one ``Packet`` of
 three ``Command`` s (rad/s) to the commands address. What the wire may bring is survived:
-a packet that does not parse, holds a number that is not finite or comes late (a step at
-or before the last one) is dropped and counted, the last good frame kept; a robot missing
-from a frame stays where it was last seen; when vision is silent for ``silence_s`` the
-robots are sent a stop. A jump of a robot or the ball by more than 0.1 m in one frame is a
-restart (a kick-off, a free ball): the strategy is reset.
+a packet that does not parse, holds a number that is not finite or is absurd (a robot or
+the ball more than ``MAX_COORD`` = 10 m from the centre, faster than ``MAX_SPEED`` =
+100 m/s) or comes late (a step at or before the last one, by at most ``LATE`` frames) is
+dropped and counted, the last good frame kept; a robot missing from a frame stays where it
+was last seen; when vision is silent for ``silence_s`` the robots are sent a stop. A jump
+of a robot or the ball by more than 0.1 m in one frame is a restart (a kick-off, a free
+ball): the strategy is reset.
+
+The step counter is trusted only so far: a step more than ``LATE`` frames before the last
+(FIRASim restarted, counting from 0 again; or the last was a hostile 4294967295) or more
+than ``LEAP`` frames after it is a resynchronisation, not a late frame: the frame is taken,
+the counter follows it, the strategy is reset and ``resyncs`` counts it. One bad step costs
+at most one frame, never the rest of the run.
 
 Addresses are unicast only: a multicast or broadcast address is refused (pfnav never sends
 to one, and does not join a group to listen).
@@ -17,9 +25,12 @@ from __future__ import annotations
 
 import ipaddress
 import math
+import random
 import select
 import socket
+import statistics
 import time
+from collections.abc import Iterator
 
 from google.protobuf.message import DecodeError
 
@@ -35,6 +46,16 @@ VISION = ("127.0.0.1", 10002)
 COMMANDS = ("127.0.0.1", 20011)
 JUMP = 0.1
 MAX_PACKET = 65536
+#: The most a frame's coordinates (m, from the field's centre) and speeds (m/s) may be;
+#: the field is 1.5 m by 1.3 m, so anything beyond is a bad frame, not a position.
+MAX_COORD = 10.0
+MAX_SPEED = 100.0
+#: Steps: at most LATE frames before the last is a late (or repeated) frame, dropped;
+#: further back, or more than LEAP frames ahead, is a resynchronisation.
+LATE = 15
+LEAP = 600
+#: The latency samples kept (a reservoir over the whole run: exact up to this many frames).
+LATENCY_SAMPLES = 10_000
 
 
 def address(text: str, option: str) -> tuple[str, int]:
@@ -70,8 +91,67 @@ def listen(where: tuple[str, int], option: str) -> socket.socket:
     return sock
 
 
-def _finite(*values: float) -> bool:
-    return all(math.isfinite(v) for v in values)
+def _sane(x: float, y: float, vx: float, vy: float, theta: float = 0.0) -> bool:
+    """Whether a robot's (or the ball's) numbers are a position: finite, within
+    ``MAX_COORD`` of the centre, slower than ``MAX_SPEED``, an orientation that is finite.
+    Written so that NaN fails each comparison."""
+    return (-MAX_COORD <= x <= MAX_COORD and -MAX_COORD <= y <= MAX_COORD
+            and -MAX_SPEED <= vx <= MAX_SPEED and -MAX_SPEED <= vy <= MAX_SPEED
+            and math.isfinite(theta))
+
+
+class Latency:
+    """The client's latencies (s) in bounded memory: the count, sum and maximum of every
+    sample, and a uniform reservoir of at most ``size`` of them (Vitter's algorithm R,
+    seeded) for the median and p99 the report prints. Exact while the run has at most
+    ``size`` frames (3,600 a minute at 60 Hz: the reservoir holds about 2.8 minutes);
+    beyond, the quantiles are of a uniform sample of the whole run, not of its last
+    minutes. Iterating gives the samples kept."""
+
+    def __init__(self, size: int = LATENCY_SAMPLES, seed: int = 0):
+        self.size = size
+        self.samples: list[float] = []
+        self.count = 0
+        self.total = 0.0
+        self.max = 0.0
+        self._random = random.Random(seed)
+
+    def add(self, value: float) -> None:
+        """One sample."""
+        self.count += 1
+        self.total += value
+        if value > self.max:
+            self.max = value
+        if len(self.samples) < self.size:
+            self.samples.append(value)
+        else:
+            j = self._random.randrange(self.count)
+            if j < self.size:
+                self.samples[j] = value
+
+    def __len__(self) -> int:
+        return len(self.samples)
+
+    def __iter__(self) -> Iterator[float]:
+        return iter(self.samples)
+
+    @property
+    def median(self) -> float:
+        """The median of the samples kept (NaN before the first)."""
+        return statistics.median(self.samples) if self.samples else math.nan
+
+    @property
+    def mean(self) -> float:
+        """The mean of every sample (NaN before the first)."""
+        return self.total / self.count if self.count else math.nan
+
+    def quantile(self, q: float) -> float:
+        """The ``q`` quantile (0–1) of the samples kept, nearest rank (NaN before the
+        first)."""
+        if not self.samples:
+            return math.nan
+        ordered = sorted(self.samples)
+        return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
 
 
 class VssClient:
@@ -83,6 +163,12 @@ class VssClient:
                  rate_hz: float = 60.0, silence_s: float = 0.5):
         if team not in ("blue", "yellow"):
             raise PfnavError(f"--team: expected 'blue' or 'yellow' (got '{team}')")
+        if not 10.0 <= rate_hz <= 1000.0:
+            raise PfnavError(f"--rate: expected the simulator's frame rate, 10 to 1000 Hz "
+                             f"(got {rate_hz})")
+        if not 0.0 < silence_s <= 60.0:
+            raise PfnavError(f"--silence: expected a number of seconds in (0, 60] (got "
+                             f"{silence_s})")
         self.team = team
         self.yellow = team == "yellow"
         self.strategy = make(strategy, rate_hz, option="--strategy")
@@ -91,8 +177,9 @@ class VssClient:
         self.silence_s = silence_s
         self.own: list | None = None  # the last good frame, in the team's view
         self.step = -1
-        self.stats = {"received": 0, "dropped": 0, "sent": 0, "stops": 0, "restarts": 0}
-        self.latency: list[float] = []
+        self.stats = {"received": 0, "dropped": 0, "sent": 0, "stops": 0, "restarts": 0,
+                      "resyncs": 0, "bad_commands": 0}
+        self.latency = Latency()
         self._in: socket.socket | None = None
         self._out: socket.socket | None = None
 
@@ -104,13 +191,17 @@ class VssClient:
             env = m.Environment.FromString(data)
         except (DecodeError, ValueError, RuntimeError):
             return None
-        if self.step >= 0 and env.step <= self.step:
-            return None  # late or repeated
+        resync = False
+        if self.step >= 0:
+            ahead = env.step - self.step
+            if -LATE <= ahead <= 0:
+                return None  # late or repeated
+            resync = not 0 < ahead <= LEAP
         f = env.frame
         if not f.HasField("ball") and self.own is None:
             return None
         ball = f.ball
-        if not _finite(ball.x, ball.y, ball.vx, ball.vy):
+        if not _sane(ball.x, ball.y, ball.vx, ball.vy):
             return None
         mine, theirs = (f.robots_yellow, f.robots_blue) if self.yellow else \
             (f.robots_blue, f.robots_yellow)
@@ -120,7 +211,7 @@ class VssClient:
             by_id = {r.robot_id: r for r in robots}
             for k in range(3):
                 r = by_id.get(k)
-                if r is not None and not _finite(r.x, r.y, r.orientation, r.vx, r.vy):
+                if r is not None and not _sane(r.x, r.y, r.vx, r.vy, r.orientation):
                     return None
                 if r is None:
                     if last is None:
@@ -132,7 +223,10 @@ class VssClient:
                 speeds.append(velocity_to_view(r.vx, r.vy, self.yellow))
         bx, by, _ = to_view(ball.x, ball.y, 0.0, self.yellow)
         bv = velocity_to_view(ball.vx, ball.vy, self.yellow)
-        if last is not None and any(
+        if resync:
+            self.strategy.reset()  # the counter is not to be trusted: a new play
+            self.stats["resyncs"] += 1
+        elif last is not None and any(
                 math.hypot(p[0] - q[0], p[1] - q[1]) > JUMP
                 for p, q in zip(poses + [(bx, by)], last[0] + [last[1]])):
             self.strategy.reset()  # carried, not driven: a restart
@@ -145,12 +239,20 @@ class VssClient:
                          speeds[3:], (bx, by), bv, (int(goals[0]), int(goals[1])))
 
     def packet(self, wheels) -> bytes:
-        """Three robots' wheel speeds (m/s) as a Packet (rad/s)."""
+        """Three robots' wheel speeds (m/s) as a Packet (rad/s). A robot whose speeds are
+        not two finite numbers is sent a stop and counted (``bad_commands``): what goes on
+        the wire is always finite."""
         p = m.Packet()
         for k, (left, right) in enumerate(wheels):
+            try:
+                left, right = float(left), float(right)
+            except (TypeError, ValueError):
+                left = right = math.nan
+            if not (math.isfinite(left) and math.isfinite(right)):
+                self.stats["bad_commands"] += 1
+                left = right = 0.0
             p.cmd.robot_commands.add(id=k, yellowteam=self.yellow,
-                                     wheel_left=to_rad_s(float(left)),
-                                     wheel_right=to_rad_s(float(right)))
+                                     wheel_left=to_rad_s(left), wheel_right=to_rad_s(right))
         return p.SerializeToString()
 
     def handle(self, data: bytes) -> bytes | None:
@@ -186,8 +288,8 @@ class VssClient:
             pass  # nobody listening yet: UDP, the next frame tries again
 
     def run(self, seconds: float | None = None, until=None) -> dict:
-        """Serve frames for ``seconds`` (or until ``until()`` is true); the counts and the
-        latencies (s, packet received to commands sent)."""
+        """Serve frames for ``seconds`` (or until ``until()`` is true); the counts. The
+        latencies (s, packet received to commands sent) are in ``latency``."""
         if self._in is None:
             self.open()
         assert self._in is not None
@@ -208,6 +310,6 @@ class VssClient:
             out = self.handle(data)
             if out is not None:
                 self._send(out)
-                self.latency.append(time.perf_counter() - started)
+                self.latency.add(time.perf_counter() - started)
                 heard, stopped = now, False
         return dict(self.stats)
