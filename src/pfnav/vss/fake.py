@@ -6,10 +6,17 @@ centre origin; blue defends −x) to the vision address, waits up to ``wait_s`` 
 (rad/s → m/s; the last commands held where none came) and plays the other team by its
 strategy in-process. It runs in lockstep with its client, not against the clock, so that
 a match through the sockets is the match in-process. Unicast 127.0.0.1 by default.
+
+A wheel command that is not finite or is beyond ``MAX_COMMAND`` (100 rad/s, 2.6 m/s: over
+twice a wheel's top speed of 1.2 m/s) is refused: that robot is held at (0, 0) and
+``refused`` counts it, so nothing a sender puts on the wire brings NaN into the physics.
+Commands within the bound are held to the robot's limits by the physics, as any. The
+remote team is named ``remote`` in the result (its config's strategy is not played).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import select
 import socket
 import time
@@ -22,6 +29,9 @@ from pfnav.soccer.match import Game, MatchConfig, MatchResult
 from pfnav.vss import messages as m
 from pfnav.vss.client import MAX_PACKET, listen
 from pfnav.vss.frames import from_field, to_m_s
+
+#: The largest wheel command taken (rad/s); anything beyond, or not finite, is refused.
+MAX_COMMAND = 100.0
 
 
 class FakeSimulator:
@@ -41,7 +51,7 @@ class FakeSimulator:
         self.vision, self.commands = vision, commands
         self.wait_s = wait_s
         self.held = {k: (0.0, 0.0) for k in self.robots}
-        self.stats = {"frames": 0, "packets": 0, "dropped": 0, "waits": 0}
+        self.stats = {"frames": 0, "packets": 0, "dropped": 0, "waits": 0, "refused": 0}
         self.done = False
         self._in = listen(commands, "--commands")
         self._out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -74,7 +84,13 @@ class FakeSimulator:
         for c in packet.cmd.robot_commands:
             if c.yellowteam == yellow and c.id < 3:
                 k = c.id + (3 if yellow else 0)
-                self.held[k] = (to_m_s(c.wheel_left), to_m_s(c.wheel_right))
+                left, right = c.wheel_left, c.wheel_right
+                # Written so that NaN fails the comparisons: refused, as ±inf and 1e300.
+                if -MAX_COMMAND <= left <= MAX_COMMAND and -MAX_COMMAND <= right <= MAX_COMMAND:
+                    self.held[k] = (to_m_s(left), to_m_s(right))
+                else:
+                    self.held[k] = (0.0, 0.0)
+                    self.stats["refused"] += 1
                 taken = True
         return taken
 
@@ -109,7 +125,12 @@ class FakeSimulator:
                 game.settle(call)
         finally:
             self.done = True
-        return game.result(time.perf_counter() - started, ticks)
+        result = game.result(time.perf_counter() - started, ticks)
+        if self.remote == "blue":
+            result.config = dataclasses.replace(result.config, blue="remote")
+        else:
+            result.config = dataclasses.replace(result.config, yellow="remote")
+        return result
 
     def close(self) -> None:
         """Close the sockets."""
