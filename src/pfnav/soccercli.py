@@ -139,11 +139,12 @@ def vss_command(
     with user_errors():
         if seconds is not None and not seconds > 0:
             raise fail(f"--seconds: expected a positive number (got {seconds})")
-        if not 0.0 < silence <= 60.0:
-            raise fail(f"--silence: expected a number of seconds in (0, 60] (got {silence})")
         client = VssClient(team, strategy, address(vision, "--vision"),
                            address(commands, "--commands"), rate_hz=rate, silence_s=silence)
         client.open()
+    typer.echo(f"pfnav vss: {team} ({strategy}) listening for vision on "
+               f"{_where(client.vision)}, sending commands to {_where(client.target)}",
+               err=True)
     try:
         stats = client.run(seconds)
     except KeyboardInterrupt:
@@ -153,16 +154,17 @@ def vss_command(
     typer.echo(_vss_line(stats, client.latency))
 
 
-def _vss_line(stats: dict, latency: list[float]) -> str:
-    """The client's counts and latency, one line."""
-    import statistics
+def _where(address: tuple[str, int]) -> str:
+    """An address as HOST:PORT."""
+    return f"{address[0]}:{address[1]}"
 
+
+def _vss_line(stats: dict, latency) -> str:
+    """The client's counts and latency (a ``vss.client.Latency``), one line."""
     line = ", ".join(f"{k} {v}" for k, v in stats.items())
-    if latency:
-        ordered = sorted(latency)
-        p99 = ordered[min(len(ordered) - 1, int(0.99 * len(ordered)))]
-        line += (f"; latency median {1e3 * statistics.median(ordered):.3f} ms, p99 "
-                 f"{1e3 * p99:.3f} ms")
+    if latency.count:
+        line += (f"; latency median {1e3 * latency.median:.3f} ms, p99 "
+                 f"{1e3 * latency.quantile(0.99):.3f} ms, max {1e3 * latency.max:.3f} ms")
     return line
 
 
@@ -187,11 +189,13 @@ def fake_sim_command(
             raise fail(f"--remote: expected 'blue' or 'yellow' (got '{remote}')")
         if not 0.0 < wait <= 60.0:
             raise fail(f"--wait: expected a number of seconds in (0, 60] (got {wait})")
-        sides = {"blue": "idle", "yellow": "idle"}
+        sides = {"blue": "idle", "yellow": "idle"}  # the remote team's: named "remote"
         sides["yellow" if remote == "blue" else "blue"] = opponent
         config = match_config(seconds=seconds, seed=seed, **sides)
         fake = FakeSimulator(config, remote, address(vision, "--vision"),
                              address(commands, "--commands"), wait_s=wait)
+    typer.echo(f"pfnav fake-sim: sending vision to {_where(fake.vision)}, listening for "
+               f"{remote}'s commands on {_where(fake.commands)}", err=True)
     try:
         result = fake.play()
     finally:
