@@ -27,7 +27,9 @@ def through_sockets(config: MatchConfig, remote: str = "blue", strategy: str = "
     """Play ``config`` with ``remote``'s robots driven by a VssClient over UDP on
     127.0.0.1; (the match result, the fake's counts, the client)."""
     vision, commands = ("127.0.0.1", free_port()), ("127.0.0.1", free_port())
-    fake = FakeSimulator(config, remote, vision, commands, wait_s=2.0)  # lockstep, unhurried
+    # Lockstep, unhurried: the client's first frame loads the kernel (2 s seen on a loaded
+    # 2-core machine), and a wait only ends early when a reply is lost.
+    fake = FakeSimulator(config, remote, vision, commands, wait_s=5.0)
     client = VssClient(remote, strategy, vision, commands, rate_hz=config.rate_hz)
     client.open()
     worker = threading.Thread(target=client.run, kwargs={"until": lambda: fake.done},
