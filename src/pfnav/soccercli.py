@@ -90,29 +90,38 @@ def replay_command(
                                  "report as one JSON object."),
     gif_file: Optional[Path] = typer.Option(None, "--gif", help="Draw the match as a GIF."),
 ):
-    """Read a match record back: its score and report, and its GIF."""
-    from pfnav.soccer.record import read_record
+    """Read a match record back: its report, as pfnav match prints it, and its GIF."""
+    from pfnav.soccer.record import printable, read_record, report_text
 
     if gif_file is not None:
         check_writable(gif_file, (".gif",), "--gif")
     with user_errors():
         recording = read_record(record_file)
     head, rep = recording.header, recording.report
+    ticks = len(recording.times)
+    last = float(recording.times[-1]) if ticks else 0.0
     if as_json:
         sys.stdout.write(json.dumps(report.finite({"header": head, "report": rep,
-                                                   "ticks": len(recording.times)})) + "\n")
-    else:
-        blue, yellow = recording.teams
-        b, y = (recording.scores[-1].astype(int).tolist() if len(recording.scores)
-                else [0, 0])
-        typer.echo(f"blue ({blue}) {b} : {y} yellow ({yellow})   {len(recording.times)} "
-                   f"ticks, {recording.times[-1] if len(recording.times) else 0:g} s, seed "
-                   f"{head.get('seed')}")
-        for goal in rep.get("goals", []):
-            typer.echo(f"  goal  {goal.get('t', 0):7.2f} s  {goal.get('team')}")
+                                                   "ticks": ticks})) + "\n")
+    elif rep:
+        typer.echo(report_text(rep))
+        typer.echo(f"record: {ticks} ticks, {last:g} s")
+    else:  # a record cut short before its report line: what its ticks say
+        b, y = recording.scores[-1].tolist() if ticks else [0, 0]
+        blue, yellow = (printable(name) for name in recording.teams)
+        typer.echo(f"blue ({blue}) {b} : {y} yellow ({yellow})   {last:g} s, seed "
+                   f"{head['seed']}")
+        typer.echo(f"record: {ticks} ticks, {last:g} s; no report (the record ends before "
+                   "its report line)")
     if gif_file is not None:
+        import warnings
+
         from pfnav.viz.match import animate_match
 
+        # A GIF that cannot be written leaves matplotlib's animation unsaved, and its
+        # warning at exit ("Animation was deleted without rendering anything") would be a
+        # second and third line after the error's one.
+        warnings.filterwarnings("ignore", "Animation was deleted", UserWarning)
         with user_errors(), writing(gif_file, "--gif"):
             animate_match(recording, gif_file)
         typer.echo(f"wrote {gif_file}", err=True)

@@ -20,6 +20,7 @@ from pfnav.robot.drive import DiffDrive
 from pfnav.soccer.camera import Camera
 from pfnav.soccer.field import LENGTH, WIDTH, mirror_poses
 from pfnav.soccer.physics import Physics
+from pfnav.soccer.record import report_text
 from pfnav.soccer.referee import FREE_BALL, GOAL_LEFT, GOAL_RIGHT, Referee, free_ball, kick_off
 from pfnav.soccer.strategy import TeamFrame
 from pfnav.soccer.teams import make
@@ -116,8 +117,11 @@ class MatchResult:
             "score": {"blue": self.score[0], "yellow": self.score[1]},
             "goals": [{"t": round(t, 4), "team": team} for t, team in self.goals],
             "free_balls": [round(t, 4) for t in self.free_balls],
-            "contacts": {
+            "contacts": {  # who drove into whom: the three parts add up to the total
                 "total": len(self.contacts),
+                "blue_drove_into": sum(1 for c in self.contacts if 0 <= c[3] < 3),
+                "yellow_drove_into": sum(1 for c in self.contacts if c[3] >= 3),
+                "both_at_fault": sum(1 for c in self.contacts if c[3] == -1),
                 "blue_caused": self.caused(0), "yellow_caused": self.caused(1),
                 "blue_per_minute": round(self.per_minute(0), 3),
                 "yellow_per_minute": round(self.per_minute(1), 3),
@@ -132,22 +136,9 @@ class MatchResult:
         return out
 
     def summary(self) -> str:
-        """A few lines for the terminal."""
-        c = self.config
-        lines = [f"blue ({c.blue}) {self.score[0]} : {self.score[1]} yellow ({c.yellow})"
-                 f"   {self.time_s:g} s, seed {c.seed}"]
-        for t, team in self.goals:
-            lines.append(f"  goal  {t:7.2f} s  {team}")
-        for t in self.free_balls:
-            lines.append(f"  free ball  {t:7.2f} s")
-        lines.append(f"robot contacts: {len(self.contacts)} (blue drove into "
-                     f"{self.caused(0)}, yellow {self.caused(1)}); ball stuck "
-                     f"{self.ball_stuck_s:.1f} s")
-        lines.append("distance run (m): " + ", ".join(
-            f"{TEAMS[k // 3]}{k % 3} {d:.1f}" for k, d in enumerate(self.distance_m)))
-        lines.append(f"real-time factor: {self.real_time_factor:.0f}x "
-                     f"({self.wall_s:.2f} s wall)")
-        return "\n".join(lines)
+        """A few lines for the terminal: the report as ``record.report_text`` writes it
+        (``pfnav replay`` prints a record's the same way)."""
+        return report_text(self.report())
 
     def to_dict(self) -> dict:
         """The report, with the config."""

@@ -5,24 +5,57 @@ line a tick, ``{"t", "robots": [[x, y, θ], ...6], "ball": [x, y], "wheels": [[l
 ...6], "score": [blue, yellow]}`` (metres, radians, m/s, positions to the micrometre);
 the last line is ``{"report": ...}``, the match's report without its timing. Nothing in
 it depends on the machine, so one seed gives one file, byte for byte.
+
+A record is read back from a regular file only (a pipe or a device is refused before it
+is opened), a line at a time into arrays sized by a first pass that counts the lines: the
+memory it takes is its arrays' (about 280 bytes a tick), whatever the text. Every value
+is checked against the shape ``write_record`` writes, the report's included.
 """
 
 from __future__ import annotations
 
 import json
-import math
+import os
+import stat
 from dataclasses import dataclass
+from itertools import chain
 from pathlib import Path
 
 import numpy as np
 
-from pfnav.errors import PfnavError
+from pfnav.errors import PfnavError, cut
 from pfnav.files import atomic_path
 
 FORMAT = "pfnav-match"
 VERSION = 1
-#: The largest record read back (bytes): about five hours of play at 60 Hz.
+#: The largest record read back (bytes): an hour of play at 300 Hz.
 MAX_RECORD_BYTES = 512 * 1024 * 1024
+#: The longest line read (bytes): a tick's is about 350, the report's grows with the goals.
+MAX_LINE_BYTES = 1024 * 1024
+#: The most ticks read back (about 450 MB of arrays): more than a record of
+#: MAX_RECORD_BYTES written by ``write_record`` holds.
+MAX_RECORD_TICKS = 1_600_000
+#: A tick's time at most (s): a match is an hour at most, its last tick within a tick of it.
+MAX_TIME_S = 3601.0
+#: A score or a count of contacts at most.
+MAX_COUNT = 2**31 - 1
+TEAMS = ("blue", "yellow")
+DISTANCE_KEYS = tuple(f"{team}{k}" for team in TEAMS for k in range(3))
+#: The ticks parsed into a block of arrays at once.
+CHUNK = 1024
+
+#: C0 and C1 controls, DEL, the line and paragraph separators and the bidirectional
+#: overrides and isolates: what can move a terminal's cursor, colour it or reorder a line.
+_UNPRINTABLE = {c: (f"\\x{c:02x}" if c < 0x100 else f"\\u{c:04x}")
+                for c in [*range(0x20), *range(0x7F, 0xA0), 0x2028, 0x2029,
+                          *range(0x202A, 0x202F), *range(0x2066, 0x206A)]}
+_UNPRINTABLE.update({0x09: "\\t", 0x0A: "\\n", 0x0D: "\\r"})
+
+
+def printable(text: object) -> str:
+    r"""``text`` with every control character escaped as ``\x1b`` (``\n``, ``\u202e``): a string
+    from a file (a team's name in a record) cannot colour the terminal or forge a line."""
+    return str(text).translate(_UNPRINTABLE)
 
 
 def _r(v: float) -> float:
@@ -49,10 +82,40 @@ def write_record(result, path) -> Path:
     return path
 
 
+def report_text(rep: dict) -> str:
+    """The report (``MatchResult.report()``'s mapping, or a record's) as a few lines for the
+    terminal: the score, the goals and free balls, the robot contacts and who drove into
+    whom (the parts add up to the total), the time the ball was stuck, the distance each
+    robot ran and, where it was timed, the real-time factor."""
+    score = rep["score"]
+    lines = [f"blue ({printable(rep['blue'])}) {score['blue']} : {score['yellow']} yellow "
+             f"({printable(rep['yellow'])})   {rep['seconds']:g} s, seed {rep['seed']}"]
+    for goal in rep["goals"]:
+        lines.append(f"  goal  {goal['t']:7.2f} s  {printable(goal['team'])}")
+    for t in rep["free_balls"]:
+        lines.append(f"  free ball  {t:7.2f} s")
+    c = rep["contacts"]
+    if "both_at_fault" in c:
+        parts = (f"blue drove into {c['blue_drove_into']}, yellow into "
+                 f"{c['yellow_drove_into']}, both at fault {c['both_at_fault']}")
+    else:  # a record written before the parts were kept: both at fault count for each
+        parts = (f"blue drove into {c['blue_caused']}, yellow into {c['yellow_caused']}, "
+                 "both at fault counted for each")
+    lines.append(f"robot contacts: {c['total']} ({parts}); ball stuck "
+                 f"{rep['ball_stuck_s']:.1f} s")
+    lines.append("distance run (m): " + ", ".join(
+        f"{k} {rep['distance_m'][k]:.1f}" for k in DISTANCE_KEYS))
+    if "wall_s" in rep and "real_time_factor" in rep:
+        lines.append(f"real-time factor: {rep['real_time_factor']:.0f}x "
+                     f"({rep['wall_s']:.2f} s wall)")
+    return "\n".join(lines)
+
+
 @dataclass(frozen=True)
 class Recording:
     """A record read back: the header, times (T,), poses (T, 6, 3), balls (T, 2), wheels
-    (T, 6, 2), scores (T, 2) and the report."""
+    (T, 6, 2), scores (T, 2, whole numbers) and the report (empty where the record ends
+    before it)."""
 
     header: dict
     times: np.ndarray
@@ -68,80 +131,326 @@ class Recording:
         return str(self.header.get("blue", "?")), str(self.header.get("yellow", "?"))
 
 
-def _numbers(value, shape: tuple[int, ...], where: str) -> list:
-    arr = np.asarray(value, dtype=float) if _is_nested(value, len(shape)) else None
-    if arr is None or arr.shape != shape or not np.all(np.isfinite(arr)):
-        dims = " x ".join(map(str, shape))
-        raise PfnavError(f"{where}: expected {dims} finite numbers")
-    return arr.tolist()
+def _shown(value: object) -> str:
+    """A value as an error quotes it (a 400-digit number cut short, controls escaped)."""
+    return cut(repr(value), 40)
 
 
-def _is_nested(value, depth: int) -> bool:
-    if depth == 0:
-        return isinstance(value, (int, float)) and not isinstance(value, bool)
-    return isinstance(value, list) and all(_is_nested(v, depth - 1) for v in value)
+def _bad(where: str, key: str, what: str, value: object = None, *, got: bool = True):
+    return PfnavError(what + (f" (got {_shown(value)})" if got else ""), source=where,
+                      key=key)
+
+
+def _get(mapping: dict, key: str, where: str, path: str):
+    if key not in mapping:
+        raise PfnavError("missing", source=where, key=path)
+    return mapping[key]
+
+
+def _is_number(v: object) -> bool:
+    return type(v) is float or type(v) is int
+
+
+def _number(mapping: dict, key: str, where: str, prefix: str = "", *, lo: float = 0.0,
+            hi: float = 1e9):
+    v = _get(mapping, key, where, prefix + key)
+    if not _is_number(v) or not lo <= v <= hi:  # a NaN, a 400-digit int: out of bounds
+        raise _bad(where, prefix + key, f"expected a number from {lo:g} to {hi:g}", v)
+    return v
+
+
+def _whole(mapping: dict, key: str, where: str, prefix: str = "", *, hi: int = MAX_COUNT):
+    v = _get(mapping, key, where, prefix + key)
+    if type(v) is not int or not 0 <= v <= hi:  # (not True, not 1.0)
+        raise _bad(where, prefix + key, f"expected a whole number from 0 to {hi}", v)
+    return v
+
+
+def _text(mapping: dict, key: str, where: str, prefix: str = "") -> str:
+    v = _get(mapping, key, where, prefix + key)
+    if not isinstance(v, str):
+        raise _bad(where, prefix + key, "expected a string", v)
+    return v
+
+
+def _flag(mapping: dict, key: str, where: str, prefix: str = "") -> bool:
+    v = _get(mapping, key, where, prefix + key)
+    if not isinstance(v, bool):
+        raise _bad(where, prefix + key, "expected true or false", v)
+    return v
+
+
+def _mapping(mapping: dict, key: str, where: str, prefix: str = "") -> dict:
+    v = _get(mapping, key, where, prefix + key)
+    if not isinstance(v, dict):
+        raise _bad(where, prefix + key, "expected a JSON object", v)
+    return v
+
+
+def _list(mapping: dict, key: str, where: str, prefix: str = "") -> list:
+    v = _get(mapping, key, where, prefix + key)
+    if not isinstance(v, list):
+        raise _bad(where, prefix + key, "expected a list", v)
+    return v
+
+
+def _config(line: dict, where: str, prefix: str = "") -> None:
+    """The match's config as ``write_record`` and ``MatchResult.report`` write it."""
+    for key in ("blue", "yellow"):
+        _text(line, key, where, prefix)
+    _whole(line, "seed", where, prefix, hi=2**63 - 1)
+    _number(line, "seconds", where, prefix, hi=MAX_TIME_S)
+    _number(line, "rate_hz", where, prefix, lo=1.0, hi=1e4)
+    _number(line, "noise_m", where, prefix, hi=1.0)
+    for key in ("delay_ticks", "periods"):
+        _whole(line, key, where, prefix, hi=1000)
+    _flag(line, "blue_left", where, prefix)
+
+
+def _check_header(line: dict, where: str) -> dict:
+    if line.get("format") != FORMAT:
+        raise PfnavError(f"{where}: format: expected '{FORMAT}' (not a pfnav match record)")
+    version = line.get("version")
+    if type(version) is not int or version != VERSION:  # exactly 1: not true, not 1.0
+        raise PfnavError(f"{where}: version: expected {VERSION} (got {_shown(version)})")
+    _config(line, where)
+    _whole(line, "substeps", where, hi=1000)
+    return line
+
+
+def _check_report(rep: object, where: str) -> dict:
+    """The report as ``MatchResult.report(timing=False)`` writes it; the contacts' parts
+    (blue drove into, yellow, both at fault) may be missing in an older record."""
+    if not isinstance(rep, dict):
+        raise PfnavError(f"{where}: report: expected a JSON object")
+    p = "report."
+    _config(rep, where, p)
+    score = _mapping(rep, "score", where, p)
+    for team in TEAMS:
+        _whole(score, team, where, p + "score.")
+    for k, goal in enumerate(_list(rep, "goals", where, p)):
+        at = f"{p}goals.{k}."
+        if not isinstance(goal, dict):
+            raise _bad(where, at[:-1], "expected a JSON object", goal)
+        _number(goal, "t", where, at, hi=MAX_TIME_S)
+        if _get(goal, "team", where, at + "team") not in TEAMS:
+            raise _bad(where, at + "team", "expected 'blue' or 'yellow'", goal["team"])
+    for k, t in enumerate(_list(rep, "free_balls", where, p)):
+        if not _is_number(t) or not 0.0 <= t <= MAX_TIME_S:
+            raise _bad(where, f"{p}free_balls.{k}", f"expected a number from 0 to "
+                       f"{MAX_TIME_S:g}", t)
+    contacts = _mapping(rep, "contacts", where, p)
+    at = p + "contacts."
+    total = _whole(contacts, "total", where, at)
+    for key in ("blue_caused", "yellow_caused"):
+        _whole(contacts, key, where, at)
+    for key in ("blue_per_minute", "yellow_per_minute"):
+        _number(contacts, key, where, at, hi=1e12)
+    parts = ("blue_drove_into", "yellow_drove_into", "both_at_fault")
+    if any(key in contacts for key in parts):
+        if sum(_whole(contacts, key, where, at) for key in parts) != total:
+            raise PfnavError(f"{where}: {at}total: {total}, but its parts ({', '.join(parts)}) "
+                             "add up to " + str(sum(contacts[key] for key in parts)))
+    _number(rep, "ball_stuck_s", where, p, hi=MAX_TIME_S)
+    distance = _mapping(rep, "distance_m", where, p)
+    for key in DISTANCE_KEYS:
+        _number(distance, key, where, p + "distance_m.", hi=1e9)
+    for key in ("wall_s", "real_time_factor"):
+        if key in rep:
+            _number(rep, key, where, p, hi=1e12)
+    return rep
+
+
+#: A tick's columns in a block: t, the poses, the ball, the wheels, the score.
+_COLUMNS = [("t", 0, 1), ("robots", 1, 19), ("ball", 19, 21), ("wheels", 21, 33),
+            ("score", 33, 35)]
+_SHAPES = {"t": (1,), "robots": (6, 3), "ball": (2,), "wheels": (6, 2), "score": (2,)}
+_NUMBERS = frozenset((float, int))  # not bool: type(True) is bool
+_LISTS = frozenset((list,))
+
+
+def _is_grid(value: object, rows: int, cols: int) -> bool:
+    """A list of ``rows`` lists of ``cols`` items (their types are checked with the row's)."""
+    return (type(value) is list and len(value) == rows and _LISTS.issuperset(map(type, value))
+            and set(map(len, value)) == {cols})
+
+
+def _tick_row(line: dict, where: str) -> list:
+    """One tick's 35 numbers, their types and shapes checked (their finiteness is checked
+    a block at a time). Per tick, so the checks run in C as much as they can."""
+    for key in ("t", "robots", "ball", "wheels", "score"):
+        if key not in line:
+            raise PfnavError(f"{where}: {key}: missing")
+    t = line["t"]
+    if not (type(t) is float or type(t) is int) or not 0.0 <= t <= MAX_TIME_S:
+        raise PfnavError(f"{where}: t: expected a time in seconds from 0 to {MAX_TIME_S:g} "
+                         f"(got {_shown(t)})")
+    robots, ball, wheels, score = line["robots"], line["ball"], line["wheels"], line["score"]
+    if not (type(score) is list and len(score) == 2
+            and all(type(s) is int and 0 <= s <= MAX_COUNT for s in score)):
+        raise PfnavError(f"{where}: score: expected 2 whole numbers from 0 to {MAX_COUNT} "
+                         f"(got {_shown(score)})")
+    if (_is_grid(robots, 6, 3) and _is_grid(wheels, 6, 2) and type(ball) is list
+            and len(ball) == 2):
+        row = [t, *chain.from_iterable(robots), *ball, *chain.from_iterable(wheels), *score]
+        if _NUMBERS.issuperset(map(type, row)):
+            return row
+    for key, value in (("robots", robots), ("ball", [ball]), ("wheels", wheels)):
+        rows, cols = _SHAPES[key] if key != "ball" else (1, 2)
+        if not (_is_grid(value, rows, cols)
+                and _NUMBERS.issuperset(chain.from_iterable(map(type, v) for v in value))):
+            dims = " x ".join(map(str, _SHAPES[key]))
+            raise PfnavError(f"{where}: {key}: expected {dims} finite numbers")
+    raise AssertionError("a tick's row is checked key by key")  # pragma: no cover
+
+
+def _block(rows: list[list], numbers: list[int], path: Path) -> np.ndarray:
+    """The rows as a (n, 35) array; a PfnavError naming the line and key of the first
+    number that is not finite (NaN, infinity, or an integer too large for a float)."""
+    try:
+        block = np.array(rows, dtype=np.float64)
+    except OverflowError:
+        block = np.empty((len(rows), 35))
+        for i, row in enumerate(rows):
+            block[i] = [float(v) if abs(v) < 1e308 else np.inf for v in row]
+    bad = ~np.isfinite(block)
+    if bad.any():
+        i, col = (int(x) for x in np.argwhere(bad)[0])
+        key = next(name for name, a, b in _COLUMNS if a <= col < b)
+        dims = " x ".join(map(str, _SHAPES[key]))
+        raise PfnavError(f"{path}:{numbers[i]}: {key}: expected {dims} finite numbers")
+    return block
+
+
+def _open(path: Path):
+    """The record's file, opened for reading: a regular file only (a FIFO is never waited
+    on, a device never read)."""
+    try:
+        info = os.stat(path)
+    except OSError as exc:
+        raise PfnavError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    if stat.S_ISDIR(info.st_mode):
+        raise PfnavError(f"{path}: is a folder, not a match record")
+    if not stat.S_ISREG(info.st_mode):
+        raise PfnavError(f"{path}: not a regular file (a device, a pipe or a socket); a "
+                         "record is read from a file")
+    if info.st_size > MAX_RECORD_BYTES:
+        raise PfnavError(f"{path}: {info.st_size} bytes; a record is read up to "
+                         f"{MAX_RECORD_BYTES} bytes")
+    try:  # without blocking: what was a file at stat() may be a FIFO now
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0)
+                     | getattr(os, "O_CLOEXEC", 0) | getattr(os, "O_BINARY", 0))
+    except OSError as exc:
+        raise PfnavError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    if not stat.S_ISREG(os.fstat(fd).st_mode):
+        os.close(fd)
+        raise PfnavError(f"{path}: not a regular file; a record is read from a file")
+    return os.fdopen(fd, "rb")
+
+
+def _count_lines(src, path: Path) -> int:
+    """The lines in the file, read a megabyte at a time (a /proc file's size says 0)."""
+    count, size, last = 0, 0, b"\n"
+    while chunk := src.read(1 << 20):
+        size += len(chunk)
+        if size > MAX_RECORD_BYTES:
+            raise PfnavError(f"{path}: more than {MAX_RECORD_BYTES} bytes; a record is read "
+                             f"up to {MAX_RECORD_BYTES} bytes")
+        count += chunk.count(b"\n")
+        last = chunk[-1:]
+    return count + (last != b"\n")
+
+
+def _json_line(raw: bytes, where: str):
+    if len(raw) > MAX_LINE_BYTES:
+        raise PfnavError(f"{where}: a line longer than {MAX_LINE_BYTES} bytes")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError:
+        raise PfnavError(f"{where}: not a text file (not UTF-8)") from None
+    if not text.strip():
+        return None
+    try:
+        line = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise PfnavError(f"{where}: not JSON ({exc.msg})") from None
+    except RecursionError:
+        raise PfnavError(f"{where}: not a record's line: nested too deep") from None
+    except ValueError as exc:  # an integer of more than 4300 digits
+        raise PfnavError(f"{where}: not JSON ({cut(str(exc), 60)})") from None
+    if not isinstance(line, dict):
+        raise PfnavError(f"{where}: expected a JSON object")
+    return line
 
 
 def read_record(path) -> Recording:
     """Read a record; a PfnavError naming the file, the line and the key where it is not
-    one."""
+    one. The memory it takes is the arrays' (MAX_RECORD_TICKS ticks at most), not the
+    text's."""
     path = Path(path)
-    try:
-        size = path.stat().st_size
-    except OSError as exc:
-        raise PfnavError(f"{path}: cannot read: {exc.strerror or exc}") from None
-    if path.is_dir():
-        raise PfnavError(f"{path}: is a folder, not a match record")
-    if size > MAX_RECORD_BYTES:
-        raise PfnavError(f"{path}: {size} bytes; a record is read up to "
-                         f"{MAX_RECORD_BYTES} bytes")
-    times, poses, balls, wheels, scores = [], [], [], [], []
+    with _open(path) as src:
+        try:
+            lines = _count_lines(src, path)
+            if lines > MAX_RECORD_TICKS + 2:
+                raise PfnavError(f"{path}: {lines} lines; a record is read up to "
+                                 f"{MAX_RECORD_TICKS} ticks")
+            src.seek(0)
+            return _read(src, path, lines)
+        except OSError as exc:  # /proc/self/mem: EIO
+            raise PfnavError(f"{path}: cannot read: {exc.strerror or exc}") from None
+
+
+def _read(src, path: Path, capacity: int) -> Recording:
+    times, balls = np.empty(capacity), np.empty((capacity, 2))
+    poses, wheels = np.empty((capacity, 6, 3)), np.empty((capacity, 6, 2))
+    scores = np.empty((capacity, 2), dtype=np.int64)
     header: dict | None = None
     report: dict | None = None
-    try:
-        with open(path, encoding="utf-8") as src:
-            for number, text in enumerate(src, start=1):
-                where = f"{path}:{number}"
-                if not text.strip():
-                    continue
-                try:
-                    line = json.loads(text)
-                except json.JSONDecodeError as exc:
-                    raise PfnavError(f"{where}: not JSON ({exc.msg})") from None
-                if not isinstance(line, dict):
-                    raise PfnavError(f"{where}: expected a JSON object")
-                if header is None:
-                    if line.get("format") != FORMAT:
-                        raise PfnavError(f"{where}: format: expected '{FORMAT}' (not a "
-                                         "pfnav match record)")
-                    if line.get("version") != VERSION:
-                        raise PfnavError(f"{where}: version: expected {VERSION} (got "
-                                         f"{line.get('version')!r})")
-                    header = line
-                    continue
-                if report is not None:
-                    raise PfnavError(f"{where}: a line after the report")
-                if "report" in line:
-                    if not isinstance(line["report"], dict):
-                        raise PfnavError(f"{where}: report: expected a JSON object")
-                    report = line["report"]
-                    continue
-                for key in ("t", "robots", "ball", "wheels", "score"):
-                    if key not in line:
-                        raise PfnavError(f"{where}: {key}: missing")
-                t = line["t"]
-                if (not isinstance(t, (int, float)) or isinstance(t, bool)
-                        or not math.isfinite(t)):
-                    raise PfnavError(f"{where}: t: expected a finite number")
-                times.append(float(t))
-                poses.append(_numbers(line["robots"], (6, 3), f"{where}: robots"))
-                balls.append(_numbers(line["ball"], (2,), f"{where}: ball"))
-                wheels.append(_numbers(line["wheels"], (6, 2), f"{where}: wheels"))
-                scores.append(_numbers(line["score"], (2,), f"{where}: score"))
-    except UnicodeDecodeError:
-        raise PfnavError(f"{path}: not a text file") from None
+    rows: list[list] = []
+    numbers: list[int] = []
+    n = 0
+
+    def flush():
+        nonlocal n
+        block = _block(rows, numbers, path)
+        if n + len(block) > capacity:
+            raise PfnavError(f"{path}: the file changed while it was read")
+        s = slice(n, n + len(block))
+        times[s], balls[s] = block[:, 0], block[:, 19:21]
+        poses[s] = block[:, 1:19].reshape(-1, 6, 3)
+        wheels[s] = block[:, 21:33].reshape(-1, 6, 2)
+        scores[s] = block[:, 33:35]
+        n += len(block)
+        rows.clear()
+        numbers.clear()
+
+    number = 0
+    while raw := src.readline(MAX_LINE_BYTES + 1):
+        number += 1
+        where = f"{path}:{number}"
+        line = _json_line(raw, where)
+        if line is None:
+            continue
+        if header is None:
+            header = _check_header(line, where)
+            continue
+        if report is not None:
+            raise PfnavError(f"{where}: a line after the report")
+        if "report" in line:
+            report = _check_report(line["report"], where)
+            continue
+        rows.append(_tick_row(line, where))
+        numbers.append(number)
+        if len(rows) == CHUNK:
+            flush()
+    if rows:
+        flush()
     if header is None:
         raise PfnavError(f"{path}: empty: not a pfnav match record")
-    return Recording(header, np.array(times), np.array(poses).reshape(-1, 6, 3),
-                     np.array(balls).reshape(-1, 2), np.array(wheels).reshape(-1, 6, 2),
-                     np.array(scores).reshape(-1, 2), report or {})
+    if report is not None and n:
+        told = (report["score"]["blue"], report["score"]["yellow"])
+        if told != tuple(scores[n - 1].tolist()):
+            raise PfnavError(f"{path}: report.score: {told[0]} : {told[1]}, but the last "
+                             f"tick's score is {scores[n - 1, 0]} : {scores[n - 1, 1]}")
+    return Recording(header, times[:n], poses[:n], balls[:n], wheels[:n], scores[:n],
+                     report or {})
