@@ -13,11 +13,16 @@ import typer
 from pfnav import report
 from pfnav.cliutil import check_writable, fail, overrides_from, user_errors, wide_console, writing
 from pfnav.errors import suggest
+from pfnav.progress import progress
 
 bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: each prints its measured table.")
 
 SCHEDULER_HELP = ("A Dask scheduler, tcp://HOST:PORT, to run on (default: here, or on "
                   "--jobs local processes).")
+
+# Every command shows a progress bar on standard error where it is a terminal
+# (``pfnav.progress``): by the scenes, matches or episodes done where the library counts
+# them, a bar of unknown length (elapsed time) where it does not (navigator, vss).
 
 
 @contextmanager
@@ -35,8 +40,6 @@ def cluster(scheduler: Optional[str]):
         yield client
     finally:
         client.close()
-
-
 
 
 # --- speed (issue 4) -------------------------------------------------------------------
@@ -70,7 +73,8 @@ def bench_navigator_command(
     """Navigator.step's cost a call, and the closed loop on random scenes."""
     from pfnav.bench import navigator
 
-    data = navigator.run(n=n, seed=seed, calls=calls)
+    with progress(None, "bench navigator"):
+        data = navigator.run(n=n, seed=seed, calls=calls)
     if as_json:
         sys.stdout.write(json.dumps(report.finite(data)) + "\n")
     else:
@@ -96,8 +100,8 @@ def bench_motion_command(
         check_writable(csv_file, (".csv",), "--csv")
     if plot_file is not None:
         check_writable(plot_file, (".png", ".svg"), "--plot")
-    with cluster(scheduler) as client:
-        rows = motion.run_motion(n, seed, jobs=jobs, scheduler=client)
+    with cluster(scheduler) as client, progress(n, "scenes") as bar:
+        rows = motion.run_motion(n, seed, jobs=jobs, scheduler=client, progress=bar.advance)
     summary = motion.summarise(rows, list(motion.NAVIGATORS), n=n, seed=seed)
     if csv_file is not None:
         columns = list(rows[0]) if rows else ["scene"]
@@ -135,21 +139,23 @@ def bench_match_command(
     from pfnav.bench import match
 
     _soccer_bench(match, match.run_matches, "matches", n, seed, seconds, blue, yellow,
-                  jobs, scheduler, as_json, noise, delay)
+                  jobs, scheduler, as_json, noise, delay, units=n)
 
 
 def _soccer_bench(module, run, key: str, n: int, seed: int, seconds: float, blue: str,
                   yellow: str, jobs: int, scheduler: Optional[str], as_json: bool,
-                  noise: float, delay: int) -> None:
+                  noise: float, delay: int, *, units: int) -> None:
     """A soccer benchmark's run: the options checked (one line, exit 2), ``run`` here or on
-    Dask, then ``module``'s summary as its table, or as JSON with the rows under ``key``."""
+    Dask (a progress bar of its ``units`` rows on a terminal), then ``module``'s summary as
+    its table, or as JSON with the rows under ``key``."""
     from pfnav.soccercli import match_config
 
     camera = {"noise_m": noise, "delay_ticks": delay}
     with user_errors():
         match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow, **camera)
-    with cluster(scheduler) as client, user_errors():
-        rows = run(n, seed, seconds, blue, yellow, jobs=jobs, scheduler=client, **camera)
+    with cluster(scheduler) as client, user_errors(), progress(units, key) as bar:
+        rows = run(n, seed, seconds, blue, yellow, jobs=jobs, scheduler=client,
+                   progress=bar.advance, **camera)
     summary = module.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds,
                                **camera)
     if as_json:
@@ -177,7 +183,8 @@ def bench_restarts_command(
     from pfnav.bench import restarts
 
     _soccer_bench(restarts, restarts.run_restarts, "restarts", n, seed, seconds, blue,
-                  yellow, jobs, scheduler, as_json, noise, delay)
+                  yellow, jobs, scheduler, as_json, noise, delay,
+                  units=n * len(restarts.KINDS))
 
 
 @bench_app.command("envs")
@@ -193,10 +200,13 @@ def bench_envs_command(
     except ImportError as exc:  # gymnasium is an extra
         raise fail(f"the environments need gymnasium: pip install \".[envs]\" ({exc})") from None
     rows = []
-    for name, env, policy in (("pfnav/Reach-v0", ReachEnv(), NavigatorPolicy()),
-                              ("pfnav/Match-v0", MatchEnv(), RolesPolicy())):
-        for label, pol in (("baseline", policy), ("random", None)):
-            rows.append({"env": name, "policy": label, **evaluate(env, pol, episodes, seed)})
+    with progress(4, "policies") as bar:
+        for name, env, policy in (("pfnav/Reach-v0", ReachEnv(), NavigatorPolicy()),
+                                  ("pfnav/Match-v0", MatchEnv(), RolesPolicy())):
+            for label, pol in (("baseline", policy), ("random", None)):
+                rows.append({"env": name, "policy": label,
+                             **evaluate(env, pol, episodes, seed)})
+                bar.advance()
     if as_json:
         sys.stdout.write(json.dumps(report.finite({"episodes": episodes, "seed": seed,
                                                    "rows": rows})) + "\n")
@@ -227,7 +237,8 @@ def bench_vss_command(
         from pfnav.bench import vss
     except ImportError as exc:  # protobuf is an extra
         raise fail(f"the protocol needs protobuf: pip install \".[vss]\" ({exc})") from None
-    data = vss.run(seconds=seconds, seed=seed)
+    with progress(None, "bench vss"):
+        data = vss.run(seconds=seconds, seed=seed)
     if as_json:
         sys.stdout.write(json.dumps(report.finite(data)) + "\n")
         return
@@ -256,7 +267,8 @@ def bench_scale_command(
     except ImportError as exc:
         raise fail(f'the scale benchmark needs dask.distributed: pip install ".[tune]" '
                    f"({exc})") from None
-    data = scale.run(n=n, seed=seed, chunk=chunk)
+    with progress(scale.units(n), "scenes") as bar:
+        data = scale.run(n=n, seed=seed, chunk=chunk, progress=bar.advance)
     if as_json:
         sys.stdout.write(json.dumps(report.finite(data)) + "\n")
         return
@@ -309,43 +321,17 @@ def bench_quality_command(
         check_writable(csv_file, (".csv",), "--csv")
     if plot_file is not None:
         check_writable(plot_file, (".png", ".svg"), "--plot")
-    from rich.console import Console
-
-    err = Console(stderr=True)
-    with cluster(scheduler) as client:
-        rows = _quality_rows(quality, err, n, seed, names, jobs, family, overrides, as_json,
-                             client)
+    chunk = max(1, n // 40)  # a task a fortieth of the scenes on Dask; one here
+    with cluster(scheduler) as client, progress(n, "scenes") as bar:
+        rows = quality.run_quality(n, seed, names, jobs=jobs, family=family,
+                                   overrides=overrides, scheduler=client,
+                                   chunk=1 if client is None else chunk,
+                                   progress=bar.advance)
     summary = quality.summarise(rows, names, n=n, seed=seed, family=family)
-    _quality_out(quality, summary, rows, csv_file, plot_file, as_json, err)
+    _quality_out(quality, summary, rows, csv_file, plot_file, as_json)
 
 
-def _quality_rows(quality, err, n, seed, names, jobs, family, overrides, as_json, client):
-    """The quality rows, with a progress bar (a line every 5 % in a log)."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
-
-    chunk = 1 if client is None else max(1, n // 40)
-    if err.is_terminal:
-        with Progress("[progress.description]{task.description}", BarColumn(),
-                      MofNCompleteColumn(), TimeRemainingColumn(), console=err,
-                      transient=as_json) as bar:
-            task = bar.add_task("scenes", total=n)
-            return quality.run_quality(n, seed, names, jobs=jobs, family=family,
-                                       overrides=overrides, scheduler=client, chunk=chunk,
-                                       progress=lambda k: bar.advance(task, k))
-    # A log file gets a line every 5 % instead of a bar it cannot redraw.
-    done = [0, 0]
-
-    def tick(k):
-        done[0] += k
-        if done[0] == n or done[0] >= done[1] + max(1, n // 20):
-            done[1] = done[0]
-            err.print(f"scenes {done[0]}/{n}")
-
-    return quality.run_quality(n, seed, names, jobs=jobs, family=family, progress=tick,
-                               overrides=overrides, scheduler=client, chunk=chunk)
-
-
-def _quality_out(quality, summary, rows, csv_file, plot_file, as_json, err):
+def _quality_out(quality, summary, rows, csv_file, plot_file, as_json):
     """The quality benchmark's files and table."""
     if csv_file is not None:
         with writing(csv_file, "--csv"):
@@ -362,4 +348,4 @@ def _quality_out(quality, summary, rows, csv_file, plot_file, as_json, err):
         wide_console().print(report.quality_table(summary))
     for written in (csv_file, plot_file):
         if written is not None:
-            err.print(f"wrote {written}")
+            typer.echo(f"wrote {written}", err=True)

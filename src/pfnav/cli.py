@@ -196,10 +196,13 @@ def animate_command(
     """Animate the robot (its footprint and heading) along the planned path, with a trail."""
     check_writable(out, (".gif", ".mp4"), "--out")
     loaded, result = _plan(scenario, method)
+    from pfnav.progress import progress
     from pfnav.viz import animate
+    from pfnav.viz.animate import frame_count
 
-    with user_errors(), writing(out, "--out"):
-        movie = animate(loaded, result, out, seconds=seconds, fps=fps)
+    total = frame_count(result, out, seconds=seconds, fps=fps)
+    with user_errors(), writing(out, "--out"), progress(total, "frames") as bar:
+        movie = animate(loaded, result, out, seconds=seconds, fps=fps, progress=bar.advance)
     typer.echo(result.summary())
     typer.echo(f"wrote {out}: {movie.frames} frames at {movie.fps:.3g} fps, "
                f"{movie.bytes / 1e6:.2f} MB", err=True)
@@ -346,10 +349,12 @@ def simulate_command(
             save_figure(plot_run(loaded, run), plot_file)
         typer.echo(f"wrote {plot_file}", err=True)
     if gif_file is not None:
-        from pfnav.viz.run import animate_run
+        from pfnav.progress import progress
+        from pfnav.viz.run import animate_run, run_frames
 
-        with user_errors(), writing(gif_file, "--gif"):
-            animate_run(loaded, run, gif_file)
+        with user_errors(), writing(gif_file, "--gif"), \
+                progress(len(run_frames(run)), "frames") as bar:
+            animate_run(loaded, run, gif_file, progress=bar.advance)
         typer.echo(f"wrote {gif_file}", err=True)
     raise typer.Exit(EXIT_REACHED if run.outcome is RunOutcome.REACHED else EXIT_NOT_REACHED)
 

@@ -76,11 +76,13 @@ def match_command(
     if gif_file is not None:
         import tempfile
 
-        from pfnav.viz.match import animate_match
+        from pfnav.progress import progress
+        from pfnav.viz.match import animate_match, match_frames
 
         with tempfile.TemporaryDirectory() as tmp, user_errors(), writing(gif_file, "--gif"):
             recording = read_record(write_record(result, Path(tmp) / "match.jsonl"))
-            animate_match(recording, gif_file)
+            with progress(len(match_frames(recording)), "frames") as bar:
+                animate_match(recording, gif_file, progress=bar.advance)
         typer.echo(f"wrote {gif_file}", err=True)
 
 
@@ -111,10 +113,12 @@ def replay_command(
         for goal in rep.get("goals", []):
             typer.echo(f"  goal  {goal.get('t', 0):7.2f} s  {goal.get('team')}")
     if gif_file is not None:
-        from pfnav.viz.match import animate_match
+        from pfnav.progress import progress
+        from pfnav.viz.match import animate_match, match_frames
 
-        with user_errors(), writing(gif_file, "--gif"):
-            animate_match(recording, gif_file)
+        with user_errors(), writing(gif_file, "--gif"), \
+                progress(len(match_frames(recording)), "frames") as bar:
+            animate_match(recording, gif_file, progress=bar.advance)
         typer.echo(f"wrote {gif_file}", err=True)
 
 

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import sys
+import tempfile
 from pathlib import Path
 from typing import Optional
 
@@ -12,6 +14,8 @@ import typer
 
 from pfnav import report
 from pfnav.cliutil import check_writable, fail, user_errors, wide_console, writing
+from pfnav.files import atomic_path
+from pfnav.progress import progress
 
 
 def tune_command(
@@ -51,21 +55,25 @@ def tune_command(
     if check_n is not None and not 1 <= check_n <= 100_000:
         raise fail(f"--check-n: expected a whole number from 1 to 100000 (got {check_n})")
     if plot_file is not None:
-        check_writable(plot_file, (".png", ".svg"), "--plot")
+        check_output(plot_file, (".png", ".svg"), "--plot")
     if params_file is not None:
-        check_writable(params_file, (".yaml", ".yml"), "--params")
+        check_output(params_file, (".yaml", ".yml"), "--params")
     with user_errors():
         names = check(bench, objectives.split(","))
+        from pfnav.tune.study import check_storage, run_study
+
+        check_storage(storage)
         client = None
         if scheduler is not None:
             from pfnav.bench.dispatch import connect
 
             client = connect(scheduler)
-        from pfnav.tune.study import run_study
-
         try:
-            rep = run_study(bench, names, trials=trials, n=n, seed=seed, method=method,
-                            storage=storage, jobs=jobs, scheduler=client, check_n=check_n)
+            # A unit a trial, then a unit a setting checked on the held-out scenes.
+            with progress(trials, "tune") as bar:
+                rep = run_study(bench, names, trials=trials, n=n, seed=seed, method=method,
+                                storage=storage, jobs=jobs, scheduler=client,
+                                check_n=check_n, progress=bar.advance, more=bar.more)
         finally:
             if client is not None:
                 client.close()
@@ -81,9 +89,24 @@ def tune_command(
             plot_front(rep, plot_file)
         typer.echo(f"wrote {plot_file}", err=True)
     if params_file is not None:
-        with writing(params_file, "--params"):
-            params_file.write_text(params_block(rep) + "\n", encoding="utf-8")
+        with writing(params_file, "--params"), atomic_path(params_file) as tmp:
+            Path(tmp).write_text(params_block(rep) + "\n", encoding="utf-8")
         typer.echo(f"wrote {params_file}", err=True)
+
+
+def check_output(path: Path, suffixes: tuple[str, ...], option: str) -> None:
+    """``check_writable``, and a file really made and removed in the folder, so that a
+    folder that cannot be written (``/proc``, read-only, no permission; ``os.access`` says
+    yes to root everywhere) is refused before the study runs, not after."""
+    check_writable(path, suffixes, option)
+    parent = path.parent if str(path.parent) else Path(".")
+    try:
+        fd, probe = tempfile.mkstemp(dir=parent, prefix=f".{path.name}.", suffix=".probe")
+    except OSError as exc:
+        raise fail(f"{path}: {option}: cannot write in '{parent}': "
+                   f"{exc.strerror or exc}") from None
+    os.close(fd)
+    os.unlink(probe)
 
 
 def params_block(rep: dict) -> str:

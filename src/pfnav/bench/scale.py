@@ -6,6 +6,7 @@ round trip)."""
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 
 from pfnav.bench.dispatch import run_chunks
 from pfnav.bench.quality import scene_chunk, scenes
@@ -15,8 +16,19 @@ def _nothing(part: list) -> list:
     return part
 
 
-def run(n: int = 400, seed: int = 0, chunk: int = 25, tasks: int = 200) -> dict:
-    """Scenes a second each way, and the overhead per Dask task (ms)."""
+#: The timed runs of the N scenes: this process, 2 local processes, Dask 1 and 2 workers.
+WAYS = 4
+
+
+def units(n: int) -> int:
+    """The scenes ``run`` counts for its ``progress``: the N scenes each way."""
+    return WAYS * n
+
+
+def run(n: int = 400, seed: int = 0, chunk: int = 25, tasks: int = 200,
+        progress: Callable[[int], None] | None = None) -> dict:
+    """Scenes a second each way, and the overhead per Dask task (ms); ``progress(k)`` as
+    each task of k scenes of the timed runs is done (``units(n)`` in all)."""
     from distributed import Client, LocalCluster
 
     work = [(i, s, ["paper"]) for i, s in enumerate(scenes(n, seed))]
@@ -24,7 +36,7 @@ def run(n: int = 400, seed: int = 0, chunk: int = 25, tasks: int = 200) -> dict:
 
     def timed(label: str, **where) -> None:
         started = time.perf_counter()
-        out = run_chunks(scene_chunk, work, chunk=chunk, **where)
+        out = run_chunks(scene_chunk, work, chunk=chunk, progress=progress, **where)
         wall = time.perf_counter() - started
         key = [(r["index"], r["outcome"], r["length_m"]) for r in out]
         rows.append({"where": label, "scenes": n, "wall_s": wall, "scenes_per_s": n / wall,

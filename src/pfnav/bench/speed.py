@@ -24,8 +24,8 @@ import math
 import os
 import platform
 import statistics
-import sys
 import time
+from collections.abc import Callable
 
 import numba
 import numpy as np
@@ -156,26 +156,37 @@ def time_lane(obstacles: int, budget: float = 0.5) -> dict:
     }
 
 
-def run(n: int = 200, seed: int = 0, batch: int = 10_000, progress=None) -> dict:
-    """Every measurement of the module's docstring, as one JSON-ready mapping."""
-    say = progress or (lambda message: None)
+def units(n: int) -> int:
+    """The steps ``run`` counts for its ``progress``: compiling, the three paper
+    scenarios, the ``n`` random scenes, ``plan_many``, and the two obstacle counts."""
+    return 1 + 3 + n + 1 + 2
+
+
+def run(n: int = 200, seed: int = 0, batch: int = 10_000,
+        progress: Callable[[int], None] | None = None) -> dict:
+    """Every measurement of the module's docstring, as one JSON-ready mapping;
+    ``progress(1)`` after each of its ``units(n)`` steps (outside the timed calls)."""
+    say = progress or (lambda k: None)
     before = machine()
-    say("compiling (excluded from the times)")
-    plan_many(random_soccer_scenes(4, seed=seed + 999))
+    plan_many(random_soccer_scenes(4, seed=seed + 999))  # compiling, excluded from the times
+    say(1)
     paper = []
     for name in ("paper-1", "paper-2", "paper-3"):
-        say(f"timing {name}")
         paper.append(time_scenario(load_scenario(name)))
-    say(f"timing {n} random soccer scenes")
-    scenes = random_soccer_scenes(n, seed=seed)
-    rows = [time_scenario(s, reference_repeat=1, budget=0.02) for s in scenes]
-    say(f"timing plan_many over {batch} random soccer scenes")
+        say(1)
+    rows = []
+    for s in random_soccer_scenes(n, seed=seed):
+        rows.append(time_scenario(s, reference_repeat=1, budget=0.02))
+        say(1)
     many = random_soccer_scenes(batch, seed=seed + 1)
     plan_many(many[: min(64, batch)])
     t_batch = _median_time(lambda: plan_many(many), 3)
     steps = sum(r.steps for r in plan_many(many))
-    say("timing 10 and 10,000 obstacles")
-    lanes = [time_lane(10), time_lane(10_000)]
+    say(1)
+    lanes = []
+    for obstacles in (10, 10_000):
+        lanes.append(time_lane(obstacles))
+        say(1)
     p1 = paper[0]
     after = machine()
     after["load_average_before"] = before["load_average"]
@@ -293,8 +304,9 @@ def render(data: dict, console=None) -> None:
 
 
 def main(n: int, seed: int, batch: int, as_json: bool) -> dict:
-    """Run the benchmark, progress on standard error; the JSON-ready results."""
-    def progress(message: str) -> None:
-        print(f"[bench speed] {message}", file=sys.stderr, flush=True)
+    """Run the benchmark, a progress bar on standard error where it is a terminal; the
+    JSON-ready results."""
+    from pfnav.progress import progress
 
-    return run(n=n, seed=seed, batch=batch, progress=progress)
+    with progress(units(n), "bench speed") as bar:
+        return run(n=n, seed=seed, batch=batch, progress=bar.advance)

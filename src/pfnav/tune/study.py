@@ -9,6 +9,8 @@ trial is scored on the same N scenes, so a study run twice gives the same trials
 from __future__ import annotations
 
 import math
+import unicodedata
+from collections.abc import Callable
 
 from pfnav.errors import PfnavError
 from pfnav.tune.score import SCORERS
@@ -29,10 +31,23 @@ def _sampler(method: str, seed: int):
     raise PfnavError(f"--method: unknown sampler '{method}'; allowed: {', '.join(METHODS)}")
 
 
+def check_storage(storage: str | None) -> str | None:
+    """``storage`` if it has no control character (a file named with one would be made);
+    a PfnavError naming ``--storage`` otherwise."""
+    if storage is not None:
+        bad = next((c for c in storage if unicodedata.category(c) == "Cc"), None)
+        if bad is not None:
+            raise PfnavError(f"--storage: a control character ({bad!r}) in '{storage!r}'; "
+                             "allowed: a database URL such as sqlite:///study.db, printable "
+                             "characters only")
+    return storage
+
+
 def open_study(bench: str, objectives: list[str], *, method: str = "nsga2", seed: int = 0,
                storage: str | None = None):
     """The study (made, or loaded from ``storage`` where it exists: a study is named by
     its bench, objectives and seed)."""
+    check_storage(storage)
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
@@ -53,8 +68,13 @@ def open_study(bench: str, objectives: list[str], *, method: str = "nsga2", seed
 def run_study(bench: str, objectives: list[str], *, trials: int = 20, n: int = 100,
               seed: int = 0, method: str = "nsga2", storage: str | None = None,
               jobs: int = 1, scheduler=None, check_n: int | None = None,
-              progress=None) -> dict:
-    """Run ``trials`` more trials; the front, and it and the defaults on held-out scenes."""
+              progress: Callable[[int], None] | None = None,
+              more: Callable[[int], None] | None = None) -> dict:
+    """Run ``trials`` more trials; the front, and it and the defaults on held-out scenes.
+
+    ``progress(1)`` after each trial (an Optuna callback) and after each setting scored on
+    the held-out scenes; ``more(k)`` once, before those, with how many there are (the
+    front's size is known only then), so that a bar of ``trials`` can grow to them."""
     objectives = check(bench, objectives)
     if method not in METHODS:
         raise PfnavError(f"--method: unknown sampler '{method}'; allowed: {', '.join(METHODS)}")
@@ -83,12 +103,16 @@ def run_study(bench: str, objectives: list[str], *, trials: int = 20, n: int = 1
     study.optimize(objective, n_trials=trials, callbacks=[tick])
     front = sorted(study.best_trials, key=lambda t: t.number)
     held = SCORERS[bench](check_n or n, seed + HELD_OUT, jobs=jobs, scheduler=scheduler)
+    if more is not None:
+        more(1 + len(front))
     checked = [{"trial": "defaults", "params": defaults(bench), "tuning": None,
                 "held_out": held(defaults(bench))}]
+    tick(study, None)
     for t in front:
         checked.append({"trial": t.number, "params": dict(t.params),
                         "tuning": {o: t.user_attrs.get(o) for o in OBJECTIVES[bench]},
                         "held_out": held(dict(t.params))})
+        tick(study, t)
     chosen = choose(checked[1:] or checked, objectives, bench, baseline=checked[0])
     return {"bench": bench, "objectives": objectives, "method": method, "n": n,
             "seed": seed, "held_out_seed": seed + HELD_OUT, "held_out_n": check_n or n,

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -62,6 +63,14 @@ def draw_robot_frames(scenario, result, ax, frames: np.ndarray):
     return drawn, update
 
 
+def each_frame(progress: Callable[[int], None] | None):
+    """A ``progress_callback(frame, frames)`` for matplotlib's save: ``progress(1)`` a
+    frame."""
+    if progress is None:
+        return None
+    return lambda frame, frames: progress(1)
+
+
 def _robot_polygon(pose, size):
     from matplotlib.patches import Polygon
 
@@ -69,13 +78,22 @@ def _robot_polygon(pose, size):
                    edgecolor="black", lw=0.8, zorder=6)
 
 
+def frame_count(result, out, *, seconds: float = 10.0, fps: int = 15) -> int:
+    """The frames ``animate`` draws first (a GIF over 5 MB is drawn again with fewer)."""
+    count = max(2, int(round(seconds * fps)))
+    if Path(out).suffix.lower() == ".gif":  # whole hundredths, 2 at least: 50 a second at most
+        count = max(2, int(round(100.0 * seconds / max(2, round(100.0 / fps)))))
+    return len(footprint_indices(len(result.path), min(count, len(result.path))))
+
+
 def animate(scenario, result, out, *, seconds: float = 10.0, fps: int = 15,
-            dpi: int = 72) -> Animation:
+            dpi: int = 72, progress: Callable[[int], None] | None = None) -> Animation:
     """Write the robot's motion along ``result.path`` to ``out`` (.gif or .mp4).
 
     Frames are poses sampled evenly along the path, at most ``seconds × fps`` of them, so a
     long plan still lasts about ``seconds``; a GIF over 5 MB is drawn again with fewer
-    frames. The file appears whole or not at all.
+    frames. The file appears whole or not at all. ``progress(1)`` after each frame drawn
+    (a GIF drawn again counts its frames again).
     """
     from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter, writers
 
@@ -87,9 +105,7 @@ def animate(scenario, result, out, *, seconds: float = 10.0, fps: int = 15,
     if suffix == ".mp4" and not writers.is_available("ffmpeg"):
         raise OutputError("MP4 needs ffmpeg on the PATH, and none was found; install it "
                           "(e.g. apt-get install ffmpeg) or write a .gif", source=str(out))
-    count = max(2, int(round(seconds * fps)))
-    if suffix == ".gif":  # frames of whole hundredths, 2 at least: 50 frames a second at most
-        count = max(2, int(round(100.0 * seconds / max(2, round(100.0 / fps)))))
+    count = frame_count(result, out, seconds=seconds, fps=fps)
     while True:
         frames = footprint_indices(len(result.path), min(count, len(result.path)))
         ax = new_axes(5.5, dpi=dpi)
@@ -110,7 +126,7 @@ def animate(scenario, result, out, *, seconds: float = 10.0, fps: int = 15,
             writer = FFMpegWriter(fps=rate)
         try:
             with atomic_path(out) as tmp:
-                movie.save(tmp, writer=writer, dpi=dpi)
+                movie.save(tmp, writer=writer, dpi=dpi, progress_callback=each_frame(progress))
                 size = os.path.getsize(tmp)
                 if suffix == ".gif" and size > MAX_GIF_BYTES and len(frames) > 20:
                     raise _TooBig

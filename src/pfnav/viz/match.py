@@ -4,6 +4,7 @@ their teams' colours with a mark on the front face, the ball, the clock and the 
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -22,6 +23,7 @@ from pfnav.soccer.field import (
     WIDTH,
     outline,
 )
+from pfnav.viz.animate import each_frame
 from pfnav.viz.plots import COLORS, new_axes
 
 TEAM_COLORS = ("#1f5fd1", "#e8c21a")
@@ -48,22 +50,30 @@ def draw_pitch(ax) -> None:
     ax.set_yticks([])
 
 
+def match_frames(recording, *, fps: int = GIF_FPS) -> np.ndarray:
+    """The ticks ``animate_match`` draws, a frame each."""
+    n = len(recording.times)
+    if n == 0:
+        return np.zeros(0, dtype=int)
+    count = int(min(n, MAX_MATCH_FRAMES, max(2, round(float(recording.times[-1]) * fps))))
+    return np.unique(np.linspace(0, n - 1, count).round().astype(int))
+
+
 def animate_match(recording, out, *, fps: int = GIF_FPS, size: float = 0.075,
-                  dpi: int = 72) -> Path:
+                  dpi: int = 72, progress: Callable[[int], None] | None = None) -> Path:
     """Write a recorded match (``soccer.record.Recording``) as a GIF that plays in match
-    time at ``fps`` frames a second (fewer for a long match: MAX_MATCH_FRAMES at most)."""
+    time at ``fps`` frames a second (fewer for a long match: MAX_MATCH_FRAMES at most);
+    ``progress(1)`` after each frame drawn."""
     from matplotlib.animation import FuncAnimation, PillowWriter
 
     out = Path(out)
     if out.suffix.lower() != ".gif":
         raise OutputError(f"unknown file type '{out.suffix}'; allowed: .gif",
                           source=str(out), key="--gif")
-    n = len(recording.times)
-    if n == 0:
+    if len(recording.times) == 0:
         raise OutputError("the match has no ticks to draw", source=str(out))
     duration = float(recording.times[-1])
-    count = int(min(n, MAX_MATCH_FRAMES, max(2, round(duration * fps))))
-    frames = np.unique(np.linspace(0, n - 1, count).round().astype(int))
+    frames = match_frames(recording, fps=fps)
     ax = new_axes(6.0, 5.6, dpi=dpi)
     draw_pitch(ax)
     half = 0.5 * size
@@ -98,7 +108,7 @@ def animate_match(recording, out, *, fps: int = GIF_FPS, size: float = 0.075,
     hundredths = max(2, round(100.0 * duration / max(1, len(frames) - 1)))
     writer = PillowWriter(fps=100.0 / hundredths)  # type: ignore[arg-type]
     with atomic_path(out) as tmp:
-        movie.save(tmp, writer=writer, dpi=dpi)
+        movie.save(tmp, writer=writer, dpi=dpi, progress_callback=each_frame(progress))
         if os.path.getsize(tmp) == 0:
             raise OutputError("the GIF came out empty", source=str(out))
     return out

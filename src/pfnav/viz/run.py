@@ -8,6 +8,7 @@ the run's own time (frames of whole hundredths of a second, as ``animate`` does)
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +18,7 @@ from matplotlib.patches import Circle, Polygon
 from pfnav.errors import OutputError
 from pfnav.files import atomic_path
 from pfnav.geometry import square_corners
+from pfnav.viz.animate import each_frame
 from pfnav.viz.plots import BALL_RADIUS, COLORS, draw_field, new_axes
 
 #: The GIF of a run is at most this many frames (a long run is sampled evenly).
@@ -73,18 +75,25 @@ def plot_run(scenario, run, ax=None, title: str | None = None):
     return drawn["axes"].figure
 
 
-def animate_run(scenario, run, out, *, dpi: int = 80):
-    """Write the run as a GIF that plays in its own time; returns the path."""
+def run_frames(run) -> np.ndarray:
+    """The ticks ``animate_run`` draws, a frame each: at most 50 a second (a GIF frame
+    lasts 20 ms at least) and MAX_RUN_FRAMES."""
+    n = len(run.times)
+    count = min(n, MAX_RUN_FRAMES, int(run.time * 50) + 1)
+    return np.unique(np.linspace(0, n - 1, max(2, count)).round().astype(int))
+
+
+def animate_run(scenario, run, out, *, dpi: int = 80,
+                progress: Callable[[int], None] | None = None):
+    """Write the run as a GIF that plays in its own time; returns the path. ``progress(1)``
+    after each frame drawn."""
     from matplotlib.animation import FuncAnimation, PillowWriter
 
     out = Path(out)
     if out.suffix.lower() != ".gif":
         raise OutputError(f"unknown file type '{out.suffix}'; allowed: .gif",
                           source=str(out), key="--gif")
-    n = len(run.times)
-    # At most 50 frames a second (a GIF frame lasts 20 ms at least) and MAX_RUN_FRAMES.
-    count = min(n, MAX_RUN_FRAMES, int(run.time * 50) + 1)
-    frames = np.unique(np.linspace(0, n - 1, max(2, count)).round().astype(int))
+    frames = run_frames(run)
     ax = new_axes(5.5, dpi=dpi)
     draw_field(scenario, ax, influence=False)
     robot = ax.add_patch(Polygon(square_corners(run.poses[0], 0.5 * scenario.robot_size),
@@ -106,9 +115,9 @@ def animate_run(scenario, run, out, *, dpi: int = 80):
 
     movie = FuncAnimation(ax.figure, update, frames=len(frames), blit=False)
     hundredths = max(2, round(100.0 * run.time / max(1, len(frames) - 1)))
-    writer = PillowWriter(fps=100.0 / hundredths)
+    writer = PillowWriter(fps=100.0 / hundredths)  # type: ignore[arg-type]
     with atomic_path(out) as tmp:
-        movie.save(tmp, writer=writer, dpi=dpi)
+        movie.save(tmp, writer=writer, dpi=dpi, progress_callback=each_frame(progress))
         if os.path.getsize(tmp) == 0:
             raise OutputError("the GIF came out empty", source=str(out))
     return out
