@@ -74,7 +74,7 @@ def test_a_run_and_a_match_gif_call_back_once_a_frame(tmp_path):
     from pfnav.viz.run import animate_run, run_frames
 
     s = pfnav.load_scenario({"start": [0.2, 0.65, 0], "goal": [0.6, 0.65]})
-    run = pfnav.simulate(s, seconds=1.0)
+    run = pfnav.simulate(s, seconds=0.4)
     seen: list[int] = []
     animate_run(s, run, tmp_path / "run.gif", progress=seen.append)
     assert len(seen) == len(run_frames(run)) > 2

@@ -134,3 +134,82 @@ def test_each_space_starts_from_the_defaults_it_tunes():
         for name, (low, high, _, default) in SPACES[bench].items():
             assert default == pytest.approx(defaults[name]), (bench, name)
             assert low <= default <= high
+
+
+@pytest.mark.parametrize("address", ["inproc://x", "tls://127.0.0.1:8786", "tcp://127.0.0.1",
+                                     "tcp://:8786", "tcp://127.0.0.1:0",
+                                     "tcp://127.0.0.1:99999", "tcp://127.0.0.1:８７"])
+def test_a_scheduler_that_is_not_tcp_host_port_is_refused_at_once(address):
+    with pytest.raises(PfnavError, match="--scheduler: expected tcp://HOST:PORT.*allowed: "):
+        connect(address)
+    r = CliRunner().invoke(app, ["tune", "--trials", "2", "--n", "2", "--scheduler", address])
+    assert r.exit_code == 2, r.output
+    lines = [line for line in r.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and "--scheduler" in lines[0] and "tcp://HOST:PORT" in lines[0]
+
+
+@pytest.mark.parametrize("option,name", [("--plot", "x.png"), ("--params", "x.yaml")])
+def test_an_output_where_nothing_can_be_written_is_refused_before_the_study(tmp_path, option,
+                                                                           name, monkeypatch):
+    import pfnav.tune.study as study
+
+    def no_study(*args, **kwargs):
+        raise AssertionError("the study ran")
+
+    monkeypatch.setattr(study, "run_study", no_study)
+    db = tmp_path / "s.db"
+    r = CliRunner().invoke(app, ["tune", "--trials", "1", "--n", "2", "--storage",
+                                 f"sqlite:///{db}", option, f"/proc/{name}"])
+    assert r.exit_code == 2, r.output
+    assert r.stdout == "" and not db.exists()
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and option in lines[0] and "cannot write" in lines[0]
+
+
+def test_the_params_file_is_written_whole_or_not_at_all(tmp_path, monkeypatch):
+    import pathlib
+
+    out = tmp_path / "tuned.yaml"
+    out.write_text("old: 1\n")
+    real = pathlib.Path.write_text
+
+    def half_then_full_disk(self, text, *args, **kwargs):
+        real(self, text[: len(text) // 2], *args, **kwargs)
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(pathlib.Path, "write_text", half_then_full_disk)
+    r = CliRunner().invoke(app, ["tune", "--trials", "1", "--n", "2", "--params", str(out)])
+    assert r.exit_code == 2, r.output
+    assert "--params" in r.stderr and "No space left" in r.stderr
+    assert out.read_bytes() == b"old: 1\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["tuned.yaml"]
+
+
+@pytest.mark.parametrize("char", ["\x01", "\n", "\x7f", "\x9b"])
+def test_a_control_character_in_the_storage_is_refused(tmp_path, monkeypatch, char):
+    monkeypatch.chdir(tmp_path)
+    storage = f"sqlite:///a{char}b.db"
+    r = CliRunner().invoke(app, ["tune", "--trials", "1", "--n", "2", "--storage", storage])
+    assert r.exit_code == 2, r.output
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("pfnav: error: --storage: a control")
+    assert list(tmp_path.iterdir()) == []
+    with pytest.raises(PfnavError, match="--storage: a control character"):
+        run_study("quality", ["success"], trials=1, n=2, storage=storage)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_study_counts_each_trial_and_each_held_out_check():
+    seen, grown = [], []
+    rep = run_study("quality", ["success", "length_ratio"], trials=3, n=4,
+                    progress=seen.append, more=grown.append)
+    assert grown == [1 + len(rep["front"])]
+    assert seen == [1] * (3 + grown[0])
+
+
+def test_local_processes_call_back_for_every_chunk_whatever_order_they_finish():
+    seen = []
+    items = list(range(23))
+    assert run_chunks(_square, items, chunk=4, jobs=2, progress=seen.append) == \
+        [x * x for x in items]
+    assert sorted(seen) == [3, 4, 4, 4, 4, 4]
