@@ -125,3 +125,39 @@ def test_bench_and_tune_print_nothing_extra_off_a_terminal_and_a_bar_on_one(args
     assert "━" in shown and "━" not in r.stdout
     assert {"match": "2/2", "restarts": "4/4", "motion": "1/1", "quality": "3/3",
             "tune": "tune"}[args[1] if args[0] == "bench" else "tune"] in shown
+
+
+@pytest.mark.parametrize("args", [
+    ["bench", "navigator", "--n", "1", "--calls", "10", "--json"],
+    ["bench", "envs", "--episodes", "1", "--json"],
+    ["bench", "vss", "--seconds", "0.2", "--json"],
+])
+def test_the_short_benches_too(args, monkeypatch):
+    pytest.importorskip("gymnasium" if args[1] == "envs" else "google.protobuf")
+    r = CliRunner().invoke(app, args)
+    assert r.exit_code == 0, r.output
+    assert r.stderr == ""
+    json.loads(r.stdout)
+    screen = io.StringIO()
+    monkeypatch.setattr(progress_module, "_console",
+                        lambda: Console(file=screen, force_terminal=True, width=100))
+    r = CliRunner().invoke(app, args)
+    assert r.exit_code == 0, r.output
+    json.loads(r.stdout)
+    assert "━" in screen.getvalue() and "━" not in r.stdout
+
+
+def test_bench_speed_counts_its_steps_and_says_nothing_off_a_terminal(monkeypatch, capsys):
+    from pfnav.bench import speed
+
+    timed = {"python_s": 2.0, "reference_s": 1.0, "kernel_s": 0.1}
+    lane = {"kernel_per_step_s": 1e-6}
+    monkeypatch.setattr(speed, "time_scenario", lambda *a, **k: timed)
+    monkeypatch.setattr(speed, "time_lane", lambda *a, **k: lane)
+    monkeypatch.setattr(speed, "_summary", lambda rows: {"rows": len(rows)})
+    monkeypatch.setattr(speed, "plan_many", lambda scenes: [])
+    seen: list[int] = []
+    data = speed.run(n=3, batch=2, progress=seen.append)
+    assert data["random"] == {"rows": 3} and seen == [1] * speed.units(3)
+    speed.main(n=3, seed=0, batch=2, as_json=True)
+    assert capsys.readouterr().err == ""
