@@ -11,9 +11,10 @@ from typing import Optional
 import typer
 
 from pfnav import report
-from pfnav.cliutil import check_writable, fail, overrides_from, user_errors, wide_console, writing
+from pfnav.cliutil import fail, overrides_from, user_errors, wide_console, writing
 from pfnav.errors import suggest
 from pfnav.progress import progress
+from pfnav.tunecli import check_output
 
 bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: each prints its measured table.")
 
@@ -97,9 +98,9 @@ def bench_motion_command(
     from pfnav.bench import motion
 
     if csv_file is not None:
-        check_writable(csv_file, (".csv",), "--csv")
+        check_output(csv_file, (".csv",), "--csv")
     if plot_file is not None:
-        check_writable(plot_file, (".png", ".svg"), "--plot")
+        check_output(plot_file, (".png", ".svg"), "--plot")
     with cluster(scheduler) as client, progress(n, "scenes") as bar:
         rows = motion.run_motion(n, seed, jobs=jobs, scheduler=client, progress=bar.advance)
     summary = motion.summarise(rows, list(motion.NAVIGATORS), n=n, seed=seed)
@@ -318,9 +319,9 @@ def bench_quality_command(
         names = quality.check_methods(methods.split(",") if methods else list(METHODS))
         quality.scenes(1, seed, family, overrides)  # a bad --set is refused before any work
     if csv_file is not None:
-        check_writable(csv_file, (".csv",), "--csv")
+        check_output(csv_file, (".csv",), "--csv")
     if plot_file is not None:
-        check_writable(plot_file, (".png", ".svg"), "--plot")
+        check_output(plot_file, (".png", ".svg"), "--plot")
     chunk = max(1, n // 40)  # a task a fortieth of the scenes on Dask; one here
     with cluster(scheduler) as client, progress(n, "scenes") as bar:
         rows = quality.run_quality(n, seed, names, jobs=jobs, family=family,

@@ -163,3 +163,23 @@ def test_summary_table_json_csv_and_plot_at_every_edge(case, tmp_path):
     for m in summary["methods"]:
         if m["scenes"]:
             assert m["wilson_low"] <= m["success_rate"] <= m["wilson_high"]
+
+
+@pytest.mark.parametrize("bench,option,name", [("quality", "--csv", "x.csv"),
+                                               ("quality", "--plot", "x.png"),
+                                               ("motion", "--csv", "x.csv"),
+                                               ("motion", "--plot", "x.svg")])
+def test_an_output_in_a_folder_that_takes_no_file_is_refused_before_the_work(
+        bench, option, name, monkeypatch):
+    from pfnav.bench import motion, quality
+
+    def no_work(*args, **kwargs):
+        raise AssertionError("the benchmark ran")
+
+    monkeypatch.setattr(quality, "run_quality", no_work)
+    monkeypatch.setattr(motion, "run_motion", no_work)
+    r = CliRunner().invoke(app, ["bench", bench, "--n", "2", option, f"/proc/{name}"])
+    assert r.exit_code == 2, r.output
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and option in lines[0] and "cannot write" in lines[0]
+    assert r.stdout == ""

@@ -213,3 +213,16 @@ def test_local_processes_call_back_for_every_chunk_whatever_order_they_finish():
     assert run_chunks(_square, items, chunk=4, jobs=2, progress=seen.append) == \
         [x * x for x in items]
     assert sorted(seen) == [3, 4, 4, 4, 4, 4]
+
+
+def test_a_cluster_calls_back_as_each_chunk_finishes_and_keeps_the_order():
+    pytest.importorskip("distributed")
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                      dashboard_address=None) as cluster, Client(cluster) as client:
+        seen = []
+        items = list(range(23))
+        assert run_chunks(_square, items, chunk=4, scheduler=client,
+                          progress=seen.append) == [x * x for x in items]
+        assert sorted(seen) == [3, 4, 4, 4, 4, 4]
