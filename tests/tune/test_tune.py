@@ -138,9 +138,10 @@ def test_each_space_starts_from_the_defaults_it_tunes():
 
 @pytest.mark.parametrize("address", ["inproc://x", "tls://127.0.0.1:8786", "tcp://127.0.0.1",
                                      "tcp://:8786", "tcp://127.0.0.1:0",
-                                     "tcp://127.0.0.1:99999", "tcp://127.0.0.1:８７"])
+                                     "tcp://127.0.0.1:99999", "tcp://127.0.0.1:８７",
+                                     "tcp://a\nb:8786"])
 def test_a_scheduler_that_is_not_tcp_host_port_is_refused_at_once(address):
-    with pytest.raises(PfnavError, match="--scheduler: expected tcp://HOST:PORT.*allowed: "):
+    with pytest.raises(PfnavError, match="--scheduler: expected tcp://HOST:PORT, .*e.g. tcp://127"):
         connect(address)
     r = CliRunner().invoke(app, ["tune", "--trials", "2", "--n", "2", "--scheduler", address])
     assert r.exit_code == 2, r.output

@@ -23,17 +23,18 @@ def chunks(items: Sequence, size: int) -> list[list]:
 
 def check_address(scheduler: str) -> str:
     """``scheduler`` if it is ``tcp://HOST:PORT`` (a port from 1 to 65535); a PfnavError
-    naming ``--scheduler`` otherwise (Dask's own parser raises ValueError or hangs on other
-    schemes, such as ``inproc://``)."""
-    allowed = "allowed: tcp://HOST:PORT, e.g. tcp://127.0.0.1:8786"
+    naming ``--scheduler`` otherwise (on ``inproc://x`` Dask's own parser fails with
+    ``ValueError: not enough values to unpack``)."""
+    example = "e.g. tcp://127.0.0.1:8786"
     if not scheduler.startswith("tcp://"):
-        raise PfnavError(f"--scheduler: expected tcp://HOST:PORT (got '{scheduler}'); {allowed}")
+        raise PfnavError(f"--scheduler: expected tcp://HOST:PORT, {example} (got "
+                         f"{scheduler!r}); other schemes (inproc://, tls://) are not taken")
     host, sep, port = scheduler[len("tcp://"):].rpartition(":")
     if (not sep or not host or not port.isascii() or not port.isdigit()
             or not 1 <= int(port) <= 65535 or not host.isprintable()
             or any(c in host for c in "/ @?#")):
-        raise PfnavError(f"--scheduler: expected tcp://HOST:PORT, a port from 1 to 65535 "
-                         f"(got '{scheduler}'); {allowed}")
+        raise PfnavError(f"--scheduler: expected tcp://HOST:PORT, a port from 1 to 65535, "
+                         f"{example} (got {scheduler!r})")
     return scheduler
 
 

@@ -37,7 +37,7 @@ def check_storage(storage: str | None) -> str | None:
     if storage is not None:
         bad = next((c for c in storage if unicodedata.category(c) == "Cc"), None)
         if bad is not None:
-            raise PfnavError(f"--storage: a control character ({bad!r}) in '{storage!r}'; "
+            raise PfnavError(f"--storage: a control character ({bad!r}) in {storage!r}; "
                              "allowed: a database URL such as sqlite:///study.db, printable "
                              "characters only")
     return storage
