@@ -76,11 +76,13 @@ def match_command(
     if gif_file is not None:
         import tempfile
 
-        from pfnav.viz.match import animate_match
+        from pfnav.progress import progress
+        from pfnav.viz.match import animate_match, match_frames
 
         with tempfile.TemporaryDirectory() as tmp, user_errors(), writing(gif_file, "--gif"):
             recording = read_record(write_record(result, Path(tmp) / "match.jsonl"))
-            animate_match(recording, gif_file)
+            with progress(len(match_frames(recording)), "frames") as bar:
+                animate_match(recording, gif_file, progress=bar.advance)
         typer.echo(f"wrote {gif_file}", err=True)
 
 
@@ -116,14 +118,16 @@ def replay_command(
     if gif_file is not None:
         import warnings
 
-        from pfnav.viz.match import animate_match
+        from pfnav.progress import progress
+        from pfnav.viz.match import animate_match, match_frames
 
         # A GIF that cannot be written leaves matplotlib's animation unsaved, and its
         # warning at exit ("Animation was deleted without rendering anything") would be a
         # second and third line after the error's one.
         warnings.filterwarnings("ignore", "Animation was deleted", UserWarning)
-        with user_errors(), writing(gif_file, "--gif"):
-            animate_match(recording, gif_file)
+        with user_errors(), writing(gif_file, "--gif"), \
+                progress(len(match_frames(recording)), "frames") as bar:
+            animate_match(recording, gif_file, progress=bar.advance)
         typer.echo(f"wrote {gif_file}", err=True)
 
 
