@@ -9,19 +9,32 @@ from pathlib import Path
 
 import pytest
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 ARTEFACTS = Path(os.environ.get("PFNAV_ARTEFACTS", Path(__file__).parents[2] / "artefacts"))
+#: Set (to anything but "" or "0") where the browser tests must run: .ci/run sets it.
+REQUIRE = "PFNAV_REQUIRE_BROWSER"
+
+
+def find_chromium(which=shutil.which, environ=os.environ):
+    """Debian's chromium on the PATH; where there is none, the tests skip, saying why, or
+    fail where ``PFNAV_REQUIRE_BROWSER`` is set (CI, which installs it)."""
+    found = which("chromium") or which("chromium-browser")
+    if found is not None:
+        return found
+    reason = ("no chromium on the PATH, so the browser tests do not run (apt-get install "
+              "chromium; .ci/run installs it)")
+    if environ.get(REQUIRE, "") not in ("", "0"):
+        pytest.fail(f"{reason}, and {REQUIRE} is set")
+    pytest.skip(reason)
 
 
 @pytest.fixture(scope="module")
-def page(server_url):
-    if CHROMIUM is None:
-        pytest.fail("no chromium on the PATH: .ci/run installs Debian's chromium package "
-                    "(apt-get install chromium)")
+def page(request):
+    chromium = find_chromium()  # before the server starts: nothing to start without it
+    server_url = request.getfixturevalue("server_url")
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM,
+        browser = p.chromium.launch(executable_path=chromium,
                                     args=["--no-sandbox", "--disable-gpu"])
         page = browser.new_page(viewport={"width": 1200, "height": 800})
         page.goto(server_url + "/")
@@ -112,3 +125,14 @@ def test_a_simulated_run_plays_back(page):
     assert page.locator("#run-outcome").inner_text().split()[0] in (
         "reached", "collision", "local", "timeout")
     assert float(page.locator("#run-clock").inner_text().split()[0]) > 0.0
+
+
+def test_without_chromium_the_browser_tests_skip_unless_they_are_required():
+    assert find_chromium(lambda name: "/opt/x/" + name, {}) == "/opt/x/chromium"
+    assert find_chromium(lambda name: None if name == "chromium" else "/b/" + name,
+                         {}) == "/b/chromium-browser"
+    for environ in ({}, {REQUIRE: ""}, {REQUIRE: "0"}):
+        with pytest.raises(pytest.skip.Exception, match="no chromium on the PATH"):
+            find_chromium(lambda name: None, environ)
+    with pytest.raises(pytest.fail.Exception, match=f"{REQUIRE} is set"):
+        find_chromium(lambda name: None, {REQUIRE: "1"})
