@@ -1,5 +1,6 @@
 import csv
 import json
+import os
 import subprocess
 import sys
 
@@ -143,8 +144,8 @@ def test_an_internal_error_is_one_line_and_exit_3(monkeypatch, capsys):
     code, out = _main(monkeypatch, capsys, "plan", "paper-1")
     assert code == 3 and out.out == ""
     assert out.err.strip().splitlines() == [
-        "pfnav: internal error: RuntimeError: something inside broke (run with --debug for "
-        "the traceback)"]
+        "pfnav: internal error: RuntimeError: something inside broke (run pfnav --debug "
+        "plan paper-1 for the traceback)"]
     with pytest.raises(RuntimeError, match="something inside broke"):
         _main(monkeypatch, capsys, "--debug", "plan", "paper-1")
 
@@ -158,6 +159,9 @@ def test_running_out_of_memory_is_exit_3(monkeypatch, capsys):
     monkeypatch.setattr(api, "plan", hungry)
     code, out = _main(monkeypatch, capsys, "plan", "paper-1")
     assert code == 3 and "out of memory" in out.err and "Traceback" not in out.err
+    code, out = _main(monkeypatch, capsys, "plan", "paper-1", "--set", "goal=[0.5, 0.3]")
+    assert out.err.endswith("(run pfnav --debug plan paper-1 --set 'goal=[0.5, 0.3]' for the "
+                            "traceback)\n")
 
 
 def test_bad_input_through_main_is_still_exit_2(monkeypatch, capsys):
@@ -256,3 +260,190 @@ def test_help_is_shown_as_a_flag(args):
     assert result.exit_code == 0
     line = next(x for x in result.output.splitlines() if "--help " in x)
     assert "Show this message" in line and "<" not in line, line
+
+
+def test_a_missing_extra_is_the_pip_install_line_and_exit_2():
+    # Each extra's module made unimportable (None in sys.modules), in a fresh process
+    # where none was imported yet: the commands said "internal error", exit 3.
+    code = """if True:
+        import sys
+        from pfnav import cli
+        cases = [("optuna", ["tune", "--trials", "1", "--n", "2"]),
+                 ("google", ["vss", "--seconds", "0.1"]),
+                 ("google", ["fake-sim", "--seconds", "0.1"]),
+                 ("distributed", ["bench", "scale", "--n", "2"]),
+                 ("distributed", ["--debug", "bench", "scale", "--n", "2"])]
+        for module, argv in cases:
+            sys.modules[module] = None
+            sys.argv = ["pfnav", *argv]
+            try:
+                cli.main()
+            except SystemExit as exc:
+                print(exc.code, file=sys.stderr)
+    """
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       timeout=300)
+    assert p.returncode == 0 and p.stdout == "", p.stderr
+    assert p.stderr.splitlines() == [
+        "pfnav: error: tune needs the tune extra (optuna is not installed): "
+        'pip install ".[tune]"', "2",
+        "pfnav: error: vss needs the vss extra (google.protobuf is not installed): "
+        'pip install ".[vss]"', "2",
+        "pfnav: error: fake-sim needs the vss extra (google.protobuf is not installed): "
+        'pip install ".[vss]"', "2",
+        "pfnav: error: bench scale needs the tune extra (distributed is not installed): "
+        'pip install ".[tune]"', "2",
+        "pfnav: error: bench scale needs the tune extra (distributed is not installed): "
+        'pip install ".[tune]"', "2"]
+
+
+def test_the_extras_modules_are_pyprojects_extras():
+    import re
+    from pathlib import Path
+
+    from pfnav.cli import EXTRAS
+    from pfnav.scenarios.io import tomllib  # tomli before Python 3.11
+
+    imported_as = {"protobuf": "google"}  # a distribution's name, where its module differs
+    extras = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())[
+        "project"]["optional-dependencies"]
+    for extra, requirements in extras.items():
+        if extra in ("test", "lint"):
+            continue
+        for requirement in requirements:
+            name = re.match(r"[A-Za-z0-9_.-]+", requirement).group(0).lower()
+            assert EXTRAS[imported_as.get(name, name)] == extra, requirement
+    assert set(EXTRAS.values()) <= set(extras)
+
+
+def test_an_unrelated_missing_module_is_still_an_internal_error(monkeypatch, capsys):
+    from pfnav.planners import api
+
+    def broken(*args, **kwargs):
+        import pfnav_no_such_module  # noqa: F401
+
+    monkeypatch.setattr(api, "plan", broken)
+    code, out = _main(monkeypatch, capsys, "plan", "paper-1")
+    assert code == 3 and "internal error: ModuleNotFoundError" in out.err
+
+
+def test_the_kernel_compiling_is_said_once_and_not_from_a_cache(tmp_path, monkeypatch, caplog):
+    # numba's compile events: a function compiled into an empty cache logs the notice,
+    # once; the same function loaded from that cache (a fresh import) logs nothing.
+    import importlib
+    import logging
+
+    from numba.core import config, event
+
+    from pfnav.planners import compiled
+
+    (tmp_path / "ux_kernel.py").write_text(
+        "import numba\n\n@numba.njit(cache=True)\ndef f(x):\n    return x + 1\n\n"
+        "@numba.njit(cache=True)\ndef g(x):\n    return x * 2\n")
+    monkeypatch.setattr(config, "CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.syspath_prepend(str(tmp_path))
+    caplog.set_level(logging.INFO, logger="pfnav.kernel")
+
+    def calls(*names):
+        listener = compiled.CompileNotice(package="ux_kernel")
+        event.register("numba:compile", listener)
+        try:
+            module = importlib.import_module("ux_kernel")
+            for name in names:
+                getattr(module, name)(1)
+        finally:
+            event.unregister("numba:compile", listener)
+            sys.modules.pop("ux_kernel", None)
+        said = [r.getMessage() for r in caplog.records if r.name == "pfnav.kernel"]
+        caplog.clear()
+        return said
+
+    assert calls("f", "g") == [compiled.NOTICE]
+    assert list((tmp_path / "cache").rglob("*.nbi"))
+    assert calls("f", "g") == []
+    assert compiled.LISTENER in event._registered["numba:compile"]
+    assert compiled.LISTENER.package == "pfnav."
+
+
+def test_the_command_prints_the_kernel_notice_and_the_library_does_not(monkeypatch, capsys):
+    from pfnav.planners import api
+
+    def compiling(*args, **kwargs):
+        from pfnav.planners import compiled
+
+        compiled.LOG.info(compiled.NOTICE)
+        raise RuntimeError("stop here")
+
+    monkeypatch.setattr(api, "plan", compiling)
+    code, out = _main(monkeypatch, capsys, "plan", "paper-1")
+    assert out.err.splitlines()[0] == "pfnav: compiling the kernel, once, about 10 s"
+    code = ("import pfnav.planners.compiled as c; c.LOG.info(c.NOTICE); "
+            "c.LOG.warning('warnings do show')")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert p.returncode == 0 and p.stderr == "warnings do show\n"
+
+
+@pytest.mark.slow
+def test_the_first_run_says_the_kernel_compiles_and_the_second_is_quiet(tmp_path):
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    argv = [sys.executable, "-c", "from pfnav.cli import main; main()", "plan", "paper-1"]
+    first = subprocess.run(argv, capture_output=True, text=True, env=env, timeout=600)
+    assert first.returncode == 0
+    assert first.stderr == "pfnav: compiling the kernel, once, about 10 s\n"
+    second = subprocess.run(argv, capture_output=True, text=True, env=env, timeout=600)
+    assert second.returncode == 0 and second.stderr == ""
+    assert first.stdout == second.stdout
+
+
+@pytest.mark.parametrize("argv", [["scenarios"], ["methods"],
+                                  ["bench", "restarts", "--n", "1", "--seconds", "0.5"]])
+def test_tables_fit_the_columns_given(argv):
+    # COLUMNS was not honoured: a pipe got 200 columns, the methods' list 153.
+    for columns in (80, 60):
+        r = runner.invoke(app, argv, env={"COLUMNS": str(columns)})
+        assert r.exit_code == 0, r.output
+        widths = [len(line) for line in r.stdout.splitlines()]
+        assert widths and max(widths) <= columns, (columns, r.stdout)
+
+
+def test_the_console_is_as_wide_as_columns_the_terminal_or_whole_tables(monkeypatch):
+    from pfnav.cliutil import WHOLE_WIDTH, wide_console
+
+    monkeypatch.setenv("COLUMNS", "73")
+    assert wide_console().width == 73
+    monkeypatch.delenv("COLUMNS")
+    assert wide_console().width == WHOLE_WIDTH  # captured: no terminal anywhere
+
+
+def test_show_prints_every_key_and_moving_obstacles_round_trip(tmp_path):
+    from pfnav.scenarios.schema import ObstacleModel, ScenarioModel
+
+    f = tmp_path / "moving.yaml"
+    f.write_text(
+        "start: [0.2, 0.2, 30]\ngoal: [1.2, 1.0]\nobstacles:\n"
+        "  - {center: [0.5, 0.5], shape: square, angle_deg: 30}\n"
+        "  - {center: [0.8, 0.4], shape: disc, size: 0.06, velocity: [0.1, -0.05]}\n"
+        "  - {center: [0.6, 0.9], waypoints: [[0.9, 0.9], [0.9, 1.1]], speed: 0.2}\n"
+        "  - [1.0, 0.6]\n")
+    r = run("show", str(f))
+    assert r.exit_code == 0, r.output
+    import yaml
+
+    shown = yaml.safe_load(r.stdout)
+    assert sorted(shown) == sorted(ScenarioModel.model_fields)
+    for o in shown["obstacles"]:
+        assert list(o) == ["center", "shape", "size", "angle_deg", "velocity", "waypoints",
+                           "speed"]
+    assert shown["obstacles"][0]["angle_deg"] == pytest.approx(30)
+    assert shown["obstacles"][1]["velocity"] == [0.1, -0.05]
+    assert shown["obstacles"][2]["waypoints"] == [[0.9, 0.9], [0.9, 1.1]]
+    assert shown["obstacles"][2]["speed"] == 0.2
+    again = tmp_path / "again.yaml"
+    again.write_text(r.stdout)
+    a, b = pfnav.load_scenario(f), pfnav.load_scenario(again)
+    assert a.replace(source="x") == b.replace(source="x")
+    assert run("show", str(again)).stdout == r.stdout
+    assert run("plan", str(again), "--json").stdout == run("plan", str(f), "--json").stdout
+    plain = yaml.safe_load(run("show", "paper-1").stdout)  # none moves: nulls, as read
+    assert plain["obstacles"][0]["velocity"] is None and plain["obstacles"][0]["speed"] is None
+    assert len(ObstacleModel.model_fields) == 7

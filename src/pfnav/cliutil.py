@@ -38,13 +38,35 @@ def writing(path: Path, option: str):
         raise fail(f"{where}: {option}: cannot write: {exc.strerror or exc}") from None
 
 
+#: The width of standard output where no terminal says one: whole tables.
+WHOLE_WIDTH = 200
+
+
 def wide_console():
-    """A rich Console for standard output: a pipe or a file gets whole tables, not tables
-    squeezed into 80 columns."""
+    """A rich Console for standard output, as wide as the terminal the output is read on.
+
+    ``COLUMNS`` where it is set; else the terminal's width (standard output's, or standard
+    error's when standard output is a pipe, as in ``pfnav ... | tee out.txt``); else, with
+    no terminal at all (a file, CI), whole tables, up to WHOLE_WIDTH columns, rather than
+    tables squeezed into 80 columns.
+    """
+    import os
+    import sys
+
     from rich.console import Console
 
+    columns = os.environ.get("COLUMNS", "").strip()
+    if columns.isdigit() and int(columns) > 0:
+        return Console(width=int(columns))
     out = Console()
-    return out if out.is_terminal else Console(width=200)
+    if out.is_terminal:
+        return out
+    if sys.stderr is sys.__stderr__ and sys.stderr is not None and sys.stderr.isatty():
+        try:
+            return Console(width=os.get_terminal_size(sys.stderr.fileno()).columns)
+        except (OSError, ValueError):
+            pass
+    return Console(width=WHOLE_WIDTH)
 
 
 def check_writable(path: Path, suffixes: tuple[str, ...], option: str) -> None:

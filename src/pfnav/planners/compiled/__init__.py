@@ -13,4 +13,49 @@
 
 Importing any of them imports numba; nothing outside this package does, and the rest of
 pfnav reaches it only through ``planners/engine.py``, on first use.
+
+numba compiles a function on its first call and keeps the machine code in its cache
+(``__pycache__`` beside the module, or ``NUMBA_CACHE_DIR``), so only the first run after
+an install compiles (about 10 s). When it does, the ``pfnav.kernel`` logger says so once,
+at INFO level (:data:`NOTICE`): silent for a library's caller unless logging is set up,
+and the ``pfnav`` command prints it on standard error. A function loaded from the cache
+says nothing.
 """
+
+from __future__ import annotations
+
+import logging
+
+from numba.core import event
+
+#: What the ``pfnav.kernel`` logger says before the first compilation in this process.
+NOTICE = "compiling the kernel, once, about 10 s"
+LOG = logging.getLogger("pfnav.kernel")
+
+
+class CompileNotice(event.Listener):
+    """numba's compile events: the first compilation of one of pfnav's functions (not a
+    load from the cache, which sends no event) logs :data:`NOTICE`, once. ``package``:
+    whose functions count (by their module's name)."""
+
+    def __init__(self, package: str = "pfnav.") -> None:
+        self.package = package
+        self.said = False
+
+    def on_start(self, ev) -> None:
+        """A compilation starts: say so, the first time it is pfnav's."""
+        if self.said:
+            return
+        dispatcher = (ev.data or {}).get("dispatcher")
+        module = getattr(getattr(dispatcher, "py_func", None), "__module__", "") or ""
+        if module.startswith(self.package):
+            self.said = True
+            LOG.info(NOTICE)
+
+    def on_end(self, ev) -> None:
+        """A compilation ends: nothing to do."""
+
+
+#: The one listener, registered as this package is imported (before any compilation).
+LISTENER = CompileNotice()
+event.register("numba:compile", LISTENER)
