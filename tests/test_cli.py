@@ -301,7 +301,7 @@ def test_the_extras_modules_are_pyprojects_extras():
     import re
     from pathlib import Path
 
-    from pfnav.cli import EXTRAS
+    from pfnav.clihelpers import EXTRAS
     from pfnav.scenarios.io import tomllib  # tomli before Python 3.11
 
     imported_as = {"protobuf": "google"}  # a distribution's name, where its module differs

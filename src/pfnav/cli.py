@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import inspect
 import json
-import logging
-import os
 import sys
 import warnings
 from pathlib import Path
@@ -21,6 +19,7 @@ from typer.core import TyperCommand, TyperGroup
 
 from pfnav import report
 from pfnav.benchcli import bench_app
+from pfnav.clihelpers import command_of, every_key, kernel_notice, listing, missing_extra, typed
 from pfnav.cliutil import (
     EXIT_BAD_INPUT,
     EXIT_INTERNAL,
@@ -229,7 +228,7 @@ def scenarios_command():
     """List the built-in scenarios, a line each."""
     from pfnav.scenarios import BUILTINS
 
-    _listing([(name, raw.get("description", "")) for name, raw in BUILTINS.items()], 10)
+    listing([(name, raw.get("description", "")) for name, raw in BUILTINS.items()], 10)
 
 
 @app.command("show")
@@ -241,7 +240,7 @@ def show_command(
     from pfnav.scenarios.io import load_scenario
 
     with user_errors():
-        mapping = _every_key(load_scenario(scenario))
+        mapping = every_key(load_scenario(scenario))
     if as_json:
         typer.echo(json.dumps(mapping, indent=2))
     else:
@@ -250,45 +249,12 @@ def show_command(
         typer.echo(yaml.safe_dump(mapping, sort_keys=False, default_flow_style=None).rstrip())
 
 
-def _every_key(scenario) -> dict:
-    """``scenario.to_mapping()`` with each obstacle as a mapping of every key an obstacle
-    takes (``to_mapping`` leaves out the ones at their defaults): ``velocity``,
-    ``waypoints`` and ``speed`` null where the scenario has none, as a file that leaves
-    them out reads."""
-    from pfnav.units import to_degrees
-
-    mapping = scenario.to_mapping()
-    n = len(scenario.obstacles)
-    velocities = scenario.obstacle_velocities or [None] * n
-    routes = scenario.obstacle_routes or [None] * n
-    mapping["obstacles"] = [
-        {"center": list(o.center), "shape": o.shape, "size": o.size,
-         "angle_deg": to_degrees(o.angle),
-         "velocity": None if v is None else list(v),
-         "waypoints": None if r is None else [list(p) for p in r[0]],
-         "speed": None if r is None else r[1]}
-        for o, v, r in zip(scenario.obstacles, velocities, routes)]
-    return mapping
-
-
 @app.command("methods")
 def methods_command():
     """List the planning methods, a line each: the name, then what it does."""
     from pfnav.planners.registry import METHODS
 
-    _listing([(entry.name, entry.description) for entry in METHODS.values()], 18)
-
-
-def _listing(rows: list[tuple[str, str]], name_width: int) -> None:
-    """A name, then what it is, a line each; a description wider than the terminal (or
-    ``COLUMNS``) goes on in lines under itself."""
-    import textwrap
-
-    width = max(wide_console().width, name_width + 21)
-    indent = " " * (name_width + 1)
-    for name, text in rows:
-        typer.echo(textwrap.fill(f"{name:<{name_width}} {text}", width, subsequent_indent=indent,
-                                 break_on_hyphens=False, break_long_words=False))
+    listing([(entry.name, entry.description) for entry in METHODS.values()], 18)
 
 
 @app.command("batch")
@@ -449,68 +415,6 @@ def _usage_line(exc) -> str:
 _tidy_help(app, bench_app)  # every command registered by now
 
 
-#: The extras' modules (pyproject.toml's optional dependencies, by the name they are
-#: imported as): a command that needs one that is not installed says which extra brings it.
-EXTRAS = {"optuna": "tune", "distributed": "tune", "dask": "tune",
-          "google": "vss",
-          "gymnasium": "envs",
-          "fastapi": "viewer", "uvicorn": "viewer", "websockets": "viewer",
-          "starlette": "viewer"}
-
-
-def _missing_extra(exc: BaseException) -> tuple[str, str] | None:
-    """The missing module and the extra that brings it, when ``exc`` (or what it was
-    raised from) is the ModuleNotFoundError of one of the extras' modules."""
-    for _ in range(10):  # a chain of causes, not a cycle
-        if isinstance(exc, ModuleNotFoundError) and exc.name:
-            top = exc.name.split(".")[0]
-            return (exc.name, EXTRAS[top]) if top in EXTRAS else None
-        if exc.__cause__ is None and exc.__context__ is None:
-            return None
-        exc = exc.__cause__ or exc.__context__  # type: ignore[assignment]
-    return None
-
-
-def _typed(argv: list[str]) -> str:
-    """The command line as typed, for the hint of an internal error (cut when long)."""
-    import shlex
-
-    line = shlex.join(argv)
-    return line if len(line) <= 100 else line[:96] + " ..."
-
-
-def _command(argv: list[str]) -> str:
-    """The command's name in ``argv`` (``tune``, ``bench scale``), its options left out."""
-    words = [a for a in argv if not a.startswith("-")]
-    if words and words[0] in ("bench",):
-        return " ".join(words[:2])
-    return words[0] if words else "pfnav"
-
-
-class _KernelNotice(logging.Handler):
-    """The ``pfnav.kernel`` logger's notice (the kernel compiles, once) on standard error,
-    from this process only (a forked worker compiling too stays quiet)."""
-
-    def __init__(self) -> None:
-        super().__init__(logging.INFO)
-        self.pid = os.getpid()
-
-    def emit(self, record: logging.LogRecord) -> None:
-        """Print ``pfnav: MESSAGE`` on standard error."""
-        if os.getpid() == self.pid:
-            typer.echo(f"pfnav: {record.getMessage()}", err=True)
-
-
-def _kernel_notice() -> None:
-    """Let the compiled package's notice through to standard error (it says nothing for a
-    library's caller): the first run after an install is not ten silent seconds."""
-    log = logging.getLogger("pfnav.kernel")
-    if not any(isinstance(h, _KernelNotice) for h in log.handlers):
-        log.addHandler(_KernelNotice())
-    log.setLevel(logging.INFO)
-    log.propagate = False
-
-
 def main() -> None:
     """The ``pfnav`` command's entry point.
 
@@ -522,8 +426,8 @@ def main() -> None:
     shown = warnings.showwarning
     warnings.showwarning = _show_warning
     argv = sys.argv[1:]
-    hint = f"run pfnav --debug {_typed([a for a in argv if a != '--debug'])} for the traceback"
-    _kernel_notice()
+    hint = f"run pfnav --debug {typed([a for a in argv if a != '--debug'])} for the traceback"
+    kernel_notice()
     try:
         code = app(standalone_mode=False, prog_name="pfnav")
         raise SystemExit(code if isinstance(code, int) else 0)
@@ -545,10 +449,10 @@ def main() -> None:
         if _is(exc, "Abort"):
             typer.echo("pfnav: aborted", err=True)
             raise SystemExit(1) from None
-        missing = _missing_extra(exc)
+        missing = missing_extra(exc)
         if missing is not None:  # not installed: bad input, under --debug too
             module, extra = missing
-            typer.echo(f"pfnav: error: {_command(argv)} needs the {extra} extra ({module} is "
+            typer.echo(f"pfnav: error: {command_of(argv)} needs the {extra} extra ({module} is "
                        f'not installed): pip install ".[{extra}]"', err=True)
             raise SystemExit(EXIT_BAD_INPUT) from None
         if _DEBUG["on"]:

@@ -1,0 +1,104 @@
+"""What the ``pfnav`` command's ``main()`` does around every command (the line of a
+missing extra, the hint of an internal error, the kernel's compile notice), and the
+layout of ``pfnav scenarios``, ``methods`` and ``show``: kept out of ``cli.py``, which
+holds the commands."""
+
+from __future__ import annotations
+
+import logging
+import os
+import shlex
+import textwrap
+
+import typer
+
+from pfnav.cliutil import wide_console
+from pfnav.units import to_degrees
+
+#: The extras' modules (pyproject.toml's optional dependencies, by the name they are
+#: imported as): a command that needs one that is not installed says which extra brings it.
+EXTRAS = {"optuna": "tune", "distributed": "tune", "dask": "tune",
+          "google": "vss",
+          "gymnasium": "envs",
+          "fastapi": "viewer", "uvicorn": "viewer", "websockets": "viewer",
+          "starlette": "viewer"}
+
+
+def missing_extra(exc: BaseException) -> tuple[str, str] | None:
+    """The missing module and the extra that brings it, when ``exc`` (or what it was
+    raised from) is the ModuleNotFoundError of one of the extras' modules."""
+    for _ in range(10):  # a chain of causes, not a cycle
+        if isinstance(exc, ModuleNotFoundError) and exc.name:
+            top = exc.name.split(".")[0]
+            return (exc.name, EXTRAS[top]) if top in EXTRAS else None
+        if exc.__cause__ is None and exc.__context__ is None:
+            return None
+        exc = exc.__cause__ or exc.__context__  # type: ignore[assignment]
+    return None
+
+
+def typed(argv: list[str]) -> str:
+    """The command line as typed, for the hint of an internal error (cut when long)."""
+    line = shlex.join(argv)
+    return line if len(line) <= 100 else line[:96] + " ..."
+
+
+def command_of(argv: list[str]) -> str:
+    """The command's name in ``argv`` (``tune``, ``bench scale``), its options left out."""
+    words = [a for a in argv if not a.startswith("-")]
+    if words and words[0] in ("bench",):
+        return " ".join(words[:2])
+    return words[0] if words else "pfnav"
+
+
+class KernelNotice(logging.Handler):
+    """The ``pfnav.kernel`` logger's notice (the kernel compiles, once) on standard error,
+    from this process only (a forked worker compiling too stays quiet)."""
+
+    def __init__(self) -> None:
+        super().__init__(logging.INFO)
+        self.pid = os.getpid()
+
+    def emit(self, record: logging.LogRecord) -> None:
+        """Print ``pfnav: MESSAGE`` on standard error."""
+        if os.getpid() == self.pid:
+            typer.echo(f"pfnav: {record.getMessage()}", err=True)
+
+
+def kernel_notice() -> None:
+    """Let the compiled package's notice through to standard error (it says nothing for a
+    library's caller): the first run after an install is not ten silent seconds."""
+    log = logging.getLogger("pfnav.kernel")
+    if not any(isinstance(h, KernelNotice) for h in log.handlers):
+        log.addHandler(KernelNotice())
+    log.setLevel(logging.INFO)
+    log.propagate = False
+
+
+def listing(rows: list[tuple[str, str]], name_width: int) -> None:
+    """A name, then what it is, a line each; a description wider than the terminal (or
+    ``COLUMNS``) goes on in lines under itself."""
+    width = max(wide_console().width, name_width + 21)
+    indent = " " * (name_width + 1)
+    for name, text in rows:
+        typer.echo(textwrap.fill(f"{name:<{name_width}} {text}", width, subsequent_indent=indent,
+                                 break_on_hyphens=False, break_long_words=False))
+
+
+def every_key(scenario) -> dict:
+    """``scenario.to_mapping()`` with each obstacle as a mapping of every key an obstacle
+    takes (``to_mapping`` leaves out the ones at their defaults): ``velocity``,
+    ``waypoints`` and ``speed`` null where the scenario has none, as a file that leaves
+    them out reads."""
+    mapping = scenario.to_mapping()
+    n = len(scenario.obstacles)
+    velocities = scenario.obstacle_velocities or [None] * n
+    routes = scenario.obstacle_routes or [None] * n
+    mapping["obstacles"] = [
+        {"center": list(o.center), "shape": o.shape, "size": o.size,
+         "angle_deg": to_degrees(o.angle),
+         "velocity": None if v is None else list(v),
+         "waypoints": None if r is None else [list(p) for p in r[0]],
+         "speed": None if r is None else r[1]}
+        for o, v, r in zip(scenario.obstacles, velocities, routes)]
+    return mapping
