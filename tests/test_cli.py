@@ -95,6 +95,7 @@ def test_missing_file_and_bad_outputs_exit_2_and_write_nothing(tmp_path):
     assert r.exit_code == 2 and "unknown method 'magic'" in r.stderr
 
 
+@pytest.mark.slow
 def test_the_installed_command_prints_no_traceback_and_skips_matplotlib(tmp_path):
     f = tmp_path / "s.json"
     f.write_text('{"start": [0.2, 0.2, 0], "goal": [1, 1], "params": {"delta": 0}}')

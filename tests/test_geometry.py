@@ -87,6 +87,7 @@ def test_world_collision_names_what_was_hit():
     assert wall_gap((0.75, 0.65, 0.0), 0.0375, (1.5, 1.3)) == pytest.approx(0.65 - 0.0375)
 
 
+@pytest.mark.slow
 def test_pose_gaps_memory_grows_with_the_path_not_with_the_path_times_the_bodies():
     import tracemalloc
 

@@ -61,6 +61,7 @@ def rows():
     return run_quality(3, 5, FAST)
 
 
+@pytest.mark.slow
 def test_same_seed_same_rows(rows):
     again = run_quality(3, 5, FAST)
     strip = lambda rs: [{k: v for k, v in r.items() if k != "time_s"} for r in rs]  # noqa: E731
@@ -69,11 +70,13 @@ def test_same_seed_same_rows(rows):
     assert strip(rows) != strip(other)
 
 
+@pytest.mark.slow
 def test_worker_processes_give_the_same_rows(rows):
     strip = lambda rs: [{k: v for k, v in r.items() if k != "time_s"} for r in rs]  # noqa: E731
     assert strip(run_quality(3, 5, FAST, jobs=2)) == strip(rows)
 
 
+@pytest.mark.slow
 def test_rows_and_summary_are_consistent(rows):
     assert len(rows) == 3 * len(FAST) and set(rows[0]) == set(COLUMNS)
     summary = summarise(rows, FAST, n=3, seed=5)

@@ -13,6 +13,7 @@ from pfnav.errors import PfnavError
 IDS = ["pfnav/Reach-v0", "pfnav/Match-v0"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("env_id", IDS)
 def test_check_env_passes_and_render_draws_the_field(env_id):
     env = gymnasium.make(env_id, render_mode="rgb_array")

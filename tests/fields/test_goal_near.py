@@ -57,6 +57,7 @@ NEAR = {"start": [0.2, 0.2, 45], "goal": [1.0, 0.8], "obstacles": [[1.08, 0.85]]
 FIXED = [0, 3, 4, 9]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("k", FIXED)
 def test_a_ball_inside_a_barrier_is_reached_with_the_goal_near_barrier(k):
     from pfnav.scenarios.traps import trap_scenes

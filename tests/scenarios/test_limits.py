@@ -107,6 +107,7 @@ def test_the_nesting_limit_at_and_past_its_bound():
         pfnav.load_scenario({**ok, "x": [deep]})
 
 
+@pytest.mark.slow
 def test_the_value_limit_at_and_past_its_bound():
     limits.check_structure([0] * (limits.MAX_VALUES - 1), "x")
     with pytest.raises(pfnav.ScenarioError, match="more than 1,000,000 values"):
@@ -145,6 +146,7 @@ def test_a_file_of_many_with_one_hostile_entry_names_it(tmp_path):
 YAML_TEXT = st.text(alphabet=string.printable + "éÉ&*!|>%@`{}[]:,-#\"'", max_size=300)
 
 
+@pytest.mark.slow
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(body=YAML_TEXT, suffix=st.sampled_from([".yaml", ".json", ".toml"]),
        head=st.booleans())

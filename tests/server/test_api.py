@@ -78,6 +78,7 @@ def test_bad_or_over_bound_requests_are_422_with_a_message(path, body, words):
         assert words in detail
 
 
+@pytest.mark.slow
 def test_200_concurrent_plans_on_loopback_none_lost_none_500(server_url):
     async def many():
         async with httpx.AsyncClient(base_url=server_url, timeout=60.0) as http:
@@ -110,12 +111,14 @@ def test_pfnav_serve_binds_127_0_0_1_unless_told_and_says_so(monkeypatch):
 schema = schemathesis.openapi.from_asgi("/openapi.json", app)
 
 
+@pytest.mark.slow
 @schema.parametrize()
 @settings(max_examples=40, deadline=None)
 def test_the_api_never_answers_500(case):
     case.call_and_validate(checks=[not_a_server_error])
 
 
+@pytest.mark.slow
 def test_ctrl_c_stops_pfnav_serve_without_a_traceback():
     # Ctrl-C pressed twice (uvicorn's forced exit) cancelled its lifespan task (the app
     # has no start-up or shut-down work) mid-wait, and it logged a traceback; three

@@ -64,6 +64,7 @@ def _drag(page, start, end, steps=25):
                            " === null", timeout=20_000)
 
 
+@pytest.mark.slow
 def test_dragging_the_ball_redraws_the_path_and_the_outcome(page):
     before = page.evaluate("window.pfnav.state.plan.path")
     text = page.locator("#outcome").inner_text()
@@ -83,6 +84,7 @@ def test_dragging_the_ball_redraws_the_path_and_the_outcome(page):
     assert len(lat) >= 5 and p95 < 2000  # it keeps up; the 50 ms is reported, not timed
 
 
+@pytest.mark.slow
 def test_dragging_a_robot_moves_it_and_the_plan_follows(page):
     robot = page.evaluate("window.pfnav.state.scenario.obstacles[2].center")
     plans = page.evaluate("window.pfnav.plans")
@@ -93,6 +95,7 @@ def test_dragging_a_robot_moves_it_and_the_plan_follows(page):
     assert page.evaluate("window.pfnav.plans") > plans
 
 
+@pytest.mark.slow
 def test_switching_the_method_replans_and_a_screenshot_is_kept(page):
     page.select_option("#method", "subgoals")
     page.wait_for_function("document.querySelector('#outcome').textContent"
@@ -105,6 +108,7 @@ def test_switching_the_method_replans_and_a_screenshot_is_kept(page):
     assert shot.stat().st_size > 10_000
 
 
+@pytest.mark.slow
 def test_a_live_match_plays_over_the_websocket(page):
     page.click("#tab-match")
     page.click("#speed4")
@@ -116,6 +120,7 @@ def test_a_live_match_plays_over_the_websocket(page):
     assert "attacker" in page.locator("#roles").inner_text()
 
 
+@pytest.mark.slow
 def test_a_simulated_run_plays_back(page):
     page.click("#tab-run")
     page.click("#run-speed4")

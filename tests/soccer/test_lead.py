@@ -121,6 +121,7 @@ def test_the_lead_setting_is_checked_and_a_match_with_it_is_the_same_each_time()
     assert all(math.isfinite(v) for t in a.ticks for p in t[1] for v in p)
 
 
+@pytest.mark.slow
 def test_with_the_camera_two_frames_late_the_lead_halves_the_touches_pfnav_starts():
     def touches(spec: str) -> int:
         return sum(play(MatchConfig(seconds=20.0, seed=s, blue=spec, yellow="chaser",

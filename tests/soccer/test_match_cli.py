@@ -21,6 +21,7 @@ def test_match_prints_the_score_and_report():
     assert "robot contacts" in r.stdout and "real-time factor" in r.stdout
 
 
+@pytest.mark.slow
 def test_match_json_record_replay_and_gif(tmp_path):
     rec, gif = tmp_path / "m.jsonl", tmp_path / "m.gif"
     r = run("match", "--seconds", "2", "--json", "--record", str(rec), "--blue", "chaser",

@@ -35,6 +35,7 @@ def test_the_pareto_front_is_the_non_dominated_points():
     assert front_of(points, ["maximize", "maximize"]) == [0, 2, 3]
 
 
+@pytest.mark.slow
 def test_a_small_study_runs_resumes_from_sqlite_and_its_front_is_non_dominated(tmp_path):
     storage = f"sqlite:///{tmp_path / 'study.db'}"
     first = run_study("quality", ["success", "length_ratio"], trials=3, n=12, seed=0,
@@ -64,6 +65,7 @@ def test_objectives_and_parameters_are_checked():
     assert within("quality", {"xi": 2.0})["xi"] == 2.0
 
 
+@pytest.mark.slow
 def test_an_unreachable_scheduler_is_one_line_within_seconds():
     started = time.monotonic()
     with pytest.raises(PfnavError, match="--scheduler: cannot reach"):
@@ -73,6 +75,7 @@ def test_an_unreachable_scheduler_is_one_line_within_seconds():
         connect("127.0.0.1:8786")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("args,words", [
     (["tune", "--objectives", "success,speed"], "unknown objective"),
     (["tune", "--bench", "nope"], "unknown benchmark"),

@@ -12,6 +12,7 @@ def _recording(n):
                      np.full((n, 2), 0.75), np.zeros((n, 6, 2)), np.zeros((n, 2)), {})
 
 
+@pytest.mark.slow
 def test_a_match_gif_of_one_tick_and_of_many(tmp_path):
     for n in (1, 90):
         out = animate_match(_recording(n), tmp_path / f"m{n}.gif")

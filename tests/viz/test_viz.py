@@ -111,6 +111,7 @@ def test_paper_figures_are_written(tmp_path):
         assert Image.open(p).size[0] > 400
 
 
+@pytest.mark.slow
 def test_gif_has_the_expected_frames(tmp_path, paper3):
     s, r = paper3
     movie = animate(s, r, tmp_path / "a.gif", seconds=2, fps=3)
@@ -121,6 +122,7 @@ def test_gif_has_the_expected_frames(tmp_path, paper3):
     assert movie.bytes == movie.path.stat().st_size < 5 * 1024 * 1024
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seconds,fps", [(10, 15), (3, 10), (2, 60)])
 def test_a_gif_plays_for_the_seconds_asked(tmp_path, paper3, seconds, fps):
     s, r = paper3
@@ -178,6 +180,7 @@ def test_mp4_without_ffmpeg_is_a_clear_error(tmp_path, paper3, monkeypatch):
     assert not (tmp_path / "a.mp4").exists()
 
 
+@pytest.mark.slow
 def test_a_run_is_drawn_with_its_tracks_coloured_by_time(tmp_path):
     from matplotlib.collections import LineCollection
 
@@ -203,6 +206,7 @@ def test_a_run_is_drawn_with_its_tracks_coloured_by_time(tmp_path):
     assert played / 1000 == pytest.approx(run.time, rel=0.1, abs=0.05)
 
 
+@pytest.mark.slow
 def test_simulate_writes_its_plot_and_gif(tmp_path):
     r = CliRunner().invoke(app, ["simulate", "paper-1", "--plot", str(tmp_path / "r.svg"),
                                  "--gif", str(tmp_path / "r.gif")])
