@@ -328,7 +328,7 @@ def test_an_unrelated_missing_module_is_still_an_internal_error(monkeypatch, cap
     assert code == 3 and "internal error: ModuleNotFoundError" in out.err
 
 
-def test_the_kernel_compiling_is_said_once_and_not_from_a_cache(tmp_path, monkeypatch, caplog):
+def test_the_kernel_compiling_is_said_once_and_not_from_a_cache(tmp_path, monkeypatch):
     # numba's compile events: a function compiled into an empty cache logs the notice,
     # once; the same function loaded from that cache (a fresh import) logs nothing.
     import importlib
@@ -343,7 +343,11 @@ def test_the_kernel_compiling_is_said_once_and_not_from_a_cache(tmp_path, monkey
         "@numba.njit(cache=True)\ndef g(x):\n    return x * 2\n")
     monkeypatch.setattr(config, "CACHE_DIR", str(tmp_path / "cache"))
     monkeypatch.syspath_prepend(str(tmp_path))
-    caplog.set_level(logging.INFO, logger="pfnav.kernel")
+    said: list[str] = []
+    handler = logging.Handler(logging.INFO)
+    handler.emit = lambda record: said.append(record.getMessage())  # type: ignore[method-assign]
+    monkeypatch.setattr(compiled.LOG, "level", logging.INFO)
+    compiled.LOG.addHandler(handler)
 
     def calls(*names):
         listener = compiled.CompileNotice(package="ux_kernel")
@@ -355,13 +359,16 @@ def test_the_kernel_compiling_is_said_once_and_not_from_a_cache(tmp_path, monkey
         finally:
             event.unregister("numba:compile", listener)
             sys.modules.pop("ux_kernel", None)
-        said = [r.getMessage() for r in caplog.records if r.name == "pfnav.kernel"]
-        caplog.clear()
-        return said
+        out = said[:]
+        said.clear()
+        return out
 
-    assert calls("f", "g") == [compiled.NOTICE]
-    assert list((tmp_path / "cache").rglob("*.nbi"))
-    assert calls("f", "g") == []
+    try:
+        assert calls("f", "g") == [compiled.NOTICE]
+        assert list((tmp_path / "cache").rglob("*.nbi"))
+        assert calls("f", "g") == []
+    finally:
+        compiled.LOG.removeHandler(handler)
     assert compiled.LISTENER in event._registered["numba:compile"]
     assert compiled.LISTENER.package == "pfnav."
 
