@@ -455,3 +455,26 @@ def test_show_prints_every_key_and_moving_obstacles_round_trip(tmp_path):
     plain = yaml.safe_load(run("show", "paper-1").stdout)  # none moves: nulls, as read
     assert plain["obstacles"][0]["velocity"] is None and plain["obstacles"][0]["speed"] is None
     assert len(ObstacleModel.model_fields) == 7
+
+
+def test_under_a_pipe_the_tables_fit_the_terminal_that_standard_error_is_on():
+    # `pfnav methods | less` on a 70-column terminal: standard output is a pipe, so its
+    # width is the terminal's that standard error (the user's screen) is on.
+    import fcntl
+    import pty
+    import struct
+    import termios
+
+    main_fd, screen = pty.openpty()
+    try:
+        fcntl.ioctl(screen, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 70, 0, 0))
+        env = {k: v for k, v in os.environ.items() if k not in ("COLUMNS", "LINES")}
+        p = subprocess.run([sys.executable, "-c", "from pfnav.cli import main; main()",
+                            "methods"], stdout=subprocess.PIPE, stderr=screen, text=True,
+                           env=env, timeout=120)
+    finally:
+        os.close(screen)
+        os.close(main_fd)
+    assert p.returncode == 0
+    widths = [len(line) for line in p.stdout.splitlines()]
+    assert max(widths) <= 70 and len(widths) > 10, p.stdout
