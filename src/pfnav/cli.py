@@ -19,6 +19,7 @@ from typer.core import TyperCommand, TyperGroup
 
 from pfnav import report
 from pfnav.benchcli import bench_app
+from pfnav.clihelpers import command_of, every_key, kernel_notice, listing, missing_extra, typed
 from pfnav.cliutil import (
     EXIT_BAD_INPUT,
     EXIT_INTERNAL,
@@ -230,8 +231,7 @@ def scenarios_command():
     """List the built-in scenarios, a line each."""
     from pfnav.scenarios import BUILTINS
 
-    for name, raw in BUILTINS.items():
-        typer.echo(f"{name:<10} {raw.get('description', '')}")
+    listing([(name, raw.get("description", "")) for name, raw in BUILTINS.items()], 10)
 
 
 @app.command("show")
@@ -243,7 +243,7 @@ def show_command(
     from pfnav.scenarios.io import load_scenario
 
     with user_errors():
-        mapping = load_scenario(scenario).to_mapping()
+        mapping = every_key(load_scenario(scenario))
     if as_json:
         typer.echo(json.dumps(mapping, indent=2))
     else:
@@ -257,8 +257,7 @@ def methods_command():
     """List the planning methods, a line each: the name, then what it does."""
     from pfnav.planners.registry import METHODS
 
-    for entry in METHODS.values():
-        typer.echo(f"{entry.name:<18} {entry.description}")
+    listing([(entry.name, entry.description) for entry in METHODS.values()], 18)
 
 
 @app.command("batch")
@@ -424,12 +423,16 @@ _tidy_help(app, bench_app)  # every command registered by now
 def main() -> None:
     """The ``pfnav`` command's entry point.
 
-    Bad input exits 2 with one line (the commands see to it); anything else that goes
+    Bad input exits 2 with one line (the commands see to it), and so does a command whose
+    extra is not installed (the ``pip install`` that brings it); anything else that goes
     wrong inside pfnav is an internal error: one line on standard error and exit code 3,
     never a traceback with the exit code of an outcome (``--debug`` shows it).
     """
     shown = warnings.showwarning
     warnings.showwarning = _show_warning
+    argv = sys.argv[1:]
+    hint = f"run pfnav --debug {typed([a for a in argv if a != '--debug'])} for the traceback"
+    kernel_notice()
     try:
         code = app(standalone_mode=False, prog_name="pfnav")
         raise SystemExit(code if isinstance(code, int) else 0)
@@ -441,8 +444,7 @@ def main() -> None:
     except MemoryError:
         if _DEBUG["on"]:
             raise
-        typer.echo("pfnav: internal error: out of memory (run with --debug for the "
-                   "traceback)", err=True)
+        typer.echo(f"pfnav: internal error: out of memory ({hint})", err=True)
         raise SystemExit(EXIT_INTERNAL) from None
     except Exception as exc:  # noqa: BLE001 - the one place every other error lands
         if _is(exc, "ClickException"):  # a usage error: one line, not typer's panel
@@ -452,11 +454,16 @@ def main() -> None:
         if _is(exc, "Abort"):
             typer.echo("pfnav: aborted", err=True)
             raise SystemExit(1) from None
+        missing = missing_extra(exc)
+        if missing is not None:  # not installed: bad input, under --debug too
+            module, extra = missing
+            typer.echo(f"pfnav: error: {command_of(argv)} needs the {extra} extra ({module} is "
+                       f'not installed): pip install ".[{extra}]"', err=True)
+            raise SystemExit(EXIT_BAD_INPUT) from None
         if _DEBUG["on"]:
             raise
         what = str(exc).splitlines()[0][:300] if str(exc) else ""
-        typer.echo(f"pfnav: internal error: {type(exc).__name__}: {what} (run with "
-                   "--debug for the traceback)", err=True)
+        typer.echo(f"pfnav: internal error: {type(exc).__name__}: {what} ({hint})", err=True)
         raise SystemExit(EXIT_INTERNAL) from None
     finally:
         warnings.showwarning = shown

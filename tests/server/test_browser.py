@@ -9,19 +9,32 @@ from pathlib import Path
 
 import pytest
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 ARTEFACTS = Path(os.environ.get("PFNAV_ARTEFACTS", Path(__file__).parents[2] / "artefacts"))
+#: Set (to anything but "" or "0") where the browser tests must run: .ci/run sets it.
+REQUIRE = "PFNAV_REQUIRE_BROWSER"
+
+
+def find_chromium(which=shutil.which, environ=os.environ):
+    """Debian's chromium on the PATH; where there is none, the tests skip, saying why, or
+    fail where ``PFNAV_REQUIRE_BROWSER`` is set (CI, which installs it)."""
+    found = which("chromium") or which("chromium-browser")
+    if found is not None:
+        return found
+    reason = ("no chromium on the PATH, so the browser tests do not run (apt-get install "
+              "chromium; .ci/run installs it)")
+    if environ.get(REQUIRE, "") not in ("", "0"):
+        pytest.fail(f"{reason}, and {REQUIRE} is set")
+    pytest.skip(reason)
 
 
 @pytest.fixture(scope="module")
-def page(server_url):
-    if CHROMIUM is None:
-        pytest.fail("no chromium on the PATH: .ci/run installs Debian's chromium package "
-                    "(apt-get install chromium)")
+def page(request):
+    chromium = find_chromium()  # before the server starts: nothing to start without it
+    server_url = request.getfixturevalue("server_url")
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM,
+        browser = p.chromium.launch(executable_path=chromium,
                                     args=["--no-sandbox", "--disable-gpu"])
         page = browser.new_page(viewport={"width": 1200, "height": 800})
         page.goto(server_url + "/")
@@ -51,6 +64,7 @@ def _drag(page, start, end, steps=25):
                            " === null", timeout=20_000)
 
 
+@pytest.mark.slow
 def test_dragging_the_ball_redraws_the_path_and_the_outcome(page):
     before = page.evaluate("window.pfnav.state.plan.path")
     text = page.locator("#outcome").inner_text()
@@ -70,6 +84,7 @@ def test_dragging_the_ball_redraws_the_path_and_the_outcome(page):
     assert len(lat) >= 5 and p95 < 2000  # it keeps up; the 50 ms is reported, not timed
 
 
+@pytest.mark.slow
 def test_dragging_a_robot_moves_it_and_the_plan_follows(page):
     robot = page.evaluate("window.pfnav.state.scenario.obstacles[2].center")
     plans = page.evaluate("window.pfnav.plans")
@@ -80,6 +95,7 @@ def test_dragging_a_robot_moves_it_and_the_plan_follows(page):
     assert page.evaluate("window.pfnav.plans") > plans
 
 
+@pytest.mark.slow
 def test_switching_the_method_replans_and_a_screenshot_is_kept(page):
     page.select_option("#method", "subgoals")
     page.wait_for_function("document.querySelector('#outcome').textContent"
@@ -92,6 +108,7 @@ def test_switching_the_method_replans_and_a_screenshot_is_kept(page):
     assert shot.stat().st_size > 10_000
 
 
+@pytest.mark.slow
 def test_a_live_match_plays_over_the_websocket(page):
     page.click("#tab-match")
     page.click("#speed4")
@@ -103,6 +120,7 @@ def test_a_live_match_plays_over_the_websocket(page):
     assert "attacker" in page.locator("#roles").inner_text()
 
 
+@pytest.mark.slow
 def test_a_simulated_run_plays_back(page):
     page.click("#tab-run")
     page.click("#run-speed4")
@@ -112,3 +130,14 @@ def test_a_simulated_run_plays_back(page):
     assert page.locator("#run-outcome").inner_text().split()[0] in (
         "reached", "collision", "local", "timeout")
     assert float(page.locator("#run-clock").inner_text().split()[0]) > 0.0
+
+
+def test_without_chromium_the_browser_tests_skip_unless_they_are_required():
+    assert find_chromium(lambda name: "/opt/x/" + name, {}) == "/opt/x/chromium"
+    assert find_chromium(lambda name: None if name == "chromium" else "/b/" + name,
+                         {}) == "/b/chromium-browser"
+    for environ in ({}, {REQUIRE: ""}, {REQUIRE: "0"}):
+        with pytest.raises(pytest.skip.Exception, match="no chromium on the PATH"):
+            find_chromium(lambda name: None, environ)
+    with pytest.raises(pytest.fail.Exception, match=f"{REQUIRE} is set"):
+        find_chromium(lambda name: None, {REQUIRE: "1"})
