@@ -14,6 +14,7 @@ import inspect
 import math
 import re
 from collections.abc import Callable
+from typing import cast
 
 import pfnav.soccer.roles  # noqa: F401 - registers "pfnav"
 from pfnav.errors import PfnavError, cut, unknown
@@ -65,7 +66,7 @@ def _imported(spec: str, given: str, option: str) -> Callable[..., Strategy]:
     if not inspect.isclass(cls):  # a function (logging:basicConfig) is never called
         raise PfnavError(f"{option}: '{cut(module)}:{cut(name)}' cannot be made as a strategy: not a "
                          "class (a strategy is a class with act(frame) and reset())")
-    return cls
+    return cast("Callable[..., Strategy]", cls)
 
 
 def make(spec: str, rate_hz: float = 60.0, robot: DiffDrive | None = None,
