@@ -13,37 +13,44 @@ FastAPI serves (``/openapi.json``, ``/docs``).
 - ``WS /ws/match``: a live match, played a few ticks at a time as the page asks.
 
 Every request's work is bounded (``LIMITS``): robots, steps, grid cells, match length and
-ticks a message. Bad or over-bound input is a 422 with a message naming the key; nothing
-reads or writes a file on the server (a scenario comes as a mapping, never a path).
+ticks a message; a body of at most 1 MiB (``guard``); a plan, a field or a run within a
+time budget, in a worker process (``work``); at most 4 live matches, their ticks played in
+a worker thread. Bad or over-bound input is a 422 with a message naming the key (never the
+input echoed back); nothing reads or writes a file on the server (a scenario comes as a
+mapping, never a path). Only the Host and Origin of the address it listens on are
+answered (``guard``), and a match's strategies are registered names only: no request
+makes the server import or call code of its choosing.
 """
 
 from __future__ import annotations
 
-import math
-import time
+import json
+from collections.abc import Mapping
 from importlib import resources
 from typing import Any
 
-import numpy as np
+import anyio
 import yaml
 from fastapi import FastAPI, WebSocket, WebSocketDisconnect
+from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, Response
 from pydantic import BaseModel, Field
+from starlette.concurrency import run_in_threadpool
 
-from pfnav.errors import PfnavError
-from pfnav.fields.grid import Grid
-from pfnav.planners.api import plan
+from pfnav.errors import PfnavError, cut
 from pfnav.planners.registry import METHODS
-from pfnav.robot.simulate import simulate
 from pfnav.scenarios.builtin import BUILTINS
 from pfnav.scenarios.io import load_scenario, read_text
-from pfnav.scenarios.model import Scenario
+from pfnav.server import work as jobs
+from pfnav.server.guard import Guard
+from pfnav.server.work import LIMITS, BadInput, Busy, Pool, json_safe, scenario_of
 from pfnav.soccer.match import Game, MatchConfig
+from pfnav.soccer.teams import make
 
-LIMITS: dict[str, int] = {"obstacles": 50, "max_steps": 20_000, "grid_cells": 120 * 120,
-                          "path_points": 2_000, "match_seconds": 600, "ticks_per_message": 240,
-                          "yaml_bytes": 256 * 1024, "rate_hz": 240}
+__all__ = ["LIMITS", "BadInput", "app", "create_app", "json_safe", "scenario_of"]
 ASSETS = {"app.js": "text/javascript", "style.css": "text/css"}
+#: A WebSocket message's text at most (characters): ``{"ticks": 240}`` is 14.
+MAX_MESSAGE = 256
 
 
 class ScenarioBody(BaseModel):
@@ -80,50 +87,108 @@ class TextBody(BaseModel):
     text: str = Field(max_length=LIMITS["yaml_bytes"], description="The file's text.")
 
 
-class BadInput(Exception):
-    """A request the API refuses: a 422 with this message."""
+def validation_detail(errors) -> list[dict]:
+    """FastAPI's validation errors as messages only: where (each part cut to 80
+    characters) and what, never the input (which may be large, or NaN, which JSON cannot
+    carry); at most 20."""
+    out = []
+    for e in list(errors)[:20]:
+        loc = [part if isinstance(part, int) else cut(str(part)) for part in e.get("loc", ())]
+        out.append({"loc": loc, "msg": cut(str(e.get("msg", "")), 200),
+                    "type": cut(str(e.get("type", "")))})
+    return out
 
 
-def scenario_of(mapping: dict) -> Scenario:
-    """A checked scenario from a request's mapping, within the server's bounds."""
+class Refused(Exception):
+    """A WebSocket message the match does not take: an error message, then a close with
+    ``code``."""
+
+    def __init__(self, message: str, code: int = 1008):
+        super().__init__(message)
+        self.code = code
+
+
+def ticks_asked(message: Mapping[str, Any]) -> int:
+    """The ticks a WebSocket message asks for: ``{"ticks": k}``, k a whole number from 0
+    (at most 240 are played a message); anything else is Refused."""
+    if message.get("type") == "websocket.disconnect":
+        raise WebSocketDisconnect(message.get("code", 1000))
+    text = message.get("text")
+    if text is None:
+        raise Refused("expected a text message {\"ticks\": k} (got a binary one)", 1003)
+    if len(text) > MAX_MESSAGE:
+        raise Refused(f"expected {{\"ticks\": k}}, at most {MAX_MESSAGE} characters")
+
+    def no_constant(name: str):
+        raise ValueError(f"{name} is not a number here")
+
     try:
-        s = load_scenario(dict(mapping))
-    except PfnavError as exc:
-        raise BadInput(str(exc)) from None
-    except (TypeError, ValueError, RecursionError) as exc:  # a mapping no file could hold
-        raise BadInput(f"scenario: {type(exc).__name__}: {str(exc)[:200]}") from None
-    if len(s.obstacles) > LIMITS["obstacles"]:
-        raise BadInput(f"obstacles: at most {LIMITS['obstacles']} here (got "
-                       f"{len(s.obstacles)})")
-    if s.max_steps > LIMITS["max_steps"]:
-        raise BadInput(f"max_steps: at most {LIMITS['max_steps']} here (got {s.max_steps})")
-    return s
+        data = json.loads(text, parse_constant=no_constant)
+    except (ValueError, RecursionError) as exc:
+        raise Refused(f"expected JSON {{\"ticks\": k}} ({cut(str(exc))})") from None
+    if not isinstance(data, dict) or set(data) - {"ticks"}:
+        raise Refused("expected {\"ticks\": k}, an object with that key only")
+    k = data.get("ticks", 1)
+    if isinstance(k, bool) or not isinstance(k, int) or not 0 <= k <= 10**6:
+        raise Refused("ticks: expected a whole number from 0 (at most "
+                      f"{LIMITS['ticks_per_message']} are played a message)")
+    return min(k, LIMITS["ticks_per_message"])
 
 
-def json_safe(value):
-    """NaN and ±∞ as None, all the way down."""
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    if isinstance(value, dict):
-        return {k: json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [json_safe(v) for v in value]
-    return value
+def _match_config(q) -> MatchConfig:
+    """The match a WebSocket's query asks for, both strategies checked as registered
+    names before the Game is built (nothing is imported: ``module:Class`` is refused)."""
+    seconds = float(q.get("seconds", "60"))
+    if not 0 < seconds <= LIMITS["match_seconds"]:
+        raise PfnavError(f"seconds: at most {LIMITS['match_seconds']:g}")
+    seed = q.get("seed", "0")
+    if len(seed) > 20:
+        raise PfnavError("seed: expected a whole number from 0 to 2**63 - 1")
+    config = MatchConfig(seconds=seconds, seed=int(seed), blue=q.get("blue", "pfnav"),
+                         yellow=q.get("yellow", "chaser"))
+    make(config.blue, config.rate_hz, option="blue", allow_import=False)
+    make(config.yellow, config.rate_hz, option="yellow", allow_import=False)
+    return config
 
 
-def _finite(values) -> list:
-    """Floats for JSON: NaN and ±∞ as None."""
-    return [None if not math.isfinite(v) else v for v in values]
+def _play(game: Game, k: int) -> dict:
+    """``k`` more ticks (at most to the end), and the state after them."""
+    for _ in range(max(0, min(k, game.config.ticks - game.ticks))):
+        game.settle(game.tick())
+    roles = getattr(game.teams[0], "roles", None)
+    return json_safe({
+        "t": game.ticks * game.dt, "robots": [list(p) for p in game.poses],
+        "ball": list(game.ball), "score": list(game.score),
+        "roles": list(roles) if roles is not None else None,
+        "over": game.ticks >= game.config.ticks})
 
 
-def create_app() -> FastAPI:
-    """The viewer's app."""
+def create_app(host: str = "127.0.0.1", port: int = 8000, *, pool: Pool | None = None,
+               matches: int | None = None) -> FastAPI:
+    """The viewer's app, served on ``host``:``port`` (the Host and Origin it answers to,
+    besides 127.0.0.1, localhost and [::1]); ``pool`` runs its plans, fields and runs
+    (two workers, ``LIMITS["work_seconds"]`` a request, by default); at most ``matches``
+    live matches at once (``LIMITS["matches"]``)."""
     app = FastAPI(title="pfnav viewer", version="1",
                   description="Plan, evaluate and watch potential-field navigation.")
+    work = pool if pool is not None else Pool(LIMITS["workers"], LIMITS["work_seconds"])
+    most = LIMITS["matches"] if matches is None else matches
+    live = {"matches": 0}
+    app.state.pool, app.state.live = work, live
+    app.add_middleware(Guard, host=host, port=port, max_body=LIMITS["body_bytes"])
 
     @app.exception_handler(BadInput)
     async def bad_input(request, exc: BadInput):
         return JSONResponse(status_code=422, content={"detail": str(exc)})
+
+    @app.exception_handler(Busy)
+    async def busy(request, exc: Busy):
+        return JSONResponse(status_code=503, content={"detail": str(exc)})
+
+    @app.exception_handler(RequestValidationError)
+    async def invalid(request, exc: RequestValidationError):
+        return JSONResponse(status_code=422, content={"detail": validation_detail(
+            exc.errors())})
 
     @app.get("/", response_class=HTMLResponse, include_in_schema=False)
     def page() -> str:
@@ -152,76 +217,26 @@ def create_app() -> FastAPI:
     def scenario(name: str) -> dict:
         """A built-in scenario, every key filled in."""
         if name not in BUILTINS:
-            raise BadInput(f"unknown built-in '{name}'; allowed: {', '.join(BUILTINS)}")
+            raise BadInput(f"unknown built-in '{cut(name)}'; allowed: {', '.join(BUILTINS)}")
         return load_scenario(name).to_mapping()
 
     @app.post("/api/plan")
     def plan_route(body: PlanBody) -> dict:
         """Plan the scenario: the outcome, its numbers and the path (at most 2,000 poses:
         every k-th, and the last)."""
-        s = scenario_of(body.scenario)
-        method = body.method or s.method
-        if method not in METHODS:
-            raise BadInput(f"method: unknown method '{method}'; allowed: "
-                           f"{', '.join(METHODS)}")
-        started = time.perf_counter()
-        try:
-            r = plan(s, method=method)
-        except PfnavError as exc:
-            raise BadInput(str(exc)) from None
-        elapsed = time.perf_counter() - started
-        path = r.path
-        step = max(1, math.ceil(len(path) / LIMITS["path_points"]))
-        keep = np.unique(np.r_[np.arange(0, len(path), step), len(path) - 1])
-        return {"method": method, "outcome": r.outcome.value, "steps": r.steps,
-                "length_m": r.length, "min_clearance_m": r.min_clearance,
-                "minimum": None if r.minimum is None else [float(v) for v in r.minimum],
-                "path": [_finite([float(p[0]), float(p[1])]) for p in path[keep]],
-                "elapsed_ms": 1e3 * elapsed}
+        return work.run(jobs.plan_job, body.scenario, body.method)
 
     @app.post("/api/field")
     def field_route(body: FieldBody) -> dict:
         """U on an nx × ny grid, clipped at 1.25 × the valley's highest corner (as the
         figures are), and the unit force directions if asked."""
-        s = scenario_of(body.scenario)
-        if body.nx * body.ny > LIMITS["grid_cells"]:
-            raise BadInput(f"nx × ny: at most {LIMITS['grid_cells']} cells")
-        length, width = s.field_size
-        grid = Grid((np.arange(body.nx) + 0.5) * length / body.nx,
-                    (np.arange(body.ny) + 0.5) * width / body.ny)
-        field = s.potential()
-        corners = np.array([[0, 0], [length, 0], [0, width], [length, width]], dtype=float)
-        ceiling = 1.25 * float(s.attraction().value(corners).max())
-        with np.errstate(all="ignore"):
-            u = np.minimum(np.nan_to_num(grid.values(field), nan=ceiling, posinf=ceiling),
-                           ceiling)
-            out: dict = {"x": grid.x.tolist(), "y": grid.y.tolist(), "ceiling": ceiling,
-                         "u": [_finite(row) for row in u.tolist()]}
-            if body.forces:
-                f = np.nan_to_num(grid.forces(field))
-                norm = np.hypot(f[..., 0], f[..., 1])
-                norm[norm == 0] = 1.0
-                out["fx"] = (f[..., 0] / norm).round(4).tolist()
-                out["fy"] = (f[..., 1] / norm).round(4).tolist()
-        return out
+        return work.run(jobs.field_job, body.scenario, body.nx, body.ny, body.forces)
 
     @app.post("/api/simulate")
     def simulate_route(body: RunBody) -> dict:
         """The closed loop (the Navigator at each camera frame), every tick: as
         ``pfnav simulate --json``."""
-        s = scenario_of(body.scenario)
-        if s.sim.rate_hz > LIMITS["rate_hz"]:
-            raise BadInput(f"sim.rate_hz: at most {LIMITS['rate_hz']} here (got "
-                           f"{s.sim.rate_hz:g})")
-        seconds = min(body.seconds or s.sim.time_limit_s, 30.0)
-        try:
-            run = simulate(s, seconds=seconds)
-        except PfnavError as exc:
-            raise BadInput(str(exc)) from None
-        out = run.to_dict()
-        out["per_tick"] = [{k: v for k, v in tick.items() if k != "wheels"}
-                           for tick in out["per_tick"]]
-        return json_safe(out)
+        return work.run(jobs.simulate_job, body.scenario, body.seconds)
 
     @app.post("/api/yaml")
     def to_yaml(body: ScenarioBody) -> dict:
@@ -244,36 +259,45 @@ def create_app() -> FastAPI:
     @app.websocket("/ws/match")
     async def match_socket(ws: WebSocket) -> None:
         """A live match: the page sends ``{"ticks": k}`` (at most 240 a message) and gets
-        the state after them; ``seed``, ``blue``, ``yellow``, ``seconds`` in the query."""
+        the state after them; ``seed``, ``blue``, ``yellow`` (registered strategies
+        only), ``seconds`` in the query. At most a few at once; the ticks are played in
+        a worker thread, so that the event loop keeps answering."""
         await ws.accept()
-        q = ws.query_params
+        if live["matches"] >= most:
+            await ws.send_json({"error": f"at most {most} live matches at once on this "
+                                "server; try again when one ends"})
+            await ws.close(code=1013)
+            return
+        live["matches"] += 1  # no await since the check: no other match got in between
         try:
-            seconds = float(q.get("seconds", "60"))
-            if not 0 < seconds <= LIMITS["match_seconds"]:
-                raise PfnavError(f"seconds: at most {LIMITS['match_seconds']:g}")
-            game = Game(MatchConfig(seconds=seconds, seed=int(q.get("seed", "0")),
-                                    blue=q.get("blue", "pfnav"), yellow=q.get("yellow",
-                                                                              "chaser")))
+            await _match(ws)
+        finally:
+            live["matches"] -= 1
+
+    async def _match(ws: WebSocket) -> None:
+        try:
+            config = _match_config(ws.query_params)
+            game = await run_in_threadpool(Game, config)
         except (PfnavError, ValueError) as exc:
-            await ws.send_json({"error": str(exc)})
+            await ws.send_json({"error": cut(str(exc), 300)})
             await ws.close(code=1008)
             return
         try:
-            while game.ticks < game.config.ticks:
-                msg = await ws.receive_json()
-                k = msg.get("ticks", 1) if isinstance(msg, dict) else 1
-                k = int(k) if isinstance(k, (int, float)) and math.isfinite(k) else 1
-                for _ in range(max(0, min(k, LIMITS["ticks_per_message"],
-                                          game.config.ticks - game.ticks))):
-                    game.settle(game.tick())
-                roles = getattr(game.teams[0], "roles", None)
-                await ws.send_json({
-                    "t": game.ticks * game.dt, "robots": [list(p) for p in game.poses],
-                    "ball": list(game.ball), "score": list(game.score),
-                    "roles": list(roles) if roles is not None else None,
-                    "over": game.ticks >= game.config.ticks})
+            while True:
+                k = ticks_asked(await ws.receive())
+                state = await anyio.to_thread.run_sync(_play, game, k)
+                await ws.send_json(state)
+                if state["over"]:
+                    await ws.close(code=1000)
+                    return
         except WebSocketDisconnect:
             return
+        except Refused as exc:
+            await ws.send_json({"error": str(exc)})
+            await ws.close(code=exc.code)
+        except PfnavError as exc:  # a strategy that failed mid-match
+            await ws.send_json({"error": f"the match stopped: {cut(str(exc), 300)}"})
+            await ws.close(code=1011)
 
     return app
 
