@@ -364,17 +364,44 @@ def serve_command(
 ):
     """The browser viewer: drag the robots and the ball, see the field and the path live,
     watch a match."""
+    import ipaddress
+    import socket
+
     if not 1 <= port <= 65535:
         raise fail(f"--port: expected a port from 1 to 65535 (got {port})")
     try:
         import uvicorn
 
-        from pfnav.server.app import app as web
+        from pfnav.server.app import create_app
     except ImportError as exc:
         raise fail(f'the viewer needs FastAPI and uvicorn: pip install ".[viewer]" ({exc})') \
             from None
-    url = f"http://{host}:{port}/"
-    where = "this machine only" if host in ("127.0.0.1", "localhost") else \
+    shown = host[:80] + ("…" if len(host) > 80 else "")
+    name = host.strip("[]")
+    if name.replace(".", "").isdigit():  # dotted digits: an IPv4 address or nothing
+        try:
+            ipaddress.IPv4Address(name)
+        except ValueError:
+            raise fail(f"--host: '{shown}' is not an IPv4 address") from None
+    # Resolved and bound here, before uvicorn (which logs and exits 1 or 3 on its own), and
+    # the bound socket handed to it: no other program can take the port in between.
+    try:
+        family, kind, proto, _, address = socket.getaddrinfo(
+            name, port, type=socket.SOCK_STREAM, flags=socket.AI_PASSIVE)[0]
+    except (socket.gaierror, UnicodeError, ValueError) as exc:
+        why = getattr(exc, "strerror", None) or exc
+        raise fail(f"--host: cannot resolve '{shown}' ({why})") from None
+    sock = socket.socket(family, kind, proto)
+    try:
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        sock.bind(address)
+    except OSError as exc:
+        sock.close()
+        raise fail(f"--port: cannot listen on {shown}:{port} ({exc.strerror or exc})") \
+            from None
+    web = create_app(host=name, port=port)
+    url = f"http://{'[' + name + ']' if family == socket.AF_INET6 else name}:{port}/"
+    where = "this machine only" if host in ("127.0.0.1", "localhost", "::1") else \
         "every machine that can reach this address"
     typer.echo(f"pfnav viewer on {url} (listening on {host}: {where}); Ctrl-C stops it")
     if open_page:
@@ -382,12 +409,14 @@ def serve_command(
         import webbrowser
 
         threading.Timer(1.0, webbrowser.open, args=(url,)).start()
+    # No lifespan: the app has no start-up or shut-down work, and its task, cancelled by a
+    # second Ctrl-C (uvicorn's forced exit), logged a traceback.
+    server = uvicorn.Server(uvicorn.Config(web, log_level="warning", lifespan="off"))
     try:
-        # No lifespan: the app has no start-up or shut-down work, and its task, cancelled
-        # by a second Ctrl-C (uvicorn's forced exit), logged a traceback.
-        uvicorn.run(web, host=host, port=port, log_level="warning", lifespan="off")
-    except OSError as exc:
-        raise fail(f"--port: cannot listen on {host}:{port} ({exc.strerror or exc})") from None
+        server.run(sockets=[sock])
+    finally:
+        sock.close()
+        web.state.pool.close()
 
 
 def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:

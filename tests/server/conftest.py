@@ -5,18 +5,26 @@ import time
 import pytest
 
 
-@pytest.fixture(scope="session")
-def server_url():
-    """The viewer on a free port of 127.0.0.1, in a thread, for the session."""
-    import uvicorn
-
-    from pfnav.server.app import app
-
+def free_port() -> int:
+    """A port of 127.0.0.1 free just now."""
     s = socket.socket()
     s.bind(("127.0.0.1", 0))
     port = s.getsockname()[1]
     s.close()
-    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port,
+    return port
+
+
+@pytest.fixture(scope="session")
+def server_url():
+    """The viewer on a free port of 127.0.0.1, in a thread, for the session (its Host and
+    Origin checks set for that port, as ``pfnav serve`` sets them)."""
+    import uvicorn
+
+    from pfnav.server.app import create_app
+
+    port = free_port()
+    web = create_app(host="127.0.0.1", port=port)
+    server = uvicorn.Server(uvicorn.Config(web, host="127.0.0.1", port=port,
                                            log_level="warning"))
     thread = threading.Thread(target=server.run, daemon=True)
     thread.start()
@@ -28,3 +36,4 @@ def server_url():
     yield f"http://127.0.0.1:{port}"
     server.should_exit = True
     thread.join(timeout=10.0)
+    web.state.pool.close()

@@ -108,7 +108,7 @@ def plan_random_walk(scenario):
             minima.append(trap)
         walk = random_walk(rng, chain.pose, int(rng.integers(1, bound + 1)), world,
                            scenario.params.delta)
-        chain.add(walk)
+        chain.add(walk[:_budget(scenario) - chain.steps + 1])  # a walk is in the budget too
         walks += 1
     unreached = d.outcome if d.outcome is not Outcome.COLLISION else Outcome.LOCAL_MINIMUM
     if chain.steps >= _budget(scenario) and d.outcome is not Outcome.REACHED:

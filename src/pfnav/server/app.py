@@ -25,6 +25,7 @@ makes the server import or call code of its choosing.
 from __future__ import annotations
 
 import json
+import threading
 from collections.abc import Mapping
 from importlib import resources
 from typing import Any
@@ -50,7 +51,7 @@ from pfnav.soccer.teams import make
 __all__ = ["LIMITS", "BadInput", "app", "create_app", "json_safe", "scenario_of"]
 ASSETS = {"app.js": "text/javascript", "style.css": "text/css"}
 #: A WebSocket message's text at most (characters): ``{"ticks": 240}`` is 14.
-MAX_MESSAGE = 256
+MAX_MESSAGE = 1024
 
 
 class ScenarioBody(BaseModel):
@@ -151,10 +152,12 @@ def _match_config(q) -> MatchConfig:
     return config
 
 
-def _play(game: Game, k: int) -> dict:
-    """``k`` more ticks (at most to the end), and the state after them."""
-    for _ in range(max(0, min(k, game.config.ticks - game.ticks))):
-        game.settle(game.tick())
+def _play(game: Game, k: int, lock: threading.Lock) -> dict:
+    """``k`` more ticks (at most to the end), played holding ``lock``, and the state after
+    them."""
+    with lock:
+        for _ in range(max(0, min(k, game.config.ticks - game.ticks))):
+            game.settle(game.tick())
     roles = getattr(game.teams[0], "roles", None)
     return json_safe({
         "t": game.ticks * game.dt, "robots": [list(p) for p in game.poses],
@@ -174,6 +177,9 @@ def create_app(host: str = "127.0.0.1", port: int = 8000, *, pool: Pool | None =
     work = pool if pool is not None else Pool(LIMITS["workers"], LIMITS["work_seconds"])
     most = LIMITS["matches"] if matches is None else matches
     live = {"matches": 0}
+    # One match's ticks at a time: they hold the GIL (pure Python), so more threads would
+    # play no faster and would keep the event loop waiting longer for it.
+    ticking = threading.Lock()
     app.state.pool, app.state.live = work, live
     app.add_middleware(Guard, host=host, port=port, max_body=LIMITS["body_bytes"])
 
@@ -285,7 +291,7 @@ def create_app(host: str = "127.0.0.1", port: int = 8000, *, pool: Pool | None =
         try:
             while True:
                 k = ticks_asked(await ws.receive())
-                state = await anyio.to_thread.run_sync(_play, game, k)
+                state = await anyio.to_thread.run_sync(_play, game, k, ticking)
                 await ws.send_json(state)
                 if state["over"]:
                     await ws.close(code=1000)
