@@ -500,3 +500,16 @@ def test_s4_with_4_matches_playing_every_route_still_answers(server_url):
     print(f"\nGET /api/methods with 4 matches playing: median "
           f"{1e3 * statistics.median(waits):.1f} ms, largest {1e3 * max(waits):.1f} ms")
     assert max(waits) < 1.0
+
+
+def test_the_test_client_raises_no_deprecation_warning():
+    # starlette's TestClient warns (StarletteDeprecationWarning) when it finds httpx but
+    # not httpx2; the test extra now installs httpx2. Skipped in an environment made
+    # before that (pip install ".[test]" again).
+    import subprocess
+    import sys
+
+    pytest.importorskip("httpx2")
+    r = subprocess.run([sys.executable, "-W", "error::DeprecationWarning", "-c",
+                        "import fastapi.testclient"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr[-500:]
