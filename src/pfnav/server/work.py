@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 import os
 import queue
+import signal
 import socket
 import subprocess
 import sys
@@ -196,7 +197,9 @@ def _serve(conn) -> None:
 
 
 def _child(fd: int) -> None:
-    """A worker process's entry: serve the jobs on the socket ``fd``."""
+    """A worker process's entry: serve the jobs on the socket ``fd``. Ctrl-C (sent to the
+    terminal's whole process group) is the server's to act on: it stops the workers."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     _serve(Connection(fd))
 
 
