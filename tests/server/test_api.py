@@ -281,6 +281,16 @@ def test_s3_every_route_answers_only_its_own_host(host, status):
     assert r.status_code == (status if status != 200 else 200)
 
 
+def test_s3_the_socket_answers_only_its_own_host_too():
+    from starlette.websockets import WebSocketDisconnect
+
+    with pytest.raises(WebSocketDisconnect) as refused:
+        with client.websocket_connect("ws://attacker.example:8000/ws/match",
+                                      headers={"origin": "http://attacker.example:8000"}):
+            pass
+    assert refused.value.code == 1008
+
+
 def test_s3_the_host_given_to_serve_is_answered_too():
     other = TestClient(create_app(host="viewer.lan", port=9000, pool=POOL),
                        base_url="http://viewer.lan:9000")
