@@ -523,3 +523,17 @@ def test_the_test_client_raises_no_deprecation_warning():
     r = subprocess.run([sys.executable, "-W", "error::DeprecationWarning", "-c",
                         "import fastapi.testclient"], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr[-500:]
+
+
+def test_s4_an_idle_match_is_closed_and_gives_its_place_back():
+    idle = create_app(pool=POOL, matches=1, idle_s=0.3)
+    quiet = TestClient(idle, base_url="http://127.0.0.1:8000")
+    with quiet.websocket_connect(f"{WS}?seconds=5") as ws:
+        ws.send_json({"ticks": 1})
+        ws.receive_json()
+        message, code = refused_with(ws)  # nothing sent for 0.3 s
+    assert "no message for 0.3 s" in message["error"] and code == 1001
+    assert idle.state.live["matches"] == 0
+    with quiet.websocket_connect(f"{WS}?seconds=5") as ws:
+        ws.send_json({"ticks": 1})
+        assert ws.receive_json()["t"] > 0

@@ -167,15 +167,17 @@ def _play(game: Game, k: int, lock: threading.Lock) -> dict:
 
 
 def create_app(host: str = "127.0.0.1", port: int = 8000, *, pool: Pool | None = None,
-               matches: int | None = None) -> FastAPI:
+               matches: int | None = None, idle_s: float | None = None) -> FastAPI:
     """The viewer's app, served on ``host``:``port`` (the Host and Origin it answers to,
     besides 127.0.0.1, localhost and [::1]); ``pool`` runs its plans, fields and runs
     (two workers, ``LIMITS["work_seconds"]`` a request, by default); at most ``matches``
-    live matches at once (``LIMITS["matches"]``)."""
+    live matches at once (``LIMITS["matches"]``), each closed after ``idle_s`` without a
+    message (``LIMITS["idle_seconds"]``), so that an idle socket does not keep a place."""
     app = FastAPI(title="pfnav viewer", version="1",
                   description="Plan, evaluate and watch potential-field navigation.")
     work = pool if pool is not None else Pool(LIMITS["workers"], LIMITS["work_seconds"])
     most = LIMITS["matches"] if matches is None else matches
+    idle = LIMITS["idle_seconds"] if idle_s is None else idle_s
     live = {"matches": 0}
     # One match's ticks at a time: they hold the GIL (pure Python), so more threads would
     # play no faster and would keep the event loop waiting longer for it.
@@ -290,7 +292,11 @@ def create_app(host: str = "127.0.0.1", port: int = 8000, *, pool: Pool | None =
             return
         try:
             while True:
-                k = ticks_asked(await ws.receive())
+                with anyio.move_on_after(idle) as waited:
+                    message = await ws.receive()
+                if waited.cancelled_caught:
+                    raise Refused(f"no message for {idle:g} s: the match is closed", 1001)
+                k = ticks_asked(message)
                 state = await anyio.to_thread.run_sync(_play, game, k, ticking)
                 await ws.send_json(state)
                 if state["over"]:

@@ -33,7 +33,8 @@ from pfnav.errors import PfnavError, cut
 LIMITS: dict[str, Any] = {"obstacles": 50, "max_steps": 20_000, "grid_cells": 120 * 120,
                           "path_points": 2_000, "match_seconds": 600, "ticks_per_message": 240,
                           "yaml_bytes": 256 * 1024, "rate_hz": 240, "body_bytes": 1 << 20,
-                          "work_seconds": 5.0, "workers": 2, "matches": 4}
+                          "work_seconds": 5.0, "workers": 2, "matches": 4,
+                          "idle_seconds": 300.0}
 
 
 class BadInput(Exception):
