@@ -314,4 +314,6 @@ def create_app(host: str = "127.0.0.1", port: int = 8000, *, pool: Pool | None =
     return app
 
 
+#: The app for 127.0.0.1:8000 (``pfnav serve``'s default); on another address or port, make
+#: one with ``create_app(host=..., port=...)``: this one answers 400 to any other Host.
 app = create_app()
