@@ -25,6 +25,7 @@ from pfnav.cliutil import (
     EXIT_INTERNAL,
     EXIT_NOT_REACHED,
     EXIT_REACHED,
+    bound_socket,
     check_writable,
     fail,
     overrides_from,
@@ -368,7 +369,6 @@ def serve_command(
 ):
     """The browser viewer: drag the robots and the ball, see the field and the path live,
     watch a match."""
-    import ipaddress
     import socket
 
     if not 1 <= port <= 65535:
@@ -380,29 +380,7 @@ def serve_command(
     except ImportError as exc:
         raise fail(f'the viewer needs FastAPI and uvicorn: pip install ".[viewer]" ({exc})') \
             from None
-    shown = host[:80] + ("…" if len(host) > 80 else "")
-    name = host.strip("[]")
-    if name.replace(".", "").isdigit():  # dotted digits: an IPv4 address or nothing
-        try:
-            ipaddress.IPv4Address(name)
-        except ValueError:
-            raise fail(f"--host: '{shown}' is not an IPv4 address") from None
-    # Resolved and bound here, before uvicorn (which logs and exits 1 or 3 on its own), and
-    # the bound socket handed to it: no other program can take the port in between.
-    try:
-        family, kind, proto, _, address = socket.getaddrinfo(
-            name, port, type=socket.SOCK_STREAM, flags=socket.AI_PASSIVE)[0]
-    except (socket.gaierror, UnicodeError, ValueError) as exc:
-        why = getattr(exc, "strerror", None) or exc
-        raise fail(f"--host: cannot resolve '{shown}' ({why})") from None
-    sock = socket.socket(family, kind, proto)
-    try:
-        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-        sock.bind(address)
-    except OSError as exc:
-        sock.close()
-        raise fail(f"--port: cannot listen on {shown}:{port} ({exc.strerror or exc})") \
-            from None
+    sock, name, family = bound_socket(host, port)
     web = create_app(host=name, port=port)
     url = f"http://{'[' + name + ']' if family == socket.AF_INET6 else name}:{port}/"
     where = "this machine only" if host in ("127.0.0.1", "localhost", "::1") else \

@@ -95,3 +95,35 @@ def overrides_from(sets: list[str]) -> dict:
         except yaml.YAMLError:
             raise fail(f"--set: {key.strip()}: cannot read the value '{text}'") from None
     return out
+
+
+def bound_socket(host: str, port: int):
+    """A TCP socket bound to ``host:port`` (resolved here), with the name and the address
+    family: a bad host or a port in use is bad input, one line and exit code 2. Bound
+    before the server starts (uvicorn logs and exits on its own) and handed to it, so no
+    other program can take the port in between."""
+    import ipaddress
+    import socket
+
+    shown = host[:80] + ("…" if len(host) > 80 else "")
+    name = host.strip("[]")
+    if name.replace(".", "").isdigit():  # dotted digits: an IPv4 address or nothing
+        try:
+            ipaddress.IPv4Address(name)
+        except ValueError:
+            raise fail(f"--host: '{shown}' is not an IPv4 address") from None
+    try:
+        family, kind, proto, _, address = socket.getaddrinfo(
+            name, port, type=socket.SOCK_STREAM, flags=socket.AI_PASSIVE)[0]
+    except (socket.gaierror, UnicodeError, ValueError) as exc:
+        why = getattr(exc, "strerror", None) or exc
+        raise fail(f"--host: cannot resolve '{shown}' ({why})") from None
+    sock = socket.socket(family, kind, proto)
+    try:
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        sock.bind(address)
+    except OSError as exc:
+        sock.close()
+        raise fail(f"--port: cannot listen on {shown}:{port} ({exc.strerror or exc})") \
+            from None
+    return sock, name, family

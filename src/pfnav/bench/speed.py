@@ -36,6 +36,7 @@ from pfnav.planners.api import plan, plan_many
 from pfnav.planners.compiled.descent import run_problem
 from pfnav.planners.compiled.layout import GRID_MIN_OBSTACLES
 from pfnav.planners.compiled.problem import pack_scenario
+from pfnav.progress import progress
 from pfnav.scenarios.io import load_scenario
 from pfnav.scenarios.model import Params, Scenario
 from pfnav.scenarios.random import random_soccer_scenes
@@ -306,7 +307,5 @@ def render(data: dict, console=None) -> None:
 def main(n: int, seed: int, batch: int, as_json: bool) -> dict:
     """Run the benchmark, a progress bar on standard error where it is a terminal; the
     JSON-ready results."""
-    from pfnav.progress import progress
-
     with progress(units(n), "bench speed") as bar:
         return run(n=n, seed=seed, batch=batch, progress=bar.advance)

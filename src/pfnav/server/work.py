@@ -29,6 +29,11 @@ from typing import Any
 import numpy as np
 
 from pfnav.errors import PfnavError, cut
+from pfnav.fields.grid import Grid
+from pfnav.planners.api import plan
+from pfnav.planners.registry import METHODS
+from pfnav.robot.simulate import simulate
+from pfnav.scenarios.io import load_scenario
 
 LIMITS: dict[str, Any] = {"obstacles": 50, "max_steps": 20_000, "grid_cells": 120 * 120,
                           "path_points": 2_000, "match_seconds": 600, "ticks_per_message": 240,
@@ -60,8 +65,6 @@ def check_counts(mapping: Any) -> None:
 
 def scenario_of(mapping: dict):
     """A checked scenario from a request's mapping, within the server's bounds."""
-    from pfnav.scenarios.io import load_scenario
-
     check_counts(mapping)
     try:
         s = load_scenario(dict(mapping))
@@ -96,9 +99,6 @@ def _finite(values) -> list:
 def plan_job(mapping: dict, method: str | None) -> dict:
     """``POST /api/plan``'s answer: the outcome, its numbers, the path (at most 2,000
     poses: every k-th, and the last)."""
-    from pfnav.planners.api import plan
-    from pfnav.planners.registry import METHODS
-
     s = scenario_of(mapping)
     method = method or s.method
     if method not in METHODS:
@@ -123,8 +123,6 @@ def plan_job(mapping: dict, method: str | None) -> dict:
 def field_job(mapping: dict, nx: int, ny: int, forces: bool) -> dict:
     """``POST /api/field``'s answer: U on the grid, clipped, and the force directions if
     asked."""
-    from pfnav.fields.grid import Grid
-
     s = scenario_of(mapping)
     if nx * ny > LIMITS["grid_cells"]:
         raise BadInput(f"nx × ny: at most {LIMITS['grid_cells']} cells")
@@ -149,8 +147,6 @@ def field_job(mapping: dict, nx: int, ny: int, forces: bool) -> dict:
 
 def simulate_job(mapping: dict, seconds: float | None) -> dict:
     """``POST /api/simulate``'s answer: the closed loop, every tick (no wheels)."""
-    from pfnav.robot.simulate import simulate
-
     s = scenario_of(mapping)
     if s.sim.rate_hz > LIMITS["rate_hz"]:
         raise BadInput(f"sim.rate_hz: at most {LIMITS['rate_hz']} here (got "
