@@ -322,3 +322,149 @@ def test_nothing_is_dodged_when_no_robot_comes_close():
     assert nav._threat(0.3, 0.3, 0.0, [0.8, 0.3], [0.5, 0.0]) is None  # moves away
     way = nav._threat(0.3, 0.3, 0.0, [0.8, 0.3], [-0.8, 0.0])  # head on, 0.6 s away
     assert way is not None and abs(way[0]) < 1e-12 and way[1] != 0.0  # across its path
+
+
+#: One frame's good inputs; each bad case below replaces one of them.
+FRAME = {"pose": (0.2, 0.3, 0.5), "goal": (1.0, 0.9), "obstacles": [(0.6, 0.6), (0.4, 0.9)],
+         "obstacle_velocities": [(0.1, 0.0), (0.0, -0.2)], "goal_velocity": (0.1, 0.1),
+         "approach": 0.4}
+#: The Navigator's ways to arrive: the paper's field alone (no approach) and each method.
+MODES = [None, "stage", "univector", "ditch"]
+BAD_FRAMES = [
+    ("pose", (0.2, 0.3)), ("pose", (0.2, 0.3, 0.5, 0.1)), ("pose", "abc"), ("pose", None),
+    ("pose", {"x": 0.2, "y": 0.3, "theta": 0.5}), ("pose", 0.2), ("pose", [[0.2], [0.3], [0.5]]),
+    ("goal", (1.0,)), ("goal", (1.0, 0.9, 0.0)), ("goal", "b1"), ("goal", None), ("goal", {}),
+    ("obstacles", np.zeros((2, 1))), ("obstacles", np.zeros((2, 3))),
+    ("obstacles", np.zeros((2, 2, 2))), ("obstacles", [0.6, 0.6]),
+    ("obstacles", [(0.6, 0.6), (0.4,)]), ("obstacles", [(0.6, 0.6, 0.1)]),
+    ("obstacles", [[0.6, 0.6], [0.4, 0.9, 1.0]]), ("obstacles", "ab"), ("obstacles", None),
+    ("obstacles", {"a": (0.6, 0.6)}), ("obstacles", [("a", "b")]),
+    ("obstacles", np.array([[0.6 + 1j, 0.6]])),
+    ("obstacle_velocities", [(0.1, 0.0), (0.0,)]), ("obstacle_velocities", np.zeros((2, 3))),
+    ("obstacle_velocities", "fast"), ("goal_velocity", (0.1,)), ("goal_velocity", "up"),
+    ("approach", "left"), ("approach", (0.4,)), ("approach", True),
+]
+NOT_FINITE = [(key, value) for value in (math.nan, math.inf, -math.inf) for key, value in (
+    ("pose", (value, 0.3, 0.5)), ("pose", (0.2, 0.3, value)), ("goal", (1.0, value)),
+    ("obstacles", [(0.6, 0.6), (value, 0.9)]), ("obstacles", np.array([[0.6, value]])),
+    ("obstacle_velocities", [(0.1, 0.0), (0.0, value)]), ("goal_velocity", (value, 0.1)),
+    ("approach", value))]
+#: Beyond the frame's bound (±1e4, as a scenario's coordinates): refused, not overflowed.
+HUGE = [("pose", (1e300, 0.3, 0.5)), ("pose", (0.2, -1e5, 0.5)), ("goal", (1.0, 2e4)),
+        ("obstacles", [(0.6, 0.6), (1e300, 0.9)]), ("obstacles", np.array([[-1e300, 0.6]])),
+        ("obstacle_velocities", [(0.1, 0.0), (0.0, 1e300)]), ("goal_velocity", (1e300, 0.1))]
+
+
+def _frame(mode, **change):
+    frame = dict(FRAME, approach=None if mode is None else FRAME["approach"])
+    frame.update(change)
+    return frame
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("key,value", BAD_FRAMES + NOT_FINITE + HUGE)
+def test_a_bad_frame_is_a_value_error_naming_the_argument(mode, key, value):
+    nav = Navigator(approach_method=mode or "stage")
+    with pytest.raises(ValueError) as info:
+        nav.step(**_frame(mode, **{key: value}))
+    assert isinstance(info.value, pfnav.ScenarioError) and info.value.key == key
+    assert str(info.value).startswith(f"Navigator.step: {key}: expected ")
+    assert "\n" not in str(info.value)
+    assert nav.last.left == 0.0 and nav.last.right == 0.0  # nothing was driven on it
+
+
+def test_the_errors_say_what_is_wrong():
+    nav = Navigator()
+    cases = [({"obstacles": np.zeros((3, 1))}, "obstacles: expected an (N, 2) array of finite "
+              "numbers (got shape (3, 1))"),
+             ({"obstacles": [(0.6, 0.6), (0.4,)]}, "(got a ragged list)"),
+             ({"pose": (0.2, math.nan, 0.5)}, "pose: expected (x, y, theta), 3 finite numbers "
+              "(got nan at [1])"),
+             ({"obstacles": [(0.6, 0.6), (1e300, 0.9)]}, "obstacles: expected values within "
+              "±10000 m (got 1e+300 at [1, 0])"),
+             ({"goal_velocity": (1e300, 0.1)}, "within ±10000 m/s"),
+             ({"approach": math.inf}, "approach: expected an angle in radians, a finite "
+              "number, or None (got inf)"),
+             ({"goal": None}, "goal: expected (x, y), 2 finite numbers (got None)")]
+    for change, text in cases:
+        with pytest.raises(pfnav.ScenarioError) as info:
+            nav.step(**_frame("stage", **change))
+        assert text in str(info.value)
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_a_frame_as_tuples_lists_arrays_or_other_sequences_drives_the_same(mode):
+    # The fast path (tuples, lists, float arrays) and the thorough one (anything else
+    # array-like) read a frame alike.
+    from collections import deque
+
+    ways = [
+        FRAME,
+        {k: list(v) if isinstance(v, tuple) else v for k, v in FRAME.items()},
+        {k: np.asarray(v, dtype=float) if k != "approach" else np.float64(v)
+         for k, v in FRAME.items()},
+        {k: deque(v) if k != "approach" else np.float64(v) for k, v in FRAME.items()},
+        {**FRAME, "obstacles": np.array([[6, 6], [4, 9]]) / 10, "goal": np.array([1, 0.9])},
+    ]
+    commands = []
+    for frame in ways:
+        nav = Navigator(approach_method=mode or "stage")
+        frame = dict(frame)
+        if mode is None:
+            frame["approach"] = None
+        commands.append([nav.step(**frame) for _ in range(3)])
+    assert all(c == commands[0] for c in commands)
+    assert all(math.isfinite(c.left) and math.isfinite(c.right) for c in commands[0])
+
+
+@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("engine", ["kernel", "reference"])
+def test_frames_at_the_bound_drive_finite_commands(mode, engine):
+    # Within ±1e4 m everything a step squares stays finite, in every mode and both
+    # engines; and many robots whose coordinates together exceed the fast path's screen
+    # (their norm) are still taken.
+    b = 1e4
+    frames = [
+        {"pose": (b, -b, 1e300), "goal": (-b, b), "obstacles": [(b, b), (-b, -b)],
+         "obstacle_velocities": [(b, -b), (-b, b)], "goal_velocity": (b, b), "approach": 1e300},
+        {"pose": (0.2, 0.3, 0.0), "goal": (1.0, 0.9), "obstacles": [(9e3, 9e3)] * 3,
+         "obstacle_velocities": None, "goal_velocity": None, "approach": -1e300},
+    ]
+    for frame in frames:
+        nav = Navigator(approach_method=mode or "stage", engine=engine)
+        frame = dict(frame, approach=None if mode is None else frame["approach"])
+        for _ in range(3):
+            cmd = nav.step(**frame)
+            assert math.isfinite(cmd.left) and math.isfinite(cmd.right)
+    fx, fy, _ = Navigator().direction((0.2, 0.3, 0.0), (1.0, 0.9), [(9e3, 9e3)] * 3)
+    assert math.isfinite(fx) and math.isfinite(fy)
+
+
+def test_direction_and_approach_direction_check_their_inputs_too():
+    nav = Navigator()
+    with pytest.raises(pfnav.ScenarioError, match="obstacles: expected an"):
+        nav.direction((0.2, 0.3, 0.5), (1.0, 0.9), np.zeros((2, 3)))
+    with pytest.raises(pfnav.ScenarioError, match="approach: expected an angle"):
+        nav.direction((0.2, 0.3, 0.5), (1.0, 0.9), approach=math.nan)
+    with pytest.raises(pfnav.ScenarioError, match="pose: expected values within"):
+        nav.approach_direction((1e300, 0.3, 0.5), (1.0, 0.9), 0.4, [(0.6, 0.6)])
+    with pytest.raises(pfnav.ScenarioError, match="approach: expected an angle"):
+        nav.approach_direction((0.2, 0.3, 0.5), (1.0, 0.9), math.inf)
+
+
+@pytest.mark.parametrize("kwargs,key", [
+    ({"walls": "yes"}, "walls"), ({"walls": 2}, "walls"), ({"walls": None}, "walls"),
+    ({"escape": "no"}, "escape"), ({"dodge": 0.5}, "dodge"), ({"safety": None}, "safety"),
+    ({"relative_velocity": []}, "relative_velocity"), ({"approach_fit": "true"}, "approach_fit"),
+    ({"safety_steps": 1.5}, "safety_steps"), ({"safety_steps": "24"}, "safety_steps"),
+])
+def test_flags_and_counts_are_refused_at_construction(kwargs, key):
+    with pytest.raises(pfnav.ScenarioError) as info:
+        Navigator(**kwargs)
+    assert info.value.key == key and "\n" not in str(info.value)
+
+
+def test_flags_take_bools_numpys_and_zero_or_one():
+    # The numbers 0 and 1 are what a strategy's NAME[key=number] settings give.
+    assert Navigator(walls=np.True_).walls is True and Navigator(walls=1).walls is True
+    assert Navigator(dodge=0.0).dodge is False and Navigator(safety_steps=24.0).window.steps == 24

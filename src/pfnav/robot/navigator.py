@@ -25,9 +25,11 @@ Each :meth:`Navigator.step`:
 With an approach direction, step 3 is the staged approach, the univector field or the
 paper's ditch (``approach_method``; ``robot/approach.py``), fitted to the walls.
 
-Everything is checked at construction; a step is plain float arithmetic on the inputs and
-two compiled calls (the look-ahead of step 3 and the window, each a twin of its reference
-here, ``engine="reference"``), no objects made per obstacle, and deterministic: the same
+Everything is checked at construction; a step checks its inputs' shapes and numbers
+cheaply (``_inputs``: a wrong shape, NaN, inf or a position beyond ±1e4 m is a ValueError
+naming the argument), and is then plain float arithmetic on them and two compiled calls
+(the look-ahead of step 3 and the window, each a twin of its reference here,
+``engine="reference"``), no objects made per obstacle, and deterministic: the same
 inputs in the same order give the same commands. What it keeps between ticks is the last
 command, the face it drives with, whether it is lined up behind the ball, and a progress
 window (``trapped``: no net progress over ``stuck_s``).
@@ -36,8 +38,9 @@ window (``trapped``: no net progress over ``stuck_s``).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from numbers import Real
 
 import numpy as np
 
@@ -52,7 +55,6 @@ from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
 from pfnav.robot.escape import plan_escape, pursue
 from pfnav.robot.safety import Window
-from pfnav.robot.safety import flat as _flat
 from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 
 #: Distances are floored here, as in the fields (eq. 3 stays finite inside a body).
@@ -67,6 +69,106 @@ STILL = 0.05
 #: univector field (Kim et al., Lim et al.), or the paper's own proposal, a ditch on the
 #: approach side and a barrier beyond the ball added to its field (``robot/approach.py``).
 APPROACHES = ("univector", "ditch", "stage")
+#: A frame's positions (m) and velocities (m/s) lie within ±this, as a scenario's
+#: coordinates do: every square a step takes stays finite (a pose at 1e300 is refused,
+#: not squared into an OverflowError or an inf).
+BOUND = checks.MAX_COORDINATE
+#: Where ``step``'s (and ``direction``'s) errors say they come from.
+SOURCE = "Navigator.step"
+_INF = math.inf
+_hypot = math.hypot
+
+
+def _flag(value: object, key: str) -> bool:
+    """``value`` as a bool: True, False (numpy's too) or the numbers 1 and 0 (as a
+    strategy's ``[key=number]`` settings give them), else a ScenarioError."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, Real) and value in (0, 1):
+        return bool(value)
+    raise ScenarioError(f"input should be true or false (got {checks.show(value)})", key=key)
+
+
+def _what(value: object) -> str:
+    """How an error quotes a bad argument: a scalar, a string or a mapping as itself (cut
+    short), anything else by its type."""
+    if value is None or isinstance(value, (str, bytes, Real, Mapping)):
+        return checks.show(value)
+    return f"a {type(value).__name__}"
+
+
+def _array(value: object, key: str, what: str, size: int | None, unit: str) -> list[float]:
+    """The slow, thorough check of one argument of a frame (``_inputs`` comes here only
+    where its fast path meets something it does not take): ``value`` as an array of finite
+    numbers of shape (``size``,), or (N, 2) where ``size`` is None, its positions or
+    velocities (the first two columns) within ±BOUND ``unit``; its values as a flat list
+    of floats, or a ScenarioError naming ``key`` and saying ``what`` it should be."""
+    expected = f"expected {what}"
+
+    def error(got: str) -> ScenarioError:
+        return ScenarioError(f"{expected} (got {got})", source=SOURCE, key=key)
+
+    if value is None or isinstance(value, (str, bytes, Mapping, set, frozenset)):
+        raise error(_what(value))
+    try:
+        a = np.asarray(value)
+    except (TypeError, ValueError):  # numpy's "inhomogeneous shape"
+        raise error(f"a ragged {type(value).__name__}") from None
+    if a.ndim == 0:
+        raise error(_what(value))
+    good = a.shape == (size,) if size is not None else (
+        a.ndim == 2 and a.shape[1] == 2 or a.shape == (0,))
+    if not good:
+        raise error(f"shape {a.shape}")
+    if a.dtype.kind in "cmMV":  # complex (its imaginary part would be dropped), times
+        raise error(f"an array of {a.dtype}")
+    try:
+        a = a.astype(np.float64)
+    except (TypeError, ValueError, OverflowError):
+        raise error(f"a {type(value).__name__} that does not convert to floats") from None
+    bad = ~np.isfinite(a)
+    if bad.any():
+        at = [int(i) for i in np.argwhere(bad)[0]]
+        raise error(f"{checks.show(float(a[tuple(at)]))} at {at}")
+    out = np.abs(a[..., :2]) > BOUND  # a pose's heading is an angle: finite is enough
+    if out.any():
+        at = [int(i) for i in np.argwhere(out)[0]]
+        raise ScenarioError(f"expected values within ±{BOUND:.0f} {unit} (got "
+                            f"{checks.show(float(a[tuple(at)]))} at {at})", source=SOURCE, key=key)
+    return a.ravel().tolist()
+
+
+def _angle(value: object, key: str) -> float:
+    """An angle (radians) as a finite float, or a ScenarioError."""
+    if isinstance(value, bool) or not isinstance(value, Real) or not math.isfinite(value):
+        raise ScenarioError(f"expected an angle in radians, a finite number, or None (got "
+                            f"{_what(value)})", source=SOURCE, key=key)
+    return float(value)
+
+
+def _points(points) -> list[float]:
+    """The fast path of ``_inputs`` for a list of points: a list or tuple of pairs, or an
+    (N, 2) float array, as one flat list of finite floats within ±BOUND; a TypeError or
+    ValueError (no message: ``_array`` then says what is wrong) for anything else."""
+    kind = type(points)
+    if kind is np.ndarray:
+        if points.ndim != 2 or points.shape[1] != 2 or points.dtype.kind != "f":
+            raise TypeError
+        out = points.ravel().tolist()
+    elif kind is list or kind is tuple:
+        out = []
+        append = out.append
+        for px, py in points:  # exactly two a point, or a ValueError
+            append(float(px))
+            append(float(py))
+    else:
+        raise TypeError
+    # One C call for NaN, inf and the bound: the values' Euclidean norm (NaN or inf where
+    # one is) within BOUND holds each within it. A norm beyond it with each value within
+    # (thousands of robots, or a field of hundreds of metres) is ``_array``'s to take.
+    if out and not _hypot(*out) <= BOUND:
+        raise ValueError
+    return out
 
 
 @dataclass(frozen=True)
@@ -127,7 +229,7 @@ class Navigator:
         for k, v in enumerate(size):
             checks.number(v, f"field.size.{k}", gt=0.0, le=checks.MAX_LENGTH)
         self.field_size = size
-        self.walls = bool(walls)
+        self.walls = _flag(walls, "walls")
         self.horizon = checks.number(horizon, "horizon", ge=0.0, le=60.0)
         self.cruise = checks.number(cruise, "cruise", gt=0.0, le=1.0) * self.robot.max_speed
         self.turn_gain = checks.number(turn_gain, "turn_gain", gt=0.0, le=1000.0)
@@ -153,14 +255,14 @@ class Navigator:
         self.approach_speed = checks.number(approach_speed, "approach_speed", gt=0.0, le=1.0)
         self.approach_method = checks.one_of(approach_method, APPROACHES, "approach_method")
         self.ditch_gain = checks.number(ditch_gain, "ditch_gain", ge=0.0, le=checks.MAX_GAIN)
-        self.relative_velocity = bool(relative_velocity)
-        self.escape = bool(escape)
+        self.relative_velocity = _flag(relative_velocity, "relative_velocity")
+        self.escape = _flag(escape, "escape")
         self.escape_speed = checks.number(escape_speed, "escape_speed", gt=0.0, le=1.0)
-        self.dodge = bool(dodge)
+        self.dodge = _flag(dodge, "dodge")
         self.dodge_s = checks.number(dodge_s, "dodge_s", gt=0.0, le=10.0)
         self.dodge_margin = checks.number(dodge_margin, "dodge_margin", ge=0.0, le=1.0)
-        self.safety = bool(safety)
-        self.approach_fit = bool(approach_fit)
+        self.safety = _flag(safety, "safety")
+        self.approach_fit = _flag(approach_fit, "approach_fit")
         self.stage_distance = checks.number(stage_distance, "stage_distance", ge=0.0, le=10.0)
         self.stage_clear = checks.number(stage_clear, "stage_clear", ge=0.0, le=10.0)
         self.line_width = checks.number(line_width, "line_width", gt=0.0, le=10.0)
@@ -215,27 +317,72 @@ class Navigator:
         boundary: the force there flips from side to side at each step of δ, the point a
         few steps ahead does not. With ``approach``, the paper's ditch (``_field``).
         """
-        x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
-                                                         obstacle_velocities, goal_velocity)
+        x, y, theta, _, _, gx, gy, flat, speeds, _ = self._inputs(
+            pose, goal, obstacles, obstacle_velocities, goal_velocity)
+        if approach is not None:
+            approach = _angle(approach, "approach")
         return self._field(x, y, theta, gx, gy, flat, speeds, approach)
 
     def _inputs(self, pose, goal, obstacles, obstacle_velocities, goal_velocity):
-        """A frame's inputs as plain floats, once: the pose, the aim point (where a rolling
-        ball can be met), the obstacles and their velocities as flat lists."""
-        x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
-        gx, gy = float(goal[0]), float(goal[1])
-        if goal_velocity is not None:
-            gx, gy = intercept(x, y, gx, gy, float(goal_velocity[0]),
-                               float(goal_velocity[1]), self.cruise, self.horizon,
+        """A frame's inputs as plain floats, once, checked: the pose, the ball, the aim
+        point (where a rolling ball can be met), the obstacles and their velocities as
+        flat lists, and the ball's velocity (or None).
+
+        The fast path takes tuples, lists and float arrays of the right shapes:
+        each value made a float as it is unpacked (which checks each length), then one
+        comparison a scalar and a hypot a list (``_points``) for NaN, inf and BOUND.
+        Anything else, or anything that fails there, goes to ``_array``, which takes any
+        array-like and names the argument that is wrong."""
+        bound = BOUND
+        try:
+            kind = type(pose)
+            if kind is not tuple and kind is not list and not (
+                    kind is np.ndarray and pose.shape == (3,) and pose.dtype.kind == "f"):
+                raise TypeError
+            x, y, theta = pose
+            x, y, theta = float(x), float(y), float(theta)
+            kind = type(goal)
+            if kind is not tuple and kind is not list and not (
+                    kind is np.ndarray and goal.shape == (2,) and goal.dtype.kind == "f"):
+                raise TypeError
+            bx, by = goal
+            bx, by = float(bx), float(by)
+            if not (-bound <= x <= bound and -bound <= y <= bound and -bound <= bx <= bound
+                    and -bound <= by <= bound and -_INF < theta < _INF):
+                raise ValueError
+            flat = _points(obstacles)
+            speeds = None if obstacle_velocities is None else _points(obstacle_velocities)
+            gv = None
+            if goal_velocity is not None:
+                kind = type(goal_velocity)
+                if kind is not tuple and kind is not list and not (
+                        kind is np.ndarray and goal_velocity.shape == (2,)
+                        and goal_velocity.dtype.kind == "f"):
+                    raise TypeError
+                gvx, gvy = goal_velocity
+                gv = float(gvx), float(gvy)
+                if not (-bound <= gv[0] <= bound and -bound <= gv[1] <= bound):
+                    raise ValueError
+        except (TypeError, ValueError, OverflowError):
+            points = "an (N, 2) array of finite numbers"
+            x, y, theta = _array(pose, "pose", "(x, y, theta), 3 finite numbers", 3, "m")
+            bx, by = _array(goal, "goal", "(x, y), 2 finite numbers", 2, "m")
+            flat = _array(obstacles, "obstacles", points, None, "m")
+            speeds = None if obstacle_velocities is None else _array(
+                obstacle_velocities, "obstacle_velocities", points, None, "m/s")
+            gv = None
+            if goal_velocity is not None:
+                gvx, gvy = _array(goal_velocity, "goal_velocity", "(vx, vy), 2 finite numbers",
+                                  2, "m/s")
+                gv = gvx, gvy
+        if speeds is not None and len(speeds) != len(flat):
+            raise ScenarioError(f"{len(speeds) // 2} velocities for {len(flat) // 2} "
+                                "obstacles", source=SOURCE, key="obstacle_velocities")
+        gx, gy = bx, by
+        if gv is not None:
+            gx, gy = intercept(x, y, bx, by, gv[0], gv[1], self.cruise, self.horizon,
                                self.field_size, self.robot.reach)
-        flat = _flat(obstacles)
-        speeds = None
-        if obstacle_velocities is not None:
-            speeds = _flat(obstacle_velocities)
-            if len(speeds) != len(flat):
-                raise ScenarioError(f"{len(speeds) // 2} velocities for {len(flat) // 2} "
-                                    "obstacles", key="obstacle_velocities")
-        return x, y, theta, gx, gy, flat, speeds
+        return x, y, theta, bx, by, gx, gy, flat, speeds, gv
 
     def _field(self, x, y, theta, gx, gy, flat, speeds, approach):
         """``direction`` on a frame's plain inputs."""
@@ -374,9 +521,10 @@ class Navigator:
         ``approach`` (radians), composed with the avoidance of the nearest robot (Kim et
         al. 2001; Lim et al. 2008, ``REFERENCES.md``; how: ``approach.univector``), as a
         unit vector; and the nearest robot's distance."""
-        x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
-                                                         obstacle_velocities, goal_velocity)
-        return approaches.univector(self, x, y, theta, gx, gy, float(approach), flat, speeds)
+        x, y, theta, _, _, gx, gy, flat, speeds, _ = self._inputs(
+            pose, goal, obstacles, obstacle_velocities, goal_velocity)
+        return approaches.univector(self, x, y, theta, gx, gy, _angle(approach, "approach"),
+                                    flat, speeds)
 
     def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
         """The way out of a moving robot's path (``dodge.way_out``), or None."""
@@ -395,9 +543,16 @@ class Navigator:
         of pairs or an (N, 2) array), ``obstacle_velocities`` and ``goal_velocity`` their
         velocities (m/s) where known; ``approach`` the direction (radians) the robot
         should move in when it meets the ball, or None: then the paper's field alone.
+
+        A wrong shape (a pose of 2, an (N, 3) or ragged obstacle list), a string, a
+        mapping or None where numbers go, a NaN or inf anywhere, or a position or a
+        velocity beyond ±1e4 (``BOUND``, a scenario's coordinates) is a ScenarioError (a
+        ValueError) naming the argument: a bad camera frame is not driven on silently.
         """
-        x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
-                                                         obstacle_velocities, goal_velocity)
+        x, y, theta, bx, by, gx, gy, flat, speeds, gv = self._inputs(
+            pose, goal, obstacles, obstacle_velocities, goal_velocity)
+        if approach is not None and not (type(approach) is float and -_INF < approach < _INF):
+            approach = _angle(approach, "approach")
         asked, fit = approach, approach is not None and self.approach_fit
         if self.retried and (gx - x) ** 2 + (gy - y) ** 2 < self.robot.reach ** 2 * 4.0:
             self.retried = False  # the ball met: the next approach is tried afresh
@@ -417,7 +572,7 @@ class Navigator:
                 self.retried, approach = True, again
                 self._progress = self._window.tracker(x, y, 1.0)
             elif (self.escape and still and self.escapes < MAX_ESCAPES
-                    and self._plan_escape(x, y, theta, goal, flat)):
+                    and self._plan_escape(x, y, theta, (bx, by), flat)):
                 self.escapes += 1
                 self._progress = self._window.tracker(x, y, 1.0)
             else:
@@ -462,7 +617,7 @@ class Navigator:
         speed = self.cruise * max(0.0, math.cos(e))
         # Slower near the ball (able to stop on it at half the wheels' acceleration) and
         # among the robots (by the clearance left inside d0).
-        to_goal = math.hypot(float(goal[0]) - x, float(goal[1]) - y)
+        to_goal = math.hypot(bx - x, by - y)
         speed = min(speed, math.sqrt(robot.max_accel * max(to_goal - robot.half, 0.0))
                     + 0.1 * robot.max_speed)
         if follow is not None:
@@ -485,11 +640,11 @@ class Navigator:
         v = speed if self.forward else -speed
         left, right = wheels(v, omega, robot.track)
         if self.safety and speeds is not None:
-            gv = (0.0, 0.0) if goal_velocity is None else goal_velocity
+            gv = (0.0, 0.0) if gv is None else gv
             # The ball ends the rollout where it may be met: without an approach, or lined
             # up behind it; else it is one more body to keep clear of.
             meet = approach is None or self.lined_up
-            ball = (float(goal[0]), float(goal[1]), float(gv[0]), float(gv[1]),
+            ball = (bx, by, gv[0], gv[1],
                     robot.half + BALL_RADIUS if meet else robot.reach + BALL_RADIUS
                     + self.window.margin, meet)
             left, right = self.window.wheels(x, y, theta, self.last.left, self.last.right,

@@ -32,6 +32,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from pfnav import checks
+from pfnav.errors import ScenarioError
 from pfnav.planners.engine import check_engine, compiled
 
 #: Wheel speeds tried, as fractions of the top speed (each wheel; 49 pairs).
@@ -178,7 +179,11 @@ class Window:
                  steps: int = 24, margin: float = 0.01, walls: float = 0.2,
                  engine: str = "auto"):
         self.horizon = checks.number(horizon, "safety_s", gt=0.0, le=10.0)
-        self.steps = int(checks.number(steps, "safety_steps", ge=1, le=1000))
+        count = checks.number(steps, "safety_steps", ge=1, le=1000)
+        if count != int(count):
+            raise ScenarioError(f"expected a whole number of steps (got {checks.show(steps)})",
+                                key="safety_steps")
+        self.steps = int(count)
         self.margin = checks.number(margin, "safety_margin", ge=0.0, le=1.0)
         self.walls = checks.number(walls, "safety_walls_s", ge=0.0, le=10.0)
         self.engine = "reference" if check_engine(engine) == "reference" else "kernel"
