@@ -134,3 +134,87 @@ def test_the_readme_example_runs():
     scope: dict = {}
     exec(compile(code, "README", "exec"), scope)  # noqa: S102 - the README's own example
     assert scope["frame"].shape[2] == 3 and (scope["terminated"] or scope["truncated"])
+
+
+@pytest.mark.parametrize("env_id", IDS)
+@pytest.mark.parametrize("action", [[math.nan, math.nan], [0.5, math.nan], [math.nan, -1.0]])
+def test_a_nan_action_is_a_value_error_and_the_episode_goes_on_unharmed(env_id, action):
+    env = gymnasium.make(env_id)
+    env.reset(seed=2)
+    with pytest.raises(ValueError, match=r"action: expected 2 wheel speeds in \[-1, 1\], "
+                                         r"not NaN \(got \[.*nan.*\]\)"):
+        env.step(np.array(action, dtype=np.float32))
+    ob, reward, *_ = env.step(np.array([0.5, 0.3], dtype=np.float32))
+    assert np.isfinite(ob).all() and math.isfinite(reward)
+    # and nothing was driven on it: the same as a fresh episode's first step
+    again = gymnasium.make(env_id)
+    again.reset(seed=2)
+    assert np.array_equal(ob, again.step(np.array([0.5, 0.3], dtype=np.float32))[0])
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_infinite_and_huge_actions_are_clipped_to_full_speed(env_id):
+    obs = []
+    for action in ([1.0, -1.0], [math.inf, -math.inf], [1e300, -3e38]):
+        env = gymnasium.make(env_id)
+        env.reset(seed=2)
+        obs.append(env.step(np.array(action, dtype=np.float64))[0])
+    assert all(np.array_equal(obs[0], o) for o in obs) and np.isfinite(obs[0]).all()
+
+
+@pytest.mark.parametrize("env_id,cls,steps", [("pfnav/Reach-v0", ReachEnv, 400),
+                                              ("pfnav/Match-v0", MatchEnv, 1200)])
+def test_registration_carries_the_episodes_length(env_id, cls, steps):
+    from gymnasium.wrappers import TimeLimit
+
+    assert gymnasium.spec(env_id).max_episode_steps == steps == cls().max_steps
+    env = gymnasium.make(env_id)
+    limits = []
+    wrapper = env
+    while isinstance(wrapper, gymnasium.Wrapper):
+        if isinstance(wrapper, TimeLimit):
+            limits.append(wrapper._max_episode_steps)
+        wrapper = wrapper.env
+    assert limits == [steps]  # one TimeLimit, on the environment's own length
+
+
+def test_the_time_limit_and_the_environment_truncate_on_the_same_step():
+    env = gymnasium.make("pfnav/Reach-v0")  # seed 1 and still wheels: no touch in 10 s
+    env.reset(seed=1)
+    flags = []
+    while not flags or not (flags[-1][0] or flags[-1][1]):
+        _, _, terminated, truncated, _ = env.step(np.zeros(2, dtype=np.float32))
+        flags.append((terminated, truncated))
+    assert len(flags) == 400 and flags[-1] == (False, True)
+    assert env.unwrapped.steps == 400 and not any(t for t, _ in flags)
+
+
+@pytest.mark.parametrize("make", [lambda: ReachEnv(seconds=0.5), lambda: MatchEnv(max_steps=5)])
+def test_a_step_after_the_end_is_an_error_until_reset(make):
+    from gymnasium.error import ResetNeeded
+
+    env = make()
+    with pytest.raises(ResetNeeded, match="call reset"):
+        env.step(np.zeros(2, dtype=np.float32))  # before reset
+    env.reset(seed=0)
+    while True:
+        _, _, terminated, truncated, _ = env.step(np.zeros(2, dtype=np.float32))
+        if terminated or truncated:
+            break
+    with pytest.raises(ResetNeeded, match=r"the episode ended \(terminated or truncated\)"):
+        env.step(np.zeros(2, dtype=np.float32))
+    env.reset(seed=1)
+    assert np.isfinite(env.step(np.zeros(2, dtype=np.float32))[0]).all()
+
+
+def test_a_reach_episode_that_terminated_stays_ended():
+    # Seed 0 with still wheels: a wandering robot runs into the agent (terminated); a step
+    # after it used to say terminated=False again.
+    from gymnasium.error import ResetNeeded
+
+    env = ReachEnv()
+    env.reset(seed=0)
+    while not env.step(np.zeros(2, dtype=np.float32))[2]:
+        pass
+    with pytest.raises(ResetNeeded):
+        env.step(np.zeros(2, dtype=np.float32))

@@ -1,7 +1,7 @@
 """``pfnav/Match-v0``: 3 v 3, the agent plays blue robot 0 at the left end; its teammates
 run ``teammates`` (the ``pfnav`` strategy by default, its command for robot 0 unused) and
 yellow runs ``opponents`` (``chaser``). 40 Hz, 1,200 steps (30 s), ended early by a goal,
-as rSoccer's ``VSS-v0``.
+as rSoccer's ``VSS-v0`` (and registered with ``max_episode_steps`` 1,200 as it is).
 
 Observation (40 values, ``obs.py``'s scaling, as ``VSS-v0``): the ball's x, y, vx, vy;
 each blue robot's x, y, sin θ, cos θ, vx, vy, ω; each yellow robot's x, y, vx, vy, ω.
@@ -20,11 +20,15 @@ import numpy as np
 from gymnasium import spaces
 
 from pfnav.envs import obs as o
+from pfnav.envs.reach import ready
 from pfnav.soccer.field import CENTRE, LENGTH
 from pfnav.soccer.match import Game, MatchConfig
 from pfnav.soccer.referee import GOAL_LEFT, GOAL_RIGHT
 from pfnav.soccer.strategy import TeamFrame
 from pfnav.soccer.teams import make
+
+#: The episode's default length (steps), as registered (``max_episode_steps``).
+MAX_EPISODE_STEPS = 1200
 
 
 def _potential(ball, agent) -> tuple[float, float]:
@@ -41,7 +45,8 @@ class MatchEnv(gymnasium.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 40}
 
     def __init__(self, render_mode: str | None = None, teammates: str = "pfnav",
-                 opponents: str = "chaser", rate_hz: float = 40.0, max_steps: int = 1200):
+                 opponents: str = "chaser", rate_hz: float = 40.0,
+                 max_steps: int = MAX_EPISODE_STEPS):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode: expected 'rgb_array' or None (got {render_mode!r})")
         self.render_mode = render_mode
@@ -53,6 +58,7 @@ class MatchEnv(gymnasium.Env):
         self.observation_space = spaces.Box(-o.CLIP, o.CLIP, (40,), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
         self.game: Game | None = None
+        self.ended = False
 
     def _observe(self) -> np.ndarray:
         game = self.game
@@ -77,13 +83,14 @@ class MatchEnv(gymnasium.Env):
                              blue=self.teammates, yellow=self.opponents, rate_hz=self.rate_hz)
         self.game = Game(config)
         self.steps = 0
+        self.ended = False
         self._last = _potential(self.game.ball, self.game.poses[0])
         return self._observe(), {}
 
     def step(self, action):
-        """One frame with robot 0's wheels."""
-        game = self.game
-        assert game is not None, "call reset() first"
+        """One frame with robot 0's wheels (``ValueError`` for a NaN action; an error
+        after the episode ended, until ``reset()``)."""
+        game = ready(self)
         call = game.tick({0: o.wheels(action)})
         self.steps += 1
         ball_gain, near = _potential(game.ball, game.poses[0])
@@ -95,6 +102,7 @@ class MatchEnv(gymnasium.Env):
             game.settle(call)  # a free ball: put down, play on
         self._last = _potential(game.ball, game.poses[0])
         truncated = not terminated and self.steps >= self.max_steps
+        self.ended = terminated or truncated
         info = {"goal": {GOAL_RIGHT: "blue", GOAL_LEFT: "yellow"}.get(call or "")}
         return self._observe(), float(reward), bool(terminated), bool(truncated), info
 

@@ -35,9 +35,15 @@ def clipped(values: list[float]) -> np.ndarray:
 
 
 def wheels(action) -> tuple[float, float]:
-    """An action (two values in [−1, 1]) as wheel speeds (m/s), the dead band stopped."""
+    """An action (two values in [−1, 1]) as wheel speeds (m/s), the dead band stopped.
+    Beyond ±1 (inf too) is clipped; NaN is a ValueError, not driven (it would make every
+    later observation and reward NaN)."""
+    given = np.asarray(action, dtype=float).reshape(2)
+    if np.isnan(given).any():
+        raise ValueError(f"action: expected 2 wheel speeds in [-1, 1], not NaN (got "
+                         f"{given.tolist()})")
     out = []
-    for a in np.clip(np.asarray(action, dtype=float).reshape(2), -1.0, 1.0):
+    for a in np.clip(given, -1.0, 1.0):
         v = float(a) * SPEED
         out.append(0.0 if abs(v) < DEAD else v)
     return out[0], out[1]

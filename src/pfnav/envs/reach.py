@@ -6,7 +6,9 @@ field at up to 0.8 m/s, seeded). Observation (31 values, ``obs.py``'s scaling): 
 x, y, vx, vy; the agent's x, y, sin θ, cos θ, vx, vy, ω; each other robot's x, y, vx, vy.
 Action: the two wheel speeds in [−1, 1]. Reward: the metres the agent closed on the ball
 this step × 5, +10 when the ball touches it (terminated), −10 when it touches a robot
-(terminated); truncated at ``seconds``.
+(terminated); truncated at ``seconds`` (400 steps by default, the ``max_episode_steps``
+it is registered with, so that gymnasium's TimeLimit ends it on the same step). A step
+after the episode ended (terminated or truncated) is an error until ``reset()``.
 """
 
 from __future__ import annotations
@@ -29,6 +31,9 @@ WANDER = "pfnav.envs.reach:Wander"
 #: The agent's touch of the ball: the ball within 2 mm of its footprint.
 TOUCH = 0.002
 HALF = DiffDrive().half
+#: The episode's default length: 10 s at 40 Hz, as registered (``max_episode_steps``).
+SECONDS, RATE_HZ = 10.0, 40.0
+MAX_EPISODE_STEPS = round(SECONDS * RATE_HZ)
 
 
 class Wander:
@@ -57,6 +62,18 @@ class Wander:
         return out
 
 
+def ready(env) -> Game:
+    """The environment's game, where a step may be taken: after ``reset()`` and before the
+    episode ends (Gymnasium leaves a step after the end undefined; here it is an error,
+    not a new episode that says it is not over)."""
+    if env.game is None:
+        raise gymnasium.error.ResetNeeded(f"{type(env).__name__}.step: call reset() first")
+    if env.ended:
+        raise gymnasium.error.ResetNeeded(f"{type(env).__name__}.step: the episode ended "
+                                          "(terminated or truncated); call reset() first")
+    return env.game
+
+
 def gap(pose, ball) -> float:
     """The distance between the ball's disc and the robot's square footprint (m)."""
     return ball_gap(pose[0], pose[1], math.cos(pose[2]), math.sin(pose[2]), HALF, ball[0],
@@ -80,8 +97,8 @@ class ReachEnv(gymnasium.Env):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 40}
 
-    def __init__(self, render_mode: str | None = None, rate_hz: float = 40.0,
-                 seconds: float = 10.0, ball_speed: float = 1.0):
+    def __init__(self, render_mode: str | None = None, rate_hz: float = RATE_HZ,
+                 seconds: float = SECONDS, ball_speed: float = 1.0):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode: expected 'rgb_array' or None (got {render_mode!r})")
         self.render_mode = render_mode
@@ -92,6 +109,7 @@ class ReachEnv(gymnasium.Env):
         self.observation_space = spaces.Box(-o.CLIP, o.CLIP, (31,), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
         self.game: Game | None = None
+        self.ended = False
 
     def _observe(self) -> np.ndarray:
         game = self.game
@@ -121,15 +139,16 @@ class ReachEnv(gymnasium.Env):
         for team in self.game.teams:
             team.rng = np.random.default_rng(int(rng.integers(2**62)))  # type: ignore[attr-defined]
         self.steps = 0
+        self.ended = False
         self._gap = gap(self.game.poses[0], self.game.ball)
         return self._observe(), {}
 
     def step(self, action):
-        """One frame with the agent's wheels."""
-        game = self.game
-        assert game is not None, "call reset() first"
+        """One frame with the agent's wheels (``ValueError`` for a NaN action)."""
+        game = ready(self)
+        wheels = o.wheels(action)
         touches = len(game.physics.contacts)
-        call = game.tick({0: o.wheels(action)})
+        call = game.tick({0: wheels})
         self.steps += 1
         now = gap(game.poses[0], game.ball)
         reward = 5.0 * (self._gap - now)
@@ -142,6 +161,7 @@ class ReachEnv(gymnasium.Env):
         elif hit:
             reward -= 10.0
         truncated = not terminated and self.steps >= self.max_steps
+        self.ended = terminated or truncated
         info = {"reached": reached, "collision": hit and not reached}
         return self._observe(), float(reward), bool(terminated), bool(truncated), info
 
