@@ -148,27 +148,21 @@ def _angle(value: object, key: str) -> float:
 
 def _points(points) -> list[float]:
     """The fast path of ``_inputs`` for a list of points: a list or tuple of pairs, or an
-    (N, 2) float array, as one flat list of finite floats within ±BOUND; a TypeError or
-    ValueError (no message: ``_array`` then says what is wrong) for anything else."""
+    (N, 2) float array, as one flat list of floats; a TypeError or ValueError (no message:
+    ``_array`` then says what is wrong) for anything else."""
     kind = type(points)
-    if kind is np.ndarray:
-        if points.ndim != 2 or points.shape[1] != 2 or points.dtype.kind != "f":
-            raise TypeError
-        out = points.ravel().tolist()
-    elif kind is list or kind is tuple:
-        out = []
+    if kind is list or kind is tuple:
+        out: list[float] = []
         append = out.append
         for px, py in points:  # exactly two a point, or a ValueError
             append(float(px))
             append(float(py))
-    else:
-        raise TypeError
-    # One C call for NaN, inf and the bound: the values' Euclidean norm (NaN or inf where
-    # one is) within BOUND holds each within it. A norm beyond it with each value within
-    # (thousands of robots, or a field of hundreds of metres) is ``_array``'s to take.
-    if out and not _hypot(*out) <= BOUND:
-        raise ValueError
-    return out
+        return out
+    if kind is np.ndarray:
+        _, two = points.shape  # (N, 2) or a ValueError; a dtype that is not numbers (complex,
+        if two == 2:  # text) gives values the hypot refuses
+            return points.ravel().tolist()
+    raise TypeError
 
 
 @dataclass(frozen=True)
@@ -330,10 +324,9 @@ class Navigator:
 
         The fast path takes tuples, lists and float arrays of the right shapes:
         each value made a float as it is unpacked (which checks each length), then one
-        comparison a scalar and a hypot a list (``_points``) for NaN, inf and BOUND.
+        hypot over them all for NaN, inf and BOUND.
         Anything else, or anything that fails there, goes to ``_array``, which takes any
         array-like and names the argument that is wrong."""
-        bound = BOUND
         try:
             kind = type(pose)
             if kind is not tuple and kind is not list and not (
@@ -347,22 +340,36 @@ class Navigator:
                 raise TypeError
             bx, by = goal
             bx, by = float(bx), float(by)
-            if not (-bound <= x <= bound and -bound <= y <= bound and -bound <= bx <= bound
-                    and -bound <= by <= bound and -_INF < theta < _INF):
+            kind = type(obstacles)
+            if kind is list or kind is tuple:  # ``_points``, inlined for the common case
+                flat: list[float] = []
+                append = flat.append
+                for px, py in obstacles:
+                    append(float(px))
+                    append(float(py))
+            else:
+                flat = _points(obstacles)
+            speeds = gv = None
+            if obstacle_velocities is None and goal_velocity is None:
+                norm = _hypot(x, y, bx, by, *flat)
+            else:
+                if obstacle_velocities is not None:
+                    speeds = _points(obstacle_velocities)
+                if goal_velocity is not None:
+                    kind = type(goal_velocity)
+                    if kind is not tuple and kind is not list and not (
+                            kind is np.ndarray and goal_velocity.shape == (2,)
+                            and goal_velocity.dtype.kind == "f"):
+                        raise TypeError
+                    gvx, gvy = goal_velocity
+                    gv = float(gvx), float(gvy)
+                norm = _hypot(x, y, bx, by, *flat, *(speeds or ()), *(gv or ()))
+            # One C call for NaN, inf and the bound: the Euclidean norm of every position
+            # and velocity (NaN or inf where one is) within BOUND holds each within it. A
+            # norm beyond it with each value within (thousands of robots, or a field of
+            # hundreds of metres) is ``_array``'s to take, a few µs slower.
+            if not (norm <= BOUND and -_INF < theta < _INF):
                 raise ValueError
-            flat = _points(obstacles)
-            speeds = None if obstacle_velocities is None else _points(obstacle_velocities)
-            gv = None
-            if goal_velocity is not None:
-                kind = type(goal_velocity)
-                if kind is not tuple and kind is not list and not (
-                        kind is np.ndarray and goal_velocity.shape == (2,)
-                        and goal_velocity.dtype.kind == "f"):
-                    raise TypeError
-                gvx, gvy = goal_velocity
-                gv = float(gvx), float(gvy)
-                if not (-bound <= gv[0] <= bound and -bound <= gv[1] <= bound):
-                    raise ValueError
         except (TypeError, ValueError, OverflowError):
             points = "an (N, 2) array of finite numbers"
             x, y, theta = _array(pose, "pose", "(x, y, theta), 3 finite numbers", 3, "m")
