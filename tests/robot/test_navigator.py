@@ -416,8 +416,12 @@ def test_a_frame_as_tuples_lists_arrays_or_other_sequences_drives_the_same(mode)
     assert all(c == commands[0] for c in commands)
     assert all(math.isfinite(c.left) and math.isfinite(c.right) for c in commands[0])
     # whole numbers, in an int array or a list, are the same as floats
-    ints = [Navigator().step((0, 1, 0), (1, 1), o) for o in (np.array([[1, 0]]), [(1, 0)],
-                                                                [(1.0, 0.0)], ((1, 0.0),))]
+    from decimal import Decimal
+    from fractions import Fraction
+
+    ints = [Navigator().step((0, 1, 0), (1, 1), o) for o in (
+        np.array([[1, 0]]), [(1, 0)], [(1.0, 0.0)], ((1, 0.0),), [(Decimal(1), Fraction(0))],
+        np.array([[Decimal(1), Fraction(0)]], dtype=object))]
     assert all(c == ints[0] for c in ints)
 
 

@@ -25,22 +25,20 @@ Each :meth:`Navigator.step`:
 With an approach direction, step 3 is the staged approach, the univector field or the
 paper's ditch (``approach_method``; ``robot/approach.py``), fitted to the walls.
 
-Everything is checked at construction; a step checks its inputs' shapes and numbers
-cheaply (``_inputs``: a wrong shape, NaN, inf or a position beyond ±1e4 m is a ValueError
-naming the argument), and is then plain float arithmetic on them and two compiled calls
-(the look-ahead of step 3 and the window, each a twin of its reference here,
-``engine="reference"``), no objects made per obstacle, and deterministic: the same
-inputs in the same order give the same commands. What it keeps between ticks is the last
-command, the face it drives with, whether it is lined up behind the ball, and a progress
-window (``trapped``: no net progress over ``stuck_s``).
+Everything is checked at construction, a frame's inputs cheaply (``robot/frame.py``); a
+step is then plain float arithmetic on them and two compiled calls (the look-ahead of step
+3 and the window, each a twin of its reference here, ``engine="reference"``), no objects
+made per obstacle, and deterministic: the same inputs in the same order give the same
+commands. What it keeps between ticks is the last command, the face it drives with,
+whether it is lined up behind the ball, and a progress window (``trapped``: no net
+progress over ``stuck_s``).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
-from numbers import Real
 
 import numpy as np
 
@@ -49,7 +47,8 @@ from pfnav.errors import ScenarioError
 from pfnav.planners.engine import check_engine, compiled
 from pfnav.planners.step import Goal, Progress, ProgressWindow, step
 from pfnav.robot import approach as approaches
-from pfnav.robot.approach import BALL_RADIUS, intercept
+from pfnav.robot import frame
+from pfnav.robot.approach import BALL_RADIUS
 from pfnav.robot.approach import wrap as _wrap
 from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
@@ -69,102 +68,6 @@ STILL = 0.05
 #: univector field (Kim et al., Lim et al.), or the paper's own proposal, a ditch on the
 #: approach side and a barrier beyond the ball added to its field (``robot/approach.py``).
 APPROACHES = ("univector", "ditch", "stage")
-#: A frame's positions (m) and velocities (m/s) lie within ±this, as a scenario's
-#: coordinates do: every square a step takes stays finite (a pose at 1e300 is refused,
-#: not squared into an OverflowError or an inf).
-BOUND = checks.MAX_COORDINATE
-#: Where ``step``'s (and ``direction``'s) errors say they come from.
-SOURCE = "Navigator.step"
-_INF = math.inf
-_hypot = math.hypot
-
-
-def _flag(value: object, key: str) -> bool:
-    """``value`` as a bool: True, False (numpy's too) or the numbers 1 and 0 (as a
-    strategy's ``[key=number]`` settings give them), else a ScenarioError."""
-    if isinstance(value, (bool, np.bool_)):
-        return bool(value)
-    if isinstance(value, Real) and value in (0, 1):
-        return bool(value)
-    raise ScenarioError(f"input should be true or false (got {checks.show(value)})", key=key)
-
-
-def _what(value: object) -> str:
-    """How an error quotes a bad argument: a scalar, a string or a mapping as itself (cut
-    short), anything else by its type."""
-    if value is None or isinstance(value, (str, bytes, Real, Mapping)):
-        return checks.show(value)
-    return f"a {type(value).__name__}"
-
-
-def _array(value: object, key: str, what: str, size: int | None, unit: str) -> list[float]:
-    """The slow, thorough check of one argument of a frame (``_inputs`` comes here only
-    where its fast path meets something it does not take): ``value`` as an array of finite
-    numbers of shape (``size``,), or (N, 2) where ``size`` is None, its positions or
-    velocities (the first two columns) within ±BOUND ``unit``; its values as a flat list
-    of floats, or a ScenarioError naming ``key`` and saying ``what`` it should be."""
-    expected = f"expected {what}"
-
-    def error(got: str) -> ScenarioError:
-        return ScenarioError(f"{expected} (got {got})", source=SOURCE, key=key)
-
-    if value is None or isinstance(value, (str, bytes, Mapping, set, frozenset)):
-        raise error(_what(value))
-    try:
-        a = np.asarray(value)
-    except (TypeError, ValueError):  # numpy's "inhomogeneous shape"
-        raise error(f"a ragged {type(value).__name__}") from None
-    if a.ndim == 0:
-        raise error(_what(value))
-    good = a.shape == (size,) if size is not None else (
-        a.ndim == 2 and a.shape[1] == 2 or a.shape == (0,))
-    if not good:
-        raise error(f"shape {a.shape}")
-    if a.dtype.kind in "cmMV":  # complex (its imaginary part would be dropped), times
-        raise error(f"an array of {a.dtype}")
-    try:
-        a = a.astype(np.float64)
-    except (TypeError, ValueError, OverflowError):
-        raise error(f"a {type(value).__name__} that does not convert to floats") from None
-    bad = ~np.isfinite(a)
-    if bad.any():
-        at = [int(i) for i in np.argwhere(bad)[0]]
-        raise error(f"{checks.show(float(a[tuple(at)]))} at {at}")
-    out = np.abs(a[..., :2]) > BOUND  # a pose's heading is an angle: finite is enough
-    if out.any():
-        at = [int(i) for i in np.argwhere(out)[0]]
-        raise ScenarioError(f"expected values within ±{BOUND:.0f} {unit} (got "
-                            f"{checks.show(float(a[tuple(at)]))} at {at})", source=SOURCE, key=key)
-    return a.ravel().tolist()
-
-
-def _angle(value: object, key: str) -> float:
-    """An angle (radians) as a finite float, or a ScenarioError."""
-    if isinstance(value, bool) or not isinstance(value, Real) or not math.isfinite(value):
-        raise ScenarioError(f"expected an angle in radians, a finite number, or None (got "
-                            f"{_what(value)})", source=SOURCE, key=key)
-    return float(value)
-
-
-def _points(points) -> list[float]:
-    """The fast path of ``_inputs`` for a list of points: a list or tuple of pairs, or an
-    (N, 2) float array, as one flat list of floats; a TypeError or ValueError (no message:
-    ``_array`` then says what is wrong) for anything else."""
-    kind = type(points)
-    if kind is list or kind is tuple:
-        out: list[float] = []
-        append = out.append
-        for px, py in points:  # exactly two a point, or a ValueError
-            append(float(px))
-            append(float(py))
-        return out
-    if kind is np.ndarray:
-        _, two = points.shape  # (N, 2) or a ValueError; a dtype that is not numbers (complex,
-        if two == 2:  # text) gives values the hypot refuses
-            return points.ravel().tolist()
-    raise TypeError
-
-
 @dataclass(frozen=True)
 class WheelCommand:
     """Wheel speeds, m/s: positive drives the robot forward along its heading."""
@@ -223,7 +126,7 @@ class Navigator:
         for k, v in enumerate(size):
             checks.number(v, f"field.size.{k}", gt=0.0, le=checks.MAX_LENGTH)
         self.field_size = size
-        self.walls = _flag(walls, "walls")
+        self.walls = frame.flag(walls, "walls")
         self.horizon = checks.number(horizon, "horizon", ge=0.0, le=60.0)
         self.cruise = checks.number(cruise, "cruise", gt=0.0, le=1.0) * self.robot.max_speed
         self.turn_gain = checks.number(turn_gain, "turn_gain", gt=0.0, le=1000.0)
@@ -249,14 +152,14 @@ class Navigator:
         self.approach_speed = checks.number(approach_speed, "approach_speed", gt=0.0, le=1.0)
         self.approach_method = checks.one_of(approach_method, APPROACHES, "approach_method")
         self.ditch_gain = checks.number(ditch_gain, "ditch_gain", ge=0.0, le=checks.MAX_GAIN)
-        self.relative_velocity = _flag(relative_velocity, "relative_velocity")
-        self.escape = _flag(escape, "escape")
+        self.relative_velocity = frame.flag(relative_velocity, "relative_velocity")
+        self.escape = frame.flag(escape, "escape")
         self.escape_speed = checks.number(escape_speed, "escape_speed", gt=0.0, le=1.0)
-        self.dodge = _flag(dodge, "dodge")
+        self.dodge = frame.flag(dodge, "dodge")
         self.dodge_s = checks.number(dodge_s, "dodge_s", gt=0.0, le=10.0)
         self.dodge_margin = checks.number(dodge_margin, "dodge_margin", ge=0.0, le=1.0)
-        self.safety = _flag(safety, "safety")
-        self.approach_fit = _flag(approach_fit, "approach_fit")
+        self.safety = frame.flag(safety, "safety")
+        self.approach_fit = frame.flag(approach_fit, "approach_fit")
         self.stage_distance = checks.number(stage_distance, "stage_distance", ge=0.0, le=10.0)
         self.stage_clear = checks.number(stage_clear, "stage_clear", ge=0.0, le=10.0)
         self.line_width = checks.number(line_width, "line_width", gt=0.0, le=10.0)
@@ -314,82 +217,11 @@ class Navigator:
         x, y, theta, _, _, gx, gy, flat, speeds, _ = self._inputs(
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
         if approach is not None:
-            approach = _angle(approach, "approach")
+            approach = frame.angle(approach, "approach")
         return self._field(x, y, theta, gx, gy, flat, speeds, approach)
 
-    def _inputs(self, pose, goal, obstacles, obstacle_velocities, goal_velocity):
-        """A frame's inputs as plain floats, once, checked: the pose, the ball, the aim
-        point (where a rolling ball can be met), the obstacles and their velocities as
-        flat lists, and the ball's velocity (or None).
-
-        The fast path takes tuples, lists and float arrays of the right shapes:
-        each value made a float as it is unpacked (which checks each length), then one
-        hypot over them all for NaN, inf and BOUND.
-        Anything else, or anything that fails there, goes to ``_array``, which takes any
-        array-like and names the argument that is wrong."""
-        try:
-            kind = type(pose)
-            if kind is not tuple and kind is not list and not (
-                    kind is np.ndarray and pose.shape == (3,) and pose.dtype.kind == "f"):
-                raise TypeError
-            x, y, theta = pose
-            x, y, theta = float(x), float(y), float(theta)
-            kind = type(goal)
-            if kind is not tuple and kind is not list and not (
-                    kind is np.ndarray and goal.shape == (2,) and goal.dtype.kind == "f"):
-                raise TypeError
-            bx, by = goal
-            bx, by = float(bx), float(by)
-            kind = type(obstacles)
-            if kind is list or kind is tuple:  # ``_points``, inlined for the common case
-                flat: list[float] = []
-                append = flat.append
-                for px, py in obstacles:
-                    append(float(px))
-                    append(float(py))
-            else:
-                flat = _points(obstacles)
-            speeds = gv = None
-            if obstacle_velocities is None and goal_velocity is None:
-                norm = _hypot(x, y, bx, by, *flat)
-            else:
-                if obstacle_velocities is not None:
-                    speeds = _points(obstacle_velocities)
-                if goal_velocity is not None:
-                    kind = type(goal_velocity)
-                    if kind is not tuple and kind is not list and not (
-                            kind is np.ndarray and goal_velocity.shape == (2,)
-                            and goal_velocity.dtype.kind == "f"):
-                        raise TypeError
-                    gvx, gvy = goal_velocity
-                    gv = float(gvx), float(gvy)
-                norm = _hypot(x, y, bx, by, *flat, *(speeds or ()), *(gv or ()))
-            # One C call for NaN, inf and the bound: the Euclidean norm of every position
-            # and velocity (NaN or inf where one is) within BOUND holds each within it. A
-            # norm beyond it with each value within (thousands of robots, or a field of
-            # hundreds of metres) is ``_array``'s to take, a few µs slower.
-            if not (norm <= BOUND and -_INF < theta < _INF):
-                raise ValueError
-        except (TypeError, ValueError, OverflowError):
-            points = "an (N, 2) array of finite numbers"
-            x, y, theta = _array(pose, "pose", "(x, y, theta), 3 finite numbers", 3, "m")
-            bx, by = _array(goal, "goal", "(x, y), 2 finite numbers", 2, "m")
-            flat = _array(obstacles, "obstacles", points, None, "m")
-            speeds = None if obstacle_velocities is None else _array(
-                obstacle_velocities, "obstacle_velocities", points, None, "m/s")
-            gv = None
-            if goal_velocity is not None:
-                gvx, gvy = _array(goal_velocity, "goal_velocity", "(vx, vy), 2 finite numbers",
-                                  2, "m/s")
-                gv = gvx, gvy
-        if speeds is not None and len(speeds) != len(flat):
-            raise ScenarioError(f"{len(speeds) // 2} velocities for {len(flat) // 2} "
-                                "obstacles", source=SOURCE, key="obstacle_velocities")
-        gx, gy = bx, by
-        if gv is not None:
-            gx, gy = intercept(x, y, bx, by, gv[0], gv[1], self.cruise, self.horizon,
-                               self.field_size, self.robot.reach)
-        return x, y, theta, bx, by, gx, gy, flat, speeds, gv
+    #: A frame's inputs, checked (``frame.inputs``; a method, with no call in between).
+    _inputs = frame.inputs
 
     def _field(self, x, y, theta, gx, gy, flat, speeds, approach):
         """``direction`` on a frame's plain inputs."""
@@ -530,7 +362,7 @@ class Navigator:
         unit vector; and the nearest robot's distance."""
         x, y, theta, _, _, gx, gy, flat, speeds, _ = self._inputs(
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
-        return approaches.univector(self, x, y, theta, gx, gy, _angle(approach, "approach"),
+        return approaches.univector(self, x, y, theta, gx, gy, frame.angle(approach, "approach"),
                                     flat, speeds)
 
     def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
@@ -551,15 +383,14 @@ class Navigator:
         velocities (m/s) where known; ``approach`` the direction (radians) the robot
         should move in when it meets the ball, or None: then the paper's field alone.
 
-        A wrong shape (a pose of 2, an (N, 3) or ragged obstacle list), a string, a
-        mapping or None where numbers go, a NaN or inf anywhere, or a position or a
-        velocity beyond ±1e4 (``BOUND``, a scenario's coordinates) is a ScenarioError (a
-        ValueError) naming the argument: a bad camera frame is not driven on silently.
+        A wrong shape, a string or None where numbers go, NaN or inf, or a position or a
+        velocity beyond ±1e4 is a ScenarioError (a ValueError) naming the argument
+        (``robot/frame.py``): a bad camera frame is not driven on silently.
         """
         x, y, theta, bx, by, gx, gy, flat, speeds, gv = self._inputs(
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
-        if approach is not None and not (type(approach) is float and -_INF < approach < _INF):
-            approach = _angle(approach, "approach")
+        if approach is not None and not (type(approach) is float and math.isfinite(approach)):
+            approach = frame.angle(approach, "approach")
         asked, fit = approach, approach is not None and self.approach_fit
         if self.retried and (gx - x) ** 2 + (gy - y) ** 2 < self.robot.reach ** 2 * 4.0:
             self.retried = False  # the ball met: the next approach is tried afresh

@@ -266,11 +266,10 @@ class Roles:
         places = self.places(frame)
         roles = self.assign(frame, places)
         out = []
-        # The robots' centres (the Navigator takes (x, y) pairs, not poses), once a frame.
         everyone = [(p[0], p[1]) for p in frame.own + frame.opponents]
         speeds = frame.own_velocities + frame.opponent_velocities
         for k, pose in enumerate(frame.own):
-            others = everyone[:k] + everyone[k + 1:]
+            others = everyone[:k] + everyone[k + 1:]  # the centres: the Navigator takes (x, y)
             velocities = speeds[:k] + speeds[k + 1:]
             role = ROLES[roles[k]]
             out.append(self._play(k, role, pose, places[roles[k]], frame, others, velocities))
