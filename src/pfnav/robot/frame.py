@@ -148,11 +148,20 @@ def inputs(nav, pose, goal, obstacles, obstacle_velocities, goal_velocity):
                 append(float(py))
         else:
             flat = _points(obstacles)
-        speeds = gv = None
+        speeds: list[float] | None = None
+        gv: tuple[float, float] | None = None
         if obstacle_velocities is None and goal_velocity is None:
             norm = _hypot(x, y, bx, by, *flat)
         else:
-            if obstacle_velocities is not None:
+            kind = type(obstacle_velocities)
+            if kind is list or kind is tuple:  # ``_points`` again
+                moving: list[float] = []
+                append = moving.append
+                for px, py in obstacle_velocities:
+                    append(float(px))
+                    append(float(py))
+                speeds = moving
+            elif obstacle_velocities is not None:
                 speeds = _points(obstacle_velocities)
             if goal_velocity is not None:
                 kind = type(goal_velocity)
@@ -162,7 +171,8 @@ def inputs(nav, pose, goal, obstacles, obstacle_velocities, goal_velocity):
                     raise TypeError
                 gvx, gvy = goal_velocity
                 gv = float(gvx), float(gvy)
-            norm = _hypot(x, y, bx, by, *flat, *(speeds or ()), *(gv or ()))
+            norm = _hypot(x, y, bx, by, *flat, *(speeds or ())) if gv is None else _hypot(
+                x, y, bx, by, *flat, *(speeds or ()), *gv)
         # One C call for NaN, inf and the bound: the Euclidean norm of every position
         # and velocity (NaN or inf where one is) within BOUND holds each within it. A
         # norm beyond it with each value within (thousands of robots, or a field of
