@@ -218,3 +218,15 @@ def test_a_reach_episode_that_terminated_stays_ended():
         pass
     with pytest.raises(ResetNeeded):
         env.step(np.zeros(2, dtype=np.float32))
+
+
+@pytest.mark.parametrize("make,key", [
+    (lambda: ReachEnv(seconds=math.nan), "seconds"), (lambda: ReachEnv(seconds=0), "seconds"),
+    (lambda: ReachEnv(rate_hz=0), "rate_hz"), (lambda: ReachEnv(ball_speed=math.inf), "ball_speed"),
+    (lambda: MatchEnv(max_steps=1.5), "max_steps"), (lambda: MatchEnv(max_steps=0), "max_steps"),
+    (lambda: MatchEnv(max_steps=10**9), "max_steps"), (lambda: MatchEnv(rate_hz=-1), "rate_hz"),
+])
+def test_bad_lengths_and_rates_fail_at_construction(make, key):
+    with pytest.raises(PfnavError) as info:
+        make()
+    assert info.value.key == key and "\n" not in str(info.value)

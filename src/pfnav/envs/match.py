@@ -19,6 +19,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
+from pfnav import checks
 from pfnav.envs import obs as o
 from pfnav.envs.reach import ready
 from pfnav.soccer.field import CENTRE, LENGTH
@@ -50,11 +51,15 @@ class MatchEnv(gymnasium.Env):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode: expected 'rgb_array' or None (got {render_mode!r})")
         self.render_mode = render_mode
+        # Checked here, not at the first reset (and again by the match's own config).
+        self.rate_hz = checks.number(rate_hz, "rate_hz", ge=10.0, le=1000.0)
+        self.max_steps = checks.integer(max_steps, "max_steps", ge=1,
+                                        le=int(3600 * self.rate_hz) - 1)  # a match's hour
+        MatchConfig(seconds=(self.max_steps + 1) / self.rate_hz, blue=teammates,
+                    yellow=opponents, rate_hz=self.rate_hz)
         make(teammates, rate_hz, option="teammates")  # a bad name fails here, not in reset
         make(opponents, rate_hz, option="opponents")
         self.teammates, self.opponents = teammates, opponents
-        self.rate_hz = float(rate_hz)
-        self.max_steps = int(max_steps)
         self.observation_space = spaces.Box(-o.CLIP, o.CLIP, (40,), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
         self.game: Game | None = None

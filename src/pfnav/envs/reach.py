@@ -19,6 +19,7 @@ import gymnasium
 import numpy as np
 from gymnasium import spaces
 
+from pfnav import checks
 from pfnav.envs import obs as o
 from pfnav.robot.drive import DiffDrive
 from pfnav.robot.navigator import Navigator
@@ -102,10 +103,12 @@ class ReachEnv(gymnasium.Env):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode: expected 'rgb_array' or None (got {render_mode!r})")
         self.render_mode = render_mode
-        self.rate_hz = float(rate_hz)
-        self.seconds = float(seconds)
-        self.ball_speed = float(ball_speed)
-        self.max_steps = int(round(self.seconds * self.rate_hz))
+        # Checked here, not at the first reset (and again by the match's own config).
+        self.rate_hz = checks.number(rate_hz, "rate_hz", ge=10.0, le=1000.0)
+        self.seconds = checks.number(seconds, "seconds", gt=0.0, le=3599.0)  # a match's hour
+        self.ball_speed = checks.number(ball_speed, "ball_speed", ge=0.0, le=10.0)
+        MatchConfig(seconds=self.seconds + 1.0, blue=WANDER, yellow=WANDER, rate_hz=self.rate_hz)
+        self.max_steps = max(1, int(round(self.seconds * self.rate_hz)))
         self.observation_space = spaces.Box(-o.CLIP, o.CLIP, (31,), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
         self.game: Game | None = None
