@@ -25,7 +25,7 @@ class Swarm:
 
     def act(self, frame):
         """The three robots' wheel speeds for this frame."""
-        everyone = frame.own + frame.opponents
+        everyone = [(x, y) for x, y, _ in frame.own + frame.opponents]  # centres, not poses
         speeds = frame.own_velocities + frame.opponent_velocities
         bx, by = frame.ball
         approach = math.atan2(0.65 - by, 1.5 - bx)  # toward the opponent goal's centre

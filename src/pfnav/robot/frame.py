@@ -73,8 +73,9 @@ def _array(value: object, key: str, what: str, size: int | None, unit: str) -> l
         raise error(_what(value))
     good = a.shape == (size,) if size is not None else (
         a.ndim == 2 and a.shape[1] == 2 or a.shape == (0,))
-    if not good:
-        raise error(f"shape {a.shape}")
+    if not good:  # poses for centres is the likely slip: say so
+        poses = size is None and a.ndim == 2 and a.shape[1] == 3
+        raise error(f"shape {a.shape}{'; the centres (x, y), not poses' if poses else ''}")
     if a.dtype.kind in "cmMV":  # complex (its imaginary part would be dropped), times
         raise error(f"an array of {a.dtype}")
     try:
