@@ -32,6 +32,7 @@ BOUND = checks.MAX_COORDINATE
 SOURCE = "Navigator.step"
 _INF = math.inf
 _hypot = math.hypot
+_ARRAY, _F64 = np.ndarray, np.dtype(np.float64)
 
 
 def flag(value: object, key: str) -> bool:
@@ -147,6 +148,8 @@ def inputs(nav, pose, goal, obstacles, obstacle_velocities, goal_velocity):
             for px, py in obstacles:
                 append(float(px))
                 append(float(py))
+        elif kind is _ARRAY and obstacles.dtype is _F64 and obstacles.shape[1:] == (2,):
+            flat = obstacles.ravel().tolist()  # an (N, 2) float array
         else:
             flat = _points(obstacles)
         speeds: list[float] | None = None
