@@ -68,6 +68,8 @@ STILL = 0.05
 #: univector field (Kim et al., Lim et al.), or the paper's own proposal, a ditch on the
 #: approach side and a barrier beyond the ball added to its field (``robot/approach.py``).
 APPROACHES = ("univector", "ditch", "stage")
+
+
 @dataclass(frozen=True)
 class WheelCommand:
     """Wheel speeds, m/s: positive drives the robot forward along its heading."""
