@@ -25,12 +25,13 @@ Each :meth:`Navigator.step`:
 With an approach direction, step 3 is the staged approach, the univector field or the
 paper's ditch (``approach_method``; ``robot/approach.py``), fitted to the walls.
 
-Everything is checked at construction; a step is plain float arithmetic on the inputs and
-two compiled calls (the look-ahead of step 3 and the window, each a twin of its reference
-here, ``engine="reference"``), no objects made per obstacle, and deterministic: the same
-inputs in the same order give the same commands. What it keeps between ticks is the last
-command, the face it drives with, whether it is lined up behind the ball, and a progress
-window (``trapped``: no net progress over ``stuck_s``).
+Everything is checked at construction, a frame's inputs cheaply (``robot/frame.py``); a
+step is then plain float arithmetic on them and two compiled calls (the look-ahead of step
+3 and the window, each a twin of its reference here, ``engine="reference"``), no objects
+made per obstacle, and deterministic: the same inputs in the same order give the same
+commands. What it keeps between ticks is the last command, the face it drives with,
+whether it is lined up behind the ball, and a progress window (``trapped``: no net
+progress over ``stuck_s``).
 """
 
 from __future__ import annotations
@@ -46,13 +47,13 @@ from pfnav.errors import ScenarioError
 from pfnav.planners.engine import check_engine, compiled
 from pfnav.planners.step import Goal, Progress, ProgressWindow, step
 from pfnav.robot import approach as approaches
-from pfnav.robot.approach import BALL_RADIUS, intercept
+from pfnav.robot import frame
+from pfnav.robot.approach import BALL_RADIUS
 from pfnav.robot.approach import wrap as _wrap
 from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
 from pfnav.robot.escape import plan_escape, pursue
 from pfnav.robot.safety import Window
-from pfnav.robot.safety import flat as _flat
 from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 
 #: Distances are floored here, as in the fields (eq. 3 stays finite inside a body).
@@ -127,7 +128,7 @@ class Navigator:
         for k, v in enumerate(size):
             checks.number(v, f"field.size.{k}", gt=0.0, le=checks.MAX_LENGTH)
         self.field_size = size
-        self.walls = bool(walls)
+        self.walls = frame.flag(walls, "walls")
         self.horizon = checks.number(horizon, "horizon", ge=0.0, le=60.0)
         self.cruise = checks.number(cruise, "cruise", gt=0.0, le=1.0) * self.robot.max_speed
         self.turn_gain = checks.number(turn_gain, "turn_gain", gt=0.0, le=1000.0)
@@ -153,14 +154,14 @@ class Navigator:
         self.approach_speed = checks.number(approach_speed, "approach_speed", gt=0.0, le=1.0)
         self.approach_method = checks.one_of(approach_method, APPROACHES, "approach_method")
         self.ditch_gain = checks.number(ditch_gain, "ditch_gain", ge=0.0, le=checks.MAX_GAIN)
-        self.relative_velocity = bool(relative_velocity)
-        self.escape = bool(escape)
+        self.relative_velocity = frame.flag(relative_velocity, "relative_velocity")
+        self.escape = frame.flag(escape, "escape")
         self.escape_speed = checks.number(escape_speed, "escape_speed", gt=0.0, le=1.0)
-        self.dodge = bool(dodge)
+        self.dodge = frame.flag(dodge, "dodge")
         self.dodge_s = checks.number(dodge_s, "dodge_s", gt=0.0, le=10.0)
         self.dodge_margin = checks.number(dodge_margin, "dodge_margin", ge=0.0, le=1.0)
-        self.safety = bool(safety)
-        self.approach_fit = bool(approach_fit)
+        self.safety = frame.flag(safety, "safety")
+        self.approach_fit = frame.flag(approach_fit, "approach_fit")
         self.stage_distance = checks.number(stage_distance, "stage_distance", ge=0.0, le=10.0)
         self.stage_clear = checks.number(stage_clear, "stage_clear", ge=0.0, le=10.0)
         self.line_width = checks.number(line_width, "line_width", gt=0.0, le=10.0)
@@ -215,27 +216,14 @@ class Navigator:
         boundary: the force there flips from side to side at each step of δ, the point a
         few steps ahead does not. With ``approach``, the paper's ditch (``_field``).
         """
-        x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
-                                                         obstacle_velocities, goal_velocity)
+        x, y, theta, _, _, gx, gy, flat, speeds, _ = self._inputs(
+            pose, goal, obstacles, obstacle_velocities, goal_velocity)
+        if approach is not None:
+            approach = frame.angle(approach, "approach")
         return self._field(x, y, theta, gx, gy, flat, speeds, approach)
 
-    def _inputs(self, pose, goal, obstacles, obstacle_velocities, goal_velocity):
-        """A frame's inputs as plain floats, once: the pose, the aim point (where a rolling
-        ball can be met), the obstacles and their velocities as flat lists."""
-        x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
-        gx, gy = float(goal[0]), float(goal[1])
-        if goal_velocity is not None:
-            gx, gy = intercept(x, y, gx, gy, float(goal_velocity[0]),
-                               float(goal_velocity[1]), self.cruise, self.horizon,
-                               self.field_size, self.robot.reach)
-        flat = _flat(obstacles)
-        speeds = None
-        if obstacle_velocities is not None:
-            speeds = _flat(obstacle_velocities)
-            if len(speeds) != len(flat):
-                raise ScenarioError(f"{len(speeds) // 2} velocities for {len(flat) // 2} "
-                                    "obstacles", key="obstacle_velocities")
-        return x, y, theta, gx, gy, flat, speeds
+    #: A frame's inputs, checked (``frame.inputs``; a method, with no call in between).
+    _inputs = frame.inputs
 
     def _field(self, x, y, theta, gx, gy, flat, speeds, approach):
         """``direction`` on a frame's plain inputs."""
@@ -374,9 +362,10 @@ class Navigator:
         ``approach`` (radians), composed with the avoidance of the nearest robot (Kim et
         al. 2001; Lim et al. 2008, ``REFERENCES.md``; how: ``approach.univector``), as a
         unit vector; and the nearest robot's distance."""
-        x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
-                                                         obstacle_velocities, goal_velocity)
-        return approaches.univector(self, x, y, theta, gx, gy, float(approach), flat, speeds)
+        x, y, theta, _, _, gx, gy, flat, speeds, _ = self._inputs(
+            pose, goal, obstacles, obstacle_velocities, goal_velocity)
+        return approaches.univector(self, x, y, theta, gx, gy, frame.angle(approach, "approach"),
+                                    flat, speeds)
 
     def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
         """The way out of a moving robot's path (``dodge.way_out``), or None."""
@@ -395,9 +384,15 @@ class Navigator:
         of pairs or an (N, 2) array), ``obstacle_velocities`` and ``goal_velocity`` their
         velocities (m/s) where known; ``approach`` the direction (radians) the robot
         should move in when it meets the ball, or None: then the paper's field alone.
+
+        A wrong shape, a string or None where numbers go, NaN or inf, or a position or a
+        velocity beyond ±1e4 is a ScenarioError (a ValueError) naming the argument
+        (``robot/frame.py``): a bad camera frame is not driven on silently.
         """
-        x, y, theta, gx, gy, flat, speeds = self._inputs(pose, goal, obstacles,
-                                                         obstacle_velocities, goal_velocity)
+        x, y, theta, bx, by, gx, gy, flat, speeds, gv = self._inputs(
+            pose, goal, obstacles, obstacle_velocities, goal_velocity)
+        if approach is not None and not (type(approach) is float and math.isfinite(approach)):
+            approach = frame.angle(approach, "approach")
         asked, fit = approach, approach is not None and self.approach_fit
         if self.retried and (gx - x) ** 2 + (gy - y) ** 2 < self.robot.reach ** 2 * 4.0:
             self.retried = False  # the ball met: the next approach is tried afresh
@@ -417,7 +412,7 @@ class Navigator:
                 self.retried, approach = True, again
                 self._progress = self._window.tracker(x, y, 1.0)
             elif (self.escape and still and self.escapes < MAX_ESCAPES
-                    and self._plan_escape(x, y, theta, goal, flat)):
+                    and self._plan_escape(x, y, theta, (bx, by), flat)):
                 self.escapes += 1
                 self._progress = self._window.tracker(x, y, 1.0)
             else:
@@ -462,7 +457,7 @@ class Navigator:
         speed = self.cruise * max(0.0, math.cos(e))
         # Slower near the ball (able to stop on it at half the wheels' acceleration) and
         # among the robots (by the clearance left inside d0).
-        to_goal = math.hypot(float(goal[0]) - x, float(goal[1]) - y)
+        to_goal = math.hypot(bx - x, by - y)
         speed = min(speed, math.sqrt(robot.max_accel * max(to_goal - robot.half, 0.0))
                     + 0.1 * robot.max_speed)
         if follow is not None:
@@ -485,11 +480,11 @@ class Navigator:
         v = speed if self.forward else -speed
         left, right = wheels(v, omega, robot.track)
         if self.safety and speeds is not None:
-            gv = (0.0, 0.0) if goal_velocity is None else goal_velocity
+            gv = (0.0, 0.0) if gv is None else gv
             # The ball ends the rollout where it may be met: without an approach, or lined
             # up behind it; else it is one more body to keep clear of.
             meet = approach is None or self.lined_up
-            ball = (float(goal[0]), float(goal[1]), float(gv[0]), float(gv[1]),
+            ball = (bx, by, gv[0], gv[1],
                     robot.half + BALL_RADIUS if meet else robot.reach + BALL_RADIUS
                     + self.window.margin, meet)
             left, right = self.window.wheels(x, y, theta, self.last.left, self.last.right,
