@@ -229,9 +229,14 @@ class Scenario:
         """The obstacles as arrays."""
         return ObstacleArrays.from_obstacles(self.obstacles)
 
+    def _goal(self, goal=None) -> tuple[float, float]:
+        """``goal`` as (x, y), by default the scenario's."""
+        x, y = self.goal if goal is None else goal
+        return float(x), float(y)
+
     def attraction(self, goal=None) -> Field:
         """The attractive valley, eq. (2), toward ``goal`` (by default the scenario's)."""
-        return Attractive(tuple(self.goal if goal is None else goal), self.params.xi)
+        return Attractive(self._goal(goal), self.params.xi)
 
     def repulsion(self, goal=None) -> Field | None:
         """Every barrier, eq. (3)–(4): the obstacles' (the paper's, or Ge & Cui's scaled
@@ -243,7 +248,7 @@ class Scenario:
             terms.append(Repulsive(self.obstacle_arrays(), p.eta, p.d0, self.distance, offset))
         elif self.obstacles:
             terms.append(GoalNearRepulsive(
-                self.obstacle_arrays(), tuple(self.goal if goal is None else goal), p.eta,
+                self.obstacle_arrays(), self._goal(goal), p.eta,
                 p.d0, int(self.barrier[-1]), self.distance, offset))
         if self.walls is not None:
             terms.append(Walls(self.field_size, self.walls.eta, self.walls.d0, offset))
