@@ -225,6 +225,8 @@ def test_bad_options_are_one_line_and_exit_2(args, words):
 def test_an_output_that_cannot_be_written_is_exit_2(tmp_path):
     r = run("figures", "--out", "/proc/pfnav-figures")
     assert r.exit_code == 2 and "cannot write" in r.stderr
+    r = run("plan", "paper-1", "--csv", "/proc/pfnav-path.csv")  # named as given, not the temp
+    assert r.exit_code == 2 and r.stderr.startswith("pfnav: error: /proc/pfnav-path.csv: --csv:")
     locked = tmp_path / "locked"
     locked.mkdir()
     locked.chmod(0o500)

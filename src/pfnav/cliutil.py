@@ -34,7 +34,9 @@ def writing(path: Path, option: str):
     try:
         yield
     except OSError as exc:
-        where = exc.filename or path
+        where = Path(exc.filename) if exc.filename else path
+        if where.parent == path.parent and where.name.startswith(f".{path.name}."):
+            where = path  # files.atomic_path's temporary file: the name the user gave
         raise fail(f"{where}: {option}: cannot write: {exc.strerror or exc}") from None
 
 
