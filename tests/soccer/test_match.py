@@ -1,10 +1,11 @@
 import math
+import zlib
 
 import pytest
 
 from pfnav.errors import PfnavError
 from pfnav.soccer.field import BALL_RADIUS, LENGTH, WIDTH
-from pfnav.soccer.match import MatchConfig, _frame, play
+from pfnav.soccer.match import Game, MatchConfig, TickRecord, _frame, play
 from pfnav.soccer.record import write_record
 
 AWAY = [(0.3, 1.15, 0.0), (0.5, 1.15, 0.0), (0.7, 1.15, 0.0),
@@ -135,3 +136,80 @@ def test_a_strategy_giving_the_wrong_number_of_commands_is_an_error(tmp_path, mo
     monkeypatch.syspath_prepend(str(tmp_path))
     with pytest.raises(PfnavError, match="2 commands for 3 robots"):
         play(MatchConfig(seconds=1.0, blue="twobots:Two"))
+
+
+BAD_STRATEGY = (
+    "import math\n"
+    "class Bad:\n"
+    "    def __init__(self, rate_hz=60.0, robot=None): pass\n"
+    "    def reset(self): pass\n"
+    "    def act(self, frame): return {ret}\n")
+
+
+@pytest.mark.parametrize("ret,found", [
+    ("[(0.1, 0.1), (math.nan, 0.2), (0.0, 0.0)]", "robot blue1 the wheel speeds (nan, 0.2)"),
+    ("[(0.1, 0.1), (0.0, 0.0), (0.3, math.inf)]", "robot blue2 the wheel speeds (0.3, inf)"),
+    ("[(0.1, 0.1), (0.0, 0.0), ('a', 0.0)]", "robot blue2 the wheel speeds ('a', 0.0)"),
+    ("[(0.1,), (0.0, 0.0), (0.0, 0.0)]", "robot blue0 the wheel speeds (0.1,)"),
+    ("[(0.1, 0.1, 0.1)] * 3", "robot blue0 the wheel speeds (0.1, 0.1, 0.1)"),
+    ("'abc'", "act() returned 'abc' for 3 robots"),
+    ("None", "act() returned None for 3 robots"),
+    ("[(0.0, 0.0)] * 2", "act() returned 2 commands for 3 robots"),
+    ("[None, None, None]", "robot blue0 the wheel speeds None"),
+])
+def test_a_strategy_giving_bad_wheel_speeds_is_one_line_naming_it_and_the_robot(
+        tmp_path, monkeypatch, ret, found):
+    name = f"badwheels{zlib.crc32(ret.encode())}"  # a module of its own for each case
+    (tmp_path / f"{name}.py").write_text(BAD_STRATEGY.format(ret=ret))
+    monkeypatch.syspath_prepend(str(tmp_path))
+    game = Game(MatchConfig(seconds=1.0, blue=f"{name}:Bad"))
+    before = game.physics.state()
+    with pytest.raises(PfnavError) as info:
+        game.tick()
+    message = str(info.value)
+    assert "\n" not in message and info.value.key == "blue"
+    assert f"the strategy '{name}:Bad'" in message and found in message, message
+    assert game.physics.state() == before  # nothing reached the physics
+
+
+def test_a_strategy_giving_nan_wheel_speeds_stops_pfnav_match_with_exit_2(tmp_path,
+                                                                          monkeypatch):
+    from typer.testing import CliRunner
+
+    from pfnav.cli import app
+
+    (tmp_path / "nanwheels.py").write_text(BAD_STRATEGY.format(ret="[(math.nan,) * 2] * 3"))
+    monkeypatch.syspath_prepend(str(tmp_path))
+    r = CliRunner().invoke(app, ["match", "--seconds", "1", "--yellow", "nanwheels:Bad"])
+    assert r.exit_code == 2, r.output
+    assert r.stdout == "" and r.stderr.count("\n") == 1
+    assert "yellow: the strategy 'nanwheels:Bad': act() gave robot yellow0" in r.stderr
+
+
+def test_numpy_wheel_speeds_are_taken_as_plain_floats(tmp_path, monkeypatch):
+    (tmp_path / "arraywheels.py").write_text(
+        "import numpy as np\n" + BAD_STRATEGY.format(ret="np.full((3, 2), 0.2)"))
+    monkeypatch.syspath_prepend(str(tmp_path))
+    game = Game(MatchConfig(seconds=1.0, blue="arraywheels:Bad"))
+    game.tick()
+    assert game.commands[:3] == [(0.2, 0.2)] * 3
+    assert all(type(v) is float for c in game.commands for v in c)
+
+
+def test_the_tick_record_keeps_a_few_hundred_bytes_a_tick():
+    r = play(MatchConfig(seconds=2.0, blue="pfnav", yellow="chaser", seed=1))
+    assert isinstance(r.ticks, TickRecord) and len(r.ticks) == r.config.ticks == 120
+    # Arrays of 280 bytes a tick, not Python tuples of floats (about 2 kB a tick).
+    assert r.ticks.nbytes == 280 * 120
+    t, poses, ball, wheels, score = r.ticks[-1]
+    assert t == pytest.approx(2.0) and len(poses) == 6 and len(wheels) == 6
+    assert all(type(v) is float for p in poses for v in p) and score == tuple(r.score)
+    assert r.ticks[:2] == [r.ticks[0], r.ticks[1]] and list(r.ticks)[57] == r.ticks[57]
+    assert len(play(MatchConfig(seconds=1.0), record=False).ticks) == 0
+
+
+def test_a_match_of_more_ticks_than_an_hour_at_60_hz_is_refused_before_it_starts():
+    with pytest.raises(PfnavError, match=r"219,600 ticks; a match may have at most 216,000") as info:
+        Game(MatchConfig(seconds=3600.0, rate_hz=61.0))
+    assert info.value.key == "seconds"
+    Game(MatchConfig(seconds=3600.0, rate_hz=60.0))  # the longest the CLI plays

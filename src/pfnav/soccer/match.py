@@ -10,12 +10,15 @@ seed gives the same match, to the bit.
 from __future__ import annotations
 
 import math
+import operator
 import time
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
 from pfnav import checks
+from pfnav.errors import cut
 from pfnav.robot.drive import DiffDrive
 from pfnav.soccer.camera import Camera
 from pfnav.soccer.field import LENGTH, WIDTH, mirror_poses
@@ -27,6 +30,9 @@ from pfnav.soccer.teams import make
 TEAMS = ("blue", "yellow")
 #: A match's length at most (s): an hour of play, 216,000 ticks at 60 Hz.
 MAX_SECONDS = 3600.0
+#: A match's ticks at most, whatever its rate: an hour at 60 Hz (a record of them all
+#: takes about 60 MB, ``TickRecord``).
+MAX_TICKS = 216_000
 JITTER_M = 0.01
 JITTER_RAD = 0.2
 
@@ -83,7 +89,7 @@ class MatchResult:
     distance_m: list[float]
     ball_stuck_s: float
     wall_s: float = 0.0
-    ticks: list[tuple] = field(default_factory=list, repr=False)
+    ticks: Sequence[tuple] = field(default_factory=list, repr=False)
 
     @property
     def time_s(self) -> float:
@@ -156,6 +162,60 @@ class MatchResult:
         return out
 
 
+class TickRecord(Sequence):
+    """Every tick of a match, kept compactly: arrays of times (T,), poses (T, 6, 3), balls
+    (T, 2), wheel commands (T, 6, 2) and scores (T, 2), 280 bytes a tick, made once for
+    ``capacity`` ticks. Read as a sequence of (time, poses, ball, wheels, score) tuples of
+    plain floats, as ``write_record`` does."""
+
+    def __init__(self, capacity: int):
+        self.times = np.empty(capacity)
+        self.poses = np.empty((capacity, 6, 3))
+        self.balls = np.empty((capacity, 2))
+        self.wheels = np.empty((capacity, 6, 2))
+        self.scores = np.empty((capacity, 2), dtype=np.int64)
+        self._n = 0
+
+    def append(self, t: float, poses, ball, wheels, score) -> None:
+        """Keep one more tick (a PfnavError past the capacity)."""
+        k = self._n
+        if k >= len(self.times):
+            raise checks.ScenarioError(f"a record of {len(self.times):,} ticks is full")
+        self.times[k] = t
+        self.poses[k] = poses
+        self.balls[k] = ball
+        self.wheels[k] = wheels
+        self.scores[k] = score
+        self._n = k + 1
+
+    @property
+    def nbytes(self) -> int:
+        """Bytes the arrays hold (for all the capacity, used or not)."""
+        return sum(a.nbytes for a in (self.times, self.poses, self.balls, self.wheels,
+                                      self.scores))
+
+    def __len__(self) -> int:
+        return self._n
+
+    def _tick(self, k: int) -> tuple:
+        return (float(self.times[k]), [tuple(p) for p in self.poses[k].tolist()],
+                tuple(self.balls[k].tolist()), [tuple(w) for w in self.wheels[k].tolist()],
+                tuple(self.scores[k].tolist()))
+
+    def __getitem__(self, index):
+        if isinstance(index, slice):
+            return [self._tick(k) for k in range(*index.indices(self._n))]
+        k = operator.index(index)
+        if k < 0:
+            k += self._n
+        if not 0 <= k < self._n:
+            raise IndexError("tick index out of range")
+        return self._tick(k)
+
+    def __iter__(self):
+        return (self._tick(k) for k in range(self._n))
+
+
 def _frame(t, poses, ball, speeds, ball_speed, score, team: int, left: bool) -> TeamFrame:
     """The frame in team ``team``'s view (turned half round for the team on the right)."""
     own, opp = slice(3 * team, 3 * team + 3), slice(3 * (1 - team), 3 * (1 - team) + 3)
@@ -177,6 +237,10 @@ class Game:
     def __init__(self, config: MatchConfig | None = None, *, robot: DiffDrive | None = None,
                  start=None):
         c = self.config = MatchConfig() if config is None else config
+        if c.ticks > MAX_TICKS:
+            raise checks.ScenarioError(f"{c.seconds:g} s at {c.rate_hz:g} Hz is {c.ticks:,} "
+                                       f"ticks; a match may have at most {MAX_TICKS:,} (an "
+                                       "hour at 60 Hz)", key="seconds")
         robot = self.robot = DiffDrive() if robot is None else robot
         self.teams = [make(c.blue, c.rate_hz, robot, option="blue"),
                       make(c.yellow, c.rate_hz, robot, option="yellow")]
@@ -240,10 +304,14 @@ class Game:
             frame = _frame(t, seen, seen_ball, speeds, seen_ball_v, self.score, team,
                            left=(team == self.left_team))
             wheels = self.teams[team].act(frame)
-            if len(wheels) != 3:
-                raise checks.ScenarioError(f"act() returned {len(wheels)} commands for 3 "
-                                           "robots", key=TEAMS[team])
-            commands.extend((float(w[0]), float(w[1])) for w in wheels)
+            try:  # one cheap check of the three commands: never a NaN into the physics
+                given_wheels = np.asarray(wheels, dtype=float)
+                good = given_wheels.shape == (3, 2) and bool(np.isfinite(given_wheels).all())
+            except (TypeError, ValueError):
+                good = False
+            if not good:
+                raise self._bad_wheels(team, wheels)
+            commands.extend(map(tuple, given_wheels.tolist()))
         if given:
             for k, w in given.items():
                 commands[k] = (float(w[0]), float(w[1]))
@@ -259,6 +327,34 @@ class Game:
             self.slow += 1
         self.ticks += 1
         return self.referee.judge(ball, ball_v)
+
+    def _bad_wheels(self, team: int, wheels) -> checks.ScenarioError:
+        """The error for a team's ``act()`` that did not give 3 pairs of finite wheel speeds:
+        it names the strategy and the first robot whose pair is wrong."""
+        spec = self.config.blue if team == 0 else self.config.yellow
+        what = f"the strategy '{cut(spec, 80)}'"
+        try:
+            count = len(wheels)
+        except TypeError:
+            count = -1
+        if count != 3 or isinstance(wheels, (str, bytes)):
+            got = f"{count} commands" if count >= 0 and not isinstance(wheels, (str, bytes)) \
+                else checks.show(wheels)
+            return checks.ScenarioError(f"{what}: act() returned {got} for 3 robots; expected "
+                                        "3 pairs of wheel speeds (m/s)", key=TEAMS[team])
+        for k, pair in enumerate(wheels):
+            try:
+                left, right = (float(v) for v in pair)
+                if math.isfinite(left) and math.isfinite(right):
+                    continue
+            except (TypeError, ValueError):
+                pass
+            return checks.ScenarioError(f"{what}: act() gave robot {TEAMS[team]}{k} the wheel "
+                                        f"speeds {checks.show(pair)}; expected 2 finite "
+                                        "numbers (m/s)", key=TEAMS[team])
+        return checks.ScenarioError(f"{what}: act() returned {checks.show(wheels)}; "
+                                    "expected 3 pairs of finite wheel speeds (m/s)",
+                                    key=TEAMS[team])
 
     def settle(self, call: str | None) -> None:
         """Act on the referee's call (and half time): the score, a kick-off, a free ball."""
@@ -281,8 +377,9 @@ class Game:
             return
         self.poses, self.ball, self.ball_velocity = self.physics.state()
 
-    def result(self, wall: float = 0.0, ticks: list[tuple] | None = None) -> MatchResult:
-        """What happened so far."""
+    def result(self, wall: float = 0.0, ticks=None) -> MatchResult:
+        """What happened so far; ``ticks`` the record kept (a TickRecord, or a list of
+        (time, poses, ball, wheels, score) tuples)."""
         return MatchResult(self.config, list(self.score), list(self.goals), list(self.frees),
                            list(self.physics.contacts), list(self.distance),
                            self.slow * self.dt, wall, ticks or [])
@@ -290,17 +387,17 @@ class Game:
 
 def play(config: MatchConfig | None = None, *, robot: DiffDrive | None = None,
          record: bool = True, start=None) -> MatchResult:
-    """Play a match; with ``record``, every tick is kept (``MatchResult.ticks``: time,
-    poses, ball, wheel commands, score). ``start`` = (poses, ball[, ball velocity]) sets
-    up a scene in place of the kick-off (six poses, blue's first, in the field's frame; no
-    jitter): a drill."""
+    """Play a match; with ``record``, every tick is kept (``MatchResult.ticks``, a
+    TickRecord: time, poses, ball, wheel commands, score). ``start`` = (poses, ball[, ball
+    velocity]) sets up a scene in place of the kick-off (six poses, blue's first, in the
+    field's frame; no jitter): a drill."""
     game = Game(config, robot=robot, start=start)
-    ticks: list[tuple] = []
+    ticks = TickRecord(game.config.ticks if record else 0)
     started = time.perf_counter()
     for _ in range(game.config.ticks):
         call = game.tick()
         if record:
-            ticks.append((game.ticks * game.dt, game.poses, game.ball, game.commands,
-                          tuple(game.score)))
+            ticks.append(game.ticks * game.dt, game.poses, game.ball, game.commands,
+                         game.score)
         game.settle(call)
-    return game.result(time.perf_counter() - started, ticks)
+    return game.result(time.perf_counter() - started, ticks if record else None)
