@@ -314,8 +314,9 @@ def simulate_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
     as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, "
                                  "every tick included."),
-    rate: Optional[float] = typer.Option(None, "--rate", help="Frames a second; default: "
-                                         "the scenario's sim.rate_hz (60, the league's)."),
+    rate: Optional[float] = typer.Option(None, "--rate", help="Frames a second, 1 to "
+                                         "10,000; default: the scenario's sim.rate_hz (60, "
+                                         "the league's)."),
     seconds: Optional[float] = typer.Option(None, "--seconds", help="Time limit of the run; "
                                             "default: the scenario's sim.time_limit_s (20)."),
 
@@ -334,8 +335,13 @@ def simulate_command(
     with user_errors():
         loaded = load_scenario(scenario)
         run = simulate(loaded, rate_hz=rate, seconds=seconds)
-    if as_json:
-        sys.stdout.write(json.dumps(report.finite(run.to_dict())) + "\n")
+    if as_json:  # the same object as json.dumps(run.to_dict()), written a tick at a time
+        head = json.dumps(report.finite(run.to_dict(include_ticks=False)))
+        out = sys.stdout
+        out.write(head[:-1] + ', "per_tick": [')
+        for k, tick in enumerate(run.iter_ticks()):
+            out.write((", " if k else "") + json.dumps(report.finite(tick)))
+        out.write("]}\n")
     else:
         typer.echo(run.summary())
     if plot_file is not None:

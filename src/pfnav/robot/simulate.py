@@ -21,6 +21,7 @@ from pfnav.errors import ScenarioError
 from pfnav.geometry import ObstacleArrays, World
 from pfnav.robot.drive import DiffDrive, arc
 from pfnav.robot.navigator import Navigator
+from pfnav.scenarios import limits
 from pfnav.units import to_degrees
 
 #: IEEE VSSS: a golf ball.
@@ -41,7 +42,11 @@ class RunOutcome(str, Enum):
 
 @dataclass(frozen=True, eq=False)
 class Run:
-    """A simulated run: how it ended, and every tick (time, pose, wheels, obstacles)."""
+    """A simulated run: how it ended, and every tick (time, pose, wheels, obstacles).
+
+    The ticks are kept as arrays, a few dozen bytes a tick; still obstacles once, seen
+    through a read-only (T, M, 2) view that takes no memory a tick.
+    """
 
     scenario: str
     outcome: RunOutcome
@@ -90,13 +95,17 @@ class Run:
             "arrival_heading_error_deg": self.arrival_heading_error,
         }
         if include_ticks:
-            out["per_tick"] = [
-                {"t": float(t), "robot": [float(p[0]), float(p[1]), to_degrees(float(p[2]))],
-                 "wheels": [float(w[0]), float(w[1])],
-                 "obstacles": o.tolist(), "ball": [float(b[0]), float(b[1])]}
-                for t, p, w, o, b in zip(self.times, self.poses, self.wheels, self.obstacles,
-                                         self.balls)]
+            out["per_tick"] = list(self.iter_ticks())
         return out
+
+    def iter_ticks(self):
+        """Each tick as the JSON's mapping (``to_dict``'s ``per_tick``), one at a time, so
+        that a long run is written out without a list of them all."""
+        for t, p, w, o, b in zip(self.times, self.poses, self.wheels, self.obstacles,
+                                 self.balls):
+            yield {"t": float(t), "robot": [float(p[0]), float(p[1]), to_degrees(float(p[2]))],
+                   "wheels": [float(w[0]), float(w[1])],
+                   "obstacles": o.tolist(), "ball": [float(b[0]), float(b[1])]}
 
 
 def ball_gap(x: float, y: float, c: float, s: float, half: float, bx: float,
@@ -155,13 +164,25 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
     with ``sim.noise_m`` of Gaussian noise on every position (seeded by the scenario's
     ``seed``) and ``sim.delay_ticks`` frames late; it is told the velocities as they are.
     ``rate_hz`` and ``seconds`` default to ``sim.rate_hz`` and ``sim.time_limit_s``;
-    ``navigator`` to one with the scenario's robot and Table I.
+    ``navigator`` to one with the scenario's robot and Table I. A run whose ticks times
+    the robots on the field passes ``limits.MAX_SIM_ROBOT_TICKS`` is refused before it
+    starts (a ScenarioError naming the keys).
     """
     sim = scenario.sim
-    rate_hz = sim.rate_hz if rate_hz is None else checks.number(rate_hz, "--rate", gt=0.0,
-                                                                 le=10_000.0)
-    seconds = sim.time_limit_s if seconds is None else checks.number(
-        seconds, "--seconds", gt=0.0, le=3600.0)
+    rate_key, time_key = "sim.rate_hz", "sim.time_limit_s"
+    if rate_hz is not None:
+        rate_hz, rate_key = checks.number(rate_hz, "--rate", ge=limits.MIN_SIM_RATE_HZ,
+                                          le=limits.MAX_SIM_RATE_HZ), "--rate"
+    else:
+        rate_hz = sim.rate_hz
+    if seconds is not None:
+        seconds, time_key = checks.number(seconds, "--seconds", gt=0.0,
+                                          le=limits.MAX_SIM_SECONDS), "--seconds"
+    else:
+        seconds = sim.time_limit_s
+    ticks = int(math.ceil(seconds * rate_hz))
+    limits.check_run_size(ticks, len(scenario.obstacles), rate_key, time_key,
+                          scenario.source)
     p = scenario.params
     nav = navigator or Navigator(
         DiffDrive(size=scenario.robot_size, track=scenario.wheel_track,
@@ -197,10 +218,20 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
     rng = np.random.default_rng(scenario.seed)
     noise = sim.noise_m
     x, y, th = scenario.start
-    frames = [((x, y, th), centers.copy(), (bx, by))]  # what the camera saw, oldest first
-    ticks = int(math.ceil(seconds * rate_hz))
-    times, poses, commands, seen, balls = [0.0], [(x, y, th)], [], [centers.copy()], []
-    balls.append((bx, by))
+    # What the camera saw, oldest first. A centres array is never changed once made (a
+    # moving robot's are made anew each tick), so the frames share them uncopied.
+    frames = [((x, y, th), centers, (bx, by))]
+    # Every tick, in arrays made once (pages a run ends before are never touched); the
+    # obstacles a tick only when they move, else the one array seen at every tick.
+    poses = np.empty((ticks + 1, 3))
+    commands = np.empty((ticks + 1, 2))
+    balls = np.empty((ticks + 1, 2))
+    seen = np.empty((ticks + 1, *centers.shape)) if moving else None
+    poses[0] = x, y, th
+    balls[0] = bx, by
+    if seen is not None:
+        seen[0] = centers
+    k = 0
     outcome = RunOutcome.TIMEOUT
     heading_error: float | None = None
     collisions = 0
@@ -215,7 +246,7 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
                        obstacle_velocities=speeds if moving else None,
                        goal_velocity=(bvx, bvy) if rolling else None,
                        approach=scenario.approach)
-        commands.append((cmd.left, cmd.right))
+        commands[k - 1] = cmd.left, cmd.right
         x, y, th = arc(x, y, th, cmd.left, cmd.right, robot.track, dt)
         if moving:  # each robot's body bounces off the walls; a routed one drives on
             centers = centers + speeds * dt
@@ -238,13 +269,13 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
                 slower = max(0.0, speed - scenario.goal_deceleration * dt) / speed
                 bvx, bvy = bvx * slower, bvy * slower
             bx, by, bvx, bvy = _bounce(bx + bvx * dt, by + bvy * dt, bvx, bvy, length, width)
-        frames.append(((x, y, th), centers.copy(), (bx, by)))
+        frames.append(((x, y, th), centers, (bx, by)))
         if len(frames) > sim.delay_ticks + 1:
             frames.pop(0)
-        times.append(k * dt)
-        poses.append((x, y, th))
-        seen.append(centers.copy())
-        balls.append((bx, by))
+        poses[k] = x, y, th
+        balls[k] = bx, by
+        if seen is not None:
+            seen[k] = centers
         if len(world.obstacles):
             best = min(best, float(world.clearance(np.array([x, y, th]))))
         if world.collision((x, y, th)) is not None:
@@ -262,9 +293,12 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
         if nav.trapped:
             outcome = RunOutcome.LOCAL_MINIMUM
             break
-    commands.append(commands[-1] if commands else (0.0, 0.0))
+    n = k + 1  # ticks recorded, the start's included
+    commands[n - 1] = commands[n - 2] if n > 1 else (0.0, 0.0)
+    if seen is None:
+        seen = np.broadcast_to(centers, (n, *centers.shape))
     return Run(
-        scenario=scenario.name, outcome=outcome, rate_hz=rate_hz, times=np.array(times),
-        poses=np.array(poses), wheels=np.array(commands), obstacles=np.array(seen),
-        balls=np.array(balls), min_clearance=None if math.isinf(best) else best,
+        scenario=scenario.name, outcome=outcome, rate_hz=rate_hz,
+        times=np.arange(n, dtype=float) * dt, poses=poses[:n], wheels=commands[:n],
+        obstacles=seen[:n], balls=balls[:n], min_clearance=None if math.isinf(best) else best,
         collisions=collisions, arrival_heading_error=heading_error)

@@ -81,9 +81,11 @@ class SimParams:
 
     def __post_init__(self):
         set_ = object.__setattr__
-        set_(self, "rate_hz", checks.number(self.rate_hz, "sim.rate_hz", gt=0.0, le=10_000.0))
+        set_(self, "rate_hz", checks.number(self.rate_hz, "sim.rate_hz",
+                                            ge=limits.MIN_SIM_RATE_HZ,
+                                            le=limits.MAX_SIM_RATE_HZ))
         set_(self, "time_limit_s", checks.number(self.time_limit_s, "sim.time_limit_s",
-                                                 gt=0.0, le=3600.0))
+                                                 gt=0.0, le=limits.MAX_SIM_SECONDS))
         set_(self, "noise_m", checks.number(self.noise_m, "sim.noise_m", ge=0.0, le=1.0))
         set_(self, "delay_ticks", checks.integer(self.delay_ticks, "sim.delay_ticks", ge=0,
                                                  le=600))
