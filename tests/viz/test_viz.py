@@ -214,3 +214,33 @@ def test_simulate_writes_its_plot_and_gif(tmp_path):
     assert (tmp_path / "r.gif").read_bytes()[:3] == b"GIF"
     r = CliRunner().invoke(app, ["simulate", "paper-1", "--gif", str(tmp_path / "r.avi")])
     assert r.exit_code == 2 and "allowed: .gif" in r.stderr
+
+
+def test_the_gif_writer_keeps_palette_frames_and_writes_the_same_file(tmp_path):
+    from matplotlib.animation import FuncAnimation, PillowWriter
+
+    from pfnav.viz.animate import gif_writer
+
+    def movie():
+        ax = new_axes(3.0, dpi=40)
+        (line,) = ax.plot([0, 1], [0, 1], color="tab:red")
+
+        def update(k):
+            line.set_data([0, 1], [0, k / 4])
+            return [line]
+
+        return FuncAnimation(ax.figure, update, frames=5, blit=False)
+
+    ours, theirs = gif_writer(10.0), PillowWriter(fps=10)
+    kept = []
+    grab = type(ours).grab_frame
+
+    def watching(self, **kw):
+        grab(self, **kw)
+        kept.append(self._frames[-1].mode)
+
+    type(ours).grab_frame = watching
+    movie().save(tmp_path / "ours.gif", writer=ours, dpi=40)
+    movie().save(tmp_path / "theirs.gif", writer=theirs, dpi=40)
+    assert kept == ["P"] * 5  # a byte a pixel held, not three
+    assert (tmp_path / "ours.gif").read_bytes() == (tmp_path / "theirs.gif").read_bytes()

@@ -71,6 +71,25 @@ def each_frame(progress: Callable[[int], None] | None):
     return lambda frame, frames: progress(1)
 
 
+def gif_writer(fps: float):
+    """A GIF writer: matplotlib's Pillow writer, each frame kept as the 8-bit palette image
+    the GIF holds (Pillow's own adaptive conversion, done as the frame is grabbed, not when
+    the file is written): a quarter of the memory of the RGB frames matplotlib keeps, so a
+    GIF of 1,200 frames holds about 200 MB, not 800. The file is the same."""
+    from matplotlib.animation import PillowWriter
+    from PIL import Image
+
+    class PaletteWriter(PillowWriter):
+        def grab_frame(self, **savefig_kwargs):
+            super().grab_frame(**savefig_kwargs)
+            frames = getattr(self, "_frames", None)
+            if frames and frames[-1].mode == "RGB":
+                frames[-1] = frames[-1].convert("P", palette=Image.Palette.ADAPTIVE)
+
+    # (matplotlib's stubs say int; the writer takes any rate: 1000 / fps ms a frame)
+    return PaletteWriter(fps=fps)  # type: ignore[arg-type]
+
+
 def _robot_polygon(pose, size):
     from matplotlib.patches import Polygon
 
@@ -95,7 +114,7 @@ def animate(scenario, result, out, *, seconds: float = 10.0, fps: int = 15,
     frames. The file appears whole or not at all. ``progress(1)`` after each frame drawn
     (a GIF drawn again counts its frames again).
     """
-    from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter, writers
+    from matplotlib.animation import FFMpegWriter, FuncAnimation, writers
 
     out = Path(out)
     suffix = out.suffix.lower()
@@ -119,8 +138,7 @@ def animate(scenario, result, out, *, seconds: float = 10.0, fps: int = 15,
             # file plays for the seconds asked (15 fps would play at 16.7, in 60 ms frames).
             hundredths = max(2, round(100.0 * seconds / len(frames)))
             rate: float = 100.0 / hundredths
-            # (matplotlib's stubs say int; the writer takes any rate: 1000 / fps ms a frame)
-            writer: Any = PillowWriter(fps=rate)  # type: ignore[arg-type]
+            writer: Any = gif_writer(rate)
         else:
             rate = max(1, int(round(len(frames) / seconds)))
             writer = FFMpegWriter(fps=rate)

@@ -23,7 +23,7 @@ from pfnav.soccer.field import (
     WIDTH,
     outline,
 )
-from pfnav.viz.animate import each_frame
+from pfnav.viz.animate import each_frame, gif_writer
 from pfnav.viz.plots import COLORS, new_axes
 
 TEAM_COLORS = ("#1f5fd1", "#e8c21a")
@@ -64,7 +64,7 @@ def animate_match(recording, out, *, fps: int = GIF_FPS, size: float = 0.075,
     """Write a recorded match (``soccer.record.Recording``) as a GIF that plays in match
     time at ``fps`` frames a second (fewer for a long match: MAX_MATCH_FRAMES at most);
     ``progress(1)`` after each frame drawn."""
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.animation import FuncAnimation
 
     out = Path(out)
     if out.suffix.lower() != ".gif":
@@ -106,7 +106,7 @@ def animate_match(recording, out, *, fps: int = GIF_FPS, size: float = 0.075,
 
     movie = FuncAnimation(ax.figure, update, frames=len(frames), blit=False)
     hundredths = max(2, round(100.0 * duration / max(1, len(frames) - 1)))
-    writer = PillowWriter(fps=100.0 / hundredths)  # type: ignore[arg-type]
+    writer = gif_writer(100.0 / hundredths)
     with atomic_path(out) as tmp:
         movie.save(tmp, writer=writer, dpi=dpi, progress_callback=each_frame(progress))
         if os.path.getsize(tmp) == 0:

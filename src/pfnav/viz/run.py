@@ -20,7 +20,7 @@ from matplotlib.patches import Circle, Polygon
 from pfnav.errors import OutputError
 from pfnav.files import atomic_path
 from pfnav.geometry import square_corners
-from pfnav.viz.animate import each_frame
+from pfnav.viz.animate import each_frame, gif_writer
 from pfnav.viz.plots import BALL_RADIUS, COLORS, draw_field, new_axes
 
 #: The GIF of a run is at most this many frames (a long run is sampled evenly).
@@ -175,7 +175,7 @@ def animate_run(scenario, run, out, *, dpi: int = 80,
     """Write the run as a GIF that plays in its own time (``run_movie``); returns the
     path; ``progress(1)`` after each frame drawn. A file that cannot be written is an
     OSError naming ``out``."""
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.animation import FuncAnimation
 
     out = Path(out)
     if out.suffix.lower() != ".gif":
@@ -188,8 +188,7 @@ def animate_run(scenario, run, out, *, dpi: int = 80,
             frames, update = run_movie(scenario, run, ax)
             movie = FuncAnimation(ax.figure, update, frames=len(frames), blit=False)
             hundredths = max(2, round(100.0 * run.time / max(1, len(frames) - 1)))
-            # A float rate, for frames of whole hundredths (matplotlib's stub says int).
-            writer = PillowWriter(fps=100.0 / hundredths)  # type: ignore[arg-type]
+            writer = gif_writer(100.0 / hundredths)
             movie.save(tmp, writer=writer, dpi=dpi, progress_callback=each_frame(progress))
             if os.path.getsize(tmp) == 0:
                 raise OutputError("the GIF came out empty", source=str(out))
