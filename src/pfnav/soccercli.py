@@ -194,6 +194,7 @@ def fake_sim_command(
     wait: float = typer.Option(0.5, "--wait", help="How long to wait a frame for commands."),
 ):
     """A fake FIRASim: pfnav's match on the league's protocol, in lockstep with a client."""
+    from pfnav.soccer.teams import make
     from pfnav.vss.client import address
     from pfnav.vss.fake import FakeSimulator
 
@@ -202,6 +203,7 @@ def fake_sim_command(
             raise fail(f"--remote: expected 'blue' or 'yellow' (got '{remote}')")
         if not 0.0 < wait <= 60.0:
             raise fail(f"--wait: expected a number of seconds in (0, 60] (got {wait})")
+        make(opponent, option="--opponent")  # a bad one named as the option it came from
         sides = {"blue": "idle", "yellow": "idle"}  # the remote team's: named "remote"
         sides["yellow" if remote == "blue" else "blue"] = opponent
         config = match_config(seconds=seconds, seed=seed, **sides)

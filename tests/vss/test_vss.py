@@ -461,3 +461,12 @@ def test_fake_sim_names_the_socket_team_remote():
     assert "yellow (remote)" in r.stdout and "idle" not in r.stdout
     assert "frames 6, packets 0, dropped 0, waits 6, refused 0" in r.stdout
     assert f"sending vision to 127.0.0.1:{vision}" in r.stderr
+
+
+@pytest.mark.parametrize("args,option", [(["vss", "--strategy", ":X"], "--strategy"),
+                                         (["fake-sim", "--opponent", ".x:Y"], "--opponent")])
+def test_a_bad_strategy_spec_is_one_line_naming_its_option(args, option):
+    r = CliRunner().invoke(app, [*args, "--seconds", "0.1"])
+    assert r.exit_code == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"pfnav: error: {option}: "), r.stderr
