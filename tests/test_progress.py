@@ -103,14 +103,23 @@ def test_animate_shows_a_bar_on_a_terminal_and_nothing_more_elsewhere(tmp_path, 
     assert "━" not in r.stdout + r.stderr  # the bar is on the terminal, never in stdout
 
 
-@pytest.mark.parametrize("args", [
-    ["bench", "match", "--n", "2", "--seconds", "1", "--json"],
-    ["bench", "restarts", "--n", "1", "--seconds", "0.5", "--json"],
-    ["bench", "motion", "--n", "1", "--json"],
-    ["bench", "quality", "--n", "3", "--methods", "paper", "--json"],
-    ["tune", "--trials", "2", "--n", "2", "--json"],
+@pytest.mark.parametrize("args,count", [
+    (["bench", "match", "--n", "2", "--seconds", "1", "--json"], "2/2"),
+    (["bench", "restarts", "--n", "1", "--seconds", "0.5", "--json"], "4/4"),
+    (["bench", "motion", "--n", "1", "--json"], "1/1"),
+    (["bench", "quality", "--n", "3", "--methods", "paper", "--json"], "3/3"),
+    (["tune", "--trials", "2", "--n", "2", "--json"], "tune"),
+    # bars of unknown length: elapsed time only
+    (["bench", "navigator", "--n", "1", "--calls", "10", "--json"], ""),
+    (["bench", "envs", "--episodes", "1", "--json"], ""),
+    (["bench", "vss", "--seconds", "0.2", "--json"], ""),
 ])
-def test_bench_and_tune_print_nothing_extra_off_a_terminal_and_a_bar_on_one(args, monkeypatch):
+def test_bench_and_tune_print_nothing_extra_off_a_terminal_and_a_bar_on_one(args, count,
+                                                                            monkeypatch):
+    if args[:2] == ["bench", "envs"]:
+        pytest.importorskip("gymnasium")
+    if args[:2] == ["bench", "vss"]:
+        pytest.importorskip("google.protobuf")
     r = CliRunner().invoke(app, args)
     assert r.exit_code == 0, r.output
     assert r.stderr == ""
@@ -123,28 +132,7 @@ def test_bench_and_tune_print_nothing_extra_off_a_terminal_and_a_bar_on_one(args
     json.loads(r.stdout)  # the JSON alone on standard output
     shown = screen.getvalue()
     assert "━" in shown and "━" not in r.stdout
-    assert {"match": "2/2", "restarts": "4/4", "motion": "1/1", "quality": "3/3",
-            "tune": "tune"}[args[1] if args[0] == "bench" else "tune"] in shown
-
-
-@pytest.mark.parametrize("args", [
-    ["bench", "navigator", "--n", "1", "--calls", "10", "--json"],
-    ["bench", "envs", "--episodes", "1", "--json"],
-    ["bench", "vss", "--seconds", "0.2", "--json"],
-])
-def test_the_short_benches_too(args, monkeypatch):
-    pytest.importorskip("gymnasium" if args[1] == "envs" else "google.protobuf")
-    r = CliRunner().invoke(app, args)
-    assert r.exit_code == 0, r.output
-    assert r.stderr == ""
-    json.loads(r.stdout)
-    screen = io.StringIO()
-    monkeypatch.setattr(progress_module, "_console",
-                        lambda: Console(file=screen, force_terminal=True, width=100))
-    r = CliRunner().invoke(app, args)
-    assert r.exit_code == 0, r.output
-    json.loads(r.stdout)
-    assert "━" in screen.getvalue() and "━" not in r.stdout
+    assert count in shown
 
 
 def test_bench_speed_counts_its_steps_and_says_nothing_off_a_terminal(monkeypatch, capsys):

@@ -14,6 +14,12 @@ def free_port() -> int:
     return port
 
 
+@pytest.fixture
+def a_free_port() -> int:
+    """A port of 127.0.0.1 free just now."""
+    return free_port()
+
+
 @pytest.fixture(scope="session")
 def server_url():
     """The viewer on a free port of 127.0.0.1, in a thread, for the session (its Host and

@@ -18,17 +18,6 @@ client = TestClient(app, base_url="http://127.0.0.1:8000")
 SCENE = {"start": [0.2, 0.2, 0], "goal": [1.2, 1.0], "obstacles": [[0.7, 0.5]]}
 
 
-def free_port() -> int:
-    """A port of 127.0.0.1 free just now."""
-    import socket
-
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
-
-
 def test_the_page_and_its_assets_come_from_the_package():
     page = client.get("/")
     assert page.status_code == 200 and "/static/app.js" in page.text
@@ -106,7 +95,7 @@ def test_200_concurrent_plans_on_loopback_none_lost_none_500(server_url):
     assert all(json.loads(a.text)["outcome"] for a in answers)
 
 
-def test_pfnav_serve_binds_127_0_0_1_unless_told_and_says_so(monkeypatch):
+def test_pfnav_serve_binds_127_0_0_1_unless_told_and_says_so(monkeypatch, a_free_port):
     import uvicorn
     from typer.testing import CliRunner
 
@@ -115,7 +104,7 @@ def test_pfnav_serve_binds_127_0_0_1_unless_told_and_says_so(monkeypatch):
     seen = {}
     monkeypatch.setattr(uvicorn.Server, "run", lambda self, sockets: seen.update(
         address=sockets[0].getsockname()[:2], app=self.config.app))
-    port = free_port()
+    port = a_free_port
     r = CliRunner().invoke(cli, ["serve", "--port", str(port)])
     assert r.exit_code == 0, r.output
     assert seen["address"] == ("127.0.0.1", port)

@@ -20,6 +20,7 @@ import stat
 from dataclasses import dataclass
 from itertools import chain
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -166,32 +167,20 @@ def _whole(mapping: dict, key: str, where: str, prefix: str = "", *, hi: int = M
     return v
 
 
-def _text(mapping: dict, key: str, where: str, prefix: str = "") -> str:
-    v = _get(mapping, key, where, prefix + key)
-    if not isinstance(v, str):
-        raise _bad(where, prefix + key, "expected a string", v)
-    return v
+def _typed(kind: type, expected: str):
+    """A reader of one key that must hold a value of ``kind`` (else: ``expected``)."""
+    def read(mapping: dict, key: str, where: str, prefix: str = "") -> Any:
+        v = _get(mapping, key, where, prefix + key)
+        if not isinstance(v, kind):
+            raise _bad(where, prefix + key, expected, v)
+        return v
+    return read
 
 
-def _flag(mapping: dict, key: str, where: str, prefix: str = "") -> bool:
-    v = _get(mapping, key, where, prefix + key)
-    if not isinstance(v, bool):
-        raise _bad(where, prefix + key, "expected true or false", v)
-    return v
-
-
-def _mapping(mapping: dict, key: str, where: str, prefix: str = "") -> dict:
-    v = _get(mapping, key, where, prefix + key)
-    if not isinstance(v, dict):
-        raise _bad(where, prefix + key, "expected a JSON object", v)
-    return v
-
-
-def _list(mapping: dict, key: str, where: str, prefix: str = "") -> list:
-    v = _get(mapping, key, where, prefix + key)
-    if not isinstance(v, list):
-        raise _bad(where, prefix + key, "expected a list", v)
-    return v
+_text = _typed(str, "expected a string")
+_flag = _typed(bool, "expected true or false")
+_mapping = _typed(dict, "expected a JSON object")
+_list = _typed(list, "expected a list")
 
 
 def _config(line: dict, where: str, prefix: str = "") -> None:
