@@ -90,25 +90,106 @@ def test_imports_inside_functions_only_where_start_up_needs_them():
             assert not inner, (name, inner)
 
 
-@pytest.mark.parametrize("lower,higher", [
-    ("pfnav.fields", ("pfnav.planners", "pfnav.scenarios", "pfnav.viz", "pfnav.bench",
-                      "pfnav.cli", "pfnav.report", "pfnav.paper")),
-    ("pfnav.geometry", ("pfnav.fields", "pfnav.planners", "pfnav.scenarios", "pfnav.viz")),
-    ("pfnav.scenarios", ("pfnav.planners", "pfnav.viz", "pfnav.bench", "pfnav.cli")),
-    ("pfnav.planners", ("pfnav.viz", "pfnav.bench", "pfnav.cli", "pfnav.report",
-                        "pfnav.paper", "pfnav.robot")),
-    ("pfnav.robot", ("pfnav.viz", "pfnav.bench", "pfnav.cli", "pfnav.report",
-                     "pfnav.paper", "pfnav.soccer")),
-    ("pfnav.soccer", ("pfnav.viz", "pfnav.bench", "pfnav.cli", "pfnav.report",
-                      "pfnav.paper")),
-    # viz draws what it is given: it plans nothing.
-    ("pfnav.viz", ("pfnav.planners", "pfnav.paper", "pfnav.bench", "pfnav.cli")),
-])
-def test_a_lower_layer_never_imports_a_higher_one(lower, higher):
+#: The utilities every room may use; they use nothing above them.
+BASE = frozenset({"pfnav.errors", "pfnav.checks", "pfnav.units", "pfnav.files"})
+#: The library's layers, lowest first (DESIGN.md: data flows one way): each may use the
+#: layers before it, and none of them anything outside the library.
+LAYERS = ("pfnav.geometry", "pfnav.fields", "pfnav.scenarios", "pfnav.planners",
+          "pfnav.robot", "pfnav.soccer")
+LIBRARY = BASE | set(LAYERS)
+#: The command line's modules: they may import anything, and only they import each other.
+CLI = frozenset({"pfnav.cli", "pfnav.benchcli", "pfnav.soccercli", "pfnav.tunecli",
+                 "pfnav.cliutil", "pfnav.clihelpers"})
+#: What each room (a top-level module or package of pfnav) may import, besides itself.
+#: A new room needs a line here; a room that reaches past its line is a layering bug.
+ALLOWED: dict[str, frozenset[str]] = {
+    "pfnav.errors": frozenset(),
+    "pfnav.checks": frozenset({"pfnav.errors"}),
+    "pfnav.units": frozenset(),
+    "pfnav.files": frozenset(),
+    "pfnav.progress": frozenset(),
+    **{room: BASE | set(LAYERS[:k]) for k, room in enumerate(LAYERS)},
+    "pfnav": LIBRARY,  # the public API; the rest it loads by name, on first use
+    # viz draws what it is given: it plans nothing and drives nothing.
+    "pfnav.viz": BASE | {"pfnav.geometry", "pfnav.fields", "pfnav.scenarios",
+                         "pfnav.soccer"},
+    # a world step beside soccer/physics: the match on the league simulator's protocol
+    "pfnav.vss": LIBRARY,
+    # the match and the Navigator as Gymnasium worlds, drawn by viz when asked to render
+    "pfnav.envs": LIBRARY | {"pfnav.viz"},
+    # thin: parse, call the library, answer (report: the JSON the CLI writes, NaN as null)
+    "pfnav.server": LIBRARY | {"pfnav.report"},
+    # numbers of the library's parts, the protocol client's latency among them
+    "pfnav.bench": LIBRARY | {"pfnav.vss", "pfnav.progress"},
+    # a setting is scored by the benchmarks' own runs
+    "pfnav.tune": LIBRARY | {"pfnav.bench", "pfnav.progress"},
+    "pfnav.paper": LIBRARY | {"pfnav.viz"},
+    "pfnav.report": BASE,
+}
+#: The rooms no layer of the library may import: the five above it, the pictures, the
+#: command line and its helpers.
+HIGHER = frozenset({"pfnav.envs", "pfnav.server", "pfnav.vss", "pfnav.tune", "pfnav.bench",
+                    "pfnav.viz", "pfnav.paper", "pfnav.report"}) | CLI
+#: The robot's compiled kernels, kept in planners/compiled (not moved to a robot/compiled
+#: package): the engine's loader, numba's compile notice and the on-disk cache (keyed on
+#: the file's path) are that package's, and the kernels import nothing of pfnav, so the
+#: planners do not depend on the robot by holding them. Only robot/ loads them.
+ROBOT_KERNELS = frozenset({"pfnav.planners.compiled.window",
+                           "pfnav.planners.compiled.lookahead"})
+
+
+def _room(name: str) -> str:
+    """The room a module lives in: its top-level module or package under pfnav."""
+    return ".".join(name.split(".")[:2])
+
+
+def _rooms_imported(room: str) -> set[str]:
+    """The other rooms the modules of ``room`` import, at module level or inside functions."""
+    used = {_room(d) for name, (top, inner) in GRAPH.items() if _room(name) == room
+            for d in top | inner}
+    return used - {room}
+
+
+def _kernels_by_name(name: str) -> set[str]:
+    """The compiled modules a module loads through the engine, by name:
+    ``compiled("window")`` and ``twin(reference, "geometry:pose_gaps")``."""
+    out = set()
+    for node in ast.walk(ast.parse(MODULES[name].read_text(encoding="utf-8"))):
+        if not (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)):
+            continue
+        args = [a.value for a in node.args
+                if isinstance(a, ast.Constant) and isinstance(a.value, str)]
+        if node.func.id == "compiled" and args:
+            out.add(f"pfnav.planners.compiled.{args[0]}")
+        elif node.func.id == "twin" and args:
+            out.add(f"pfnav.planners.compiled.{args[-1].split(':')[0]}")
+    return out
+
+
+KERNELS = {name: _kernels_by_name(name) for name in MODULES}
+
+
+def test_every_room_has_a_rule():
+    rooms = {_room(name) for name in MODULES}
+    assert rooms - set(ALLOWED) - CLI == set(), "a room without a line in ALLOWED"
+    assert set(ALLOWED) | CLI <= rooms, "a rule for a room that is gone"
+
+
+@pytest.mark.parametrize("room", sorted(ALLOWED))
+def test_each_room_imports_only_what_its_rule_allows(room):
+    assert _rooms_imported(room) <= ALLOWED[room], (room, _rooms_imported(room) -
+                                                     ALLOWED[room])
+
+
+@pytest.mark.parametrize("lower", sorted(LIBRARY))
+def test_a_lower_layer_never_imports_a_higher_one(lower):
+    assert not _rooms_imported(lower) & HIGHER, (lower, _rooms_imported(lower) & HIGHER)
+
+
+def test_only_the_command_line_imports_the_command_line():
     for name, (top, inner) in GRAPH.items():
-        if name == lower or name.startswith(lower + "."):
-            bad = {d for d in top | inner if d.startswith(higher)}
-            assert not bad, (name, bad)
+        if _room(name) not in CLI:
+            assert not {_room(d) for d in top | inner} & CLI, name
 
 
 def test_only_the_engine_reaches_into_the_compiled_package():
@@ -118,6 +199,29 @@ def test_only_the_engine_reaches_into_the_compiled_package():
         if name.startswith("pfnav.planners.compiled") or name == "pfnav.bench.speed":
             continue
         assert not {d for d in top | inner if d.startswith("pfnav.planners.compiled")}, name
+
+
+def test_every_kernel_loaded_by_name_exists():
+    for name, kernels in KERNELS.items():
+        assert kernels <= set(MODULES), (name, kernels - set(MODULES))
+
+
+def test_the_robots_kernels_are_loaded_by_the_robot_alone():
+    by_robot = set().union(*(k for name, k in KERNELS.items()
+                             if _room(name) == "pfnav.robot"))
+    assert by_robot == ROBOT_KERNELS, "the robot's kernels, listed above, have changed"
+    for name, kernels in KERNELS.items():
+        if _room(name) != "pfnav.robot":
+            assert not kernels & ROBOT_KERNELS, (name, kernels & ROBOT_KERNELS)
+        if name in ROBOT_KERNELS:
+            # planners/compiled holds them without depending on the robot
+            assert not GRAPH[name][0] | GRAPH[name][1], name
+
+
+def test_the_readme_says_where_the_robots_kernels_are():
+    rows = {line.split()[0]: line for line in _readme_block().splitlines() if line.strip()}
+    for kernel in ROBOT_KERNELS:
+        assert "robot/" in rows[kernel.rsplit(".", 1)[1] + ".py"], kernel
 
 
 def test_no_module_is_over_500_lines():
@@ -135,12 +239,17 @@ def test_importing_pfnav_loads_neither_numba_nor_matplotlib():
     assert out.stdout.strip() == "[]"
 
 
+def _readme_block() -> str:
+    """The README's "How it is built" tree, as text."""
+    readme = (SRC.parent / "README.md").read_text(encoding="utf-8")
+    return readme.split("## How it is built", 1)[1].split("```", 2)[1]
+
+
 def _readme_layout() -> set[str]:
     """The files the README's "How it is built" tree lists, as paths under src/pfnav."""
-    readme = (SRC.parent / "README.md").read_text(encoding="utf-8")
-    block = readme.split("## How it is built", 1)[1].split("```", 2)[1]
-    listed, stack = set(), []
-    for line in block.splitlines()[1:]:
+    listed: set[str] = set()
+    stack: list[str] = []
+    for line in _readme_block().splitlines()[1:]:
         if not line.strip() or line.strip().startswith("#"):
             continue
         if not line.startswith("  "):
