@@ -15,8 +15,7 @@ MODULES = {
 PACKAGES = {name for name, p in MODULES.items() if p.name == "__init__.py"}
 #: Where a pfnav import inside a function is allowed, and why: the CLI loads only what a
 #: command needs (start-up time), and pfnav.paper loads matplotlib only to draw.
-LAZY_OK = {"pfnav.cli", "pfnav.benchcli", "pfnav.cliutil", "pfnav.soccercli", "pfnav.tunecli",
-           "pfnav.paper",
+LAZY_OK = {"pfnav.cli", "pfnav.benchcli", "pfnav.soccercli", "pfnav.tunecli", "pfnav.paper",
            # an environment draws itself (matplotlib) only when asked to render
            "pfnav.envs.render", "pfnav.envs.reach", "pfnav.envs.match"}
 
@@ -88,6 +87,8 @@ def test_imports_inside_functions_only_where_start_up_needs_them():
     for name, (_, inner) in GRAPH.items():
         if name not in LAZY_OK:
             assert not inner, (name, inner)
+    stale = {name for name in LAZY_OK if not GRAPH[name][1]}
+    assert not stale, f"allowed a lazy import it no longer has: {sorted(stale)}"
 
 
 #: The utilities every room may use; they use nothing above them.
