@@ -9,6 +9,9 @@ Two kinds of distance live here:
   gradient, which the repulsive fields use;
 * the *gap* between the robot's footprint (a square of side ``robot_size`` turned by the
   heading θ) and an obstacle's body, which decides collisions and clearance.
+
+The per-tick code takes points as one flat list instead, ``[x0, y0, x1, y1, …]``
+(:func:`flat`).
 """
 
 from __future__ import annotations
@@ -305,3 +308,15 @@ class World:
         if len(self.obstacles) == 0:
             return np.full(poses.shape[:-1], np.inf)
         return footprint_gaps(poses, self.robot_half, self.obstacles).min(axis=-1)
+
+
+def flat(points) -> list[float]:
+    """Points as one flat list of floats: [x0, y0, x1, y1, ...] (an (N, 2) array's
+    ``ravel``, or a list of pairs), with no object made per point beyond its floats."""
+    if hasattr(points, "ravel"):
+        return points.ravel().tolist()
+    out: list[float] = []
+    for p in points:
+        out.append(float(p[0]))
+        out.append(float(p[1]))
+    return out

@@ -11,6 +11,7 @@ import pfnav
 from pfnav.robot import DiffDrive, Navigator, RunOutcome, simulate
 from pfnav.robot.drive import arc
 from pfnav.scenarios.random import random_soccer_scenes
+from pfnav.units import wrap
 
 
 @pytest.mark.parametrize("name", ["paper-1", "paper-2"])
@@ -215,7 +216,7 @@ def test_the_univector_field_arrives_along_the_approach(approach):
     for dist in (0.02, 0.1, 0.4):
         p = (target[0] - dist * c, target[1] - dist * s, 0.0)
         ux, uy, _ = nav.approach_direction(p, ball, approach)
-        assert abs(_wrap(math.atan2(uy, ux) - approach)) < 1e-9
+        assert abs(wrap(math.atan2(uy, ux) - approach)) < 1e-9
     # Beside the line, either side: turned toward it, mirror images of each other.
     n = (-s, c)
     for side in (1.0, -1.0):
@@ -223,10 +224,6 @@ def test_the_univector_field_arrives_along_the_approach(approach):
         ux, uy, _ = nav.approach_direction((*p, 0.0), ball, approach)
         lateral = ux * n[0] + uy * n[1]
         assert lateral * side < 0.0  # back toward the line
-
-
-def _wrap(a):
-    return math.atan2(math.sin(a), math.cos(a))
 
 
 def test_a_run_with_an_approach_arrives_along_it():

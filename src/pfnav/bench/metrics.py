@@ -6,6 +6,8 @@ import math
 
 import numpy as np
 
+from pfnav.units import wrap_array
+
 
 def wilson(successes: int, trials: int, z: float = 1.959963984540054) -> tuple[float, float]:
     """The Wilson score interval for a binomial proportion (95 % for the default z).
@@ -27,16 +29,11 @@ def wilson(successes: int, trials: int, z: float = 1.959963984540054) -> tuple[f
     return low, high
 
 
-def wrap(angle):
-    """Angles to (−π, π]."""
-    return np.angle(np.exp(1j * np.asarray(angle, dtype=float)))
-
-
 def heading_change(path: np.ndarray) -> float:
     """Σ |Δθ| along a path ``(N, 3)``, each turn wrapped to (−π, π]."""
     if len(path) < 2:
         return 0.0
-    return float(np.abs(wrap(np.diff(path[:, 2]))).sum())
+    return float(np.abs(wrap_array(np.diff(path[:, 2]))).sum())
 
 
 def smoothness(path: np.ndarray) -> float:

@@ -18,6 +18,7 @@ import math
 from collections.abc import Sequence
 
 from pfnav.robot.univector import feasible_approach, move_to_goal
+from pfnav.units import wrap
 
 #: IEEE VSSS: a golf ball's radius (m).
 BALL_RADIUS = 0.0215
@@ -25,11 +26,6 @@ BALL_RADIUS = 0.0215
 #: the way (m): met off centre, the ball is still met by the face, but met turned, it is
 #: not.
 LINE_FADE = 0.05
-
-
-def wrap(angle: float) -> float:
-    """An angle in (−π, π]."""
-    return math.atan2(math.sin(angle), math.cos(angle))
 
 
 def intercept(x: float, y: float, gx: float, gy: float, vx: float, vy: float, speed: float,

@@ -49,12 +49,12 @@ from pfnav.planners.step import Goal, Progress, ProgressWindow, step
 from pfnav.robot import approach as approaches
 from pfnav.robot import frame
 from pfnav.robot.approach import BALL_RADIUS
-from pfnav.robot.approach import wrap as _wrap
 from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
 from pfnav.robot.escape import plan_escape, pursue
 from pfnav.robot.safety import Window
 from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
+from pfnav.units import wrap
 
 #: Distances are floored here, as in the fields (eq. 3 stays finite inside a body).
 MIN_DISTANCE = 1e-6
@@ -444,10 +444,10 @@ class Navigator:
             left, right = limit(0.0, 0.0, self.last.left, self.last.right, robot, self.dt)
             self.last = WheelCommand(left, right)
             return self.last
-        error = _wrap(math.atan2(fy, fx) - theta)
+        error = wrap(math.atan2(fy, fx) - theta)
         # Two faces: drive backwards when that turn is the shorter, with 20° of hysteresis
         # so that the face does not flicker about 90°.
-        back_error = _wrap(error - math.pi)
+        back_error = wrap(error - math.pi)
         if self.forward and abs(error) > 0.5 * math.pi + 0.35:
             self.forward = False
         elif not self.forward and abs(back_error) > 0.5 * math.pi + 0.35:

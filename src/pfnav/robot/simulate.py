@@ -22,7 +22,7 @@ from pfnav.geometry import ObstacleArrays, World
 from pfnav.robot.drive import DiffDrive, arc
 from pfnav.robot.navigator import Navigator
 from pfnav.scenarios import limits
-from pfnav.units import to_degrees
+from pfnav.units import to_degrees, wrap
 
 #: IEEE VSSS: a golf ball.
 BALL_RADIUS = 0.0215
@@ -286,9 +286,7 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
             outcome = RunOutcome.REACHED
             if scenario.approach is not None:  # the way it moved when it met the ball
                 moving_dir = th if cmd.left + cmd.right >= 0.0 else th + math.pi
-                heading_error = abs(math.degrees(math.atan2(
-                    math.sin(moving_dir - scenario.approach),
-                    math.cos(moving_dir - scenario.approach))))
+                heading_error = abs(math.degrees(wrap(moving_dir - scenario.approach)))
             break
         if nav.trapped:
             outcome = RunOutcome.LOCAL_MINIMUM

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import math
 
+from pfnav.units import wrap
+
 LENGTH = 1.5
 WIDTH = 1.3
 GOAL_WIDTH = 0.4
@@ -74,6 +76,5 @@ def mirror_poses(poses) -> list[tuple[float, float, float]]:
     in both views. Plain floats: it runs each tick for the team on the right."""
     out = []
     for x, y, th in poses:
-        th = th + math.pi
-        out.append((LENGTH - x, WIDTH - y, math.atan2(math.sin(th), math.cos(th))))
+        out.append((LENGTH - x, WIDTH - y, wrap(th + math.pi)))
     return out

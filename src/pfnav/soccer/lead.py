@@ -24,6 +24,7 @@ from collections import deque
 
 from pfnav.robot.drive import DiffDrive, limit
 from pfnav.soccer.strategy import TeamFrame
+from pfnav.units import wrap
 
 
 class Lead:
@@ -55,7 +56,7 @@ class Lead:
                 x += v * math.cos(a) * dt
                 y += v * math.sin(a) * dt
                 theta += omega * dt
-            own.append((x, y, math.atan2(math.sin(theta), math.cos(theta))))
+            own.append((x, y, wrap(theta)))
             left, right = self.wheels[k]
             v = 0.5 * (left + right)
             speeds.append((v * math.cos(theta), v * math.sin(theta)))

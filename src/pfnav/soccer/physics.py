@@ -29,6 +29,7 @@ import pymunk
 
 from pfnav.robot.drive import DiffDrive, limit
 from pfnav.soccer.field import BALL_RADIUS, outline
+from pfnav.units import wrap
 
 #: Collision types.
 WALL, BALL, ROBOT = 1, 2, 3
@@ -213,8 +214,7 @@ class Physics:
         poses = []
         for b in self.bodies:
             x, y = b.position
-            a = b.angle
-            poses.append((x, y, math.atan2(math.sin(a), math.cos(a))))
+            poses.append((x, y, wrap(b.angle)))
         ball = self.ball
         (bx, by), (vx, vy) = ball.position, ball.velocity
         return poses, (bx, by), (vx, vy)

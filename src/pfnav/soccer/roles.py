@@ -68,9 +68,9 @@ import math
 
 from pfnav import checks
 from pfnav.errors import ScenarioError
+from pfnav.geometry import flat
 from pfnav.robot.drive import DiffDrive, held, wheels
 from pfnav.robot.navigator import Navigator
-from pfnav.robot.safety import flat
 from pfnav.soccer.field import (
     BALL_RADIUS,
     FREE_BALL_X,
@@ -83,6 +83,7 @@ from pfnav.soccer.field import (
 )
 from pfnav.soccer.lead import Lead
 from pfnav.soccer.strategy import TeamFrame, drive_at, strategy
+from pfnav.units import wrap
 
 ROLES = ("goalkeeper", "defender", "attacker")
 _ORDERS = list(itertools.permutations(range(3)))
@@ -382,7 +383,7 @@ class Roles:
             cmd = nav.step(pose, (x, y), others, velocities)
             return cmd.left, cmd.right
         nav.reset()
-        error = math.atan2(math.sin(normal - pose[2]), math.cos(normal - pose[2]))
+        error = wrap(normal - pose[2])
         if abs(error) > 0.5 * math.pi:  # the back face is the nearer
             error -= math.copysign(math.pi, error)
         return wheels(0.0, max(-20.0, min(20.0, 12.0 * error)), self.robot.track)
@@ -491,8 +492,7 @@ class Roles:
         robot = self.robot
         sign = 1.0 if math.sin(pose[2]) >= 0.0 else -1.0  # the face along +y or −y
         v = max(-robot.max_speed, min(robot.max_speed, 12.0 * (y - pose[1]))) * sign
-        error = math.atan2(math.sin(0.5 * math.pi * sign - pose[2]),
-                           math.cos(0.5 * math.pi * sign - pose[2]))
+        error = wrap(0.5 * math.pi * sign - pose[2])
         # Back onto the line: steer by the x offset while sliding.
         error += max(-0.5, min(0.5, 8.0 * (pose[0] - KEEPER_X))) * (1.0 if v > 0.0
                                                                   else -1.0) * sign

@@ -26,6 +26,7 @@ from collections.abc import Callable
 from typing import NamedTuple, Protocol
 
 from pfnav.robot.drive import DiffDrive, held, wheels
+from pfnav.units import wrap
 
 Pose = tuple[float, float, float]
 Point = tuple[float, float]
@@ -67,19 +68,15 @@ def strategy(name: str):
     return register
 
 
-def _wrap(a: float) -> float:
-    return math.atan2(math.sin(a), math.cos(a))
-
-
 def drive_at(pose: Pose, target: Point, speed: float, robot: DiffDrive,
              gain: float = 10.0) -> tuple[float, float]:
     """Wheel speeds that head straight for ``target`` at ``speed`` with either face: ω the
     heading error times ``gain``, v the speed times its cosine; both wheels held to the
     top speed (``held``: a turn while at full speed asks one wheel for more)."""
     x, y, theta = pose
-    error = _wrap(math.atan2(target[1] - y, target[0] - x) - theta)
+    error = wrap(math.atan2(target[1] - y, target[0] - x) - theta)
     forward = abs(error) <= 0.5 * math.pi
-    e = error if forward else _wrap(error - math.pi)
+    e = error if forward else wrap(error - math.pi)
     top = 2.0 * robot.max_speed / robot.track
     omega = max(-top, min(top, gain * e))
     v = speed * max(0.0, math.cos(e)) * (1.0 if forward else -1.0)

@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 
 from pfnav.soccer.field import CENTRE
+from pfnav.units import wrap
 
 WHEEL_RADIUS = 0.026
 
@@ -20,9 +21,8 @@ WHEEL_RADIUS = 0.026
 def to_view(x: float, y: float, theta: float, yellow: bool) -> tuple[float, float, float]:
     """A FIRASim pose in the team's view."""
     if yellow:
-        th = theta + math.pi
-        return CENTRE[0] - x, CENTRE[1] - y, math.atan2(math.sin(th), math.cos(th))
-    return x + CENTRE[0], y + CENTRE[1], math.atan2(math.sin(theta), math.cos(theta))
+        return CENTRE[0] - x, CENTRE[1] - y, wrap(theta + math.pi)
+    return x + CENTRE[0], y + CENTRE[1], wrap(theta)
 
 
 def velocity_to_view(vx: float, vy: float, yellow: bool) -> tuple[float, float]:
