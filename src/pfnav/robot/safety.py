@@ -33,6 +33,7 @@ import numpy as np
 
 from pfnav import checks
 from pfnav.errors import ScenarioError
+from pfnav.planners import window_slots as slot
 from pfnav.planners.engine import check_engine, compiled
 
 #: Wheel speeds tried, as fractions of the top speed (each wheel; 49 pairs).
@@ -42,9 +43,6 @@ ROOM_CAP = 0.5
 #: A rollout's end: no contact; the walls, later than ``walls`` s (a turn may still keep
 #: the robot in); a contact.
 NONE, SOFT, HARD = 0, 1, 2
-#: The slots of ``params``, fixed when a Navigator is built.
-PARAMS = ("horizon", "steps", "accel", "track", "top", "contact", "half", "walls",
-          "x_lo", "x_hi", "y_lo", "y_hi", "length", "width", "reach", "room_cap")
 
 
 def _fold(p: float, lo: float, hi: float) -> float:
@@ -64,9 +62,9 @@ def rollout(x: float, y: float, theta: float, left: float, right: float, goal_le
     inf; its kind, NONE, SOFT or HARD; the smallest centre distance to the others; the
     end point x, y).
 
-    ``params`` as PARAMS names them: the bounds of the others' centres (x_lo … y_hi), the
-    field's size, the distance beyond which an obstacle is left out (``reach``) and how
-    much room counts in a choice (``room_cap``)."""
+    ``params`` as ``planners.window_slots`` names its slots: the bounds of the others'
+    centres (x_lo … y_hi), the field's size, the distance beyond which an obstacle is left
+    out (``reach``) and how much room counts in a choice (``room_cap``)."""
     horizon, steps, accel, track, _, contact, half, walls, x_lo, x_hi, y_lo, y_hi, \
         length, width, _, _ = params
     steps = int(steps)
@@ -119,7 +117,7 @@ def safe_wheels(x: float, y: float, theta: float, left: float, right: float,
     the grid to drive instead). (dx, dy) is the way the field leads; ``centres`` and
     ``velocities`` the other robots' (flat); the ones farther than ``params``' reach on
     either axis are left out."""
-    reach = params[14]
+    reach = params[slot.REACH]
     others: list[float] = []
     speeds: list[float] = []
     for k in range(0, len(centres), 2):
@@ -132,8 +130,9 @@ def safe_wheels(x: float, y: float, theta: float, left: float, right: float,
         return 0, want_left, want_right
     norm = math.hypot(dx, dy)
     ux, uy = (dx / norm, dy / norm) if norm > 0.0 else (0.0, 0.0)
-    top, first = params[4], 1.5 * params[0] / params[1]
-    length, width, reach_self = params[12], params[13], params[6] * math.sqrt(2.0)
+    top, first = params[slot.TOP], 1.5 * params[slot.HORIZON] / params[slot.STEPS]
+    length, width = params[slot.LENGTH], params[slot.WIDTH]
+    reach_self = params[slot.HALF] * math.sqrt(2.0)
     best = (0.0, 0.0)
     best_key = (-1, -math.inf, -math.inf)
     for a in levels:
@@ -141,7 +140,7 @@ def safe_wheels(x: float, y: float, theta: float, left: float, right: float,
             gl, gr = a * top, b * top
             t, kind, near, ex, ey = rollout(x, y, theta, left, right, gl, gr, others,
                                             speeds, params, ball)
-            room = min(near, params[15])
+            room = min(near, params[slot.ROOM_CAP])
             # Safe first, then the walls far off, by the most progress; else the latest
             # contact, then room; a wall's at the first step, which no pair puts off (a
             # robot held against it), by progress: off the wall the way the field leads,
@@ -153,18 +152,6 @@ def safe_wheels(x: float, y: float, theta: float, left: float, right: float,
             if key > best_key:
                 best, best_key = (gl, gr), key
     return 1, best[0], best[1]
-
-
-def flat(points) -> list[float]:
-    """Points as one flat list of floats: [x0, y0, x1, y1, ...] (an (N, 2) array's
-    ``ravel``, or a list of pairs), with no object made per point beyond its floats."""
-    if hasattr(points, "ravel"):
-        return points.ravel().tolist()
-    out: list[float] = []
-    for p in points:
-        out.append(float(p[0]))
-        out.append(float(p[1]))
-    return out
 
 
 class Window:

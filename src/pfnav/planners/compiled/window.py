@@ -1,9 +1,9 @@
 """The dynamic window's twin (``robot/safety.py``): the same rollouts and the same choice,
 compiled, so that a Navigator among moving robots stays cheap enough for a team at 60 Hz.
 
-``params`` packs what a Navigator fixes at construction (``PARAMS`` names the slots, as
-``safety.rollout`` reads them); ``ball`` is (x, y, vx, vy, touch, meet); the obstacles
-come as (M, 2) arrays.
+``params`` packs what a Navigator fixes at construction, read by the slot names of
+``planners/window_slots.py`` (as ``safety.rollout`` reads it); ``ball`` is (x, y, vx, vy,
+touch, meet); the obstacles come as (M, 2) arrays.
 """
 
 from __future__ import annotations
@@ -13,9 +13,24 @@ import math
 import numba
 import numpy as np
 
-#: The slots of ``params``.
-PARAMS = ("horizon", "steps", "accel", "track", "top", "contact", "half", "walls",
-          "x_lo", "x_hi", "y_lo", "y_hi", "length", "width", "reach", "room_cap")
+from pfnav.planners.window_slots import (
+    ACCEL,
+    CONTACT,
+    HALF,
+    HORIZON,
+    LENGTH,
+    REACH,
+    ROOM_CAP,
+    STEPS,
+    TOP,
+    TRACK,
+    WALLS,
+    WIDTH,
+    X_HI,
+    X_LO,
+    Y_HI,
+    Y_LO,
+)
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
@@ -31,12 +46,12 @@ def _fold(p, lo, hi):
 def rollout(x, y, theta, left, right, goal_left, goal_right, others, speeds, n, params,
             ball):
     """``safety.rollout`` on the first ``n`` obstacles of ``others``/``speeds`` ((M, 2))."""
-    steps = int(params[1])
-    dt = params[0] / steps
-    change = params[2] * dt
-    track, contact, half, walls = params[3], params[5], params[6], params[7]
-    x_lo, x_hi, y_lo, y_hi, length, width = params[8], params[9], params[10], params[11], \
-        params[12], params[13]
+    steps = int(params[STEPS])
+    dt = params[HORIZON] / steps
+    change = params[ACCEL] * dt
+    track, contact, half, walls = params[TRACK], params[CONTACT], params[HALF], params[WALLS]
+    x_lo, x_hi, y_lo, y_hi = params[X_LO], params[X_HI], params[Y_LO], params[Y_HI]
+    length, width = params[LENGTH], params[WIDTH]
     bx, by, bvx, bvy, touch, meet = ball[0], ball[1], ball[2], ball[3], ball[4], ball[5]
     touch2 = touch * touch
     contact2 = contact * contact
@@ -88,7 +103,7 @@ def safe_wheels(x, y, theta, left, right, want_left, want_right, dx, dy, centres
     m = centres.shape[0]
     others = np.empty((m, 2))
     speeds = np.empty((m, 2))
-    reach = params[14]
+    reach = params[REACH]
     n = 0
     for k in range(m):
         if abs(centres[k, 0] - x) < reach and abs(centres[k, 1] - y) < reach:
@@ -104,11 +119,11 @@ def safe_wheels(x, y, theta, left, right, want_left, want_right, dx, dy, centres
     norm = math.sqrt(dx * dx + dy * dy)
     ux = dx / norm if norm > 0.0 else 0.0
     uy = dy / norm if norm > 0.0 else 0.0
-    top = params[4]
-    first = 1.5 * params[0] / params[1]
-    length = params[12]
-    width = params[13]
-    reach_self = params[6] * math.sqrt(2.0)
+    top = params[TOP]
+    first = 1.5 * params[HORIZON] / params[STEPS]
+    length = params[LENGTH]
+    width = params[WIDTH]
+    reach_self = params[HALF] * math.sqrt(2.0)
     best_l = 0.0
     best_r = 0.0
     best_safe = -1
@@ -120,7 +135,7 @@ def safe_wheels(x, y, theta, left, right, want_left, want_right, dx, dy, centres
             gr = b * top
             t, kind, near, ex, ey = rollout(x, y, theta, left, right, gl, gr, others,
                                             speeds, n, params, ball)
-            room = min(near, params[15])
+            room = min(near, params[ROOM_CAP])
             score = (ex - x) * ux + (ey - y) * uy + 0.1 * room
             safe = 2 - kind if kind != 2 else 0
             when = -math.inf
