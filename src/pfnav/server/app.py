@@ -40,15 +40,16 @@ from starlette.concurrency import run_in_threadpool
 
 from pfnav.errors import PfnavError, cut
 from pfnav.planners.registry import METHODS
+from pfnav.report import finite
 from pfnav.scenarios.builtin import BUILTINS
 from pfnav.scenarios.io import load_scenario, read_text
 from pfnav.server import work as jobs
 from pfnav.server.guard import Guard
-from pfnav.server.work import LIMITS, BadInput, Busy, Pool, json_safe, scenario_of
+from pfnav.server.work import LIMITS, BadInput, Busy, Pool, scenario_of
 from pfnav.soccer.match import Game, MatchConfig
 from pfnav.soccer.teams import make
 
-__all__ = ["LIMITS", "BadInput", "app", "create_app", "json_safe", "scenario_of"]
+__all__ = ["LIMITS", "BadInput", "app", "create_app", "scenario_of"]
 ASSETS = {"app.js": "text/javascript", "style.css": "text/css"}
 #: A WebSocket message's text at most (characters): ``{"ticks": 240}`` is 14.
 MAX_MESSAGE = 1024
@@ -159,7 +160,7 @@ def _play(game: Game, k: int, lock: threading.Lock) -> dict:
         for _ in range(max(0, min(k, game.config.ticks - game.ticks))):
             game.settle(game.tick())
     roles = getattr(game.teams[0], "roles", None)
-    return json_safe({
+    return finite({
         "t": game.ticks * game.dt, "robots": [list(p) for p in game.poses],
         "ball": list(game.ball), "score": list(game.score),
         "roles": list(roles) if roles is not None else None,

@@ -32,6 +32,7 @@ from pfnav.errors import PfnavError, cut
 from pfnav.fields.grid import Grid
 from pfnav.planners.api import plan
 from pfnav.planners.registry import METHODS
+from pfnav.report import finite
 from pfnav.robot.simulate import simulate
 from pfnav.scenarios.io import load_scenario
 
@@ -80,22 +81,6 @@ def scenario_of(mapping: dict):
     return s
 
 
-def json_safe(value):
-    """NaN and ±∞ as None, all the way down."""
-    if isinstance(value, float):
-        return value if math.isfinite(value) else None
-    if isinstance(value, dict):
-        return {k: json_safe(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [json_safe(v) for v in value]
-    return value
-
-
-def _finite(values) -> list:
-    """Floats for JSON: NaN and ±∞ as None."""
-    return [None if not math.isfinite(v) else v for v in values]
-
-
 def plan_job(mapping: dict, method: str | None) -> dict:
     """``POST /api/plan``'s answer: the outcome, its numbers, the path (at most 2,000
     poses: every k-th, and the last)."""
@@ -116,7 +101,7 @@ def plan_job(mapping: dict, method: str | None) -> dict:
     return {"method": method, "outcome": r.outcome.value, "steps": r.steps,
             "length_m": r.length, "min_clearance_m": r.min_clearance,
             "minimum": None if r.minimum is None else [float(v) for v in r.minimum],
-            "path": [_finite([float(p[0]), float(p[1])]) for p in path[keep]],
+            "path": [finite([float(p[0]), float(p[1])]) for p in path[keep]],
             "elapsed_ms": 1e3 * elapsed}
 
 
@@ -135,7 +120,7 @@ def field_job(mapping: dict, nx: int, ny: int, forces: bool) -> dict:
         u = np.minimum(np.nan_to_num(grid.values(field), nan=ceiling, posinf=ceiling),
                        ceiling)
         out: dict = {"x": grid.x.tolist(), "y": grid.y.tolist(), "ceiling": ceiling,
-                     "u": [_finite(row) for row in u.tolist()]}
+                     "u": [finite(row) for row in u.tolist()]}
         if forces:
             f = np.nan_to_num(grid.forces(field))
             norm = np.hypot(f[..., 0], f[..., 1])
@@ -158,7 +143,7 @@ def simulate_job(mapping: dict, seconds: float | None) -> dict:
     out = run.to_dict()
     out["per_tick"] = [{k: v for k, v in tick.items() if k != "wheels"}
                        for tick in out["per_tick"]]
-    return json_safe(out)
+    return finite(out)
 
 
 def _warm() -> None:
