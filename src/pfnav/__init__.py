@@ -19,8 +19,6 @@ from pfnav.scenarios.builtin import BUILTINS
 from pfnav.scenarios.io import load_scenario, load_scenarios
 from pfnav.scenarios.model import Params, Scenario, WallParams
 
-__version__ = "0.1.0"
-
 #: Subpackages loaded on first use (``pfnav.viz`` imports matplotlib, ``pfnav.bench`` the
 #: benchmarks): ``import pfnav`` stays light, and ``pfnav.viz.plot_plan`` still works.
 _LAZY = {"viz", "bench", "paper", "report", "cli", "planners", "scenarios", "fields",
@@ -28,9 +26,11 @@ _LAZY = {"viz", "bench", "paper", "report", "cli", "planners", "scenarios", "fie
 
 
 def __getattr__(name: str):
-    if name in _LAZY:
-        import importlib
+    import importlib
 
+    if name == "__version__":  # the package metadata's, read once, on first use
+        return importlib.import_module("pfnav.version").__version__
+    if name in _LAZY:
         return importlib.import_module(f"pfnav.{name}")
     raise AttributeError(f"module 'pfnav' has no attribute '{name}'")
 

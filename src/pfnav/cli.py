@@ -89,9 +89,9 @@ _DEBUG = {"on": False}
 
 def _version(value: bool) -> None:
     if value:
-        from importlib.metadata import version
+        from pfnav.version import __version__
 
-        typer.echo(f"pfnav {version('pfnav')}")
+        typer.echo(f"pfnav {__version__}")
         raise typer.Exit(EXIT_REACHED)
 
 

@@ -40,6 +40,7 @@ from pfnav.progress import progress
 from pfnav.scenarios.io import load_scenario
 from pfnav.scenarios.model import Params, Scenario
 from pfnav.scenarios.random import random_soccer_scenes
+from pfnav.version import __version__
 
 TARGETS = {
     "paper1_kernel_us": 100.0,
@@ -79,7 +80,7 @@ def machine() -> dict:
         "cpu": model, "cores": os.cpu_count(), "numba_threads": numba.get_num_threads(),
         "load_average": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,
         "python": platform.python_version(), "numba": numba.__version__,
-        "numpy": np.__version__, "system": platform.platform(),
+        "numpy": np.__version__, "pfnav": __version__, "system": platform.platform(),
     }
 
 
