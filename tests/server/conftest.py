@@ -4,20 +4,13 @@ import time
 
 import pytest
 
-
-def free_port() -> int:
-    """A port of 127.0.0.1 free just now."""
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
+from pfnav.bench.vss import free_port
 
 
 @pytest.fixture
 def a_free_port() -> int:
-    """A port of 127.0.0.1 free just now."""
-    return free_port()
+    """A TCP port of 127.0.0.1 free just now."""
+    return free_port(socket.SOCK_STREAM)
 
 
 @pytest.fixture(scope="session")
@@ -28,7 +21,7 @@ def server_url():
 
     from pfnav.server.app import create_app
 
-    port = free_port()
+    port = free_port(socket.SOCK_STREAM)
     web = create_app(host="127.0.0.1", port=port)
     server = uvicorn.Server(uvicorn.Config(web, host="127.0.0.1", port=port,
                                            log_level="warning"))

@@ -8,6 +8,7 @@ from fastapi.testclient import TestClient
 from hypothesis import settings
 from schemathesis.checks import not_a_server_error
 
+from pfnav.bench.vss import free_port
 from pfnav.server.app import LIMITS, create_app
 from pfnav.server.work import Pool
 
@@ -173,10 +174,7 @@ def test_ctrl_c_stops_pfnav_serve_without_a_traceback():
 
     code = "import sys; sys.argv[0] = 'pfnav'; from pfnav.cli import main; main()"
     for wait in (0.2, 0.5, 1.0):
-        s = socket.socket()
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-        s.close()
+        port = free_port(socket.SOCK_STREAM)
         p = subprocess.Popen([sys.executable, "-c", code, "serve", "--port", str(port)],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         try:

@@ -14,9 +14,10 @@ from pfnav.vss.client import VssClient
 from pfnav.vss.fake import FakeSimulator
 
 
-def free_port() -> int:
-    """A UDP port free on 127.0.0.1 now."""
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+def free_port(kind: int = socket.SOCK_DGRAM) -> int:
+    """A port of 127.0.0.1 free now: UDP (FIRASim's), or TCP with ``socket.SOCK_STREAM``
+    (the tests' viewer). The one such helper, the tests' too."""
+    s = socket.socket(socket.AF_INET, kind)
     s.bind(("127.0.0.1", 0))
     port = s.getsockname()[1]
     s.close()
