@@ -1,0 +1,185 @@
+"""Code written once: each shared helper defined in its home and nowhere else, so that a
+copy added later fails here (issue 28, item 5)."""
+
+import ast
+import importlib.metadata
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).parents[1]
+SRC = ROOT / "src" / "pfnav"
+FILES = sorted(SRC.rglob("*.py")) + sorted((ROOT / "tests").rglob("*.py"))
+TREES = {p: ast.parse(p.read_text(encoding="utf-8")) for p in FILES}
+#: A helper's name (any leading underscores dropped) and the one file that defines it.
+HOMES = {
+    "wrap": "src/pfnav/units.py", "wrap_array": "src/pfnav/units.py",
+    "finite": "src/pfnav/report.py", "json_safe": None,
+    "flat": "src/pfnav/geometry.py", "free_port": "src/pfnav/bench/vss.py",
+}
+
+
+def _where(p: Path) -> str:
+    return str(p.relative_to(ROOT))
+
+
+def _functions():
+    for p, tree in TREES.items():
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                yield _where(p), node.name.lstrip("_"), node
+
+
+def test_each_shared_helper_is_defined_in_its_home_only():
+    found: dict[str, list[str]] = {name: [] for name in HOMES}
+    for where, name, _ in _functions():
+        if name in found:
+            found[name].append(where)
+    assert found == {name: [home] if home else [] for name, home in HOMES.items()}
+
+
+def _is_angle_wrap(node: ast.AST) -> bool:
+    """``atan2(sin(e), cos(e))`` with the same ``e``, or ``angle(exp(1j * e))``, or
+    ``(e + pi) % (2 * pi)``: an angle wrap written out."""
+    if not isinstance(node, ast.Call) or not node.args:
+        return False
+    name = getattr(node.func, "attr", getattr(node.func, "id", ""))
+    args = node.args
+    if name in ("atan2", "arctan2") and len(args) == 2 and all(
+            isinstance(a, ast.Call) for a in args):
+        sin, cos = args
+        return (getattr(sin.func, "attr", getattr(sin.func, "id", "")) == "sin"
+                and getattr(cos.func, "attr", getattr(cos.func, "id", "")) == "cos"
+                and ast.dump(ast.Module(sin.args, [])) == ast.dump(ast.Module(cos.args, [])))
+    if name == "angle" and isinstance(args[0], ast.Call):
+        return getattr(args[0].func, "attr", "") == "exp"
+    return False
+
+
+def _is_modulo_wrap(node: ast.AST) -> bool:
+    return (isinstance(node, ast.BinOp) and isinstance(node.op, ast.Mod)
+            and re.search(r"pi|tau", ast.unparse(node.right), re.I) is not None)
+
+
+def test_no_angle_wrap_is_written_out_outside_units():
+    written = [f"{_where(p)}:{node.lineno}" for p, tree in TREES.items()
+               if p.is_relative_to(SRC) and p != SRC / "units.py"
+               for node in ast.walk(tree) if _is_angle_wrap(node) or _is_modulo_wrap(node)]
+    assert written == []
+
+
+def test_the_checker_finds_the_wraps_it_is_meant_to():
+    # The walk above would pass on anything if it matched nothing.
+    hits = [ast.parse(code).body[0].value for code in (
+        "math.atan2(math.sin(a - b), math.cos(a - b))", "np.angle(np.exp(1j * a))",
+        "(a + math.pi) % (2 * math.pi) - math.pi")]
+    assert _is_angle_wrap(hits[0]) and _is_angle_wrap(hits[1])
+    assert _is_modulo_wrap(hits[2].left)
+    assert not _is_angle_wrap(ast.parse("math.atan2(math.sin(a), math.cos(b))").body[0].value)
+
+
+def test_the_wraps_give_the_bits_the_copies_gave():
+    from pfnav.units import to_degrees, wrap, wrap_array
+
+    rng = np.random.default_rng(28)
+    angles = [*rng.uniform(-50.0, 50.0, 2000), math.pi, -math.pi, 3.0 * math.pi, 0.0, -0.0,
+              1e-300, 2.5 * math.pi]
+    for a in angles:
+        assert wrap(a) == math.atan2(math.sin(a), math.cos(a))
+        assert math.copysign(1.0, wrap(a)) == math.copysign(1.0, math.atan2(math.sin(a),
+                                                                             math.cos(a)))
+    a = np.array(angles)
+    assert np.array_equal(wrap_array(a), np.angle(np.exp(1j * a)))
+    assert to_degrees(-math.pi) == 180.0 and to_degrees(0.5 * math.pi) == 90.0
+
+
+def _tuple_assigns():
+    for p, tree in TREES.items():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Assign) and isinstance(node.value, ast.Tuple):
+                names = [e.value for e in node.value.elts if isinstance(e, ast.Constant)]
+                yield _where(p), names
+
+
+def test_the_window_slot_names_are_said_once():
+    from pfnav.planners import window_slots
+
+    homes = [where for where, names in _tuple_assigns() if "room_cap" in names]
+    assert homes == ["src/pfnav/planners/window_slots.py"]
+    for k, name in enumerate(window_slots.PARAMS):
+        assert getattr(window_slots, name.upper()) == k
+
+
+def test_the_window_reads_its_params_by_slot_name_not_by_number():
+    for path in ("robot/safety.py", "planners/compiled/window.py"):
+        text = (SRC / path).read_text(encoding="utf-8")
+        assert not re.search(r"params\[\d+\]", text), path
+
+
+def test_the_window_packs_its_params_in_the_slots_order():
+    from pfnav.planners import window_slots as slot
+    from pfnav.robot.drive import DiffDrive
+    from pfnav.robot.safety import ROOM_CAP, Window
+
+    robot = DiffDrive()
+    window = Window(robot, (1.5, 1.3), horizon=0.5, steps=20, walls=0.3)
+    p = window.params
+    assert len(p) == len(slot.PARAMS)
+    assert (p[slot.HORIZON], p[slot.STEPS], p[slot.WALLS], p[slot.ROOM_CAP]) == (
+        0.5, 20.0, 0.3, ROOM_CAP)
+    assert (p[slot.ACCEL], p[slot.TRACK], p[slot.TOP], p[slot.HALF]) == (
+        robot.max_accel, robot.track, robot.max_speed, robot.half)
+    assert (p[slot.LENGTH], p[slot.WIDTH], p[slot.X_HI], p[slot.Y_HI]) == (
+        1.5, 1.3, 1.5 - robot.half, 1.3 - robot.half)
+
+
+def test_the_version_is_the_package_metadata_and_said_nowhere_else():
+    import pfnav
+    from pfnav import version
+
+    assert pfnav.__version__ == importlib.metadata.version("pfnav") == version.__version__
+    literal = []
+    for p, tree in TREES.items():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Assign) and any(
+                    getattr(t, "id", "") == "__version__" for t in node.targets):
+                if isinstance(node.value, ast.Constant):
+                    literal.append(_where(p))
+    assert literal == []
+
+
+def test_a_checkout_without_metadata_reads_pyproject(monkeypatch, tmp_path):
+    from pfnav import version
+
+    def missing(name):
+        raise importlib.metadata.PackageNotFoundError(name)
+
+    monkeypatch.setattr(version, "_installed", missing)
+    pyproject = ROOT / "pyproject.toml"
+    said = re.search(r'^version = "(.+)"', pyproject.read_text(encoding="utf-8"), re.M)
+    assert said and version.read(pyproject) == said.group(1)
+    assert version.read(tmp_path / "none.toml") == version.UNKNOWN
+
+
+@pytest.mark.parametrize("kind", ["SOCK_DGRAM", "SOCK_STREAM"])
+def test_the_free_port_can_be_bound(kind):
+    import socket
+
+    from pfnav.bench.vss import free_port
+
+    s = socket.socket(socket.AF_INET, getattr(socket, kind))
+    try:
+        s.bind(("127.0.0.1", free_port(getattr(socket, kind))))
+    finally:
+        s.close()
+
+
+def test_finite_is_nan_to_null_all_the_way_down():
+    from pfnav.report import finite
+
+    assert finite({"a": [math.nan, (1.0, math.inf)], "b": -math.inf, "c": np.float64("nan"),
+                   "d": 2, "e": "x"}) == {"a": [None, [1.0, None]], "b": None, "c": None,
+                                          "d": 2, "e": "x"}
