@@ -92,7 +92,8 @@ def test_imports_inside_functions_only_where_start_up_needs_them():
 
 
 #: The utilities every room may use; they use nothing above them.
-BASE = frozenset({"pfnav.errors", "pfnav.checks", "pfnav.units", "pfnav.files"})
+BASE = frozenset({"pfnav.errors", "pfnav.checks", "pfnav.units", "pfnav.files", "pfnav.net",
+                  "pfnav.version"})
 #: The library's layers, lowest first (DESIGN.md: data flows one way): each may use the
 #: layers before it, and none of them anything outside the library.
 LAYERS = ("pfnav.geometry", "pfnav.fields", "pfnav.scenarios", "pfnav.planners",
@@ -108,6 +109,8 @@ ALLOWED: dict[str, frozenset[str]] = {
     "pfnav.checks": frozenset({"pfnav.errors"}),
     "pfnav.units": frozenset(),
     "pfnav.files": frozenset(),
+    "pfnav.net": frozenset(),
+    "pfnav.version": frozenset(),
     "pfnav.progress": frozenset(),
     **{room: BASE | set(LAYERS[:k]) for k, room in enumerate(LAYERS)},
     "pfnav": LIBRARY,  # the public API; the rest it loads by name, on first use
@@ -215,8 +218,10 @@ def test_the_robots_kernels_are_loaded_by_the_robot_alone():
         if _room(name) != "pfnav.robot":
             assert not kernels & ROBOT_KERNELS, (name, kernels & ROBOT_KERNELS)
         if name in ROBOT_KERNELS:
-            # planners/compiled holds them without depending on the robot
-            assert not GRAPH[name][0] | GRAPH[name][1], name
+            # planners/compiled holds them without depending on the robot: they use the
+            # planners' own modules (the window's slot names) and the utilities at most
+            used = GRAPH[name][0] | GRAPH[name][1]
+            assert {_room(m) for m in used} <= BASE | {"pfnav.planners"}, (name, used)
 
 
 def test_the_readme_says_where_the_robots_kernels_are():

@@ -18,7 +18,7 @@ TREES = {p: ast.parse(p.read_text(encoding="utf-8")) for p in FILES}
 HOMES = {
     "wrap": "src/pfnav/units.py", "wrap_array": "src/pfnav/units.py",
     "finite": "src/pfnav/report.py", "json_safe": None,
-    "flat": "src/pfnav/geometry.py", "free_port": "src/pfnav/bench/vss.py",
+    "flat": "src/pfnav/geometry.py", "free_port": "src/pfnav/net.py",
 }
 
 
@@ -168,7 +168,7 @@ def test_a_checkout_without_metadata_reads_pyproject(monkeypatch, tmp_path):
 def test_the_free_port_can_be_bound(kind):
     import socket
 
-    from pfnav.bench.vss import free_port
+    from pfnav.net import free_port
 
     s = socket.socket(socket.AF_INET, getattr(socket, kind))
     try:

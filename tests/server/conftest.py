@@ -4,7 +4,7 @@ import time
 
 import pytest
 
-from pfnav.bench.vss import free_port
+from pfnav.net import free_port
 
 
 @pytest.fixture

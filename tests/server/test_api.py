@@ -8,7 +8,7 @@ from fastapi.testclient import TestClient
 from hypothesis import settings
 from schemathesis.checks import not_a_server_error
 
-from pfnav.bench.vss import free_port
+from pfnav.net import free_port
 from pfnav.server.app import LIMITS, create_app
 from pfnav.server.work import Pool
 

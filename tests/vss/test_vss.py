@@ -10,9 +10,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from pfnav.bench.vss import free_port, through_sockets
+from pfnav.bench.vss import through_sockets
 from pfnav.cli import app
 from pfnav.errors import PfnavError
+from pfnav.net import free_port
 from pfnav.soccer.match import MatchConfig, play
 from pfnav.vss import messages as m
 from pfnav.vss.client import LATE, LATENCY_SAMPLES, LEAP, MAX_PACKET, Latency, VssClient, address

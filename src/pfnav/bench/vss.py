@@ -5,23 +5,13 @@ simulator, the client's time from a vision packet received to its three commands
 from __future__ import annotations
 
 import math
-import socket
 import threading
 import time
 
+from pfnav.net import free_port
 from pfnav.soccer.match import MatchConfig, play
 from pfnav.vss.client import VssClient
 from pfnav.vss.fake import FakeSimulator
-
-
-def free_port(kind: int = socket.SOCK_DGRAM) -> int:
-    """A port of 127.0.0.1 free now: UDP (FIRASim's), or TCP with ``socket.SOCK_STREAM``
-    (the tests' viewer). The one such helper, the tests' too."""
-    s = socket.socket(socket.AF_INET, kind)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
 
 
 def through_sockets(config: MatchConfig, remote: str = "blue", strategy: str = "pfnav"):
