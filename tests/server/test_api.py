@@ -306,6 +306,8 @@ def test_s5_a_body_over_1_mib_is_413_before_it_is_parsed():
     assert r.status_code == 413
     lying = client.post("/api/yaml", content=b"{}", headers={"content-length": "99999999999"})
     assert lying.status_code == 413
+    endless = client.post("/api/yaml", content=b"{}", headers={"content-length": "9" * 5000})
+    assert endless.status_code == 413  # more digits than int() reads: still a 413
 
 
 def test_s5_obstacles_are_counted_before_the_scenario_is_built():

@@ -75,6 +75,7 @@ class Guard:
             return
         declared = headers.get(b"content-length")
         if declared is not None and (not declared.strip().isdigit()
+                                     or len(declared.strip()) > 18  # int() refuses 4,300
                                      or int(declared) > self.max_body):
             await _plain(send, 413, f"a body of at most {self.max_body} bytes")
             return
