@@ -19,6 +19,8 @@ HOMES = {
     "wrap": "src/pfnav/units.py", "wrap_array": "src/pfnav/units.py",
     "finite": "src/pfnav/report.py", "json_safe": None,
     "flat": "src/pfnav/geometry.py", "free_port": "src/pfnav/net.py",
+    "barrier_slope": "src/pfnav/fields/repulsive.py",
+    "barrier_excess": "src/pfnav/fields/repulsive.py", "slope": None,
 }
 
 
@@ -183,3 +185,74 @@ def test_finite_is_nan_to_null_all_the_way_down():
     assert finite({"a": [math.nan, (1.0, math.inf)], "b": -math.inf, "c": np.float64("nan"),
                    "d": 2, "e": "x"}) == {"a": [None, [1.0, None]], "b": None, "c": None,
                                           "d": 2, "e": "x"}
+
+
+def _one_over(node: ast.AST) -> bool:
+    return (isinstance(node, ast.BinOp) and isinstance(node.op, ast.Div)
+            and isinstance(node.left, ast.Constant) and node.left.value == 1)
+
+
+def _is_barrier_excess(node: ast.AST) -> bool:
+    """Eq. (3)'s ``1/d − 1/d0`` written out: ``1.0 / d - 1.0 / d0`` or ``1.0 / d - inv_d0``."""
+    return (isinstance(node, ast.BinOp) and isinstance(node.op, ast.Sub)
+            and _one_over(node.left)
+            and (_one_over(node.right) or "inv" in ast.unparse(node.right)))
+
+
+#: Where eq. (3)'s excess is written, and how often. repulsive.py is its home (the scalar
+#: ``barrier_slope``, compiled from the same source, and the vectorised ``barrier_excess``).
+#: The rest are the Navigator's field and its compiled twin: there the push is folded with
+#: ∇r = v/r into one division by d²·r (and Ge & Cui's excess beside it), which
+#: ``barrier_slope(d) / r`` would round differently; and the descent kernel's centre case,
+#: which divides by a reciprocal hoisted per term. Merging those changes bits or speed.
+BARRIER_SITES = {
+    "src/pfnav/fields/repulsive.py": 2,
+    "src/pfnav/planners/compiled/fields.py": 1,
+    "src/pfnav/planners/compiled/lookahead.py": 2,
+    "src/pfnav/robot/navigator.py": 3,
+}
+
+
+def test_eq3s_barrier_is_written_in_its_home_and_the_listed_twins_only():
+    sites: dict[str, int] = {}
+    for p, tree in TREES.items():
+        if p.is_relative_to(SRC):
+            for node in ast.walk(tree):
+                if _is_barrier_excess(node):
+                    sites[_where(p)] = sites.get(_where(p), 0) + 1
+    assert sites == BARRIER_SITES
+
+
+def test_the_barrier_checker_finds_the_forms_it_is_meant_to():
+    def first(code):
+        return ast.parse(code).body[0].value
+
+    assert _is_barrier_excess(first("1.0 / d - 1.0 / d0"))
+    assert _is_barrier_excess(first("1 / d - inv_d0"))
+    assert _is_barrier_excess(first("1.0 / d - 1.0 / self.d0"))
+    assert not _is_barrier_excess(first("1.0 / d - d0"))
+    assert not _is_barrier_excess(first("2.0 / d - 1.0 / d0"))
+
+
+def test_the_one_barrier_gives_the_bits_each_copy_gave():
+    from pfnav.fields.repulsive import MIN_DISTANCE, barrier_excess, barrier_slope
+    from pfnav.planners.compiled.fields import barrier_slope as compiled_slope
+
+    rng = np.random.default_rng(3)
+    ds = [*rng.uniform(-0.05, 0.3, 3000), 0.0, -0.0, MIN_DISTANCE, 0.14, 0.14 + 1e-17, 1e-9]
+    for eta, d0 in ((2.82, 0.14), (1.0, 0.05), (0.3, 0.2)):
+        for d in ds:
+            floor = max(d, MIN_DISTANCE)
+            # The copies as they were: the kernels' and the baseline's slope ...
+            old = -eta * (1.0 / floor - 1.0 / d0) / (floor * floor) if floor <= d0 else 0.0
+            new = barrier_slope(d, eta, d0)
+            assert new == old and math.copysign(1.0, new) == math.copysign(1.0, old)
+            assert compiled_slope(d, eta, d0) == new
+            # ... and the walls' push, the slope's negation, where it is felt.
+            if floor <= d0:
+                assert -new == eta * (1.0 / floor - 1.0 / d0) / (floor * floor)
+        d = np.array(ds)
+        floored = np.maximum(d, MIN_DISTANCE)
+        got_d, excess = barrier_excess(d, d0)
+        assert np.array_equal(got_d, floored)
+        assert np.array_equal(excess, np.where(floored <= d0, 1.0 / floored - 1.0 / d0, 0.0))

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 
-from pfnav.fields.repulsive import MIN_DISTANCE
+from pfnav.fields.repulsive import barrier_slope
 from pfnav.planners.step import DEFAULT_DETECTOR, ChordHeading, Goal, step
 
 _OUTCOMES = ("reached", "local_minimum", "collision", "step_limit")
@@ -74,11 +74,6 @@ def _gap(x, y, rc, rs, rh, body):
         py = cy + h * (os_ * ux + oc * uy) - y
         best = min(best, _box(rc * px + rs * py, -rs * px + rc * py, rh))
     return best
-
-
-def _slope(d, eta, d0):
-    d = max(d, MIN_DISTANCE)
-    return -eta * (1.0 / d - 1.0 / d0) / (d * d) if d <= d0 else 0.0
 
 
 def descend_python(scenario) -> tuple[list, str, float, float]:
@@ -145,15 +140,15 @@ def descend_python(scenario) -> tuple[list, str, float, float]:
                 r = math.sqrt(vx * vx + vy * vy)  # as NumPy's norm rounds it
                 ux, uy = (vx / r, vy / r) if r > 0.0 else (0.0, 0.0)
                 d = r - h if body else r
-            s = _slope(d - offset, eta, d0)
+            s = barrier_slope(d - offset, eta, d0)
             sx += s * ux
             sy += s * uy
         gx, gy = gx + sx, gy + sy
         if walls is not None:
-            gx += _slope(x - offset, walls.eta, walls.d0) \
-                - _slope(length_f - x - offset, walls.eta, walls.d0)
-            gy += _slope(y - offset, walls.eta, walls.d0) \
-                - _slope(width_f - y - offset, walls.eta, walls.d0)
+            gx += barrier_slope(x - offset, walls.eta, walls.d0) \
+                - barrier_slope(length_f - x - offset, walls.eta, walls.d0)
+            gy += barrier_slope(y - offset, walls.eta, walls.d0) \
+                - barrier_slope(width_f - y - offset, walls.eta, walls.d0)
         moved = step(x, y, -gx, -gy, delta)
         if moved is None:
             outcome = "local_minimum"

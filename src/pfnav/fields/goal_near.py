@@ -26,7 +26,7 @@ import numpy as np
 from pfnav import checks
 from pfnav.errors import ScenarioError
 from pfnav.fields.base import Field
-from pfnav.fields.repulsive import MIN_DISTANCE, Distance, Repulsive
+from pfnav.fields.repulsive import Distance, Repulsive, barrier_excess
 from pfnav.geometry import ObstacleArrays
 
 
@@ -53,8 +53,7 @@ class GoalNearRepulsive(Field):
     def _parts(self, q):
         q = np.asarray(q, dtype=float)
         d, grad_d = self._barrier.distances(q)
-        d = np.maximum(d, MIN_DISTANCE)
-        excess = np.where(d <= self.d0, 1.0 / d - 1.0 / self.d0, 0.0)  # (..., M)
+        d, excess = barrier_excess(d, self.d0)  # (..., M)
         to_goal = q - np.asarray(self.goal, dtype=float)  # (..., 2)
         rho_g = np.linalg.norm(to_goal, axis=-1)[..., None]  # (..., 1)
         return d, grad_d, excess, to_goal, rho_g

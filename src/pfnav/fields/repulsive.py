@@ -20,6 +20,33 @@ DISTANCES: tuple[str, ...] = get_args(Distance)
 MIN_DISTANCE = 1e-6
 
 
+def barrier_slope(d: float, eta: float, d0: float) -> float:
+    """Eq. (3)'s derivative in one distance: ∂U/∂d = −η (1/d − 1/d0) / d² for d ≤ d0 (d
+    floored at MIN_DISTANCE), else 0. The push away is its negation, η (1/d − 1/d0) / d².
+
+    The scalar form, said once: the compiled kernels run it through ``numba.njit``
+    (``planners/compiled/fields.py``) and the Python loops call it as it is, so every
+    scalar copy gives the same bits. :func:`barrier` is its vectorised form.
+
+    >>> barrier_slope(0.1, 2.0, 0.2)
+    -1000.0
+    >>> barrier_slope(0.3, 2.0, 0.2)
+    0.0
+    """
+    d = max(d, MIN_DISTANCE)
+    if d <= d0:
+        return -eta * (1.0 / d - 1.0 / d0) / (d * d)
+    return 0.0
+
+
+def barrier_excess(d, d0: float):
+    """The distances floored at MIN_DISTANCE and eq. (3)'s excess 1/d − 1/d0 where d ≤ d0,
+    else 0, elementwise: ``(d, excess)``, the arrays every vectorised barrier starts from
+    (:func:`barrier`, the goal-near field, the grid planner's clearance cost)."""
+    d = np.maximum(d, MIN_DISTANCE)
+    return d, np.where(d <= d0, 1.0 / d - 1.0 / d0, 0.0)
+
+
 def barrier(d, grad_d, eta: float, d0: float):
     """Eq. (3) summed over the last axis, eq. (4), with its gradient.
 
@@ -27,9 +54,7 @@ def barrier(d, grad_d, eta: float, d0: float):
     ∇U_B = −η (1/d − 1/d0) (1/d²) ∇d for d ≤ d0, else 0.
     ``d`` is ``(..., K)`` and ``grad_d`` ``(..., K, 2)``; returns ``(...)`` and ``(..., 2)``.
     """
-    d = np.maximum(d, MIN_DISTANCE)
-    inside = d <= d0
-    excess = np.where(inside, 1.0 / d - 1.0 / d0, 0.0)
+    d, excess = barrier_excess(d, d0)
     value = 0.5 * eta * np.sum(excess * excess, axis=-1)
     slope = -eta * excess / (d * d)
     return value, np.sum(slope[..., None] * grad_d, axis=-2)

@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from pfnav.fields import Field
-from pfnav.fields.repulsive import MIN_DISTANCE
+from pfnav.fields.repulsive import barrier_excess
 from pfnav.geometry import grid_body_distances
 from pfnav.planners.chain import Chain, finish
 from pfnav.planners.descent import descend
@@ -207,8 +207,7 @@ def clearance_cost(scenario, grid: NodeGrid) -> np.ndarray:
     # The same barrier, eq. (3), as Repulsive(distance="body", offset=reach) +
     # Walls(offset=reach), on the gaps the occupancy grid has already measured (its value
     # only: no gradient is needed here).
-    d = np.maximum(grid.gaps, MIN_DISTANCE)
-    excess = np.where(d <= p.d0, 1.0 / d - 1.0 / p.d0, 0.0)
+    _, excess = barrier_excess(grid.gaps, p.d0)
     return 1.0 + CLEARANCE_WEIGHT * 0.5 * p.eta * np.sum(excess * excess, axis=-1)
 
 

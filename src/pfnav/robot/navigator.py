@@ -44,6 +44,7 @@ import numpy as np
 
 from pfnav import checks
 from pfnav.errors import ScenarioError
+from pfnav.fields.repulsive import MIN_DISTANCE, barrier_slope
 from pfnav.planners.engine import check_engine, compiled
 from pfnav.planners.step import Goal, Progress, ProgressWindow, step
 from pfnav.robot import approach as approaches
@@ -56,8 +57,6 @@ from pfnav.robot.safety import Window
 from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 from pfnav.units import wrap
 
-#: Distances are floored here, as in the fields (eq. 3 stays finite inside a body).
-MIN_DISTANCE = 1e-6
 #: No margins (the compiled look-ahead's stand-in for None).
 _NONE = np.zeros(0)
 #: Escapes by the higher layer's plan at most, in one run.
@@ -350,7 +349,7 @@ class Navigator:
                               (width - y, 0.0, -1.0)):
                 d = max(d, MIN_DISTANCE)
                 if d <= d0:
-                    slope = eta * (1.0 / d - 1.0 / d0) / (d * d)
+                    slope = -barrier_slope(d, eta, d0)  # the push, η (1/d − 1/d0) / d²
                     fx += slope * nx
                     fy += slope * ny
         return fx, fy

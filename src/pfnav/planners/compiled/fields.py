@@ -6,19 +6,16 @@ import math
 
 import numba
 
+from pfnav.fields import repulsive
 from pfnav.fields.repulsive import MIN_DISTANCE
 from pfnav.geometry import SQUARE
 from pfnav.planners.compiled.geometry import box_sdf
 from pfnav.planners.compiled.layout import BODY, BOUND, D0, END, FIRST, OFFSET, REPULSIVE
 
-
-@numba.njit(cache=True, error_model="numpy", inline="always")
-def barrier_slope(d, eta, d0):
-    """Eq. (3)'s derivative in d: −η (1/d − 1/d0) / d² for d ≤ d0 (d floored), else 0."""
-    d = max(d, MIN_DISTANCE)
-    if d <= d0:
-        return -eta * (1.0 / d - 1.0 / d0) / (d * d)
-    return 0.0
+#: Eq. (3)'s derivative in d, the one scalar source (``fields.repulsive.barrier_slope``)
+#: compiled: −η (1/d − 1/d0) / d² for d ≤ d0 (d floored), else 0.
+barrier_slope = numba.njit(cache=True, error_model="numpy", inline="always")(
+    repulsive.barrier_slope)
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")

@@ -14,6 +14,8 @@ import math
 
 import numba
 
+from pfnav.planners.compiled.fields import barrier_slope
+
 
 @numba.njit(cache=True, error_model="numpy")
 def lookahead(x, y, gx, gy, centres, margins, use_margins, xi, eta, d0, n, walls, length,
@@ -67,7 +69,7 @@ def lookahead(x, y, gx, gy, centres, margins, use_margins, xi, eta, d0, n, walls
                     d, nx, ny = width - py, 0.0, -1.0
                 d = max(d, floor)
                 if d <= d0:
-                    slope = eta * (1.0 / d - 1.0 / d0) / (d * d)
+                    slope = -barrier_slope(d, eta, d0)  # the push, η (1/d − 1/d0) / d²
                     fx += slope * nx
                     fy += slope * ny
         norm = math.sqrt(fx * fx + fy * fy)
