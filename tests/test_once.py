@@ -256,3 +256,23 @@ def test_the_one_barrier_gives_the_bits_each_copy_gave():
         got_d, excess = barrier_excess(d, d0)
         assert np.array_equal(got_d, floored)
         assert np.array_equal(excess, np.where(floored <= d0, 1.0 / floored - 1.0 / d0, 0.0))
+
+
+#: The two camera models, kept apart (issue 28 item 5, not merged): simulate's draws a
+#: frame's noise when it is shown (a delayed frame is jittered anew each tick, its draws
+#: ordered robot, ball, obstacles) and tells the true velocities; the soccer camera's draws
+#: it once when captured (six robots, then the ball) and differences what it shows. One
+#: rule for both changes every seeded run with noise and delay; one class with a switch for
+#: each of the three would be the two models behind one name.
+GAUSSIAN_DRAWS = {"src/pfnav/robot/simulate.py": 1, "src/pfnav/soccer/camera.py": 1}
+
+
+def test_camera_noise_is_drawn_in_the_two_camera_models_only():
+    draws: dict[str, int] = {}
+    for p, tree in TREES.items():
+        if p.is_relative_to(SRC):
+            for node in ast.walk(tree):
+                if isinstance(node, ast.Call) and getattr(node.func, "attr", "") in (
+                        "normal", "standard_normal"):
+                    draws[_where(p)] = draws.get(_where(p), 0) + 1
+    assert draws == GAUSSIAN_DRAWS, "a new Gaussian draw: a third camera model?"

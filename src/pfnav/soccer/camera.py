@@ -4,6 +4,10 @@ Gaussian noise on the positions, and the velocities they can tell from it.
 Each frame is captured with its noise (seeded), kept ``delay`` frames, then shown; the
 velocities are the differences of what is shown over ``span`` frames, so they carry the
 noise and the delay as a team's own estimate would.
+
+``robot.simulate`` models its camera apart, on purpose: it jitters the frame it shows
+(afresh each tick, so a delayed frame shown twice is jittered twice) and tells the true
+velocities. Its seeded runs are pinned to those rules, so the two are not one class.
 """
 
 from __future__ import annotations
