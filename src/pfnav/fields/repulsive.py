@@ -28,9 +28,9 @@ def barrier_slope(d: float, eta: float, d0: float) -> float:
     (``planners/compiled/fields.py``) and the Python loops call it as it is, so every
     scalar copy gives the same bits. :func:`barrier` is its vectorised form.
 
-    >>> barrier_slope(0.1, 2.0, 0.2)
-    -1000.0
-    >>> barrier_slope(0.3, 2.0, 0.2)
+    >>> barrier_slope(0.5, 1.0, 1.0)  # −1 · (2 − 1) / 0.25
+    -4.0
+    >>> barrier_slope(0.3, 2.0, 0.2)  # beyond d0
     0.0
     """
     d = max(d, MIN_DISTANCE)
