@@ -480,3 +480,44 @@ def test_under_a_pipe_the_tables_fit_the_terminal_that_standard_error_is_on():
     assert p.returncode == 0
     widths = [len(line) for line in p.stdout.splitlines()]
     assert max(widths) <= 70 and len(widths) > 10, p.stdout
+
+
+# --- the shared options (issue 28 item 8) -----------------------------------------------
+
+SHARED = ("--json", "--seed", "--n", "--jobs", "--scheduler", "--csv", "--plot", "--gif")
+
+
+def test_the_shared_options_are_declared_once_in_options():
+    # --json was written out 16 times, --seed 11 times, with drifting help and bounds.
+    import ast
+    from pathlib import Path
+
+    src = Path(pfnav.__file__).parent
+    where: dict[str, list[str]] = {name: [] for name in SHARED}
+    for path in sorted(src.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                    and node.func.attr == "Option"):
+                for arg in node.args:
+                    if isinstance(arg, ast.Constant) and arg.value in where:
+                        where[arg.value].append(path.name)
+    assert where == {name: ["options.py"] for name in SHARED}
+
+
+@pytest.mark.parametrize("argv, option", [
+    (("bench", "match", "--seed", "-1"), "--seed"),
+    (("match", "--seed", "-1"), "--seed"),
+    (("tune", "--seed", str(2**31 + 1)), "--seed"),
+    (("bench", "quality", "--jobs", "0"), "--jobs"),
+    (("tune", "--jobs", "257"), "--jobs"),
+    (("bench", "motion", "--jobs", "257"), "--jobs"),  # no upper bound before
+    (("bench", "speed", "--n", "0"), "--n"),
+    (("tune", "--n", "100001"), "--n"),
+    (("bench", "navigator", "--n", "many"), "--n"),
+])
+def test_a_shared_option_out_of_its_range_is_one_line_naming_it(monkeypatch, capsys, argv,
+                                                                 option):
+    code, out = _main(monkeypatch, capsys, *argv)
+    assert code == 2 and out.out == ""
+    lines = out.err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("pfnav: error: ") and option in lines[0]

@@ -101,7 +101,7 @@ LAYERS = ("pfnav.geometry", "pfnav.fields", "pfnav.scenarios", "pfnav.planners",
 LIBRARY = BASE | set(LAYERS)
 #: The command line's modules: they may import anything, and only they import each other.
 CLI = frozenset({"pfnav.cli", "pfnav.benchcli", "pfnav.soccercli", "pfnav.tunecli",
-                 "pfnav.cliutil", "pfnav.clihelpers"})
+                 "pfnav.cliutil", "pfnav.clihelpers", "pfnav.options"})
 #: What each room (a top-level module or package of pfnav) may import, besides itself.
 #: A new room needs a line here; a room that reaches past its line is a layering bug.
 ALLOWED: dict[str, frozenset[str]] = {

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import sys
 from contextlib import contextmanager
-from pathlib import Path
 from typing import Optional
 
 import typer
@@ -13,13 +12,11 @@ import typer
 from pfnav import report
 from pfnav.cliutil import fail, overrides_from, user_errors, wide_console, writing
 from pfnav.errors import suggest
+from pfnav.options import Count, Csv, Jobs, Json, MatchSeconds, Plot, Scheduler, Seed
 from pfnav.progress import progress
 from pfnav.tunecli import check_output
 
 bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: each prints its measured table.")
-
-SCHEDULER_HELP = ("A Dask scheduler, tcp://HOST:PORT, to run on (default: here, or on "
-                  "--jobs local processes).")
 
 # Every command shows a progress bar on standard error where it is a terminal
 # (``pfnav.progress``): by the scenes, matches or episodes done where the library counts
@@ -48,11 +45,10 @@ def cluster(scheduler: Optional[str]):
 
 @bench_app.command("speed")
 def bench_speed_command(
-    n: int = typer.Option(200, "--n", min=0, help="Random soccer scenes timed one by one."),
-    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the random scenes."),
+    n: Count = 200,
+    seed: Seed = 0,
     batch: int = typer.Option(10_000, "--batch", min=1, help="Scenes for plan_many."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, nothing else "
-                                 "(progress goes to standard error)."),
+    as_json: Json = False,
 ):
     """Pure Python vs NumPy reference vs compiled kernel, side by side, in one process."""
     from pfnav.bench import speed
@@ -66,10 +62,10 @@ def bench_speed_command(
 
 @bench_app.command("navigator")
 def bench_navigator_command(
-    n: int = typer.Option(200, "--n", min=1, help="Random soccer scenes for the closed loop."),
-    seed: int = typer.Option(3, "--seed", min=0, help="The scenes' seed."),
+    n: Count = 200,
+    seed: Seed = 3,
     calls: int = typer.Option(5000, "--calls", min=1, help="Navigator.step calls timed."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object."),
+    as_json: Json = False,
 ):
     """Navigator.step's cost a call, and the closed loop on random scenes."""
     from pfnav.bench import navigator
@@ -84,15 +80,13 @@ def bench_navigator_command(
 
 @bench_app.command("motion")
 def bench_motion_command(
-    n: int = typer.Option(100, "--n", min=1, help="Seeded scenes of moving robots."),
-    seed: int = typer.Option(0, "--seed", min=0, help="The scenes' seed."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print only the JSON "
-                                 "summary."),
-    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
-    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Plot success, collisions "
-                                             "and heading errors (PNG/SVG)."),
-    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
+    n: Count = 100,
+    seed: Seed = 0,
+    as_json: Json = False,
+    csv_file: Csv = None,
+    plot_file: Plot = None,
+    jobs: Jobs = 1,
+    scheduler: Scheduler = None,
 ):
     """The Navigator among moving robots, to a rolling ball: the paper, prediction, approach."""
     from pfnav.bench import motion
@@ -123,18 +117,16 @@ def bench_motion_command(
 
 @bench_app.command("match")
 def bench_match_command(
-    n: int = typer.Option(20, "--n", min=1, help="Matches."),
-    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the matches."),
-    seconds: float = typer.Option(60.0, "--seconds", help="Length of each match (s)."),
+    n: Count = 20,
+    seed: Seed = 0,
+    seconds: MatchSeconds = 60.0,
     blue: str = typer.Option("pfnav", "--blue", help="Strategy A."),
     yellow: str = typer.Option("chaser", "--yellow", help="Strategy B."),
-    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes (each match's "
-                             "real-time factor is then measured beside the others)."),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
+    jobs: Jobs = 1,
+    scheduler: Scheduler = None,
     noise: float = typer.Option(0.0, "--noise", help="The camera's noise on positions (m)."),
     delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the summary and "
-                                 "every match as one JSON object."),
+    as_json: Json = False,
 ):
     """N seeded matches between two strategies, ends swapped in half of them."""
     from pfnav.bench import match
@@ -167,18 +159,17 @@ def _soccer_bench(module, run, key: str, n: int, seed: int, seconds: float, blue
 
 @bench_app.command("restarts")
 def bench_restarts_command(
-    n: int = typer.Option(200, "--n", min=1, help="Restarts of each kind."),
-    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the restarts."),
+    n: Count = 200,
+    seed: Seed = 0,
     seconds: float = typer.Option(10.0, "--seconds", help="How long each is played, at most "
                                   "(s): it ends at its first goal."),
     blue: str = typer.Option("pfnav", "--blue", help="Strategy A."),
     yellow: str = typer.Option("chaser", "--yellow", help="Strategy B."),
-    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
+    jobs: Jobs = 1,
+    scheduler: Scheduler = None,
     noise: float = typer.Option(0.0, "--noise", help="The camera's noise on positions (m)."),
     delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the summary and "
-                                 "every restart as one JSON object."),
+    as_json: Json = False,
 ):
     """Who scores first after each kind of restart (kick-offs, free balls): set plays."""
     from pfnav.bench import restarts
@@ -191,8 +182,8 @@ def bench_restarts_command(
 @bench_app.command("envs")
 def bench_envs_command(
     episodes: int = typer.Option(50, "--episodes", min=1, help="Episodes a policy."),
-    seed: int = typer.Option(0, "--seed", min=0, help="Episode i is reset(seed=SEED + i)."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object."),
+    seed: Seed = 0,
+    as_json: Json = False,
 ):
     """The Gymnasium environments' baselines (pfnav's Navigator, the pfnav strategy)
     against random actions: mean return over seeded episodes."""
@@ -229,8 +220,8 @@ def bench_envs_command(
 def bench_vss_command(
     seconds: float = typer.Option(20.0, "--seconds", min=0.1, max=600.0,
                                   help="Match time played through the sockets."),
-    seed: int = typer.Option(0, "--seed", min=0, help="The match's seed."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object."),
+    seed: Seed = 0,
+    as_json: Json = False,
 ):
     """The FIRASim client's latency, through real sockets on 127.0.0.1 against the fake
     simulator, and that match beside the same match in-process."""
@@ -256,10 +247,10 @@ def bench_vss_command(
 
 @bench_app.command("scale")
 def bench_scale_command(
-    n: int = typer.Option(400, "--n", min=1, max=100_000, help="Scenes."),
-    seed: int = typer.Option(0, "--seed", min=0, help="The scenes' seed."),
+    n: Count = 400,
+    seed: Seed = 0,
     chunk: int = typer.Option(25, "--chunk", min=1, help="Scenes a task."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object."),
+    as_json: Json = False,
 ):
     """Scenes a second in this process, on 2 local processes and on Dask (1 and 2
     workers), the same results each way, and Dask's overhead per task."""
@@ -293,15 +284,15 @@ def bench_scale_command(
 
 @bench_app.command("quality")
 def bench_quality_command(
-    n: int = typer.Option(100, "--n", min=1, help="How many random soccer scenes."),
-    seed: int = typer.Option(0, "--seed", min=0, help="The scenes' seed."),
+    n: Count = 100,
+    seed: Seed = 0,
     methods: Optional[str] = typer.Option(None, "--methods", help="Comma-separated method "
                                           "names (see `pfnav methods`); default: all."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print only the JSON summary."),
-    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write every run as CSV."),
-    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Plot the methods (PNG/SVG)."),
-    jobs: int = typer.Option(1, "--jobs", min=1, help="Worker processes."),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", help=SCHEDULER_HELP),
+    as_json: Json = False,
+    csv_file: Csv = None,
+    plot_file: Plot = None,
+    jobs: Jobs = 1,
+    scheduler: Scheduler = None,
     family: str = typer.Option("soccer", "--scenes", help="Scene family: soccer (random "
                                "soccer scenes) or a trap: barrier, u, gap-wall, near-ball."),
     sets: Optional[list[str]] = typer.Option(None, "--set", help="KEY=VALUE for every scene "

@@ -34,6 +34,7 @@ from pfnav.cliutil import (
     writing,
 )
 from pfnav.errors import suggest
+from pfnav.options import Csv, Gif, Json, Plot
 from pfnav.soccercli import register as register_soccer
 from pfnav.tunecli import register as register_tune
 
@@ -113,9 +114,9 @@ def options(
 def plan_command(
     scenario: str = typer.Argument(..., help="A built-in name (see `pfnav scenarios`) or a "
                                         "YAML / TOML / JSON file."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, nothing else."),
-    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write the path as CSV."),
-    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Draw the plan (PNG or SVG)."),
+    as_json: Json = False,
+    csv_file: Csv = None,
+    plot_file: Plot = None,
     method: Optional[str] = typer.Option(None, "--method", help="Planning method "
                                          "(see `pfnav methods`); default: the scenario's."),
     engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
@@ -238,7 +239,7 @@ def scenarios_command():
 @app.command("show")
 def show_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="JSON instead of YAML."),
+    as_json: Json = False,
 ):
     """Print a scenario with every key filled in: a template for your own files."""
     from pfnav.scenarios.io import load_scenario
@@ -265,8 +266,8 @@ def methods_command():
 def batch_command(
     path: Path = typer.Argument(..., help="A folder of scenario files, or one file holding "
                                      "many (a list, or a `scenarios:` list / [[scenarios]])."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, nothing else."),
-    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write a row per scenario."),
+    as_json: Json = False,
+    csv_file: Csv = None,
     engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
     method: Optional[str] = typer.Option(None, "--method", help="Planning method for every "
                                          "scenario (see `pfnav methods`); default: each one's."),
@@ -315,17 +316,15 @@ def batch_command(
 @app.command("simulate")
 def simulate_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, "
-                                 "every tick included."),
+    as_json: Json = False,
     rate: Optional[float] = typer.Option(None, "--rate", help="Frames a second, 1 to "
                                          "10,000; default: the scenario's sim.rate_hz (60, "
                                          "the league's)."),
     seconds: Optional[float] = typer.Option(None, "--seconds", help="Time limit of the run; "
                                             "default: the scenario's sim.time_limit_s (20)."),
 
-    gif_file: Optional[Path] = typer.Option(None, "--gif", help="Write the run as a GIF."),
-    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Draw the run, its tracks "
-                                             "coloured by time (PNG or SVG)."),
+    gif_file: Gif = None,
+    plot_file: Plot = None,
 ):
     """Drive the robot to the ball in closed loop: the Navigator at each camera frame."""
     from pfnav.robot.simulate import RunOutcome, simulate

@@ -12,6 +12,7 @@ import typer
 
 from pfnav import report
 from pfnav.cliutil import check_writable, fail, user_errors, writing
+from pfnav.options import Gif, Json, MatchSeconds, Seed
 
 #: The options whose names are not their MatchConfig key's.
 OPTIONS = {"noise_m": "--noise", "delay_ticks": "--delay"}
@@ -36,9 +37,8 @@ def match_config(**options):
 
 
 def match_command(
-    seconds: float = typer.Option(60.0, "--seconds", help="Length of the match (s)."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the camera's noise and the places' "
-                             "jitter at each restart."),
+    seconds: MatchSeconds = 60.0,
+    seed: Seed = 0,
     blue: str = typer.Option("pfnav", "--blue", help="Blue's strategy: a registered name "
                              "(pfnav, chaser) or module:Class."),
     yellow: str = typer.Option("chaser", "--yellow", help="Yellow's strategy."),
@@ -46,10 +46,8 @@ def match_command(
     delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
     periods: int = typer.Option(1, "--periods", help="1, or 2 halves (the other team kicks "
                                 "off the second)."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the report as one "
-                                 "JSON object."),
-    gif_file: Optional[Path] = typer.Option(None, "--gif", help="Draw the match from above "
-                                            "as a GIF."),
+    as_json: Json = False,
+    gif_file: Gif = None,
     record_file: Optional[Path] = typer.Option(None, "--record", help="Write every tick to "
                                                "a JSON Lines file (pfnav replay reads it)."),
 ):
@@ -88,9 +86,8 @@ def match_command(
 
 def replay_command(
     record_file: Path = typer.Argument(..., help="A match record (pfnav match --record)."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the recorded "
-                                 "report as one JSON object."),
-    gif_file: Optional[Path] = typer.Option(None, "--gif", help="Draw the match as a GIF."),
+    as_json: Json = False,
+    gif_file: Gif = None,
 ):
     """Read a match record back: its report, as pfnav match prints it, and its GIF."""
     from pfnav.soccer.record import printable, read_record, report_text
@@ -186,8 +183,8 @@ def fake_sim_command(
                                "sockets: blue or yellow."),
     opponent: str = typer.Option("chaser", "--opponent", help="The other team's strategy, "
                                  "played in-process."),
-    seconds: float = typer.Option(60.0, "--seconds", help="Length of the match (s)."),
-    seed: int = typer.Option(0, "--seed", help="The match's seed."),
+    seconds: MatchSeconds = 60.0,
+    seed: Seed = 0,
     vision: str = typer.Option("127.0.0.1:10002", "--vision", help="Where to send vision."),
     commands: str = typer.Option("127.0.0.1:20011", "--commands", help="Where to listen for "
                                  "commands."),

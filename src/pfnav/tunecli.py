@@ -15,6 +15,7 @@ import typer
 from pfnav import report
 from pfnav.cliutil import check_writable, fail, user_errors, wide_console, writing
 from pfnav.files import atomic_path
+from pfnav.options import MAX_COUNT, Count, Jobs, Json, Plot, Scheduler, Seed
 from pfnav.progress import progress
 
 
@@ -26,20 +27,17 @@ def tune_command(
                                    "goal_difference, touches."),
     trials: int = typer.Option(20, "--trials", help="Trials to run (added to a stored "
                                "study)."),
-    n: int = typer.Option(100, "--n", help="Scenes (or matches) a trial is scored on."),
-    seed: int = typer.Option(0, "--seed", help="The scenes' and the sampler's seed."),
+    n: Count = 100,
+    seed: Seed = 0,
     method: str = typer.Option("nsga2", "--method", help="nsga2 or tpe."),
     storage: Optional[str] = typer.Option(None, "--storage", help="sqlite:///study.db: "
                                           "resumable."),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", help="A Dask scheduler, "
-                                            "tcp://HOST:PORT."),
-    jobs: int = typer.Option(1, "--jobs", help="Local processes (without --scheduler)."),
+    scheduler: Scheduler = None,
+    jobs: Jobs = 1,
     check_n: Optional[int] = typer.Option(None, "--check-n", help="Held-out scenes "
                                           "(default: --n)."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the report as one "
-                                 "JSON object."),
-    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Draw the front "
-                                             "(PNG/SVG)."),
+    as_json: Json = False,
+    plot_file: Plot = None,
     params_file: Optional[Path] = typer.Option(None, "--params", help="Write the chosen "
                                                "setting as YAML (quality: a params: block "
                                                "a scenario file takes)."),
@@ -48,12 +46,10 @@ def tune_command(
     held-out scenes."""
     from pfnav.tune.space import check
 
-    for value, name, low, high in ((trials, "--trials", 1, 10_000), (n, "--n", 1, 100_000),
-                                   (jobs, "--jobs", 1, 256), (seed, "--seed", 0, 2**31)):
-        if not low <= value <= high:
-            raise fail(f"{name}: expected a whole number from {low} to {high} (got {value})")
-    if check_n is not None and not 1 <= check_n <= 100_000:
-        raise fail(f"--check-n: expected a whole number from 1 to 100000 (got {check_n})")
+    if not 1 <= trials <= 10_000:  # --n, --jobs and --seed: their types' ranges
+        raise fail(f"--trials: expected a whole number from 1 to 10000 (got {trials})")
+    if check_n is not None and not 1 <= check_n <= MAX_COUNT:
+        raise fail(f"--check-n: expected a whole number from 1 to {MAX_COUNT} (got {check_n})")
     if plot_file is not None:
         check_output(plot_file, (".png", ".svg"), "--plot")
     if params_file is not None:
