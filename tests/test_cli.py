@@ -521,3 +521,28 @@ def test_a_shared_option_out_of_its_range_is_one_line_naming_it(monkeypatch, cap
     assert code == 2 and out.out == ""
     lines = out.err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("pfnav: error: ") and option in lines[0]
+
+
+def _every_command():
+    import typer
+
+    def walk(command, path):
+        yield path
+        for name, sub in sorted(getattr(command, "commands", {}).items()):
+            yield from walk(sub, [*path, name])
+
+    return list(walk(typer.main.get_command(app), []))
+
+
+@pytest.mark.parametrize("path", _every_command(), ids=lambda p: " ".join(p) or "pfnav")
+def test_every_command_takes_h_beside_help(path):
+    short, long = run(*path, "-h"), run(*path, "--help")
+    assert short.exit_code == 0 and long.exit_code == 0, short.output
+    assert "Usage" in short.stdout and short.stdout == long.stdout
+    assert "--help" in short.stdout and "-h" in short.stdout
+
+
+def test_every_command_is_tested_for_h():
+    # the walk finds the nested ones: bench's commands and the soccer ones
+    names = {" ".join(p) for p in _every_command()}
+    assert {"", "plan", "bench", "bench match", "bench vss", "match", "tune"} <= names

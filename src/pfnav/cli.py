@@ -42,6 +42,7 @@ app = typer.Typer(
     add_completion=False,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},  # every command's, inherited
     help="Mobile robot navigation with artificial potential fields (Soares & Alsina).",
 )
 
