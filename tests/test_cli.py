@@ -174,7 +174,8 @@ def test_bad_input_through_main_is_still_exit_2(monkeypatch, capsys):
     (("plan", "paper-1", "--bogus"),
      "pfnav: error: plan: No such option: --bogus (see pfnav plan --help)"),
     (("plan",), "pfnav: error: plan: Missing argument 'scenario'. (see pfnav plan --help)"),
-    (("bench", "match", "--n", "0"), "pfnav: error: bench match: Invalid value for '--n': "),
+    (("bench", "match", "--n", "0"),
+     "pfnav: error: bench match: Invalid value for '-n' / '--count' / '--n': "),
     (("nosuch",), "pfnav: error: No such command 'nosuch'. (see pfnav --help)"),
 ])
 def test_a_usage_error_is_one_line_and_exit_2(monkeypatch, capsys, argv, line):
@@ -546,3 +547,33 @@ def test_every_command_is_tested_for_h():
     # the walk finds the nested ones: bench's commands and the soccer ones
     names = {" ".join(p) for p in _every_command()}
     assert {"", "plan", "bench", "bench match", "bench vss", "match", "tune"} <= names
+
+
+def test_a_count_is_n_or_count_and_the_old_n_still_works():
+    base = ["bench", "restarts", "--seconds", "0.5", "--json"]
+    outs = [run(*base, *names) for names in (["--n", "2", "--seed", "1"],
+                                             ["--count", "2", "-s", "1"],
+                                             ["-n", "2", "-s", "1"])]
+    assert all(r.exit_code == 0 for r in outs), [r.output for r in outs]
+    assert outs[0].stdout == outs[1].stdout == outs[2].stdout
+    data = json.loads(outs[0].stdout)
+    assert data["n"] == 2 and data["seed"] == 1
+
+
+def test_the_old_n_is_left_out_of_the_help_and_the_short_names_are_shown():
+    import re
+
+    text = run("bench", "quality", "-h").stdout
+    assert "--count" in text and not re.search(r"--n\b", text)
+    for short, long in (("-n", "--count"), ("-s", "--seed"), ("-j", "--jobs")):
+        assert re.search(rf"{long}\s+{short}\s", text), (short, text)
+    assert re.search(r"--out\s+-o\s", run("plot", "-h").stdout)
+    r = run("bench", "quality", "--n", "0")  # parsing still reads the alias
+    assert r.exit_code == 2 and "--n" in r.output
+
+
+def test_o_is_out(tmp_path):
+    out = tmp_path / "p.svg"
+    r = run("plot", "paper-1", "-o", str(out))
+    assert r.exit_code == 0, r.output
+    assert out.stat().st_size > 0

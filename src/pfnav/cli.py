@@ -34,7 +34,7 @@ from pfnav.cliutil import (
     writing,
 )
 from pfnav.errors import suggest
-from pfnav.options import Csv, Gif, Json, Plot
+from pfnav.options import HIDDEN_ALIASES, Csv, Gif, Json, Plot
 from pfnav.soccercli import register as register_soccer
 from pfnav.tunecli import register as register_tune
 
@@ -52,13 +52,25 @@ register_tune(app)
 
 
 class _FlagHelp:
-    """``--help`` shown with no value type (newer Typer shows ``<bool>``)."""
+    """``--help`` shown with no value type (newer Typer shows ``<bool>``), and the hidden
+    aliases (``options.HIDDEN_ALIASES``) left out of it: they still parse."""
 
     def get_help_option(self, ctx):
         option = super().get_help_option(ctx)  # type: ignore[misc]
         if option is not None:
             option.metavar = ""
         return option
+
+    def format_help(self, ctx, formatter):
+        names = [(param, param.opts) for param in self.get_params(ctx)  # type: ignore[attr-defined]
+                 if HIDDEN_ALIASES.intersection(param.opts)]
+        for param, opts in names:  # only while the help is written: parsing reads opts anew
+            param.opts = [name for name in opts if name not in HIDDEN_ALIASES]
+        try:
+            return super().format_help(ctx, formatter)  # type: ignore[misc]
+        finally:
+            for param, opts in names:
+                param.opts = opts
 
 
 class _Command(_FlagHelp, TyperCommand):
@@ -153,7 +165,7 @@ def plan_command(
 
 @app.command("figures")
 def figures_command(
-    out: Path = typer.Option(Path("figures"), "--out", help="Folder for the PNG files."),
+    out: Path = typer.Option(Path("figures"), "-o", "--out", help="Folder for the PNG files."),
 ):
     """Write the paper's Figures 2–7 (surfaces and the three experiments) as PNG files."""
     if out.exists() and not out.is_dir():
@@ -169,7 +181,7 @@ def figures_command(
 @app.command("plot")
 def plot_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    out: Path = typer.Option(..., "--out", help="The figure: .png or .svg."),
+    out: Path = typer.Option(..., "-o", "--out", help="The figure: .png or .svg."),
     kind: str = typer.Option("path", "--kind", help="path, contour, quiver or surface."),
     method: Optional[str] = typer.Option(None, "--method", help="Planning method."),
 ):
@@ -192,7 +204,7 @@ def plot_command(
 @app.command("animate")
 def animate_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    out: Path = typer.Option(..., "--out", help="The animation: .gif, or .mp4 with ffmpeg."),
+    out: Path = typer.Option(..., "-o", "--out", help="The animation: .gif, or .mp4 with ffmpeg."),
     seconds: float = typer.Option(10.0, "--seconds", min=1.0, max=120.0, help="Duration."),
     fps: int = typer.Option(15, "--fps", min=1, max=60, help="Frames per second."),
     method: Optional[str] = typer.Option(None, "--method", help="Planning method."),

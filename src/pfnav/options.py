@@ -14,18 +14,21 @@ MAX_COUNT, MAX_JOBS = 100_000, 256
 #: Seeds are whole numbers from 0 to 2**31 (NumPy's and Optuna's seeds take them all).
 MAX_SEED = 2**31
 
+#: Old spellings that still work and are left out of the help: ``--n`` (now -n/--count).
+HIDDEN_ALIASES = frozenset({"--n"})
+
 # (Flags are declared with metavar="": Typer would show them as taking a <bool> value.)
 Json = Annotated[bool, typer.Option(
     "--json", metavar="",
     help="Print one JSON object, nothing else (progress goes to standard error).")]
 Seed = Annotated[int, typer.Option(
-    "--seed", min=0, max=MAX_SEED,
+    "-s", "--seed", min=0, max=MAX_SEED,
     help="The seed of the scenes, matches or noise: the same seed, the same result.")]
 Count = Annotated[int, typer.Option(
-    "--n", min=1, max=MAX_COUNT,
+    "-n", "--count", "--n", min=1, max=MAX_COUNT,
     help="How many scenes, matches or restarts (the command's line says which).")]
 Jobs = Annotated[int, typer.Option(
-    "--jobs", min=1, max=MAX_JOBS, help="Local worker processes (without --scheduler).")]
+    "-j", "--jobs", min=1, max=MAX_JOBS, help="Local worker processes (without --scheduler).")]
 Scheduler = Annotated[Optional[str], typer.Option(
     "--scheduler", help="A Dask scheduler, tcp://HOST:PORT, to run on (default: here, or "
     "on --jobs local processes).")]

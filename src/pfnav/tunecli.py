@@ -35,7 +35,7 @@ def tune_command(
     scheduler: Scheduler = None,
     jobs: Jobs = 1,
     check_n: Optional[int] = typer.Option(None, "--check-n", help="Held-out scenes "
-                                          "(default: --n)."),
+                                          "(default: --count)."),
     as_json: Json = False,
     plot_file: Plot = None,
     params_file: Optional[Path] = typer.Option(None, "--params", help="Write the chosen "
