@@ -577,3 +577,21 @@ def test_o_is_out(tmp_path):
     r = run("plot", "paper-1", "-o", str(out))
     assert r.exit_code == 0, r.output
     assert out.stat().st_size > 0
+
+
+def test_one_json_emitter_nan_as_null(capsys):
+    import ast
+    from pathlib import Path
+
+    from pfnav.cliutil import emit_json
+
+    emit_json({"a": float("nan"), "b": [1.5, float("inf")], "c": (1, 2)})
+    assert capsys.readouterr().out == '{"a": null, "b": [1.5, null], "c": [1, 2]}\n'
+    # every --json goes through it: json.dumps is left only where no report is written
+    # (show's indented scenario, simulate's ticks streamed one at a time)
+    src = Path(pfnav.__file__).parent
+    calls = {name: sum(isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                       and node.func.attr == "dumps"
+                       for node in ast.walk(ast.parse((src / name).read_text())))
+             for name in ("cli.py", "benchcli.py", "soccercli.py", "tunecli.py")}
+    assert calls == {"cli.py": 3, "benchcli.py": 0, "soccercli.py": 0, "tunecli.py": 0}

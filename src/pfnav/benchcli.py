@@ -2,15 +2,13 @@
 
 from __future__ import annotations
 
-import json
-import sys
 from contextlib import contextmanager
 from typing import Optional
 
 import typer
 
 from pfnav import report
-from pfnav.cliutil import fail, overrides_from, user_errors, wide_console, writing
+from pfnav.cliutil import emit_json, fail, overrides_from, user_errors, wide_console, writing
 from pfnav.errors import suggest
 from pfnav.options import Count, Csv, Jobs, Json, MatchSeconds, Plot, Scheduler, Seed
 from pfnav.progress import progress
@@ -55,7 +53,7 @@ def bench_speed_command(
 
     data = speed.main(n=n, seed=seed, batch=batch, as_json=as_json)
     if as_json:
-        sys.stdout.write(json.dumps(data) + "\n")
+        emit_json(data)
     else:
         speed.render(data)
 
@@ -73,7 +71,7 @@ def bench_navigator_command(
     with progress(None, "bench navigator"):
         data = navigator.run(n=n, seed=seed, calls=calls)
     if as_json:
-        sys.stdout.write(json.dumps(report.finite(data)) + "\n")
+        emit_json(data)
     else:
         navigator.render(data, wide_console())
 
@@ -108,7 +106,7 @@ def bench_motion_command(
         with writing(plot_file, "--plot"):
             plot_motion(summary, rows, plot_file)
     if as_json:
-        sys.stdout.write(json.dumps(report.finite(summary), allow_nan=False) + "\n")
+        emit_json(summary)
     else:
         wide_console().print(motion.table(summary))
     if plot_file is not None:
@@ -152,7 +150,7 @@ def _soccer_bench(module, run, key: str, n: int, seed: int, seconds: float, blue
     summary = module.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds,
                                **camera)
     if as_json:
-        sys.stdout.write(json.dumps(report.finite({**summary, key: rows})) + "\n")
+        emit_json({**summary, key: rows})
     else:
         wide_console().print(module.table(summary))
 
@@ -200,8 +198,7 @@ def bench_envs_command(
                              **evaluate(env, pol, episodes, seed)})
                 bar.advance()
     if as_json:
-        sys.stdout.write(json.dumps(report.finite({"episodes": episodes, "seed": seed,
-                                                   "rows": rows})) + "\n")
+        emit_json({"episodes": episodes, "seed": seed, "rows": rows})
         return
     from rich.table import Table
 
@@ -232,7 +229,7 @@ def bench_vss_command(
     with progress(None, "bench vss"):
         data = vss.run(seconds=seconds, seed=seed)
     if as_json:
-        sys.stdout.write(json.dumps(report.finite(data)) + "\n")
+        emit_json(data)
         return
     typer.echo(f"{data['frames']} frames through the sockets ({data['replies']} replies, "
                f"{data['waits']} frames without one) in {data['wall_s']:.2f} s")
@@ -262,7 +259,7 @@ def bench_scale_command(
     with progress(scale.units(n), "scenes") as bar:
         data = scale.run(n=n, seed=seed, chunk=chunk, progress=bar.advance)
     if as_json:
-        sys.stdout.write(json.dumps(report.finite(data)) + "\n")
+        emit_json(data)
         return
     from rich.table import Table
 
@@ -335,7 +332,7 @@ def _quality_out(quality, summary, rows, csv_file, plot_file, as_json):
         with writing(plot_file, "--plot"):
             plot_quality(summary, rows, plot_file)
     if as_json:
-        sys.stdout.write(json.dumps(report.finite(summary), allow_nan=False) + "\n")
+        emit_json(summary)
     else:
         wide_console().print(report.quality_table(summary))
     for written in (csv_file, plot_file):

@@ -27,6 +27,7 @@ from pfnav.cliutil import (
     EXIT_REACHED,
     bound_socket,
     check_writable,
+    emit_json,
     fail,
     overrides_from,
     user_errors,
@@ -311,7 +312,7 @@ def batch_command(
             scenarios = [s.replace(method=method) for s in scenarios]
         results = plan_many(scenarios, engine=engine)
     if as_json:
-        sys.stdout.write(json.dumps(report.batch_json(results)) + "\n")
+        emit_json(report.batch_json(results))
     else:
         console = wide_console()
         console.print(report.batch_table(results, f"{len(results)} scenarios from {path}"))

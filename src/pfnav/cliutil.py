@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import json
+import sys
 from contextlib import contextmanager
 from pathlib import Path
 
 import typer
 
+from pfnav import report
 from pfnav.errors import PfnavError
 
 EXIT_REACHED, EXIT_NOT_REACHED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
@@ -129,3 +132,9 @@ def bound_socket(host: str, port: int):
         raise fail(f"--port: cannot listen on {shown}:{port} ({exc.strerror or exc})") \
             from None
     return sock, name, family
+
+
+def emit_json(data) -> None:
+    """What every ``--json`` prints: DATA as one JSON object and a newline on standard
+    output, NaN and infinity as null (``report.finite``: JSON has no words for them)."""
+    sys.stdout.write(json.dumps(report.finite(data), allow_nan=False) + "\n")

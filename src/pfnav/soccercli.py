@@ -3,15 +3,12 @@ and ``fake-sim``. Thin, as ``cli.py``: parse, call the library, print or write."
 
 from __future__ import annotations
 
-import json
-import sys
 from pathlib import Path
 from typing import Optional
 
 import typer
 
-from pfnav import report
-from pfnav.cliutil import check_writable, fail, user_errors, writing
+from pfnav.cliutil import check_writable, emit_json, fail, user_errors, writing
 from pfnav.options import Gif, Json, MatchSeconds, Seed
 
 #: The options whose names are not their MatchConfig key's.
@@ -64,7 +61,7 @@ def match_command(
                               noise_m=noise, delay_ticks=delay, periods=periods)
         result = play(config, record=record_file is not None or gif_file is not None)
     if as_json:
-        sys.stdout.write(json.dumps(report.finite(result.report())) + "\n")
+        emit_json(result.report())
     else:
         typer.echo(result.summary())
     if record_file is not None:
@@ -100,8 +97,7 @@ def replay_command(
     ticks = len(recording.times)
     last = float(recording.times[-1]) if ticks else 0.0
     if as_json:
-        sys.stdout.write(json.dumps(report.finite({"header": head, "report": rep,
-                                                   "ticks": ticks})) + "\n")
+        emit_json({"header": head, "report": rep, "ticks": ticks})
     elif rep:
         typer.echo(report_text(rep))
         typer.echo(f"record: {ticks} ticks, {last:g} s")

@@ -2,18 +2,15 @@
 
 from __future__ import annotations
 
-import json
 import math
 import os
-import sys
 import tempfile
 from pathlib import Path
 from typing import Optional
 
 import typer
 
-from pfnav import report
-from pfnav.cliutil import check_writable, fail, user_errors, wide_console, writing
+from pfnav.cliutil import check_writable, emit_json, fail, user_errors, wide_console, writing
 from pfnav.files import atomic_path
 from pfnav.options import MAX_COUNT, Count, Jobs, Json, Plot, Scheduler, Seed
 from pfnav.progress import progress
@@ -74,7 +71,7 @@ def tune_command(
             if client is not None:
                 client.close()
     if as_json:
-        sys.stdout.write(json.dumps(report.finite(rep)) + "\n")
+        emit_json(rep)
     else:
         wide_console().print(front_table(rep))
         typer.echo(params_block(rep))
