@@ -174,7 +174,8 @@ def test_bad_input_through_main_is_still_exit_2(monkeypatch, capsys):
     (("plan", "paper-1", "--bogus"),
      "pfnav: error: plan: No such option: --bogus (see pfnav plan --help)"),
     (("plan",), "pfnav: error: plan: Missing argument 'scenario'. (see pfnav plan --help)"),
-    (("bench", "match", "--n", "0"), "pfnav: error: bench match: Invalid value for '--n': "),
+    (("bench", "match", "--n", "0"),
+     "pfnav: error: bench match: Invalid value for '-n' / '--count' / '--n': "),
     (("nosuch",), "pfnav: error: No such command 'nosuch'. (see pfnav --help)"),
 ])
 def test_a_usage_error_is_one_line_and_exit_2(monkeypatch, capsys, argv, line):
@@ -480,3 +481,117 @@ def test_under_a_pipe_the_tables_fit_the_terminal_that_standard_error_is_on():
     assert p.returncode == 0
     widths = [len(line) for line in p.stdout.splitlines()]
     assert max(widths) <= 70 and len(widths) > 10, p.stdout
+
+
+# --- the shared options (issue 28 item 8) -----------------------------------------------
+
+SHARED = ("--json", "--seed", "--n", "--jobs", "--scheduler", "--csv", "--plot", "--gif")
+
+
+def test_the_shared_options_are_declared_once_in_options():
+    # --json was written out 16 times, --seed 11 times, with drifting help and bounds.
+    import ast
+    from pathlib import Path
+
+    src = Path(pfnav.__file__).parent
+    where: dict[str, list[str]] = {name: [] for name in SHARED}
+    for path in sorted(src.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                    and node.func.attr == "Option"):
+                for arg in node.args:
+                    if isinstance(arg, ast.Constant) and arg.value in where:
+                        where[arg.value].append(path.name)
+    assert where == {name: ["options.py"] for name in SHARED}
+
+
+@pytest.mark.parametrize("argv, option", [
+    (("bench", "match", "--seed", "-1"), "--seed"),
+    (("match", "--seed", "-1"), "--seed"),
+    (("tune", "--seed", str(2**31 + 1)), "--seed"),
+    (("bench", "quality", "--jobs", "0"), "--jobs"),
+    (("tune", "--jobs", "257"), "--jobs"),
+    (("bench", "motion", "--jobs", "257"), "--jobs"),  # no upper bound before
+    (("bench", "speed", "--n", "0"), "--n"),
+    (("tune", "--n", "100001"), "--n"),
+    (("bench", "navigator", "--n", "many"), "--n"),
+])
+def test_a_shared_option_out_of_its_range_is_one_line_naming_it(monkeypatch, capsys, argv,
+                                                                 option):
+    code, out = _main(monkeypatch, capsys, *argv)
+    assert code == 2 and out.out == ""
+    lines = out.err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("pfnav: error: ") and option in lines[0]
+
+
+def _every_command():
+    import typer
+
+    def walk(command, path):
+        yield path
+        for name, sub in sorted(getattr(command, "commands", {}).items()):
+            yield from walk(sub, [*path, name])
+
+    return list(walk(typer.main.get_command(app), []))
+
+
+@pytest.mark.parametrize("path", _every_command(), ids=lambda p: " ".join(p) or "pfnav")
+def test_every_command_takes_h_beside_help(path):
+    short, long = run(*path, "-h"), run(*path, "--help")
+    assert short.exit_code == 0 and long.exit_code == 0, short.output
+    assert "Usage" in short.stdout and short.stdout == long.stdout
+    assert "--help" in short.stdout and "-h" in short.stdout
+
+
+def test_every_command_is_tested_for_h():
+    # the walk finds the nested ones: bench's commands and the soccer ones
+    names = {" ".join(p) for p in _every_command()}
+    assert {"", "plan", "bench", "bench match", "bench vss", "match", "tune"} <= names
+
+
+def test_a_count_is_n_or_count_and_the_old_n_still_works():
+    base = ["bench", "restarts", "--seconds", "0.5", "--json"]
+    outs = [run(*base, *names) for names in (["--n", "2", "--seed", "1"],
+                                             ["--count", "2", "-s", "1"],
+                                             ["-n", "2", "-s", "1"])]
+    assert all(r.exit_code == 0 for r in outs), [r.output for r in outs]
+    assert outs[0].stdout == outs[1].stdout == outs[2].stdout
+    data = json.loads(outs[0].stdout)
+    assert data["n"] == 2 and data["seed"] == 1
+
+
+def test_the_old_n_is_left_out_of_the_help_and_the_short_names_are_shown():
+    import re
+
+    text = run("bench", "quality", "-h").stdout
+    assert "--count" in text and not re.search(r"--n\b", text)
+    for short, long in (("-n", "--count"), ("-s", "--seed"), ("-j", "--jobs")):
+        assert re.search(rf"{long}\s+{short}\s", text), (short, text)
+    assert re.search(r"--out\s+-o\s", run("plot", "-h").stdout)
+    r = run("bench", "quality", "--n", "0")  # parsing still reads the alias
+    assert r.exit_code == 2 and "--n" in r.output
+
+
+def test_o_is_out(tmp_path):
+    out = tmp_path / "p.svg"
+    r = run("plot", "paper-1", "-o", str(out))
+    assert r.exit_code == 0, r.output
+    assert out.stat().st_size > 0
+
+
+def test_one_json_emitter_nan_as_null(capsys):
+    import ast
+    from pathlib import Path
+
+    from pfnav.cliutil import emit_json
+
+    emit_json({"a": float("nan"), "b": [1.5, float("inf")], "c": (1, 2)})
+    assert capsys.readouterr().out == '{"a": null, "b": [1.5, null], "c": [1, 2]}\n'
+    # every --json goes through it: json.dumps is left only where no report is written
+    # (show's indented scenario, simulate's ticks streamed one at a time)
+    src = Path(pfnav.__file__).parent
+    calls = {name: sum(isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                       and node.func.attr == "dumps"
+                       for node in ast.walk(ast.parse((src / name).read_text())))
+             for name in ("cli.py", "benchcli.py", "soccercli.py", "tunecli.py")}
+    assert calls == {"cli.py": 3, "benchcli.py": 0, "soccercli.py": 0, "tunecli.py": 0}

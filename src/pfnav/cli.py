@@ -27,6 +27,7 @@ from pfnav.cliutil import (
     EXIT_REACHED,
     bound_socket,
     check_writable,
+    emit_json,
     fail,
     overrides_from,
     user_errors,
@@ -34,6 +35,7 @@ from pfnav.cliutil import (
     writing,
 )
 from pfnav.errors import suggest
+from pfnav.options import HIDDEN_ALIASES, Csv, Gif, Json, Plot
 from pfnav.soccercli import register as register_soccer
 from pfnav.tunecli import register as register_tune
 
@@ -41,6 +43,7 @@ app = typer.Typer(
     add_completion=False,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},  # every command's, inherited
     help="Mobile robot navigation with artificial potential fields (Soares & Alsina).",
 )
 
@@ -50,13 +53,25 @@ register_tune(app)
 
 
 class _FlagHelp:
-    """``--help`` shown with no value type (newer Typer shows ``<bool>``)."""
+    """``--help`` shown with no value type (newer Typer shows ``<bool>``), and the hidden
+    aliases (``options.HIDDEN_ALIASES``) left out of it: they still parse."""
 
     def get_help_option(self, ctx):
         option = super().get_help_option(ctx)  # type: ignore[misc]
         if option is not None:
             option.metavar = ""
         return option
+
+    def format_help(self, ctx, formatter):
+        names = [(param, param.opts) for param in self.get_params(ctx)  # type: ignore[attr-defined]
+                 if HIDDEN_ALIASES.intersection(param.opts)]
+        for param, opts in names:  # only while the help is written: parsing reads opts anew
+            param.opts = [name for name in opts if name not in HIDDEN_ALIASES]
+        try:
+            return super().format_help(ctx, formatter)  # type: ignore[misc]
+        finally:
+            for param, opts in names:
+                param.opts = opts
 
 
 class _Command(_FlagHelp, TyperCommand):
@@ -113,9 +128,9 @@ def options(
 def plan_command(
     scenario: str = typer.Argument(..., help="A built-in name (see `pfnav scenarios`) or a "
                                         "YAML / TOML / JSON file."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, nothing else."),
-    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write the path as CSV."),
-    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Draw the plan (PNG or SVG)."),
+    as_json: Json = False,
+    csv_file: Csv = None,
+    plot_file: Plot = None,
     method: Optional[str] = typer.Option(None, "--method", help="Planning method "
                                          "(see `pfnav methods`); default: the scenario's."),
     engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
@@ -151,7 +166,7 @@ def plan_command(
 
 @app.command("figures")
 def figures_command(
-    out: Path = typer.Option(Path("figures"), "--out", help="Folder for the PNG files."),
+    out: Path = typer.Option(Path("figures"), "-o", "--out", help="Folder for the PNG files."),
 ):
     """Write the paper's Figures 2–7 (surfaces and the three experiments) as PNG files."""
     if out.exists() and not out.is_dir():
@@ -167,7 +182,7 @@ def figures_command(
 @app.command("plot")
 def plot_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    out: Path = typer.Option(..., "--out", help="The figure: .png or .svg."),
+    out: Path = typer.Option(..., "-o", "--out", help="The figure: .png or .svg."),
     kind: str = typer.Option("path", "--kind", help="path, contour, quiver or surface."),
     method: Optional[str] = typer.Option(None, "--method", help="Planning method."),
 ):
@@ -190,7 +205,7 @@ def plot_command(
 @app.command("animate")
 def animate_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    out: Path = typer.Option(..., "--out", help="The animation: .gif, or .mp4 with ffmpeg."),
+    out: Path = typer.Option(..., "-o", "--out", help="The animation: .gif, or .mp4 with ffmpeg."),
     seconds: float = typer.Option(10.0, "--seconds", min=1.0, max=120.0, help="Duration."),
     fps: int = typer.Option(15, "--fps", min=1, max=60, help="Frames per second."),
     method: Optional[str] = typer.Option(None, "--method", help="Planning method."),
@@ -238,7 +253,7 @@ def scenarios_command():
 @app.command("show")
 def show_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="JSON instead of YAML."),
+    as_json: Json = False,
 ):
     """Print a scenario with every key filled in: a template for your own files."""
     from pfnav.scenarios.io import load_scenario
@@ -265,8 +280,8 @@ def methods_command():
 def batch_command(
     path: Path = typer.Argument(..., help="A folder of scenario files, or one file holding "
                                      "many (a list, or a `scenarios:` list / [[scenarios]])."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, nothing else."),
-    csv_file: Optional[Path] = typer.Option(None, "--csv", help="Write a row per scenario."),
+    as_json: Json = False,
+    csv_file: Csv = None,
     engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
     method: Optional[str] = typer.Option(None, "--method", help="Planning method for every "
                                          "scenario (see `pfnav methods`); default: each one's."),
@@ -297,7 +312,7 @@ def batch_command(
             scenarios = [s.replace(method=method) for s in scenarios]
         results = plan_many(scenarios, engine=engine)
     if as_json:
-        sys.stdout.write(json.dumps(report.batch_json(results)) + "\n")
+        emit_json(report.batch_json(results))
     else:
         console = wide_console()
         console.print(report.batch_table(results, f"{len(results)} scenarios from {path}"))
@@ -315,17 +330,15 @@ def batch_command(
 @app.command("simulate")
 def simulate_command(
     scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print one JSON object, "
-                                 "every tick included."),
+    as_json: Json = False,
     rate: Optional[float] = typer.Option(None, "--rate", help="Frames a second, 1 to "
                                          "10,000; default: the scenario's sim.rate_hz (60, "
                                          "the league's)."),
     seconds: Optional[float] = typer.Option(None, "--seconds", help="Time limit of the run; "
                                             "default: the scenario's sim.time_limit_s (20)."),
 
-    gif_file: Optional[Path] = typer.Option(None, "--gif", help="Write the run as a GIF."),
-    plot_file: Optional[Path] = typer.Option(None, "--plot", help="Draw the run, its tracks "
-                                             "coloured by time (PNG or SVG)."),
+    gif_file: Gif = None,
+    plot_file: Plot = None,
 ):
     """Drive the robot to the ball in closed loop: the Navigator at each camera frame."""
     from pfnav.robot.simulate import RunOutcome, simulate

@@ -3,15 +3,13 @@ and ``fake-sim``. Thin, as ``cli.py``: parse, call the library, print or write."
 
 from __future__ import annotations
 
-import json
-import sys
 from pathlib import Path
 from typing import Optional
 
 import typer
 
-from pfnav import report
-from pfnav.cliutil import check_writable, fail, user_errors, writing
+from pfnav.cliutil import check_writable, emit_json, fail, user_errors, writing
+from pfnav.options import Gif, Json, MatchSeconds, Seed
 
 #: The options whose names are not their MatchConfig key's.
 OPTIONS = {"noise_m": "--noise", "delay_ticks": "--delay"}
@@ -36,9 +34,8 @@ def match_config(**options):
 
 
 def match_command(
-    seconds: float = typer.Option(60.0, "--seconds", help="Length of the match (s)."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the camera's noise and the places' "
-                             "jitter at each restart."),
+    seconds: MatchSeconds = 60.0,
+    seed: Seed = 0,
     blue: str = typer.Option("pfnav", "--blue", help="Blue's strategy: a registered name "
                              "(pfnav, chaser) or module:Class."),
     yellow: str = typer.Option("chaser", "--yellow", help="Yellow's strategy."),
@@ -46,10 +43,8 @@ def match_command(
     delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
     periods: int = typer.Option(1, "--periods", help="1, or 2 halves (the other team kicks "
                                 "off the second)."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the report as one "
-                                 "JSON object."),
-    gif_file: Optional[Path] = typer.Option(None, "--gif", help="Draw the match from above "
-                                            "as a GIF."),
+    as_json: Json = False,
+    gif_file: Gif = None,
     record_file: Optional[Path] = typer.Option(None, "--record", help="Write every tick to "
                                                "a JSON Lines file (pfnav replay reads it)."),
 ):
@@ -66,7 +61,7 @@ def match_command(
                               noise_m=noise, delay_ticks=delay, periods=periods)
         result = play(config, record=record_file is not None or gif_file is not None)
     if as_json:
-        sys.stdout.write(json.dumps(report.finite(result.report())) + "\n")
+        emit_json(result.report())
     else:
         typer.echo(result.summary())
     if record_file is not None:
@@ -88,9 +83,8 @@ def match_command(
 
 def replay_command(
     record_file: Path = typer.Argument(..., help="A match record (pfnav match --record)."),
-    as_json: bool = typer.Option(False, "--json", metavar="", help="Print the recorded "
-                                 "report as one JSON object."),
-    gif_file: Optional[Path] = typer.Option(None, "--gif", help="Draw the match as a GIF."),
+    as_json: Json = False,
+    gif_file: Gif = None,
 ):
     """Read a match record back: its report, as pfnav match prints it, and its GIF."""
     from pfnav.soccer.record import printable, read_record, report_text
@@ -103,8 +97,7 @@ def replay_command(
     ticks = len(recording.times)
     last = float(recording.times[-1]) if ticks else 0.0
     if as_json:
-        sys.stdout.write(json.dumps(report.finite({"header": head, "report": rep,
-                                                   "ticks": ticks})) + "\n")
+        emit_json({"header": head, "report": rep, "ticks": ticks})
     elif rep:
         typer.echo(report_text(rep))
         typer.echo(f"record: {ticks} ticks, {last:g} s")
@@ -186,8 +179,8 @@ def fake_sim_command(
                                "sockets: blue or yellow."),
     opponent: str = typer.Option("chaser", "--opponent", help="The other team's strategy, "
                                  "played in-process."),
-    seconds: float = typer.Option(60.0, "--seconds", help="Length of the match (s)."),
-    seed: int = typer.Option(0, "--seed", help="The match's seed."),
+    seconds: MatchSeconds = 60.0,
+    seed: Seed = 0,
     vision: str = typer.Option("127.0.0.1:10002", "--vision", help="Where to send vision."),
     commands: str = typer.Option("127.0.0.1:20011", "--commands", help="Where to listen for "
                                  "commands."),
