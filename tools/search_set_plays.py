@@ -36,13 +36,14 @@ play, each on the search's restarts and on the fresh ones, and the cut script, w
 line to paste into ``soccer/roles.py``; ``--json FILE`` (or ``-``) writes every
 candidate's scores, the cut's steps and the arguments.
 
-**Cost.** On this machine (2 cores shared, load about 1), a restart of 10 s against chaser
-took 0.1 s on average (many end at an early goal); measured on a run of 2 scripts and 20
-restarts and extrapolated: a full run with the defaults, both plays (2 × (42 × 200 + 7 ×
-600 + about 4 cuts × 600) ≈ 30,000 restarts), takes about 50 minutes on one core and half
-that with ``--jobs 2``.
+**Cost.** Measured on this machine (2 cores shared by others, load 3 to 5): a run of 2
+scripts on 20 restarts, the best on 20 fresh ones, both plays (320 restarts of 10 s at
+most, one cut step each), took 41 s of one core: 0.13 s a restart (many end at an early
+goal). Extrapolated: a full run with the defaults plays, for each play, 42 × 200 + 7 × 600
+restarts and 600 more a cut step (1 to 3 steps), about 14,000, so both plays take about
+an hour on one core and half an hour with ``--jobs 2`` on two free cores.
 
-Run it from the repository root::
+Run it from the repository root (with pfnav installed, or ``PYTHONPATH=src``)::
 
     python tools/search_set_plays.py                        # both plays, the full search
     python tools/search_set_plays.py --play kickoff --seed 0 --jobs 2 --json kickoff.json

@@ -33,14 +33,16 @@ The README's search ran 110 trials with 20 random first; ``run_study``'s TPE tak
 Optuna's default of 10 random trials first (a hook it lacks: the number of startup
 trials, or a space and a scorer passed in rather than registered).
 
-**Cost.** On this machine (2 cores shared, load about 1), a match of 60 s between pfnav and
-chaser took about 0.8 s of one core; measured on a run of 2 trials of 4 matches of 10 s
-and extrapolated by match-seconds: a full run with the defaults (110 trials of 60 matches,
-then 5 settings on 200 held-out matches: 7,600 matches of 60 s) takes about 1 h 45 min on
-one core and about 55 minutes with ``--jobs 2`` (the README's search: 44 minutes for its
-110 trials on two).
+**Cost.** Measured on this machine (2 cores shared by others, load 5): a run of 2 trials
+of 4 matches of 30 s, with 4 held-out matches (20 matches, 600 s of play), took 12 s of
+one core: about 1 s a 60 s match. Extrapolated: a full run with the defaults (110 trials
+of 60 matches, then the shipped settings, the best and the top four on 200 held-out
+matches each: about 7,600 matches of 60 s) takes about two hours on one core and one with
+``--jobs 2`` on two free cores (the README's search took 44 minutes for its 110 trials on
+two).
 
-Run it from the repository root (it needs Optuna: ``pip install ".[tune]"``)::
+Run it from the repository root (with pfnav installed, or ``PYTHONPATH=src``; it needs
+Optuna: ``pip install ".[tune]"``)::
 
     python tools/search_strategy.py                            # the full search, seed 31
     python tools/search_strategy.py --budget 110 --seed 31 --jobs 2 --json joint.json
