@@ -146,3 +146,24 @@ def test_tools_is_not_an_installed_package_and_mypy_checks_it():
     config = tomllib.loads((ROOT / "pyproject.toml").read_text())
     assert config["tool"]["setuptools"]["packages"]["find"]["where"] == ["src"]
     assert "tools" in config["tool"]["mypy"]["files"]
+
+
+@pytest.mark.parametrize("play, kind", [("kickoff", 0), ("free_ball", 2)])
+def test_the_shipped_play_set_on_the_strategy_plays_as_the_package_does(play, kind):
+    from pfnav.bench.restarts import places
+
+    tool = _tool()
+    shipped = tool.PLAYS[play][2]
+
+    def run(script, i):
+        poses, ball, a_left = places(kind, i, 0)
+        game = Game(MatchConfig(seconds=1.0, blue_left=a_left), start=(poses, ball))
+        if script is not None:
+            tool.set_script(game.teams[0], play, script)
+        for _ in range(40):
+            game.tick()
+        return game.poses, game.ball
+
+    for i in (0, 1, 2, 3):  # both ends, both marks
+        assert run(shipped, i) == run(None, i)
+    assert run((), 0) != run(None, 0)  # open play is another play
