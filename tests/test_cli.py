@@ -515,6 +515,10 @@ def test_the_shared_options_are_declared_once_in_options():
     (("bench", "speed", "--n", "0"), "--n"),
     (("tune", "--n", "100001"), "--n"),
     (("bench", "navigator", "--n", "many"), "--n"),
+    # --seconds is one option: each command's own range is checked by the command
+    (("animate", "paper-1", "-o", "a.gif", "--seconds", "0.5"), "--seconds"),
+    (("bench", "vss", "--seconds", "601"), "--seconds"),
+    (("bench", "vss", "--seconds", "nan"), "--seconds"),
 ])
 def test_a_shared_option_out_of_its_range_is_one_line_naming_it(monkeypatch, capsys, argv,
                                                                  option):
@@ -595,3 +599,54 @@ def test_one_json_emitter_nan_as_null(capsys):
                        for node in ast.walk(ast.parse((src / name).read_text())))
              for name in ("cli.py", "benchcli.py", "soccercli.py", "tunecli.py")}
     assert calls == {"cli.py": 3, "benchcli.py": 0, "soccercli.py": 0, "tunecli.py": 0}
+
+
+def _every_option():
+    """(the command's path, the option) for every option of every command."""
+    import typer
+
+    def walk(command, path):
+        for param in command.params:
+            if param.param_type_name == "option":
+                yield " ".join(path), param
+        for name, sub in sorted(getattr(command, "commands", {}).items()):
+            yield from walk(sub, [*path, name])
+
+    return list(walk(typer.main.get_command(app), []))
+
+
+def test_an_option_name_has_one_help_and_one_range_across_commands():
+    # --seconds was "Duration." with 1 to 120 in animate, "Length of a match (s)." in
+    # match, "Match time played through the sockets." with 0.1 to 600 in bench vss, ...
+    seen: dict[str, dict] = {}
+    for path, param in _every_option():
+        what = (param.help, param.min, param.max, getattr(param, "min_open", False),
+                getattr(param, "max_open", False))
+        for name in param.opts + param.secondary_opts:
+            if name.startswith("--"):
+                seen.setdefault(name, {}).setdefault(what, []).append(path)
+    clashes = {name: ways for name, ways in seen.items() if len(ways) > 1}
+    assert not clashes, clashes
+    assert len(seen["--seconds"][next(iter(seen["--seconds"]))]) >= 7  # the walk saw them
+
+
+def test_an_option_two_commands_take_is_declared_in_options():
+    import ast
+    from pathlib import Path
+
+    commands: dict[str, set[str]] = {}
+    for path, param in _every_option():
+        for name in param.opts:
+            commands.setdefault(name, set()).add(path)
+    shared = {name for name, where in commands.items() if len(where) > 1 and name != "--help"}
+    src = Path(pfnav.__file__).parent
+    written = {}
+    for path in sorted(src.glob("*cli*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                    and node.func.attr == "Option"):
+                for arg in node.args:
+                    if isinstance(arg, ast.Constant) and arg.value in shared:
+                        written[arg.value] = path.name
+    assert {"--seconds", "--out", "--blue", "--noise", "--rate", "--method"} <= shared
+    assert not written, written

@@ -10,7 +10,21 @@ import typer
 from pfnav import report
 from pfnav.cliutil import emit_json, fail, overrides_from, user_errors, wide_console, writing
 from pfnav.errors import suggest
-from pfnav.options import Count, Csv, Jobs, Json, MatchSeconds, Plot, Scheduler, Seed
+from pfnav.options import (
+    Blue,
+    Count,
+    Csv,
+    Delay,
+    Jobs,
+    Json,
+    Noise,
+    Plot,
+    Scheduler,
+    Seconds,
+    Seed,
+    Sets,
+    Yellow,
+)
 from pfnav.progress import progress
 from pfnav.tunecli import check_output
 
@@ -117,13 +131,13 @@ def bench_motion_command(
 def bench_match_command(
     n: Count = 20,
     seed: Seed = 0,
-    seconds: MatchSeconds = 60.0,
-    blue: str = typer.Option("pfnav", "--blue", help="Strategy A."),
-    yellow: str = typer.Option("chaser", "--yellow", help="Strategy B."),
+    seconds: Seconds = 60.0,
+    blue: Blue = "pfnav",
+    yellow: Yellow = "chaser",
     jobs: Jobs = 1,
     scheduler: Scheduler = None,
-    noise: float = typer.Option(0.0, "--noise", help="The camera's noise on positions (m)."),
-    delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
+    noise: Noise = 0.0,
+    delay: Delay = 0,
     as_json: Json = False,
 ):
     """N seeded matches between two strategies, ends swapped in half of them."""
@@ -159,17 +173,17 @@ def _soccer_bench(module, run, key: str, n: int, seed: int, seconds: float, blue
 def bench_restarts_command(
     n: Count = 200,
     seed: Seed = 0,
-    seconds: float = typer.Option(10.0, "--seconds", help="How long each is played, at most "
-                                  "(s): it ends at its first goal."),
-    blue: str = typer.Option("pfnav", "--blue", help="Strategy A."),
-    yellow: str = typer.Option("chaser", "--yellow", help="Strategy B."),
+    seconds: Seconds = 10.0,
+    blue: Blue = "pfnav",
+    yellow: Yellow = "chaser",
     jobs: Jobs = 1,
     scheduler: Scheduler = None,
-    noise: float = typer.Option(0.0, "--noise", help="The camera's noise on positions (m)."),
-    delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
+    noise: Noise = 0.0,
+    delay: Delay = 0,
     as_json: Json = False,
 ):
-    """Who scores first after each kind of restart (kick-offs, free balls): set plays."""
+    """Who scores first after each kind of restart (kick-offs, free balls): set plays,
+    each played --seconds at most (it ends at its first goal)."""
     from pfnav.bench import restarts
 
     _soccer_bench(restarts, restarts.run_restarts, "restarts", n, seed, seconds, blue,
@@ -215,13 +229,15 @@ def bench_envs_command(
 
 @bench_app.command("vss")
 def bench_vss_command(
-    seconds: float = typer.Option(20.0, "--seconds", min=0.1, max=600.0,
-                                  help="Match time played through the sockets."),
+    seconds: Seconds = 20.0,
     seed: Seed = 0,
     as_json: Json = False,
 ):
     """The FIRASim client's latency, through real sockets on 127.0.0.1 against the fake
-    simulator, and that match beside the same match in-process."""
+    simulator, and that match beside the same match in-process: --seconds of match time
+    (0.1 to 600)."""
+    if not 0.1 <= seconds <= 600.0:
+        raise fail(f"--seconds: expected a number of seconds from 0.1 to 600 (got {seconds})")
     try:
         from pfnav.bench import vss
     except ImportError as exc:  # protobuf is an extra
@@ -292,8 +308,7 @@ def bench_quality_command(
     scheduler: Scheduler = None,
     family: str = typer.Option("soccer", "--scenes", help="Scene family: soccer (random "
                                "soccer scenes) or a trap: barrier, u, gap-wall, near-ball."),
-    sets: Optional[list[str]] = typer.Option(None, "--set", help="KEY=VALUE for every scene "
-                                             "(barrier=goal-near-2, d0=0.2); repeatable."),
+    sets: Sets = None,
 ):
     """Every method on the same random soccer scenes: success, path quality, time."""
     from pfnav.bench import quality

@@ -12,7 +12,6 @@ import json
 import sys
 import warnings
 from pathlib import Path
-from typing import Optional
 
 import typer
 from typer.core import TyperCommand, TyperGroup
@@ -35,7 +34,21 @@ from pfnav.cliutil import (
     writing,
 )
 from pfnav.errors import suggest
-from pfnav.options import HIDDEN_ALIASES, Csv, Gif, Json, Plot
+from pfnav.options import (
+    HIDDEN_ALIASES,
+    Csv,
+    Engine,
+    Gif,
+    Json,
+    MaybeRate,
+    MaybeSeconds,
+    Method,
+    Out,
+    Plot,
+    Scenario,
+    Seconds,
+    Sets,
+)
 from pfnav.soccercli import register as register_soccer
 from pfnav.tunecli import register as register_tune
 
@@ -126,17 +139,13 @@ def options(
 
 @app.command("plan")
 def plan_command(
-    scenario: str = typer.Argument(..., help="A built-in name (see `pfnav scenarios`) or a "
-                                        "YAML / TOML / JSON file."),
+    scenario: Scenario,
     as_json: Json = False,
     csv_file: Csv = None,
     plot_file: Plot = None,
-    method: Optional[str] = typer.Option(None, "--method", help="Planning method "
-                                         "(see `pfnav methods`); default: the scenario's."),
-    engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
-    sets: Optional[list[str]] = typer.Option(None, "--set", help="KEY=VALUE: change a "
-                                             "scenario key for this run (d0=0.2, "
-                                             "max_steps=5000, goal=[0.5,0.5]); repeatable."),
+    method: Method = None,
+    engine: Engine = "auto",
+    sets: Sets = None,
 ):
     """Plan a path from the scenario's start to its goal."""
     if csv_file is not None:
@@ -166,9 +175,10 @@ def plan_command(
 
 @app.command("figures")
 def figures_command(
-    out: Path = typer.Option(Path("figures"), "-o", "--out", help="Folder for the PNG files."),
+    out: Out = Path("figures"),
 ):
-    """Write the paper's Figures 2–7 (surfaces and the three experiments) as PNG files."""
+    """Write the paper's Figures 2–7 (surfaces and the three experiments) as PNG files in
+    the --out folder."""
     if out.exists() and not out.is_dir():
         raise fail(f"{out}: --out: is a file, not a folder")
     from pfnav.paper import write_figures
@@ -181,12 +191,13 @@ def figures_command(
 
 @app.command("plot")
 def plot_command(
-    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    out: Path = typer.Option(..., "-o", "--out", help="The figure: .png or .svg."),
+    scenario: Scenario,
+    out: Out,
     kind: str = typer.Option("path", "--kind", help="path, contour, quiver or surface."),
-    method: Optional[str] = typer.Option(None, "--method", help="Planning method."),
+    method: Method = None,
 ):
-    """Draw a scenario's plan: the path, the potential's contours, its forces or its surface."""
+    """Draw a scenario's plan: the path, the potential's contours, its forces or its surface,
+    to --out (.png or .svg)."""
     from pfnav.viz.fields import KINDS
 
     if kind not in KINDS:
@@ -204,13 +215,16 @@ def plot_command(
 
 @app.command("animate")
 def animate_command(
-    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    out: Path = typer.Option(..., "-o", "--out", help="The animation: .gif, or .mp4 with ffmpeg."),
-    seconds: float = typer.Option(10.0, "--seconds", min=1.0, max=120.0, help="Duration."),
+    scenario: Scenario,
+    out: Out,
+    seconds: Seconds = 10.0,
     fps: int = typer.Option(15, "--fps", min=1, max=60, help="Frames per second."),
-    method: Optional[str] = typer.Option(None, "--method", help="Planning method."),
+    method: Method = None,
 ):
-    """Animate the robot (its footprint and heading) along the planned path, with a trail."""
+    """Animate the robot (its footprint and heading) along the planned path, with a trail:
+    --seconds long (1 to 120), to --out (.gif, or .mp4 with ffmpeg)."""
+    if not 1.0 <= seconds <= 120.0:
+        raise fail(f"--seconds: expected a number of seconds from 1 to 120 (got {seconds})")
     check_writable(out, (".gif", ".mp4"), "--out")
     loaded, result = _plan(scenario, method)
     from pfnav.progress import progress
@@ -252,7 +266,7 @@ def scenarios_command():
 
 @app.command("show")
 def show_command(
-    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
+    scenario: Scenario,
     as_json: Json = False,
 ):
     """Print a scenario with every key filled in: a template for your own files."""
@@ -282,9 +296,8 @@ def batch_command(
                                      "many (a list, or a `scenarios:` list / [[scenarios]])."),
     as_json: Json = False,
     csv_file: Csv = None,
-    engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
-    method: Optional[str] = typer.Option(None, "--method", help="Planning method for every "
-                                         "scenario (see `pfnav methods`); default: each one's."),
+    engine: Engine = "auto",
+    method: Method = None,
     keep_going: bool = typer.Option(False, "--keep-going", metavar="", help="Report bad "
                                     "files on standard error and plan the rest; exit 2 if any "
                                     "was bad."),
@@ -329,18 +342,15 @@ def batch_command(
 
 @app.command("simulate")
 def simulate_command(
-    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
+    scenario: Scenario,
     as_json: Json = False,
-    rate: Optional[float] = typer.Option(None, "--rate", help="Frames a second, 1 to "
-                                         "10,000; default: the scenario's sim.rate_hz (60, "
-                                         "the league's)."),
-    seconds: Optional[float] = typer.Option(None, "--seconds", help="Time limit of the run; "
-                                            "default: the scenario's sim.time_limit_s (20)."),
-
+    rate: MaybeRate = None,
+    seconds: MaybeSeconds = None,
     gif_file: Gif = None,
     plot_file: Plot = None,
 ):
-    """Drive the robot to the ball in closed loop: the Navigator at each camera frame."""
+    """Drive the robot to the ball in closed loop: the Navigator at each camera frame, for
+    --seconds at most (default: the scenario's sim.time_limit_s, 20)."""
     from pfnav.robot.simulate import RunOutcome, simulate
     from pfnav.scenarios.io import load_scenario
 

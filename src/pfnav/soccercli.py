@@ -9,7 +9,20 @@ from typing import Optional
 import typer
 
 from pfnav.cliutil import check_writable, emit_json, fail, user_errors, writing
-from pfnav.options import Gif, Json, MatchSeconds, Seed
+from pfnav.options import (
+    Blue,
+    Commands,
+    Delay,
+    Gif,
+    Json,
+    MaybeSeconds,
+    Noise,
+    Rate,
+    Seconds,
+    Seed,
+    Vision,
+    Yellow,
+)
 
 #: The options whose names are not their MatchConfig key's.
 OPTIONS = {"noise_m": "--noise", "delay_ticks": "--delay"}
@@ -34,13 +47,12 @@ def match_config(**options):
 
 
 def match_command(
-    seconds: MatchSeconds = 60.0,
+    seconds: Seconds = 60.0,
     seed: Seed = 0,
-    blue: str = typer.Option("pfnav", "--blue", help="Blue's strategy: a registered name "
-                             "(pfnav, chaser) or module:Class."),
-    yellow: str = typer.Option("chaser", "--yellow", help="Yellow's strategy."),
-    noise: float = typer.Option(0.0, "--noise", help="The camera's noise on positions (m)."),
-    delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
+    blue: Blue = "pfnav",
+    yellow: Yellow = "chaser",
+    noise: Noise = 0.0,
+    delay: Delay = 0,
     periods: int = typer.Option(1, "--periods", help="1, or 2 halves (the other team kicks "
                                 "off the second)."),
     as_json: Json = False,
@@ -128,18 +140,15 @@ def vss_command(
     team: str = typer.Option("blue", "--team", help="blue or yellow."),
     strategy: str = typer.Option("pfnav", "--strategy", help="A registered strategy or "
                                  "module:Class."),
-    vision: str = typer.Option("127.0.0.1:10002", "--vision", help="Where to listen for "
-                               "vision (unicast; FIRASim's default is a multicast "
-                               "group: point it at 127.0.0.1)."),
-    commands: str = typer.Option("127.0.0.1:20011", "--commands", help="Where to send "
-                                 "commands (FIRASim's default)."),
-    seconds: Optional[float] = typer.Option(None, "--seconds", help="Stop after this long "
-                                            "(default: until interrupted)."),
+    vision: Vision = "127.0.0.1:10002",
+    commands: Commands = "127.0.0.1:20011",
+    seconds: MaybeSeconds = None,
     silence: float = typer.Option(0.5, "--silence", help="Stop the robots when vision is "
                                   "silent this long (s)."),
-    rate: float = typer.Option(60.0, "--rate", help="The simulator's frame rate."),
+    rate: Rate = 60.0,
 ):
-    """Play a team on FIRASim's protocol: vision packets in, wheel commands out."""
+    """Play a team on FIRASim's protocol: vision packets in, wheel commands out; for
+    --seconds, or until interrupted, with the simulator's frame --rate."""
     from pfnav.vss.client import VssClient, address
 
     with user_errors():
@@ -179,11 +188,10 @@ def fake_sim_command(
                                "sockets: blue or yellow."),
     opponent: str = typer.Option("chaser", "--opponent", help="The other team's strategy, "
                                  "played in-process."),
-    seconds: MatchSeconds = 60.0,
+    seconds: Seconds = 60.0,
     seed: Seed = 0,
-    vision: str = typer.Option("127.0.0.1:10002", "--vision", help="Where to send vision."),
-    commands: str = typer.Option("127.0.0.1:20011", "--commands", help="Where to listen for "
-                                 "commands."),
+    vision: Vision = "127.0.0.1:10002",
+    commands: Commands = "127.0.0.1:20011",
     wait: float = typer.Option(0.5, "--wait", help="How long to wait a frame for commands."),
 ):
     """A fake FIRASim: pfnav's match on the league's protocol, in lockstep with a client."""

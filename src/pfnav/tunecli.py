@@ -12,7 +12,7 @@ import typer
 
 from pfnav.cliutil import check_writable, emit_json, fail, user_errors, wide_console, writing
 from pfnav.files import atomic_path
-from pfnav.options import MAX_COUNT, Count, Jobs, Json, Plot, Scheduler, Seed
+from pfnav.options import MAX_COUNT, Count, Jobs, Json, Plot, Sampler, Scheduler, Seed
 from pfnav.progress import progress
 
 
@@ -26,7 +26,7 @@ def tune_command(
                                "study)."),
     n: Count = 100,
     seed: Seed = 0,
-    method: str = typer.Option("nsga2", "--method", help="nsga2 or tpe."),
+    method: Sampler = "nsga2",
     storage: Optional[str] = typer.Option(None, "--storage", help="sqlite:///study.db: "
                                           "resumable."),
     scheduler: Scheduler = None,
