@@ -2,23 +2,39 @@
 
 Exit codes: 0 the goal was reached; 1 planned but not reached (the outcome says why);
 2 bad input (one line on standard error, no traceback); 3 an internal error. The shared
-pieces are in ``cliutil.py``, the ``pfnav bench`` commands in ``benchcli.py``.
+pieces are in ``cliutil.py``, the shared options in ``options.py``, the help's layout and
+``main``'s helpers in ``clihelpers.py``.
+
+How a command is registered, the one way: a function decorated with
+``@<its module's Typer>.command("name")``, its options the ``Annotated`` types of
+``options.py``. cli.py's own commands are on ``commands``, the match's on
+``soccercli.soccer_app``, tune on ``tunecli.tune_app``, the benchmarks on
+``benchcli.bench_app``; the ``pfnav`` app (only its callback is here) adds each with
+``add_typer``: without a name its commands join pfnav's list, ``bench`` with one is a group.
+Those modules import typer and options at the top and the library inside each command, so
+a command loads only what it needs (tests/test_layout.py's LAZY_OK).
 """
 
 from __future__ import annotations
 
-import inspect
 import json
 import sys
 import warnings
 from pathlib import Path
 
 import typer
-from typer.core import TyperCommand, TyperGroup
 
 from pfnav import report
 from pfnav.benchcli import bench_app
-from pfnav.clihelpers import command_of, every_key, kernel_notice, listing, missing_extra, typed
+from pfnav.clihelpers import (
+    command_of,
+    every_key,
+    kernel_notice,
+    listing,
+    missing_extra,
+    tidy_help,
+    typed,
+)
 from pfnav.cliutil import (
     EXIT_BAD_INPUT,
     EXIT_INTERNAL,
@@ -35,7 +51,6 @@ from pfnav.cliutil import (
 )
 from pfnav.errors import suggest
 from pfnav.options import (
-    HIDDEN_ALIASES,
     Csv,
     Engine,
     Gif,
@@ -49,8 +64,8 @@ from pfnav.options import (
     Seconds,
     Sets,
 )
-from pfnav.soccercli import register as register_soccer
-from pfnav.tunecli import register as register_tune
+from pfnav.soccercli import soccer_app
+from pfnav.tunecli import tune_app
 
 app = typer.Typer(
     add_completion=False,
@@ -60,54 +75,12 @@ app = typer.Typer(
     help="Mobile robot navigation with artificial potential fields (Soares & Alsina).",
 )
 
+#: cli.py's own commands (the module docstring says how every command is registered).
+commands = typer.Typer()
+app.add_typer(soccer_app)
+app.add_typer(tune_app)
+app.add_typer(commands)
 app.add_typer(bench_app, name="bench")
-register_soccer(app)
-register_tune(app)
-
-
-class _FlagHelp:
-    """``--help`` shown with no value type (newer Typer shows ``<bool>``), and the hidden
-    aliases (``options.HIDDEN_ALIASES``) left out of it: they still parse."""
-
-    def get_help_option(self, ctx):
-        option = super().get_help_option(ctx)  # type: ignore[misc]
-        if option is not None:
-            option.metavar = ""
-        return option
-
-    def format_help(self, ctx, formatter):
-        names = [(param, param.opts) for param in self.get_params(ctx)  # type: ignore[attr-defined]
-                 if HIDDEN_ALIASES.intersection(param.opts)]
-        for param, opts in names:  # only while the help is written: parsing reads opts anew
-            param.opts = [name for name in opts if name not in HIDDEN_ALIASES]
-        try:
-            return super().format_help(ctx, formatter)  # type: ignore[misc]
-        finally:
-            for param, opts in names:
-                param.opts = opts
-
-
-class _Command(_FlagHelp, TyperCommand):
-    """A command, its ``--help`` shown as a flag."""
-
-
-class _Group(_FlagHelp, TyperGroup):
-    """A group of commands, its ``--help`` shown as a flag."""
-
-
-def _tidy_help(*apps: typer.Typer) -> None:
-    """Each command's summary (its docstring's first paragraph) as one line, since in the
-    list of commands Typer's rich help keeps the source's line breaks; and ``--help``
-    shown as the flag it is."""
-    for group in apps:
-        if getattr(group.info.cls, "value", group.info.cls) in (None, TyperGroup):
-            group.info.cls = _Group
-        for info in group.registered_commands:
-            doc = info.help or inspect.getdoc(info.callback) or ""
-            if info.short_help is None and doc:
-                info.short_help = " ".join(doc.split("\n\n")[0].split())
-            if info.cls in (None, TyperCommand):
-                info.cls = _Command
 
 
 # (Flags are declared with metavar="": Typer would show them as taking a <bool> value.)
@@ -137,7 +110,7 @@ def options(
     _DEBUG["on"] = debug
 
 
-@app.command("plan")
+@commands.command("plan")
 def plan_command(
     scenario: Scenario,
     as_json: Json = False,
@@ -173,12 +146,13 @@ def plan_command(
     raise typer.Exit(EXIT_REACHED if result.reached else EXIT_NOT_REACHED)
 
 
-@app.command("figures")
+@commands.command("figures")
 def figures_command(
     out: Out = Path("figures"),
 ):
-    """Write the paper's Figures 2–7 (surfaces and the three experiments) as PNG files in
-    the --out folder."""
+    """Write the paper's Figures 2–7 (surfaces and the three experiments) as PNG files.
+
+    They go in the --out folder."""
     if out.exists() and not out.is_dir():
         raise fail(f"{out}: --out: is a file, not a folder")
     from pfnav.paper import write_figures
@@ -189,15 +163,16 @@ def figures_command(
         typer.echo(f"wrote {path}", err=True)
 
 
-@app.command("plot")
+@commands.command("plot")
 def plot_command(
     scenario: Scenario,
     out: Out,
     kind: str = typer.Option("path", "--kind", help="path, contour, quiver or surface."),
     method: Method = None,
 ):
-    """Draw a scenario's plan: the path, the potential's contours, its forces or its surface,
-    to --out (.png or .svg)."""
+    """Draw a scenario's plan: the path, the potential's contours, its forces or its surface.
+
+    --out is the figure: .png or .svg."""
     from pfnav.viz.fields import KINDS
 
     if kind not in KINDS:
@@ -213,7 +188,7 @@ def plot_command(
     typer.echo(f"wrote {out}", err=True)
 
 
-@app.command("animate")
+@commands.command("animate")
 def animate_command(
     scenario: Scenario,
     out: Out,
@@ -221,8 +196,9 @@ def animate_command(
     fps: int = typer.Option(15, "--fps", min=1, max=60, help="Frames per second."),
     method: Method = None,
 ):
-    """Animate the robot (its footprint and heading) along the planned path, with a trail:
-    --seconds long (1 to 120), to --out (.gif, or .mp4 with ffmpeg)."""
+    """Animate the robot (its footprint and heading) along the planned path, with a trail.
+
+    --seconds long (1 to 120); --out is the animation: .gif, or .mp4 with ffmpeg."""
     if not 1.0 <= seconds <= 120.0:
         raise fail(f"--seconds: expected a number of seconds from 1 to 120 (got {seconds})")
     check_writable(out, (".gif", ".mp4"), "--out")
@@ -256,7 +232,7 @@ def _plan(scenario: str, method: str | None, *, engine: str = "auto",
     return loaded, result
 
 
-@app.command("scenarios")
+@commands.command("scenarios")
 def scenarios_command():
     """List the built-in scenarios, a line each."""
     from pfnav.scenarios import BUILTINS
@@ -264,7 +240,7 @@ def scenarios_command():
     listing([(name, raw.get("description", "")) for name, raw in BUILTINS.items()], 10)
 
 
-@app.command("show")
+@commands.command("show")
 def show_command(
     scenario: Scenario,
     as_json: Json = False,
@@ -282,7 +258,7 @@ def show_command(
         typer.echo(yaml.safe_dump(mapping, sort_keys=False, default_flow_style=None).rstrip())
 
 
-@app.command("methods")
+@commands.command("methods")
 def methods_command():
     """List the planning methods, a line each: the name, then what it does."""
     from pfnav.planners.registry import METHODS
@@ -290,7 +266,7 @@ def methods_command():
     listing([(entry.name, entry.description) for entry in METHODS.values()], 18)
 
 
-@app.command("batch")
+@commands.command("batch")
 def batch_command(
     path: Path = typer.Argument(..., help="A folder of scenario files, or one file holding "
                                      "many (a list, or a `scenarios:` list / [[scenarios]])."),
@@ -340,7 +316,7 @@ def batch_command(
     raise typer.Exit(EXIT_REACHED if all(r.reached for r in results) else EXIT_NOT_REACHED)
 
 
-@app.command("simulate")
+@commands.command("simulate")
 def simulate_command(
     scenario: Scenario,
     as_json: Json = False,
@@ -349,8 +325,9 @@ def simulate_command(
     gif_file: Gif = None,
     plot_file: Plot = None,
 ):
-    """Drive the robot to the ball in closed loop: the Navigator at each camera frame, for
-    --seconds at most (default: the scenario's sim.time_limit_s, 20)."""
+    """Drive the robot to the ball in closed loop: the Navigator at each camera frame.
+
+    --seconds is the run's time limit (default: the scenario's sim.time_limit_s, 20)."""
     from pfnav.robot.simulate import RunOutcome, simulate
     from pfnav.scenarios.io import load_scenario
 
@@ -388,7 +365,7 @@ def simulate_command(
     raise typer.Exit(EXIT_REACHED if run.outcome is RunOutcome.REACHED else EXIT_NOT_REACHED)
 
 
-@app.command("serve")
+@commands.command("serve")
 def serve_command(
     host: str = typer.Option("127.0.0.1", "--host", help="The address to listen on "
                              "(127.0.0.1: this machine only)."),
@@ -453,7 +430,7 @@ def _usage_line(exc) -> str:
     return f"{where}{what} (see {path} --help)"
 
 
-_tidy_help(app, bench_app)  # every command registered by now
+tidy_help(app)  # every command registered by now
 
 
 def main() -> None:

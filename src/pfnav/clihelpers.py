@@ -5,14 +5,17 @@ holds the commands."""
 
 from __future__ import annotations
 
+import inspect
 import logging
 import os
 import shlex
 import textwrap
 
 import typer
+from typer.core import TyperCommand, TyperGroup
 
 from pfnav.cliutil import wide_console
+from pfnav.options import HIDDEN_ALIASES
 from pfnav.units import to_degrees
 
 #: The extras' modules (pyproject.toml's optional dependencies, by the name they are
@@ -102,3 +105,57 @@ def every_key(scenario) -> dict:
          "speed": None if r is None else r[1]}
         for o, v, r in zip(scenario.obstacles, velocities, routes)]
     return mapping
+
+
+# The help's layout: typer.core's command and group classes subclassed, and a Typer app's
+# registered commands and groups read (pyproject.toml pins typer below its next release
+# for them).
+
+
+class _FlagHelp:
+    """``--help`` shown with no value type (newer Typer shows ``<bool>``), and the hidden
+    aliases (``options.HIDDEN_ALIASES``) left out of it: they still parse."""
+
+    def get_help_option(self, ctx):
+        """Click's help option, shown with no metavar."""
+        option = super().get_help_option(ctx)  # type: ignore[misc]
+        if option is not None:
+            option.metavar = ""
+        return option
+
+    def format_help(self, ctx, formatter):
+        """Click's help, the hidden aliases left out while it is written."""
+        names = [(param, param.opts) for param in self.get_params(ctx)  # type: ignore[attr-defined]
+                 if HIDDEN_ALIASES.intersection(param.opts)]
+        for param, opts in names:  # only while the help is written: parsing reads opts anew
+            param.opts = [name for name in opts if name not in HIDDEN_ALIASES]
+        try:
+            return super().format_help(ctx, formatter)  # type: ignore[misc]
+        finally:
+            for param, opts in names:
+                param.opts = opts
+
+
+class _Command(_FlagHelp, TyperCommand):
+    """A command, its ``--help`` shown as a flag."""
+
+
+class _Group(_FlagHelp, TyperGroup):
+    """A group of commands, its ``--help`` shown as a flag."""
+
+
+def tidy_help(app: typer.Typer) -> None:
+    """Each command's summary (its docstring's first paragraph) as one line, since in the
+    list of commands Typer's rich help keeps the source's line breaks; and ``--help``
+    shown as the flag it is: in ``app`` and every app added to it."""
+    if getattr(app.info.cls, "value", app.info.cls) in (None, TyperGroup):
+        app.info.cls = _Group
+    for info in app.registered_commands:
+        doc = info.help or inspect.getdoc(info.callback) or ""
+        if info.short_help is None and doc:
+            info.short_help = " ".join(doc.split("\n\n")[0].split())
+        if info.cls in (None, TyperCommand):
+            info.cls = _Command
+    for group in app.registered_groups:
+        if group.typer_instance is not None:
+            tidy_help(group.typer_instance)

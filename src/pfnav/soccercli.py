@@ -24,6 +24,9 @@ from pfnav.options import (
     Yellow,
 )
 
+#: The commands, added to pfnav's own list (cli.py's docstring says how).
+soccer_app = typer.Typer()
+
 #: The options whose names are not their MatchConfig key's.
 OPTIONS = {"noise_m": "--noise", "delay_ticks": "--delay"}
 
@@ -46,6 +49,7 @@ def match_config(**options):
     return config
 
 
+@soccer_app.command("match")
 def match_command(
     seconds: Seconds = 60.0,
     seed: Seed = 0,
@@ -93,6 +97,7 @@ def match_command(
         typer.echo(f"wrote {gif_file}", err=True)
 
 
+@soccer_app.command("replay")
 def replay_command(
     record_file: Path = typer.Argument(..., help="A match record (pfnav match --record)."),
     as_json: Json = False,
@@ -136,6 +141,7 @@ def replay_command(
         typer.echo(f"wrote {gif_file}", err=True)
 
 
+@soccer_app.command("vss")
 def vss_command(
     team: str = typer.Option("blue", "--team", help="blue or yellow."),
     strategy: str = typer.Option("pfnav", "--strategy", help="A registered strategy or "
@@ -147,8 +153,9 @@ def vss_command(
                                   "silent this long (s)."),
     rate: Rate = 60.0,
 ):
-    """Play a team on FIRASim's protocol: vision packets in, wheel commands out; for
-    --seconds, or until interrupted, with the simulator's frame --rate."""
+    """Play a team on FIRASim's protocol: vision packets in, wheel commands out.
+
+    It stops after --seconds (default: when interrupted); --rate is the simulator's."""
     from pfnav.vss.client import VssClient, address
 
     with user_errors():
@@ -183,6 +190,7 @@ def _vss_line(stats: dict, latency) -> str:
     return line
 
 
+@soccer_app.command("fake-sim")
 def fake_sim_command(
     remote: str = typer.Option("blue", "--remote", help="The team a client plays over the "
                                "sockets: blue or yellow."),
@@ -218,11 +226,3 @@ def fake_sim_command(
         fake.close()
     typer.echo(result.summary())
     typer.echo(", ".join(f"{k} {v}" for k, v in fake.stats.items()))
-
-
-def register(app: typer.Typer) -> None:
-    """Add the commands to the ``pfnav`` app."""
-    app.command("match")(match_command)
-    app.command("replay")(replay_command)
-    app.command("vss")(vss_command)
-    app.command("fake-sim")(fake_sim_command)

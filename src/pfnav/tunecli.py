@@ -15,7 +15,11 @@ from pfnav.files import atomic_path
 from pfnav.options import MAX_COUNT, Count, Jobs, Json, Plot, Sampler, Scheduler, Seed
 from pfnav.progress import progress
 
+#: The command, added to pfnav's own list (cli.py's docstring says how).
+tune_app = typer.Typer()
 
+
+@tune_app.command("tune")
 def tune_command(
     bench: str = typer.Option("quality", "--bench", help="quality, motion or match."),
     objectives: str = typer.Option("success,length_ratio", "--objectives",
@@ -136,8 +140,3 @@ def front_table(rep: dict):
             cells += [fmt((row["tuning"] or {}).get(o)), fmt(row["held_out"].get(o))]
         t.add_row(*cells)
     return t
-
-
-def register(app: typer.Typer) -> None:
-    """Add the command to the ``pfnav`` app."""
-    app.command("tune")(tune_command)
