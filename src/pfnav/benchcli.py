@@ -1,9 +1,17 @@
-"""The ``pfnav bench`` commands: each runs a benchmark and prints the table it measured."""
+"""The ``pfnav bench`` commands: each runs a benchmark and prints the table it measured.
+
+Every command is its options and a call of ``run_bench``, the one runner: it checks the
+outputs, runs the work under a progress bar (on Dask with ``--scheduler``), and writes
+``--csv``, ``--plot`` and ``--json`` (``cliutil.emit_json``) or the table, which is the
+benchmark module's own: ``pfnav.bench.<name>.render(data, console)``.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from contextlib import contextmanager
-from typing import Optional
+from pathlib import Path
+from typing import Any, Optional
 
 import typer
 
@@ -30,9 +38,9 @@ from pfnav.tunecli import check_output
 
 bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: each prints its measured table.")
 
-# Every command shows a progress bar on standard error where it is a terminal
-# (``pfnav.progress``): by the scenes, matches or episodes done where the library counts
-# them, a bar of unknown length (elapsed time) where it does not (navigator, vss).
+#: What a benchmark's work returns: the report (the JSON, the table's input) and its rows
+#: (the CSV's; None where it writes none).
+Work = Callable[[Any, Callable[[int], None]], tuple[dict, Optional[list]]]
 
 
 @contextmanager
@@ -52,7 +60,37 @@ def cluster(scheduler: Optional[str]):
         client.close()
 
 
-# --- speed (issue 4) -------------------------------------------------------------------
+def run_bench(module, work: Work, *, units: int | None, label: str, as_json: bool,
+              scheduler: Optional[str] = None, csv_file: Optional[Path] = None,
+              plot_file: Optional[Path] = None, columns=None, plot=None) -> None:
+    """A benchmark run, the parts every one shares.
+
+    The outputs are checked before any work (one line, exit 2); ``work(client, advance)``
+    runs under a progress bar of ``units`` (None: elapsed time; standard error, where it
+    is a terminal), ``client`` being ``--scheduler``'s Dask client or None; then the rows
+    go to ``--csv`` (``columns``, or the first row's keys), ``plot(report, rows, path)``
+    draws ``--plot``, and the report is printed as JSON or as ``module.render``'s table.
+    """
+    for path, suffixes, option in ((csv_file, (".csv",), "--csv"),
+                                   (plot_file, (".png", ".svg"), "--plot")):
+        if path is not None:
+            check_output(path, suffixes, option)
+    with cluster(scheduler) as client, user_errors(), progress(units, label) as bar:
+        data, rows = work(client, bar.advance)
+    if csv_file is not None:
+        names = columns or (list(rows[0]) if rows else ["scene"])
+        with writing(csv_file, "--csv"):
+            report.write_csv(csv_file, names, report.dict_rows(rows or [], names))
+    if plot_file is not None:
+        with writing(plot_file, "--plot"):
+            plot(data, rows, plot_file)
+    if as_json:
+        emit_json(data)
+    else:
+        module.render(data, wide_console())
+    for written in (csv_file, plot_file):
+        if written is not None:
+            typer.echo(f"wrote {written}", err=True)
 
 
 @bench_app.command("speed")
@@ -65,11 +103,9 @@ def bench_speed_command(
     """Pure Python vs NumPy reference vs compiled kernel, side by side, in one process."""
     from pfnav.bench import speed
 
-    data = speed.main(n=n, seed=seed, batch=batch, as_json=as_json)
-    if as_json:
-        emit_json(data)
-    else:
-        speed.render(data)
+    run_bench(speed, lambda _, advance: (speed.run(n=n, seed=seed, batch=batch,
+                                                   progress=advance), None),
+              units=speed.units(n), label="bench speed", as_json=as_json)
 
 
 @bench_app.command("navigator")
@@ -82,12 +118,8 @@ def bench_navigator_command(
     """Navigator.step's cost a call, and the closed loop on random scenes."""
     from pfnav.bench import navigator
 
-    with progress(None, "bench navigator"):
-        data = navigator.run(n=n, seed=seed, calls=calls)
-    if as_json:
-        emit_json(data)
-    else:
-        navigator.render(data, wide_console())
+    run_bench(navigator, lambda _, advance: (navigator.run(n=n, seed=seed, calls=calls), None),
+              units=None, label="bench navigator", as_json=as_json)
 
 
 @bench_app.command("motion")
@@ -103,28 +135,17 @@ def bench_motion_command(
     """The Navigator among moving robots, to a rolling ball: the paper, prediction, approach."""
     from pfnav.bench import motion
 
-    if csv_file is not None:
-        check_output(csv_file, (".csv",), "--csv")
-    if plot_file is not None:
-        check_output(plot_file, (".png", ".svg"), "--plot")
-    with cluster(scheduler) as client, progress(n, "scenes") as bar:
-        rows = motion.run_motion(n, seed, jobs=jobs, scheduler=client, progress=bar.advance)
-    summary = motion.summarise(rows, list(motion.NAVIGATORS), n=n, seed=seed)
-    if csv_file is not None:
-        columns = list(rows[0]) if rows else ["scene"]
-        with writing(csv_file, "--csv"):
-            report.write_csv(csv_file, columns, report.dict_rows(rows, columns))
-    if plot_file is not None:
+    def work(client, advance):
+        rows = motion.run_motion(n, seed, jobs=jobs, scheduler=client, progress=advance)
+        return motion.summarise(rows, list(motion.NAVIGATORS), n=n, seed=seed), rows
+
+    def plot(summary, rows, path):
         from pfnav.viz.motion import plot_motion
 
-        with writing(plot_file, "--plot"):
-            plot_motion(summary, rows, plot_file)
-    if as_json:
-        emit_json(summary)
-    else:
-        wide_console().print(motion.table(summary))
-    if plot_file is not None:
-        typer.echo(f"wrote {plot_file}", err=True)
+        plot_motion(summary, rows, path)
+
+    run_bench(motion, work, units=n, label="scenes", as_json=as_json, scheduler=scheduler,
+              csv_file=csv_file, plot_file=plot_file, plot=plot)
 
 
 @bench_app.command("match")
@@ -150,23 +171,23 @@ def bench_match_command(
 def _soccer_bench(module, run, key: str, n: int, seed: int, seconds: float, blue: str,
                   yellow: str, jobs: int, scheduler: Optional[str], as_json: bool,
                   noise: float, delay: int, *, units: int) -> None:
-    """A soccer benchmark's run: the options checked (one line, exit 2), ``run`` here or on
-    Dask (a progress bar of its ``units`` rows on a terminal), then ``module``'s summary as
-    its table, or as JSON with the rows under ``key``."""
+    """A soccer benchmark: the options checked as a match's (one line, exit 2) before
+    ``run_bench`` plays them; its report is ``module``'s summary with the rows under
+    ``key``."""
     from pfnav.soccercli import match_config
 
     camera = {"noise_m": noise, "delay_ticks": delay}
     with user_errors():
         match_config(seconds=seconds, seed=seed, blue=blue, yellow=yellow, **camera)
-    with cluster(scheduler) as client, user_errors(), progress(units, key) as bar:
+
+    def work(client, advance):
         rows = run(n, seed, seconds, blue, yellow, jobs=jobs, scheduler=client,
-                   progress=bar.advance, **camera)
-    summary = module.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds,
-                               **camera)
-    if as_json:
-        emit_json({**summary, key: rows})
-    else:
-        wide_console().print(module.table(summary))
+                   progress=advance, **camera)
+        summary = module.summarise(rows, a=blue, b=yellow, n=n, seed=seed, seconds=seconds,
+                                   **camera)
+        return {**summary, key: rows}, None
+
+    run_bench(module, work, units=units, label=key, as_json=as_json, scheduler=scheduler)
 
 
 @bench_app.command("restarts")
@@ -182,8 +203,9 @@ def bench_restarts_command(
     delay: Delay = 0,
     as_json: Json = False,
 ):
-    """Who scores first after each kind of restart (kick-offs, free balls): set plays,
-    each played --seconds at most (it ends at its first goal)."""
+    """Who scores first after each kind of restart (kick-offs, free balls): set plays.
+
+    Each is played --seconds at most: it ends at its first goal."""
     from pfnav.bench import restarts
 
     _soccer_bench(restarts, restarts.run_restarts, "restarts", n, seed, seconds, blue,
@@ -199,32 +221,24 @@ def bench_envs_command(
 ):
     """The Gymnasium environments' baselines (pfnav's Navigator, the pfnav strategy)
     against random actions: mean return over seeded episodes."""
+    from pfnav.bench import envs as table
+
     try:
         from pfnav.envs import MatchEnv, NavigatorPolicy, ReachEnv, RolesPolicy, evaluate
     except ImportError as exc:  # gymnasium is an extra
         raise fail(f"the environments need gymnasium: pip install \".[envs]\" ({exc})") from None
-    rows = []
-    with progress(4, "policies") as bar:
+
+    def work(_, advance):
+        rows = []
         for name, env, policy in (("pfnav/Reach-v0", ReachEnv(), NavigatorPolicy()),
                                   ("pfnav/Match-v0", MatchEnv(), RolesPolicy())):
             for label, pol in (("baseline", policy), ("random", None)):
                 rows.append({"env": name, "policy": label,
                              **evaluate(env, pol, episodes, seed)})
-                bar.advance()
-    if as_json:
-        emit_json({"episodes": episodes, "seed": seed, "rows": rows})
-        return
-    from rich.table import Table
+                advance(1)
+        return {"episodes": episodes, "seed": seed, "rows": rows}, None
 
-    table = Table(title=f"{episodes} episodes a policy (seeds {seed}-{seed + episodes - 1})")
-    for col in ("environment", "policy", "mean return", "stdev", "mean steps", "ends"):
-        table.add_column(col, justify="left" if col in ("environment", "policy", "ends")
-                         else "right")
-    for r in rows:
-        table.add_row(r["env"], r["policy"], f"{r['mean_return']:.2f}",
-                      f"{r['stdev_return']:.2f}", f"{r['mean_steps']:.0f}",
-                      ", ".join(f"{k} {v}" for k, v in sorted(r["ends"].items())))
-    wide_console().print(table)
+    run_bench(table, work, units=4, label="policies", as_json=as_json)
 
 
 @bench_app.command("vss")
@@ -234,28 +248,17 @@ def bench_vss_command(
     as_json: Json = False,
 ):
     """The FIRASim client's latency, through real sockets on 127.0.0.1 against the fake
-    simulator, and that match beside the same match in-process: --seconds of match time
-    (0.1 to 600)."""
+    simulator, and that match beside the same match in-process.
+
+    --seconds is the match time played through the sockets (0.1 to 600)."""
     if not 0.1 <= seconds <= 600.0:
         raise fail(f"--seconds: expected a number of seconds from 0.1 to 600 (got {seconds})")
     try:
         from pfnav.bench import vss
     except ImportError as exc:  # protobuf is an extra
         raise fail(f"the protocol needs protobuf: pip install \".[vss]\" ({exc})") from None
-    with progress(None, "bench vss"):
-        data = vss.run(seconds=seconds, seed=seed)
-    if as_json:
-        emit_json(data)
-        return
-    typer.echo(f"{data['frames']} frames through the sockets ({data['replies']} replies, "
-               f"{data['waits']} frames without one) in {data['wall_s']:.2f} s")
-    typer.echo(f"vision packet in to three commands out: median "
-               f"{data['latency_median_ms']:.3f} ms, p99 {data['latency_p99_ms']:.3f} ms, "
-               f"max {data['latency_max_ms']:.3f} ms")
-    typer.echo(f"score through the sockets {data['score_sockets']}, in-process "
-               f"{data['score_in_process']}; positions apart by at most "
-               f"{data['drift_1s_m']:.2g} m in the first second, {data['drift_max_m']:.2g} m "
-               "in all")
+    run_bench(vss, lambda _, advance: (vss.run(seconds=seconds, seed=seed), None),
+              units=None, label="bench vss", as_json=as_json)
 
 
 @bench_app.command("scale")
@@ -272,27 +275,9 @@ def bench_scale_command(
     except ImportError as exc:
         raise fail(f'the scale benchmark needs dask.distributed: pip install ".[tune]" '
                    f"({exc})") from None
-    with progress(scale.units(n), "scenes") as bar:
-        data = scale.run(n=n, seed=seed, chunk=chunk, progress=bar.advance)
-    if as_json:
-        emit_json(data)
-        return
-    from rich.table import Table
-
-    t = Table(title=f"the quality benchmark's work (reference + paper) on {n} scenes, "
-                    f"{chunk} a task")
-    for col in ("where", "wall", "scenes/s", "× this process"):
-        t.add_column(col, justify="left" if col == "where" else "right")
-    for r in data["rows"]:
-        t.add_row(r["where"], f"{r['wall_s']:.2f} s", f"{r['scenes_per_s']:.1f}",
-                  f"{r['speedup']:.2f}")
-    wide_console().print(t)
-    typer.echo(f"same results each way: {data['same_results']}; Dask 2 workers / 1: "
-               f"{data['dask_2_over_1']:.2f}x; Dask overhead "
-               f"{data['dask_overhead_ms_per_task']:.2f} ms a task")
-
-
-# --- bench quality -------------------------------------------------------------------
+    run_bench(scale, lambda _, advance: (scale.run(n=n, seed=seed, chunk=chunk,
+                                                   progress=advance), None),
+              units=scale.units(n), label="scenes", as_json=as_json)
 
 
 @bench_app.command("quality")
@@ -321,35 +306,18 @@ def bench_quality_command(
     with user_errors():
         names = quality.check_methods(methods.split(",") if methods else list(METHODS))
         quality.scenes(1, seed, family, overrides)  # a bad --set is refused before any work
-    if csv_file is not None:
-        check_output(csv_file, (".csv",), "--csv")
-    if plot_file is not None:
-        check_output(plot_file, (".png", ".svg"), "--plot")
-    chunk = max(1, n // 40)  # a task a fortieth of the scenes on Dask; one here
-    with cluster(scheduler) as client, progress(n, "scenes") as bar:
+
+    def work(client, advance):
+        chunk = max(1, n // 40)  # a task a fortieth of the scenes on Dask; one here
         rows = quality.run_quality(n, seed, names, jobs=jobs, family=family,
                                    overrides=overrides, scheduler=client,
-                                   chunk=1 if client is None else chunk,
-                                   progress=bar.advance)
-    summary = quality.summarise(rows, names, n=n, seed=seed, family=family)
-    _quality_out(quality, summary, rows, csv_file, plot_file, as_json)
+                                   chunk=1 if client is None else chunk, progress=advance)
+        return quality.summarise(rows, names, n=n, seed=seed, family=family), rows
 
-
-def _quality_out(quality, summary, rows, csv_file, plot_file, as_json):
-    """The quality benchmark's files and table."""
-    if csv_file is not None:
-        with writing(csv_file, "--csv"):
-            report.write_csv(csv_file, quality.COLUMNS,
-                             report.dict_rows(rows, quality.COLUMNS))
-    if plot_file is not None:
+    def plot(summary, rows, path):
         from pfnav.viz.quality import plot_quality
 
-        with writing(plot_file, "--plot"):
-            plot_quality(summary, rows, plot_file)
-    if as_json:
-        emit_json(summary)
-    else:
-        wide_console().print(report.quality_table(summary))
-    for written in (csv_file, plot_file):
-        if written is not None:
-            typer.echo(f"wrote {written}", err=True)
+        plot_quality(summary, rows, path)
+
+    run_bench(quality, work, units=n, label="scenes", as_json=as_json, scheduler=scheduler,
+              csv_file=csv_file, plot_file=plot_file, columns=quality.COLUMNS, plot=plot)

@@ -17,8 +17,6 @@ from pfnav.units import to_degrees
 
 PATH_COLUMNS = ("step", "x_m", "y_m", "theta_deg")
 BATCH_COLUMNS = ("scenario", "outcome", "steps", "length_m", "min_clearance_m")
-QUALITY_HEADER = ("method", "success [95% Wilson]", "reached/minimum/collision/limit/no path",
-                  "length ratio mean", "p95", "min clearance mm", "turn rad/m", "median ms")
 
 
 def write_csv(path, header: Sequence[str], rows: Iterable[Sequence]) -> None:
@@ -92,45 +90,6 @@ def batch_table(results, title: str):
 def counts_line(results) -> str:
     """``local_minimum: 3, reached: 7``: the outcomes, sorted."""
     return ", ".join(f"{k}: {v}" for k, v in sorted(outcome_counts(results).items()))
-
-
-def _fmt(x, spec: str) -> str:
-    return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else format(x, spec)
-
-
-def quality_cells(summary: dict) -> list[list[str]]:
-    """The quality summary as the terminal table's cells, a row per method."""
-    cells = []
-    for m in summary["methods"]:
-        o = m["outcomes"]
-        cells.append([
-            m["name"],
-            f"{_fmt(100 * m['success_rate'], '.1f')}% [{_fmt(100 * m['wilson_low'], '.1f')}, "
-            f"{_fmt(100 * m['wilson_high'], '.1f')}]",
-            f"{o['reached']}/{o['local_minimum']}/{o['collision']}/{o['step_limit']}/{o['no_path']}",
-            _fmt(m["length_ratio_mean"], ".3f"),
-            _fmt(m["length_ratio_p95"], ".3f"),
-            _fmt(1000 * m["min_clearance_m"], ".1f"),
-            _fmt(m["smoothness_rad_per_m"], ".2f"),
-            _fmt(1000 * m["time_median_s"], ".3g"),
-        ])
-    return cells
-
-
-def quality_table(summary: dict):
-    """A rich Table of the quality summary."""
-    from rich.table import Table
-
-    family = summary["family"]
-    what = "random soccer scenes" if family == "soccer" else f"'{family}' traps"
-    table = Table(title=f"quality on {summary['scenes']} {what} (seed {summary['seed']}); "
-                        f"{summary['solvable']} with a collision-free path, "
-                        f"{summary['unsolvable']} without")
-    for h in QUALITY_HEADER:
-        table.add_column(h, justify="left" if h == "method" else "right")
-    for cells in quality_cells(summary):
-        table.add_row(*cells)
-    return table
 
 
 def dict_rows(rows: list[dict], columns: Sequence[str]) -> list[list]:

@@ -10,6 +10,7 @@ from typer.testing import CliRunner
 
 from pfnav.bench.metrics import heading_change, smoothness, wilson
 from pfnav.bench.quality import COLUMNS, run_quality, summarise
+from pfnav.bench.quality import cells as quality_cells
 from pfnav.cli import app
 
 runner = CliRunner()
@@ -156,7 +157,7 @@ def test_summary_table_json_csv_and_plot_at_every_edge(case, tmp_path):
 
     rows = EDGES[case]
     summary = summarise(rows, FAST, n=3, seed=0)
-    cells = report.quality_cells(summary)
+    cells = quality_cells(summary)
     assert [c[0] for c in cells] == FAST
     json.dumps(report.finite(summary), allow_nan=False)  # no NaN may reach the JSON
     report.write_csv(tmp_path / "runs.csv", COLUMNS, report.dict_rows(rows, COLUMNS))

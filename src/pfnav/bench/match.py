@@ -108,8 +108,8 @@ def camera(summary: dict) -> str:
     return f"; camera {noise:g} m noise, {delay} frames late" if noise or delay else ""
 
 
-def table(summary: dict):
-    """A rich Table of the summary."""
+def render(summary: dict, console) -> None:
+    """The summary's table, printed on ``console`` (a rich Console)."""
     from rich.table import Table
 
     def fmt(v, spec):
@@ -129,4 +129,4 @@ def table(summary: dict):
               fmt(s["a_contacts_per_min"], ".2f"), fmt(s["b_contacts_per_min"], ".2f"),
               f"{fmt(s['real_time_factor_median'], '.0f')}x, "
               f"{fmt(s['real_time_factor_min'], '.0f')}x")
-    return t
+    console.print(t)

@@ -177,8 +177,8 @@ def summarise(rows: list[dict], names, *, n: int, seed: int) -> dict:
     return {"benchmark": "motion", "n": n, "seed": seed, "navigators": out}
 
 
-def table(summary: dict):
-    """A rich Table of the summary."""
+def render(summary: dict, console) -> None:
+    """The summary's table, printed on ``console`` (a rich Console)."""
     from rich.table import Table
 
     def fmt(v, spec):
@@ -202,4 +202,4 @@ def table(summary: dict):
                   fmt(s["heading_error_allowed_median_deg"], ".1f") + "°",
                   fmt(s["heading_error_allowed_p95_deg"], ".1f") + "°",
                   fmt(s["step_us_median"], ".1f"))
-    return t
+    console.print(t)

@@ -159,3 +159,47 @@ def summarise(rows: list[dict], methods: Sequence[str], *, n: int, seed: int,
         "robot_model": "enclosing disc, radius robot_size*sqrt(2)/2",
         "methods": out,
     }
+
+
+#: The terminal table's columns.
+HEADER = ("method", "success [95% Wilson]", "reached/minimum/collision/limit/no path",
+          "length ratio mean", "p95", "min clearance mm", "turn rad/m", "median ms")
+
+
+def _fmt(x, spec: str) -> str:
+    return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else format(x, spec)
+
+
+def cells(summary: dict) -> list[list[str]]:
+    """The summary as the terminal table's cells, a row per method."""
+    out = []
+    for m in summary["methods"]:
+        o = m["outcomes"]
+        out.append([
+            m["name"],
+            f"{_fmt(100 * m['success_rate'], '.1f')}% [{_fmt(100 * m['wilson_low'], '.1f')}, "
+            f"{_fmt(100 * m['wilson_high'], '.1f')}]",
+            f"{o['reached']}/{o['local_minimum']}/{o['collision']}/{o['step_limit']}/{o['no_path']}",
+            _fmt(m["length_ratio_mean"], ".3f"),
+            _fmt(m["length_ratio_p95"], ".3f"),
+            _fmt(1000 * m["min_clearance_m"], ".1f"),
+            _fmt(m["smoothness_rad_per_m"], ".2f"),
+            _fmt(1000 * m["time_median_s"], ".3g"),
+        ])
+    return out
+
+
+def render(summary: dict, console) -> None:
+    """The summary's table, printed on ``console`` (a rich Console)."""
+    from rich.table import Table
+
+    family = summary["family"]
+    what = "random soccer scenes" if family == "soccer" else f"'{family}' traps"
+    table = Table(title=f"quality on {summary['scenes']} {what} (seed {summary['seed']}); "
+                        f"{summary['solvable']} with a collision-free path, "
+                        f"{summary['unsolvable']} without")
+    for h in HEADER:
+        table.add_column(h, justify="left" if h == "method" else "right")
+    for row in cells(summary):
+        table.add_row(*row)
+    console.print(table)

@@ -88,8 +88,8 @@ def summarise(rows: list[dict], *, a: str, b: str, n: int, seed: int, seconds: f
             "b": b, "noise_m": noise_m, "delay_ticks": delay_ticks, "kinds": kinds}
 
 
-def table(summary: dict):
-    """A rich Table of the summary."""
+def render(summary: dict, console) -> None:
+    """The summary's table, printed on ``console`` (a rich Console)."""
     from rich.table import Table
 
     s = summary
@@ -101,4 +101,4 @@ def table(summary: dict):
     for k in s["kinds"]:
         t.add_row(k["kind"], str(k["restarts"]), str(k["a_first"]), str(k["b_first"]),
                   str(k["neither"]), f"{k['net']:+.3f}")
-    return t
+    console.print(t)

@@ -64,3 +64,20 @@ def run(n: int = 400, seed: int = 0, chunk: int = 25, tasks: int = 200,
     dask2 = rows[-1]["scenes_per_s"]
     return {"n": n, "seed": seed, "chunk": chunk, "rows": rows, "same_results": same,
             "dask_2_over_1": dask2 / dask1, "dask_overhead_ms_per_task": overhead}
+
+
+def render(data: dict, console) -> None:
+    """The table and the line of what was the same, printed on ``console`` (rich's)."""
+    from rich.table import Table
+
+    t = Table(title=f"the quality benchmark's work (reference + paper) on {data['n']} scenes, "
+                    f"{data['chunk']} a task")
+    for col in ("where", "wall", "scenes/s", "× this process"):
+        t.add_column(col, justify="left" if col == "where" else "right")
+    for r in data["rows"]:
+        t.add_row(r["where"], f"{r['wall_s']:.2f} s", f"{r['scenes_per_s']:.1f}",
+                  f"{r['speedup']:.2f}")
+    console.print(t)
+    console.out(f"same results each way: {data['same_results']}; Dask 2 workers / 1: "
+                f"{data['dask_2_over_1']:.2f}x; Dask overhead "
+                f"{data['dask_overhead_ms_per_task']:.2f} ms a task", highlight=False)

@@ -55,3 +55,18 @@ def run(seconds: float = 20.0, seed: int = 0, strategy: str = "pfnav",
         "goals_sockets": result.goals, "goals_in_process": local.goals,
         "drift_1s_m": max(drift[:60], default=0.0), "drift_max_m": max(drift, default=0.0),
     }
+
+
+def render(data: dict, console) -> None:
+    """The latency and the two scores, three lines printed on ``console`` (rich's)."""
+    for line in (
+            f"{data['frames']} frames through the sockets ({data['replies']} replies, "
+            f"{data['waits']} frames without one) in {data['wall_s']:.2f} s",
+            f"vision packet in to three commands out: median "
+            f"{data['latency_median_ms']:.3f} ms, p99 {data['latency_p99_ms']:.3f} ms, "
+            f"max {data['latency_max_ms']:.3f} ms",
+            f"score through the sockets {data['score_sockets']}, in-process "
+            f"{data['score_in_process']}; positions apart by at most "
+            f"{data['drift_1s_m']:.2g} m in the first second, {data['drift_max_m']:.2g} m "
+            "in all"):
+        console.out(line, highlight=False)
