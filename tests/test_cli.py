@@ -650,3 +650,79 @@ def test_an_option_two_commands_take_is_declared_in_options():
                         written[arg.value] = path.name
     assert {"--seconds", "--out", "--blue", "--noise", "--rate", "--method"} <= shared
     assert not written, written
+
+
+# --- one registration style, one bench runner (issue 28 item 8) ---------------------------
+
+CLI_MODULES = ("cli.py", "benchcli.py", "soccercli.py", "tunecli.py")
+
+
+def _cli_trees():
+    import ast
+    from pathlib import Path
+
+    src = Path(pfnav.__file__).parent
+    return {name: ast.parse((src / name).read_text()) for name in CLI_MODULES}
+
+
+def _decorated_commands(tree):
+    """(the Typer a function is decorated on, the command's name, the function)."""
+    import ast
+
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef):
+            for dec in node.decorator_list:
+                if (isinstance(dec, ast.Call) and isinstance(dec.func, ast.Attribute)
+                        and dec.func.attr == "command"):
+                    yield dec.func.value.id, dec.args[0].value, node
+
+
+def test_every_command_is_registered_one_way():
+    # commands were decorated on sub-apps, registered as app.command("tune")(fn) by a
+    # register(app) function, and added with add_typer
+    import ast
+
+    import typer
+
+    decorated = set()
+    for name, tree in _cli_trees().items():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Call):
+                inner = node.func.func
+                assert not (isinstance(inner, ast.Attribute) and inner.attr == "command"), \
+                    f"{name}: app.command(...)(fn) at line {node.lineno}"
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) \
+                    and node.func.attr == "add_typer":
+                assert name == "cli.py", f"{name} adds an app at line {node.lineno}"
+        decorated |= {cmd for _, cmd, _ in _decorated_commands(tree)}
+    group = typer.main.get_command(app)
+    every = set(group.commands) - {"bench"} | set(group.commands["bench"].commands)
+    assert decorated == every
+
+
+def test_the_command_list_keeps_its_order():
+    import typer
+
+    assert list(typer.main.get_command(app).commands) == [
+        "match", "replay", "vss", "fake-sim", "tune", "plan", "figures", "plot", "animate",
+        "scenarios", "show", "methods", "batch", "simulate", "serve", "bench"]
+
+
+def test_every_bench_goes_through_the_runner_and_its_table_is_its_modules():
+    # benchcli held each bench's table (rich Tables, typer.echo'd lines) beside its options
+    import ast
+    import importlib
+
+    tree = _cli_trees()["benchcli.py"]
+    source = ast.unparse(tree)
+    assert "Table" not in source and "add_row" not in source
+    commands = list(_decorated_commands(tree))
+    assert len(commands) >= 9
+    for _, name, fn in commands:
+        called = {n.func.id for n in ast.walk(fn)
+                  if isinstance(n, ast.Call) and isinstance(n.func, ast.Name)}
+        assert called & {"run_bench", "_soccer_bench"}, name
+        echoed = [n for n in ast.walk(fn) if isinstance(n, ast.Attribute) and n.attr == "echo"]
+        assert not echoed, name
+        module = importlib.import_module(f"pfnav.bench.{name}")
+        assert callable(module.render), name
