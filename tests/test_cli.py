@@ -726,3 +726,24 @@ def test_every_bench_goes_through_the_runner_and_its_table_is_its_modules():
         assert not echoed, name
         module = importlib.import_module(f"pfnav.bench.{name}")
         assert callable(module.render), name
+
+
+def test_typer_is_pinned_below_its_next_release_and_its_internals_are_used_in_one_place():
+    # clihelpers subclasses typer.core's classes: a new typer may change them unannounced
+    import ast
+    import re
+    from importlib.metadata import version
+    from pathlib import Path
+
+    from packaging.requirements import Requirement
+
+    root = Path(pfnav.__file__).parents[2]
+    text = (root / "pyproject.toml").read_text()
+    spec = Requirement(re.search(r'"(typer[^"]*)"', text).group(1)).specifier
+    assert any(s.operator == "<" for s in spec) and version("typer") in spec, spec
+    users = set()
+    for path in sorted(Path(pfnav.__file__).parent.rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("typer."):
+                users.add(path.name)
+    assert users == {"clihelpers.py"}
