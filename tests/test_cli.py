@@ -592,13 +592,13 @@ def test_one_json_emitter_nan_as_null(capsys):
     emit_json({"a": float("nan"), "b": [1.5, float("inf")], "c": (1, 2)})
     assert capsys.readouterr().out == '{"a": null, "b": [1.5, null], "c": [1, 2]}\n'
     # every --json goes through it: json.dumps is left only where no report is written
-    # (show's indented scenario, simulate's ticks streamed one at a time)
+    # (show's indented scenario; simulate's ticks are streamed by report.write_run_json)
     src = Path(pfnav.__file__).parent
     calls = {name: sum(isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
                        and node.func.attr == "dumps"
                        for node in ast.walk(ast.parse((src / name).read_text())))
              for name in ("cli.py", "benchcli.py", "soccercli.py", "tunecli.py")}
-    assert calls == {"cli.py": 3, "benchcli.py": 0, "soccercli.py": 0, "tunecli.py": 0}
+    assert calls == {"cli.py": 1, "benchcli.py": 0, "soccercli.py": 0, "tunecli.py": 0}
 
 
 def _every_option():
@@ -747,3 +747,17 @@ def test_typer_is_pinned_below_its_next_release_and_its_internals_are_used_in_on
             if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("typer."):
                 users.add(path.name)
     assert users == {"clihelpers.py"}
+
+
+def test_the_cli_modules_are_under_their_cap_and_no_function_is_long():
+    # cli.py sat at 499 lines, at the 500-line cap; tune's command was 69 lines
+    import ast
+    from pathlib import Path
+
+    src = Path(pfnav.__file__).parent
+    names = [*CLI_MODULES, "cliutil.py", "clihelpers.py", "options.py"]
+    assert len((src / "cli.py").read_text().splitlines()) <= 450
+    for name in names:
+        for node in ast.walk(ast.parse((src / name).read_text())):
+            if isinstance(node, ast.FunctionDef):
+                assert node.end_lineno - node.lineno < 60, (name, node.name)

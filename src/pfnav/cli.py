@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import json
 import sys
-import warnings
 from pathlib import Path
 
 import typer
@@ -27,17 +26,13 @@ import typer
 from pfnav import report
 from pfnav.benchcli import bench_app
 from pfnav.clihelpers import (
-    command_of,
     every_key,
-    kernel_notice,
+    guarded,
     listing,
-    missing_extra,
     tidy_help,
-    typed,
 )
 from pfnav.cliutil import (
     EXIT_BAD_INPUT,
-    EXIT_INTERNAL,
     EXIT_NOT_REACHED,
     EXIT_REACHED,
     bound_socket,
@@ -338,13 +333,8 @@ def simulate_command(
     with user_errors():
         loaded = load_scenario(scenario)
         run = simulate(loaded, rate_hz=rate, seconds=seconds)
-    if as_json:  # the same object as json.dumps(run.to_dict()), written a tick at a time
-        head = json.dumps(report.finite(run.to_dict(include_ticks=False)))
-        out = sys.stdout
-        out.write(head[:-1] + ', "per_tick": [')
-        for k, tick in enumerate(run.iter_ticks()):
-            out.write((", " if k else "") + json.dumps(report.finite(tick)))
-        out.write("]}\n")
+    if as_json:
+        report.write_run_json(run, sys.stdout)
     else:
         typer.echo(run.summary())
     if plot_file is not None:
@@ -407,29 +397,6 @@ def serve_command(
         web.state.pool.close()
 
 
-def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
-    """Warnings as one line on standard error: ``pfnav: warning: ...``."""
-    typer.echo(f"pfnav: warning: {message}", err=True)
-
-
-def _is(exc: BaseException, name: str) -> bool:
-    """Whether ``exc`` is click's exception of that name (typer bundles its own click in
-    newer releases, so the class is matched by name)."""
-    return any(k.__name__ == name for k in type(exc).__mro__)
-
-
-def _usage_line(exc) -> str:
-    """A usage error as one line: the command, what was wrong (click's message, with its
-    suggestion where it has one), and where the help is."""
-    what = " ".join(exc.format_message().split())
-    ctx = getattr(exc, "ctx", None)
-    if ctx is None:
-        return what
-    path = ctx.command_path
-    where = path.split(" ", 1)[1] + ": " if " " in path else ""
-    return f"{where}{what} (see {path} --help)"
-
-
 tidy_help(app)  # every command registered by now
 
 
@@ -441,45 +408,8 @@ def main() -> None:
     wrong inside pfnav is an internal error: one line on standard error and exit code 3,
     never a traceback with the exit code of an outcome (``--debug`` shows it).
     """
-    shown = warnings.showwarning
-    warnings.showwarning = _show_warning
-    argv = sys.argv[1:]
-    hint = f"run pfnav --debug {typed([a for a in argv if a != '--debug'])} for the traceback"
-    kernel_notice()
-    try:
-        code = app(standalone_mode=False, prog_name="pfnav")
-        raise SystemExit(code if isinstance(code, int) else 0)
-    except SystemExit:
-        raise
-    except KeyboardInterrupt:
-        typer.echo("pfnav: interrupted", err=True)
-        raise SystemExit(130) from None
-    except MemoryError:
-        if _DEBUG["on"]:
-            raise
-        typer.echo(f"pfnav: internal error: out of memory ({hint})", err=True)
-        raise SystemExit(EXIT_INTERNAL) from None
-    except Exception as exc:  # noqa: BLE001 - the one place every other error lands
-        if _is(exc, "ClickException"):  # a usage error: one line, not typer's panel
-            if not _is(exc, "NoArgsIsHelpError"):  # that one has shown the help
-                typer.echo(f"pfnav: error: {_usage_line(exc)}", err=True)
-            raise SystemExit(getattr(exc, "exit_code", 2)) from None
-        if _is(exc, "Abort"):
-            typer.echo("pfnav: aborted", err=True)
-            raise SystemExit(1) from None
-        missing = missing_extra(exc)
-        if missing is not None:  # not installed: bad input, under --debug too
-            module, extra = missing
-            typer.echo(f"pfnav: error: {command_of(argv)} needs the {extra} extra ({module} is "
-                       f'not installed): pip install ".[{extra}]"', err=True)
-            raise SystemExit(EXIT_BAD_INPUT) from None
-        if _DEBUG["on"]:
-            raise
-        what = str(exc).splitlines()[0][:300] if str(exc) else ""
-        typer.echo(f"pfnav: internal error: {type(exc).__name__}: {what} ({hint})", err=True)
-        raise SystemExit(EXIT_INTERNAL) from None
-    finally:
-        warnings.showwarning = shown
+    guarded(lambda: app(standalone_mode=False, prog_name="pfnav"), sys.argv[1:],
+            debug=lambda: _DEBUG["on"])
 
 
 if __name__ == "__main__":  # pragma: no cover

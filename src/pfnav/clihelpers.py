@@ -1,7 +1,8 @@
-"""What the ``pfnav`` command's ``main()`` does around every command (the line of a
-missing extra, the hint of an internal error, the kernel's compile notice), and the
-layout of ``pfnav scenarios``, ``methods`` and ``show``: kept out of ``cli.py``, which
-holds the commands."""
+"""What the ``pfnav`` command's ``main()`` does around every command (``guarded``: each
+error its exit code and one line, the line of a missing extra, the hint of an internal
+error, the kernel's compile notice), the help's layout (``tidy_help``), and the layout of
+``pfnav scenarios``, ``methods`` and ``show``: kept out of ``cli.py``, which holds the
+commands."""
 
 from __future__ import annotations
 
@@ -10,11 +11,14 @@ import logging
 import os
 import shlex
 import textwrap
+import warnings
+from collections.abc import Callable
+from typing import NoReturn
 
 import typer
 from typer.core import TyperCommand, TyperGroup
 
-from pfnav.cliutil import wide_console
+from pfnav.cliutil import EXIT_BAD_INPUT, EXIT_INTERNAL, wide_console
 from pfnav.options import HIDDEN_ALIASES
 from pfnav.units import to_degrees
 
@@ -159,3 +163,74 @@ def tidy_help(app: typer.Typer) -> None:
     for group in app.registered_groups:
         if group.typer_instance is not None:
             tidy_help(group.typer_instance)
+
+
+def guarded(command: Callable[[], object], argv: list[str], *,
+            debug: Callable[[], bool]) -> NoReturn:
+    """Run ``command`` (the app, not standalone) as ``pfnav ARGV``, and exit with its code.
+
+    A usage error is one line, exit 2; a missing extra the ``pip install`` line, exit 2;
+    any other exception one line with the hint of ``--debug``, exit 3, unless ``debug()``
+    (``--debug`` was given): then its traceback. Warnings are one line each.
+    """
+    shown = warnings.showwarning
+    warnings.showwarning = _show_warning
+    hint = f"run pfnav --debug {typed([a for a in argv if a != '--debug'])} for the traceback"
+    kernel_notice()
+    try:
+        code = command()
+        raise SystemExit(code if isinstance(code, int) else 0)
+    except SystemExit:
+        raise
+    except KeyboardInterrupt:
+        typer.echo("pfnav: interrupted", err=True)
+        raise SystemExit(130) from None
+    except MemoryError:
+        if debug():
+            raise
+        typer.echo(f"pfnav: internal error: out of memory ({hint})", err=True)
+        raise SystemExit(EXIT_INTERNAL) from None
+    except Exception as exc:  # noqa: BLE001 - the one place every other error lands
+        if _is(exc, "ClickException"):  # a usage error: one line, not typer's panel
+            if not _is(exc, "NoArgsIsHelpError"):  # that one has shown the help
+                typer.echo(f"pfnav: error: {_usage_line(exc)}", err=True)
+            raise SystemExit(getattr(exc, "exit_code", 2)) from None
+        if _is(exc, "Abort"):
+            typer.echo("pfnav: aborted", err=True)
+            raise SystemExit(1) from None
+        missing = missing_extra(exc)
+        if missing is not None:  # not installed: bad input, under --debug too
+            module, extra = missing
+            typer.echo(f"pfnav: error: {command_of(argv)} needs the {extra} extra ({module} is "
+                       f'not installed): pip install ".[{extra}]"', err=True)
+            raise SystemExit(EXIT_BAD_INPUT) from None
+        if debug():
+            raise
+        what = str(exc).splitlines()[0][:300] if str(exc) else ""
+        typer.echo(f"pfnav: internal error: {type(exc).__name__}: {what} ({hint})", err=True)
+        raise SystemExit(EXIT_INTERNAL) from None
+    finally:
+        warnings.showwarning = shown
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Warnings as one line on standard error: ``pfnav: warning: ...``."""
+    typer.echo(f"pfnav: warning: {message}", err=True)
+
+
+def _is(exc: BaseException, name: str) -> bool:
+    """Whether ``exc`` is click's exception of that name (typer bundles its own click in
+    newer releases, so the class is matched by name)."""
+    return any(k.__name__ == name for k in type(exc).__mro__)
+
+
+def _usage_line(exc) -> str:
+    """A usage error as one line: the command, what was wrong (click's message, with its
+    suggestion where it has one), and where the help is."""
+    what = " ".join(exc.format_message().split())
+    ctx = getattr(exc, "ctx", None)
+    if ctx is None:
+        return what
+    path = ctx.command_path
+    where = path.split(" ", 1)[1] + ": " if " " in path else ""
+    return f"{where}{what} (see {path} --help)"

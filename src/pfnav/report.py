@@ -53,6 +53,16 @@ def write_plan_json(result, out: TextIO) -> None:
     out.write("]}\n")
 
 
+def write_run_json(run, out: TextIO) -> None:
+    """``run.to_dict()`` as one line of JSON on ``out`` (NaN as null), its ticks written
+    one at a time: the text is what ``json.dumps(finite(run.to_dict()))`` gives."""
+    head = json.dumps(finite(run.to_dict(include_ticks=False)))
+    out.write(head[:-1] + ', "per_tick": [')
+    for k, tick in enumerate(run.iter_ticks()):
+        out.write((", " if k else "") + json.dumps(finite(tick)))
+    out.write("]}\n")
+
+
 def batch_rows(results) -> list[list]:
     """A row per plan: scenario, outcome, steps, length, clearance (empty: none)."""
     return [[r.scenario, r.outcome.value, r.steps, f"{r.length:.9g}",

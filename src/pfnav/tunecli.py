@@ -57,23 +57,8 @@ def tune_command(
         check_output(params_file, (".yaml", ".yml"), "--params")
     with user_errors():
         names = check(bench, objectives.split(","))
-        from pfnav.tune.study import check_storage, run_study
-
-        check_storage(storage)
-        client = None
-        if scheduler is not None:
-            from pfnav.bench.dispatch import connect
-
-            client = connect(scheduler)
-        try:
-            # A unit a trial, then a unit a setting checked on the held-out scenes.
-            with progress(trials, "tune") as bar:
-                rep = run_study(bench, names, trials=trials, n=n, seed=seed, method=method,
-                                storage=storage, jobs=jobs, scheduler=client,
-                                check_n=check_n, progress=bar.advance, more=bar.more)
-        finally:
-            if client is not None:
-                client.close()
+        rep = _study(bench, names, scheduler, trials=trials, n=n, seed=seed, method=method,
+                     storage=storage, jobs=jobs, check_n=check_n)
     if as_json:
         emit_json(rep)
     else:
@@ -89,6 +74,27 @@ def tune_command(
         with writing(params_file, "--params"), atomic_path(params_file) as tmp:
             Path(tmp).write_text(params_block(rep) + "\n", encoding="utf-8")
         typer.echo(f"wrote {params_file}", err=True)
+
+
+def _study(bench: str, names: list[str], scheduler: Optional[str], *, storage: Optional[str],
+           trials: int, **settings) -> dict:
+    """The study's report: its storage checked, then run here or on ``scheduler``'s Dask
+    cluster, a progress unit a trial and then one a setting checked on the held-out scenes."""
+    from pfnav.tune.study import check_storage, run_study
+
+    check_storage(storage)
+    client = None
+    if scheduler is not None:
+        from pfnav.bench.dispatch import connect
+
+        client = connect(scheduler)
+    try:
+        with progress(trials, "tune") as bar:
+            return run_study(bench, names, trials=trials, storage=storage, scheduler=client,
+                             progress=bar.advance, more=bar.more, **settings)
+    finally:
+        if client is not None:
+            client.close()
 
 
 def check_output(path: Path, suffixes: tuple[str, ...], option: str) -> None:
