@@ -16,7 +16,15 @@ from typing import Any, Optional
 import typer
 
 from pfnav import report
-from pfnav.cliutil import emit_json, fail, overrides_from, user_errors, wide_console, writing
+from pfnav.cliutil import (
+    check_output,
+    emit_json,
+    fail,
+    overrides_from,
+    user_errors,
+    wide_console,
+    writing,
+)
 from pfnav.errors import suggest
 from pfnav.options import (
     Blue,
@@ -34,7 +42,6 @@ from pfnav.options import (
     Yellow,
 )
 from pfnav.progress import progress
-from pfnav.tunecli import check_output
 
 bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: each prints its measured table.")
 

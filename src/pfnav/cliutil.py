@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import json
+import os
 import sys
+import tempfile
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -55,9 +57,6 @@ def wide_console():
     no terminal at all (a file, CI), whole tables, up to WHOLE_WIDTH columns, rather than
     tables squeezed into 80 columns.
     """
-    import os
-    import sys
-
     from rich.console import Console
 
     columns = os.environ.get("COLUMNS", "").strip()
@@ -84,6 +83,21 @@ def check_writable(path: Path, suffixes: tuple[str, ...], option: str) -> None:
         raise fail(f"{path}: {option}: folder '{parent}' does not exist")
     if path.is_dir():
         raise fail(f"{path}: {option}: is a folder")
+
+
+def check_output(path: Path, suffixes: tuple[str, ...], option: str) -> None:
+    """``check_writable``, and a file really made and removed in the folder, so that a
+    folder that cannot be written (``/proc``, read-only, no permission; ``os.access`` says
+    yes to root everywhere) is refused before the study runs, not after."""
+    check_writable(path, suffixes, option)
+    parent = path.parent if str(path.parent) else Path(".")
+    try:
+        fd, probe = tempfile.mkstemp(dir=parent, prefix=f".{path.name}.", suffix=".probe")
+    except OSError as exc:
+        raise fail(f"{path}: {option}: cannot write in '{parent}': "
+                   f"{exc.strerror or exc}") from None
+    os.close(fd)
+    os.unlink(probe)
 
 
 def overrides_from(sets: list[str]) -> dict:

@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from pathlib import Path
 from typing import Optional
 
 import typer
 
-from pfnav.cliutil import check_writable, emit_json, fail, user_errors, wide_console, writing
+from pfnav.cliutil import check_output, emit_json, fail, user_errors, wide_console, writing
 from pfnav.files import atomic_path
 from pfnav.options import MAX_COUNT, Count, Jobs, Json, Plot, Sampler, Scheduler, Seed
 from pfnav.progress import progress
@@ -95,21 +93,6 @@ def _study(bench: str, names: list[str], scheduler: Optional[str], *, storage: O
     finally:
         if client is not None:
             client.close()
-
-
-def check_output(path: Path, suffixes: tuple[str, ...], option: str) -> None:
-    """``check_writable``, and a file really made and removed in the folder, so that a
-    folder that cannot be written (``/proc``, read-only, no permission; ``os.access`` says
-    yes to root everywhere) is refused before the study runs, not after."""
-    check_writable(path, suffixes, option)
-    parent = path.parent if str(path.parent) else Path(".")
-    try:
-        fd, probe = tempfile.mkstemp(dir=parent, prefix=f".{path.name}.", suffix=".probe")
-    except OSError as exc:
-        raise fail(f"{path}: {option}: cannot write in '{parent}': "
-                   f"{exc.strerror or exc}") from None
-    os.close(fd)
-    os.unlink(probe)
 
 
 def params_block(rep: dict) -> str:
