@@ -515,6 +515,10 @@ def test_the_shared_options_are_declared_once_in_options():
     (("bench", "speed", "--n", "0"), "--n"),
     (("tune", "--n", "100001"), "--n"),
     (("bench", "navigator", "--n", "many"), "--n"),
+    # --seconds is one option: each command's own range is checked by the command
+    (("animate", "paper-1", "-o", "a.gif", "--seconds", "0.5"), "--seconds"),
+    (("bench", "vss", "--seconds", "601"), "--seconds"),
+    (("bench", "vss", "--seconds", "nan"), "--seconds"),
 ])
 def test_a_shared_option_out_of_its_range_is_one_line_naming_it(monkeypatch, capsys, argv,
                                                                  option):
@@ -588,10 +592,172 @@ def test_one_json_emitter_nan_as_null(capsys):
     emit_json({"a": float("nan"), "b": [1.5, float("inf")], "c": (1, 2)})
     assert capsys.readouterr().out == '{"a": null, "b": [1.5, null], "c": [1, 2]}\n'
     # every --json goes through it: json.dumps is left only where no report is written
-    # (show's indented scenario, simulate's ticks streamed one at a time)
+    # (show's indented scenario; simulate's ticks are streamed by report.write_run_json)
     src = Path(pfnav.__file__).parent
     calls = {name: sum(isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
                        and node.func.attr == "dumps"
                        for node in ast.walk(ast.parse((src / name).read_text())))
              for name in ("cli.py", "benchcli.py", "soccercli.py", "tunecli.py")}
-    assert calls == {"cli.py": 3, "benchcli.py": 0, "soccercli.py": 0, "tunecli.py": 0}
+    assert calls == {"cli.py": 1, "benchcli.py": 0, "soccercli.py": 0, "tunecli.py": 0}
+
+
+def _every_option():
+    """(the command's path, the option) for every option of every command."""
+    import typer
+
+    def walk(command, path):
+        for param in command.params:
+            if param.param_type_name == "option":
+                yield " ".join(path), param
+        for name, sub in sorted(getattr(command, "commands", {}).items()):
+            yield from walk(sub, [*path, name])
+
+    return list(walk(typer.main.get_command(app), []))
+
+
+def test_an_option_name_has_one_help_and_one_range_across_commands():
+    # --seconds was "Duration." with 1 to 120 in animate, "Length of a match (s)." in
+    # match, "Match time played through the sockets." with 0.1 to 600 in bench vss, ...
+    seen: dict[str, dict] = {}
+    for path, param in _every_option():
+        what = (param.help, param.min, param.max, getattr(param, "min_open", False),
+                getattr(param, "max_open", False))
+        for name in param.opts + param.secondary_opts:
+            if name.startswith("--"):
+                seen.setdefault(name, {}).setdefault(what, []).append(path)
+    clashes = {name: ways for name, ways in seen.items() if len(ways) > 1}
+    assert not clashes, clashes
+    assert len(seen["--seconds"][next(iter(seen["--seconds"]))]) >= 7  # the walk saw them
+
+
+def test_an_option_two_commands_take_is_declared_in_options():
+    import ast
+    from pathlib import Path
+
+    commands: dict[str, set[str]] = {}
+    for path, param in _every_option():
+        for name in param.opts:
+            commands.setdefault(name, set()).add(path)
+    shared = {name for name, where in commands.items() if len(where) > 1 and name != "--help"}
+    src = Path(pfnav.__file__).parent
+    written = {}
+    for path in sorted(src.glob("*cli*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
+                    and node.func.attr == "Option"):
+                for arg in node.args:
+                    if isinstance(arg, ast.Constant) and arg.value in shared:
+                        written[arg.value] = path.name
+    assert {"--seconds", "--out", "--blue", "--noise", "--rate", "--method"} <= shared
+    assert not written, written
+
+
+# --- one registration style, one bench runner (issue 28 item 8) ---------------------------
+
+CLI_MODULES = ("cli.py", "benchcli.py", "soccercli.py", "tunecli.py")
+
+
+def _cli_trees():
+    import ast
+    from pathlib import Path
+
+    src = Path(pfnav.__file__).parent
+    return {name: ast.parse((src / name).read_text()) for name in CLI_MODULES}
+
+
+def _decorated_commands(tree):
+    """(the Typer a function is decorated on, the command's name, the function)."""
+    import ast
+
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef):
+            for dec in node.decorator_list:
+                if (isinstance(dec, ast.Call) and isinstance(dec.func, ast.Attribute)
+                        and dec.func.attr == "command"):
+                    yield dec.func.value.id, dec.args[0].value, node
+
+
+def test_every_command_is_registered_one_way():
+    # commands were decorated on sub-apps, registered as app.command("tune")(fn) by a
+    # register(app) function, and added with add_typer
+    import ast
+
+    import typer
+
+    decorated = set()
+    for name, tree in _cli_trees().items():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Call):
+                inner = node.func.func
+                assert not (isinstance(inner, ast.Attribute) and inner.attr == "command"), \
+                    f"{name}: app.command(...)(fn) at line {node.lineno}"
+            if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) \
+                    and node.func.attr == "add_typer":
+                assert name == "cli.py", f"{name} adds an app at line {node.lineno}"
+        decorated |= {cmd for _, cmd, _ in _decorated_commands(tree)}
+    group = typer.main.get_command(app)
+    every = set(group.commands) - {"bench"} | set(group.commands["bench"].commands)
+    assert decorated == every
+
+
+def test_the_command_list_keeps_its_order():
+    import typer
+
+    assert list(typer.main.get_command(app).commands) == [
+        "match", "replay", "vss", "fake-sim", "tune", "plan", "figures", "plot", "animate",
+        "scenarios", "show", "methods", "batch", "simulate", "serve", "bench"]
+
+
+def test_every_bench_goes_through_the_runner_and_its_table_is_its_modules():
+    # benchcli held each bench's table (rich Tables, typer.echo'd lines) beside its options
+    import ast
+    import importlib
+
+    tree = _cli_trees()["benchcli.py"]
+    source = ast.unparse(tree)
+    assert "Table" not in source and "add_row" not in source
+    commands = list(_decorated_commands(tree))
+    assert len(commands) >= 9
+    for _, name, fn in commands:
+        called = {n.func.id for n in ast.walk(fn)
+                  if isinstance(n, ast.Call) and isinstance(n.func, ast.Name)}
+        assert called & {"run_bench", "_soccer_bench"}, name
+        echoed = [n for n in ast.walk(fn) if isinstance(n, ast.Attribute) and n.attr == "echo"]
+        assert not echoed, name
+        module = importlib.import_module(f"pfnav.bench.{name}")
+        assert callable(module.render), name
+
+
+def test_typer_is_pinned_below_its_next_release_and_its_internals_are_used_in_one_place():
+    # clihelpers subclasses typer.core's classes: a new typer may change them unannounced
+    import ast
+    import re
+    from importlib.metadata import version
+    from pathlib import Path
+
+    from packaging.requirements import Requirement
+
+    root = Path(pfnav.__file__).parents[2]
+    text = (root / "pyproject.toml").read_text()
+    spec = Requirement(re.search(r'"(typer[^"]*)"', text).group(1)).specifier
+    assert any(s.operator == "<" for s in spec) and version("typer") in spec, spec
+    users = set()
+    for path in sorted(Path(pfnav.__file__).parent.rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("typer."):
+                users.add(path.name)
+    assert users == {"clihelpers.py"}
+
+
+def test_the_cli_modules_are_under_their_cap_and_no_function_is_long():
+    # cli.py sat at 499 lines, at the 500-line cap; tune's command was 69 lines
+    import ast
+    from pathlib import Path
+
+    src = Path(pfnav.__file__).parent
+    names = [*CLI_MODULES, "cliutil.py", "clihelpers.py", "options.py"]
+    assert len((src / "cli.py").read_text().splitlines()) <= 450
+    for name in names:
+        for node in ast.walk(ast.parse((src / name).read_text())):
+            if isinstance(node, ast.FunctionDef):
+                assert node.end_lineno - node.lineno < 60, (name, node.name)

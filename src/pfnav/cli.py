@@ -2,27 +2,37 @@
 
 Exit codes: 0 the goal was reached; 1 planned but not reached (the outcome says why);
 2 bad input (one line on standard error, no traceback); 3 an internal error. The shared
-pieces are in ``cliutil.py``, the ``pfnav bench`` commands in ``benchcli.py``.
+pieces are in ``cliutil.py``, the shared options in ``options.py``, the help's layout and
+``main``'s helpers in ``clihelpers.py``.
+
+How a command is registered, the one way: a function decorated with
+``@<its module's Typer>.command("name")``, its options the ``Annotated`` types of
+``options.py``. cli.py's own commands are on ``commands``, the match's on
+``soccercli.soccer_app``, tune on ``tunecli.tune_app``, the benchmarks on
+``benchcli.bench_app``; the ``pfnav`` app (only its callback is here) adds each with
+``add_typer``: without a name its commands join pfnav's list, ``bench`` with one is a group.
+Those modules import typer and options at the top and the library inside each command, so
+a command loads only what it needs (tests/test_layout.py's LAZY_OK).
 """
 
 from __future__ import annotations
 
-import inspect
 import json
 import sys
-import warnings
 from pathlib import Path
-from typing import Optional
 
 import typer
-from typer.core import TyperCommand, TyperGroup
 
 from pfnav import report
 from pfnav.benchcli import bench_app
-from pfnav.clihelpers import command_of, every_key, kernel_notice, listing, missing_extra, typed
+from pfnav.clihelpers import (
+    every_key,
+    guarded,
+    listing,
+    tidy_help,
+)
 from pfnav.cliutil import (
     EXIT_BAD_INPUT,
-    EXIT_INTERNAL,
     EXIT_NOT_REACHED,
     EXIT_REACHED,
     bound_socket,
@@ -35,9 +45,22 @@ from pfnav.cliutil import (
     writing,
 )
 from pfnav.errors import suggest
-from pfnav.options import HIDDEN_ALIASES, Csv, Gif, Json, Plot
-from pfnav.soccercli import register as register_soccer
-from pfnav.tunecli import register as register_tune
+from pfnav.options import (
+    Csv,
+    Engine,
+    Gif,
+    Json,
+    MaybeRate,
+    MaybeSeconds,
+    Method,
+    Out,
+    Plot,
+    Scenario,
+    Seconds,
+    Sets,
+)
+from pfnav.soccercli import soccer_app
+from pfnav.tunecli import tune_app
 
 app = typer.Typer(
     add_completion=False,
@@ -47,54 +70,12 @@ app = typer.Typer(
     help="Mobile robot navigation with artificial potential fields (Soares & Alsina).",
 )
 
+#: cli.py's own commands (the module docstring says how every command is registered).
+commands = typer.Typer()
+app.add_typer(soccer_app)
+app.add_typer(tune_app)
+app.add_typer(commands)
 app.add_typer(bench_app, name="bench")
-register_soccer(app)
-register_tune(app)
-
-
-class _FlagHelp:
-    """``--help`` shown with no value type (newer Typer shows ``<bool>``), and the hidden
-    aliases (``options.HIDDEN_ALIASES``) left out of it: they still parse."""
-
-    def get_help_option(self, ctx):
-        option = super().get_help_option(ctx)  # type: ignore[misc]
-        if option is not None:
-            option.metavar = ""
-        return option
-
-    def format_help(self, ctx, formatter):
-        names = [(param, param.opts) for param in self.get_params(ctx)  # type: ignore[attr-defined]
-                 if HIDDEN_ALIASES.intersection(param.opts)]
-        for param, opts in names:  # only while the help is written: parsing reads opts anew
-            param.opts = [name for name in opts if name not in HIDDEN_ALIASES]
-        try:
-            return super().format_help(ctx, formatter)  # type: ignore[misc]
-        finally:
-            for param, opts in names:
-                param.opts = opts
-
-
-class _Command(_FlagHelp, TyperCommand):
-    """A command, its ``--help`` shown as a flag."""
-
-
-class _Group(_FlagHelp, TyperGroup):
-    """A group of commands, its ``--help`` shown as a flag."""
-
-
-def _tidy_help(*apps: typer.Typer) -> None:
-    """Each command's summary (its docstring's first paragraph) as one line, since in the
-    list of commands Typer's rich help keeps the source's line breaks; and ``--help``
-    shown as the flag it is."""
-    for group in apps:
-        if getattr(group.info.cls, "value", group.info.cls) in (None, TyperGroup):
-            group.info.cls = _Group
-        for info in group.registered_commands:
-            doc = info.help or inspect.getdoc(info.callback) or ""
-            if info.short_help is None and doc:
-                info.short_help = " ".join(doc.split("\n\n")[0].split())
-            if info.cls in (None, TyperCommand):
-                info.cls = _Command
 
 
 # (Flags are declared with metavar="": Typer would show them as taking a <bool> value.)
@@ -124,19 +105,15 @@ def options(
     _DEBUG["on"] = debug
 
 
-@app.command("plan")
+@commands.command("plan")
 def plan_command(
-    scenario: str = typer.Argument(..., help="A built-in name (see `pfnav scenarios`) or a "
-                                        "YAML / TOML / JSON file."),
+    scenario: Scenario,
     as_json: Json = False,
     csv_file: Csv = None,
     plot_file: Plot = None,
-    method: Optional[str] = typer.Option(None, "--method", help="Planning method "
-                                         "(see `pfnav methods`); default: the scenario's."),
-    engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
-    sets: Optional[list[str]] = typer.Option(None, "--set", help="KEY=VALUE: change a "
-                                             "scenario key for this run (d0=0.2, "
-                                             "max_steps=5000, goal=[0.5,0.5]); repeatable."),
+    method: Method = None,
+    engine: Engine = "auto",
+    sets: Sets = None,
 ):
     """Plan a path from the scenario's start to its goal."""
     if csv_file is not None:
@@ -164,11 +141,13 @@ def plan_command(
     raise typer.Exit(EXIT_REACHED if result.reached else EXIT_NOT_REACHED)
 
 
-@app.command("figures")
+@commands.command("figures")
 def figures_command(
-    out: Path = typer.Option(Path("figures"), "-o", "--out", help="Folder for the PNG files."),
+    out: Out = Path("figures"),
 ):
-    """Write the paper's Figures 2–7 (surfaces and the three experiments) as PNG files."""
+    """Write the paper's Figures 2–7 (surfaces and the three experiments) as PNG files.
+
+    They go in the --out folder."""
     if out.exists() and not out.is_dir():
         raise fail(f"{out}: --out: is a file, not a folder")
     from pfnav.paper import write_figures
@@ -179,14 +158,16 @@ def figures_command(
         typer.echo(f"wrote {path}", err=True)
 
 
-@app.command("plot")
+@commands.command("plot")
 def plot_command(
-    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    out: Path = typer.Option(..., "-o", "--out", help="The figure: .png or .svg."),
+    scenario: Scenario,
+    out: Out,
     kind: str = typer.Option("path", "--kind", help="path, contour, quiver or surface."),
-    method: Optional[str] = typer.Option(None, "--method", help="Planning method."),
+    method: Method = None,
 ):
-    """Draw a scenario's plan: the path, the potential's contours, its forces or its surface."""
+    """Draw a scenario's plan: the path, the potential's contours, its forces or its surface.
+
+    --out is the figure: .png or .svg."""
     from pfnav.viz.fields import KINDS
 
     if kind not in KINDS:
@@ -202,15 +183,19 @@ def plot_command(
     typer.echo(f"wrote {out}", err=True)
 
 
-@app.command("animate")
+@commands.command("animate")
 def animate_command(
-    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
-    out: Path = typer.Option(..., "-o", "--out", help="The animation: .gif, or .mp4 with ffmpeg."),
-    seconds: float = typer.Option(10.0, "--seconds", min=1.0, max=120.0, help="Duration."),
+    scenario: Scenario,
+    out: Out,
+    seconds: Seconds = 10.0,
     fps: int = typer.Option(15, "--fps", min=1, max=60, help="Frames per second."),
-    method: Optional[str] = typer.Option(None, "--method", help="Planning method."),
+    method: Method = None,
 ):
-    """Animate the robot (its footprint and heading) along the planned path, with a trail."""
+    """Animate the robot (its footprint and heading) along the planned path, with a trail.
+
+    --seconds long (1 to 120); --out is the animation: .gif, or .mp4 with ffmpeg."""
+    if not 1.0 <= seconds <= 120.0:
+        raise fail(f"--seconds: expected a number of seconds from 1 to 120 (got {seconds})")
     check_writable(out, (".gif", ".mp4"), "--out")
     loaded, result = _plan(scenario, method)
     from pfnav.progress import progress
@@ -242,7 +227,7 @@ def _plan(scenario: str, method: str | None, *, engine: str = "auto",
     return loaded, result
 
 
-@app.command("scenarios")
+@commands.command("scenarios")
 def scenarios_command():
     """List the built-in scenarios, a line each."""
     from pfnav.scenarios import BUILTINS
@@ -250,9 +235,9 @@ def scenarios_command():
     listing([(name, raw.get("description", "")) for name, raw in BUILTINS.items()], 10)
 
 
-@app.command("show")
+@commands.command("show")
 def show_command(
-    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
+    scenario: Scenario,
     as_json: Json = False,
 ):
     """Print a scenario with every key filled in: a template for your own files."""
@@ -268,7 +253,7 @@ def show_command(
         typer.echo(yaml.safe_dump(mapping, sort_keys=False, default_flow_style=None).rstrip())
 
 
-@app.command("methods")
+@commands.command("methods")
 def methods_command():
     """List the planning methods, a line each: the name, then what it does."""
     from pfnav.planners.registry import METHODS
@@ -276,15 +261,14 @@ def methods_command():
     listing([(entry.name, entry.description) for entry in METHODS.values()], 18)
 
 
-@app.command("batch")
+@commands.command("batch")
 def batch_command(
     path: Path = typer.Argument(..., help="A folder of scenario files, or one file holding "
                                      "many (a list, or a `scenarios:` list / [[scenarios]])."),
     as_json: Json = False,
     csv_file: Csv = None,
-    engine: str = typer.Option("auto", "--engine", help="auto, kernel or reference."),
-    method: Optional[str] = typer.Option(None, "--method", help="Planning method for every "
-                                         "scenario (see `pfnav methods`); default: each one's."),
+    engine: Engine = "auto",
+    method: Method = None,
     keep_going: bool = typer.Option(False, "--keep-going", metavar="", help="Report bad "
                                     "files on standard error and plan the rest; exit 2 if any "
                                     "was bad."),
@@ -327,20 +311,18 @@ def batch_command(
     raise typer.Exit(EXIT_REACHED if all(r.reached for r in results) else EXIT_NOT_REACHED)
 
 
-@app.command("simulate")
+@commands.command("simulate")
 def simulate_command(
-    scenario: str = typer.Argument(..., help="A built-in name or a scenario file."),
+    scenario: Scenario,
     as_json: Json = False,
-    rate: Optional[float] = typer.Option(None, "--rate", help="Frames a second, 1 to "
-                                         "10,000; default: the scenario's sim.rate_hz (60, "
-                                         "the league's)."),
-    seconds: Optional[float] = typer.Option(None, "--seconds", help="Time limit of the run; "
-                                            "default: the scenario's sim.time_limit_s (20)."),
-
+    rate: MaybeRate = None,
+    seconds: MaybeSeconds = None,
     gif_file: Gif = None,
     plot_file: Plot = None,
 ):
-    """Drive the robot to the ball in closed loop: the Navigator at each camera frame."""
+    """Drive the robot to the ball in closed loop: the Navigator at each camera frame.
+
+    --seconds is the run's time limit (default: the scenario's sim.time_limit_s, 20)."""
     from pfnav.robot.simulate import RunOutcome, simulate
     from pfnav.scenarios.io import load_scenario
 
@@ -351,13 +333,8 @@ def simulate_command(
     with user_errors():
         loaded = load_scenario(scenario)
         run = simulate(loaded, rate_hz=rate, seconds=seconds)
-    if as_json:  # the same object as json.dumps(run.to_dict()), written a tick at a time
-        head = json.dumps(report.finite(run.to_dict(include_ticks=False)))
-        out = sys.stdout
-        out.write(head[:-1] + ', "per_tick": [')
-        for k, tick in enumerate(run.iter_ticks()):
-            out.write((", " if k else "") + json.dumps(report.finite(tick)))
-        out.write("]}\n")
+    if as_json:
+        report.write_run_json(run, sys.stdout)
     else:
         typer.echo(run.summary())
     if plot_file is not None:
@@ -378,7 +355,7 @@ def simulate_command(
     raise typer.Exit(EXIT_REACHED if run.outcome is RunOutcome.REACHED else EXIT_NOT_REACHED)
 
 
-@app.command("serve")
+@commands.command("serve")
 def serve_command(
     host: str = typer.Option("127.0.0.1", "--host", help="The address to listen on "
                              "(127.0.0.1: this machine only)."),
@@ -420,30 +397,7 @@ def serve_command(
         web.state.pool.close()
 
 
-def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
-    """Warnings as one line on standard error: ``pfnav: warning: ...``."""
-    typer.echo(f"pfnav: warning: {message}", err=True)
-
-
-def _is(exc: BaseException, name: str) -> bool:
-    """Whether ``exc`` is click's exception of that name (typer bundles its own click in
-    newer releases, so the class is matched by name)."""
-    return any(k.__name__ == name for k in type(exc).__mro__)
-
-
-def _usage_line(exc) -> str:
-    """A usage error as one line: the command, what was wrong (click's message, with its
-    suggestion where it has one), and where the help is."""
-    what = " ".join(exc.format_message().split())
-    ctx = getattr(exc, "ctx", None)
-    if ctx is None:
-        return what
-    path = ctx.command_path
-    where = path.split(" ", 1)[1] + ": " if " " in path else ""
-    return f"{where}{what} (see {path} --help)"
-
-
-_tidy_help(app, bench_app)  # every command registered by now
+tidy_help(app)  # every command registered by now
 
 
 def main() -> None:
@@ -454,45 +408,8 @@ def main() -> None:
     wrong inside pfnav is an internal error: one line on standard error and exit code 3,
     never a traceback with the exit code of an outcome (``--debug`` shows it).
     """
-    shown = warnings.showwarning
-    warnings.showwarning = _show_warning
-    argv = sys.argv[1:]
-    hint = f"run pfnav --debug {typed([a for a in argv if a != '--debug'])} for the traceback"
-    kernel_notice()
-    try:
-        code = app(standalone_mode=False, prog_name="pfnav")
-        raise SystemExit(code if isinstance(code, int) else 0)
-    except SystemExit:
-        raise
-    except KeyboardInterrupt:
-        typer.echo("pfnav: interrupted", err=True)
-        raise SystemExit(130) from None
-    except MemoryError:
-        if _DEBUG["on"]:
-            raise
-        typer.echo(f"pfnav: internal error: out of memory ({hint})", err=True)
-        raise SystemExit(EXIT_INTERNAL) from None
-    except Exception as exc:  # noqa: BLE001 - the one place every other error lands
-        if _is(exc, "ClickException"):  # a usage error: one line, not typer's panel
-            if not _is(exc, "NoArgsIsHelpError"):  # that one has shown the help
-                typer.echo(f"pfnav: error: {_usage_line(exc)}", err=True)
-            raise SystemExit(getattr(exc, "exit_code", 2)) from None
-        if _is(exc, "Abort"):
-            typer.echo("pfnav: aborted", err=True)
-            raise SystemExit(1) from None
-        missing = missing_extra(exc)
-        if missing is not None:  # not installed: bad input, under --debug too
-            module, extra = missing
-            typer.echo(f"pfnav: error: {command_of(argv)} needs the {extra} extra ({module} is "
-                       f'not installed): pip install ".[{extra}]"', err=True)
-            raise SystemExit(EXIT_BAD_INPUT) from None
-        if _DEBUG["on"]:
-            raise
-        what = str(exc).splitlines()[0][:300] if str(exc) else ""
-        typer.echo(f"pfnav: internal error: {type(exc).__name__}: {what} ({hint})", err=True)
-        raise SystemExit(EXIT_INTERNAL) from None
-    finally:
-        warnings.showwarning = shown
+    guarded(lambda: app(standalone_mode=False, prog_name="pfnav"), sys.argv[1:],
+            debug=lambda: _DEBUG["on"])
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -9,7 +9,23 @@ from typing import Optional
 import typer
 
 from pfnav.cliutil import check_writable, emit_json, fail, user_errors, writing
-from pfnav.options import Gif, Json, MatchSeconds, Seed
+from pfnav.options import (
+    Blue,
+    Commands,
+    Delay,
+    Gif,
+    Json,
+    MaybeSeconds,
+    Noise,
+    Rate,
+    Seconds,
+    Seed,
+    Vision,
+    Yellow,
+)
+
+#: The commands, added to pfnav's own list (cli.py's docstring says how).
+soccer_app = typer.Typer()
 
 #: The options whose names are not their MatchConfig key's.
 OPTIONS = {"noise_m": "--noise", "delay_ticks": "--delay"}
@@ -33,14 +49,14 @@ def match_config(**options):
     return config
 
 
+@soccer_app.command("match")
 def match_command(
-    seconds: MatchSeconds = 60.0,
+    seconds: Seconds = 60.0,
     seed: Seed = 0,
-    blue: str = typer.Option("pfnav", "--blue", help="Blue's strategy: a registered name "
-                             "(pfnav, chaser) or module:Class."),
-    yellow: str = typer.Option("chaser", "--yellow", help="Yellow's strategy."),
-    noise: float = typer.Option(0.0, "--noise", help="The camera's noise on positions (m)."),
-    delay: int = typer.Option(0, "--delay", help="The camera's delay (frames)."),
+    blue: Blue = "pfnav",
+    yellow: Yellow = "chaser",
+    noise: Noise = 0.0,
+    delay: Delay = 0,
     periods: int = typer.Option(1, "--periods", help="1, or 2 halves (the other team kicks "
                                 "off the second)."),
     as_json: Json = False,
@@ -81,6 +97,7 @@ def match_command(
         typer.echo(f"wrote {gif_file}", err=True)
 
 
+@soccer_app.command("replay")
 def replay_command(
     record_file: Path = typer.Argument(..., help="A match record (pfnav match --record)."),
     as_json: Json = False,
@@ -124,22 +141,21 @@ def replay_command(
         typer.echo(f"wrote {gif_file}", err=True)
 
 
+@soccer_app.command("vss")
 def vss_command(
     team: str = typer.Option("blue", "--team", help="blue or yellow."),
     strategy: str = typer.Option("pfnav", "--strategy", help="A registered strategy or "
                                  "module:Class."),
-    vision: str = typer.Option("127.0.0.1:10002", "--vision", help="Where to listen for "
-                               "vision (unicast; FIRASim's default is a multicast "
-                               "group: point it at 127.0.0.1)."),
-    commands: str = typer.Option("127.0.0.1:20011", "--commands", help="Where to send "
-                                 "commands (FIRASim's default)."),
-    seconds: Optional[float] = typer.Option(None, "--seconds", help="Stop after this long "
-                                            "(default: until interrupted)."),
+    vision: Vision = "127.0.0.1:10002",
+    commands: Commands = "127.0.0.1:20011",
+    seconds: MaybeSeconds = None,
     silence: float = typer.Option(0.5, "--silence", help="Stop the robots when vision is "
                                   "silent this long (s)."),
-    rate: float = typer.Option(60.0, "--rate", help="The simulator's frame rate."),
+    rate: Rate = 60.0,
 ):
-    """Play a team on FIRASim's protocol: vision packets in, wheel commands out."""
+    """Play a team on FIRASim's protocol: vision packets in, wheel commands out.
+
+    It stops after --seconds (default: when interrupted); --rate is the simulator's."""
     from pfnav.vss.client import VssClient, address
 
     with user_errors():
@@ -174,16 +190,16 @@ def _vss_line(stats: dict, latency) -> str:
     return line
 
 
+@soccer_app.command("fake-sim")
 def fake_sim_command(
     remote: str = typer.Option("blue", "--remote", help="The team a client plays over the "
                                "sockets: blue or yellow."),
     opponent: str = typer.Option("chaser", "--opponent", help="The other team's strategy, "
                                  "played in-process."),
-    seconds: MatchSeconds = 60.0,
+    seconds: Seconds = 60.0,
     seed: Seed = 0,
-    vision: str = typer.Option("127.0.0.1:10002", "--vision", help="Where to send vision."),
-    commands: str = typer.Option("127.0.0.1:20011", "--commands", help="Where to listen for "
-                                 "commands."),
+    vision: Vision = "127.0.0.1:10002",
+    commands: Commands = "127.0.0.1:20011",
     wait: float = typer.Option(0.5, "--wait", help="How long to wait a frame for commands."),
 ):
     """A fake FIRASim: pfnav's match on the league's protocol, in lockstep with a client."""
@@ -210,11 +226,3 @@ def fake_sim_command(
         fake.close()
     typer.echo(result.summary())
     typer.echo(", ".join(f"{k} {v}" for k, v in fake.stats.items()))
-
-
-def register(app: typer.Typer) -> None:
-    """Add the commands to the ``pfnav`` app."""
-    app.command("match")(match_command)
-    app.command("replay")(replay_command)
-    app.command("vss")(vss_command)
-    app.command("fake-sim")(fake_sim_command)

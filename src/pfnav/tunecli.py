@@ -3,19 +3,21 @@
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from pathlib import Path
 from typing import Optional
 
 import typer
 
-from pfnav.cliutil import check_writable, emit_json, fail, user_errors, wide_console, writing
+from pfnav.cliutil import check_output, emit_json, fail, user_errors, wide_console, writing
 from pfnav.files import atomic_path
-from pfnav.options import MAX_COUNT, Count, Jobs, Json, Plot, Scheduler, Seed
+from pfnav.options import MAX_COUNT, Count, Jobs, Json, Plot, Sampler, Scheduler, Seed
 from pfnav.progress import progress
 
+#: The command, added to pfnav's own list (cli.py's docstring says how).
+tune_app = typer.Typer()
 
+
+@tune_app.command("tune")
 def tune_command(
     bench: str = typer.Option("quality", "--bench", help="quality, motion or match."),
     objectives: str = typer.Option("success,length_ratio", "--objectives",
@@ -26,7 +28,7 @@ def tune_command(
                                "study)."),
     n: Count = 100,
     seed: Seed = 0,
-    method: str = typer.Option("nsga2", "--method", help="nsga2 or tpe."),
+    method: Sampler = "nsga2",
     storage: Optional[str] = typer.Option(None, "--storage", help="sqlite:///study.db: "
                                           "resumable."),
     scheduler: Scheduler = None,
@@ -53,23 +55,8 @@ def tune_command(
         check_output(params_file, (".yaml", ".yml"), "--params")
     with user_errors():
         names = check(bench, objectives.split(","))
-        from pfnav.tune.study import check_storage, run_study
-
-        check_storage(storage)
-        client = None
-        if scheduler is not None:
-            from pfnav.bench.dispatch import connect
-
-            client = connect(scheduler)
-        try:
-            # A unit a trial, then a unit a setting checked on the held-out scenes.
-            with progress(trials, "tune") as bar:
-                rep = run_study(bench, names, trials=trials, n=n, seed=seed, method=method,
-                                storage=storage, jobs=jobs, scheduler=client,
-                                check_n=check_n, progress=bar.advance, more=bar.more)
-        finally:
-            if client is not None:
-                client.close()
+        rep = _study(bench, names, scheduler, trials=trials, n=n, seed=seed, method=method,
+                     storage=storage, jobs=jobs, check_n=check_n)
     if as_json:
         emit_json(rep)
     else:
@@ -87,19 +74,25 @@ def tune_command(
         typer.echo(f"wrote {params_file}", err=True)
 
 
-def check_output(path: Path, suffixes: tuple[str, ...], option: str) -> None:
-    """``check_writable``, and a file really made and removed in the folder, so that a
-    folder that cannot be written (``/proc``, read-only, no permission; ``os.access`` says
-    yes to root everywhere) is refused before the study runs, not after."""
-    check_writable(path, suffixes, option)
-    parent = path.parent if str(path.parent) else Path(".")
+def _study(bench: str, names: list[str], scheduler: Optional[str], *, storage: Optional[str],
+           trials: int, **settings) -> dict:
+    """The study's report: its storage checked, then run here or on ``scheduler``'s Dask
+    cluster, a progress unit a trial and then one a setting checked on the held-out scenes."""
+    from pfnav.tune.study import check_storage, run_study
+
+    check_storage(storage)
+    client = None
+    if scheduler is not None:
+        from pfnav.bench.dispatch import connect
+
+        client = connect(scheduler)
     try:
-        fd, probe = tempfile.mkstemp(dir=parent, prefix=f".{path.name}.", suffix=".probe")
-    except OSError as exc:
-        raise fail(f"{path}: {option}: cannot write in '{parent}': "
-                   f"{exc.strerror or exc}") from None
-    os.close(fd)
-    os.unlink(probe)
+        with progress(trials, "tune") as bar:
+            return run_study(bench, names, trials=trials, storage=storage, scheduler=client,
+                             progress=bar.advance, more=bar.more, **settings)
+    finally:
+        if client is not None:
+            client.close()
 
 
 def params_block(rep: dict) -> str:
@@ -136,8 +129,3 @@ def front_table(rep: dict):
             cells += [fmt((row["tuning"] or {}).get(o)), fmt(row["held_out"].get(o))]
         t.add_row(*cells)
     return t
-
-
-def register(app: typer.Typer) -> None:
-    """Add the command to the ``pfnav`` app."""
-    app.command("tune")(tune_command)
