@@ -14,7 +14,19 @@ from pfnav.errors import PfnavError, ScenarioError
 from pfnav.planners.api import plan, plan_many
 from pfnav.planners.registry import METHODS, method
 from pfnav.planners.result import Outcome, PlanResult
-from pfnav.robot import DiffDrive, Navigator, WheelCommand, simulate
+from pfnav.robot import (
+    Approach,
+    Control,
+    DiffDrive,
+    Escape,
+    Navigator,
+    Potential,
+    Prediction,
+    Safety,
+    Settings,
+    WheelCommand,
+    simulate,
+)
 from pfnav.scenarios.builtin import BUILTINS
 from pfnav.scenarios.io import load_scenario, load_scenarios
 from pfnav.scenarios.model import Params, Scenario, WallParams
@@ -35,7 +47,8 @@ def __getattr__(name: str):
     raise AttributeError(f"module 'pfnav' has no attribute '{name}'")
 
 __all__ = [
-    "BUILTINS", "METHODS", "DiffDrive", "Navigator", "Outcome", "Params", "PfnavError",
-    "PlanResult", "Scenario", "ScenarioError", "WallParams", "WheelCommand", "load_scenario",
+    "BUILTINS", "METHODS", "Approach", "Control", "DiffDrive", "Escape", "Navigator",
+    "Outcome", "Params", "PfnavError", "PlanResult", "Potential", "Prediction", "Safety",
+    "Scenario", "ScenarioError", "Settings", "WallParams", "WheelCommand", "load_scenario",
     "load_scenarios", "method", "plan", "plan_many", "simulate", "__version__",
 ]

@@ -13,6 +13,8 @@ import math
 from collections.abc import Iterable
 from numbers import Integral, Real
 
+import numpy as np
+
 from pfnav.errors import ScenarioError, cut
 
 #: Bounds far beyond any use keep every product in the planner finite (no input may make
@@ -90,6 +92,17 @@ def one_of(value: object, allowed: tuple[str, ...], key: str, *,
     names = [f"'{a}'" for a in allowed]
     listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " or " + names[-1]
     raise ScenarioError(f"input should be {listed} (got {show(value)})", source=source, key=key)
+
+
+def flag(value: object, key: str, *, source: str | None = None) -> bool:
+    """``value`` as a bool: True, False (numpy's too) or the numbers 1 and 0 (as a
+    strategy's ``[key=number]`` settings give them), else a ScenarioError."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, Real) and value in (0, 1):
+        return bool(value)
+    raise ScenarioError(f"input should be true or false (got {show(value)})", source=source,
+                        key=key)
 
 
 def text(value: object, key: str, *, source: str | None = None) -> str:

@@ -6,7 +6,7 @@ import pytest
 import pfnav
 from pfnav.fields import Attractive, GoalNearRepulsive
 from pfnav.geometry import Obstacle, ObstacleArrays
-from pfnav.robot import Navigator
+from pfnav.robot import Navigator, Potential
 
 BODIES = ObstacleArrays.from_obstacles(
     [Obstacle((0.6, 0.6)), Obstacle((0.65, 0.52), "square", 0.075, 0.3),
@@ -81,7 +81,7 @@ def test_the_kernel_engine_says_it_cannot_run_it():
 @pytest.mark.parametrize("barrier", ["paper", "goal-near-1", "goal-near-2"])
 def test_the_navigator_feels_the_fields_force(barrier):
     s = pfnav.load_scenario({**NEAR, "barrier": barrier})
-    nav = Navigator(barrier=barrier)
+    nav = Navigator(potential=Potential(barrier=barrier))
     field = s.potential()
     centres = [c for o in s.obstacles for c in o.center]
     for q in [(0.9, 0.75), (1.0, 0.72), (0.5, 0.5), (1.05, 0.78)]:

@@ -10,6 +10,7 @@ import pytest
 import pfnav
 from pfnav.robot import DiffDrive, Navigator, RunOutcome, simulate
 from pfnav.robot.drive import arc
+from pfnav.robot.settings import Approach, Control, Escape, Potential, Prediction, Safety
 from pfnav.scenarios.random import random_soccer_scenes
 from pfnav.units import wrap
 
@@ -89,9 +90,11 @@ def test_a_robot_crossing_its_way_is_avoided_with_prediction(x0, y0, speed):
     s = pfnav.load_scenario({"start": [0.2, 0.65, 0], "goal": [1.3, 0.65],
                              "obstacles": [[x0, y0]]})
     crossing = [(0.0, -speed)]
-    blind = simulate(s, Navigator(horizon=0.0, dodge=False, safety=False),
+    blind = simulate(s, Navigator(prediction=Prediction(horizon=0.0), escape=Escape(dodge=False),
+                                   safety=False),
                      obstacle_velocities=crossing)
-    seeing = simulate(s, Navigator(horizon=1.0, dodge=False, safety=False),
+    seeing = simulate(s, Navigator(prediction=Prediction(horizon=1.0), escape=Escape(dodge=False),
+                                    safety=False),
                       obstacle_velocities=crossing)
     assert blind.outcome is RunOutcome.COLLISION
     assert seeing.outcome is RunOutcome.REACHED and seeing.collisions == 0
@@ -106,17 +109,20 @@ def test_a_rolling_ball_is_met_where_it_will_be():
     assert abs(fy) < 1e-12
 
 
-@pytest.mark.parametrize("kwargs,key", [
-    ({"rate_hz": 0}, "rate_hz"), ({"rate_hz": math.nan}, "rate_hz"),
-    ({"d0": -1}, "params.d0"), ({"eta": -2}, "params.eta"), ({"xi": 0}, "params.xi"),
-    ({"horizon": -1}, "horizon"), ({"cruise": 1.5}, "cruise"), ({"method": "navfn"}, "method"),
-    ({"robot": "vss"}, "robot"), ({"field_size": (0, 1)}, "field.size.0"),
-    ({"lookahead_step": 0}, "lookahead_step"), ({"approach_retry": -0.1}, "approach_retry"),
-    ({"approach_retry": math.nan}, "approach_retry"), ({"approach_run_up": -1}, "approach_run_up"),
+@pytest.mark.parametrize("make,kwargs,key", [
+    (Navigator, {"rate_hz": 0}, "rate_hz"), (Navigator, {"rate_hz": math.nan}, "rate_hz"),
+    (Potential, {"d0": -1}, "params.d0"), (Potential, {"eta": -2}, "params.eta"),
+    (Potential, {"xi": 0}, "params.xi"), (Prediction, {"horizon": -1}, "horizon"),
+    (Control, {"cruise": 1.5}, "cruise"), (Navigator, {"method": "navfn"}, "method"),
+    (Navigator, {"robot": "vss"}, "robot"), (Navigator, {"field_size": (0, 1)}, "field.size.0"),
+    (Potential, {"lookahead_step": 0}, "lookahead_step"),
+    (Approach, {"retry": -0.1}, "approach_retry"), (Approach, {"retry": math.nan}, "approach_retry"),
+    (Approach, {"run_up": -1}, "approach_run_up"), (Navigator, {"approach": "spiral"}, "approach_method"),
+    (Navigator, {"potential": Control()}, "potential"), (Navigator, {"approach": 1.0}, "approach"),
 ])
-def test_bad_navigator_settings_are_refused_at_construction(kwargs, key):
+def test_bad_navigator_settings_are_refused_at_construction(make, kwargs, key):
     with pytest.raises(pfnav.ScenarioError) as info:
-        Navigator(**kwargs)
+        make(**kwargs)
     assert info.value.key == key
 
 
@@ -267,7 +273,7 @@ def test_the_motion_benchmark_compares_every_navigator(tmp_path):
 def test_the_relative_velocity_barrier_is_felt_earlier_only_while_closing():
     # A robot 20 cm ahead, out of d0's reach: felt only when the two are closing.
     plain = Navigator()
-    rv = Navigator(relative_velocity=True)
+    rv = Navigator(prediction=Prediction(relative_velocity=True))
     for nav in (plain, rv):
         nav.last = type(nav.last)(1.0, 1.0)  # driving forward at 1 m/s along +x
     pose, ball, other = (0.3, 0.65, 0.0), (1.3, 0.65), [(0.5, 0.66)]
@@ -307,7 +313,7 @@ def test_a_robot_about_to_run_into_ours_is_dodged(i):
     from pfnav.bench.motion import scene
 
     s = scene(i, 0).replace(approach=None)
-    assert simulate(s, Navigator(dodge=False, safety=False), seconds=10).outcome \
+    assert simulate(s, Navigator(escape=Escape(dodge=False), safety=False), seconds=10).outcome \
         is RunOutcome.COLLISION
     run = simulate(s, Navigator(safety=False), seconds=10)
     assert run.outcome is RunOutcome.REACHED and run.collisions == 0
@@ -361,7 +367,7 @@ def _frame(mode, **change):
 @pytest.mark.parametrize("mode", MODES)
 @pytest.mark.parametrize("key,value", BAD_FRAMES + NOT_FINITE + HUGE)
 def test_a_bad_frame_is_a_value_error_naming_the_argument(mode, key, value):
-    nav = Navigator(approach_method=mode or "stage")
+    nav = Navigator(approach=mode or "stage")
     with pytest.raises(ValueError) as info:
         nav.step(**_frame(mode, **{key: value}))
     assert isinstance(info.value, pfnav.ScenarioError) and info.value.key == key
@@ -405,7 +411,7 @@ def test_a_frame_as_tuples_lists_arrays_or_other_sequences_drives_the_same(mode)
     ]
     commands = []
     for frame in ways:
-        nav = Navigator(approach_method=mode or "stage")
+        nav = Navigator(approach=mode or "stage")
         frame = dict(frame)
         if mode is None:
             frame["approach"] = None
@@ -436,7 +442,7 @@ def test_frames_at_the_bound_drive_finite_commands(mode, engine):
          "obstacle_velocities": None, "goal_velocity": None, "approach": -1e300},
     ]
     for frame in frames:
-        nav = Navigator(approach_method=mode or "stage", engine=engine)
+        nav = Navigator(approach=mode or "stage", engine=engine)
         frame = dict(frame, approach=None if mode is None else frame["approach"])
         for _ in range(3):
             cmd = nav.step(**frame)
@@ -457,19 +463,24 @@ def test_direction_and_approach_direction_check_their_inputs_too():
         nav.approach_direction((0.2, 0.3, 0.5), (1.0, 0.9), math.inf)
 
 
-@pytest.mark.parametrize("kwargs,key", [
-    ({"walls": "yes"}, "walls"), ({"walls": 2}, "walls"), ({"walls": None}, "walls"),
-    ({"escape": "no"}, "escape"), ({"dodge": 0.5}, "dodge"), ({"safety": None}, "safety"),
-    ({"relative_velocity": []}, "relative_velocity"), ({"approach_fit": "true"}, "approach_fit"),
-    ({"safety_steps": 1.5}, "safety_steps"), ({"safety_steps": "24"}, "safety_steps"),
+@pytest.mark.parametrize("make,kwargs,key", [
+    (Potential, {"walls": "yes"}, "walls"), (Potential, {"walls": 2}, "walls"),
+    (Potential, {"walls": None}, "walls"), (Navigator, {"escape": "no"}, "escape"),
+    (Escape, {"plan": "no"}, "escape"), (Escape, {"dodge": 0.5}, "dodge"),
+    (Safety, {"on": None}, "safety"), (Navigator, {"safety": "off"}, "safety"),
+    (Prediction, {"relative_velocity": []}, "relative_velocity"),
+    (Approach, {"fit": "true"}, "approach_fit"), (Safety, {"steps": 1.5}, "safety_steps"),
+    (Safety, {"steps": "24"}, "safety_steps"),
 ])
-def test_flags_and_counts_are_refused_at_construction(kwargs, key):
+def test_flags_and_counts_are_refused_at_construction(make, kwargs, key):
     with pytest.raises(pfnav.ScenarioError) as info:
-        Navigator(**kwargs)
+        make(**kwargs)
     assert info.value.key == key and "\n" not in str(info.value)
 
 
 def test_flags_take_bools_numpys_and_zero_or_one():
     # The numbers 0 and 1 are what a strategy's NAME[key=number] settings give.
-    assert Navigator(walls=np.True_).walls is True and Navigator(walls=1).walls is True
-    assert Navigator(dodge=0.0).dodge is False and Navigator(safety_steps=24.0).window.steps == 24
+    assert Navigator(potential=Potential(walls=np.True_)).walls is True
+    assert Navigator(potential=Potential(walls=1)).walls is True
+    assert Navigator(escape=Escape(dodge=0.0)).dodge is False
+    assert Navigator(safety=Safety(steps=24.0)).window.steps == 24

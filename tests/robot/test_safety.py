@@ -9,6 +9,7 @@ import pytest
 from pfnav.errors import ScenarioError
 from pfnav.robot import DiffDrive, Navigator, RunOutcome, simulate
 from pfnav.robot.safety import HARD, NONE, SOFT, Window, rollout, safe_wheels
+from pfnav.robot.settings import FLAT, Approach, Escape, Potential, Prediction, Safety
 from pfnav.robot.univector import feasible_approach
 
 ROBOT = DiffDrive()
@@ -130,8 +131,11 @@ def test_the_compiled_window_equals_the_reference():
 def test_bad_window_settings_are_one_line_errors(key, value):
     for safety in (True, False):  # checked even where the window is off
         with pytest.raises(ScenarioError) as e:
-            Navigator(safety=safety, **{key: value})
-        assert "\n" not in str(e.value)
+            if key == "engine":
+                Navigator(safety=safety, engine=value)
+            else:
+                Navigator(safety=Safety(on=safety, **{FLAT[key][1]: value}))
+        assert "\n" not in str(e.value) and e.value.key == key
 
 
 @pytest.mark.parametrize("i", [1, 27, 52])
@@ -167,14 +171,15 @@ def test_the_staged_approach_arrives_along_it_from_in_front_of_the_ball():
     # The robot starts on the far side of the ball: it must go round, not through.
     s = pfnav.load_scenario({"start": [1.0, 0.65, math.pi], "goal": [0.7, 0.65],
                              "obstacles": [[0.3, 1.1]], "approach_deg": 0.0})
-    run = simulate(s, Navigator(approach_method="stage"), seconds=10)
+    run = simulate(s, Navigator(approach="stage"), seconds=10)
     assert run.outcome is RunOutcome.REACHED
     assert run.arrival_heading_error is not None and run.arrival_heading_error < 15.0
 
 
-@pytest.mark.parametrize("settings", [{}, {"walls": True}, {"barrier": "goal-near-1"},
-                                      {"barrier": "goal-near-2", "walls": True},
-                                      {"relative_velocity": True}])
+@pytest.mark.parametrize("settings", [
+    {}, {"potential": Potential(walls=True)}, {"potential": Potential(barrier="goal-near-1")},
+    {"potential": Potential(barrier="goal-near-2", walls=True)},
+    {"prediction": Prediction(relative_velocity=True)}])
 def test_the_compiled_look_ahead_equals_the_reference(settings):
     rng = np.random.default_rng(11)
     kernel = Navigator(**settings)
@@ -259,7 +264,7 @@ def test_held_on_an_approach_the_walls_barely_allow_it_retries_with_a_longer_run
     assert feasible_approach(*ball, approach, 0.059, 0.0, ROBOT.reach, 1.5, 1.3) == approach
     assert feasible_approach(*ball, approach, 0.059, 0.2, ROBOT.reach, 1.5, 1.3) != approach
     for retry, trapped_after in ((0.2, 2), (None, 1)):
-        nav = Navigator(approach_retry=retry, stuck_s=0.5)
+        nav = Navigator(approach=Approach(retry=retry), escape=Escape(stuck_s=0.5))
         stalls = 0
         for _ in range(200):
             nav.step((0.75, 0.4, 0.0), ball, [], approach=approach)
@@ -269,7 +274,7 @@ def test_held_on_an_approach_the_walls_barely_allow_it_retries_with_a_longer_run
         assert nav.trapped and stalls + 1 == trapped_after
         assert nav.retried == (retry is not None)
     # A retry that turns nothing (mid-field) is no second chance: trapped at once.
-    nav = Navigator(stuck_s=0.5)
+    nav = Navigator(escape=Escape(stuck_s=0.5))
     for _ in range(200):
         nav.step((0.3, 0.4, 0.0), (0.75, 0.65), [], approach=0.0)
         if nav.trapped:

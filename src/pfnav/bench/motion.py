@@ -40,21 +40,23 @@ import numpy as np
 from pfnav.bench.dispatch import run_chunks
 from pfnav.bench.metrics import percentile, wilson
 from pfnav.robot.navigator import BALL_RADIUS, Navigator
+from pfnav.robot.settings import Escape, Prediction
 from pfnav.robot.simulate import RunOutcome, simulate
 from pfnav.robot.univector import feasible_approach
 from pfnav.scenarios.random import random_soccer
 
-#: The Navigators compared: name → (Navigator settings, whether it is given the approach).
+#: The Navigators compared: name → (Navigator keywords, whether it is given the approach).
+_FIELD_ALONE = {"escape": Escape(dodge=False), "safety": False}
 NAVIGATORS: dict[str, tuple[dict, bool]] = {
-    "paper": ({"horizon": 0.0, "dodge": False, "safety": False}, False),
-    "prediction": ({"horizon": 1.0, "dodge": False, "safety": False}, False),
-    "relative-velocity": ({"horizon": 0.0, "relative_velocity": True, "dodge": False,
-                           "safety": False}, False),
-    "dodge": ({"horizon": 1.0, "safety": False}, False),
-    "window": ({"horizon": 1.0}, False),
-    "univector": ({"horizon": 1.0, "approach_method": "univector"}, True),
-    "ditch": ({"horizon": 1.0, "approach_method": "ditch"}, True),
-    "stage": ({"horizon": 1.0, "approach_method": "stage"}, True),
+    "paper": ({"prediction": Prediction(horizon=0.0), **_FIELD_ALONE}, False),
+    "prediction": ({"prediction": Prediction(horizon=1.0), **_FIELD_ALONE}, False),
+    "relative-velocity": ({"prediction": Prediction(horizon=0.0, relative_velocity=True),
+                           **_FIELD_ALONE}, False),
+    "dodge": ({"prediction": Prediction(horizon=1.0), "safety": False}, False),
+    "window": ({"prediction": Prediction(horizon=1.0)}, False),
+    "univector": ({"prediction": Prediction(horizon=1.0), "approach": "univector"}, True),
+    "ditch": ({"prediction": Prediction(horizon=1.0), "approach": "ditch"}, True),
+    "stage": ({"prediction": Prediction(horizon=1.0), "approach": "stage"}, True),
 }
 ROBOT_SPEED = 0.8  # m/s at most
 BALL_SPEED = 1.0  # m/s at most

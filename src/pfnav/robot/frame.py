@@ -35,16 +35,6 @@ _hypot = math.hypot
 _ARRAY, _F64 = np.ndarray, np.dtype(np.float64)
 
 
-def flag(value: object, key: str) -> bool:
-    """``value`` as a bool: True, False (numpy's too) or the numbers 1 and 0 (as a
-    strategy's ``[key=number]`` settings give them), else a ScenarioError."""
-    if isinstance(value, (bool, np.bool_)):
-        return bool(value)
-    if isinstance(value, Real) and value in (0, 1):
-        return bool(value)
-    raise ScenarioError(f"input should be true or false (got {checks.show(value)})", key=key)
-
-
 def _what(value: object) -> str:
     """How an error quotes a bad argument: a scalar, a string or a mapping as itself (cut
     short), anything else by its type."""

@@ -39,6 +39,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -54,7 +55,18 @@ from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
 from pfnav.robot.escape import plan_escape, pursue
 from pfnav.robot.safety import Window
-from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
+from pfnav.robot.settings import (
+    APPROACHES,  # noqa: F401 (re-exported: it was defined here)
+    FLAT,
+    GROUPS,
+    Approach,
+    Control,
+    Escape,
+    Potential,
+    Prediction,
+    Safety,
+    Settings,
+)
 from pfnav.units import wrap
 
 #: No margins (the compiled look-ahead's stand-in for None).
@@ -63,10 +75,6 @@ _NONE = np.zeros(0)
 MAX_ESCAPES = 3
 #: Robots slower than this (m/s) count as standing still.
 STILL = 0.05
-#: How the Navigator arrives along an approach direction: staged behind the ball, a
-#: univector field (Kim et al., Lim et al.), or the paper's own proposal, a ditch on the
-#: approach side and a barrier beyond the ball added to its field (``robot/approach.py``).
-APPROACHES = ("univector", "ditch", "stage")
 
 
 @dataclass(frozen=True)
@@ -81,36 +89,46 @@ class Navigator:
     """Drives a differential-drive robot to a ball, called once a camera frame.
 
     ``robot`` is a :class:`DiffDrive`; ``rate_hz`` the frame rate (60 in the league);
-    ``xi``, ``eta``, ``d0`` the paper's Table I; ``field_size`` and ``walls`` (the walls'
-    barrier, or None) as in a scenario; ``horizon`` the time over which the other robots'
-    paths are predicted (s); ``cruise`` the cruising speed as a fraction of the top speed;
-    ``turn_gain`` k in ω = k e (1/s); ``safety``, ``safety_*`` the dynamic window's
-    (``safety.Window``); ``approach_method`` and its settings (``stage_*``, ``line_width``,
-    ``spiral_*``, ``avoid_*``, ``ditch_gain``, ``approach_fit``, ``approach_run_up``,
-    ``approach_retry``).
+    ``field_size`` the field's (length, width) as in a scenario; ``engine`` the compiled
+    kernels (``"auto"``) or their references (``"reference"``). The rest are six groups of
+    settings (``robot/settings.py``, each a frozen dataclass checked at construction, its
+    table of settings in its docstring): ``potential`` (:class:`Potential`: ξ, η, d0, the
+    barrier, the walls, the look-ahead), ``control`` (:class:`Control`: cruise, turn gain,
+    braking), ``prediction`` (:class:`Prediction`: the other robots' paths), ``safety``
+    (:class:`Safety`: the dynamic window), ``approach`` (:class:`Approach`: the method and
+    its settings) and ``escape`` (:class:`Escape`: the higher layer's plan, the dodge).
+    Three shortcuts: ``approach="univector"`` is ``Approach(method="univector")``,
+    ``safety=False`` is ``Safety(on=False)`` and ``escape=False`` is ``Escape(plan=False)``.
+    ``nav.settings`` holds the groups (:class:`Settings`).
 
     Only the paper's field (``method="paper"``) drives a Navigator: the other methods
     plan whole paths.
     """
 
     def __init__(self, robot: DiffDrive | None = None, rate_hz: float = 60.0,
-                 method: str = "paper", *, xi: float = PAPER_XI, eta: float = PAPER_ETA,
-                 d0: float = PAPER_D0, field_size: tuple[float, float] = (1.5, 1.3),
-                 walls: bool = False, horizon: float = 1.0, cruise: float = 0.8,
-                 turn_gain: float = 15.0, stuck_s: float = 2.0, brake: float = 0.5,
-                 lookahead: float = 0.05, lookahead_step: float = 0.005,
-                 barrier: str = "paper", spiral_radius: float = 0.0537,
-                 spiral_gain: float = 0.0415, avoid_distance: float = 0.0348,
-                 avoid_width: float = 0.0457, approach_speed: float = 0.25,
-                 approach_method: str = "stage", ditch_gain: float = 40.0,
-                 relative_velocity: bool = False, escape: bool = True,
-                 escape_speed: float = 0.4, dodge: bool = True, dodge_s: float = 1.0,
-                 dodge_margin: float = 0.02, safety: bool = True, safety_s: float = 0.6,
-                 safety_steps: int = 24, safety_margin: float = 0.01,
-                 safety_walls_s: float = 0.2, approach_fit: bool = True,
-                 approach_run_up: float = 0.0, approach_retry: float | None = 0.2,
-                 engine: str = "auto", stage_distance: float = 0.12,
-                 stage_clear: float = 0.1, line_width: float = 0.04):
+                 method: str = "paper", *, field_size: tuple[float, float] = (1.5, 1.3),
+                 potential: Potential | None = None, control: Control | None = None,
+                 prediction: Prediction | None = None, safety: Safety | bool | None = None,
+                 approach: Approach | str | None = None, escape: Escape | bool | None = None,
+                 engine: str = "auto", **moved):
+        if moved:  # a flat keyword of the Navigator before its groups
+            name = next(iter(moved))
+            if name not in FLAT:
+                raise TypeError(f"Navigator() got an unexpected keyword argument '{name}'")
+            group, field = FLAT[name]
+            raise TypeError(f"Navigator(): '{name}' is a setting of the {group} group: "
+                            f"Navigator({group}={GROUPS[group].__name__}({field}=...))")
+        # The shortcuts: a switch for a group (a bad one is refused by its check), a name.
+        if not (safety is None or isinstance(safety, Safety)):
+            safety = Safety(on=safety)
+        if not (escape is None or isinstance(escape, Escape)):
+            escape = Escape(plan=escape)
+        if isinstance(approach, str):
+            approach = Approach(method=approach)
+        groups: dict[str, Any] = {"potential": potential, "control": control,
+                                  "prediction": prediction, "safety": safety,
+                                  "approach": approach, "escape": escape}
+        self.settings = s = Settings(**{k: v for k, v in groups.items() if v is not None})
         self.robot = DiffDrive() if robot is None else robot
         if not isinstance(self.robot, DiffDrive):
             raise ScenarioError(f"expected a DiffDrive (got {type(self.robot).__name__})",
@@ -120,58 +138,41 @@ class Navigator:
                                 "plans whole paths (use pfnav.plan)", key="method")
         self.rate_hz = checks.number(rate_hz, "rate_hz", gt=0.0, le=10_000.0)
         self.dt = 1.0 / self.rate_hz
-        self.xi = checks.number(xi, "params.xi", gt=0.0, le=checks.MAX_GAIN)
-        self.eta = checks.number(eta, "params.eta", ge=0.0, le=checks.MAX_GAIN)
-        self.d0 = checks.number(d0, "params.d0", gt=0.0, le=checks.MAX_LENGTH)
         size = checks.point(field_size, "field.size", 2)
         for k, v in enumerate(size):
             checks.number(v, f"field.size.{k}", gt=0.0, le=checks.MAX_LENGTH)
         self.field_size = size
-        self.walls = frame.flag(walls, "walls")
-        self.horizon = checks.number(horizon, "horizon", ge=0.0, le=60.0)
-        self.cruise = checks.number(cruise, "cruise", gt=0.0, le=1.0) * self.robot.max_speed
-        self.turn_gain = checks.number(turn_gain, "turn_gain", gt=0.0, le=1000.0)
-        stuck = checks.number(stuck_s, "stuck_s", gt=0.0, le=3600.0)
+        # The settings the methods read each tick, as plain attributes.
+        p, c, a, e = s.potential, s.control, s.approach, s.escape
+        self.xi, self.eta, self.d0, self.walls = p.xi, p.eta, p.d0, p.walls
+        self.barrier, self.lookahead, self.lookahead_step = p.barrier, p.lookahead, p.lookahead_step
+        self.horizon, self.relative_velocity = s.prediction.horizon, s.prediction.relative_velocity
+        self.cruise, self.turn_gain = c.cruise * self.robot.max_speed, c.turn_gain
+        self.brake = c.brake * self.robot.max_accel
+        self.safety = s.safety.on
+        self.approach_method, self.approach_fit = a.method, a.fit
+        self.approach_run_up, self.approach_retry = a.run_up, a.retry
+        self.approach_speed, self.ditch_gain = a.speed, a.ditch_gain
+        self.stage_distance, self.stage_clear = a.stage_distance, a.stage_clear
+        self.line_width = a.line_width
+        # The univector field's constants, evolved by Lim et al. 2008: de, kr, dmin, σ.
+        self.spiral_radius, self.spiral_gain = a.spiral_radius, a.spiral_gain
+        self.avoid_distance, self.avoid_width = a.avoid_distance, a.avoid_width
+        self.escape, self.escape_speed = e.plan, e.speed
+        self.dodge, self.dodge_s, self.dodge_margin = e.dodge, e.dodge_s, e.dodge_margin
         # A window of frames; stuck when the robot moved less than half its size in it.
-        ticks = max(1, int(round(stuck * self.rate_hz)))
+        ticks = max(1, int(round(e.stuck_s * self.rate_hz)))
         self._window = ProgressWindow(ticks, 0.5 * self.robot.size / (ticks * 1.0))
         self._max_omega = 2.0 * self.robot.max_speed / self.robot.track
-        self.brake = checks.number(brake, "brake", gt=0.0, le=1.0) * self.robot.max_accel
-        self.lookahead_step = checks.number(lookahead_step, "lookahead_step",
-                                            ge=checks.MIN_STEP, le=1.0)
-        self.lookahead = checks.number(lookahead, "lookahead", ge=self.lookahead_step,
-                                       le=10.0)
         self._steps = max(1, int(round(self.lookahead / self.lookahead_step)))
         self._inv_d0 = 1.0 / self.d0
-        self.barrier = checks.one_of(barrier, BARRIERS, "barrier")
         self._n = 0 if self.barrier == "paper" else int(self.barrier[-1])
-        # The univector field's constants, evolved by Lim et al. 2008: de, kr, dmin, σ.
-        self.spiral_radius = checks.number(spiral_radius, "spiral_radius", gt=0.0, le=10.0)
-        self.spiral_gain = checks.number(spiral_gain, "spiral_gain", gt=0.0, le=10.0)
-        self.avoid_distance = checks.number(avoid_distance, "avoid_distance", ge=0.0, le=10.0)
-        self.avoid_width = checks.number(avoid_width, "avoid_width", gt=0.0, le=10.0)
-        self.approach_speed = checks.number(approach_speed, "approach_speed", gt=0.0, le=1.0)
-        self.approach_method = checks.one_of(approach_method, APPROACHES, "approach_method")
-        self.ditch_gain = checks.number(ditch_gain, "ditch_gain", ge=0.0, le=checks.MAX_GAIN)
-        self.relative_velocity = frame.flag(relative_velocity, "relative_velocity")
-        self.escape = frame.flag(escape, "escape")
-        self.escape_speed = checks.number(escape_speed, "escape_speed", gt=0.0, le=1.0)
-        self.dodge = frame.flag(dodge, "dodge")
-        self.dodge_s = checks.number(dodge_s, "dodge_s", gt=0.0, le=10.0)
-        self.dodge_margin = checks.number(dodge_margin, "dodge_margin", ge=0.0, le=1.0)
-        self.safety = frame.flag(safety, "safety")
-        self.approach_fit = frame.flag(approach_fit, "approach_fit")
-        self.stage_distance = checks.number(stage_distance, "stage_distance", ge=0.0, le=10.0)
-        self.stage_clear = checks.number(stage_clear, "stage_clear", ge=0.0, le=10.0)
-        self.line_width = checks.number(line_width, "line_width", gt=0.0, le=10.0)
-        self.approach_run_up = checks.number(approach_run_up, "approach_run_up", ge=0.0, le=10.0)
-        self.approach_retry = None if approach_retry is None else checks.number(
-            approach_retry, "approach_retry", ge=0.0, le=10.0)
         self.engine = "reference" if check_engine(engine) == "reference" else "kernel"
         self._lookahead = None
         # Built (and so checked) even where it is off: a bad setting is an error either way.
-        self.window = Window(self.robot, self.field_size, horizon=safety_s, steps=safety_steps,
-                             margin=safety_margin, walls=safety_walls_s, engine=engine)
+        w = s.safety
+        self.window = Window(self.robot, self.field_size, horizon=w.rollout_s, steps=w.steps,
+                             margin=w.margin, walls=w.walls_s, engine=engine)
         self.reset()
 
     def reset(self) -> None:

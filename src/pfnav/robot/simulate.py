@@ -21,6 +21,7 @@ from pfnav.errors import ScenarioError
 from pfnav.geometry import ObstacleArrays, World
 from pfnav.robot.drive import DiffDrive, arc
 from pfnav.robot.navigator import Navigator
+from pfnav.robot.settings import Settings, from_mapping
 from pfnav.scenarios import limits
 from pfnav.units import to_degrees, wrap
 
@@ -154,6 +155,24 @@ def _bounce(x: float, y: float, vx: float, vy: float, length: float, width: floa
     return x, y, vx, vy
 
 
+#: The potential's settings a scenario sets itself, and the keys it sets them by.
+_FROM_SCENARIO = {"potential.xi": "params.xi", "potential.eta": "params.eta",
+                  "potential.d0": "params.d0", "potential.walls": "field.walls",
+                  "potential.barrier": "barrier"}
+
+
+def settings(scenario) -> Settings:
+    """The Navigator's settings for a scenario: its Table I, walls and barrier, and its
+    ``navigator:`` section (``robot/settings.py``), which may not set those again."""
+    p = scenario.params
+    section: dict = {}
+    for group, name, value in scenario.navigator:
+        section.setdefault(group, {})[name] = value
+    base = {"potential": {"xi": p.xi, "eta": p.eta, "d0": p.d0,
+                          "walls": scenario.walls is not None, "barrier": scenario.barrier}}
+    return from_mapping(section, source=scenario.source, fixed=_FROM_SCENARIO, base=base)
+
+
 def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | None = None,
              seconds: float | None = None, obstacle_velocities=None) -> Run:
     """Run the closed loop on a scenario: its start, ball, obstacles, field and motion.
@@ -164,7 +183,9 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
     with ``sim.noise_m`` of Gaussian noise on every position (seeded by the scenario's
     ``seed``) and ``sim.delay_ticks`` frames late; it is told the velocities as they are.
     ``rate_hz`` and ``seconds`` default to ``sim.rate_hz`` and ``sim.time_limit_s``;
-    ``navigator`` to one with the scenario's robot and Table I. A run whose ticks times
+    ``navigator`` to one with the scenario's robot, Table I, walls and barrier and its
+    ``navigator:`` section (``settings``; a bad key or value there is a ScenarioError
+    naming the file and the key, before the run starts). A run whose ticks times
     the robots on the field passes ``limits.MAX_SIM_ROBOT_TICKS`` is refused before it
     starts (a ScenarioError naming the keys).
     """
@@ -183,12 +204,10 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
     ticks = int(math.ceil(seconds * rate_hz))
     limits.check_run_size(ticks, len(scenario.obstacles), rate_key, time_key,
                           scenario.source)
-    p = scenario.params
     nav = navigator or Navigator(
         DiffDrive(size=scenario.robot_size, track=scenario.wheel_track,
                   max_speed=scenario.max_speed, max_accel=scenario.max_accel),
-        rate_hz, xi=p.xi, eta=p.eta, d0=p.d0, field_size=scenario.field_size,
-        walls=scenario.walls is not None, barrier=scenario.barrier)
+        rate_hz, field_size=scenario.field_size, **settings(scenario).groups())
     if abs(nav.rate_hz - rate_hz) > 1e-9:
         raise ScenarioError(f"the Navigator runs at {nav.rate_hz:g} Hz, the run at "
                             f"{rate_hz:g} Hz", key="--rate")

@@ -134,6 +134,9 @@ class Scenario:
     barrier: Barrier = "paper"
     #: The direction (radians) the robot should move in when it meets the ball, or None.
     approach: float | None = None
+    #: The Navigator's settings a file's ``navigator:`` section gives, as (group, setting,
+    #: value) triples; ``pfnav simulate`` checks them as its groups (``robot/settings.py``).
+    navigator: tuple[tuple[str, str, object], ...] = ()
 
     def __post_init__(self):
         src = self.source
@@ -216,6 +219,7 @@ class Scenario:
         if not isinstance(self.sim, SimParams):
             raise ScenarioError(f"expected SimParams (got {type(self.sim).__name__})",
                                 source=src, key="sim")
+        set_(self, "navigator", _settings(self.navigator, src))
 
     @property
     def tolerance(self) -> float:
@@ -302,7 +306,30 @@ class Scenario:
             "sim": {"rate_hz": self.sim.rate_hz, "time_limit_s": self.sim.time_limit_s,
                     "noise_m": self.sim.noise_m, "delay_ticks": self.sim.delay_ticks},
         }
+        if self.navigator:
+            section: dict = {}
+            for group, name, value in self.navigator:
+                section.setdefault(group, {})[name] = value
+            out["navigator"] = section
         return out
+
+
+def _settings(triples, source: str | None) -> tuple[tuple[str, str, object], ...]:
+    """The ``navigator`` triples checked for shape (names, and a value a file can hold);
+    their names and values are the Navigator's groups' to check."""
+    out = []
+    for item in tuple(triples):
+        if not (isinstance(item, tuple) and len(item) == 3 and isinstance(item[0], str)
+                and isinstance(item[1], str)):
+            raise ScenarioError(f"expected (group, setting, value) (got {checks.show(item)})",
+                                source=source, key="navigator")
+        group, name, value = item
+        if value is not None and not isinstance(value, (bool, int, float, str)):
+            raise ScenarioError(f"expected a number, true or false, a name or null (got "
+                                f"{checks.show(value)})", source=source,
+                                key=f"navigator.{group}.{name}")
+        out.append((group, name, value))
+    return tuple(out)
 
 
 def _obstacle_mapping(o: Obstacle, velocity=None, route=None) -> dict | list:

@@ -18,6 +18,9 @@ Keys (all lengths in metres, angles in degrees)::
     goal_tolerance: 0.0008              # default: params.delta
     method: paper
     seed: 0                             # for methods that draw random numbers
+    navigator:                          # pfnav simulate's Navigator (docs/settings.md)
+      approach: {method: univector}     #   a group, and the settings it changes
+      safety: {margin: 0.02}
 
 A mapping obstacle's ``shape`` defaults to ``square`` and its ``size`` to the robot's, so
 ``{center: [x, y]}`` is another robot.
@@ -132,6 +135,8 @@ class ScenarioModel(_Strict):
     sim: SimModel = SimModel()
     barrier: m.Barrier = "paper"
     approach_deg: Number | None = None
+    #: The Navigator's groups (``robot/settings.py``), which check the names and values.
+    navigator: dict[str, Any] = {}
 
 
 #: Which keys are allowed where, for the "did you mean" of an unknown key.
@@ -264,6 +269,12 @@ def _build(model: ScenarioModel, source: str | None, name: str | None) -> m.Scen
     if any(o.waypoints is not None for o in model.obstacles):
         routes = tuple((tuple(tuple(p) for p in (o.waypoints or ())), o.speed or 0.0)
                        for o in model.obstacles)
+    navigator = []
+    for group, settings in model.navigator.items():
+        if not isinstance(settings, dict):
+            raise ScenarioError(f"expected a mapping of settings (got {cut(repr(settings))})",
+                                source=source, key=f"navigator.{group}")
+        navigator += [(group, str(k), v) for k, v in settings.items()]
     return m.Scenario(
         start=(model.start[0], model.start[1], to_radians(model.start[2])),
         goal=(model.goal[0], model.goal[1]),
@@ -291,6 +302,7 @@ def _build(model: ScenarioModel, source: str | None, name: str | None) -> m.Scen
         sim=sim,
         barrier=model.barrier,
         approach=None if model.approach_deg is None else to_radians(model.approach_deg),
+        navigator=tuple(navigator),
     )
 
 

@@ -69,8 +69,8 @@ import math
 from pfnav import checks
 from pfnav.errors import ScenarioError
 from pfnav.geometry import flat
+from pfnav.robot import Approach, Control, Escape, Navigator
 from pfnav.robot.drive import DiffDrive, held, wheels
-from pfnav.robot.navigator import Navigator
 from pfnav.soccer.field import (
     BALL_RADIUS,
     FREE_BALL_X,
@@ -161,8 +161,8 @@ class Roles:
             raise ScenarioError(f"expected a whole number of frames (got {lead})", key="lead")
         self.lead = Lead(self.robot, rate_hz, int(ahead))
         self.navigators, self.runners = ([Navigator(
-            self.robot, rate_hz, escape=False, cruise=cruise, dodge=dodge,
-            approach_run_up=run_up) for _ in range(3)] for _ in range(2))
+            self.robot, rate_hz, escape=Escape(plan=False, dodge=dodge), control=Control(cruise),
+            approach=Approach(run_up=run_up)) for _ in range(3)] for _ in range(2))
         self.far = checks.number(far, "far", ge=0.0, le=10.0)
         self.strike = checks.number(strike, "strike", ge=0.0, le=LENGTH)
         self.spin, self.guard, self.deflect = bool(spin), bool(guard), bool(deflect)

@@ -13,6 +13,7 @@ from pfnav.bench.dispatch import run_chunks
 from pfnav.planners.api import plan, with_overrides
 from pfnav.planners.result import Outcome
 from pfnav.planners.shortest import scenario_reference
+from pfnav.robot.settings import grouped
 from pfnav.scenarios.random import random_soccer_scenes
 
 
@@ -78,7 +79,7 @@ class MotionScorer:
         """The objectives for ``params``."""
         rows = motion_bench.run_motion(self.n, self.seed, ["tuned"], jobs=self.jobs,
                                        scheduler=self.scheduler,
-                                       navigators={"tuned": (dict(params), False)})
+                                       navigators={"tuned": (grouped(params), False)})
         reached = [r["time_s"] for r in rows if r["reached"]]
         return {"success": len(reached) / len(rows),
                 "time": statistics.median(reached) if reached else math.nan,
