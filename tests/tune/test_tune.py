@@ -126,16 +126,31 @@ def test_dask_and_local_give_the_same_numbers():
 
 
 def test_each_space_starts_from_the_defaults_it_tunes():
+    import dataclasses
     import inspect
 
-    from pfnav.robot.navigator import Navigator
+    from pfnav.robot.settings import FLAT, GROUPS
+    from pfnav.scenarios.model import Params
     from pfnav.soccer.roles import Roles
-    from pfnav.tune.space import SPACES
+    from pfnav.tune.space import SPACES, defaults
 
-    for bench, cls in (("motion", Navigator), ("match", Roles)):
-        defaults = {k: p.default for k, p in inspect.signature(cls).parameters.items()}
+    # Changing nothing: the defaults pfnav shipped before they were read from their homes.
+    assert defaults("quality") == {"xi": 1.0, "eta": 2.82, "d0": 0.14, "delta": 0.0008}
+    assert defaults("motion") == {"horizon": 1.0, "cruise": 0.8, "turn_gain": 15.0,
+                                  "lookahead": 0.05, "d0": 0.14, "dodge_s": 1.0,
+                                  "dodge_margin": 0.02}
+    assert defaults("match") == {"far": 1.0, "contest": 0.0, "strike": 0.25, "clear": 0.5,
+                                 "switch_m": 0.1, "push": 0.3, "keeper_r": 0.4}
+    # ... and each one is its home's: the Navigator's groups, Params, Roles's keywords.
+    homes = {"quality": {f.name: f.default for f in dataclasses.fields(Params)},
+             "match": {k: p.default for k, p in inspect.signature(Roles).parameters.items()},
+             "motion": {}}
+    for name, (group, field) in FLAT.items():
+        homes["motion"][name] = {f.name: f.default for f in
+                                 dataclasses.fields(GROUPS[group])}[field]
+    for bench, home in homes.items():
         for name, (low, high, _, default) in SPACES[bench].items():
-            assert default == pytest.approx(defaults[name]), (bench, name)
+            assert default == home[name], (bench, name)
             assert low <= default <= high
 
 

@@ -15,20 +15,48 @@ their directions.
 
 from __future__ import annotations
 
+import dataclasses
+import inspect
+from typing import Any
+
 from pfnav.errors import PfnavError, unknown
+from pfnav.robot import settings
+from pfnav.scenarios.model import Params
+from pfnav.soccer.roles import Roles
+
+#: name → (low, high, log scale): the ranges searched.
+RANGES: dict[str, dict[str, tuple[float, float, bool]]] = {
+    "quality": {"xi": (0.2, 5.0, True), "eta": (0.2, 20.0, True), "d0": (0.05, 0.35, False),
+                "delta": (0.0002, 0.004, True)},
+    "motion": {"horizon": (0.0, 2.0, False), "cruise": (0.4, 1.0, False),
+               "turn_gain": (4.0, 30.0, True), "lookahead": (0.01, 0.15, False),
+               "d0": (0.06, 0.3, False), "dodge_s": (0.2, 2.0, False),
+               "dodge_margin": (0.0, 0.06, False)},
+    "match": {"far": (0.1, 2.0, False), "contest": (0.0, 0.3, False),
+              "strike": (0.05, 0.5, False), "clear": (0.0, 1.0, False),
+              "switch_m": (0.0, 0.3, False), "push": (0.0, 0.5, False),
+              "keeper_r": (0.0, 0.8, False)},
+}
+
+
+def shipped(bench: str, name: str) -> float:
+    """The default pfnav ships for one parameter, read where it is defined (said once):
+    quality's from ``Params``, motion's from the Navigator's settings groups
+    (``robot/settings.py``, by flat name), match's from ``Roles``'s keywords."""
+    value: Any
+    if bench == "quality":
+        value = {f.name: f.default for f in dataclasses.fields(Params)}[name]
+    elif bench == "motion":
+        value = settings.default(name)
+    else:
+        value = inspect.signature(Roles).parameters[name].default
+    return float(value)
+
 
 #: name → (low, high, log scale, the default)
 SPACES: dict[str, dict[str, tuple[float, float, bool, float]]] = {
-    "quality": {"xi": (0.2, 5.0, True, 1.0), "eta": (0.2, 20.0, True, 2.82),
-                "d0": (0.05, 0.35, False, 0.14), "delta": (0.0002, 0.004, True, 0.0008)},
-    "motion": {"horizon": (0.0, 2.0, False, 1.0), "cruise": (0.4, 1.0, False, 0.8),
-               "turn_gain": (4.0, 30.0, True, 15.0), "lookahead": (0.01, 0.15, False, 0.05),
-               "d0": (0.06, 0.3, False, 0.14), "dodge_s": (0.2, 2.0, False, 1.0),
-               "dodge_margin": (0.0, 0.06, False, 0.02)},
-    "match": {"far": (0.1, 2.0, False, 1.0), "contest": (0.0, 0.3, False, 0.0),
-              "strike": (0.05, 0.5, False, 0.25), "clear": (0.0, 1.0, False, 0.5),
-              "switch_m": (0.0, 0.3, False, 0.1), "push": (0.0, 0.5, False, 0.3),
-              "keeper_r": (0.0, 0.8, False, 0.4)},
+    bench: {name: (*bounds, shipped(bench, name)) for name, bounds in space.items()}
+    for bench, space in RANGES.items()
 }
 #: name → "maximize" or "minimize"
 OBJECTIVES: dict[str, dict[str, str]] = {
