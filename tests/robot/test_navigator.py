@@ -467,7 +467,7 @@ def test_direction_and_approach_direction_check_their_inputs_too():
     (Potential, {"walls": "yes"}, "walls"), (Potential, {"walls": 2}, "walls"),
     (Potential, {"walls": None}, "walls"), (Navigator, {"escape": "no"}, "escape"),
     (Escape, {"plan": "no"}, "escape"), (Escape, {"dodge": 0.5}, "dodge"),
-    (Safety, {"on": None}, "safety"), (Navigator, {"safety": "off"}, "safety"),
+    (Safety, {"enabled": None}, "safety"), (Navigator, {"safety": "off"}, "safety"),
     (Prediction, {"relative_velocity": []}, "relative_velocity"),
     (Approach, {"fit": "true"}, "approach_fit"), (Safety, {"steps": 1.5}, "safety_steps"),
     (Safety, {"steps": "24"}, "safety_steps"),

@@ -134,7 +134,7 @@ def test_bad_window_settings_are_one_line_errors(key, value):
             if key == "engine":
                 Navigator(safety=safety, engine=value)
             else:
-                Navigator(safety=Safety(on=safety, **{FLAT[key][1]: value}))
+                Navigator(safety=Safety(enabled=safety, **{FLAT[key][1]: value}))
         assert "\n" not in str(e.value) and e.value.key == key
 
 

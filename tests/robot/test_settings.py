@@ -24,6 +24,7 @@ from pfnav.robot.settings import (
     Safety,
     Settings,
 )
+from pfnav.robot.simulate import navigator_settings
 
 DOCS = Path(__file__).parents[2] / "docs" / "settings.md"
 #: The Navigator's keywords before the groups (issue 28: 42 with robot, rate_hz, method,
@@ -97,7 +98,7 @@ def test_an_old_flat_keyword_is_a_type_error_naming_its_group(old):
 
 def test_the_shortcuts_are_the_groups_they_stand_for():
     assert Navigator(approach="univector").settings.approach == Approach(method="univector")
-    assert Navigator(safety=False).settings.safety == Safety(on=False)
+    assert Navigator(safety=False).settings.safety == Safety(enabled=False)
     assert Navigator(escape=False).settings.escape == Escape(plan=False)
     assert Navigator().settings == Settings()
 
@@ -128,8 +129,8 @@ def test_defaults_and_grouped_speak_flat_names():
 
 
 def test_groups_are_frozen_and_values_normalised():
-    s = Safety(steps=24.0, on=1)
-    assert s.steps == 24 and type(s.steps) is int and s.on is True
+    s = Safety(steps=24.0, enabled=1)
+    assert s.steps == 24 and type(s.steps) is int and s.enabled is True
     with pytest.raises(dataclasses.FrozenInstanceError):
         s.steps = 3  # type: ignore[misc]
     with pytest.raises(ScenarioError) as e:
@@ -157,6 +158,9 @@ def test_a_scenarios_navigator_section_drives_simulate(tmp_path):
     run, own, default = simulate(s), simulate(plain, nav), simulate(plain)
     assert (run.poses == own.poses).all() and run.time == own.time
     assert run.time != default.time  # the section is used, not ignored
+    # A YAML 1.1 word (on, off, yes, no) is no setting's name: each is read as a bool.
+    off = pfnav.load_scenario(_write(tmp_path, {"safety": {"enabled": False}}))
+    assert navigator_settings(off).safety == Safety(enabled=False)
     assert pfnav.load_scenario(s.to_mapping()) == s.replace(source="<mapping>")
     r = CliRunner().invoke(app, ["simulate", _write(tmp_path, {"control": {"cruise": 0.5}}),
                                  "--json"])

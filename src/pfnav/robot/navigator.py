@@ -98,7 +98,7 @@ class Navigator:
     (:class:`Safety`: the dynamic window), ``approach`` (:class:`Approach`: the method and
     its settings) and ``escape`` (:class:`Escape`: the higher layer's plan, the dodge).
     Three shortcuts: ``approach="univector"`` is ``Approach(method="univector")``,
-    ``safety=False`` is ``Safety(on=False)`` and ``escape=False`` is ``Escape(plan=False)``.
+    ``safety=False`` is ``Safety(enabled=False)``, ``escape=False`` ``Escape(plan=False)``.
     ``nav.settings`` holds the groups (:class:`Settings`).
 
     Only the paper's field (``method="paper"``) drives a Navigator: the other methods
@@ -120,7 +120,7 @@ class Navigator:
                             f"Navigator({group}={GROUPS[group].__name__}({field}=...))")
         # The shortcuts: a switch for a group (a bad one is refused by its check), a name.
         if not (safety is None or isinstance(safety, Safety)):
-            safety = Safety(on=safety)
+            safety = Safety(enabled=safety)
         if not (escape is None or isinstance(escape, Escape)):
             escape = Escape(plan=escape)
         if isinstance(approach, str):
@@ -149,7 +149,7 @@ class Navigator:
         self.horizon, self.relative_velocity = s.prediction.horizon, s.prediction.relative_velocity
         self.cruise, self.turn_gain = c.cruise * self.robot.max_speed, c.turn_gain
         self.brake = c.brake * self.robot.max_accel
-        self.safety = s.safety.on
+        self.safety = s.safety.enabled
         self.approach_method, self.approach_fit = a.method, a.fit
         self.approach_run_up, self.approach_retry = a.run_up, a.retry
         self.approach_speed, self.ditch_gain = a.speed, a.ditch_gain

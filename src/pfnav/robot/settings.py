@@ -138,7 +138,7 @@ class Safety:
 
     | setting | unit | default | what it does |
     |---|---|---|---|
-    | `on` | — | True | whether the window checks the commands (where the robots' velocities are known) |
+    | `enabled` | — | True | whether the window checks the commands (where the robots' velocities are known) |
     | `rollout_s` | s | 0.6 | how far ahead each command is rolled |
     | `steps` | — | 24 | a rollout's steps |
     | `margin` | m | 0.01 | added to the contact of two robots' discs |
@@ -147,14 +147,14 @@ class Safety:
 
     group: ClassVar[str] = "safety"
 
-    on: bool = True
+    enabled: bool = True
     rollout_s: float = 0.6
     steps: int = 24
     margin: float = 0.01
     walls_s: float = 0.2
 
     def __post_init__(self):
-        _flag(self, "on")
+        _flag(self, "enabled")
         _number(self, "rollout_s", gt=0.0, le=10.0)
         key = key_of(self, "steps")
         count = checks.number(self.steps, key, ge=1, le=1000)
@@ -264,7 +264,7 @@ FLAT: dict[str, tuple[str, str]] = {
                                                "lookahead", "lookahead_step")},
     **{name: ("control", name) for name in ("cruise", "turn_gain", "brake")},
     **{name: ("prediction", name) for name in ("horizon", "relative_velocity")},
-    "safety": ("safety", "on"), "safety_s": ("safety", "rollout_s"),
+    "safety": ("safety", "enabled"), "safety_s": ("safety", "rollout_s"),
     "safety_steps": ("safety", "steps"), "safety_margin": ("safety", "margin"),
     "safety_walls_s": ("safety", "walls_s"),
     "approach_method": ("approach", "method"), "approach_fit": ("approach", "fit"),

@@ -161,7 +161,7 @@ _FROM_SCENARIO = {"potential.xi": "params.xi", "potential.eta": "params.eta",
                   "potential.barrier": "barrier"}
 
 
-def settings(scenario) -> Settings:
+def navigator_settings(scenario) -> Settings:
     """The Navigator's settings for a scenario: its Table I, walls and barrier, and its
     ``navigator:`` section (``robot/settings.py``), which may not set those again."""
     p = scenario.params
@@ -184,7 +184,7 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
     ``seed``) and ``sim.delay_ticks`` frames late; it is told the velocities as they are.
     ``rate_hz`` and ``seconds`` default to ``sim.rate_hz`` and ``sim.time_limit_s``;
     ``navigator`` to one with the scenario's robot, Table I, walls and barrier and its
-    ``navigator:`` section (``settings``; a bad key or value there is a ScenarioError
+    ``navigator:`` section (``navigator_settings``; a bad key or value there is a ScenarioError
     naming the file and the key, before the run starts). A run whose ticks times
     the robots on the field passes ``limits.MAX_SIM_ROBOT_TICKS`` is refused before it
     starts (a ScenarioError naming the keys).
@@ -207,7 +207,7 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
     nav = navigator or Navigator(
         DiffDrive(size=scenario.robot_size, track=scenario.wheel_track,
                   max_speed=scenario.max_speed, max_accel=scenario.max_accel),
-        rate_hz, field_size=scenario.field_size, **settings(scenario).groups())
+        rate_hz, field_size=scenario.field_size, **navigator_settings(scenario).groups())
     if abs(nav.rate_hz - rate_hz) > 1e-9:
         raise ScenarioError(f"the Navigator runs at {nav.rate_hz:g} Hz, the run at "
                             f"{rate_hz:g} Hz", key="--rate")

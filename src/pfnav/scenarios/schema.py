@@ -136,7 +136,7 @@ class ScenarioModel(_Strict):
     barrier: m.Barrier = "paper"
     approach_deg: Number | None = None
     #: The Navigator's groups (``robot/settings.py``), which check the names and values.
-    navigator: dict[str, Any] = {}
+    navigator: dict[str, Any] | None = None
 
 
 #: Which keys are allowed where, for the "did you mean" of an unknown key.
@@ -270,7 +270,9 @@ def _build(model: ScenarioModel, source: str | None, name: str | None) -> m.Scen
         routes = tuple((tuple(tuple(p) for p in (o.waypoints or ())), o.speed or 0.0)
                        for o in model.obstacles)
     navigator = []
-    for group, settings in model.navigator.items():
+    for group, settings in (model.navigator or {}).items():
+        if settings is None:  # a group named with nothing under it: its defaults
+            continue
         if not isinstance(settings, dict):
             raise ScenarioError(f"expected a mapping of settings (got {cut(repr(settings))})",
                                 source=source, key=f"navigator.{group}")
