@@ -306,11 +306,10 @@ class Scenario:
             "sim": {"rate_hz": self.sim.rate_hz, "time_limit_s": self.sim.time_limit_s,
                     "noise_m": self.sim.noise_m, "delay_ticks": self.sim.delay_ticks},
         }
-        if self.navigator:
-            section: dict = {}
-            for group, name, value in self.navigator:
-                section.setdefault(group, {})[name] = value
-            out["navigator"] = section
+        section: dict = {}  # the Navigator's settings the scenario changes
+        for group, name, value in self.navigator:
+            section.setdefault(group, {})[name] = value
+        out["navigator"] = section
         return out
 
 
