@@ -96,11 +96,30 @@ def _study(bench: str, names: list[str], scheduler: Optional[str], *, storage: O
 
 
 def params_block(rep: dict) -> str:
-    """The chosen setting as YAML: for quality a scenario's ``params:`` block."""
-    key = {"quality": "params", "motion": "navigator", "match": "strategy"}[rep["bench"]]
-    lines = [f"# pfnav tune --bench {rep['bench']} --objectives {','.join(rep['objectives'])}"
-             f": trial {rep['chosen']['trial']}", f"{key}:"]
-    lines += [f"  {k}: {v:.6g}" for k, v in rep["chosen"]["params"].items()]
+    """The chosen setting as YAML a scenario file takes: for quality its ``params:`` block;
+    for motion the Navigator's settings in its ``navigator:`` section, by group (d0, which
+    a scenario sets as Table I's, in ``params:``); for match the strategy's settings."""
+    head = (f"# pfnav tune --bench {rep['bench']} --objectives {','.join(rep['objectives'])}"
+            f": trial {rep['chosen']['trial']}")
+    chosen = rep["chosen"]["params"]
+    if rep["bench"] != "motion":
+        key = {"quality": "params", "match": "strategy"}[rep["bench"]]
+        return "\n".join([head, f"{key}:"] + [f"  {k}: {v:.6g}" for k, v in chosen.items()])
+    from pfnav.robot.settings import FLAT
+
+    table_i = {k: v for k, v in chosen.items() if FLAT[k] == ("potential", k)
+               and k in ("xi", "eta", "d0")}
+    groups: dict[str, list[str]] = {}
+    for k, v in chosen.items():
+        if k not in table_i:
+            group, name = FLAT[k]
+            groups.setdefault(group, []).append(f"    {name}: {v:.6g}")
+    lines = [head]
+    if table_i:
+        lines += ["params:"] + [f"  {k}: {v:.6g}" for k, v in table_i.items()]
+    lines.append("navigator:")
+    for group, rows in groups.items():
+        lines += [f"  {group}:"] + rows
     return "\n".join(lines)
 
 

@@ -4,6 +4,7 @@ import time
 import pytest
 from typer.testing import CliRunner
 
+import pfnav
 from pfnav.bench import match as match_bench
 from pfnav.bench import motion as motion_bench
 from pfnav.bench.dispatch import chunks, connect, run_chunks
@@ -245,3 +246,26 @@ def test_a_cluster_calls_back_as_each_chunk_finishes_and_keeps_the_order():
         assert run_chunks(_square, items, chunk=4, scheduler=client,
                           progress=seen.append) == [x * x for x in items]
         assert sorted(seen) == [3, 4, 4, 4, 4, 4]
+
+
+def test_the_motion_params_block_is_a_scenario_files_settings(tmp_path):
+    """``tune --bench motion --params`` writes what a scenario file takes: d0 as Table I's,
+    the rest in the ``navigator:`` section by group, each value arriving where it was."""
+    import yaml
+
+    from pfnav.robot.simulate import navigator_settings
+    from pfnav.tune.space import RANGES
+    from pfnav.tunecli import params_block
+
+    chosen = {k: (low + high) / 2 for k, (low, high, _) in RANGES["motion"].items()}
+    rep = {"bench": "motion", "objectives": ["success"],
+           "chosen": {"trial": 3, "params": chosen}}
+    block = yaml.safe_load(params_block(rep))
+    scene = {"start": [0.2, 0.65, 0], "goal": [1.3, 0.65], "obstacles": [[0.75, 0.62]],
+             **block}
+    s = pfnav.load_scenario(scene)
+    settings = navigator_settings(s)
+    assert s.params.d0 == pytest.approx(chosen["d0"], rel=1e-5)
+    assert settings.prediction.horizon == pytest.approx(chosen["horizon"], rel=1e-5)
+    assert settings.control.turn_gain == pytest.approx(chosen["turn_gain"], rel=1e-5)
+    assert settings.escape.dodge_margin == pytest.approx(chosen["dodge_margin"], rel=1e-5)
