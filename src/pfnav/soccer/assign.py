@@ -1,0 +1,74 @@
+"""The ``pfnav`` strategy's roles, their places and who takes which.
+
+- **goalkeeper**: on its goal line, where the ball would cross it (``soccer/keeper``);
+- **defender**: on the line from its goal to the ball (the shot lane), ``DEFENDER_R`` out
+  or half way (``DEFENDER_SHARE``), whichever is nearer the goal;
+- **attacker**: behind the ball on the line it is to be pushed along (``soccer/attack``).
+
+Roles are assigned each tick by the cheapest of the six assignments (each robot's distance
+to its role's place; the attacker's counted longer from ahead of the ball, by
+``AHEAD_COST``), with hysteresis: the assignment changes only when another is cheaper by
+``switch_m`` and the last has held ``hold_s``. The goalkeeper keeps its role while within
+``keeper_r`` of its goal's centre: only the other two swap (a keeper sent out of its goal
+by the sum of distances let in the ball it had been about to meet). ``Roles.assign`` keeps
+that state; this module holds what it reads.
+
+In the team's own view (its goal at x = 0, attacking +x), as ``soccer/roles``.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+from pfnav.robot.drive import DiffDrive
+from pfnav.soccer.attack import behind
+from pfnav.soccer.field import WIDTH
+from pfnav.soccer.keeper import KEEPER_X, place_y
+from pfnav.soccer.strategy import TeamFrame
+
+ROLES = ("goalkeeper", "defender", "attacker")
+#: The roles as indices into ROLES.
+GOALKEEPER, DEFENDER, ATTACKER = 0, 1, 2
+ORDERS = list(itertools.permutations(range(3)))
+#: The assignments that keep robot k the goalkeeper (role 0), for each k.
+KEEPING = [[o for o in ORDERS if o[k] == GOALKEEPER] for k in range(3)]
+#: The defender's distance from its goal centre (m), at most, and its share of the way to
+#: the ball, at most.
+DEFENDER_R = 0.35
+DEFENDER_SHARE = 0.5
+#: A robot ahead of the ball (nearer the opponent end) is this much further from the
+#: attacker's place (m of cost per m ahead): the way round the ball is longer.
+AHEAD_COST = 2.0
+
+Place = tuple[float, float]
+
+
+def places(robot: DiffDrive, frame: TeamFrame) -> tuple[Place, Place, Place]:
+    """The goalkeeper's, the defender's and the attacker's places now."""
+    bx, by = frame.ball
+    ky = place_y(robot, frame)
+    gx, gy = 0.0, 0.5 * WIDTH
+    dx, dy = bx - gx, by - gy
+    dist = math.hypot(dx, dy) or 1.0
+    r = min(DEFENDER_R, DEFENDER_SHARE * dist)
+    ax, ay = behind(robot, bx, by)
+    return (KEEPER_X, ky), (gx + r * dx / dist, gy + r * dy / dist), (ax, ay)
+
+
+def costs(own, where, bx: float) -> list[list[float]]:
+    """Each robot's cost of each role: its distance to the role's place (``where``), the
+    attacker's counted longer from ahead of the ball (``AHEAD_COST``)."""
+    cost = [[math.hypot(p[0] - q[0], p[1] - q[1]) for q in where] for p in own]
+    for k, p in enumerate(own):  # ahead of the ball: the way round it is longer
+        if p[0] > bx:
+            cost[k][ATTACKER] += AHEAD_COST * (p[0] - bx)
+    return cost
+
+
+def orders(own, roles: list[int], keeper_r: float) -> list[tuple[int, ...]]:
+    """The assignments open: all six, or those that keep the goalkeeper while it is within
+    ``keeper_r`` of its goal's centre."""
+    keeper = roles.index(GOALKEEPER)
+    kx, ky = own[keeper][0], own[keeper][1] - 0.5 * WIDTH
+    return ORDERS if kx * kx + ky * ky > keeper_r ** 2 else KEEPING[keeper]
