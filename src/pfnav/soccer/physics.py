@@ -44,6 +44,20 @@ ROBOT_MASS = 0.2
 DEBOUNCE_S = 0.25
 #: The engine's allowed overlap (m).
 SLOP = 0.0005
+#: The engine's solver iterations a step.
+ITERATIONS = 10
+#: The share of an overlap left after a second (the engine's ``collision_bias``): overlaps
+#: are pushed out fast, half of one left after 1/60 s (the default, 90 % of it left after a
+#: 60th of a second, is soft for bodies that close at 2.4 m/s).
+BIAS = 0.5 ** 60
+#: The shapes' restitution (the engine multiplies the two in a contact) and friction: a
+#: golf ball (1.0, 0.1), a robot (0.5, 0.4) and a wall (0.6, 0.2), as the module says.
+BALL_ELASTICITY, BALL_FRICTION = 1.0, 0.1
+ROBOT_ELASTICITY, ROBOT_FRICTION = 0.5, 0.4
+WALL_ELASTICITY, WALL_FRICTION = 0.6, 0.2
+#: Two robots that close on each other within this of the same speed (m/s, along the
+#: contact's normal, at the point of contact) are both at fault.
+BOTH_AT_FAULT = 0.05
 #: The deepest overlap of two bodies the engine lets stand for a moment (m): two robots
 #: closing at twice the top speed move 10 mm in a 240 Hz substep before the contact is
 #: found, and it is pushed out over the next few. A match of chasers, the roughest play,
@@ -66,56 +80,16 @@ class Physics:
         self.substeps = substeps
         self.rolling = rolling
         space = pymunk.Space()
-        space.iterations = 10
+        space.iterations = ITERATIONS
         space.collision_slop = SLOP
-        # Overlaps are pushed out fast: half of one is left after 1/60 s (the default,
-        # 90 %, is soft for bodies that close at 2.4 m/s).
-        space.collision_bias = 0.5 ** 60
+        space.collision_bias = BIAS
         self.space = space
-        pts = outline()
-        n = len(pts)
-        for k in range(n):
-            (x1, y1), (x2, y2) = pts[k], pts[(k + 1) % n]
-            # The outline runs anticlockwise: the outside is on the right of each edge.
-            length = math.hypot(x2 - x1, y2 - y1)
-            ox, oy = (y2 - y1) / length * WALL_RADIUS, -(x2 - x1) / length * WALL_RADIUS
-            seg = pymunk.Segment(space.static_body, (x1 + ox, y1 + oy), (x2 + ox, y2 + oy),
-                                 WALL_RADIUS)
-            seg.elasticity, seg.friction, seg.collision_type = 0.6, 0.2, WALL
-            space.add(seg)
-        ball = pymunk.Body(BALL_MASS, math.inf)
-        circle = pymunk.Circle(ball, BALL_RADIUS)
-        circle.elasticity, circle.friction, circle.collision_type = 1.0, 0.1, BALL
-        space.add(ball, circle)
-        self.ball = ball
-        side = self.robot.size
-        mass = ROBOT_MASS
-        moment = pymunk.moment_for_box(mass, (side, side))
-        force = 2.0 * mass * self.robot.max_accel
-        torque = moment * 2.0 * (2.0 * self.robot.max_accel / self.robot.track)
+        self._add_walls()
+        self.ball = self._add_ball()
         self.bodies: list[pymunk.Body] = []
         self.controls: list[pymunk.Body] = []
         self.shapes: dict[pymunk.Shape, int] = {}
-        # The engine solves contacts in the order bodies were added, which can favour the
-        # first in a pushing match: ``first`` are added first (the match adds the team on
-        # the left first, so that the order goes with the end, which the benchmark swaps).
-        order = list(first) + [k for k in range(robots) if k not in first]
-        made = {}
-        for k in order:
-            body = pymunk.Body(mass, moment)
-            box = pymunk.Poly.create_box(body, (side, side))
-            box.elasticity, box.friction, box.collision_type = 0.5, 0.4, ROBOT
-            control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
-            pivot = pymunk.PivotJoint(control, body, (0.0, 0.0), (0.0, 0.0))
-            pivot.max_bias, pivot.max_force = 0.0, force
-            gear = pymunk.GearJoint(control, body, 0.0, 1.0)
-            gear.error_bias, gear.max_bias, gear.max_force = 0.0, 0.0, torque
-            space.add(body, box, control, pivot, gear)
-            made[k] = (body, control)
-            self.shapes[box] = k
-        for k in range(robots):
-            self.bodies.append(made[k][0])
-            self.controls.append(made[k][1])
+        self._add_robots(robots, first)
         self.wheels = np.zeros((robots, 2))
         #: Robot–robot touches as they begin (tick, a, b, at fault: a, b or −1 for both);
         #: a pair that touches again within DEBOUNCE_S of parting counts once.
@@ -125,10 +99,65 @@ class Physics:
         self.debounce = max(1, int(round(DEBOUNCE_S * rate_hz)))
         space.on_collision(ROBOT, ROBOT, begin=self._contact, separate=self._separate)
 
+    def _add_walls(self) -> None:
+        """The walls: a thick segment laid outside each edge of the field's outline."""
+        space = self.space
+        pts = outline()
+        n = len(pts)
+        for k in range(n):
+            (x1, y1), (x2, y2) = pts[k], pts[(k + 1) % n]
+            # The outline runs anticlockwise: the outside is on the right of each edge.
+            length = math.hypot(x2 - x1, y2 - y1)
+            ox, oy = (y2 - y1) / length * WALL_RADIUS, -(x2 - x1) / length * WALL_RADIUS
+            seg = pymunk.Segment(space.static_body, (x1 + ox, y1 + oy), (x2 + ox, y2 + oy),
+                                 WALL_RADIUS)
+            seg.elasticity, seg.friction, seg.collision_type = (WALL_ELASTICITY,
+                                                                WALL_FRICTION, WALL)
+            space.add(seg)
+
+    def _add_ball(self) -> pymunk.Body:
+        """The ball: it does not spin (an infinite moment), it rolls."""
+        ball = pymunk.Body(BALL_MASS, math.inf)
+        circle = pymunk.Circle(ball, BALL_RADIUS)
+        circle.elasticity, circle.friction, circle.collision_type = (BALL_ELASTICITY,
+                                                                     BALL_FRICTION, BALL)
+        self.space.add(ball, circle)
+        return ball
+
+    def _add_robots(self, robots: int, first: Sequence[int]) -> None:
+        """The robots, each a box tied to its kinematic control body by a pivot and a gear
+        joint whose bounded force and torque are the wheels' grip."""
+        side = self.robot.size
+        mass = ROBOT_MASS
+        moment = pymunk.moment_for_box(mass, (side, side))
+        force = 2.0 * mass * self.robot.max_accel
+        torque = moment * 2.0 * (2.0 * self.robot.max_accel / self.robot.track)
+        # The engine solves contacts in the order bodies were added, which can favour the
+        # first in a pushing match: ``first`` are added first (the match adds the team on
+        # the left first, so that the order goes with the end, which the benchmark swaps).
+        order = list(first) + [k for k in range(robots) if k not in first]
+        made = {}
+        for k in order:
+            body = pymunk.Body(mass, moment)
+            box = pymunk.Poly.create_box(body, (side, side))
+            box.elasticity, box.friction, box.collision_type = (ROBOT_ELASTICITY,
+                                                                ROBOT_FRICTION, ROBOT)
+            control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+            pivot = pymunk.PivotJoint(control, body, (0.0, 0.0), (0.0, 0.0))
+            pivot.max_bias, pivot.max_force = 0.0, force
+            gear = pymunk.GearJoint(control, body, 0.0, 1.0)
+            gear.error_bias, gear.max_bias, gear.max_force = 0.0, 0.0, torque
+            self.space.add(body, box, control, pivot, gear)
+            made[k] = (body, control)
+            self.shapes[box] = k
+        for k in range(robots):
+            self.bodies.append(made[k][0])
+            self.controls.append(made[k][1])
+
     def _contact(self, arbiter: pymunk.Arbiter, space, data) -> None:
         """Count a robot–robot contact as it begins, and who drove into whom: the robot
         whose surface closed on the other the faster along the contact normal, at the
-        point of contact (both, within 5 cm/s)."""
+        point of contact (both, within ``BOTH_AT_FAULT``)."""
         sa, sb = arbiter.shapes
         a, b = self.shapes[sa], self.shapes[sb]
         parted = self._apart.get((min(a, b), max(a, b)))
@@ -146,7 +175,8 @@ class Physics:
             va, vb = body_a.velocity, body_b.velocity
         close_a = va.x * nx + va.y * ny
         close_b = -(vb.x * nx + vb.y * ny)
-        fault = -1 if abs(close_a - close_b) < 0.05 else (a if close_a > close_b else b)
+        fault = -1 if abs(close_a - close_b) < BOTH_AT_FAULT else (
+            a if close_a > close_b else b)
         self.contacts.append((self.tick, a, b, fault))
 
     def _separate(self, arbiter: pymunk.Arbiter, space, data) -> None:
