@@ -132,6 +132,11 @@ def test_a_threshold_is_read_from_its_module_and_the_set_plays_from_roles(monkey
     cleared = roles.Roles().act(frame)[0]
     monkeypatch.setattr(keeper, "CLEAR_V", 0.0)
     assert roles.Roles().act(frame)[0] != pytest.approx(cleared)
+    # A moved threshold read (or monkeypatched) on roles says where it is now.
+    with pytest.raises(AttributeError, match=r"is pfnav\.soccer\.attack\.PRESSURE now"):
+        _ = roles.PRESSURE
+    with pytest.raises(AttributeError, match="has no attribute 'PRESSURE'"):
+        monkeypatch.setattr(roles, "PRESSURE", 1.0)
     # A search of set plays sets them where they always were: on pfnav.soccer.roles.
     monkeypatch.setattr(roles, "KICK_OFF_PLAY", ((0.1, -0.1, 2),))
     assert roles.Roles().kick_off_play == [(0.1, -0.1)] * 2

@@ -72,6 +72,24 @@ ROLES = assign.ROLES
 #: drives into it).
 SPIN_MARGIN = 0.01
 SPIN_BEHIND = 0.02
+#: The thresholds that were this module's and are read, each tick, from their own module
+#: now: reading one here is an error that says where it went (setting one here would change
+#: nothing).
+MOVED = {**dict.fromkeys(("LANE", "LANE_HALF", "PRESSURE", "PRESSURE_S", "STRIKE_FACE",
+                          "STRIKE_HOLD"), "attack"),
+         **dict.fromkeys(("DEFLECT_V", "DEFLECT_X", "DEFLECT_AHEAD", "DEFLECT_S", "DEFLECT_F",
+                          "DEFLECT_AT", "DEFLECT_WALL"), "deflection"),
+         **dict.fromkeys(("KICKER_R", "BESIDE_R", "MARK_R", "STILL"), "setplay"),
+         "DEFENDER_R": "assign"}
+
+
+def __getattr__(name: str):
+    """A moved threshold's new home, in the error (PEP 562: only for names not here)."""
+    if name in MOVED:
+        new = "BALL_STILL" if name == "STILL" else name
+        raise AttributeError(f"pfnav.soccer.roles.{name} is pfnav.soccer.{MOVED[name]}.{new} "
+                             "now: read and set it there")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 @strategy("pfnav")
