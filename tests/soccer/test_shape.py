@@ -21,7 +21,7 @@ SOCCER = Path(roles.__file__).parent
 #: strike and the push, the deflection, the keeper's slide and clear, the spin, both set
 #: plays, the late camera, 30 Hz, the ends swapped, its settings off), and their records'
 #: digests as they were before the strategy was split into modules (issue 28).
-MATCHES = {
+MATCHES: dict[str, tuple[dict, tuple[float, float] | None, str]] = {
     "pfnav v chaser": (dict(seconds=10, seed=0), None, "c01088e2ca86c060"),
     "pfnav v pfnav, two periods": (dict(seconds=10, seed=1, yellow="pfnav", periods=2), None,
                                    "de217ed38f81c249"),
@@ -57,14 +57,18 @@ def _modules():
     return {p.name: p.read_text(encoding="utf-8") for p in sorted(SOCCER.glob("*.py"))}
 
 
+def _lines(node: ast.FunctionDef | ast.AsyncFunctionDef) -> int:
+    return (node.end_lineno or node.lineno) - node.lineno + 1
+
+
 def test_soccer_modules_hold_at_most_350_lines_and_functions_at_most_60():
     long = {name: len(text.splitlines()) for name, text in _modules().items()
             if len(text.splitlines()) > 350}
     assert not long, long
-    functions = {f"{name}:{node.name}": node.end_lineno - node.lineno + 1
+    functions = {f"{name}:{node.name}": _lines(node)
                  for name, text in _modules().items() for node in ast.walk(ast.parse(text))
                  if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))
-                 and node.end_lineno - node.lineno + 1 > 60}
+                 and _lines(node) > 60}
     assert not functions, functions
 
 
@@ -88,7 +92,7 @@ def test_the_per_tick_code_names_every_threshold_it_reads():
                 for node in ast.walk(stmt):
                     if (isinstance(node, ast.Constant) and type(node.value) in (int, float)
                             and node.value not in PLAIN):
-                        found.append(f"{name}:{node.lineno} {fn.name}: {node.value}")
+                        found.append(f"{name}:{node.lineno} {fn.name}: {node.value!r}")
     assert not found, found
 
 
