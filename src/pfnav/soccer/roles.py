@@ -154,7 +154,7 @@ class Roles:
         return assign.places(self.robot, frame)
 
     def aim(self, bx: float, by: float) -> tuple[float, float]:
-        """The unit direction to push the ball at (bx, by) in (``attack.aim``)."""
+        """The unit direction the ball at (bx, by) is to be pushed in (``attack.aim``)."""
         return attack.aim(self.robot, bx, by)
 
     def deflection(self, pose, frame: TeamFrame) -> tuple[float, float, float] | None:
@@ -215,10 +215,8 @@ class Roles:
     def _goalkeeper(self, k, pose, place, frame, others, velocities) -> tuple[float, float]:
         """The goalkeeper: a spin, a clear, a slide along its line, or to its place."""
         nav = self.navigators[k]
-        if self.spin:
-            spun = self._spun(k, pose, frame)
-            if spun is not None:
-                return spun
+        if self.spin and (spun := self._spun(k, pose, frame)) is not None:
+            return spun
         if keeper.clears(pose, frame):
             return keeper.clear(nav, pose, frame, others, velocities)
         if keeper.on_line(pose, place):
@@ -231,15 +229,10 @@ class Roles:
     def _defender(self, k, pose, place, frame, others, velocities) -> tuple[float, float]:
         """The defender: a deflection, a spin, the attacker's play in its own half behind
         the ball (``clear``), or to its place."""
-        if self.deflect:
-            way = deflection.where(self.robot, pose, frame)
-            if way is not None:
-                return deflection.stand_in(self.robot, self.navigators[k], pose, way, others,
-                                           velocities)
-        if self.spin:
-            spun = self._spun(k, pose, frame)
-            if spun is not None:
-                return spun
+        if self.deflect and (met := self._deflect(k, pose, frame, others, velocities)) is not None:
+            return met
+        if self.spin and (spun := self._spun(k, pose, frame)) is not None:
+            return spun
         bx, by = frame.ball
         if (self.clear and bx < self.clear and pose[0] < bx
                 and not in_goal_area(bx, by, left=True) and self._nearest_to_ball(k, frame)):
@@ -250,16 +243,21 @@ class Roles:
     def _attacker(self, k, pose, frame, others, velocities) -> tuple[float, float]:
         """The attacker: a deflection, a spin in its own half (``clear``), or its play at
         the ball."""
-        if self.deflect:
-            way = deflection.where(self.robot, pose, frame)
-            if way is not None:
-                return deflection.stand_in(self.robot, self.navigators[k], pose, way, others,
-                                           velocities)
-        if self.spin and frame.ball[0] < self.clear:
-            spun = self._spun(k, pose, frame)
-            if spun is not None:
-                return spun
+        if self.deflect and (met := self._deflect(k, pose, frame, others, velocities)) is not None:
+            return met
+        if (self.spin and frame.ball[0] < self.clear
+                and (spun := self._spun(k, pose, frame)) is not None):
+            return spun
         return self._attack(k, pose, frame, others, velocities)
+
+    def _deflect(self, k, pose, frame, others, velocities) -> tuple[float, float] | None:
+        """To the place where robot k deflects the rolling ball, and there still, turning
+        its face (``soccer/deflection``); None where the ball is not to be deflected."""
+        way = deflection.where(self.robot, pose, frame)
+        if way is None:
+            return None
+        return deflection.stand_in(self.robot, self.navigators[k], pose, way, others,
+                                   velocities)
 
     def _spun(self, k: int, pose, frame: TeamFrame) -> tuple[float, float] | None:
         """With the ball against it (``SPIN_MARGIN``) and no teammate beside it, a spin
