@@ -276,3 +276,27 @@ def test_camera_noise_is_drawn_in_the_two_camera_models_only():
                         "normal", "standard_normal"):
                     draws[_where(p)] = draws.get(_where(p), 0) + 1
     assert draws == GAUSSIAN_DRAWS, "a new Gaussian draw: a third camera model?"
+
+
+#: Functions that exist once, each in its one home (no twin in another idiom): the
+#: dynamic window's rollout and choice, run as Python and compiled from the same source.
+ONE_SOURCE = {"rollout": "src/pfnav/planners/window_core.py",
+              "safe_wheels": "src/pfnav/planners/window_core.py",
+              "fold": "src/pfnav/planners/window_core.py"}
+
+
+def test_the_window_is_written_once_and_compiled_from_that_source():
+    homes: dict[str, list[str]] = {}
+    for p, tree in TREES.items():
+        if p.is_relative_to(SRC):
+            for node in ast.walk(tree):
+                if isinstance(node, ast.FunctionDef):
+                    name = node.name.lstrip("_")
+                    if name in ONE_SOURCE:
+                        homes.setdefault(name, []).append(_where(p))
+    assert homes == {name: [home] for name, home in ONE_SOURCE.items()}
+    from pfnav.planners import window_core
+    from pfnav.planners.engine import compiled
+
+    for name in ("rollout", "safe_wheels"):
+        assert getattr(compiled("window"), name).py_func is getattr(window_core, name)

@@ -8,10 +8,30 @@ import pytest
 
 from pfnav.errors import ScenarioError
 from pfnav.robot import DiffDrive, Navigator, RunOutcome, simulate
-from pfnav.robot.safety import HARD, NONE, SOFT, Window, rollout, safe_wheels
+from pfnav.robot.safety import HARD, LEVELS, NONE, SOFT, Window
+from pfnav.robot.safety import rollout as _rollout
+from pfnav.robot.safety import safe_wheels as _safe_wheels
 from pfnav.robot.univector import feasible_approach
 
 ROBOT = DiffDrive()
+
+
+def _rows(flat):
+    return np.array(flat, dtype=float).reshape(-1, 2)
+
+
+def rollout(x, y, theta, left, right, goal_left, goal_right, others, speeds, params, ball):
+    """``safety.rollout`` (the Python) on flat lists of the others' centres and speeds."""
+    return _rollout(x, y, theta, left, right, goal_left, goal_right, _rows(others),
+                    _rows(speeds), len(others) // 2, np.array(params), np.array(ball, float))
+
+
+def safe_wheels(x, y, theta, left, right, want_left, want_right, dx, dy, centres,
+                velocities, params, ball):
+    """``safety.safe_wheels`` (the Python) on flat lists."""
+    return _safe_wheels(x, y, theta, left, right, want_left, want_right, dx, dy,
+                        _rows(centres), _rows(velocities), np.array(params),
+                        np.array(ball, float), np.array(LEVELS))
 
 
 def _window(**kw):
@@ -100,6 +120,39 @@ def test_a_safe_command_is_kept_and_an_unsafe_one_replaced_by_a_safe_one():
                    ball)[1] != HARD
 
 
+def test_the_compiled_window_is_the_python_one_to_the_bit():
+    # One source: the compiled functions are the Python ones compiled, and give its bits.
+    from pfnav.planners import window_core
+    from pfnav.planners.engine import compiled
+
+    window = compiled("window")
+    assert window.rollout.py_func is window_core.rollout is _rollout
+    assert window.safe_wheels.py_func is window_core.safe_wheels is _safe_wheels
+    rng = np.random.default_rng(3)
+    w = _window()
+    params, levels = np.array(w.params), np.array(LEVELS)
+    changed = 0
+    for i in range(200):
+        x, y = float(rng.uniform(0.1, 1.4)), float(rng.uniform(0.1, 1.2))
+        if i % 5 == 0:  # in a goal's pocket, beyond the field's rectangle
+            x = float(rng.choice([-1.0, 1.0]) * rng.uniform(0.0, 0.06)) % 1.5
+        pose = (x, y, float(rng.uniform(-math.pi, math.pi)))
+        wheels = tuple(float(v) for v in rng.uniform(-1.2, 1.2, 4))
+        lead = tuple(float(v) for v in rng.normal(size=2))
+        centres = rng.uniform(0.0, 1.5, (5, 2)) * [1.0, 0.87]
+        speeds = rng.uniform(-0.8, 0.8, (5, 2))
+        ball = np.array([rng.uniform(0.1, 1.4), rng.uniform(0.1, 1.2), 0.3, -0.2, 0.059,
+                         float(rng.integers(2))])
+        n = int(rng.integers(0, 6))
+        args = (*pose, *wheels, centres, speeds, n, params, ball)
+        assert window.rollout(*args) == window.rollout.py_func(*args)
+        args = (*pose, *wheels, *lead, centres, speeds, params, ball, levels)
+        a, b = window.safe_wheels(*args), window.safe_wheels.py_func(*args)
+        assert a == b and all(type(v) is type(u) or float(v) == u for v, u in zip(a, b))
+        changed += a[0]
+    assert changed > 20  # the comparison covers the window's choice, not only the pass
+
+
 def test_the_compiled_window_equals_the_reference():
     rng = np.random.default_rng(7)
     kernel, reference = _window(), _window(engine="reference")
@@ -119,7 +172,7 @@ def test_the_compiled_window_equals_the_reference():
         args = (x, y, theta, left, right, want[0], want[1], d[0], d[1], centres, velocities,
                 ball)
         a, b = kernel.wheels(*args), reference.wheels(*args)
-        assert a == pytest.approx(b, abs=1e-12)
+        assert a == b  # to the bit
         changed += a != (want[0], want[1])
     assert changed > 30  # the comparison covers the window's choice, not only the pass
 

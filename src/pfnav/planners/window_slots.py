@@ -1,10 +1,10 @@
 """The dynamic window's ``params``: the names of its 16 slots, said once.
 
-A Navigator packs its window's settings into one tuple when it is built
-(``robot/safety.py``); the reference rollout and its compiled twin
-(``compiled/window.py``) read it by these slot names, as module-level integers that numba
-takes as constants. Here, below both, so that the robot layer and the compiled package
-share it (the compiled package imports nothing from ``robot``).
+A Navigator packs its window's settings into one tuple when it is built, by these names
+(``robot/safety.py``); the rollout (``planners/window_core.py``, run as Python and
+compiled by ``compiled/window.py``) reads it by these slot names, as module-level
+integers that numba takes as constants. Here, below both, so that the robot layer and the
+compiled package share it (the compiled package imports nothing from ``robot``).
 """
 
 from __future__ import annotations

@@ -9,6 +9,9 @@
 * ``descent``: the descent (``planners/descent.py``); ``batch``: many at once;
 * ``gridfield``: the grid-field descent (``planners/navfn.py``);
 * ``visibility``: the visibility graph's segment tests (``planners/shortest.py``);
+* ``window``: the Navigator's dynamic window, ``planners/window_core.py`` compiled (one
+  source, no twin: the reference engine runs its ``py_func``);
+* ``lookahead``: the Navigator's look-ahead along the field (``robot/navigator.py``);
 * ``scratch``: reusable tracks and headings, on the Python side.
 
 Importing any of them imports numba; nothing outside this package does, and the rest of
