@@ -278,25 +278,32 @@ def test_camera_noise_is_drawn_in_the_two_camera_models_only():
     assert draws == GAUSSIAN_DRAWS, "a new Gaussian draw: a third camera model?"
 
 
-#: Functions that exist once, each in its one home (no twin in another idiom): the
-#: dynamic window's rollout and choice, run as Python and compiled from the same source.
-ONE_SOURCE = {"rollout": "src/pfnav/planners/window_core.py",
-              "safe_wheels": "src/pfnav/planners/window_core.py",
-              "fold": "src/pfnav/planners/window_core.py"}
+#: Functions that exist once, each in its one home (no twin in another idiom): run as
+#: Python there, and compiled from that very source by the module named (whose function
+#: of that name has it as ``py_func``).
+ONE_SOURCE = {
+    "rollout": ("src/pfnav/planners/window_core.py", "window"),
+    "safe_wheels": ("src/pfnav/planners/window_core.py", "window"),
+    "fold": ("src/pfnav/planners/window_core.py", None),
+    "step": ("src/pfnav/planners/step.py", "step"),
+    "grid_gradient": ("src/pfnav/planners/navfn.py", None),
+}
 
 
-def test_the_window_is_written_once_and_compiled_from_that_source():
+def test_each_one_source_kernel_is_defined_once_and_compiled_from_it():
     homes: dict[str, list[str]] = {}
     for p, tree in TREES.items():
         if p.is_relative_to(SRC):
-            for node in ast.walk(tree):
-                if isinstance(node, ast.FunctionDef):
-                    name = node.name.lstrip("_")
-                    if name in ONE_SOURCE:
-                        homes.setdefault(name, []).append(_where(p))
-    assert homes == {name: [home] for name, home in ONE_SOURCE.items()}
-    from pfnav.planners import window_core
+            for node in tree.body:  # module-level functions (methods may share a name)
+                if isinstance(node, ast.FunctionDef) and node.name.lstrip("_") in ONE_SOURCE:
+                    homes.setdefault(node.name.lstrip("_"), []).append(_where(p))
+    assert homes == {name: [home] for name, (home, _) in ONE_SOURCE.items()}
+    import importlib
+
     from pfnav.planners.engine import compiled
 
-    for name in ("rollout", "safe_wheels"):
-        assert getattr(compiled("window"), name).py_func is getattr(window_core, name)
+    for name, (home, kernel) in ONE_SOURCE.items():
+        if kernel is not None:
+            module = importlib.import_module(home[4:-3].replace("/", "."))
+            assert getattr(compiled(kernel), name).py_func is getattr(module, name)
+    assert compiled("gridfield").gradient.py_func is compiled("gridfield").grid_gradient

@@ -185,20 +185,38 @@ class GridField(Field):
 
     def _gradient_point(self, x: float, y: float) -> np.ndarray:
         """The same for one point, in plain floats: the descent's hot path."""
-        if self.cone > 0.0:
-            vx, vy = x - self.goal[0], y - self.goal[1]
-            r = math.sqrt(vx * vx + vy * vy)  # as np.linalg.norm and the compiled loop
-            if r < self.cone:
-                return np.array([self.slope * vx / r, self.slope * vy / r]) if r > 0 else np.zeros(2)
-        nx, ny = self.values.shape
-        u, v = x / self.h, y / self.h
-        i = min(max(int(math.floor(u)), 0), nx - 2)
-        j = min(max(int(math.floor(v)), 0), ny - 2)
-        s, t = u - i, v - j
-        f = self.values
-        f00, f10, f01, f11 = f[i, j], f[i + 1, j], f[i, j + 1], f[i + 1, j + 1]
-        return np.array([((1 - t) * (f10 - f00) + t * (f11 - f01)) / self.h,
-                         ((1 - s) * (f01 - f00) + s * (f11 - f10)) / self.h])
+        return np.array(grid_gradient(self.values, self.h, self.goal[0], self.goal[1],
+                                      self.cone, self.slope, x, y))
+
+
+def grid_gradient(values, h, goal_x, goal_y, cone, slope, x, y):
+    """A GridField's gradient at one point (x, y), in plain floats: ``slope`` along
+    q − goal inside the ``cone`` (0 at the goal itself), else the bilinear patch's.
+
+    One source: ``GridField`` calls it as it is, and the compiled grid-field descent
+    (``compiled/gridfield.py``) compiles it, so both give the same bits.
+    """
+    if cone > 0.0:
+        vx = x - goal_x
+        vy = y - goal_y
+        r = math.sqrt(vx * vx + vy * vy)  # as np.linalg.norm
+        if r < cone:
+            if r > 0.0:
+                return slope * vx / r, slope * vy / r
+            return 0.0, 0.0
+    nx, ny = values.shape
+    u = x / h
+    v = y / h
+    i = min(max(int(math.floor(u)), 0), nx - 2)
+    j = min(max(int(math.floor(v)), 0), ny - 2)
+    s = u - i
+    t = v - j
+    f00 = values[i, j]
+    f10 = values[i + 1, j]
+    f01 = values[i, j + 1]
+    f11 = values[i + 1, j + 1]
+    return (((1 - t) * (f10 - f00) + t * (f11 - f01)) / h,
+            ((1 - s) * (f01 - f00) + s * (f11 - f10)) / h)
 
 
 def clearance_cost(scenario, grid: NodeGrid) -> np.ndarray:

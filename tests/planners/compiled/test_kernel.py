@@ -457,3 +457,47 @@ def test_a_scenarios_settings_fill_the_named_slots():
     packed = problem.pack_scenario(s).scalars
     assert packed[layout.DELTA] == 0.0008 and packed[layout.MAX_STEPS] == 777
     assert packed[layout.TOLERANCE] == 0.002 and packed[layout.START_THETA] == s.start[2]
+
+
+def _same_bits(a, b):
+    """Two floats (or tuples of them, or None) equal to the bit, the sign of zero too."""
+    if a is None or b is None:
+        return a is b
+    if isinstance(a, tuple):
+        return len(a) == len(b) and all(_same_bits(u, v) for u, v in zip(a, b))
+    return (a == b or (math.isnan(a) and math.isnan(b))) and \
+        math.copysign(1.0, a) == math.copysign(1.0, b)
+
+
+def test_the_compiled_step_is_the_step_apis_own_to_the_bit():
+    # One source: compiled/step.py compiles planners/step.step itself.
+    from pfnav.planners.compiled import step as compiled_step
+    from pfnav.planners.step import step
+
+    assert compiled_step.step.py_func is step
+    rng = np.random.default_rng(11)
+    forces = [*rng.normal(size=(500, 2)) * rng.choice([1e-300, 1e-3, 1.0, 1e300], (500, 1)),
+              (0.0, 0.0), (-0.0, 0.0), (math.inf, 1.0), (math.nan, 0.0), (1e-320, 0.0)]
+    for fx, fy in forces:
+        x, y = (float(v) for v in rng.uniform(-1.0, 2.0, 2))
+        args = (x, y, float(fx), float(fy), 0.0008)
+        assert _same_bits(compiled_step.step(*args), step(*args)), args
+
+
+def test_the_compiled_grid_gradient_is_the_fields_own_to_the_bit():
+    # One source: compiled/gridfield.py compiles navfn.grid_gradient itself, which
+    # GridField calls as it is.
+    from pfnav.planners.navfn import GridField, grid_gradient
+
+    assert gridfield.gradient.py_func is grid_gradient
+    rng = np.random.default_rng(12)
+    values = rng.normal(size=(40, 30)).cumsum(axis=0)
+    goal = (0.2, 0.15)
+    for cone in (0.0, 0.03):
+        field = GridField(values, 0.01, goal, cone, 1.3)
+        points = [*rng.uniform(-0.1, 0.5, (400, 2)), goal, (goal[0] + 1e-9, goal[1])]
+        for x, y in points:
+            args = (values, 0.01, goal[0], goal[1], cone, 1.3, float(x), float(y))
+            got = gridfield.gradient(*args)
+            assert _same_bits(got, grid_gradient(*args)), args
+            assert _same_bits(got, tuple(float(v) for v in field.gradient((x, y))))

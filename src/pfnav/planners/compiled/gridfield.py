@@ -1,7 +1,11 @@
 """The grid-field descent compiled: ``descend`` on a ``navfn.GridField`` with no world.
 
 The twin of ``navfn.descend_grid`` (the reference loop over the step API), the same
-operations in the same order.
+operations in the same order. The field's gradient at a point is one source,
+``navfn.grid_gradient`` compiled (``GridField`` calls it as it is), and so is the step
+(``compiled/step.py``); the loop itself stays two, because the reference is the generic
+descent (``planners/descent.py``, any Field, any world), which this one specialises to a
+grid with no world and writes into a track.
 """
 
 from __future__ import annotations
@@ -29,8 +33,12 @@ from pfnav.planners.compiled.layout import (
 from pfnav.planners.compiled.layout import scalars as pack_scalars
 from pfnav.planners.compiled.scratch import headings, scratch_track
 from pfnav.planners.compiled.step import FULL, NO_DIRECTION, advance, reached, stuck, trap
+from pfnav.planners.navfn import grid_gradient
 from pfnav.planners.result import Descent
 from pfnav.planners.step import DEFAULT_DETECTOR, HEADING_CHORD, ProgressWindow
+
+#: ``navfn.grid_gradient``, the one source, compiled.
+gradient = numba.njit(cache=True, error_model="numpy", inline="always")(grid_gradient)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -52,8 +60,6 @@ def descend_grid_field(values, h, goal_x, goal_y, cone, slope, scalars, track):
     tol2 = tolerance * tolerance
     chord2 = (HEADING_CHORD * delta) ** 2
     half_delta2 = (0.5 * delta) ** 2
-    nx = values.shape[0]
-    ny = values.shape[1]
     x = scalars[START_X]
     y = scalars[START_Y]
     track[0, 0] = x
@@ -78,31 +84,7 @@ def descend_grid_field(values, h, goal_x, goal_y, cone, slope, scalars, track):
             break
         if i == max_steps:
             break
-        ex = x - goal_x
-        ey = y - goal_y
-        gx = 0.0
-        gy = 0.0
-        in_cone = False
-        if cone > 0.0:
-            r = math.sqrt(ex * ex + ey * ey)
-            if r < cone:
-                in_cone = True
-                if r > 0.0:
-                    gx = slope * ex / r
-                    gy = slope * ey / r
-        if not in_cone:
-            u = x / h
-            v = y / h
-            ci = min(max(int(math.floor(u)), 0), nx - 2)
-            cj = min(max(int(math.floor(v)), 0), ny - 2)
-            s = u - ci
-            t = v - cj
-            f00 = values[ci, cj]
-            f10 = values[ci + 1, cj]
-            f01 = values[ci, cj + 1]
-            f11 = values[ci + 1, cj + 1]
-            gx = ((1 - t) * (f10 - f00) + t * (f11 - f01)) / h
-            gy = ((1 - s) * (f01 - f00) + s * (f11 - f10)) / h
+        gx, gy = gradient(values, h, goal_x, goal_y, cone, slope, x, y)
         what, i, x, y, tail, cdx, cdy, first_chord = advance(
             track, i, x, y, -gx, -gy, delta, tail, cdx, cdy, first_chord, chord2, half_delta2)
         if what == NO_DIRECTION:

@@ -1,19 +1,25 @@
-"""The step API compiled: the twins of ``planners/step.py`` for the compiled loops.
+"""The step API compiled: ``planners/step.py`` for the compiled loops.
 
-The same arithmetic in the same order as :func:`~pfnav.planners.step.step`,
-:class:`~pfnav.planners.step.Goal`, :class:`~pfnav.planners.step.ChordHeading` and
-:class:`~pfnav.planners.step.Progress`, so a compiled path is the reference's to the
-bit. They read and write the loop's track (``(4, capacity)``: x, y and the heading's
-chord dx, dy of each pose) instead of keeping state of their own. Helpers take scalars
-where they can: an array passed into a helper costs an atomic reference count in the
-hot loop, unless it is inlined (as all of these are).
-"""
+:func:`step`, eq. (6), is the step API's own function compiled (one source: its
+``py_func`` is :func:`pfnav.planners.step.step`). The rest are twins, the same arithmetic
+in the same order as :class:`~pfnav.planners.step.Goal`,
+:class:`~pfnav.planners.step.ChordHeading` and :class:`~pfnav.planners.step.Progress`, so a
+compiled path is the reference's to the bit. Two sources remain there because the two
+keep their state apart: the reference's objects hold their own (a deque from the chord's
+tail, a ring of the window's points: bounded memory for a robot driven tick by tick, with
+no track), while these read and write the loop's track (``(4, capacity)``: x, y and the
+heading's chord dx, dy of each pose). The constants are shared (``HEADING_CHORD``, the
+ProgressWindow's settings packed in ``layout``). Helpers take scalars where they can: an
+array passed into a helper costs an atomic reference count in the hot loop, unless it is
+inlined (as all of these are)."""
 
 from __future__ import annotations
 
 import math
 
 import numba
+
+from pfnav.planners.step import step as reference_step
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
@@ -33,14 +39,9 @@ def unit(dx, dy, rc, rs, done):
     return dx * inv, dy * inv, True
 
 
-@numba.njit(cache=True, error_model="numpy", inline="always")
-def step(x, y, fx, fy, delta):
-    """Eq. (6): q + δ F/‖F‖ (‖F‖ = √(Fx² + Fy²), as the reference computes it). Returns
-    (moved, x, y); not moved, and q as it was, where ‖F‖ is zero or not finite."""
-    norm = math.sqrt(fx * fx + fy * fy)
-    if not (norm > 0.0 and math.isfinite(norm)):
-        return False, x, y
-    return True, x + delta * fx / norm, y + delta * fy / norm
+#: Eq. (6), the one source (``planners.step.step``) compiled: q + δ F/‖F‖, or None where
+#: ‖F‖ is zero or not finite.
+step = numba.njit(cache=True, error_model="numpy", inline="always")(reference_step)
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
@@ -77,9 +78,10 @@ def advance(track, i, x, y, fx, fy, delta, tail, cdx, cdy, first_chord, chord2, 
     Returns (what happened, i, x, y, tail, cdx, cdy, first chord); on NO_DIRECTION and
     FULL, pose i and its (x, y) as they were.
     """
-    moved, nx, ny = step(x, y, fx, fy, delta)
-    if not moved:
+    moved = step(x, y, fx, fy, delta)
+    if moved is None:
         return NO_DIRECTION, i, x, y, tail, cdx, cdy, first_chord
+    nx, ny = moved
     if i + 1 == track.shape[1]:
         return FULL, i, x, y, tail, cdx, cdy, first_chord
     i += 1
