@@ -204,7 +204,9 @@ def _is_barrier_excess(node: ast.AST) -> bool:
 #: The rest are the Navigator's field and its compiled twin: there the push is folded with
 #: ∇r = v/r into one division by d²·r (and Ge & Cui's excess beside it), which
 #: ``barrier_slope(d) / r`` would round differently; and the descent kernel's centre case,
-#: which divides by a reciprocal hoisted per term. Merging those changes bits or speed.
+#: which divides by a reciprocal hoisted per term (``barrier_slope`` there gives the same
+#: paths but made the centre-distance descent ~4 % slower). Merging those changes bits or
+#: speed.
 BARRIER_SITES = {
     "src/pfnav/fields/repulsive.py": 2,
     "src/pfnav/planners/compiled/fields.py": 1,

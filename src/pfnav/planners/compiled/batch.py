@@ -1,4 +1,7 @@
-"""Many compiled descents at once, one per ``prange`` iteration (``planners/batch.py``)."""
+"""Many compiled descents at once, one per ``prange`` iteration (``planners/batch.py``).
+
+No twin: its reference is ``plan`` one scene at a time, which a test holds it equal to.
+"""
 
 from __future__ import annotations
 

@@ -2,6 +2,10 @@
 
 Equal to ``World.clearance(path).min()``: the poses too far from each body to matter are
 skipped, and the rest are measured exactly in vectorised runs.
+
+Two sources: the reference is ``World.clearance`` (NumPy over every pose and body,
+``pfnav/geometry.py``); this one skips by distance bounds along the track, a different
+algorithm with the same minimum, which a test checks against every gap measured.
 """
 
 from __future__ import annotations

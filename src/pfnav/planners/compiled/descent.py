@@ -26,6 +26,15 @@ possible within the broad-phase radius (the two bounding radii). Past a few doze
 obstacles both queries read neighbour lists (``compiled/neighbours.py``), so a step costs
 what the obstacles near the robot cost. Wherever every body and wall is out of reach by a
 slack s, the next s / δ poses skip the collision test.
+
+Why two sources remain. The reference is the readable form of the paper: any Field's
+vectorised ``force`` and any world's ``collision``, the step API's objects in order;
+this loop runs only the three packed term types, keeps neighbour lists, skips collision
+tests by a slack and measures the clearance after the loop, none of which the reference
+should carry. Their shared parts are one source where the bits allow it: eq. (6)'s step
+(``compiled/step.py``), eq. (3)'s slope (``fields.repulsive.barrier_slope``, for the
+walls and the body distance), the layout's codes and slots. The centre distance's
+barrier stays written out in ``compiled/fields.py`` (see there).
 """
 
 from __future__ import annotations

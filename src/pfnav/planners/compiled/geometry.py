@@ -4,6 +4,12 @@ The scalar forms of ``box_sdf``, ``footprint_gaps`` and ``wall_gap`` for the com
 loops, and two array twins: :func:`pose_gaps` (``geometry.pose_gaps``) and
 :func:`grid_body_distances` (``geometry.grid_body_distances``), equal to their
 references (to rounding, and to the bit where said).
+
+Why two sources remain: the references (``pfnav/geometry.py``) are NumPy broadcasts over
+every pose and body at once, the readable geometry that the fields and ``World`` use in
+production; these loops are another algorithm (the separating-axis test from the
+centres, a vertex search), not those broadcasts compiled, so a ``py_func`` of them would
+neither read as the geometry nor give the reference's bits where they differ by an ulp.
 """
 
 from __future__ import annotations

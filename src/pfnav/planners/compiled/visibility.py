@@ -1,4 +1,10 @@
-"""The visibility graph's segment tests compiled (the twin of ``shortest.visible``)."""
+"""The visibility graph's segment tests compiled (the twin of ``shortest.visible``).
+
+Two sources: the reference tests all candidate segments against one polygon at once
+(NumPy broadcasts, the readable separating-axis argument); this loop tests one segment
+at a time and stops at the first polygon that blocks it. The arithmetic is the same, in
+the same order, so the graph is the same (a test checks it).
+"""
 
 from __future__ import annotations
 
