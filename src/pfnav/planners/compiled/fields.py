@@ -6,8 +6,8 @@ walls and the body distance use it. Two sources remain: the reference terms
 ``(..., K)`` distances), the readable form of eq. (3)–(4), which a loop's ``py_func``
 would not be. And the centre distance's case writes the slope out with 1/d0 taken once
 per term (``inv_d0``): the same bits as ``barrier_slope``, which divides by d0 at each
-obstacle, but that division at each obstacle made a centre-distance descent about 4 % slower when
-tried (the same paths).
+obstacle, but that division made a centre-distance descent about 4 % slower when tried
+(the same paths).
 """
 
 from __future__ import annotations
