@@ -89,6 +89,7 @@ from pfnav.planners.compiled.layout import (
     TERM,
     TERM_COLUMNS,
     TOLERANCE,
+    WALL_HIT,
     WALL_LENGTH,
     WALL_OFFSET,
     WALL_WIDTH,
@@ -294,7 +295,7 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                 slack = 0.0
                 rc, rs, normalised = unit(cdx, cdy, rc, rs, normalised)
                 if wall_gap(x, y, rc, rs, rh, length_f, width_f) < 0.0:
-                    hit = -1
+                    hit = WALL_HIT
             first = nw
             if use_grid:
                 d2 = (x - wpx) * (x - wpx) + (y - wpy) * (y - wpy)

@@ -20,8 +20,8 @@ ATTRACTIVE, REPULSIVE, WALLS = 0, 1, 2
 REACHED, LOCAL_MINIMUM, COLLISION, STEP_LIMIT, OVERFLOW = 0, 1, 2, 3, 4
 #: The Outcome of each code but OVERFLOW.
 OUTCOMES = (Outcome.REACHED, Outcome.LOCAL_MINIMUM, Outcome.COLLISION, Outcome.STEP_LIMIT)
-#: No collision.
-NO_HIT = -2
+#: No collision; the field's boundary (``World.collision``'s -1), a hit like an index.
+NO_HIT, WALL_HIT = -2, -1
 #: Up to this many obstacles a plain loop beats a grid.
 GRID_MIN_OBSTACLES = 32
 
