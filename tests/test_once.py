@@ -116,9 +116,14 @@ def test_the_window_slot_names_are_said_once():
 
 
 def test_the_window_reads_its_params_by_slot_name_not_by_number():
-    for path in ("robot/safety.py", "planners/compiled/window.py"):
+    for path in ("robot/safety.py", "planners/window_core.py", "planners/compiled/window.py"):
         text = (SRC / path).read_text(encoding="utf-8")
         assert not re.search(r"params\[\d+\]", text), path
+        # Nor all sixteen unpacked by position (``horizon, steps, ... = params``).
+        unpacked = [node.lineno for node in ast.walk(ast.parse(text))
+                    if isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Tuple)
+                    and ast.unparse(node.value) == "params"]
+        assert unpacked == [], (path, unpacked)
 
 
 def test_the_window_packs_its_params_in_the_slots_order():
