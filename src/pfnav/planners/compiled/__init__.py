@@ -22,7 +22,12 @@ numba compiles a function on its first call and keeps the machine code in its ca
 an install compiles (about 10 s). When it does, the ``pfnav.kernel`` logger says so once,
 at INFO level (:data:`NOTICE`): silent for a library's caller unless logging is set up,
 and the ``pfnav`` command prints it on standard error. A function loaded from the cache
-says nothing.
+says nothing. numba keys a function's cache on its own file only, not on the files of
+the functions it inlines: after editing a source that another module compiles into its
+kernels (``planners/step.py``'s ``step``, ``navfn.grid_gradient``,
+``fields.repulsive.barrier_slope``, one ``compiled/`` module used by another), delete the
+``*.nbi`` index files (or set ``NUMBA_CACHE_DIR`` afresh) so that every kernel compiles
+again; an install writes every file anew, which does the same.
 """
 
 from __future__ import annotations
