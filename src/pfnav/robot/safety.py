@@ -80,17 +80,24 @@ class Window:
         self.params = tuple(settings[name] for name in slot.PARAMS)
         self._params = np.array(self.params, dtype=np.float64)
         self._levels = np.array(LEVELS, dtype=np.float64)
-        self._run: Callable = safe_wheels  # the Python; the compiled one on first use
+        self._kernel: Callable | None = None  # the compiled safe_wheels, on first use
 
     def wheels(self, x: float, y: float, theta: float, left: float, right: float,
                want_left: float, want_right: float, dx: float, dy: float,
                centres: list[float], velocities: list[float], ball) -> tuple[float, float]:
         """The wanted wheels, or the window's safe pair where they would run into a robot
         or the walls (``safe_wheels``); (left, right) are the present ones."""
-        run = self._run
-        if run is safe_wheels and self.engine != "reference":
-            run = self._run = compiled("window").safe_wheels
-        _, want_left, want_right = run(
+        kernel = self._kernel
+        if kernel is None:
+            if self.engine == "reference":  # the same function, as Python (plain floats)
+                _, want_left, want_right = safe_wheels(
+                    x, y, theta, left, right, want_left, want_right, dx, dy,
+                    np.array(centres, dtype=np.float64).reshape(-1, 2),
+                    np.array(velocities, dtype=np.float64).reshape(-1, 2), self.params,
+                    ball, LEVELS)
+                return want_left, want_right
+            kernel = self._kernel = compiled("window").safe_wheels
+        _, want_left, want_right = kernel(
             x, y, theta, left, right, want_left, want_right, dx, dy,
             np.array(centres, dtype=np.float64).reshape(-1, 2),
             np.array(velocities, dtype=np.float64).reshape(-1, 2), self._params,
