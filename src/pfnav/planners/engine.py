@@ -9,6 +9,11 @@ method built on :func:`descend_scenario` or :func:`twin` needs no engine argumen
 * ``"kernel"``: the compiled twin, or an error where it cannot run the input;
 * ``"reference"``: the readable NumPy code, which the compiled code is tested against.
 
+Where a kernel is written once (the dynamic window, eq. (6)'s step, a grid field's
+gradient, eq. (3)'s slope: numba-compatible Python that ``compiled/`` compiles), the
+reference is that Python itself, the compiled function's ``py_func``; elsewhere the
+reference and its compiled twin are two sources, and each compiled module says why.
+
 The compiled package (``planners/compiled/``, numba) is imported here, on first use, and
 nowhere else outside it: planning loads numba, listing methods or reading scenarios does
 not.
