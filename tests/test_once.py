@@ -208,13 +208,10 @@ def _is_barrier_excess(node: ast.AST) -> bool:
 #: ``barrier_slope``, compiled from the same source, and the vectorised ``barrier_excess``).
 #: The rest are the Navigator's field and its compiled twin: there the push is folded with
 #: ∇r = v/r into one division by d²·r (and Ge & Cui's excess beside it), which
-#: ``barrier_slope(d) / r`` would round differently; and the descent kernel's centre case,
-#: which divides by a reciprocal hoisted per term (``barrier_slope`` there gives the same
-#: paths but made the centre-distance descent ~4 % slower). Merging those changes bits or
-#: speed.
+#: ``barrier_slope(d) / r`` would round differently: merging those changes bits. (The
+#: descent kernel's centre case calls ``barrier_slope`` now: the same bits, no slower.)
 BARRIER_SITES = {
     "src/pfnav/fields/repulsive.py": 2,
-    "src/pfnav/planners/compiled/fields.py": 1,
     "src/pfnav/planners/compiled/lookahead.py": 2,
     "src/pfnav/robot/navigator.py": 3,
 }
@@ -239,6 +236,33 @@ def test_the_barrier_checker_finds_the_forms_it_is_meant_to():
     assert _is_barrier_excess(first("1.0 / d - 1.0 / self.d0"))
     assert not _is_barrier_excess(first("1.0 / d - d0"))
     assert not _is_barrier_excess(first("2.0 / d - 1.0 / d0"))
+
+
+def test_the_kernels_centre_case_gives_the_bits_its_own_copy_gave():
+    # repulse's centre distance wrote −η (1/d − inv_d0)/(d·d) with 1/d0 taken once per
+    # term, and (0, 0) past d0; it calls barrier_slope now. The same bits, but for the
+    # sign of a zero force within 1e-12 of d0 (a sum's ±0, which moves no robot).
+    from pfnav.fields.repulsive import MIN_DISTANCE
+    from pfnav.planners.compiled.fields import repulse
+
+    rng = np.random.default_rng(5)
+    near = 0
+    for eta, d0 in ((2.82, 0.14), (1.0, 0.05)):
+        inv_d0 = 1.0 / d0
+        for qx, qy in [*rng.uniform(0.5, 0.9, (3000, 2)), (0.7, 0.6), (0.7 + 1e-7, 0.6)]:
+            qx, qy = float(qx), float(qy)
+            vx, vy = qx - 0.7, qy - 0.6
+            r = math.sqrt(vx * vx + vy * vy)
+            d = max(r, MIN_DISTANCE)
+            old = (0.0, 0.0)
+            if r * r <= d0 * d0 * (1.0 + 1e-12) and d <= d0:
+                gx, gy = (vx / r, vy / r) if r > 0.0 else (0.0, 0.0)
+                slope = -eta * (1.0 / d - inv_d0) / (d * d)
+                old = (slope * gx, slope * gy)
+            new = repulse(qx, qy, 0.7, 0.6, 0, 0.0, 1.0, 0.0, 0.0, eta, d0, False, 0.0)
+            assert new == old, (qx, qy)
+            near += old != (0.0, 0.0)
+    assert near > 1000
 
 
 def test_the_one_barrier_gives_the_bits_each_copy_gave():

@@ -33,8 +33,7 @@ this loop runs only the three packed term types, keeps neighbour lists, skips co
 tests by a slack and measures the clearance after the loop, none of which the reference
 should carry. Their shared parts are one source where the bits allow it: eq. (6)'s step
 (``compiled/step.py``), eq. (3)'s slope (``fields.repulsive.barrier_slope``, for the
-walls and the body distance), the layout's codes and slots. The centre distance's
-barrier stays written out in ``compiled/fields.py`` (see there).
+walls and both distances), the layout's codes and slots.
 """
 
 from __future__ import annotations
@@ -113,14 +112,10 @@ from pfnav.planners.step import HEADING_CHORD
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _term_tables(kinds, terms, fob, use_grid):
-    """Once per plan: 1/d0 of each term, and (plain) each field obstacle's influence
-    radius squared (no contribution beyond it)."""
+def _field_reach2(kinds, terms, fob, use_grid):
+    """Once per plan (plain): each field obstacle's influence radius squared (no
+    contribution beyond it)."""
     nterms = kinds.shape[0]
-    inv_d0 = np.ones(nterms)
-    for t in range(nterms):
-        if kinds[t] == REPULSIVE:
-            inv_d0[t] = 1.0 / terms[t, D0]
     freach2 = np.empty(0 if use_grid else fob.shape[0])
     for t in range(nterms):
         if kinds[t] == REPULSIVE and not use_grid:
@@ -128,11 +123,11 @@ def _term_tables(kinds, terms, fob, use_grid):
             for j in range(int(terms[t, FIRST]), int(terms[t, END])):
                 rr = terms[t, D0] + terms[t, OFFSET] + fob[j, BOUND] if body else terms[t, D0]
                 freach2[j] = rr * rr * (1.0 + 1e-12)
-    return inv_d0, freach2
+    return freach2
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def _plain_repulsion(x, y, terms, t, fob, freach2, idt):
+def _plain_repulsion(x, y, terms, t, fob, freach2):
     """The gradient of one repulsive term at (x, y), its obstacles in index order, summed
     from −0.0 (a term with no obstacle in reach adds nothing: ``near`` is False)."""
     eta = terms[t, ETA]
@@ -148,7 +143,7 @@ def _plain_repulsion(x, y, terms, t, fob, freach2, idt):
         if vx * vx + vy * vy > freach2[j]:
             continue
         ax, ay = repulse(x, y, fob[j, CX], fob[j, CY], fob[j, KIND], fob[j, HALF],
-                         fob[j, COS], fob[j, SIN], fob[j, BOUND], eta, d0, idt, body, offset)
+                         fob[j, COS], fob[j, SIN], fob[j, BOUND], eta, d0, body, offset)
         sx += ax
         sy += ay
         near = True
@@ -156,7 +151,7 @@ def _plain_repulsion(x, y, terms, t, fob, freach2, idt):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def _listed_repulsion(x, y, terms, fob, inv_d0, flist, nf, acc):
+def _listed_repulsion(x, y, terms, fob, flist, nf, acc):
     """Grid mode: each repulsive term's gradient from the neighbour list (in index order:
     contributions add as the reference's), into ``acc`` (one row per term)."""
     for t in range(acc.shape[0]):
@@ -167,7 +162,7 @@ def _listed_repulsion(x, y, terms, fob, inv_d0, flist, nf, acc):
         t = int(fob[j, TERM])
         ax, ay = repulse(x, y, fob[j, CX], fob[j, CY], fob[j, KIND], fob[j, HALF],
                          fob[j, COS], fob[j, SIN], fob[j, BOUND], terms[t, ETA],
-                         terms[t, D0], inv_d0[t], terms[t, BODY] > 0.5, terms[t, OFFSET])
+                         terms[t, D0], terms[t, BODY] > 0.5, terms[t, OFFSET])
         acc[t, 0] += ax
         acc[t, 1] += ay
 
@@ -230,7 +225,7 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
     goal_y = scalars[GOAL_Y]
     nterms = kinds.shape[0]
     acc = np.zeros((nterms, 2))
-    inv_d0, freach2 = _term_tables(kinds, terms, fob, use_grid)
+    freach2 = _field_reach2(kinds, terms, fob, use_grid)
     fradius = field_radius(kinds, terms, fob)
     nw = wob.shape[0]
     # Grid: neighbour lists, gathered from the grids and again once the robot has moved
@@ -366,7 +361,7 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                 fpy = y
                 nf = gather(fob, fgeo, fstarts, fitems, x, y, terms, 0.0, fradius, margin,
                             flist)
-            _listed_repulsion(x, y, terms, fob, inv_d0, flist, nf, acc)
+            _listed_repulsion(x, y, terms, fob, flist, nf, acc)
         for t in range(nterms):
             kind = kinds[t]
             if kind == ATTRACTIVE:
@@ -377,7 +372,7 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                     gx += acc[t, 0]
                     gy += acc[t, 1]
                     continue
-                sx, sy, near = _plain_repulsion(x, y, terms, t, fob, freach2, inv_d0[t])
+                sx, sy, near = _plain_repulsion(x, y, terms, t, fob, freach2)
                 if near:
                     gx += sx
                     gy += sy

@@ -1,13 +1,10 @@
 """The field's terms compiled: eq. (3)'s barrier and its gradient for one obstacle.
 
-The scalar slope is one source (``fields.repulsive.barrier_slope`` compiled), and the
-walls and the body distance use it. Two sources remain: the reference terms
+The scalar slope is one source (``fields.repulsive.barrier_slope`` compiled), for both
+distances and the walls. Two sources remain for the gradient: the reference terms
 (``fields/repulsive.py``) are vectorised over every obstacle at once (``barrier`` on
 ``(..., K)`` distances), the readable form of eq. (3)–(4), which a loop's ``py_func``
-would not be. And the centre distance's case writes the slope out with 1/d0 taken once
-per term (``inv_d0``): the same bits as ``barrier_slope``, which divides by d0 at each
-obstacle, but that division made a centre-distance descent about 4 % slower when tried
-(the same paths).
+would not be.
 """
 
 from __future__ import annotations
@@ -17,7 +14,6 @@ import math
 import numba
 
 from pfnav.fields import repulsive
-from pfnav.fields.repulsive import MIN_DISTANCE
 from pfnav.geometry import SQUARE
 from pfnav.planners.compiled.geometry import box_sdf
 from pfnav.planners.compiled.layout import BODY, BOUND, D0, END, FIRST, OFFSET, REPULSIVE
@@ -37,7 +33,7 @@ def _direction(vx, vy, r):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, inv_d0, body, offset):
+def repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, body, offset):
     """∇ of eq. (3) for one obstacle at q; (0, 0) beyond its influence radius.
 
     −η (1/d − 1/d0) (1/d²) ∇d, with ∇d = v/r for the centre distance (v = q − c).
@@ -53,11 +49,8 @@ def repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, inv_d0, body, o
         # The reference's operations in its order: the path is chaotic where it chatters
         # along a d0 boundary, so a last-bit difference here can grow to millimetres.
         r = math.sqrt(r2)
-        d = max(r, MIN_DISTANCE)
-        if not d <= d0:
-            return 0.0, 0.0
         gx, gy = _direction(vx, vy, r)
-        slope = -eta * (1.0 / d - inv_d0) / (d * d)
+        slope = barrier_slope(r, eta, d0)
         return slope * gx, slope * gy
     if kind == SQUARE:
         d, glx, gly = box_sdf(oc * vx + os_ * vy, -os_ * vx + oc * vy, half)
