@@ -116,9 +116,14 @@ def test_the_window_slot_names_are_said_once():
 
 
 def test_the_window_reads_its_params_by_slot_name_not_by_number():
-    for path in ("robot/safety.py", "planners/compiled/window.py"):
+    for path in ("robot/safety.py", "planners/window_core.py", "planners/compiled/window.py"):
         text = (SRC / path).read_text(encoding="utf-8")
         assert not re.search(r"params\[\d+\]", text), path
+        # Nor all sixteen unpacked by position (``horizon, steps, ... = params``).
+        unpacked = [node.lineno for node in ast.walk(ast.parse(text))
+                    if isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Tuple)
+                    and ast.unparse(node.value) == "params"]
+        assert unpacked == [], (path, unpacked)
 
 
 def test_the_window_packs_its_params_in_the_slots_order():
@@ -203,11 +208,10 @@ def _is_barrier_excess(node: ast.AST) -> bool:
 #: ``barrier_slope``, compiled from the same source, and the vectorised ``barrier_excess``).
 #: The rest are the Navigator's field and its compiled twin: there the push is folded with
 #: ∇r = v/r into one division by d²·r (and Ge & Cui's excess beside it), which
-#: ``barrier_slope(d) / r`` would round differently; and the descent kernel's centre case,
-#: which divides by a reciprocal hoisted per term. Merging those changes bits or speed.
+#: ``barrier_slope(d) / r`` would round differently: merging those changes bits. (The
+#: descent kernel's centre case calls ``barrier_slope`` now: the same bits, no slower.)
 BARRIER_SITES = {
     "src/pfnav/fields/repulsive.py": 2,
-    "src/pfnav/planners/compiled/fields.py": 1,
     "src/pfnav/planners/compiled/lookahead.py": 2,
     "src/pfnav/robot/navigator.py": 3,
 }
@@ -232,6 +236,33 @@ def test_the_barrier_checker_finds_the_forms_it_is_meant_to():
     assert _is_barrier_excess(first("1.0 / d - 1.0 / self.d0"))
     assert not _is_barrier_excess(first("1.0 / d - d0"))
     assert not _is_barrier_excess(first("2.0 / d - 1.0 / d0"))
+
+
+def test_the_kernels_centre_case_gives_the_bits_its_own_copy_gave():
+    # repulse's centre distance wrote −η (1/d − inv_d0)/(d·d) with 1/d0 taken once per
+    # term, and (0, 0) past d0; it calls barrier_slope now. The same bits, but for the
+    # sign of a zero force within 1e-12 of d0 (a sum's ±0, which moves no robot).
+    from pfnav.fields.repulsive import MIN_DISTANCE
+    from pfnav.planners.compiled.fields import repulse
+
+    rng = np.random.default_rng(5)
+    near = 0
+    for eta, d0 in ((2.82, 0.14), (1.0, 0.05)):
+        inv_d0 = 1.0 / d0
+        for qx, qy in [*rng.uniform(0.5, 0.9, (3000, 2)), (0.7, 0.6), (0.7 + 1e-7, 0.6)]:
+            qx, qy = float(qx), float(qy)
+            vx, vy = qx - 0.7, qy - 0.6
+            r = math.sqrt(vx * vx + vy * vy)
+            d = max(r, MIN_DISTANCE)
+            old = (0.0, 0.0)
+            if r * r <= d0 * d0 * (1.0 + 1e-12) and d <= d0:
+                gx, gy = (vx / r, vy / r) if r > 0.0 else (0.0, 0.0)
+                slope = -eta * (1.0 / d - inv_d0) / (d * d)
+                old = (slope * gx, slope * gy)
+            new = repulse(qx, qy, 0.7, 0.6, 0, 0.0, 1.0, 0.0, 0.0, eta, d0, False, 0.0)
+            assert new == old, (qx, qy)
+            near += old != (0.0, 0.0)
+    assert near > 1000
 
 
 def test_the_one_barrier_gives_the_bits_each_copy_gave():
@@ -276,3 +307,34 @@ def test_camera_noise_is_drawn_in_the_two_camera_models_only():
                         "normal", "standard_normal"):
                     draws[_where(p)] = draws.get(_where(p), 0) + 1
     assert draws == GAUSSIAN_DRAWS, "a new Gaussian draw: a third camera model?"
+
+
+#: Functions that exist once, each in its one home (no twin in another idiom): run as
+#: Python there, and compiled from that very source by the module named (whose function
+#: of that name has it as ``py_func``).
+ONE_SOURCE = {
+    "rollout": ("src/pfnav/planners/window_core.py", "window"),
+    "safe_wheels": ("src/pfnav/planners/window_core.py", "window"),
+    "fold": ("src/pfnav/planners/window_core.py", None),
+    "step": ("src/pfnav/planners/step.py", "step"),
+    "grid_gradient": ("src/pfnav/planners/navfn.py", None),
+}
+
+
+def test_each_one_source_kernel_is_defined_once_and_compiled_from_it():
+    homes: dict[str, list[str]] = {}
+    for p, tree in TREES.items():
+        if p.is_relative_to(SRC):
+            for node in tree.body:  # module-level functions (methods may share a name)
+                if isinstance(node, ast.FunctionDef) and node.name.lstrip("_") in ONE_SOURCE:
+                    homes.setdefault(node.name.lstrip("_"), []).append(_where(p))
+    assert homes == {name: [home] for name, (home, _) in ONE_SOURCE.items()}
+    import importlib
+
+    from pfnav.planners.engine import compiled
+
+    for name, (home, kernel) in ONE_SOURCE.items():
+        if kernel is not None:
+            module = importlib.import_module(home[4:-3].replace("/", "."))
+            assert getattr(compiled(kernel), name).py_func is getattr(module, name)
+    assert compiled("gridfield").gradient.py_func is compiled("gridfield").grid_gradient
