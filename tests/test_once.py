@@ -201,15 +201,14 @@ def _is_barrier_excess(node: ast.AST) -> bool:
 
 #: Where eq. (3)'s excess is written, and how often. repulsive.py is its home (the scalar
 #: ``barrier_slope``, compiled from the same source, and the vectorised ``barrier_excess``).
-#: The rest are the Navigator's field and its compiled twin: there the push is folded with
-#: ∇r = v/r into one division by d²·r (and Ge & Cui's excess beside it), which
-#: ``barrier_slope(d) / r`` would round differently; and the descent kernel's centre case,
+#: The rest are the Navigator's look-ahead (one source now, the ditch's barrier in it):
+#: there the push is folded with ∇r = v/r into one division by d²·r (and Ge & Cui's excess
+#: beside it), which ``barrier_slope(d) / r`` would round differently; and the descent kernel's centre case,
 #: which divides by a reciprocal hoisted per term. Merging those changes bits or speed.
 BARRIER_SITES = {
     "src/pfnav/fields/repulsive.py": 2,
     "src/pfnav/planners/compiled/fields.py": 1,
-    "src/pfnav/planners/compiled/lookahead.py": 2,
-    "src/pfnav/robot/navigator.py": 3,
+    "src/pfnav/planners/compiled/lookahead.py": 3,
 }
 
 

@@ -81,9 +81,13 @@ def test_the_kernel_engine_says_it_cannot_run_it():
 @pytest.mark.parametrize("barrier", ["paper", "goal-near-1", "goal-near-2"])
 def test_the_navigator_feels_the_fields_force(barrier):
     s = pfnav.load_scenario({**NEAR, "barrier": barrier})
-    nav = Navigator(barrier=barrier)
+    # One step of the look-ahead goes δ along the force the field's gradient gives.
+    delta = 0.001
+    nav = Navigator(barrier=barrier, lookahead=delta, lookahead_step=delta)
     field = s.potential()
     centres = [c for o in s.obstacles for c in o.center]
     for q in [(0.9, 0.75), (1.0, 0.72), (0.5, 0.5), (1.05, 0.78)]:
-        np.testing.assert_allclose(nav._force(*q, *s.goal, centres), -field.gradient(np.array(q)),
-                                   rtol=1e-12, atol=1e-12)
+        px, py = nav.field.lead(*q, *s.goal, centres, None)
+        force = -field.gradient(np.array(q))
+        np.testing.assert_allclose(((px - q[0]) / delta, (py - q[1]) / delta),
+                                   force / np.linalg.norm(force), rtol=1e-9, atol=1e-9)

@@ -274,8 +274,8 @@ def test_the_relative_velocity_barrier_is_felt_earlier_only_while_closing():
     fx_plain, fy_plain, _ = plain.direction(pose, ball, other, obstacle_velocities=[(-0.5, 0)])
     fx_rv, fy_rv, _ = rv.direction(pose, ball, other, obstacle_velocities=[(-0.5, 0.0)])
     assert abs(math.atan2(fy_rv, fx_rv)) > abs(math.atan2(fy_plain, fx_plain)) + 0.05
-    runs_away = rv._predicted(0.3, 0.65, 0.0, [0.5, 0.66], [1.5, 0.0])[2]
-    comes = rv._predicted(0.3, 0.65, 0.0, [0.5, 0.66], [-0.5, 0.0])[2]
+    runs_away = rv.field.predicted(0.3, 0.65, 0.0, [0.5, 0.66], [1.5, 0.0], 1.0)[2]
+    comes = rv.field.predicted(0.3, 0.65, 0.0, [0.5, 0.66], [-0.5, 0.0], 1.0)[2]
     assert runs_away == [0.0] and comes[0] == pytest.approx(1.5 ** 2 / (2 * rv.brake),
                                                              rel=1e-2)
 

@@ -188,6 +188,24 @@ def test_the_compiled_look_ahead_equals_the_reference(settings):
         a = kernel.direction(pose, goal, others, obstacle_velocities=speeds)
         b = reference.direction(pose, goal, others, obstacle_velocities=speeds)
         assert a == b  # to the bit
+        # and with the paper's ditch, now a term of the same loop (compiled too)
+        approach = float(rng.uniform(-3.1, 3.1))
+        a = kernel.direction(pose, goal, others, obstacle_velocities=speeds, approach=approach)
+        b = reference.direction(pose, goal, others, obstacle_velocities=speeds,
+                                approach=approach)
+        assert a == b
+
+
+def test_the_look_ahead_is_one_function_compiled_or_run_as_its_own_python():
+    from pfnav.planners.compiled import lookahead
+
+    for engine, runs in (("kernel", lookahead.lookahead),
+                         ("reference", lookahead.lookahead.py_func)):
+        for method in ("stage", "ditch"):
+            nav = Navigator(engine=engine, approach_method=method)
+            nav.step((0.2, 0.3, 0.0), (1.0, 0.9), [(0.6, 0.6)], approach=0.4)
+            nav.step((0.2, 0.3, 0.0), (1.0, 0.9), [(0.6, 0.6)])
+            assert nav.field._kernel is runs, (engine, method)
 
 
 def _lined(depth: float, lateral: float):
@@ -199,8 +217,8 @@ def _lined(depth: float, lateral: float):
     nav = Navigator()
     nav.lined_up = True
     back = ROBOT.half + approaches.BALL_RADIUS + depth
-    fx, fy, _ = approaches.stage(nav, 0.75 - back, 0.65 + lateral, 0.0, 0.75, 0.65, 0.0,
-                                 [], None)
+    fx, fy, _ = nav.arrival.direction(0.75 - back, 0.65 + lateral, 0.0, 0.75, 0.65, 0.0,
+                                      [], None, 0.0)
     return math.degrees(math.atan2(fy, fx))
 
 
@@ -218,31 +236,27 @@ def test_on_the_line_the_pull_back_onto_it_fades_at_the_ball():
 
 
 def test_the_staged_approach_goes_round_the_ball_by_the_side_inside_the_field():
-    from pfnav.robot import approach as approaches
-
     nav = Navigator()
     # The ball 9 cm off the bottom wall, to be met along +x; the robot in front of it and
     # below the line. Its own side's detour (10 cm below the ball) is inside the wall:
     # it goes round by the top instead.
-    fx, fy, _ = approaches.stage(nav, 0.9, 0.06, math.pi, 0.75, 0.09, 0.0, [], None)
+    fx, fy, _ = nav.arrival.direction(0.9, 0.06, math.pi, 0.75, 0.09, 0.0, [], None, 0.0)
     assert fy > 0.0
     # Mid-field the same place goes round by its own side, below.
-    fx, fy, _ = approaches.stage(nav, 0.9, 0.6, math.pi, 0.75, 0.65, 0.0, [], None)
+    fx, fy, _ = nav.arrival.direction(0.9, 0.6, math.pi, 0.75, 0.65, 0.0, [], None, 0.0)
     assert fy < 0.0
 
 
 def test_the_point_behind_the_ball_is_no_further_back_than_the_wall():
-    from pfnav.robot import approach as approaches
-
     nav = Navigator()
     # The ball 10 cm from the left wall, to be met along +x, the robot behind it: the
     # point 12 cm behind its contact point is in the wall; the one it drives to is
     # inside, so the way leads along −x only as far as the field goes.
     x, y = 0.09, 0.5
-    fx, fy, _ = approaches.stage(nav, x, y, 0.0, 0.1, 0.65, 0.0, [], None)
+    fx, fy, _ = nav.arrival.direction(x, y, 0.0, 0.1, 0.65, 0.0, [], None, 0.0)
     # Driven there by the field in a few steps: it ends inside the field.
     for _ in range(200):
-        fx, fy, _ = approaches.stage(nav, x, y, 0.0, 0.1, 0.65, 0.0, [], None)
+        fx, fy, _ = nav.arrival.direction(x, y, 0.0, 0.1, 0.65, 0.0, [], None, 0.0)
         n = math.hypot(fx, fy)
         if n < 1e-9 or nav.lined_up:
             break

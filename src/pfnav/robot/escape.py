@@ -8,27 +8,31 @@ the ball among the robots as they stand, and the robot pursues it until it runs 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 from pfnav.errors import ScenarioError
 from pfnav.planners.api import plan
 
 
-def plan_escape(nav, x: float, y: float, theta: float, goal, centres: list[float],
+def plan_escape(x: float, y: float, theta: float, goal, centres: list[float], *,
+                xi: float, eta: float, d0: float, field_size: Sequence[float],
+                walls: bool, size: float, reach: float,
                 handover: float = 0.16) -> list[tuple[float, float]] | None:
     """The path (every 8th pose) of a ``subgoals`` plan from the pose to ``goal`` among
     the robots at ``centres`` (flat [x0, y0, ...]), each the disc that holds its body at
-    any heading (the camera gives no heading), with the Navigator's gains and field, up
-    to ``handover`` from the ball; None where no plan reaches the ball."""
-    length, width = nav.field_size
-    m = nav.robot.reach
+    any heading (``reach`` its half-width; the camera gives no heading), with the
+    Navigator's gains (``xi``, ``eta``, ``d0``), field (``field_size``, ``walls``) and
+    robot (``size``), up to ``handover`` from the ball; None where no plan reaches it."""
+    length, width = field_size
+    m = reach
     raw = {"start": [min(max(x, m), length - m), min(max(y, m), width - m),
                      math.degrees(theta)],
            "goal": [float(goal[0]), float(goal[1])],
            "obstacles": [{"center": [centres[k], centres[k + 1]], "shape": "disc",
                           "size": 2.0 * m} for k in range(0, len(centres), 2)],
-           "params": {"xi": nav.xi, "eta": nav.eta, "d0": nav.d0},
-           "field": {"size": list(nav.field_size), "walls": nav.walls},
-           "robot": {"size": nav.robot.size}, "method": "subgoals"}
+           "params": {"xi": xi, "eta": eta, "d0": d0},
+           "field": {"size": list(field_size), "walls": walls},
+           "robot": {"size": size}, "method": "subgoals"}
     try:
         result = plan(raw)
     except ScenarioError:  # the pose or the ball inside a robot, as the camera saw it

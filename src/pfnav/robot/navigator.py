@@ -1,37 +1,39 @@
 """The Navigator: the paper's field, evaluated at the robot's pose once a camera frame,
 turned into wheel speeds for a differential-drive robot.
 
-Each :meth:`Navigator.step`:
+Each :meth:`Navigator.step` is six short steps, each a method or a few lines:
 
-1. **Where to go.** The ball, or, given its velocity, the point where the robot can meet
-   it: the first t > 0 with ‖g + v_g t − q‖ = s t (s the robot's cruising speed).
-2. **Where the robots will be.** Given their velocities, each obstacle is taken at its
-   closest approach within the horizon T (``REFERENCES.md``, moving obstacles):
-   t* = clamp(−Δp·Δv / ‖Δv‖², 0, T), Δp = p_obs − q, Δv = v_obs − v_robot, and repelled
-   from p_obs + v_obs t*.
-3. **The field's direction at the pose**, F = −∇U with the paper's U = U_at + U_rep
-   (eq. 2–5, the centre distance; the walls too when asked): the direction of one step of
-   eq. (6), as the descent takes it.
-4. **Heading control with two faces.** The heading error e to that direction; past 90°
-   (with a hysteresis) the robot drives backwards instead of turning round, as VSS teams
-   do. ω = k e; v = the cruising speed × cos e, slower near the ball
-   (v ≤ √(2 a d)) and near the robots (by their clearance over d0).
-5. **The dynamic window** (``robot/safety.py``), given the robots' velocities: the
-   command rolled 0.6 s forward against them and the walls, and one of a grid of wheel
-   speeds taken instead where it comes within contact.
-6. **The limits**: wheel speeds at most ``max_speed``, changed by at most
-   ``max_accel · dt`` a tick (``drive.limit``).
-
-With an approach direction, step 3 is the staged approach, the univector field or the
-paper's ditch (``approach_method``; ``robot/approach.py``), fitted to the walls.
+1. **Where to go** (``_where``). The ball, or, given its velocity, the point where the
+   robot can meet it (``frame.inputs``); with an approach direction, the one the walls
+   allow nearest it (``approach.fit``). Held there (no net progress over ``stuck_s``):
+   once the approach the walls allow with the ``approach_retry`` run-up, else an escape
+   by the higher layer's plan (``robot/escape.py``) among robots standing still, else
+   ``trapped``.
+2. **Which direction.** The escape path while there is one; else the field's direction
+   at the pose (``robot/field.py``: the other robots where they will be, and the point a
+   few steps of eq. (6) ahead), or, with an approach direction, the approach method's
+   (``robot/approach.py``: staged, univector or the paper's ditch).
+3. **The dodge** (``robot/dodge.py``): out of the way of a robot that will run into ours.
+4. **Heading control with two faces** (``_face``). The heading error e to that
+   direction; past 90° (with ``FACE_HYSTERESIS``) the robot drives backwards instead of
+   turning round, as VSS teams do. ω = k e.
+5. **Speed** (``_speed``): the cruising speed × cos e, slower near the ball
+   (v ≤ √(2 a d)), on an approach, on an escape path and near the robots (by their
+   clearance over d0).
+6. **The window and the limits**: the dynamic window (``robot/safety.py``), given the
+   robots' velocities, rolls the command 0.6 s forward against them and the walls and
+   takes one of a grid of wheel speeds instead where it comes within contact; then wheel
+   speeds at most ``max_speed``, changed by at most ``max_accel · dt`` a tick
+   (``drive.limit``).
 
 Everything is checked at construction, a frame's inputs cheaply (``robot/frame.py``); a
-step is then plain float arithmetic on them and two compiled calls (the look-ahead of step
-3 and the window, each a twin of its reference here, ``engine="reference"``), no objects
-made per obstacle, and deterministic: the same inputs in the same order give the same
-commands. What it keeps between ticks is the last command, the face it drives with,
-whether it is lined up behind the ball, and a progress window (``trapped``: no net
-progress over ``stuck_s``).
+step is then plain float arithmetic on them and two compiled calls (the look-ahead and
+the window; ``engine="reference"`` runs their Python), no objects made per obstacle, and
+deterministic: the same inputs in the same order give the same commands. What it keeps
+between ticks is the last command, the face it drives with, whether it is lined up
+behind the ball (its approach method's), and a progress window (``trapped``: no net
+progress over ``stuck_s``). Every per-tick threshold is a named constant below or in the
+module of its step.
 """
 
 from __future__ import annotations
@@ -39,34 +41,51 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-
-import numpy as np
+from typing import cast
 
 from pfnav import checks
 from pfnav.errors import ScenarioError
-from pfnav.fields.repulsive import MIN_DISTANCE, barrier_slope
-from pfnav.planners.engine import check_engine, compiled
-from pfnav.planners.step import Goal, Progress, ProgressWindow, step
+from pfnav.planners.engine import check_engine
+from pfnav.planners.step import Progress, ProgressWindow
 from pfnav.robot import approach as approaches
 from pfnav.robot import frame
-from pfnav.robot.approach import BALL_RADIUS
+from pfnav.robot.approach import BALL_RADIUS, ApproachMethod
 from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
 from pfnav.robot.escape import plan_escape, pursue
+from pfnav.robot.field import Field
 from pfnav.robot.safety import Window
 from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 from pfnav.units import wrap
 
-#: No margins (the compiled look-ahead's stand-in for None).
-_NONE = np.zeros(0)
 #: Escapes by the higher layer's plan at most, in one run.
 MAX_ESCAPES = 3
-#: Robots slower than this (m/s) count as standing still.
-STILL = 0.05
+#: Other robots slower than this (m/s, each velocity component) count as standing still:
+#: an escape is planned among them, and the dodge leaves them to the field.
+ROBOT_STILL = 0.05
+#: The name it had (``ROBOT_STILL``).
+STILL = ROBOT_STILL
+#: The two faces' hysteresis (rad, 20°): the robot turns to its other face only once the
+#: heading error passes 90° by this much, so that the face does not flicker about 90°.
+FACE_HYSTERESIS = 0.35
+#: The heading error (rad) past which the other face is taken.
+FACE_TURN = 0.5 * math.pi + FACE_HYSTERESIS
+#: Near the ball the speed is at most √(a (d − half)) plus this fraction of the top
+#: speed, so that it still creeps onto the ball.
+BALL_CREEP = 0.1
+#: Among the robots (closer than d0 beyond contact) it is at least this fraction of the
+#: top speed, so that it still turns.
+CROWD_CREEP = 0.15
+#: On an approach, the spirals' turn is followed within this many spiral radii de of the
+#: ball (the speed there at most ``approach_speed``, more further out).
+SPIRAL_NEAR = 3.0
+#: The ball counts as met, and a retried approach is tried afresh, within √this robot
+#: reaches of it (4: two reaches, squared).
+BALL_MET = 4.0
 #: How the Navigator arrives along an approach direction: staged behind the ball, a
 #: univector field (Kim et al., Lim et al.), or the paper's own proposal, a ditch on the
 #: approach side and a barrier beyond the ball added to its field (``robot/approach.py``).
-APPROACHES = ("univector", "ditch", "stage")
+APPROACHES = approaches.METHODS
 
 
 @dataclass(frozen=True)
@@ -172,7 +191,29 @@ class Navigator:
         # Built (and so checked) even where it is off: a bad setting is an error either way.
         self.window = Window(self.robot, self.field_size, horizon=safety_s, steps=safety_steps,
                              margin=safety_margin, walls=safety_walls_s, engine=engine)
+        # The field and the approach method, made from the settings above (robot/field.py,
+        # robot/approach.py).
+        self.field = self._make_field()
+        self.arrival = self._make_arrival(self.approach_method)
+        self._plain = approaches.Plain(self.field)  # no approach asked: the field alone
         self.reset()
+
+    def _make_field(self) -> Field:
+        """The field the Navigator and its approach read (``robot/field.py``), from the
+        settings checked above."""
+        return Field(xi=self.xi, eta=self.eta, d0=self.d0, barrier_n=self._n, walls=self.walls,
+                     field_size=self.field_size, horizon=self.horizon,
+                     relative_velocity=self.relative_velocity, brake=self.brake,
+                     steps=self._steps, step=self.lookahead_step, engine=self.engine)
+
+    def _make_arrival(self, method: str) -> ApproachMethod:
+        """The approach method ``method`` on this Navigator's field, with its settings."""
+        return approaches.make(
+            method, self.field, self.robot, self.field_size, ditch_gain=self.ditch_gain,
+            spiral_radius=self.spiral_radius, spiral_gain=self.spiral_gain,
+            avoid_distance=self.avoid_distance, avoid_width=self.avoid_width,
+            stage_distance=self.stage_distance, stage_clear=self.stage_clear,
+            line_width=self.line_width)
 
     def reset(self) -> None:
         """Forget the last command, the face, the progress and any escape: a new run."""
@@ -183,25 +224,17 @@ class Navigator:
         self.escapes = 0
         self._escape: list[tuple[float, float]] | None = None
         self._escape_at = 0
-        self.lined_up = False
         self.retried = False
+        self.arrival.reset()
 
-    def _plan_escape(self, x: float, y: float, theta: float, goal, flat) -> bool:
-        """Plan the higher layer's escape (``escape.plan_escape``); False where none."""
-        path = plan_escape(self, x, y, theta, goal, flat)
-        self._escape, self._escape_at = path, 0
-        return path is not None
+    @property
+    def lined_up(self) -> bool:
+        """Whether the robot is lined up behind the ball (its approach method's)."""
+        return self.arrival.lined_up
 
-    def _follow(self, x: float, y: float) -> tuple[float, float] | None:
-        """Pursue the escape path (``escape.pursue``); None once it is run out, and the
-        field takes over again."""
-        if self._escape is None:
-            return None
-        aim, self._escape_at = pursue(self._escape, self._escape_at, x, y, self.lookahead)
-        if aim is None:
-            self._escape = None
-            self._progress = None
-        return aim
+    @lined_up.setter
+    def lined_up(self, value: bool) -> None:
+        self.arrival.lined_up = value
 
     def direction(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
                   obstacle_velocities=None, goal_velocity=None,
@@ -213,165 +246,36 @@ class Navigator:
         Following the descent a few centimetres ahead, rather than the force at the pose
         alone, is what lets a robot that moves a centimetre and more a frame ride a d0
         boundary: the force there flips from side to side at each step of δ, the point a
-        few steps ahead does not. With ``approach``, the paper's ditch (``_field``).
+        few steps ahead does not. With ``approach``, the paper's ditch
+        (``approach.Ditch``); neither changes what the Navigator keeps.
         """
         x, y, theta, _, _, gx, gy, flat, speeds, _ = self._inputs(
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
-        if approach is not None:
-            approach = frame.angle(approach, "approach")
-        return self._field(x, y, theta, gx, gy, flat, speeds, approach)
+        v = 0.5 * (self.last.left + self.last.right)
+        if approach is None:
+            return self.field.direction(x, y, theta, gx, gy, flat, speeds, v)
+        ditch = cast(approaches.Ditch, self.arrival if isinstance(self.arrival, approaches.Ditch)
+                     else self._make_arrival("ditch"))
+        return ditch.aim(x, y, theta, gx, gy, frame.angle(approach, "approach"), flat,
+                         speeds, v)
 
     #: A frame's inputs, checked (``frame.inputs``; a method, with no call in between).
     _inputs = frame.inputs
-
-    def _field(self, x, y, theta, gx, gy, flat, speeds, approach):
-        """``direction`` on a frame's plain inputs."""
-        centres, nearest, margins = self._predicted(x, y, theta, flat, speeds)
-        if approach is not None:
-            # The paper's proposal (section 4): the goal where the robot's centre is when
-            # its face meets the ball along the approach; a ditch, ½ k (distance from the
-            # approach line)², on the approach side; a barrier, eq. (3), about a point
-            # beyond the ball, so that the robot does not come round it from the front.
-            ux, uy = math.cos(approach), math.sin(approach)
-            back = self.robot.half + BALL_RADIUS
-            bx, by = gx + back * ux, gy + back * uy
-            gx, gy = gx - back * ux, gy - back * uy
-            # Its reach stops short of the goal (2 back away), or the goal would lie in it.
-            d0b = 1.5 * back
-        elif self.engine == "kernel":  # the compiled twin of the loop below
-            kernel = self._lookahead
-            if kernel is None:
-                kernel = self._lookahead = compiled("lookahead").lookahead
-            length, width = self.field_size
-            px, py = kernel(x, y, gx, gy, np.array(centres, dtype=np.float64).reshape(-1, 2),
-                            _NONE if margins is None else np.array(margins, dtype=np.float64),
-                            margins is not None, self.xi, self.eta, self.d0, self._n,
-                            self.walls, length, width, self._steps, self.lookahead_step,
-                            MIN_DISTANCE)
-            return px - x, py - y, nearest
-        target = Goal(gx, gy, self.lookahead_step)
-        force, delta = self._force, self.lookahead_step
-        px, py = x, y
-        for _ in range(self._steps):
-            if target.reached(px, py):
-                break
-            fx, fy = force(px, py, gx, gy, centres, margins)
-            if approach is not None:
-                ax, ay = px - gx, py - gy
-                along = ax * ux + ay * uy
-                if along < 0.0:  # behind the goal, on the approach side: the ditch
-                    k = self.ditch_gain
-                    fx -= k * (ax - along * ux)
-                    fy -= k * (ay - along * uy)
-                vx, vy = px - bx, py - by
-                r = math.sqrt(vx * vx + vy * vy)
-                if 0.0 < r <= d0b:
-                    d = max(r, MIN_DISTANCE)
-                    slope = self.eta * (1.0 / d - 1.0 / d0b) / (d * d * r)
-                    fx += slope * vx
-                    fy += slope * vy
-            moved = step(px, py, fx, fy, delta)
-            if moved is None:
-                break
-            px, py = moved
-        return px - x, py - y, nearest
-
-    def _predicted(self, x, y, theta, flat, speeds):
-        """The obstacles' centres as the field takes them (flat [x0, y0, ...]): each at
-        its closest approach to the robot within the horizon, given velocities; the
-        nearest one's distance; and, with ``relative_velocity``, each one's braking
-        distance ρm = v_RO² / 2a while it comes closer (Ge & Cui 2002: v_RO the speed at
-        which robot and obstacle approach, a the braking deceleration), else None."""
-        centres = list(flat)
-        margins = None
-        if speeds is not None:
-            v_last = 0.5 * (self.last.left + self.last.right)
-            vrx, vry = v_last * math.cos(theta), v_last * math.sin(theta)
-            if self.relative_velocity:
-                margins = []
-                for k in range(0, len(flat), 2):
-                    ox, oy = flat[k] - x, flat[k + 1] - y
-                    r = math.hypot(ox, oy)
-                    closing = ((vrx - speeds[k]) * ox + (vry - speeds[k + 1]) * oy) / r \
-                        if r > 0.0 else 0.0
-                    margins.append(closing * closing / (2.0 * self.brake) if closing > 0.0
-                                   else 0.0)
-            horizon = self.horizon
-            for k in range(0, len(flat), 2):
-                ovx, ovy = speeds[k], speeds[k + 1]
-                dvx, dvy = ovx - vrx, ovy - vry
-                dv2 = dvx * dvx + dvy * dvy
-                if dv2 > 0.0:
-                    t = -((flat[k] - x) * dvx + (flat[k + 1] - y) * dvy) / dv2
-                    t = min(max(t, 0.0), horizon)
-                    centres[k] += ovx * t
-                    centres[k + 1] += ovy * t
-        nearest = math.inf
-        for k in range(0, len(centres), 2):
-            nearest = min(nearest, math.hypot(x - centres[k], y - centres[k + 1]))
-        return centres, nearest, margins
-
-    def _force(self, x: float, y: float, gx: float, gy: float, centres: list[float],
-               margins: list[float] | None = None):
-        """F = −∇U at (x, y): eq. (2) toward (gx, gy), eq. (3) about each centre (and each
-        wall when asked), d floored at MIN_DISTANCE. With ``margins`` (one a centre), each
-        barrier is felt that much earlier: d = r − margin (Ge & Cui's braking distance)."""
-        xi, eta, d0 = self.xi, self.eta, self.d0
-        inv_d0 = self._inv_d0
-        fx = -xi * (x - gx)
-        fy = -xi * (y - gy)
-        for k in range(0, len(centres), 2):
-            vx = x - centres[k]
-            vy = y - centres[k + 1]
-            r2 = vx * vx + vy * vy
-            margin = 0.0 if margins is None else margins[k >> 1]
-            if r2 > (d0 + margin) * (d0 + margin) or r2 == 0.0:
-                continue
-            r = math.sqrt(r2)
-            d = r - margin
-            d = d if d > MIN_DISTANCE else MIN_DISTANCE
-            slope = eta * (1.0 / d - inv_d0) / (d * d * r)  # −∂U/∂d / r, eq. (3)
-            if self._n:  # Ge & Cui: F1 n_OR + F2 n_RG, the barrier scaled by ρgⁿ
-                ex, ey = gx - x, gy - y
-                rho_g = math.sqrt(ex * ex + ey * ey)
-                if rho_g > 0.0:
-                    n = self._n
-                    excess = 1.0 / d - inv_d0
-                    f2 = 0.5 * n * eta * excess * excess * rho_g ** (n - 1) / rho_g
-                    fx += slope * rho_g ** n * vx + f2 * ex
-                    fy += slope * rho_g ** n * vy + f2 * ey
-                continue
-            fx += slope * vx
-            fy += slope * vy
-        if self.walls:
-            length, width = self.field_size
-            for d, nx, ny in ((x, 1.0, 0.0), (length - x, -1.0, 0.0), (y, 0.0, 1.0),
-                              (width - y, 0.0, -1.0)):
-                d = max(d, MIN_DISTANCE)
-                if d <= d0:
-                    slope = -barrier_slope(d, eta, d0)  # the push, η (1/d − 1/d0) / d²
-                    fx += slope * nx
-                    fy += slope * ny
-        return fx, fy
 
     def approach_direction(self, pose: Sequence[float], goal: Sequence[float],
                            approach: float, obstacles=(), obstacle_velocities=None,
                            goal_velocity=None) -> tuple[float, float, float]:
         """The univector field's direction at the pose, to arrive at the ball moving along
         ``approach`` (radians), composed with the avoidance of the nearest robot (Kim et
-        al. 2001; Lim et al. 2008, ``REFERENCES.md``; how: ``approach.univector``), as a
+        al. 2001; Lim et al. 2008, ``REFERENCES.md``; how: ``approach.Univector``), as a
         unit vector; and the nearest robot's distance."""
         x, y, theta, _, _, gx, gy, flat, speeds, _ = self._inputs(
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
-        return approaches.univector(self, x, y, theta, gx, gy, frame.angle(approach, "approach"),
-                                    flat, speeds)
-
-    def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
-        """The way out of a moving robot's path (``dodge.way_out``), or None."""
-        v_last = 0.5 * (self.last.left + self.last.right)
-        return way_out(x, y, v_last * math.cos(theta), v_last * math.sin(theta), flat,
-                       speeds, 2.0 * self.robot.reach + self.dodge_margin, self.dodge_s,
-                       STILL)
+        univector = cast(approaches.Univector,
+                         self.arrival if isinstance(self.arrival, approaches.Univector)
+                         else self._make_arrival("univector"))
+        return univector.aim(x, y, theta, gx, gy, frame.angle(approach, "approach"), flat,
+                             speeds, 0.5 * (self.last.left + self.last.right))
 
     def step(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
              obstacle_velocities=None, goal_velocity=None,
@@ -392,103 +296,159 @@ class Navigator:
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
         if approach is not None and not (type(approach) is float and math.isfinite(approach)):
             approach = frame.angle(approach, "approach")
-        asked, fit = approach, approach is not None and self.approach_fit
-        if self.retried and (gx - x) ** 2 + (gy - y) ** 2 < self.robot.reach ** 2 * 4.0:
-            self.retried = False  # the ball met: the next approach is tried afresh
-        if fit:  # the approach the walls allow nearest the one asked (None: the field alone)
-            approach = approaches.fit(self, gx, gy, asked, self.retried)
-        if self._progress is None:
-            self._progress = self._window.tracker(x, y, 1.0)
-        elif self._progress.push(x, y):
-            # Held by the field: escape by the higher layer's plan, a few times at most,
-            # where the robots stand still (a plan among moving ones is stale at once).
-            # Held on an approach the walls barely allow: once, the one they allow with
-            # the ``approach_retry`` run-up, where that is another.
-            still = speeds is None or max(map(abs, speeds), default=0.0) < STILL
-            again = approaches.fit(self, gx, gy, asked, True) if (
-                fit and not self.retried and self.approach_retry is not None) else approach
-            if again != approach:
-                self.retried, approach = True, again
-                self._progress = self._window.tracker(x, y, 1.0)
-            elif (self.escape and still and self.escapes < MAX_ESCAPES
-                    and self._plan_escape(x, y, theta, (bx, by), flat)):
-                self.escapes += 1
-                self._progress = self._window.tracker(x, y, 1.0)
-            else:
-                self.trapped = True
+        # 1. Where to go.
+        approach = self._where(x, y, theta, bx, by, gx, gy, flat, speeds, approach)
+        last = self.last
+        v = 0.5 * (last.left + last.right) if speeds is not None else 0.0
+        # 2. Which direction: the escape path, the field or the approach method.
         follow = self._follow(x, y) if self._escape is not None else None
-        if approach is not None and self.approach_method != "stage":
-            approaches.line_up(self, x, y, theta, gx, gy, approach)
         if follow is not None:
             fx, fy = follow
-            _, nearest, _ = self._predicted(x, y, theta, flat, speeds)
-        elif approach is None:
-            fx, fy, nearest = self._field(x, y, theta, gx, gy, flat, speeds, None)
-        elif self.approach_method == "stage":
-            fx, fy, nearest = approaches.stage(self, x, y, theta, gx, gy, approach, flat,
-                                               speeds)
-        elif self.approach_method == "ditch":
-            fx, fy, nearest = self._field(x, y, theta, gx, gy, flat, speeds, float(approach))
+            if approach is not None:
+                self.arrival.watch(x, y, theta, gx, gy, approach)
+            nearest = self.field.predicted(x, y, theta, flat, speeds, v)[1]
         else:
-            fx, fy, nearest = approaches.univector(self, x, y, theta, gx, gy, approach,
-                                                   flat, speeds)
-        robot = self.robot
-        threat = None
-        if self.dodge and speeds is not None:
-            threat = self._threat(x, y, theta, flat, speeds)
-            if threat is not None:
-                fx, fy = threat
+            fx, fy, nearest = (self._plain if approach is None else self.arrival).direction(
+                x, y, theta, gx, gy, approach, flat, speeds, v)
+        # 3. The dodge.
+        threat = self._threat(x, y, theta, flat, speeds) if (
+            speeds is not None and self.dodge) else None
+        if threat is not None:
+            fx, fy = threat
         norm = math.sqrt(fx * fx + fy * fy)
         if not (norm > 0.0 and math.isfinite(norm)):  # a minimum of U: hold still
-            left, right = limit(0.0, 0.0, self.last.left, self.last.right, robot, self.dt)
+            left, right = limit(0.0, 0.0, last.left, last.right, self.robot, self.dt)
             self.last = WheelCommand(left, right)
             return self.last
-        error = wrap(math.atan2(fy, fx) - theta)
-        # Two faces: drive backwards when that turn is the shorter, with 20° of hysteresis
-        # so that the face does not flicker about 90°.
-        back_error = wrap(error - math.pi)
-        if self.forward and abs(error) > 0.5 * math.pi + 0.35:
-            self.forward = False
-        elif not self.forward and abs(back_error) > 0.5 * math.pi + 0.35:
-            self.forward = True
-        e = error if self.forward else back_error
+        # 4. Heading control with two faces; 5. the speed.
+        e = self._face(wrap(math.atan2(fy, fx) - theta))
         omega = max(-self._max_omega, min(self._max_omega, self.turn_gain * e))
-        speed = self.cruise * max(0.0, math.cos(e))
-        # Slower near the ball (able to stop on it at half the wheels' acceleration) and
-        # among the robots (by the clearance left inside d0).
-        to_goal = math.hypot(bx - x, by - y)
-        speed = min(speed, math.sqrt(robot.max_accel * max(to_goal - robot.half, 0.0))
-                    + 0.1 * robot.max_speed)
-        if follow is not None:
-            # The escape path passes close to the robots it goes round: at a walk.
-            speed = min(speed, self.escape_speed * robot.max_speed)
-        elif approach is not None:
-            # On the spirals: no faster than the turn their curvature asks can follow,
-            # ω = v / de within the wheels' reach, near the ball.
-            near = max(0.0, to_goal - 3.0 * self.spiral_radius)
-            speed = min(speed, self.approach_speed * robot.max_speed
-                        + math.sqrt(robot.max_accel * near))
-        # Able to stop short of the nearest robot (two bodies' reach apart) at half the
-        # wheels' acceleration: v ≤ √(a (r − 2 reach)), and a floor so it still turns.
-        room = nearest - 2.0 * robot.reach
-        if room < self.d0:
-            speed = min(speed, max(0.15 * robot.max_speed,
-                                   math.sqrt(self.brake * max(room, 0.0))))
-        if threat is not None:  # out of the way at full speed
-            speed = self.cruise * max(0.0, math.cos(e))
-        v = speed if self.forward else -speed
-        left, right = wheels(v, omega, robot.track)
-        if self.safety and speeds is not None:
-            gv = (0.0, 0.0) if gv is None else gv
-            # The ball ends the rollout where it may be met: without an approach, or lined
-            # up behind it; else it is one more body to keep clear of.
-            meet = approach is None or self.lined_up
-            ball = (bx, by, gv[0], gv[1],
-                    robot.half + BALL_RADIUS if meet else robot.reach + BALL_RADIUS
-                    + self.window.margin, meet)
-            left, right = self.window.wheels(x, y, theta, self.last.left, self.last.right,
-                                             left, right, fx, fy, flat, speeds, ball)
-        left, right = limit(left, right, self.last.left, self.last.right, robot, self.dt)
+        speed = self._speed(x, y, bx, by, e, nearest, follow is not None,
+                            approach is not None, threat is not None)
+        left, right = wheels(speed if self.forward else -speed, omega, self.robot.track)
+        # 6. The window and the limits.
+        if speeds is not None and self.safety:
+            left, right = self._window_wheels(x, y, theta, left, right, fx, fy, bx, by, flat,
+                                              speeds, gv, approach is None or self.lined_up)
+        left, right = limit(left, right, last.left, last.right, self.robot, self.dt)
         self.last = WheelCommand(left, right)
         return self.last
 
+    def _where(self, x, y, theta, bx, by, gx, gy, flat, speeds,
+               asked: float | None) -> float | None:
+        """Step 1: the approach to take, the one the walls allow nearest the one asked
+        (``approach_fit``; None: the field alone); held, the retry, an escape or
+        ``trapped``."""
+        fit = asked is not None and self.approach_fit
+        if self.retried and (gx - x) ** 2 + (gy - y) ** 2 < self.robot.reach ** 2 * BALL_MET:
+            self.retried = False  # the ball met: the next approach is tried afresh
+        approach = self._fit(gx, gy, asked, self.retried) if fit else asked
+        if self._progress is None:
+            self._progress = self._window.tracker(x, y, 1.0)
+        elif self._progress.push(x, y):
+            approach = self._held(x, y, theta, bx, by, gx, gy, flat, speeds, asked,
+                                  approach, fit)
+        return approach
+
+    def _held(self, x, y, theta, bx, by, gx, gy, flat, speeds, asked, approach, fit):
+        """Held by the field: escape by the higher layer's plan, a few times at most,
+        where the robots stand still (a plan among moving ones is stale at once). Held on
+        an approach the walls barely allow: once, the one they allow with the
+        ``approach_retry`` run-up, where that is another. Else trapped. Returns the
+        approach to take."""
+        still = speeds is None or max(map(abs, speeds), default=0.0) < ROBOT_STILL
+        again = self._fit(gx, gy, asked, True) if (
+            fit and not self.retried and self.approach_retry is not None) else approach
+        if again != approach:
+            self.retried, approach = True, again
+            self._progress = self._window.tracker(x, y, 1.0)
+        elif (self.escape and still and self.escapes < MAX_ESCAPES
+                and self._plan_escape(x, y, theta, (bx, by), flat)):
+            self.escapes += 1
+            self._progress = self._window.tracker(x, y, 1.0)
+        else:
+            self.trapped = True
+        return approach
+
+    def _fit(self, gx: float, gy: float, approach: float | None, retry: bool) -> float | None:
+        """The approach the walls allow nearest ``approach`` with the first run-up
+        (``approach_run_up``), or the retry's (``approach_retry``)."""
+        run_up = self.approach_retry if retry and self.approach_retry is not None \
+            else self.approach_run_up
+        return approaches.fit(gx, gy, approach, self.robot.half + BALL_RADIUS, run_up,
+                              self.robot.reach, self.field_size)
+
+    def _plan_escape(self, x: float, y: float, theta: float, goal, flat) -> bool:
+        """Plan the higher layer's escape (``escape.plan_escape``); False where none."""
+        path = plan_escape(x, y, theta, goal, flat, xi=self.xi, eta=self.eta, d0=self.d0,
+                           field_size=self.field_size, walls=self.walls,
+                           size=self.robot.size, reach=self.robot.reach)
+        self._escape, self._escape_at = path, 0
+        return path is not None
+
+    def _follow(self, x: float, y: float) -> tuple[float, float] | None:
+        """Pursue the escape path (``escape.pursue``); None once it is run out, and the
+        field takes over again."""
+        if self._escape is None:
+            return None
+        aim, self._escape_at = pursue(self._escape, self._escape_at, x, y, self.lookahead)
+        if aim is None:
+            self._escape = None
+            self._progress = None
+        return aim
+
+    def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
+        """Step 3: the way out of a moving robot's path (``dodge.way_out``), or None."""
+        v_last = 0.5 * (self.last.left + self.last.right)
+        return way_out(x, y, v_last * math.cos(theta), v_last * math.sin(theta), flat,
+                       speeds, 2.0 * self.robot.reach + self.dodge_margin, self.dodge_s,
+                       ROBOT_STILL)
+
+    def _face(self, error: float) -> float:
+        """Step 4: the heading error of the face to drive with, the face turned past
+        ``FACE_TURN`` (either way: the hysteresis)."""
+        back_error = wrap(error - math.pi)
+        if self.forward:
+            if abs(error) > FACE_TURN:
+                self.forward = False
+        elif abs(back_error) > FACE_TURN:
+            self.forward = True
+        return error if self.forward else back_error
+
+    def _speed(self, x, y, bx, by, e, nearest, following, approaching, dodging) -> float:
+        """Step 5: the cruising speed × cos e; out of the way at full speed; else slower
+        near the ball (able to stop on it at half the wheels' acceleration), on an escape
+        path (it passes close to the robots it goes round: at a walk), on the spirals (no
+        faster than the turn their curvature asks can follow, ω = v / de within the
+        wheels' reach, near the ball), and among the robots (able to stop short of the
+        nearest, two bodies' reach apart: v ≤ √(a (r − 2 reach)), with a floor)."""
+        speed = self.cruise * max(0.0, math.cos(e))
+        if dodging:
+            return speed
+        robot = self.robot
+        to_goal = math.hypot(bx - x, by - y)
+        speed = min(speed, math.sqrt(robot.max_accel * max(to_goal - robot.half, 0.0))
+                    + BALL_CREEP * robot.max_speed)
+        if following:
+            speed = min(speed, self.escape_speed * robot.max_speed)
+        elif approaching:
+            near = max(0.0, to_goal - SPIRAL_NEAR * self.spiral_radius)
+            speed = min(speed, self.approach_speed * robot.max_speed
+                        + math.sqrt(robot.max_accel * near))
+        room = nearest - 2.0 * robot.reach
+        if room < self.d0:
+            speed = min(speed, max(CROWD_CREEP * robot.max_speed,
+                                   math.sqrt(self.brake * max(room, 0.0))))
+        return speed
+
+    def _window_wheels(self, x, y, theta, left, right, fx, fy, bx, by, flat, speeds, gv,
+                       meet: bool) -> tuple[float, float]:
+        """Step 6: the dynamic window's wheels (``safety.Window``). The ball ends the
+        rollout where it may be met (``meet``: without an approach, or lined up behind
+        it); else it is one more body to keep clear of."""
+        robot = self.robot
+        gv = (0.0, 0.0) if gv is None else gv
+        ball = (bx, by, gv[0], gv[1], robot.half + BALL_RADIUS if meet else robot.reach
+                + BALL_RADIUS + self.window.margin, meet)
+        return self.window.wheels(x, y, theta, self.last.left, self.last.right, left, right,
+                                  fx, fy, flat, speeds, ball)

@@ -1,11 +1,23 @@
-"""The Navigator's look-ahead compiled: the twin of ``Navigator._field`` without an
-approach (``robot/navigator.py``), the same arithmetic in the same order, so that the
-point the field leads to is the reference's to the bit.
+"""The Navigator's look-ahead along the field (``robot/field.py``), from one source.
 
 ``lookahead`` steps eq. (6) from the pose toward the goal ``steps`` times by ``delta``
 (stopping at the goal or at a minimum), the force being eq. (2) and eq. (3) about each
 centre (each felt ``margins[k]`` earlier where ``use_margins``; scaled by ρgⁿ, Ge & Cui,
-where ``n``), and the walls' barrier where ``walls``.
+where ``n``), the walls' barrier where ``walls``, and with ``ditch`` the paper's
+approach (section 4): a ditch ½ k (distance from the approach line u)² on the approach
+side of the goal, and a barrier, eq. (3) of reach ``d0b``, about the point (bx, by)
+beyond the ball.
+
+This one function is both engines: numba compiles it for ``engine="kernel"``, and
+``engine="reference"`` runs its own Python, ``lookahead.py_func``, on plain floats and
+lists (``centres`` flat [x0, y0, ...] either way; an array of float64 for the kernel).
+The one callee, eq. (3)'s ``barrier_slope`` for the walls, is the compiled scalar source
+under both (``fields.repulsive.barrier_slope``). The bit-exact twin tests
+(``tests/robot/test_safety.py``) keep the compiled loop and its Python equal.
+
+Beside it stays the Navigator's other per-tick loop in Python, the obstacles' predicted
+places (``robot/field.py``): it makes the list this function reads and runs once a tick,
+not once a step, so a kernel call of its own would cost more than it saves.
 """
 
 from __future__ import annotations
@@ -19,24 +31,25 @@ from pfnav.planners.compiled.fields import barrier_slope
 
 @numba.njit(cache=True, error_model="numpy")
 def lookahead(x, y, gx, gy, centres, margins, use_margins, xi, eta, d0, n, walls, length,
-              width, steps, delta, floor):
-    """The point the descent reaches from (x, y): (px, py). ``centres`` (M, 2);
-    ``floor`` the smallest distance (MIN_DISTANCE)."""
+              width, steps, delta, floor, ditch, ux, uy, bx, by, d0b, gain):
+    """The point the descent reaches from (x, y): (px, py). ``centres`` flat;
+    ``floor`` the smallest distance (MIN_DISTANCE); (ux, uy), (bx, by), ``d0b`` and
+    ``gain`` (k) the ditch's where ``ditch``, else unread."""
     inv_d0 = 1.0 / d0
     tol2 = delta * delta
     px = x
     py = y
-    m = centres.shape[0]
+    m = len(centres) // 2
     for _ in range(steps):
         ex = px - gx
         ey = py - gy
-        if ex * ex + ey * ey <= tol2:
+        if ex * ex + ey * ey <= tol2:  # the goal reached (``planners.step.Goal``)
             break
         fx = -xi * (px - gx)
         fy = -xi * (py - gy)
         for k in range(m):
-            vx = px - centres[k, 0]
-            vy = py - centres[k, 1]
+            vx = px - centres[2 * k]
+            vy = py - centres[2 * k + 1]
             r2 = vx * vx + vy * vy
             margin = margins[k] if use_margins else 0.0
             if r2 > (d0 + margin) * (d0 + margin) or r2 == 0.0:
@@ -44,8 +57,8 @@ def lookahead(x, y, gx, gy, centres, margins, use_margins, xi, eta, d0, n, walls
             r = math.sqrt(r2)
             d = r - margin
             d = d if d > floor else floor
-            slope = eta * (1.0 / d - inv_d0) / (d * d * r)
-            if n:
+            slope = eta * (1.0 / d - inv_d0) / (d * d * r)  # −∂U/∂d / r, eq. (3)
+            if n:  # Ge & Cui: F1 n_OR + F2 n_RG, the barrier scaled by ρgⁿ
                 gex = gx - px
                 gey = gy - py
                 rho_g = math.sqrt(gex * gex + gey * gey)
@@ -72,7 +85,22 @@ def lookahead(x, y, gx, gy, centres, margins, use_margins, xi, eta, d0, n, walls
                     slope = -barrier_slope(d, eta, d0)  # the push, η (1/d − 1/d0) / d²
                     fx += slope * nx
                     fy += slope * ny
-        norm = math.sqrt(fx * fx + fy * fy)
+        if ditch:
+            ax = px - gx
+            ay = py - gy
+            along = ax * ux + ay * uy
+            if along < 0.0:  # behind the goal, on the approach side: the ditch
+                fx -= gain * (ax - along * ux)
+                fy -= gain * (ay - along * uy)
+            vx = px - bx
+            vy = py - by
+            r = math.sqrt(vx * vx + vy * vy)
+            if 0.0 < r <= d0b:
+                d = max(r, floor)
+                slope = eta * (1.0 / d - 1.0 / d0b) / (d * d * r)
+                fx += slope * vx
+                fy += slope * vy
+        norm = math.sqrt(fx * fx + fy * fy)  # eq. (6)'s step (``planners.step.step``)
         if not (norm > 0.0 and math.isfinite(norm)):
             break
         px = px + delta * fx / norm

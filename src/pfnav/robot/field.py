@@ -1,0 +1,124 @@
+"""The paper's field as the Navigator evaluates it once a frame: the other robots where
+they will be, and the point a few steps of eq. (6) ahead of the pose.
+
+* **Where the robots will be** (:meth:`Field.predicted`). Given their velocities, each
+  obstacle is taken at its closest approach within the horizon T (``REFERENCES.md``,
+  moving obstacles): t* = clamp(−Δp·Δv / ‖Δv‖², 0, T), Δp = p_obs − q,
+  Δv = v_obs − v_robot, and repelled from p_obs + v_obs t*; with ``relative_velocity``,
+  each one's barrier is felt its braking distance ρm = v_RO² / 2a earlier while it
+  comes closer (Ge & Cui 2002).
+* **The field's direction at the pose** (:meth:`Field.lead`), F = −∇U with the paper's
+  U = U_at + U_rep (eq. 2–5, the centre distance; the walls too when asked): the vector
+  to the point ``lookahead`` / δ steps of eq. (6) reach, δ = ``lookahead_step``.
+  Following the descent a few centimetres ahead, rather than the force at the pose
+  alone, is what lets a robot that moves a centimetre and more a frame ride a d0
+  boundary: the force there flips from side to side at each step of δ, the point a few
+  steps ahead does not. The paper's ditch (``robot/approach.py``) is a term of the same
+  loop.
+
+The loop is one function (``planners/compiled/lookahead.py``): compiled, or its own
+Python under ``engine="reference"``. A :class:`Field` is made once by the Navigator and
+handed to its approach, so that each reads the field through these public methods.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from pfnav.fields.repulsive import MIN_DISTANCE
+from pfnav.planners.engine import compiled
+
+#: No margins and no centres (the compiled look-ahead's stand-in for an empty list).
+_NONE = np.zeros(0)
+_F64 = np.float64
+
+
+class Field:
+    """The Navigator's field: its gains and reach (the paper's Table I, ``barrier_n`` the
+    Ge & Cui exponent, 0 for the paper's barrier), the walls, the prediction's horizon
+    (s) and braking (m/s²), and the look-ahead's steps; ``engine`` "kernel" or
+    "reference". Its settings are the Navigator's, checked there."""
+
+    def __init__(self, *, xi: float, eta: float, d0: float, barrier_n: int, walls: bool,
+                 field_size: Sequence[float], horizon: float, relative_velocity: bool,
+                 brake: float, steps: int, step: float, engine: str):
+        self.xi, self.eta, self.d0, self.n = xi, eta, d0, barrier_n
+        self.walls = walls
+        self.length, self.width = field_size
+        self.horizon = horizon
+        self.relative_velocity = relative_velocity
+        self.brake = brake
+        self.steps, self.step = steps, step
+        self.reference = engine == "reference"
+        self._kernel = None
+
+    def predicted(self, x: float, y: float, theta: float, flat, speeds, v: float):
+        """The obstacles' centres as the field takes them (flat [x0, y0, ...]): each at
+        its closest approach to the robot (at (x, y), heading θ, driving at ``v``) within
+        the horizon, given velocities (``speeds``, flat, or None); the nearest one's
+        distance; and, with ``relative_velocity``, each one's braking distance while it
+        comes closer, else None."""
+        centres = list(flat)
+        margins = None
+        if speeds is not None:
+            vrx, vry = v * math.cos(theta), v * math.sin(theta)
+            if self.relative_velocity:
+                margins = []
+                for k in range(0, len(flat), 2):
+                    ox, oy = flat[k] - x, flat[k + 1] - y
+                    r = math.hypot(ox, oy)
+                    closing = ((vrx - speeds[k]) * ox + (vry - speeds[k + 1]) * oy) / r \
+                        if r > 0.0 else 0.0
+                    margins.append(closing * closing / (2.0 * self.brake) if closing > 0.0
+                                   else 0.0)
+            horizon = self.horizon
+            for k in range(0, len(flat), 2):
+                ovx, ovy = speeds[k], speeds[k + 1]
+                dvx, dvy = ovx - vrx, ovy - vry
+                dv2 = dvx * dvx + dvy * dvy
+                if dv2 > 0.0:
+                    t = -((flat[k] - x) * dvx + (flat[k + 1] - y) * dvy) / dv2
+                    t = min(max(t, 0.0), horizon)
+                    centres[k] += ovx * t
+                    centres[k + 1] += ovy * t
+        nearest = math.inf
+        for k in range(0, len(centres), 2):
+            nearest = min(nearest, math.hypot(x - centres[k], y - centres[k + 1]))
+        return centres, nearest, margins
+
+    def lead(self, x: float, y: float, gx: float, gy: float, centres: list[float],
+             margins: list[float] | None, ditch: tuple | None = None) -> tuple[float, float]:
+        """The point the look-ahead reaches from (x, y) toward (gx, gy) among
+        ``centres`` (``margins`` as :meth:`predicted` gives them); ``ditch`` the paper's
+        approach terms, (ux, uy, bx, by, d0b, k), or None."""
+        kernel = self._kernel
+        if kernel is None:
+            lookahead = compiled("lookahead").lookahead
+            kernel = self._kernel = lookahead.py_func if self.reference else lookahead
+        cs: Any
+        ms: Any
+        if self.reference:
+            cs, ms = centres, (() if margins is None else margins)
+        else:
+            cs = np.array(centres, dtype=_F64) if centres else _NONE
+            ms = _NONE if margins is None else np.array(margins, dtype=_F64)
+        if ditch is None:
+            return kernel(x, y, gx, gy, cs, ms, margins is not None, self.xi, self.eta,
+                          self.d0, self.n, self.walls, self.length, self.width, self.steps,
+                          self.step, MIN_DISTANCE, False, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+        return kernel(x, y, gx, gy, cs, ms, margins is not None, self.xi, self.eta, self.d0,
+                      self.n, self.walls, self.length, self.width, self.steps, self.step,
+                      MIN_DISTANCE, True, *ditch)
+
+    def direction(self, x: float, y: float, theta: float, gx: float, gy: float, flat,
+                  speeds, v: float, ditch: tuple | None = None):
+        """The vector to where the look-ahead leads from the pose toward (gx, gy), the
+        obstacles predicted (:meth:`predicted`), and the nearest one's distance: the
+        direction the field gives (fx, fy, nearest)."""
+        centres, nearest, margins = self.predicted(x, y, theta, flat, speeds, v)
+        px, py = self.lead(x, y, gx, gy, centres, margins, ditch)
+        return px - x, py - y, nearest
