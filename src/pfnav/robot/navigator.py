@@ -52,7 +52,7 @@ from pfnav.robot import frame
 from pfnav.robot.approach import BALL_RADIUS, ApproachMethod
 from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
-from pfnav.robot.escape import plan_escape, pursue
+from pfnav.robot.escape import Escape
 from pfnav.robot.field import Field
 from pfnav.robot.safety import Window
 from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
@@ -196,6 +196,7 @@ class Navigator:
         self.field = self._make_field()
         self.arrival = self._make_arrival(self.approach_method)
         self._plain = approaches.Plain(self.field)  # no approach asked: the field alone
+        self._escape = self._make_escape()
         self.reset()
 
     def _make_field(self) -> Field:
@@ -215,6 +216,12 @@ class Navigator:
             stage_distance=self.stage_distance, stage_clear=self.stage_clear,
             line_width=self.line_width)
 
+    def _make_escape(self) -> Escape:
+        """The escape by the higher layer's plan, with this Navigator's settings."""
+        return Escape(xi=self.xi, eta=self.eta, d0=self.d0, field_size=self.field_size,
+                      walls=self.walls, size=self.robot.size, reach=self.robot.reach,
+                      lookahead=self.lookahead)
+
     def reset(self) -> None:
         """Forget the last command, the face, the progress and any escape: a new run."""
         self.last = WheelCommand(0.0, 0.0)
@@ -222,8 +229,7 @@ class Navigator:
         self.trapped = False
         self._progress: Progress | None = None
         self.escapes = 0
-        self._escape: list[tuple[float, float]] | None = None
-        self._escape_at = 0
+        self._escape.reset()
         self.retried = False
         self.arrival.reset()
 
@@ -301,7 +307,11 @@ class Navigator:
         last = self.last
         v = 0.5 * (last.left + last.right) if speeds is not None else 0.0
         # 2. Which direction: the escape path, the field or the approach method.
-        follow = self._follow(x, y) if self._escape is not None else None
+        follow = None
+        if self._escape.path is not None:
+            follow = self._escape.follow(x, y)
+            if follow is None:  # run out: the field takes over, its progress afresh
+                self._progress = None
         if follow is not None:
             fx, fy = follow
             if approach is not None:
@@ -363,7 +373,7 @@ class Navigator:
             self.retried, approach = True, again
             self._progress = self._window.tracker(x, y, 1.0)
         elif (self.escape and still and self.escapes < MAX_ESCAPES
-                and self._plan_escape(x, y, theta, (bx, by), flat)):
+                and self._escape.plan(x, y, theta, (bx, by), flat)):
             self.escapes += 1
             self._progress = self._window.tracker(x, y, 1.0)
         else:
@@ -377,25 +387,6 @@ class Navigator:
             else self.approach_run_up
         return approaches.fit(gx, gy, approach, self.robot.half + BALL_RADIUS, run_up,
                               self.robot.reach, self.field_size)
-
-    def _plan_escape(self, x: float, y: float, theta: float, goal, flat) -> bool:
-        """Plan the higher layer's escape (``escape.plan_escape``); False where none."""
-        path = plan_escape(x, y, theta, goal, flat, xi=self.xi, eta=self.eta, d0=self.d0,
-                           field_size=self.field_size, walls=self.walls,
-                           size=self.robot.size, reach=self.robot.reach)
-        self._escape, self._escape_at = path, 0
-        return path is not None
-
-    def _follow(self, x: float, y: float) -> tuple[float, float] | None:
-        """Pursue the escape path (``escape.pursue``); None once it is run out, and the
-        field takes over again."""
-        if self._escape is None:
-            return None
-        aim, self._escape_at = pursue(self._escape, self._escape_at, x, y, self.lookahead)
-        if aim is None:
-            self._escape = None
-            self._progress = None
-        return aim
 
     def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
         """Step 3: the way out of a moving robot's path (``dodge.way_out``), or None."""
