@@ -23,7 +23,7 @@ from collections.abc import Sequence
 from typing import Protocol
 
 from pfnav.robot.field import Field
-from pfnav.robot.univector import feasible_approach, move_to_goal
+from pfnav.robot.univector import move_to_goal
 from pfnav.units import wrap
 
 #: IEEE VSSS: a golf ball's radius (m).
@@ -108,16 +108,6 @@ def intercept(x: float, y: float, gx: float, gy: float, vx: float, vy: float, sp
     length, width = field_size
     return (min(max(gx + vx * t, margin), length - margin),
             min(max(gy + vy * t, margin), width - margin))
-
-
-def fit(gx: float, gy: float, approach: float | None, back: float, run_up: float,
-        reach: float, field_size: Sequence[float]) -> float | None:
-    """The approach the walls allow nearest ``approach`` (``univector.feasible_approach``)
-    for a robot of ``reach`` whose centre meets the ball ``back`` behind it after
-    ``run_up`` (None: none asked, or none fits)."""
-    if approach is None:
-        return None
-    return feasible_approach(gx, gy, float(approach), back, run_up, reach, *field_size)
 
 
 class Plain:

@@ -55,6 +55,7 @@ from pfnav.robot.drive import DiffDrive, limit, wheels
 from pfnav.robot.escape import Escape
 from pfnav.robot.field import Field
 from pfnav.robot.safety import Window
+from pfnav.robot.univector import Fit
 from pfnav.scenarios.model import BARRIERS, PAPER_D0, PAPER_ETA, PAPER_XI
 from pfnav.units import wrap
 
@@ -79,9 +80,6 @@ CROWD_CREEP = 0.15
 #: On an approach, the spirals' turn is followed within this many spiral radii de of the
 #: ball (the speed there at most ``approach_speed``, more further out).
 SPIRAL_NEAR = 3.0
-#: The ball counts as met, and a retried approach is tried afresh, within √this robot
-#: reaches of it (4: two reaches, squared).
-BALL_MET = 4.0
 #: How the Navigator arrives along an approach direction: staged behind the ball, a
 #: univector field (Kim et al., Lim et al.), or the paper's own proposal, a ditch on the
 #: approach side and a barrier beyond the ball added to its field (``robot/approach.py``).
@@ -191,21 +189,28 @@ class Navigator:
         # Built (and so checked) even where it is off: a bad setting is an error either way.
         self.window = Window(self.robot, self.field_size, horizon=safety_s, steps=safety_steps,
                              margin=safety_margin, walls=safety_walls_s, engine=engine)
-        # The field and the approach method, made from the settings above (robot/field.py,
-        # robot/approach.py).
-        self.field = self._make_field()
-        self.arrival = self._make_arrival(self.approach_method)
-        self._plain = approaches.Plain(self.field)  # no approach asked: the field alone
-        self._escape = self._make_escape()
+        self._assemble()  # the parts a step runs through, from the settings above
         self.reset()
 
-    def _make_field(self) -> Field:
-        """The field the Navigator and its approach read (``robot/field.py``), from the
-        settings checked above."""
-        return Field(xi=self.xi, eta=self.eta, d0=self.d0, barrier_n=self._n, walls=self.walls,
-                     field_size=self.field_size, horizon=self.horizon,
-                     relative_velocity=self.relative_velocity, brake=self.brake,
-                     steps=self._steps, step=self.lookahead_step, engine=self.engine)
+    def _assemble(self) -> None:
+        """Make the parts a step runs through from the settings: the field
+        (``robot/field.py``), the approach method (``robot/approach.py``) and the field
+        alone, the approach's fit to the walls (``univector.Fit``) and the escape
+        (``robot/escape.py``)."""
+        self.field = Field(xi=self.xi, eta=self.eta, d0=self.d0, barrier_n=self._n,
+                           walls=self.walls, field_size=self.field_size,
+                           horizon=self.horizon, relative_velocity=self.relative_velocity,
+                           brake=self.brake, steps=self._steps, step=self.lookahead_step,
+                           engine=self.engine)
+        self.arrival = self._make_arrival(self.approach_method)
+        self._plain = approaches.Plain(self.field)
+        self._fit = Fit(enabled=self.approach_fit, back=self.robot.half + BALL_RADIUS,
+                        reach=self.robot.reach, field_size=self.field_size,
+                        run_up=self.approach_run_up, retry=self.approach_retry)
+        self._escape = Escape(xi=self.xi, eta=self.eta, d0=self.d0,
+                              field_size=self.field_size, walls=self.walls,
+                              size=self.robot.size, reach=self.robot.reach,
+                              lookahead=self.lookahead)
 
     def _make_arrival(self, method: str) -> ApproachMethod:
         """The approach method ``method`` on this Navigator's field, with its settings."""
@@ -216,12 +221,6 @@ class Navigator:
             stage_distance=self.stage_distance, stage_clear=self.stage_clear,
             line_width=self.line_width)
 
-    def _make_escape(self) -> Escape:
-        """The escape by the higher layer's plan, with this Navigator's settings."""
-        return Escape(xi=self.xi, eta=self.eta, d0=self.d0, field_size=self.field_size,
-                      walls=self.walls, size=self.robot.size, reach=self.robot.reach,
-                      lookahead=self.lookahead)
-
     def reset(self) -> None:
         """Forget the last command, the face, the progress and any escape: a new run."""
         self.last = WheelCommand(0.0, 0.0)
@@ -230,7 +229,7 @@ class Navigator:
         self._progress: Progress | None = None
         self.escapes = 0
         self._escape.reset()
-        self.retried = False
+        self._fit.reset()
         self.arrival.reset()
 
     @property
@@ -241,6 +240,12 @@ class Navigator:
     @lined_up.setter
     def lined_up(self, value: bool) -> None:
         self.arrival.lined_up = value
+
+    @property
+    def retried(self) -> bool:
+        """Whether the approach's retry was taken (``univector.Fit``) since the ball was
+        last met."""
+        return self._fit.retried
 
     def direction(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
                   obstacle_velocities=None, goal_velocity=None,
@@ -347,46 +352,27 @@ class Navigator:
     def _where(self, x, y, theta, bx, by, gx, gy, flat, speeds,
                asked: float | None) -> float | None:
         """Step 1: the approach to take, the one the walls allow nearest the one asked
-        (``approach_fit``; None: the field alone); held, the retry, an escape or
+        (None: the field alone); held (no net progress over ``stuck_s``): where the walls
+        barely allow it, once, the one they allow with the ``approach_retry`` run-up, where
+        that is another; else an escape by the higher layer's plan, a few times at most,
+        where the robots stand still (a plan among moving ones is stale at once); else
         ``trapped``."""
-        fit = asked is not None and self.approach_fit
-        if self.retried and (gx - x) ** 2 + (gy - y) ** 2 < self.robot.reach ** 2 * BALL_MET:
-            self.retried = False  # the ball met: the next approach is tried afresh
-        approach = self._fit(gx, gy, asked, self.retried) if fit else asked
+        approach = self._fit.allowed(x, y, gx, gy, asked)
         if self._progress is None:
             self._progress = self._window.tracker(x, y, 1.0)
         elif self._progress.push(x, y):
-            approach = self._held(x, y, theta, bx, by, gx, gy, flat, speeds, asked,
-                                  approach, fit)
+            still = speeds is None or max(map(abs, speeds), default=0.0) < ROBOT_STILL
+            again = self._fit.retry(gx, gy, asked, approach)
+            if again != approach:
+                approach = again
+                self._progress = self._window.tracker(x, y, 1.0)
+            elif (self.escape and still and self.escapes < MAX_ESCAPES
+                    and self._escape.plan(x, y, theta, (bx, by), flat)):
+                self.escapes += 1
+                self._progress = self._window.tracker(x, y, 1.0)
+            else:
+                self.trapped = True
         return approach
-
-    def _held(self, x, y, theta, bx, by, gx, gy, flat, speeds, asked, approach, fit):
-        """Held by the field: escape by the higher layer's plan, a few times at most,
-        where the robots stand still (a plan among moving ones is stale at once). Held on
-        an approach the walls barely allow: once, the one they allow with the
-        ``approach_retry`` run-up, where that is another. Else trapped. Returns the
-        approach to take."""
-        still = speeds is None or max(map(abs, speeds), default=0.0) < ROBOT_STILL
-        again = self._fit(gx, gy, asked, True) if (
-            fit and not self.retried and self.approach_retry is not None) else approach
-        if again != approach:
-            self.retried, approach = True, again
-            self._progress = self._window.tracker(x, y, 1.0)
-        elif (self.escape and still and self.escapes < MAX_ESCAPES
-                and self._escape.plan(x, y, theta, (bx, by), flat)):
-            self.escapes += 1
-            self._progress = self._window.tracker(x, y, 1.0)
-        else:
-            self.trapped = True
-        return approach
-
-    def _fit(self, gx: float, gy: float, approach: float | None, retry: bool) -> float | None:
-        """The approach the walls allow nearest ``approach`` with the first run-up
-        (``approach_run_up``), or the retry's (``approach_retry``)."""
-        run_up = self.approach_retry if retry and self.approach_retry is not None \
-            else self.approach_run_up
-        return approaches.fit(gx, gy, approach, self.robot.half + BALL_RADIUS, run_up,
-                              self.robot.reach, self.field_size)
 
     def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
         """Step 3: the way out of a moving robot's path (``dodge.way_out``), or None."""

@@ -10,11 +10,19 @@ directions are blended by height. About its centre a spiral's direction is
 
 θ and ρ the point's angle and distance from the centre. Lim, Choi, Kim & Kim (IFAC 2008)
 evolved de = 5.37 cm and kr = 4.15 cm for VSS robots.
+
+Any approach direction may run into a wall: :func:`feasible_approach` turns it until the
+run-up fits, and :class:`Fit` is the Navigator's use of it, with one retry.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
+
+#: The ball counts as met, and a retried approach is tried afresh, within √this robot
+#: reaches of it (4: two reaches, squared).
+BALL_MET = 4.0
 
 
 def spiral(px: float, py: float, sign: float, de: float, kr: float) -> float:
@@ -65,3 +73,48 @@ def feasible_approach(bx: float, by: float, approach: float, back: float, run_up
                     and e <= bx - back * ux <= length - e and e <= by - back * uy <= width - e):
                 return a
     return None
+
+
+class Fit:
+    """The approach a Navigator takes: the one the walls allow nearest the one asked
+    (:func:`feasible_approach`) for a robot of ``reach`` whose centre meets the ball
+    ``back`` behind it, after ``run_up``; held on it, once (``retried``), the one they
+    allow after the ``retry`` run-up (None: no retry), until the ball is met. Not
+    ``enabled``: the one asked, as it is."""
+
+    def __init__(self, *, enabled: bool, back: float, reach: float,
+                 field_size: Sequence[float], run_up: float, retry: float | None):
+        self.enabled, self.back, self.reach = enabled, back, reach
+        self.length, self.width = field_size
+        self.run_up, self.retry_run_up = run_up, retry
+        self.retried = False
+
+    def reset(self) -> None:
+        """No retry taken: a new run."""
+        self.retried = False
+
+    def allowed(self, x: float, y: float, gx: float, gy: float,
+                asked: float | None) -> float | None:
+        """The approach to take from (x, y) to the ball (gx, gy), ``asked`` fitted to the
+        walls (None: none asked, or none fits); the ball met, a retry is forgotten."""
+        if self.retried and (gx - x) ** 2 + (gy - y) ** 2 < self.reach ** 2 * BALL_MET:
+            self.retried = False
+        if asked is None or not self.enabled:
+            return asked
+        run_up = self.retry_run_up if self.retried and self.retry_run_up is not None \
+            else self.run_up
+        return feasible_approach(gx, gy, float(asked), self.back, run_up, self.reach,
+                                 self.length, self.width)
+
+    def retry(self, gx: float, gy: float, asked: float | None,
+              approach: float | None) -> float | None:
+        """Held on ``approach``: the retry's, where it is another (then ``retried``), else
+        ``approach``."""
+        if (asked is None or not self.enabled or self.retried
+                or self.retry_run_up is None):
+            return approach
+        again = feasible_approach(gx, gy, float(asked), self.back, self.retry_run_up,
+                                  self.reach, self.length, self.width)
+        if again != approach:
+            self.retried = True
+        return again
