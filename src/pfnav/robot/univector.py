@@ -20,6 +20,9 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+#: A direction the walls do not allow is turned by this much at a time (rad, 10°), either
+#: way, until one fits (:func:`feasible_approach`).
+TURN_STEP = math.radians(10.0)
 #: The ball counts as met, and a retried approach is tried afresh, within √this robot
 #: reaches of it (4: two reaches, squared).
 BALL_MET = 4.0
@@ -51,7 +54,7 @@ def move_to_goal(px: float, py: float, de: float, kr: float) -> float:
 
 def feasible_approach(bx: float, by: float, approach: float, back: float, run_up: float,
                       half: float, length: float, width: float,
-                      turn: float = math.radians(10.0)) -> float | None:
+                      turn: float = TURN_STEP) -> float | None:
     """The approach direction nearest ``approach`` that the field's walls allow.
 
     To meet the ball at (bx, by) moving along a direction u, the robot's centre runs up

@@ -1,0 +1,58 @@
+"""The robot layer's modules are sized by what they hold (issue 28, item 6): at most
+``MODULE_LINES`` lines a module and ``FUNCTION_LINES`` a function, but for the few named
+below, each held under a ceiling of its own with its reason."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+ROBOT = Path(__file__).resolve().parents[2] / "src" / "pfnav" / "robot"
+MODULE_LINES = 350
+FUNCTION_LINES = 60
+#: Modules over the limit, each under its ceiling (lines), and why.
+LONG_MODULES = {
+    # 86 of them are __init__'s 42 keywords checked one by one: item 1 groups them into
+    # settings dataclasses (robot/settings.py), which takes it under 350.
+    "navigator.py": 440,
+}
+#: Functions over the limit, each under its ceiling (lines), and why.
+LONG_FUNCTIONS = {
+    "navigator.py:Navigator.__init__": 90,  # the 42 keywords, as above (item 1)
+    # the closed loop's state is a dozen locals a tick (the camera's frames, the robots'
+    # routes, the ball): split, each piece would take them all as arguments
+    "simulate.py:simulate": 150,
+    # a frame's fast path: one function so that no call is made per argument a tick
+    "frame.py:inputs": 85,
+}
+
+
+def _functions(tree: ast.Module):
+    """(qualified name, lines) of every function and method in a module."""
+    for node in tree.body:
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            yield node.name, node.end_lineno - node.lineno + 1
+        elif isinstance(node, ast.ClassDef):
+            for item in node.body:
+                if isinstance(item, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                    yield f"{node.name}.{item.name}", item.end_lineno - item.lineno + 1
+
+
+def test_robot_modules_are_at_most_350_lines_but_the_named_few():
+    for path in sorted(ROBOT.glob("*.py")):
+        lines = len(path.read_text(encoding="utf-8").splitlines())
+        assert lines <= LONG_MODULES.get(path.name, MODULE_LINES), (path.name, lines)
+
+
+def test_robot_functions_are_at_most_60_lines_but_the_named_few():
+    for path in sorted(ROBOT.glob("*.py")):
+        for name, lines in _functions(ast.parse(path.read_text(encoding="utf-8"))):
+            where = f"{path.name}:{name}"
+            assert lines <= LONG_FUNCTIONS.get(where, FUNCTION_LINES), (where, lines)
+
+
+def test_the_exceptions_name_what_is_there():
+    names = {f"{p.name}:{n}" for p in ROBOT.glob("*.py")
+             for n, _ in _functions(ast.parse(p.read_text(encoding="utf-8")))}
+    assert set(LONG_FUNCTIONS) <= names
+    assert set(LONG_MODULES) <= {p.name for p in ROBOT.glob("*.py")}
