@@ -19,9 +19,10 @@ LONG_MODULES = {
 #: Functions over the limit, each under its ceiling (lines), and why.
 LONG_FUNCTIONS = {
     "navigator.py:Navigator.__init__": 90,  # the 42 keywords, as above (item 1)
-    # the closed loop's state is a dozen locals a tick (the camera's frames, the robots'
-    # routes, the ball): split, each piece would take them all as arguments
-    "simulate.py:simulate": 150,
+    # the closed loop: its checks, the camera's late and noisy frames, the judge and the
+    # record are a dozen locals a tick (the other robots and the ball are helpers now);
+    # split further, each piece would take them all as arguments
+    "simulate.py:simulate": 120,
     # a frame's fast path: one function so that no call is made per argument a tick
     "frame.py:inputs": 85,
 }

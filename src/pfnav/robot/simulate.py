@@ -154,6 +154,66 @@ def _bounce(x: float, y: float, vx: float, vy: float, length: float, width: floa
     return x, y, vx, vy
 
 
+class _Robots:
+    """The other robots of a run: their centres, velocities and routes (a routed robot
+    drives its loop, from its centre through its waypoints and back), and the world they
+    make for the judge."""
+
+    def __init__(self, scenario, obstacle_velocities):
+        self.world = scenario.world()
+        centers = np.array([o.center for o in scenario.obstacles],
+                           dtype=float).reshape(-1, 2)
+        if obstacle_velocities is None and scenario.obstacle_velocities:
+            obstacle_velocities = scenario.obstacle_velocities
+        self.routes = routes = scenario.obstacle_routes
+        self.moving = obstacle_velocities is not None or bool(routes)
+        self.halves = np.array([o.half for o in scenario.obstacles], dtype=float)
+        self.speeds = speeds = (
+            np.zeros_like(centers) if obstacle_velocities is None
+            else np.array(obstacle_velocities, dtype=float).reshape(centers.shape))
+        self.loops = [[tuple(c)] + list(points) if points else []
+                      for c, (points, _) in zip(centers.tolist(), routes)]
+        self.heading_for = [1] * len(self.loops)
+        for j, loop in enumerate(self.loops):
+            if loop:
+                speeds[j] = _toward(loop[0], loop[1 % len(loop)], routes[j][1])
+        self.centers = centers
+        self.length, self.width = scenario.field_size
+
+    def move(self, dt: float) -> None:
+        """One frame on: each robot's body bounces off the walls; a routed one drives on.
+        The centres are made anew (a frame seen keeps its own), the velocities changed in
+        place."""
+        speeds, halves, routes, heading_for = self.speeds, self.halves, self.routes, \
+            self.heading_for
+        centers = self.centers + speeds * dt
+        for j, loop in enumerate(self.loops):
+            if loop:
+                centers[j], speeds[j], heading_for[j] = _drive(
+                    loop, heading_for[j], centers[j] - speeds[j] * dt, routes[j][1], dt)
+        for axis, top in ((0, self.length), (1, self.width)):
+            out = (centers[:, axis] < halves) | (centers[:, axis] > top - halves)
+            speeds[out, axis] *= -1.0
+            centers[:, axis] = np.clip(centers[:, axis], halves, top - halves)
+        # The bodies as they were, at their new centres (no objects made per robot).
+        world = self.world
+        bodies = world.obstacles
+        self.world = World(world.size, ObstacleArrays(centers.copy(), bodies.kinds,
+                                                      bodies.half, bodies.cos, bodies.sin),
+                           world.robot_size)
+        self.centers = centers
+
+
+def _roll(x: float, y: float, vx: float, vy: float, deceleration: float, dt: float,
+          length: float, width: float):
+    """The ball one frame on: slowed by ``deceleration``, moved, bounced off the edges."""
+    speed = math.hypot(vx, vy)
+    if speed > 0.0:
+        slower = max(0.0, speed - deceleration * dt) / speed
+        vx, vy = vx * slower, vy * slower
+    return _bounce(x + vx * dt, y + vy * dt, vx, vy, length, width)
+
+
 def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | None = None,
              seconds: float | None = None, obstacle_velocities=None) -> Run:
     """Run the closed loop on a scenario: its start, ball, obstacles, field and motion.
@@ -195,22 +255,8 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
     nav.reset()
     robot = nav.robot
     dt = 1.0 / rate_hz
-    world = scenario.world()
-    centers = np.array([o.center for o in scenario.obstacles], dtype=float).reshape(-1, 2)
-    if obstacle_velocities is None and scenario.obstacle_velocities:
-        obstacle_velocities = scenario.obstacle_velocities
-    routes = scenario.obstacle_routes
-    moving = obstacle_velocities is not None or bool(routes)
-    halves = np.array([o.half for o in scenario.obstacles], dtype=float)
-    speeds = (np.zeros_like(centers) if obstacle_velocities is None
-              else np.array(obstacle_velocities, dtype=float).reshape(centers.shape))
-    # A routed robot drives its loop: from its centre through its waypoints and back.
-    loops = [[tuple(c)] + list(points) if points else []
-             for c, (points, _) in zip(centers.tolist(), routes)]
-    heading_for = [1] * len(loops)
-    for j, loop in enumerate(loops):
-        if loop:
-            speeds[j] = _toward(loop[0], loop[1 % len(loop)], routes[j][1])
+    others = _Robots(scenario, obstacle_velocities)
+    world, centers, speeds, moving = others.world, others.centers, others.speeds, others.moving
     length, width = scenario.field_size
     bx, by = scenario.goal
     bvx, bvy = scenario.goal_velocity or (0.0, 0.0)
@@ -248,27 +294,12 @@ def simulate(scenario, navigator: Navigator | None = None, *, rate_hz: float | N
                        approach=scenario.approach)
         commands[k - 1] = cmd.left, cmd.right
         x, y, th = arc(x, y, th, cmd.left, cmd.right, robot.track, dt)
-        if moving:  # each robot's body bounces off the walls; a routed one drives on
-            centers = centers + speeds * dt
-            for j, loop in enumerate(loops):
-                if loop:
-                    centers[j], speeds[j], heading_for[j] = _drive(
-                        loop, heading_for[j], centers[j] - speeds[j] * dt, routes[j][1], dt)
-            for axis, top in ((0, length), (1, width)):
-                out = (centers[:, axis] < halves) | (centers[:, axis] > top - halves)
-                speeds[out, axis] *= -1.0
-                centers[:, axis] = np.clip(centers[:, axis], halves, top - halves)
-            # The bodies as they were, at their new centres (no objects made per robot).
-            bodies = world.obstacles
-            world = World(world.size, ObstacleArrays(centers.copy(), bodies.kinds,
-                                                     bodies.half, bodies.cos, bodies.sin),
-                          world.robot_size)
+        if moving:
+            others.move(dt)
+            world, centers = others.world, others.centers
         if rolling:
-            speed = math.hypot(bvx, bvy)
-            if speed > 0.0:
-                slower = max(0.0, speed - scenario.goal_deceleration * dt) / speed
-                bvx, bvy = bvx * slower, bvy * slower
-            bx, by, bvx, bvy = _bounce(bx + bvx * dt, by + bvy * dt, bvx, bvy, length, width)
+            bx, by, bvx, bvy = _roll(bx, by, bvx, bvy, scenario.goal_deceleration, dt,
+                                     length, width)
         frames.append(((x, y, th), centers, (bx, by)))
         if len(frames) > sim.delay_ticks + 1:
             frames.pop(0)
