@@ -159,7 +159,6 @@ class Navigator:
         self.lookahead = checks.number(lookahead, "lookahead", ge=self.lookahead_step,
                                        le=10.0)
         self._steps = max(1, int(round(self.lookahead / self.lookahead_step)))
-        self._inv_d0 = 1.0 / self.d0
         self.barrier = checks.one_of(barrier, BARRIERS, "barrier")
         self._n = 0 if self.barrier == "paper" else int(self.barrier[-1])
         # The univector field's constants, evolved by Lim et al. 2008: de, kr, dmin, σ.
@@ -185,7 +184,6 @@ class Navigator:
         self.approach_retry = None if approach_retry is None else checks.number(
             approach_retry, "approach_retry", ge=0.0, le=10.0)
         self.engine = "reference" if check_engine(engine) == "reference" else "kernel"
-        self._lookahead = None
         # Built (and so checked) even where it is off: a bad setting is an error either way.
         self.window = Window(self.robot, self.field_size, horizon=safety_s, steps=safety_steps,
                              margin=safety_margin, walls=safety_walls_s, engine=engine)
