@@ -3,7 +3,7 @@
 When the field holds the robot, a ``subgoals`` plan (a visibility graph's waypoints and
 the paper's field between them, ``planners/subgoals.py``) is made from the robot's pose to
 the ball among the robots as they stand, and the robot pursues it until it runs out
-(:class:`Escape` keeps the path and the robot's place on it between frames).
+(:class:`EscapePath` keeps the path and the robot's place on it between frames).
 """
 
 from __future__ import annotations
@@ -74,7 +74,7 @@ def pursue(path: list[tuple[float, float]], at: int, x: float, y: float,
     return (path[j][0] - x, path[j][1] - y), i
 
 
-class Escape:
+class EscapePath:
     """The escape a Navigator pursues: the path of its last plan (None: none) and the
     index of the robot's nearest point on it; planned with the Navigator's gains, field
     and robot (``plan_escape``), pursued ``lookahead`` ahead (``pursue``)."""

@@ -1,39 +1,32 @@
 """The Navigator: the paper's field, evaluated at the robot's pose once a camera frame,
 turned into wheel speeds for a differential-drive robot.
 
-Each :meth:`Navigator.step` is six short steps, each a method or a few lines:
+Each :meth:`Navigator.step` is six short steps, each in the module that holds its part:
 
-1. **Where to go** (``_where``). The ball, or, given its velocity, the point where the
-   robot can meet it (``frame.inputs``); with an approach direction, the one the walls
-   allow nearest it (``approach.fit``). Held there (no net progress over ``stuck_s``):
-   once the approach the walls allow with the ``approach_retry`` run-up, else an escape
-   by the higher layer's plan (``robot/escape.py``) among robots standing still, else
-   ``trapped``.
-2. **Which direction.** The escape path while there is one; else the field's direction
-   at the pose (``robot/field.py``: the other robots where they will be, and the point a
-   few steps of eq. (6) ahead), or, with an approach direction, the approach method's
+1. **Where to go** (``_where``): the ball, or where a rolling one can be met
+   (``frame.inputs``); with an approach direction, the one the walls allow nearest it
+   (``univector.Fit``). Held (no net progress over ``stuck_s``): the approach's retry,
+   else an escape by the higher layer's plan among robots standing still
+   (``robot/escape.py``), else ``trapped``.
+2. **Which direction**: the escape path while there is one; else the field's
+   (``robot/field.py``: the other robots where they will be, the point a few steps of
+   eq. (6) ahead) or, with an approach direction, the approach method's
    (``robot/approach.py``: staged, univector or the paper's ditch).
 3. **The dodge** (``robot/dodge.py``): out of the way of a robot that will run into ours.
-4. **Heading control with two faces** (``_face``). The heading error e to that
-   direction; past 90° (with ``FACE_HYSTERESIS``) the robot drives backwards instead of
-   turning round, as VSS teams do. ω = k e.
-5. **Speed** (``_speed``): the cruising speed × cos e, slower near the ball
-   (v ≤ √(2 a d)), on an approach, on an escape path and near the robots (by their
-   clearance over d0).
+4. **Heading control with two faces** and 5. **the speed** (``robot/control.py``):
+   ω = k e, backwards past 90° with a hysteresis; the cruising speed × cos e, slower near
+   the ball, on an approach, on an escape path and among the robots.
 6. **The window and the limits**: the dynamic window (``robot/safety.py``), given the
-   robots' velocities, rolls the command 0.6 s forward against them and the walls and
-   takes one of a grid of wheel speeds instead where it comes within contact; then wheel
-   speeds at most ``max_speed``, changed by at most ``max_accel · dt`` a tick
-   (``drive.limit``).
+   robots' velocities, then wheel speeds at most ``max_speed``, changed by at most
+   ``max_accel · dt`` a tick (``drive.limit``).
 
 Everything is checked at construction, a frame's inputs cheaply (``robot/frame.py``); a
 step is then plain float arithmetic on them and two compiled calls (the look-ahead and
 the window; ``engine="reference"`` runs their Python), no objects made per obstacle, and
 deterministic: the same inputs in the same order give the same commands. What it keeps
 between ticks is the last command, the face it drives with, whether it is lined up
-behind the ball (its approach method's), and a progress window (``trapped``: no net
-progress over ``stuck_s``). Every per-tick threshold is a named constant below or in the
-module of its step.
+behind the ball (its approach method's), and a progress window. Every per-tick
+threshold is a named constant with its unit in the module of its step.
 """
 
 from __future__ import annotations
@@ -50,9 +43,10 @@ from pfnav.planners.step import Progress, ProgressWindow
 from pfnav.robot import approach as approaches
 from pfnav.robot import frame
 from pfnav.robot.approach import BALL_RADIUS, ApproachMethod
+from pfnav.robot.control import Steering
 from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
-from pfnav.robot.escape import Escape
+from pfnav.robot.escape import EscapePath
 from pfnav.robot.field import Field
 from pfnav.robot.safety import Window
 from pfnav.robot.univector import Fit
@@ -66,20 +60,6 @@ MAX_ESCAPES = 3
 ROBOT_STILL = 0.05
 #: The name it had (``ROBOT_STILL``).
 STILL = ROBOT_STILL
-#: The two faces' hysteresis (rad, 20°): the robot turns to its other face only once the
-#: heading error passes 90° by this much, so that the face does not flicker about 90°.
-FACE_HYSTERESIS = 0.35
-#: The heading error (rad) past which the other face is taken.
-FACE_TURN = 0.5 * math.pi + FACE_HYSTERESIS
-#: Near the ball the speed is at most √(a (d − half)) plus this fraction of the top
-#: speed, so that it still creeps onto the ball.
-BALL_CREEP = 0.1
-#: Among the robots (closer than d0 beyond contact) it is at least this fraction of the
-#: top speed, so that it still turns.
-CROWD_CREEP = 0.15
-#: On an approach, the spirals' turn is followed within this many spiral radii de of the
-#: ball (the speed there at most ``approach_speed``, more further out).
-SPIRAL_NEAR = 3.0
 #: How the Navigator arrives along an approach direction: staged behind the ball, a
 #: univector field (Kim et al., Lim et al.), or the paper's own proposal, a ditch on the
 #: approach side and a barrier beyond the ball added to its field (``robot/approach.py``).
@@ -205,10 +185,13 @@ class Navigator:
         self._fit = Fit(enabled=self.approach_fit, back=self.robot.half + BALL_RADIUS,
                         reach=self.robot.reach, field_size=self.field_size,
                         run_up=self.approach_run_up, retry=self.approach_retry)
-        self._escape = Escape(xi=self.xi, eta=self.eta, d0=self.d0,
-                              field_size=self.field_size, walls=self.walls,
-                              size=self.robot.size, reach=self.robot.reach,
-                              lookahead=self.lookahead)
+        self._steer = Steering(self.robot, cruise=self.cruise, escape_speed=self.escape_speed,
+                               approach_speed=self.approach_speed,
+                               spiral_radius=self.spiral_radius, d0=self.d0, brake=self.brake)
+        self._escape = EscapePath(xi=self.xi, eta=self.eta, d0=self.d0,
+                                  field_size=self.field_size, walls=self.walls,
+                                  size=self.robot.size, reach=self.robot.reach,
+                                  lookahead=self.lookahead)
 
     def _make_arrival(self, method: str) -> ApproachMethod:
         """The approach method ``method`` on this Navigator's field, with its settings."""
@@ -222,7 +205,7 @@ class Navigator:
     def reset(self) -> None:
         """Forget the last command, the face, the progress and any escape: a new run."""
         self.last = WheelCommand(0.0, 0.0)
-        self.forward = True
+        self._steer.reset()
         self.trapped = False
         self._progress: Progress | None = None
         self.escapes = 0
@@ -238,6 +221,11 @@ class Navigator:
     @lined_up.setter
     def lined_up(self, value: bool) -> None:
         self.arrival.lined_up = value
+
+    @property
+    def forward(self) -> bool:
+        """Whether the robot drives with its front face (``control.Steering``)."""
+        return self._steer.forward
 
     @property
     def retried(self) -> bool:
@@ -330,15 +318,15 @@ class Navigator:
             fx, fy = threat
         norm = math.sqrt(fx * fx + fy * fy)
         if not (norm > 0.0 and math.isfinite(norm)):  # a minimum of U: hold still
-            left, right = limit(0.0, 0.0, last.left, last.right, self.robot, self.dt)
-            self.last = WheelCommand(left, right)
+            self.last = WheelCommand(*limit(0.0, 0.0, last.left, last.right, self.robot, self.dt))
             return self.last
         # 4. Heading control with two faces; 5. the speed.
-        e = self._face(wrap(math.atan2(fy, fx) - theta))
+        steer = self._steer
+        e = steer.face(wrap(math.atan2(fy, fx) - theta))
         omega = max(-self._max_omega, min(self._max_omega, self.turn_gain * e))
-        speed = self._speed(x, y, bx, by, e, nearest, follow is not None,
+        speed = steer.speed(x, y, bx, by, e, nearest, follow is not None,
                             approach is not None, threat is not None)
-        left, right = wheels(speed if self.forward else -speed, omega, self.robot.track)
+        left, right = wheels(speed if steer.forward else -speed, omega, self.robot.track)
         # 6. The window and the limits.
         if speeds is not None and self.safety:
             left, right = self._window_wheels(x, y, theta, left, right, fx, fy, bx, by, flat,
@@ -378,43 +366,6 @@ class Navigator:
         return way_out(x, y, v_last * math.cos(theta), v_last * math.sin(theta), flat,
                        speeds, 2.0 * self.robot.reach + self.dodge_margin, self.dodge_s,
                        ROBOT_STILL)
-
-    def _face(self, error: float) -> float:
-        """Step 4: the heading error of the face to drive with, the face turned past
-        ``FACE_TURN`` (either way: the hysteresis)."""
-        back_error = wrap(error - math.pi)
-        if self.forward:
-            if abs(error) > FACE_TURN:
-                self.forward = False
-        elif abs(back_error) > FACE_TURN:
-            self.forward = True
-        return error if self.forward else back_error
-
-    def _speed(self, x, y, bx, by, e, nearest, following, approaching, dodging) -> float:
-        """Step 5: the cruising speed × cos e; out of the way at full speed; else slower
-        near the ball (able to stop on it at half the wheels' acceleration), on an escape
-        path (it passes close to the robots it goes round: at a walk), on the spirals (no
-        faster than the turn their curvature asks can follow, ω = v / de within the
-        wheels' reach, near the ball), and among the robots (able to stop short of the
-        nearest, two bodies' reach apart: v ≤ √(a (r − 2 reach)), with a floor)."""
-        speed = self.cruise * max(0.0, math.cos(e))
-        if dodging:
-            return speed
-        robot = self.robot
-        to_goal = math.hypot(bx - x, by - y)
-        speed = min(speed, math.sqrt(robot.max_accel * max(to_goal - robot.half, 0.0))
-                    + BALL_CREEP * robot.max_speed)
-        if following:
-            speed = min(speed, self.escape_speed * robot.max_speed)
-        elif approaching:
-            near = max(0.0, to_goal - SPIRAL_NEAR * self.spiral_radius)
-            speed = min(speed, self.approach_speed * robot.max_speed
-                        + math.sqrt(robot.max_accel * near))
-        room = nearest - 2.0 * robot.reach
-        if room < self.d0:
-            speed = min(speed, max(CROWD_CREEP * robot.max_speed,
-                                   math.sqrt(self.brake * max(room, 0.0))))
-        return speed
 
     def _window_wheels(self, x, y, theta, left, right, fx, fy, bx, by, flat, speeds, gv,
                        meet: bool) -> tuple[float, float]:
