@@ -87,7 +87,7 @@ def test_the_navigator_feels_the_fields_force(barrier):
     field = s.potential()
     centres = [c for o in s.obstacles for c in o.center]
     for q in [(0.9, 0.75), (1.0, 0.72), (0.5, 0.5), (1.05, 0.78)]:
-        px, py = nav.field.lead(*q, *s.goal, centres, None)
+        fx, fy, _ = nav.field.direction(*q, 0.0, *s.goal, None, centres, None, 0.0)
         force = -field.gradient(np.array(q))
-        np.testing.assert_allclose(((px - q[0]) / delta, (py - q[1]) / delta),
-                                   force / np.linalg.norm(force), rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose((fx / delta, fy / delta), force / np.linalg.norm(force),
+                                   rtol=1e-9, atol=1e-9)

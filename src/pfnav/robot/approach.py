@@ -8,7 +8,7 @@ object behind one protocol, :class:`ApproachMethod`.
   line through the ball from within a cone behind it (:meth:`LineUp.line_up`);
 * ``ditch`` (:class:`Ditch`): the paper's own proposal (section 4), a ditch on the
   approach side and a barrier beyond the ball, terms of the field's look-ahead;
-* none (:class:`Plain`): no approach asked, the field alone.
+* none: no approach asked, the field alone (``robot/field.py``'s :class:`Field` itself).
 
 Each holds its settings and what it keeps between frames (whether the robot is lined up
 behind the ball, with hysteresis) and reads the field through the :class:`Field` the
@@ -71,7 +71,7 @@ class ApproachMethod(Protocol):
                   approach: float | None, flat: list[float], speeds: list[float] | None,
                   v: float) -> tuple[float, float, float]:
         """The direction to go from the pose to arrive at the ball (gx, gy) moving along
-        ``approach`` (radians; None, and unread, for :class:`Plain` alone), and the nearest
+        ``approach`` (radians; None, and unread, for the field alone), and the nearest
         robot's distance; keeps its state."""
         ...
 
@@ -108,25 +108,6 @@ def intercept(x: float, y: float, gx: float, gy: float, vx: float, vy: float, sp
     length, width = field_size
     return (min(max(gx + vx * t, margin), length - margin),
             min(max(gy + vy * t, margin), width - margin))
-
-
-class Plain:
-    """No approach: the field alone (``Field.direction``)."""
-
-    lined_up = False
-
-    def __init__(self, field: Field):
-        self.field = field
-
-    def direction(self, x, y, theta, gx, gy, approach, flat, speeds, v):
-        """The field's direction toward the ball (``approach`` unread)."""
-        return self.field.direction(x, y, theta, gx, gy, flat, speeds, v)
-
-    def watch(self, x, y, theta, gx, gy, approach) -> None:
-        """Nothing to keep."""
-
-    def reset(self) -> None:
-        """Nothing to forget."""
 
 
 class LineUp:
@@ -180,9 +161,9 @@ class Ditch(LineUp):
         ux, uy = math.cos(approach), math.sin(approach)
         back = self.back
         bx, by = gx + back * ux, gy + back * uy
-        return self.field.direction(x, y, theta, gx - back * ux, gy - back * uy, flat,
-                                    speeds, v, (ux, uy, bx, by, DITCH_REACH * back,
-                                                self.gain))
+        return self.field.direction(x, y, theta, gx - back * ux, gy - back * uy, approach,
+                                    flat, speeds, v, (ux, uy, bx, by, DITCH_REACH * back,
+                                                      self.gain))
 
     def direction(self, x, y, theta, gx, gy, approach, flat, speeds, v):
         """Lined up or not, then the field with the ditch."""
@@ -278,7 +259,7 @@ class Stage(LineUp):
             tx, ty = self._beside(gx, gy, ux, uy, 1.0 if lateral >= 0.0 else -1.0)
         else:
             tx, ty = self._behind(gx, gy, ux, uy)
-        return self.field.direction(x, y, theta, tx, ty, flat, speeds, v)
+        return self.field.direction(x, y, theta, tx, ty, None, flat, speeds, v)
 
     def _beside(self, gx, gy, ux, uy, side):
         """The point beside the ball on ``side`` (+1: left of the approach), a little

@@ -44,9 +44,14 @@ class Steering:
 
     def __init__(self, robot, *, cruise: float, escape_speed: float, approach_speed: float,
                  spiral_radius: float, d0: float, brake: float):
-        self.robot, self.cruise = robot, cruise
-        self.escape_speed, self.approach_speed = escape_speed, approach_speed
-        self.spiral_radius, self.d0, self.brake = spiral_radius, d0, brake
+        self.robot, self.cruise, self.d0, self.brake = robot, cruise, d0, brake
+        # The products a tick would take, once (the same floats).
+        self._half, self._accel, self._contact = robot.half, robot.max_accel, 2.0 * robot.reach
+        self._ball_creep = BALL_CREEP * robot.max_speed
+        self._crowd_creep = CROWD_CREEP * robot.max_speed
+        self._walk = escape_speed * robot.max_speed
+        self._approach = approach_speed * robot.max_speed
+        self._spiral = SPIRAL_NEAR * spiral_radius
         self.forward = True
 
     def reset(self) -> None:
@@ -70,18 +75,16 @@ class Steering:
         speed = self.cruise * max(0.0, math.cos(e))
         if dodging:
             return speed
-        robot = self.robot
+        accel = self._accel
         to_goal = math.hypot(bx - x, by - y)
-        speed = min(speed, math.sqrt(robot.max_accel * max(to_goal - robot.half, 0.0))
-                    + BALL_CREEP * robot.max_speed)
+        speed = min(speed, math.sqrt(accel * max(to_goal - self._half, 0.0))
+                    + self._ball_creep)
         if following:
-            speed = min(speed, self.escape_speed * robot.max_speed)
+            speed = min(speed, self._walk)
         elif approaching:
-            near = max(0.0, to_goal - SPIRAL_NEAR * self.spiral_radius)
-            speed = min(speed, self.approach_speed * robot.max_speed
-                        + math.sqrt(robot.max_accel * near))
-        room = nearest - 2.0 * robot.reach
+            near = max(0.0, to_goal - self._spiral)
+            speed = min(speed, self._approach + math.sqrt(accel * near))
+        room = nearest - self._contact
         if room < self.d0:
-            speed = min(speed, max(CROWD_CREEP * robot.max_speed,
-                                   math.sqrt(self.brake * max(room, 0.0))))
+            speed = min(speed, max(self._crowd_creep, math.sqrt(self.brake * max(room, 0.0))))
         return speed

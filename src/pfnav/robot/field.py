@@ -7,7 +7,7 @@ they will be, and the point a few steps of eq. (6) ahead of the pose.
   Δv = v_obs − v_robot, and repelled from p_obs + v_obs t*; with ``relative_velocity``,
   each one's barrier is felt its braking distance ρm = v_RO² / 2a earlier while it
   comes closer (Ge & Cui 2002).
-* **The field's direction at the pose** (:meth:`Field.lead`), F = −∇U with the paper's
+* **The field's direction at the pose** (:meth:`Field.direction`), F = −∇U with the paper's
   U = U_at + U_rep (eq. 2–5, the centre distance; the walls too when asked): the vector
   to the point ``lookahead`` / δ steps of eq. (6) reach, δ = ``lookahead_step``.
   Following the descent a few centimetres ahead, rather than the force at the pose
@@ -18,7 +18,8 @@ they will be, and the point a few steps of eq. (6) ahead of the pose.
 
 The loop is one function (``planners/compiled/lookahead.py``): compiled, or its own
 Python under ``engine="reference"``. A :class:`Field` is made once by the Navigator and
-handed to its approach, so that each reads the field through these public methods.
+handed to its approach method, so that each reads the field through these public
+methods; with no approach asked, the field is the method itself.
 """
 
 from __future__ import annotations
@@ -90,11 +91,24 @@ class Field:
             nearest = min(nearest, math.hypot(x - centres[k], y - centres[k + 1]))
         return centres, nearest, margins
 
-    def lead(self, x: float, y: float, gx: float, gy: float, centres: list[float],
-             margins: list[float] | None, ditch: tuple | None = None) -> tuple[float, float]:
-        """The point the look-ahead reaches from (x, y) toward (gx, gy) among
-        ``centres`` (``margins`` as :meth:`predicted` gives them); ``ditch`` the paper's
-        approach terms, (ux, uy, bx, by, d0b, k), or None."""
+    #: The field alone keeps nothing: it is the "none" approach method too
+    #: (``approach.ApproachMethod``), with no object in between on the common path.
+    lined_up = False
+
+    def watch(self, x, y, theta, gx, gy, approach) -> None:
+        """Nothing to keep."""
+
+    def reset(self) -> None:
+        """Nothing to forget."""
+
+    def direction(self, x: float, y: float, theta: float, gx: float, gy: float, approach,
+                  flat, speeds, v: float, ditch: tuple | None = None):
+        """The vector to the point the look-ahead reaches from the pose toward (gx, gy),
+        the obstacles predicted (:meth:`predicted`, ``v`` the robot's speed), and the
+        nearest one's distance: the direction the field gives (fx, fy, nearest).
+        ``approach`` is unread (the field alone); ``ditch`` the paper's approach terms,
+        (ux, uy, bx, by, d0b, k), or None."""
+        centres, nearest, margins = self.predicted(x, y, theta, flat, speeds, v)
         kernel = self._kernel
         if kernel is None:
             lookahead = compiled("lookahead").lookahead
@@ -107,18 +121,11 @@ class Field:
             cs = np.array(centres, dtype=_F64) if centres else _NONE
             ms = _NONE if margins is None else np.array(margins, dtype=_F64)
         if ditch is None:
-            return kernel(x, y, gx, gy, cs, ms, margins is not None, self.xi, self.eta,
-                          self.d0, self.n, self.walls, self.length, self.width, self.steps,
-                          self.step, MIN_DISTANCE, False, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
-        return kernel(x, y, gx, gy, cs, ms, margins is not None, self.xi, self.eta, self.d0,
-                      self.n, self.walls, self.length, self.width, self.steps, self.step,
-                      MIN_DISTANCE, True, *ditch)
-
-    def direction(self, x: float, y: float, theta: float, gx: float, gy: float, flat,
-                  speeds, v: float, ditch: tuple | None = None):
-        """The vector to where the look-ahead leads from the pose toward (gx, gy), the
-        obstacles predicted (:meth:`predicted`), and the nearest one's distance: the
-        direction the field gives (fx, fy, nearest)."""
-        centres, nearest, margins = self.predicted(x, y, theta, flat, speeds, v)
-        px, py = self.lead(x, y, gx, gy, centres, margins, ditch)
+            px, py = kernel(x, y, gx, gy, cs, ms, margins is not None, self.xi, self.eta,
+                            self.d0, self.n, self.walls, self.length, self.width, self.steps,
+                            self.step, MIN_DISTANCE, False, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+        else:
+            px, py = kernel(x, y, gx, gy, cs, ms, margins is not None, self.xi, self.eta,
+                            self.d0, self.n, self.walls, self.length, self.width, self.steps,
+                            self.step, MIN_DISTANCE, True, *ditch)
         return px - x, py - y, nearest

@@ -3,7 +3,7 @@ turned into wheel speeds for a differential-drive robot.
 
 Each :meth:`Navigator.step` is six short steps, each in the module that holds its part:
 
-1. **Where to go** (``_where``): the ball, or where a rolling one can be met
+1. **Where to go**: the ball, or where a rolling one can be met
    (``frame.inputs``); with an approach direction, the one the walls allow nearest it
    (``univector.Fit``). Held (no net progress over ``stuck_s``): the approach's retry,
    else an escape by the higher layer's plan among robots standing still
@@ -172,8 +172,8 @@ class Navigator:
 
     def _assemble(self) -> None:
         """Make the parts a step runs through from the settings: the field
-        (``robot/field.py``), the approach method (``robot/approach.py``) and the field
-        alone, the approach's fit to the walls (``univector.Fit``) and the escape
+        (``robot/field.py``; with no approach asked, the method too), the approach method
+        (``robot/approach.py``), the approach's fit to the walls (``univector.Fit``) and the escape
         (``robot/escape.py``)."""
         self.field = Field(xi=self.xi, eta=self.eta, d0=self.d0, barrier_n=self._n,
                            walls=self.walls, field_size=self.field_size,
@@ -181,7 +181,6 @@ class Navigator:
                            brake=self.brake, steps=self._steps, step=self.lookahead_step,
                            engine=self.engine)
         self.arrival = self._make_arrival(self.approach_method)
-        self._plain = approaches.Plain(self.field)
         self._fit = Fit(enabled=self.approach_fit, back=self.robot.half + BALL_RADIUS,
                         reach=self.robot.reach, field_size=self.field_size,
                         run_up=self.approach_run_up, retry=self.approach_retry)
@@ -250,7 +249,7 @@ class Navigator:
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
         v = 0.5 * (self.last.left + self.last.right)
         if approach is None:
-            return self.field.direction(x, y, theta, gx, gy, flat, speeds, v)
+            return self.field.direction(x, y, theta, gx, gy, None, flat, speeds, v)
         ditch = cast(approaches.Ditch, self.arrival if isinstance(self.arrival, approaches.Ditch)
                      else self._make_arrival("ditch"))
         return ditch.aim(x, y, theta, gx, gy, frame.angle(approach, "approach"), flat,
@@ -285,35 +284,35 @@ class Navigator:
         velocities (m/s) where known; ``approach`` the direction (radians) the robot
         should move in when it meets the ball, or None: then the paper's field alone.
 
-        A wrong shape, a string or None where numbers go, NaN or inf, or a position or a
-        velocity beyond ±1e4 is a ScenarioError (a ValueError) naming the argument
-        (``robot/frame.py``): a bad camera frame is not driven on silently.
+        A wrong shape, a string or None where numbers go, NaN, inf, or a value beyond ±1e4
+        is a ScenarioError naming the argument (``robot/frame.py``): not driven on.
         """
         x, y, theta, bx, by, gx, gy, flat, speeds, gv = self._inputs(
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
         if approach is not None and not (type(approach) is float and math.isfinite(approach)):
             approach = frame.angle(approach, "approach")
-        # 1. Where to go.
-        approach = self._where(x, y, theta, bx, by, gx, gy, flat, speeds, approach)
+        # 1. Where to go: the approach the walls allow (``univector.Fit``); held, _held.
+        asked, fit = approach, self._fit
+        if approach is not None or fit.retried:
+            approach = fit.allowed(x, y, gx, gy, approach)
+        if self._progress is None:
+            self._progress = self._window.tracker(x, y, 1.0)
+        elif self._progress.push(x, y):
+            approach = self._held(x, y, theta, bx, by, gx, gy, flat, speeds, asked, approach)
         last = self.last
         v = 0.5 * (last.left + last.right) if speeds is not None else 0.0
         # 2. Which direction: the escape path, the field or the approach method.
-        follow = None
-        if self._escape.path is not None:
-            follow = self._escape.follow(x, y)
-            if follow is None:  # run out: the field takes over, its progress afresh
-                self._progress = None
+        follow = self._follow(x, y) if self._escape.path is not None else None
         if follow is not None:
             fx, fy = follow
             if approach is not None:
                 self.arrival.watch(x, y, theta, gx, gy, approach)
             nearest = self.field.predicted(x, y, theta, flat, speeds, v)[1]
         else:
-            fx, fy, nearest = (self._plain if approach is None else self.arrival).direction(
+            fx, fy, nearest = (self.field if approach is None else self.arrival).direction(
                 x, y, theta, gx, gy, approach, flat, speeds, v)
         # 3. The dodge.
-        threat = self._threat(x, y, theta, flat, speeds) if (
-            speeds is not None and self.dodge) else None
+        threat = self._threat(x, y, theta, flat, speeds) if speeds and self.dodge else None
         if threat is not None:
             fx, fy = threat
         norm = math.sqrt(fx * fx + fy * fy)
@@ -335,30 +334,32 @@ class Navigator:
         self.last = WheelCommand(left, right)
         return self.last
 
-    def _where(self, x, y, theta, bx, by, gx, gy, flat, speeds,
-               asked: float | None) -> float | None:
-        """Step 1: the approach to take, the one the walls allow nearest the one asked
-        (None: the field alone); held (no net progress over ``stuck_s``): where the walls
-        barely allow it, once, the one they allow with the ``approach_retry`` run-up, where
+    def _held(self, x, y, theta, bx, by, gx, gy, flat, speeds, asked, approach):
+        """Step 1, held (no net progress over ``stuck_s``): where the walls barely allow
+        the approach, once, the one they allow with the ``approach_retry`` run-up, where
         that is another; else an escape by the higher layer's plan, a few times at most,
         where the robots stand still (a plan among moving ones is stale at once); else
-        ``trapped``."""
-        approach = self._fit.allowed(x, y, gx, gy, asked)
-        if self._progress is None:
+        ``trapped``. Returns the approach to take."""
+        still = speeds is None or max(map(abs, speeds), default=0.0) < ROBOT_STILL
+        again = self._fit.retry(gx, gy, asked, approach)
+        if again != approach:
+            approach = again
             self._progress = self._window.tracker(x, y, 1.0)
-        elif self._progress.push(x, y):
-            still = speeds is None or max(map(abs, speeds), default=0.0) < ROBOT_STILL
-            again = self._fit.retry(gx, gy, asked, approach)
-            if again != approach:
-                approach = again
-                self._progress = self._window.tracker(x, y, 1.0)
-            elif (self.escape and still and self.escapes < MAX_ESCAPES
-                    and self._escape.plan(x, y, theta, (bx, by), flat)):
-                self.escapes += 1
-                self._progress = self._window.tracker(x, y, 1.0)
-            else:
-                self.trapped = True
+        elif (self.escape and still and self.escapes < MAX_ESCAPES
+                and self._escape.plan(x, y, theta, (bx, by), flat)):
+            self.escapes += 1
+            self._progress = self._window.tracker(x, y, 1.0)
+        else:
+            self.trapped = True
         return approach
+
+    def _follow(self, x: float, y: float) -> tuple[float, float] | None:
+        """Step 2 on an escape: the vector to pursue (``EscapePath.follow``); None once
+        the path is run out, and the field takes over again, its progress afresh."""
+        aim = self._escape.follow(x, y)
+        if aim is None:
+            self._progress = None
+        return aim
 
     def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
         """Step 3: the way out of a moving robot's path (``dodge.way_out``), or None."""
