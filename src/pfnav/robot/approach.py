@@ -32,6 +32,9 @@ BALL_RADIUS = 0.0215
 #: the way (m): met off centre, the ball is still met by the face, but met turned, it is
 #: not.
 LINE_FADE = 0.05
+#: A rolling ball's speed and the robot's differ by less than this (m²/s², of their
+#: squares' difference): the meeting time is the linear equation's.
+SAME_SPEED = 1e-12
 #: The cone behind the ball, in the robot's depth behind the point where its face meets
 #: the ball (m) and its lateral offset from the line through it (m). Lined up on entering
 #: it: no more than ``ENTER_PAST`` past that point, within ``ENTER_WIDTH`` +
@@ -95,7 +98,7 @@ def intercept(x: float, y: float, gx: float, gy: float, vx: float, vy: float, sp
     b = 2.0 * (dx * vx + dy * vy)
     c = dx * dx + dy * dy
     t = horizon
-    if abs(a) < 1e-12:
+    if abs(a) < SAME_SPEED:
         if b < 0.0:
             t = min(t, -c / b)
     else:
