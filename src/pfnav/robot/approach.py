@@ -290,16 +290,12 @@ class Stage(LineUp):
         return gx - back * ux, gy - back * uy
 
 
-#: The approach methods by name (``Navigator(approach_method=...)``).
-METHODS = ("univector", "ditch", "stage")
-
-
 def make(method: str, field: Field, robot, field_size: Sequence[float], *,
          ditch_gain: float, spiral_radius: float, spiral_gain: float,
          avoid_distance: float, avoid_width: float, stage_distance: float,
          stage_clear: float, line_width: float) -> ApproachMethod:
-    """The approach method ``method`` (one of METHODS) for ``robot`` (a DiffDrive) on
-    ``field``, with its settings (checked by the Navigator)."""
+    """The approach method ``method`` ("ditch", "univector", else "stage") for ``robot``
+    (a DiffDrive) on ``field``, with its settings (checked by the Navigator)."""
     back = robot.half + BALL_RADIUS
     if method == "ditch":
         return Ditch(field, back, ditch_gain)

@@ -63,7 +63,7 @@ STILL = ROBOT_STILL
 #: How the Navigator arrives along an approach direction: staged behind the ball, a
 #: univector field (Kim et al., Lim et al.), or the paper's own proposal, a ditch on the
 #: approach side and a barrier beyond the ball added to its field (``robot/approach.py``).
-APPROACHES = approaches.METHODS
+APPROACHES = ("univector", "ditch", "stage")
 
 
 @dataclass(frozen=True)
