@@ -203,8 +203,9 @@ def _is_barrier_excess(node: ast.AST) -> bool:
 #: ``barrier_slope``, compiled from the same source, and the vectorised ``barrier_excess``).
 #: The rest are the Navigator's look-ahead (one source now, the ditch's barrier in it):
 #: there the push is folded with ∇r = v/r into one division by d²·r (and Ge & Cui's excess
-#: beside it), which ``barrier_slope(d) / r`` would round differently; and the descent kernel's centre case,
-#: which divides by a reciprocal hoisted per term. Merging those changes bits or speed.
+#: beside it), which ``barrier_slope(d) / r`` would round differently; and the descent
+#: kernel's centre case, which divides by a reciprocal hoisted per term. Merging those
+#: changes bits or speed.
 BARRIER_SITES = {
     "src/pfnav/fields/repulsive.py": 2,
     "src/pfnav/planners/compiled/fields.py": 1,
