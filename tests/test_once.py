@@ -206,14 +206,13 @@ def _is_barrier_excess(node: ast.AST) -> bool:
 
 #: Where eq. (3)'s excess is written, and how often. repulsive.py is its home (the scalar
 #: ``barrier_slope``, compiled from the same source, and the vectorised ``barrier_excess``).
-#: The rest are the Navigator's field and its compiled twin: there the push is folded with
-#: ∇r = v/r into one division by d²·r (and Ge & Cui's excess beside it), which
-#: ``barrier_slope(d) / r`` would round differently: merging those changes bits. (The
-#: descent kernel's centre case calls ``barrier_slope`` now: the same bits, no slower.)
+#: The rest is the Navigator's look-ahead (one source now, the ditch's barrier in it): there
+#: the push is folded with ∇r = v/r into one division by d²·r (and Ge & Cui's excess beside
+#: it), which ``barrier_slope(d) / r`` would round differently: merging those changes bits.
+#: (The descent kernel's centre case calls ``barrier_slope`` now: the same bits, no slower.)
 BARRIER_SITES = {
     "src/pfnav/fields/repulsive.py": 2,
-    "src/pfnav/planners/compiled/lookahead.py": 2,
-    "src/pfnav/robot/navigator.py": 3,
+    "src/pfnav/planners/compiled/lookahead.py": 3,
 }
 
 

@@ -1,37 +1,32 @@
 """The Navigator: the paper's field, evaluated at the robot's pose once a camera frame,
 turned into wheel speeds for a differential-drive robot.
 
-Each :meth:`Navigator.step`:
+Each :meth:`Navigator.step` is six short steps, each in the module that holds its part:
 
-1. **Where to go.** The ball, or, given its velocity, the point where the robot can meet
-   it: the first t > 0 with ‖g + v_g t − q‖ = s t (s the robot's cruising speed).
-2. **Where the robots will be.** Given their velocities, each obstacle is taken at its
-   closest approach within the horizon T (``REFERENCES.md``, moving obstacles):
-   t* = clamp(−Δp·Δv / ‖Δv‖², 0, T), Δp = p_obs − q, Δv = v_obs − v_robot, and repelled
-   from p_obs + v_obs t*.
-3. **The field's direction at the pose**, F = −∇U with the paper's U = U_at + U_rep
-   (eq. 2–5, the centre distance; the walls too when asked): the direction of one step of
-   eq. (6), as the descent takes it.
-4. **Heading control with two faces.** The heading error e to that direction; past 90°
-   (with a hysteresis) the robot drives backwards instead of turning round, as VSS teams
-   do. ω = k e; v = the cruising speed × cos e, slower near the ball
-   (v ≤ √(2 a d)) and near the robots (by their clearance over d0).
-5. **The dynamic window** (``robot/safety.py``), given the robots' velocities: the
-   command rolled 0.6 s forward against them and the walls, and one of a grid of wheel
-   speeds taken instead where it comes within contact.
-6. **The limits**: wheel speeds at most ``max_speed``, changed by at most
+1. **Where to go**: the ball, or where a rolling one can be met
+   (``frame.inputs``); with an approach direction, the one the walls allow nearest it
+   (``univector.Fit``). Held (no net progress over ``stuck_s``): the approach's retry,
+   else an escape by the higher layer's plan among robots standing still
+   (``robot/escape.py``), else ``trapped``.
+2. **Which direction**: the escape path while there is one; else the field's
+   (``robot/field.py``: the other robots where they will be, the point a few steps of
+   eq. (6) ahead) or, with an approach direction, the approach method's
+   (``robot/approach.py``: staged, univector or the paper's ditch).
+3. **The dodge** (``robot/dodge.py``): out of the way of a robot that will run into ours.
+4. **Heading control with two faces** and 5. **the speed** (``robot/control.py``):
+   ω = k e, backwards past 90° with a hysteresis; the cruising speed × cos e, slower near
+   the ball, on an approach, on an escape path and among the robots.
+6. **The window and the limits**: the dynamic window (``robot/safety.py``), given the
+   robots' velocities, then wheel speeds at most ``max_speed``, changed by at most
    ``max_accel · dt`` a tick (``drive.limit``).
 
-With an approach direction, step 3 is the staged approach, the univector field or the
-paper's ditch (``approach_method``; ``robot/approach.py``), fitted to the walls.
-
 Everything is checked at construction, a frame's inputs cheaply (``robot/frame.py``); a
-step is then plain float arithmetic on them and two compiled calls (the look-ahead of step
-3 and the window, each a twin of its reference here, ``engine="reference"``), no objects
-made per obstacle, and deterministic: the same inputs in the same order give the same
-commands. What it keeps between ticks is the last command, the face it drives with,
-whether it is lined up behind the ball, and a progress window (``trapped``: no net
-progress over ``stuck_s``).
+step is then plain float arithmetic on them and two compiled calls (the look-ahead and
+the window; ``engine="reference"`` runs their Python), no objects made per obstacle, and
+deterministic: the same inputs in the same order give the same commands. What it keeps
+between ticks is the last command, the face it drives with, whether it is lined up
+behind the ball (its approach method's), and a progress window. Every per-tick
+threshold is a named constant with its unit in the module of its step.
 """
 
 from __future__ import annotations
@@ -39,21 +34,20 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
-
-import numpy as np
+from typing import Any, cast
 
 from pfnav import checks
 from pfnav.errors import ScenarioError
-from pfnav.fields.repulsive import MIN_DISTANCE, barrier_slope
-from pfnav.planners.engine import check_engine, compiled
-from pfnav.planners.step import Goal, Progress, ProgressWindow, step
+from pfnav.planners.engine import check_engine
+from pfnav.planners.step import Progress, ProgressWindow
 from pfnav.robot import approach as approaches
 from pfnav.robot import frame
-from pfnav.robot.approach import BALL_RADIUS
+from pfnav.robot.approach import BALL_RADIUS, ApproachMethod
+from pfnav.robot.control import Steering
 from pfnav.robot.dodge import way_out
 from pfnav.robot.drive import DiffDrive, limit, wheels
-from pfnav.robot.escape import plan_escape, pursue
+from pfnav.robot.escape import EscapePath
+from pfnav.robot.field import Field
 from pfnav.robot.safety import Window
 from pfnav.robot.settings import (
     APPROACHES,  # noqa: F401 (re-exported: it was defined here)
@@ -67,14 +61,16 @@ from pfnav.robot.settings import (
     Safety,
     Settings,
 )
+from pfnav.robot.univector import Fit
 from pfnav.units import wrap
 
-#: No margins (the compiled look-ahead's stand-in for None).
-_NONE = np.zeros(0)
 #: Escapes by the higher layer's plan at most, in one run.
 MAX_ESCAPES = 3
-#: Robots slower than this (m/s) count as standing still.
-STILL = 0.05
+#: Other robots slower than this (m/s, each velocity component) count as standing still:
+#: an escape is planned among them, and the dodge leaves them to the field.
+ROBOT_STILL = 0.05
+#: The name it had (``ROBOT_STILL``).
+STILL = ROBOT_STILL
 
 
 @dataclass(frozen=True)
@@ -165,44 +161,76 @@ class Navigator:
         self._window = ProgressWindow(ticks, 0.5 * self.robot.size / (ticks * 1.0))
         self._max_omega = 2.0 * self.robot.max_speed / self.robot.track
         self._steps = max(1, int(round(self.lookahead / self.lookahead_step)))
-        self._inv_d0 = 1.0 / self.d0
         self._n = 0 if self.barrier == "paper" else int(self.barrier[-1])
         self.engine = "reference" if check_engine(engine) == "reference" else "kernel"
-        self._lookahead = None
         # Built (and so checked) even where it is off: a bad setting is an error either way.
         w = s.safety
         self.window = Window(self.robot, self.field_size, horizon=w.rollout_s, steps=w.steps,
                              margin=w.margin, walls=w.walls_s, engine=engine)
+        self._assemble()  # the parts a step runs through, from the settings above
         self.reset()
+
+    def _assemble(self) -> None:
+        """Make the parts a step runs through from the settings: the field
+        (``robot/field.py``; with no approach asked, the method too), the approach method
+        (``robot/approach.py``), the approach's fit to the walls (``univector.Fit``) and the escape
+        (``robot/escape.py``)."""
+        self.field = Field(xi=self.xi, eta=self.eta, d0=self.d0, barrier_n=self._n,
+                           walls=self.walls, field_size=self.field_size,
+                           horizon=self.horizon, relative_velocity=self.relative_velocity,
+                           brake=self.brake, steps=self._steps, step=self.lookahead_step,
+                           engine=self.engine)
+        self.arrival = self._make_arrival(self.approach_method)
+        self._fit = Fit(enabled=self.approach_fit, back=self.robot.half + BALL_RADIUS,
+                        reach=self.robot.reach, field_size=self.field_size,
+                        run_up=self.approach_run_up, retry=self.approach_retry)
+        self._steer = Steering(self.robot, cruise=self.cruise, escape_speed=self.escape_speed,
+                               approach_speed=self.approach_speed,
+                               spiral_radius=self.spiral_radius, d0=self.d0, brake=self.brake)
+        self._escape = EscapePath(xi=self.xi, eta=self.eta, d0=self.d0,
+                                  field_size=self.field_size, walls=self.walls,
+                                  size=self.robot.size, reach=self.robot.reach,
+                                  lookahead=self.lookahead)
+
+    def _make_arrival(self, method: str) -> ApproachMethod:
+        """The approach method ``method`` on this Navigator's field, with its settings."""
+        return approaches.make(
+            method, self.field, self.robot, self.field_size, ditch_gain=self.ditch_gain,
+            spiral_radius=self.spiral_radius, spiral_gain=self.spiral_gain,
+            avoid_distance=self.avoid_distance, avoid_width=self.avoid_width,
+            stage_distance=self.stage_distance, stage_clear=self.stage_clear,
+            line_width=self.line_width)
 
     def reset(self) -> None:
         """Forget the last command, the face, the progress and any escape: a new run."""
         self.last = WheelCommand(0.0, 0.0)
-        self.forward = True
+        self._steer.reset()
         self.trapped = False
         self._progress: Progress | None = None
         self.escapes = 0
-        self._escape: list[tuple[float, float]] | None = None
-        self._escape_at = 0
-        self.lined_up = False
-        self.retried = False
+        self._escape.reset()
+        self._fit.reset()
+        self.arrival.reset()
 
-    def _plan_escape(self, x: float, y: float, theta: float, goal, flat) -> bool:
-        """Plan the higher layer's escape (``escape.plan_escape``); False where none."""
-        path = plan_escape(self, x, y, theta, goal, flat)
-        self._escape, self._escape_at = path, 0
-        return path is not None
+    @property
+    def lined_up(self) -> bool:
+        """Whether the robot is lined up behind the ball (its approach method's)."""
+        return self.arrival.lined_up
 
-    def _follow(self, x: float, y: float) -> tuple[float, float] | None:
-        """Pursue the escape path (``escape.pursue``); None once it is run out, and the
-        field takes over again."""
-        if self._escape is None:
-            return None
-        aim, self._escape_at = pursue(self._escape, self._escape_at, x, y, self.lookahead)
-        if aim is None:
-            self._escape = None
-            self._progress = None
-        return aim
+    @lined_up.setter
+    def lined_up(self, value: bool) -> None:
+        self.arrival.lined_up = value
+
+    @property
+    def forward(self) -> bool:
+        """Whether the robot drives with its front face (``control.Steering``)."""
+        return self._steer.forward
+
+    @property
+    def retried(self) -> bool:
+        """Whether the approach's retry was taken (``univector.Fit``) since the ball was
+        last met."""
+        return self._fit.retried
 
     def direction(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
                   obstacle_velocities=None, goal_velocity=None,
@@ -214,165 +242,36 @@ class Navigator:
         Following the descent a few centimetres ahead, rather than the force at the pose
         alone, is what lets a robot that moves a centimetre and more a frame ride a d0
         boundary: the force there flips from side to side at each step of δ, the point a
-        few steps ahead does not. With ``approach``, the paper's ditch (``_field``).
+        few steps ahead does not. With ``approach``, the paper's ditch
+        (``approach.Ditch``); neither changes what the Navigator keeps.
         """
         x, y, theta, _, _, gx, gy, flat, speeds, _ = self._inputs(
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
-        if approach is not None:
-            approach = frame.angle(approach, "approach")
-        return self._field(x, y, theta, gx, gy, flat, speeds, approach)
+        v = 0.5 * (self.last.left + self.last.right)
+        if approach is None:
+            return self.field.direction(x, y, theta, gx, gy, None, flat, speeds, v)
+        ditch = cast(approaches.Ditch, self.arrival if isinstance(self.arrival, approaches.Ditch)
+                     else self._make_arrival("ditch"))
+        return ditch.aim(x, y, theta, gx, gy, frame.angle(approach, "approach"), flat,
+                         speeds, v)
 
     #: A frame's inputs, checked (``frame.inputs``; a method, with no call in between).
     _inputs = frame.inputs
-
-    def _field(self, x, y, theta, gx, gy, flat, speeds, approach):
-        """``direction`` on a frame's plain inputs."""
-        centres, nearest, margins = self._predicted(x, y, theta, flat, speeds)
-        if approach is not None:
-            # The paper's proposal (section 4): the goal where the robot's centre is when
-            # its face meets the ball along the approach; a ditch, ½ k (distance from the
-            # approach line)², on the approach side; a barrier, eq. (3), about a point
-            # beyond the ball, so that the robot does not come round it from the front.
-            ux, uy = math.cos(approach), math.sin(approach)
-            back = self.robot.half + BALL_RADIUS
-            bx, by = gx + back * ux, gy + back * uy
-            gx, gy = gx - back * ux, gy - back * uy
-            # Its reach stops short of the goal (2 back away), or the goal would lie in it.
-            d0b = 1.5 * back
-        elif self.engine == "kernel":  # the compiled twin of the loop below
-            kernel = self._lookahead
-            if kernel is None:
-                kernel = self._lookahead = compiled("lookahead").lookahead
-            length, width = self.field_size
-            px, py = kernel(x, y, gx, gy, np.array(centres, dtype=np.float64).reshape(-1, 2),
-                            _NONE if margins is None else np.array(margins, dtype=np.float64),
-                            margins is not None, self.xi, self.eta, self.d0, self._n,
-                            self.walls, length, width, self._steps, self.lookahead_step,
-                            MIN_DISTANCE)
-            return px - x, py - y, nearest
-        target = Goal(gx, gy, self.lookahead_step)
-        force, delta = self._force, self.lookahead_step
-        px, py = x, y
-        for _ in range(self._steps):
-            if target.reached(px, py):
-                break
-            fx, fy = force(px, py, gx, gy, centres, margins)
-            if approach is not None:
-                ax, ay = px - gx, py - gy
-                along = ax * ux + ay * uy
-                if along < 0.0:  # behind the goal, on the approach side: the ditch
-                    k = self.ditch_gain
-                    fx -= k * (ax - along * ux)
-                    fy -= k * (ay - along * uy)
-                vx, vy = px - bx, py - by
-                r = math.sqrt(vx * vx + vy * vy)
-                if 0.0 < r <= d0b:
-                    d = max(r, MIN_DISTANCE)
-                    slope = self.eta * (1.0 / d - 1.0 / d0b) / (d * d * r)
-                    fx += slope * vx
-                    fy += slope * vy
-            moved = step(px, py, fx, fy, delta)
-            if moved is None:
-                break
-            px, py = moved
-        return px - x, py - y, nearest
-
-    def _predicted(self, x, y, theta, flat, speeds):
-        """The obstacles' centres as the field takes them (flat [x0, y0, ...]): each at
-        its closest approach to the robot within the horizon, given velocities; the
-        nearest one's distance; and, with ``relative_velocity``, each one's braking
-        distance ρm = v_RO² / 2a while it comes closer (Ge & Cui 2002: v_RO the speed at
-        which robot and obstacle approach, a the braking deceleration), else None."""
-        centres = list(flat)
-        margins = None
-        if speeds is not None:
-            v_last = 0.5 * (self.last.left + self.last.right)
-            vrx, vry = v_last * math.cos(theta), v_last * math.sin(theta)
-            if self.relative_velocity:
-                margins = []
-                for k in range(0, len(flat), 2):
-                    ox, oy = flat[k] - x, flat[k + 1] - y
-                    r = math.hypot(ox, oy)
-                    closing = ((vrx - speeds[k]) * ox + (vry - speeds[k + 1]) * oy) / r \
-                        if r > 0.0 else 0.0
-                    margins.append(closing * closing / (2.0 * self.brake) if closing > 0.0
-                                   else 0.0)
-            horizon = self.horizon
-            for k in range(0, len(flat), 2):
-                ovx, ovy = speeds[k], speeds[k + 1]
-                dvx, dvy = ovx - vrx, ovy - vry
-                dv2 = dvx * dvx + dvy * dvy
-                if dv2 > 0.0:
-                    t = -((flat[k] - x) * dvx + (flat[k + 1] - y) * dvy) / dv2
-                    t = min(max(t, 0.0), horizon)
-                    centres[k] += ovx * t
-                    centres[k + 1] += ovy * t
-        nearest = math.inf
-        for k in range(0, len(centres), 2):
-            nearest = min(nearest, math.hypot(x - centres[k], y - centres[k + 1]))
-        return centres, nearest, margins
-
-    def _force(self, x: float, y: float, gx: float, gy: float, centres: list[float],
-               margins: list[float] | None = None):
-        """F = −∇U at (x, y): eq. (2) toward (gx, gy), eq. (3) about each centre (and each
-        wall when asked), d floored at MIN_DISTANCE. With ``margins`` (one a centre), each
-        barrier is felt that much earlier: d = r − margin (Ge & Cui's braking distance)."""
-        xi, eta, d0 = self.xi, self.eta, self.d0
-        inv_d0 = self._inv_d0
-        fx = -xi * (x - gx)
-        fy = -xi * (y - gy)
-        for k in range(0, len(centres), 2):
-            vx = x - centres[k]
-            vy = y - centres[k + 1]
-            r2 = vx * vx + vy * vy
-            margin = 0.0 if margins is None else margins[k >> 1]
-            if r2 > (d0 + margin) * (d0 + margin) or r2 == 0.0:
-                continue
-            r = math.sqrt(r2)
-            d = r - margin
-            d = d if d > MIN_DISTANCE else MIN_DISTANCE
-            slope = eta * (1.0 / d - inv_d0) / (d * d * r)  # −∂U/∂d / r, eq. (3)
-            if self._n:  # Ge & Cui: F1 n_OR + F2 n_RG, the barrier scaled by ρgⁿ
-                ex, ey = gx - x, gy - y
-                rho_g = math.sqrt(ex * ex + ey * ey)
-                if rho_g > 0.0:
-                    n = self._n
-                    excess = 1.0 / d - inv_d0
-                    f2 = 0.5 * n * eta * excess * excess * rho_g ** (n - 1) / rho_g
-                    fx += slope * rho_g ** n * vx + f2 * ex
-                    fy += slope * rho_g ** n * vy + f2 * ey
-                continue
-            fx += slope * vx
-            fy += slope * vy
-        if self.walls:
-            length, width = self.field_size
-            for d, nx, ny in ((x, 1.0, 0.0), (length - x, -1.0, 0.0), (y, 0.0, 1.0),
-                              (width - y, 0.0, -1.0)):
-                d = max(d, MIN_DISTANCE)
-                if d <= d0:
-                    slope = -barrier_slope(d, eta, d0)  # the push, η (1/d − 1/d0) / d²
-                    fx += slope * nx
-                    fy += slope * ny
-        return fx, fy
 
     def approach_direction(self, pose: Sequence[float], goal: Sequence[float],
                            approach: float, obstacles=(), obstacle_velocities=None,
                            goal_velocity=None) -> tuple[float, float, float]:
         """The univector field's direction at the pose, to arrive at the ball moving along
         ``approach`` (radians), composed with the avoidance of the nearest robot (Kim et
-        al. 2001; Lim et al. 2008, ``REFERENCES.md``; how: ``approach.univector``), as a
+        al. 2001; Lim et al. 2008, ``REFERENCES.md``; how: ``approach.Univector``), as a
         unit vector; and the nearest robot's distance."""
         x, y, theta, _, _, gx, gy, flat, speeds, _ = self._inputs(
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
-        return approaches.univector(self, x, y, theta, gx, gy, frame.angle(approach, "approach"),
-                                    flat, speeds)
-
-    def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
-        """The way out of a moving robot's path (``dodge.way_out``), or None."""
-        v_last = 0.5 * (self.last.left + self.last.right)
-        return way_out(x, y, v_last * math.cos(theta), v_last * math.sin(theta), flat,
-                       speeds, 2.0 * self.robot.reach + self.dodge_margin, self.dodge_s,
-                       STILL)
+        univector = cast(approaches.Univector,
+                         self.arrival if isinstance(self.arrival, approaches.Univector)
+                         else self._make_arrival("univector"))
+        return univector.aim(x, y, theta, gx, gy, frame.angle(approach, "approach"), flat,
+                             speeds, 0.5 * (self.last.left + self.last.right))
 
     def step(self, pose: Sequence[float], goal: Sequence[float], obstacles=(),
              obstacle_velocities=None, goal_velocity=None,
@@ -385,111 +284,98 @@ class Navigator:
         velocities (m/s) where known; ``approach`` the direction (radians) the robot
         should move in when it meets the ball, or None: then the paper's field alone.
 
-        A wrong shape, a string or None where numbers go, NaN or inf, or a position or a
-        velocity beyond ±1e4 is a ScenarioError (a ValueError) naming the argument
-        (``robot/frame.py``): a bad camera frame is not driven on silently.
+        A wrong shape, a string or None where numbers go, NaN, inf, or a value beyond ±1e4
+        is a ScenarioError naming the argument (``robot/frame.py``): not driven on.
         """
         x, y, theta, bx, by, gx, gy, flat, speeds, gv = self._inputs(
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
         if approach is not None and not (type(approach) is float and math.isfinite(approach)):
             approach = frame.angle(approach, "approach")
-        asked, fit = approach, approach is not None and self.approach_fit
-        if self.retried and (gx - x) ** 2 + (gy - y) ** 2 < self.robot.reach ** 2 * 4.0:
-            self.retried = False  # the ball met: the next approach is tried afresh
-        if fit:  # the approach the walls allow nearest the one asked (None: the field alone)
-            approach = approaches.fit(self, gx, gy, asked, self.retried)
+        # 1. Where to go: the approach the walls allow (``univector.Fit``); held, _held.
+        asked, fit = approach, self._fit
+        if approach is not None or fit.retried:
+            approach = fit.allowed(x, y, gx, gy, approach)
         if self._progress is None:
             self._progress = self._window.tracker(x, y, 1.0)
         elif self._progress.push(x, y):
-            # Held by the field: escape by the higher layer's plan, a few times at most,
-            # where the robots stand still (a plan among moving ones is stale at once).
-            # Held on an approach the walls barely allow: once, the one they allow with
-            # the ``approach_retry`` run-up, where that is another.
-            still = speeds is None or max(map(abs, speeds), default=0.0) < STILL
-            again = approaches.fit(self, gx, gy, asked, True) if (
-                fit and not self.retried and self.approach_retry is not None) else approach
-            if again != approach:
-                self.retried, approach = True, again
-                self._progress = self._window.tracker(x, y, 1.0)
-            elif (self.escape and still and self.escapes < MAX_ESCAPES
-                    and self._plan_escape(x, y, theta, (bx, by), flat)):
-                self.escapes += 1
-                self._progress = self._window.tracker(x, y, 1.0)
-            else:
-                self.trapped = True
-        follow = self._follow(x, y) if self._escape is not None else None
-        if approach is not None and self.approach_method != "stage":
-            approaches.line_up(self, x, y, theta, gx, gy, approach)
+            approach = self._held(x, y, theta, bx, by, gx, gy, flat, speeds, asked, approach)
+        last = self.last
+        v = 0.5 * (last.left + last.right) if speeds is not None else 0.0
+        # 2. Which direction: the escape path, the field or the approach method.
+        follow = self._follow(x, y) if self._escape.path is not None else None
         if follow is not None:
             fx, fy = follow
-            _, nearest, _ = self._predicted(x, y, theta, flat, speeds)
-        elif approach is None:
-            fx, fy, nearest = self._field(x, y, theta, gx, gy, flat, speeds, None)
-        elif self.approach_method == "stage":
-            fx, fy, nearest = approaches.stage(self, x, y, theta, gx, gy, approach, flat,
-                                               speeds)
-        elif self.approach_method == "ditch":
-            fx, fy, nearest = self._field(x, y, theta, gx, gy, flat, speeds, float(approach))
+            if approach is not None:
+                self.arrival.watch(x, y, theta, gx, gy, approach)
+            nearest = self.field.predicted(x, y, theta, flat, speeds, v)[1]
         else:
-            fx, fy, nearest = approaches.univector(self, x, y, theta, gx, gy, approach,
-                                                   flat, speeds)
-        robot = self.robot
-        threat = None
-        if self.dodge and speeds is not None:
-            threat = self._threat(x, y, theta, flat, speeds)
-            if threat is not None:
-                fx, fy = threat
+            fx, fy, nearest = (self.field if approach is None else self.arrival).direction(
+                x, y, theta, gx, gy, approach, flat, speeds, v)
+        # 3. The dodge.
+        threat = self._threat(x, y, theta, flat, speeds) if speeds and self.dodge else None
+        if threat is not None:
+            fx, fy = threat
         norm = math.sqrt(fx * fx + fy * fy)
         if not (norm > 0.0 and math.isfinite(norm)):  # a minimum of U: hold still
-            left, right = limit(0.0, 0.0, self.last.left, self.last.right, robot, self.dt)
-            self.last = WheelCommand(left, right)
+            self.last = WheelCommand(*limit(0.0, 0.0, last.left, last.right, self.robot, self.dt))
             return self.last
-        error = wrap(math.atan2(fy, fx) - theta)
-        # Two faces: drive backwards when that turn is the shorter, with 20° of hysteresis
-        # so that the face does not flicker about 90°.
-        back_error = wrap(error - math.pi)
-        if self.forward and abs(error) > 0.5 * math.pi + 0.35:
-            self.forward = False
-        elif not self.forward and abs(back_error) > 0.5 * math.pi + 0.35:
-            self.forward = True
-        e = error if self.forward else back_error
+        # 4. Heading control with two faces; 5. the speed.
+        steer = self._steer
+        e = steer.face(wrap(math.atan2(fy, fx) - theta))
         omega = max(-self._max_omega, min(self._max_omega, self.turn_gain * e))
-        speed = self.cruise * max(0.0, math.cos(e))
-        # Slower near the ball (able to stop on it at half the wheels' acceleration) and
-        # among the robots (by the clearance left inside d0).
-        to_goal = math.hypot(bx - x, by - y)
-        speed = min(speed, math.sqrt(robot.max_accel * max(to_goal - robot.half, 0.0))
-                    + 0.1 * robot.max_speed)
-        if follow is not None:
-            # The escape path passes close to the robots it goes round: at a walk.
-            speed = min(speed, self.escape_speed * robot.max_speed)
-        elif approach is not None:
-            # On the spirals: no faster than the turn their curvature asks can follow,
-            # ω = v / de within the wheels' reach, near the ball.
-            near = max(0.0, to_goal - 3.0 * self.spiral_radius)
-            speed = min(speed, self.approach_speed * robot.max_speed
-                        + math.sqrt(robot.max_accel * near))
-        # Able to stop short of the nearest robot (two bodies' reach apart) at half the
-        # wheels' acceleration: v ≤ √(a (r − 2 reach)), and a floor so it still turns.
-        room = nearest - 2.0 * robot.reach
-        if room < self.d0:
-            speed = min(speed, max(0.15 * robot.max_speed,
-                                   math.sqrt(self.brake * max(room, 0.0))))
-        if threat is not None:  # out of the way at full speed
-            speed = self.cruise * max(0.0, math.cos(e))
-        v = speed if self.forward else -speed
-        left, right = wheels(v, omega, robot.track)
-        if self.safety and speeds is not None:
-            gv = (0.0, 0.0) if gv is None else gv
-            # The ball ends the rollout where it may be met: without an approach, or lined
-            # up behind it; else it is one more body to keep clear of.
-            meet = approach is None or self.lined_up
-            ball = (bx, by, gv[0], gv[1],
-                    robot.half + BALL_RADIUS if meet else robot.reach + BALL_RADIUS
-                    + self.window.margin, meet)
-            left, right = self.window.wheels(x, y, theta, self.last.left, self.last.right,
-                                             left, right, fx, fy, flat, speeds, ball)
-        left, right = limit(left, right, self.last.left, self.last.right, robot, self.dt)
+        speed = steer.speed(x, y, bx, by, e, nearest, follow is not None,
+                            approach is not None, threat is not None)
+        left, right = wheels(speed if steer.forward else -speed, omega, self.robot.track)
+        # 6. The window and the limits.
+        if speeds is not None and self.safety:
+            left, right = self._window_wheels(x, y, theta, left, right, fx, fy, bx, by, flat,
+                                              speeds, gv, approach is None or self.lined_up)
+        left, right = limit(left, right, last.left, last.right, self.robot, self.dt)
         self.last = WheelCommand(left, right)
         return self.last
 
+    def _held(self, x, y, theta, bx, by, gx, gy, flat, speeds, asked, approach):
+        """Step 1, held (no net progress over ``stuck_s``): where the walls barely allow
+        the approach, once, the one they allow with the ``approach_retry`` run-up, where
+        that is another; else an escape by the higher layer's plan, a few times at most,
+        where the robots stand still (a plan among moving ones is stale at once); else
+        ``trapped``. Returns the approach to take."""
+        still = speeds is None or max(map(abs, speeds), default=0.0) < ROBOT_STILL
+        again = self._fit.retry(gx, gy, asked, approach)
+        if again != approach:
+            approach = again
+            self._progress = self._window.tracker(x, y, 1.0)
+        elif (self.escape and still and self.escapes < MAX_ESCAPES
+                and self._escape.plan(x, y, theta, (bx, by), flat)):
+            self.escapes += 1
+            self._progress = self._window.tracker(x, y, 1.0)
+        else:
+            self.trapped = True
+        return approach
+
+    def _follow(self, x: float, y: float) -> tuple[float, float] | None:
+        """Step 2 on an escape: the vector to pursue (``EscapePath.follow``); None once
+        the path is run out, and the field takes over again, its progress afresh."""
+        aim = self._escape.follow(x, y)
+        if aim is None:
+            self._progress = None
+        return aim
+
+    def _threat(self, x, y, theta, flat, speeds) -> tuple[float, float] | None:
+        """Step 3: the way out of a moving robot's path (``dodge.way_out``), or None."""
+        v_last = 0.5 * (self.last.left + self.last.right)
+        return way_out(x, y, v_last * math.cos(theta), v_last * math.sin(theta), flat,
+                       speeds, 2.0 * self.robot.reach + self.dodge_margin, self.dodge_s,
+                       ROBOT_STILL)
+
+    def _window_wheels(self, x, y, theta, left, right, fx, fy, bx, by, flat, speeds, gv,
+                       meet: bool) -> tuple[float, float]:
+        """Step 6: the dynamic window's wheels (``safety.Window``). The ball ends the
+        rollout where it may be met (``meet``: without an approach, or lined up behind
+        it); else it is one more body to keep clear of."""
+        robot = self.robot
+        gv = (0.0, 0.0) if gv is None else gv
+        ball = (bx, by, gv[0], gv[1], robot.half + BALL_RADIUS if meet else robot.reach
+                + BALL_RADIUS + self.window.margin, meet)
+        return self.window.wheels(x, y, theta, self.last.left, self.last.right, left, right,
+                                  fx, fy, flat, speeds, ball)
