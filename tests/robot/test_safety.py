@@ -347,3 +347,13 @@ def test_held_on_an_approach_the_walls_barely_allow_it_retries_with_a_longer_run
         if nav.trapped:
             break
     assert nav.trapped and not nav.retried
+
+
+def test_the_windows_defaults_are_the_safety_groups():
+    """The window's defaults exist once: a Window made alone is the Navigator's default one."""
+    w, s = _window(), Safety()
+    assert (w.horizon, w.steps, w.margin, w.walls) == (s.rollout_s, s.steps, s.margin,
+                                                       s.walls_s)
+    nav = Navigator().window
+    assert (nav.horizon, nav.steps, nav.margin, nav.walls) == (w.horizon, w.steps, w.margin,
+                                                               w.walls)

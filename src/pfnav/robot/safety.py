@@ -36,6 +36,7 @@ from pfnav.errors import ScenarioError
 from pfnav.planners import window_slots as slot
 from pfnav.planners.engine import check_engine, compiled
 from pfnav.planners.window_core import HARD, NONE, SOFT, rollout, safe_wheels
+from pfnav.robot.settings import Safety
 
 #: Wheel speeds tried, as fractions of the top speed (each wheel; 49 pairs).
 LEVELS = (-1.0, -0.6, -0.25, 0.0, 0.25, 0.6, 1.0)
@@ -53,8 +54,9 @@ class Window:
     two robots' discs; ``walls`` (s) how soon leaving the field is a contact.
     """
 
-    def __init__(self, robot, field_size: Sequence[float], *, horizon: float = 0.6,
-                 steps: int = 24, margin: float = 0.01, walls: float = 0.2,
+    def __init__(self, robot, field_size: Sequence[float], *,
+                 horizon: float = Safety.rollout_s, steps: int = Safety.steps,
+                 margin: float = Safety.margin, walls: float = Safety.walls_s,
                  engine: str = "auto"):
         self.horizon = checks.number(horizon, "safety_s", gt=0.0, le=10.0)
         count = checks.number(steps, "safety_steps", ge=1, le=1000)
