@@ -737,7 +737,7 @@ def test_typer_is_pinned_below_its_next_release_and_its_internals_are_used_in_on
 
     from packaging.requirements import Requirement
 
-    root = Path(pfnav.__file__).parents[2]
+    root = Path(__file__).parents[1]  # the checkout (pfnav may be installed elsewhere)
     text = (root / "pyproject.toml").read_text()
     spec = Requirement(re.search(r'"(typer[^"]*)"', text).group(1)).specifier
     assert any(s.operator == "<" for s in spec) and version("typer") in spec, spec
