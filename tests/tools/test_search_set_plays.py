@@ -2,50 +2,24 @@
 plays in the same run, tries a candidate through Roles's public attributes, and refuses bad
 arguments in one line."""
 
-import importlib
 import json
 import math
-import os
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
+from toolkit import ROOT, TOOLS, load, numbers
+from toolkit import run as run_tool
 
 from pfnav.soccer.match import Game, MatchConfig
 from pfnav.soccer.referee import free_ball, kick_off
 from pfnav.soccer.roles import FREE_BALL_PLAY, KICK_OFF_PLAY
 from pfnav.soccer.teams import make
 
-ROOT = Path(__file__).parents[2]
-TOOLS = ROOT / "tools"
-
-
-def _tool():
-    if str(TOOLS) not in sys.path:
-        sys.path.insert(0, str(TOOLS))
-    return importlib.import_module("search_set_plays")
-
-
-def _numbers(x):
-    if isinstance(x, dict):
-        for v in x.values():
-            yield from _numbers(v)
-    elif isinstance(x, list):
-        for v in x:
-            yield from _numbers(v)
-    elif isinstance(x, (int, float)) and not isinstance(x, bool):
-        yield x
-
 
 def test_a_tiny_search_runs_end_to_end_and_scores_the_shipped_plays(tmp_path):
     out = tmp_path / "plays.json"
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-        [str(ROOT / "src"), os.environ.get("PYTHONPATH", "")]))
-    run = subprocess.run(
-        [sys.executable, "tools/search_set_plays.py", "--budget", "2", "--restarts", "2",
+    run = run_tool("search_set_plays.py", "--budget", "2", "--restarts", "2",
          "--fresh", "2", "--top", "1", "--seconds", "1", "--cut-step", "10",
-         "--json", str(out)], cwd=ROOT, env=env, capture_output=True, text=True, timeout=120)
+         "--json", str(out))
     assert run.returncode == 0, run.stderr
     assert "shipped KICK_OFF_PLAY" in run.stdout and "shipped FREE_BALL_PLAY" in run.stdout
     assert "open play" in run.stdout and "KICK_OFF_PLAY = (" in run.stdout
@@ -63,11 +37,11 @@ def test_a_tiny_search_runs_end_to_end_and_scores_the_shipped_plays(tmp_path):
         for row in r["candidates"]:
             first = row["script"][0]
             assert 5 <= first[2] <= 30 and all(abs(w) <= 1.2 for w in first[:2])
-    assert all(math.isfinite(v) for v in _numbers(result))
+    assert all(math.isfinite(v) for v in numbers(result))
 
 
 def test_the_plays_are_expanded_as_roles_expands_them():
-    tool = _tool()
+    tool = load("search_set_plays")
     roles = make("pfnav")
     assert tool.per_tick(KICK_OFF_PLAY) == roles.kick_off_play
     assert tool.per_tick(FREE_BALL_PLAY) == roles.free_ball_play
@@ -75,7 +49,7 @@ def test_the_plays_are_expanded_as_roles_expands_them():
 
 
 def test_a_candidate_set_on_the_constructed_strategy_is_what_it_plays():
-    tool = _tool()
+    tool = load("search_set_plays")
     script = ((0.5, -0.3, 2), (0.2, 0.9, 1))
     # Our kick-off: blue's attacker (robot 2) beside the ball runs the script, tick by tick.
     game = Game(MatchConfig(seconds=1.0), start=kick_off(left_kicks=True))
@@ -95,7 +69,7 @@ def test_a_candidate_set_on_the_constructed_strategy_is_what_it_plays():
 
 
 def test_the_tail_is_trimmed_phase_by_phase():
-    tool = _tool()
+    tool = load("search_set_plays")
     script = ((1.0, 0.5, 5), (0.2, 0.4, 10))
     assert tool.trimmed(script, 0) == script
     assert tool.trimmed(script, 5) == ((1.0, 0.5, 5), (0.2, 0.4, 5))
@@ -107,7 +81,7 @@ def test_the_tail_is_trimmed_phase_by_phase():
 def test_random_scripts_stay_in_their_ranges_and_follow_the_seed():
     import random
 
-    tool = _tool()
+    tool = load("search_set_plays")
     rng, again = random.Random(3), random.Random(3)
     a = [tool.random_script(rng, 1.2) for _ in range(50)]
     assert a == [tool.random_script(again, 1.2) for _ in range(50)]
@@ -128,7 +102,7 @@ def test_random_scripts_stay_in_their_ranges_and_follow_the_seed():
     (["--json", "out.txt"], "--json"),
 ])
 def test_a_bad_argument_is_one_line_and_exit_2(argv, says, capsys):
-    tool = _tool()
+    tool = load("search_set_plays")
     with pytest.raises(SystemExit) as exit_:
         tool.main(argv)
     assert exit_.value.code == 2
@@ -152,7 +126,7 @@ def test_tools_is_not_an_installed_package_and_mypy_checks_it():
 def test_the_shipped_play_set_on_the_strategy_plays_as_the_package_does(play, kind):
     from pfnav.bench.restarts import places
 
-    tool = _tool()
+    tool = load("search_set_plays")
     shipped = tool.PLAYS[play][2]
 
     def run(script, i):

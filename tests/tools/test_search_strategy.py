@@ -2,55 +2,27 @@
 through pfnav.tune's run_study, scores the shipped settings in the same run, reads them from
 Roles's signature, and refuses bad arguments in one line."""
 
-import importlib
 import inspect
 import json
 import math
-import os
-import subprocess
-import sys
-from pathlib import Path
 
 import pytest
+from toolkit import load, numbers
+from toolkit import run as run_tool
 
 from pfnav.soccer.teams import make
 
 pytest.importorskip("optuna")
 
-ROOT = Path(__file__).parents[2]
-TOOLS = ROOT / "tools"
-
-
-def _tool():
-    if str(TOOLS) not in sys.path:
-        sys.path.insert(0, str(TOOLS))
-    return importlib.import_module("search_strategy")
-
-
-def _numbers(x):
-    if isinstance(x, dict):
-        for v in x.values():
-            yield from _numbers(v)
-    elif isinstance(x, list):
-        for v in x:
-            yield from _numbers(v)
-    elif isinstance(x, (int, float)) and not isinstance(x, bool):
-        yield x
-
-
 def test_a_tiny_search_runs_end_to_end_and_scores_the_shipped_settings(tmp_path):
     out = tmp_path / "joint.json"
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
-        [str(ROOT / "src"), os.environ.get("PYTHONPATH", "")]))
-    run = subprocess.run(
-        [sys.executable, "tools/search_strategy.py", "--budget", "2", "--matches", "1",
-         "--seconds", "1", "--check-n", "1", "--top", "1", "--json", str(out)],
-        cwd=ROOT, env=env, capture_output=True, text=True, timeout=120)
+    run = run_tool("search_strategy.py", "--budget", "2", "--matches", "1",
+         "--seconds", "1", "--check-n", "1", "--top", "1", "--json", str(out))
     assert run.returncode == 0, run.stderr
     assert "shipped (0)" in run.stdout
     result = json.loads(out.read_text())
     assert set(result) >= {"tool", "args", "space", "shipped", "shipped_score", "top", "study"}
-    tool = _tool()
+    tool = load("search_strategy")
     assert result["shipped"]["params"] == tool.shipped()
     assert result["study"]["all"][0]["params"] == tool.shipped()  # trial 0: the defaults
     assert result["study"]["trials"] == 2 and len(result["top"]) == 1
@@ -59,11 +31,11 @@ def test_a_tiny_search_runs_end_to_end_and_scores_the_shipped_settings(tmp_path)
     for row in (top["held_out"], result["shipped"]["held_out"]):
         assert set(row) >= {"score", "goal_difference", "touches", "touch_ratio"}
         assert row["scenes"] == 1
-    assert all(math.isfinite(v) for v in _numbers(result))
+    assert all(math.isfinite(v) for v in numbers(result))
 
 
 def test_the_shipped_settings_are_roles_defaults_and_inside_the_space():
-    tool = _tool()
+    tool = load("search_strategy")
     params = inspect.signature(type(make("pfnav")).__init__).parameters
     shipped = tool.shipped()
     assert set(shipped) == set(tool.SPACE) <= set(params)
@@ -72,7 +44,7 @@ def test_the_shipped_settings_are_roles_defaults_and_inside_the_space():
 
 
 def test_the_score_is_the_goal_difference_less_the_touch_penalty(monkeypatch):
-    tool = _tool()
+    tool = load("search_strategy")
     rows = [{"a_goals": 3, "b_goals": 1, "a_contacts_per_min": 6.0,
              "b_contacts_per_min": 50.0},
             {"a_goals": 0, "b_goals": 1, "a_contacts_per_min": 4.0,
@@ -93,7 +65,7 @@ def test_the_score_is_the_goal_difference_less_the_touch_penalty(monkeypatch):
 
 
 def test_the_spec_is_taken_by_the_strategy():
-    tool = _tool()
+    tool = load("search_strategy")
     made = make(tool.spec({"far": 0.5, "hold_s": 0.25, "run_up": 0.05}))
     assert made.far == 0.5 and made.hold == 15
 
@@ -106,7 +78,7 @@ def test_the_spec_is_taken_by_the_strategy():
     (["--json", "/nonexistent/folder/out.json"], "--json"),
 ])
 def test_a_bad_argument_is_one_line_and_exit_2(argv, says, capsys):
-    tool = _tool()
+    tool = load("search_strategy")
     with pytest.raises(SystemExit) as exit_:
         tool.main(argv)
     assert exit_.value.code == 2
