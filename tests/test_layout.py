@@ -224,8 +224,8 @@ def test_the_robots_kernels_are_loaded_by_the_robot_alone():
             assert {_room(m) for m in used} <= BASE | {"pfnav.planners"}, (name, used)
 
 
-def test_the_readme_says_where_the_robots_kernels_are():
-    rows = {line.split()[0]: line for line in _readme_block().splitlines() if line.strip()}
+def test_the_architecture_page_says_where_the_robots_kernels_are():
+    rows = {line.split()[0]: line for line in _tree_block().splitlines() if line.strip()}
     for kernel in ROBOT_KERNELS:
         assert "robot/" in rows[kernel.rsplit(".", 1)[1] + ".py"], kernel
 
@@ -245,17 +245,38 @@ def test_importing_pfnav_loads_neither_numba_nor_matplotlib():
     assert out.stdout.strip() == "[]"
 
 
-def _readme_block() -> str:
-    """The README's "How it is built" tree, as text."""
-    readme = (SRC.parent / "README.md").read_text(encoding="utf-8")
-    return readme.split("## How it is built", 1)[1].split("```", 2)[1]
+#: The page that holds the module tree and the rules (it was the README's "How it is
+#: built"); its sections' anchors are stable: ``#modules``, ``#rules-imports``.
+ARCHITECTURE = SRC.parent / "docs" / "architecture.md"
 
 
-def _readme_layout() -> set[str]:
-    """The files the README's "How it is built" tree lists, as paths under src/pfnav."""
+def _section(anchor: str) -> str:
+    """The architecture page's section whose heading ends in ``{#anchor}``, to the next
+    heading of its level or above."""
+    text = ARCHITECTURE.read_text(encoding="utf-8")
+    lines = text.splitlines()
+    starts = [i for i, line in enumerate(lines)
+              if line.startswith("#") and line.rstrip().endswith(f"{{#{anchor}}}")]
+    assert len(starts) == 1, f"docs/architecture.md has no one heading {{#{anchor}}}"
+    level = len(lines[starts[0]]) - len(lines[starts[0]].lstrip("#"))
+    body = []
+    for line in lines[starts[0] + 1:]:
+        if line.startswith("#") and len(line) - len(line.lstrip("#")) <= level:
+            break
+        body.append(line)
+    return "\n".join(body)
+
+
+def _tree_block() -> str:
+    """The architecture page's module tree (its ``#modules`` section's code block), as text."""
+    return _section("modules").split("```", 2)[1]
+
+
+def _tree_layout() -> set[str]:
+    """The files the architecture page's tree lists, as paths under src/pfnav."""
     listed: set[str] = set()
     stack: list[str] = []
-    for line in _readme_block().splitlines()[1:]:
+    for line in _tree_block().splitlines()[1:]:
         if not line.strip() or line.strip().startswith("#"):
             continue
         if not line.startswith("  "):
@@ -272,7 +293,43 @@ def _readme_layout() -> set[str]:
     return listed
 
 
-def test_the_readme_layout_lists_every_module_and_nothing_else():
+def test_the_architecture_page_lists_every_module_and_nothing_else():
     actual = {str(p.relative_to(SRC / "pfnav")) for p in MODULES.values()}
-    listed = _readme_layout()
+    listed = _tree_layout()
     assert listed == actual, (sorted(actual - listed), sorted(listed - actual))
+
+
+#: The words of the page's rules table that stand for a set of rooms.
+WORDS = {"nothing": frozenset(), "the utilities": BASE, "the library": LIBRARY}
+
+
+def _page_rules() -> dict[str, frozenset[str]]:
+    """The architecture page's imports table: each room and what it may import."""
+    rules: dict[str, frozenset[str]] = {}
+    for line in _section("rules-imports").splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) < 2 or not cells[0].startswith("`pfnav"):
+            continue
+        allowed: set[str] = set()
+        for word in cells[1].split(", "):
+            if word in WORDS:
+                allowed |= WORDS[word]
+            else:
+                assert word.startswith("`") and word.endswith("`"), (cells[0], word)
+                allowed.add(word.strip("`"))
+        assert cells[0] not in rules, f"{cells[0]} has two rows"
+        rules[cells[0].strip("`")] = frozenset(allowed)
+    return rules
+
+
+def test_the_architecture_page_states_the_rules_this_file_enforces():
+    assert _page_rules() == ALLOWED
+
+
+def test_the_page_rules_reader_finds_what_it_is_meant_to(monkeypatch, tmp_path):
+    page = tmp_path / "architecture.md"
+    page.write_text("# A\n\n## Imports {#rules-imports}\n\n| room | may | why |\n|---|---|---|\n"
+                    "| `pfnav.x` | the utilities, `pfnav.geometry` | |\n| `pfnav.y` | nothing | |\n"
+                    "\n## Next {#next}\n\n| `pfnav.z` | nothing | |\n", encoding="utf-8")
+    monkeypatch.setattr(sys.modules[__name__], "ARCHITECTURE", page)
+    assert _page_rules() == {"pfnav.x": BASE | {"pfnav.geometry"}, "pfnav.y": frozenset()}
