@@ -48,6 +48,8 @@ hooks:
   - docs/hooks/cli.py
   # CHANGELOG.md and CONTRIBUTING.md of the repository's root shown as pages
   - docs/hooks/root_pages.py
+  # the docstrings' Sphinx roles (:class:`X`) shown as the name alone
+  - docs/hooks/api.py
 
 plugins:
   - search

@@ -2,7 +2,7 @@
 (``changelog.md``, ``contributing.md``), without a copy under docs/ to drift.
 
 They are written to be read on the repository's front page, so their links are relative to
-the root: a link into ``docs/`` becomes the page's own link, and a link to another file of
+the root: a link (or a picture) into ``docs/`` becomes the page's own link, and a link to another file of
 the repository (``.ci/run``, ``pyproject.toml``), which the site does not hold, becomes that
 path as code. A missing root file is a warning (``--strict`` fails on it), as is the nav's
 page it leaves missing.
@@ -23,7 +23,7 @@ ROOT = Path(__file__).resolve().parents[2]
 #: The root's file, and the page it becomes.
 PAGES = {"CHANGELOG.md": "changelog.md", "CONTRIBUTING.md": "contributing.md"}
 
-_INLINE = re.compile(r"(?<!!)\[([^\]\n]+)\]\(([^)\s]+)\)")
+_INLINE = re.compile(r"(!?)\[([^\]\n]+)\]\(([^)\s]+)\)")
 _REFERENCE = re.compile(r"^(\s{0,3}\[[^\]\n]+\]:\s*)(\S+)", re.MULTILINE)
 
 
@@ -42,12 +42,14 @@ def _in_docs(target: str) -> str | None:
 def rewrite(markdown: str) -> str:
     """A root page's Markdown with its links made to work from the site's root."""
     def inline(match: re.Match[str]) -> str:
-        text, target = match.groups()
+        bang, text, target = match.groups()
         if _outside(target):
             return match.group(0)
         page = _in_docs(target)
         if page is not None:
-            return f"[{text}]({page})"
+            return f"{bang}[{text}]({page})"
+        if bang:
+            return match.group(0)  # a picture outside docs/: the build says it is missing
         path = target.split("#", 1)[0]
         return f"`{path}`" if text.strip("`") == path else f"{text} (`{path}`)"
 
