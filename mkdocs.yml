@@ -29,6 +29,7 @@ theme:
   font: false
   features:
     - navigation.sections
+    - navigation.indexes
     - navigation.top
     - navigation.footer
     - content.code.copy
@@ -95,7 +96,7 @@ nav:
   - The paper: paper.md
   - Planning methods: methods.md
   - The Navigator:
-      - navigator.md
+      - The Navigator: navigator.md
       - Settings reference: settings.md
   - Simulate: simulate.md
   - The match: match.md

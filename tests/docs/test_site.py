@@ -233,3 +233,33 @@ def test_a_root_page_s_links_work_from_the_site():
         "See [the layers](architecture.md#layers), CI (`.ci/run`), `pyproject.toml`, "
         "[the paper](https://doi.org/10.1/x), [below](#install) and "
         "![a figure](figures/fig7-paper-3.png).\n[ref]: cli.md\n")
+
+
+def _all(module: str) -> set[str]:
+    """A package's ``__all__``, read from its source (nothing imported)."""
+    import ast
+
+    path = ROOT / "src" / Path(*module.split(".")) / "__init__.py"
+    for node in ast.parse(path.read_text(encoding="utf-8")).body:
+        if isinstance(node, ast.Assign) and any(getattr(t, "id", "") == "__all__"
+                                                for t in node.targets):
+            return set(ast.literal_eval(node.value))
+    raise AssertionError(f"{module} has no __all__")
+
+
+def _documented(*pages: str) -> set[str]:
+    """The objects the API pages render (``::: pfnav.x.y``), by their last name."""
+    names = set()
+    for page in pages:
+        for line in (ROOT / "docs" / "api" / page).read_text(encoding="utf-8").splitlines():
+            if line.startswith("::: "):
+                names.add(line[4:].strip().rsplit(".", 1)[-1])
+    return names
+
+
+@pytest.mark.parametrize("module, pages", [
+    ("pfnav", ("pfnav.md", "robot.md")), ("pfnav.robot", ("robot.md",)),
+    ("pfnav.soccer", ("soccer.md",)), ("pfnav.envs", ("envs.md",))])
+def test_every_public_name_has_its_api_entry(module, pages):
+    missing = _all(module) - {"__version__"} - _documented(*pages)
+    assert not missing, f"{module}: {sorted(missing)} not on docs/api/{pages[0]}"
