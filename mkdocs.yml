@@ -5,6 +5,9 @@
 site_name: pfnav
 site_description: Mobile robot navigation with artificial potential fields (Soares & Alsina)
 docs_dir: docs
+# Pages as page.html, not page/index.html: the built site reads from the disk too
+# (file://), where a link to a folder would show the folder, not its page.
+use_directory_urls: false
 # The hooks are code, not pages of the site.
 exclude_docs: |
   hooks/

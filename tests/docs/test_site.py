@@ -61,9 +61,9 @@ def built(tmp_path_factory):
 def test_the_site_builds_strictly(built):
     done, out = built
     assert done.returncode == 0, done.stderr[-4000:]
-    assert (out / "index.html").is_file() and (out / "cli" / "index.html").is_file()
+    assert (out / "index.html").is_file() and (out / "cli.html").is_file()
     # the API pages are mkdocstrings' render of the docstrings, not empty pages
-    robot = (out / "api" / "robot" / "index.html").read_text(encoding="utf-8")
+    robot = (out / "api" / "robot.html").read_text(encoding="utf-8")
     assert "pfnav.robot.navigator.Navigator" in robot and "Drives a differential" in robot
     # a docstring's Sphinx role shows as the name alone (docs/hooks/api.py)
     assert ":class:<code>" not in robot
