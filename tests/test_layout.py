@@ -230,10 +230,15 @@ def test_the_architecture_page_says_where_the_robots_kernels_are():
         assert "robot/" in rows[kernel.rsplit(".", 1)[1] + ".py"], kernel
 
 
+#: The most lines any module of the package may hold (robot/ and soccer/ hold theirs to
+#: fewer: tests/robot/test_sizes.py, tests/soccer/test_shape.py).
+MAX_LINES = 500
+
+
 def test_no_module_is_over_500_lines():
     sizes = {name: len(p.read_text(encoding="utf-8").splitlines())
              for name, p in MODULES.items()}
-    assert max(sizes.values()) <= 500, sorted(sizes.items(), key=lambda kv: -kv[1])[:3]
+    assert max(sizes.values()) <= MAX_LINES, sorted(sizes.items(), key=lambda kv: -kv[1])[:3]
 
 
 def test_importing_pfnav_loads_neither_numba_nor_matplotlib():
@@ -333,3 +338,17 @@ def test_the_page_rules_reader_finds_what_it_is_meant_to(monkeypatch, tmp_path):
                     "\n## Next {#next}\n\n| `pfnav.z` | nothing | |\n", encoding="utf-8")
     monkeypatch.setattr(sys.modules[__name__], "ARCHITECTURE", page)
     assert _page_rules() == {"pfnav.x": BASE | {"pfnav.geometry"}, "pfnav.y": frozenset()}
+
+
+def test_the_architecture_page_states_the_size_rules_the_tests_hold():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "robot_sizes", Path(__file__).parent / "robot" / "test_sizes.py")
+    sizes = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(sizes)
+    page = " ".join(_section("rules").split())
+    assert f"No module is over {MAX_LINES} lines." in page
+    robot = " ".join(_section("rules-sizes").split()).split("`soccer/`")[0]
+    assert f"a module at most {sizes.MODULE_LINES} lines and a function at most " \
+        f"{sizes.FUNCTION_LINES}," in robot, robot
