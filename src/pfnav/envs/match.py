@@ -3,7 +3,8 @@ run ``teammates`` (the ``pfnav`` strategy by default, its command for robot 0 un
 yellow runs ``opponents`` (``chaser``). 40 Hz, 1,200 steps (30 s), ended early by a goal,
 as rSoccer's ``VSS-v0`` (and registered with ``max_episode_steps`` 1,200 as it is).
 
-Observation (40 values, ``obs.py``'s scaling, as ``VSS-v0``): the ball's x, y, vx, vy;
+Observation (40 values, ``obs.py``'s scaling, as ``VSS-v0``; the table is
+:class:`MatchEnv`'s): the ball's x, y, vx, vy;
 each blue robot's x, y, sin θ, cos θ, vx, vy, ω; each yellow robot's x, y, vx, vy, ω.
 Action: robot 0's two wheel speeds in [−1, 1]. Reward: +10 for a blue goal, −10 for a
 yellow one (terminated); each step, the metres the ball came nearer the yellow goal than
@@ -41,7 +42,65 @@ def _potential(ball, agent) -> tuple[float, float]:
 
 
 class MatchEnv(gymnasium.Env):
-    """3 v 3 with the agent as blue robot 0 (see the module)."""
+    """3 v 3 with the agent as blue robot 0 (see the module).
+
+    Observation: ``Box(-1.2, 1.2, (40,), float32)``, ``VSS-v0``'s layout and scaling
+    (``obs.py``): positions from the field's centre over 0.9 m, velocities over 1.198 m/s,
+    turn rates over 1,716 °/s, each clipped to ±1.2; θ the heading from +x, anticlockwise,
+    in the field's frame (blue defends the goal at x = 0). Yellow's robots are numbered
+    0–2 within their team (the match's robots 3–5); their headings are not given.
+
+    | Num | Observation | Min | Max |
+    |-----|-------------|-----|-----|
+    | 0 | ball x | -1.2 | 1.2 |
+    | 1 | ball y | -1.2 | 1.2 |
+    | 2 | ball vx | -1.2 | 1.2 |
+    | 3 | ball vy | -1.2 | 1.2 |
+    | 4 | blue robot 0 (the agent) x | -1.2 | 1.2 |
+    | 5 | blue robot 0 y | -1.2 | 1.2 |
+    | 6 | blue robot 0 sin θ | -1 | 1 |
+    | 7 | blue robot 0 cos θ | -1 | 1 |
+    | 8 | blue robot 0 vx | -1.2 | 1.2 |
+    | 9 | blue robot 0 vy | -1.2 | 1.2 |
+    | 10 | blue robot 0 ω | -1.2 | 1.2 |
+    | 11 | blue robot 1 x | -1.2 | 1.2 |
+    | 12 | blue robot 1 y | -1.2 | 1.2 |
+    | 13 | blue robot 1 sin θ | -1 | 1 |
+    | 14 | blue robot 1 cos θ | -1 | 1 |
+    | 15 | blue robot 1 vx | -1.2 | 1.2 |
+    | 16 | blue robot 1 vy | -1.2 | 1.2 |
+    | 17 | blue robot 1 ω | -1.2 | 1.2 |
+    | 18 | blue robot 2 x | -1.2 | 1.2 |
+    | 19 | blue robot 2 y | -1.2 | 1.2 |
+    | 20 | blue robot 2 sin θ | -1 | 1 |
+    | 21 | blue robot 2 cos θ | -1 | 1 |
+    | 22 | blue robot 2 vx | -1.2 | 1.2 |
+    | 23 | blue robot 2 vy | -1.2 | 1.2 |
+    | 24 | blue robot 2 ω | -1.2 | 1.2 |
+    | 25 | yellow robot 0 x | -1.2 | 1.2 |
+    | 26 | yellow robot 0 y | -1.2 | 1.2 |
+    | 27 | yellow robot 0 vx | -1.2 | 1.2 |
+    | 28 | yellow robot 0 vy | -1.2 | 1.2 |
+    | 29 | yellow robot 0 ω | -1.2 | 1.2 |
+    | 30 | yellow robot 1 x | -1.2 | 1.2 |
+    | 31 | yellow robot 1 y | -1.2 | 1.2 |
+    | 32 | yellow robot 1 vx | -1.2 | 1.2 |
+    | 33 | yellow robot 1 vy | -1.2 | 1.2 |
+    | 34 | yellow robot 1 ω | -1.2 | 1.2 |
+    | 35 | yellow robot 2 x | -1.2 | 1.2 |
+    | 36 | yellow robot 2 y | -1.2 | 1.2 |
+    | 37 | yellow robot 2 vx | -1.2 | 1.2 |
+    | 38 | yellow robot 2 vy | -1.2 | 1.2 |
+    | 39 | yellow robot 2 ω | -1.2 | 1.2 |
+
+    Actions: ``Box(-1.0, 1.0, (2,), float32)``, each a wheel's speed as a fraction of
+    1.198 m/s (beyond ±1 clipped, below 0.05 m/s stopped, NaN a ``ValueError``).
+
+    | Num | Action | Min | Max |
+    |-----|--------|-----|-----|
+    | 0 | blue robot 0's left wheel speed | -1 | 1 |
+    | 1 | blue robot 0's right wheel speed | -1 | 1 |
+    """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 40}
 

@@ -1,8 +1,8 @@
-"""rSoccer's ``VSS-v0`` conventions (``REFERENCES.md``): positions from the field's centre
-over 0.9 m, speeds over 1.198 m/s (440 rpm on a 0.026 m wheel), turn rates over 1,716 °/s,
-each clipped to ±1.2; actions the two wheel speeds as a fraction of 1.198 m/s in [−1, 1],
-a wheel slower than 0.05 m/s stopped. Here in pfnav's frame (origin at a corner) and
-back."""
+"""rSoccer's ``VSS-v0`` conventions (``docs/references.md#rsoccer``): positions from the
+field's centre over 0.9 m, speeds over 1.198 m/s (440 rpm on a 0.026 m wheel), turn rates
+over 1,716 °/s, each clipped to ±1.2; actions the two wheel speeds as a fraction of
+1.198 m/s in [−1, 1], a wheel slower than 0.05 m/s stopped. Here in pfnav's frame (origin
+at a corner) and back."""
 
 from __future__ import annotations
 

@@ -2,9 +2,9 @@
 
 The world is the match's (``soccer``: pymunk, the walls, 40 Hz by default as in rSoccer);
 the agent is blue robot 0, the five others wander (each drives to random points of the
-field at up to 0.8 m/s, seeded). Observation (31 values, ``obs.py``'s scaling): the ball's
-x, y, vx, vy; the agent's x, y, sin θ, cos θ, vx, vy, ω; each other robot's x, y, vx, vy.
-Action: the two wheel speeds in [−1, 1]. Reward: the metres the agent closed on the ball
+field at up to 0.8 m/s, seeded). Observation (31 values, ``obs.py``'s scaling; the table
+is :class:`ReachEnv`'s): the ball's x, y, vx, vy; the agent's x, y, sin θ, cos θ, vx, vy,
+ω; each other robot's x, y, vx, vy. Action: the two wheel speeds in [−1, 1]. Reward: the metres the agent closed on the ball
 this step × 5, +10 when the ball touches it (terminated), −10 when it touches a robot
 (terminated); truncated at ``seconds`` (400 steps by default, the ``max_episode_steps``
 it is registered with, so that gymnasium's TimeLimit ends it on the same step). A step
@@ -94,7 +94,56 @@ def scatter(rng: np.random.Generator, count: int, gap: float = 0.15,
 
 
 class ReachEnv(gymnasium.Env):
-    """One robot to the ball among five wandering robots (see the module)."""
+    """One robot to the ball among five wandering robots (see the module).
+
+    Observation: ``Box(-1.2, 1.2, (31,), float32)``, as rSoccer scales ``VSS-v0``'s
+    (``obs.py``): positions from the field's centre over 0.9 m, velocities over 1.198 m/s,
+    turn rates over 1,716 °/s, each clipped to ±1.2; θ the heading from +x, anticlockwise.
+    The robots are numbered as in the match (blue 0–2, yellow 3–5): the agent is robot 0,
+    the five others wander.
+
+    | Num | Observation | Min | Max |
+    |-----|-------------|-----|-----|
+    | 0 | ball x | -1.2 | 1.2 |
+    | 1 | ball y | -1.2 | 1.2 |
+    | 2 | ball vx | -1.2 | 1.2 |
+    | 3 | ball vy | -1.2 | 1.2 |
+    | 4 | agent (robot 0) x | -1.2 | 1.2 |
+    | 5 | agent y | -1.2 | 1.2 |
+    | 6 | agent sin θ | -1 | 1 |
+    | 7 | agent cos θ | -1 | 1 |
+    | 8 | agent vx | -1.2 | 1.2 |
+    | 9 | agent vy | -1.2 | 1.2 |
+    | 10 | agent ω | -1.2 | 1.2 |
+    | 11 | robot 1 (blue) x | -1.2 | 1.2 |
+    | 12 | robot 1 y | -1.2 | 1.2 |
+    | 13 | robot 1 vx | -1.2 | 1.2 |
+    | 14 | robot 1 vy | -1.2 | 1.2 |
+    | 15 | robot 2 (blue) x | -1.2 | 1.2 |
+    | 16 | robot 2 y | -1.2 | 1.2 |
+    | 17 | robot 2 vx | -1.2 | 1.2 |
+    | 18 | robot 2 vy | -1.2 | 1.2 |
+    | 19 | robot 3 (yellow) x | -1.2 | 1.2 |
+    | 20 | robot 3 y | -1.2 | 1.2 |
+    | 21 | robot 3 vx | -1.2 | 1.2 |
+    | 22 | robot 3 vy | -1.2 | 1.2 |
+    | 23 | robot 4 (yellow) x | -1.2 | 1.2 |
+    | 24 | robot 4 y | -1.2 | 1.2 |
+    | 25 | robot 4 vx | -1.2 | 1.2 |
+    | 26 | robot 4 vy | -1.2 | 1.2 |
+    | 27 | robot 5 (yellow) x | -1.2 | 1.2 |
+    | 28 | robot 5 y | -1.2 | 1.2 |
+    | 29 | robot 5 vx | -1.2 | 1.2 |
+    | 30 | robot 5 vy | -1.2 | 1.2 |
+
+    Actions: ``Box(-1.0, 1.0, (2,), float32)``, each a wheel's speed as a fraction of
+    1.198 m/s (beyond ±1 clipped, below 0.05 m/s stopped, NaN a ``ValueError``).
+
+    | Num | Action | Min | Max |
+    |-----|--------|-----|-----|
+    | 0 | agent's left wheel speed | -1 | 1 |
+    | 1 | agent's right wheel speed | -1 | 1 |
+    """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 40}
 
