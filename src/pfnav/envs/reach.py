@@ -4,11 +4,12 @@ The world is the match's (``soccer``: pymunk, the walls, 40 Hz by default as in 
 the agent is blue robot 0, the five others wander (each drives to random points of the
 field at up to 0.8 m/s, seeded). Observation (31 values, ``obs.py``'s scaling; the table
 is :class:`ReachEnv`'s): the ball's x, y, vx, vy; the agent's x, y, sin θ, cos θ, vx, vy,
-ω; each other robot's x, y, vx, vy. Action: the two wheel speeds in [−1, 1]. Reward: the metres the agent closed on the ball
-this step × 5, +10 when the ball touches it (terminated), −10 when it touches a robot
-(terminated); truncated at ``seconds`` (400 steps by default, the ``max_episode_steps``
-it is registered with, so that gymnasium's TimeLimit ends it on the same step). A step
-after the episode ended (terminated or truncated) is an error until ``reset()``.
+ω; each other robot's x, y, vx, vy. Action: the two wheel speeds in [−1, 1]. Reward: the
+metres the agent closed on the ball this step × 5, +10 when the ball touches it
+(terminated), −10 when it touches a robot (terminated); truncated at ``seconds`` (400
+steps by default, the ``max_episode_steps`` it is registered with, so that gymnasium's
+TimeLimit ends it on the same step). A step after the episode ended (terminated or
+truncated) is an error until ``reset()``.
 """
 
 from __future__ import annotations

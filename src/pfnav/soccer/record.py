@@ -6,6 +6,41 @@ line a tick, ``{"t", "robots": [[x, y, θ], ...6], "ball": [x, y], "wheels": [[l
 the last line is ``{"report": ...}``, the match's report without its timing. Nothing in
 it depends on the machine, so one seed gives one file, byte for byte.
 
+Positions are in the field's frame (origin at a corner, x along the 1.5 m side, blue's
+goal at x = 0 when ``blue_left``), headings anticlockwise from +x in [−π, π]; robots are
+blue's 0–2 then yellow's 3–5. Every number of a tick is rounded to 6 decimals.
+
+| Line | Key | Value | Unit |
+|------|-----|-------|------|
+| header | `format` | `"pfnav-match"` | — |
+| header | `version` | `1` (the only one read) | — |
+| header | `blue`, `yellow` | each team's strategy, as given | — |
+| header | `seed` | the match's seed, 0 to 2⁶³ − 1 | — |
+| header | `seconds` | the match's length as asked | s |
+| header | `rate_hz` | ticks a second | Hz |
+| header | `noise_m` | the camera's noise, per axis | m |
+| header | `delay_ticks` | the camera's delay | ticks |
+| header | `periods` | 1, or 2 (a kick-off by the other team at half time) | — |
+| header | `blue_left` | whether blue defends the goal at x = 0 | — |
+| header | `substeps` | the physics' steps a tick | — |
+| tick | `t` | the time at the end of the tick | s |
+| tick | `robots` | 6 × [x, y, θ], after the tick's physics | m, m, rad |
+| tick | `ball` | [x, y], the ball's centre | m |
+| tick | `wheels` | 6 × [left, right], the commands that drove the tick | m/s |
+| tick | `score` | [blue, yellow] before this tick's goal (shown from the next line) | goals |
+| report | `blue`, `yellow`, `seed`, `rate_hz`, `noise_m` | as in the header | — |
+| report | `delay_ticks`, `periods`, `blue_left` | as in the header | — |
+| report | `seconds` | the time played | s |
+| report | `score` | `{"blue", "yellow"}` | goals |
+| report | `goals` | `[{"t", "team"}]`, each goal's time and scorer | s |
+| report | `free_balls` | the times of the free balls | s |
+| report | `contacts.total` | the robot contacts, the sum of the three below | — |
+| report | `contacts.blue_drove_into`, `.yellow_drove_into`, `.both_at_fault` | who drove into whom | — |
+| report | `contacts.blue_caused`, `.yellow_caused` | a team's, both at fault for each | — |
+| report | `contacts.blue_per_minute`, `.yellow_per_minute` | ``caused`` a minute of play | 1/min |
+| report | `ball_stuck_s` | the time the ball was slower than the referee's stuck speed | s |
+| report | `distance_m` | `{"blue0", …, "yellow2"}`, the distance each robot ran | m |
+
 A record is read back from a regular file only (a pipe or a device is refused before it
 is opened), a line at a time into arrays sized by a first pass that counts the lines: the
 memory it takes is its arrays' (about 280 bytes a tick), whatever the text. Every value

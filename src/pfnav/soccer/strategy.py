@@ -35,7 +35,27 @@ Point = tuple[float, float]
 class TeamFrame(NamedTuple):
     """One camera frame as a team sees it (its own view; plain floats): the time (s), its
     robots' and the opponents' poses and velocities, the ball and its velocity, and the
-    score (its own first)."""
+    score (its own first).
+
+    The team's own view is the field's frame (origin at a corner, metres, radians), turned
+    half round for the team that defends the goal at x = LENGTH: its own goal is always
+    at x = 0 and it attacks +x; y runs 0 to 1.3 m across; a heading θ is anticlockwise
+    from +x, in [−π, π]. What it shows is the camera's (``soccer/camera``): the positions
+    with their Gaussian noise (``noise_m``, per axis; headings exact) and ``delay_ticks``
+    frames late; the velocities differenced from those frames, so (0, 0) for the first
+    few frames after a restart. Field by field:
+
+    | Field | Type | Unit | What |
+    |-------|------|------|------|
+    | `t` | float | s | the match's time at this tick (the frame shown may be older by the delay) |
+    | `own` | list of 3 (x, y, θ) | m, m, rad | the team's robots, in the order ``act`` answers |
+    | `opponents` | list of 3 (x, y, θ) | m, m, rad | the other team's robots |
+    | `own_velocities` | list of 3 (vx, vy) | m/s | the team's robots' velocities, as `own` |
+    | `opponent_velocities` | list of 3 (vx, vy) | m/s | the other team's robots' velocities |
+    | `ball` | (x, y) | m | the ball's centre |
+    | `ball_velocity` | (vx, vy) | m/s | the ball's velocity |
+    | `score` | (int, int) | goals | the team's own score first, then the other's |
+    """
 
     t: float
     own: list[Pose]
@@ -48,13 +68,27 @@ class TeamFrame(NamedTuple):
 
 
 class Strategy(Protocol):
-    """What a match asks of a strategy."""
+    """What a match asks of a strategy: ``reset`` and ``act``; the constructor it is made
+    with is ``Cls(rate_hz, robot)`` (``soccer/teams.make``).
+
+    - ``rate_hz``: the frames a second ``act`` is called at (60 in the league, 40 in the
+      environments, the match's ``--rate``); a strategy that keeps time counts frames.
+    - ``robot``: the :class:`~pfnav.robot.drive.DiffDrive` every robot of the match is
+      (its size, wheel track, top wheel speed and acceleration), ``None`` for the default.
+
+    A match calls ``reset()`` after each restart (a kick-off, a free ball: the robots were
+    carried, not driven), then ``act(frame)`` once a tick for as long as play goes on. The
+    same instance plays a whole match, both halves; it is never shared between matches.
+    """
 
     def reset(self) -> None:
         """A kick-off or a free ball: forget the play so far."""
 
     def act(self, frame: TeamFrame) -> list[tuple[float, float]]:
-        """The (left, right) wheel speeds of each own robot, m/s."""
+        """The (left, right) wheel speeds of each own robot (m/s, in the team's view, which
+        leaves them as they are), in the order of ``frame.own``: three pairs of finite
+        numbers, or the match stops with an error naming the team. The physics holds each
+        wheel to the robot's top speed and acceleration."""
 
 
 STRATEGIES: dict[str, Callable[..., Strategy]] = {}
