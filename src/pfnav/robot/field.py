@@ -2,9 +2,9 @@
 they will be, and the point a few steps of eq. (6) ahead of the pose.
 
 * **Where the robots will be** (:meth:`Field.predicted`). Given their velocities, each
-  obstacle is taken at its closest approach within the horizon T (``REFERENCES.md``,
-  moving obstacles): t* = clamp(−Δp·Δv / ‖Δv‖², 0, T), Δp = p_obs − q,
-  Δv = v_obs − v_robot, and repelled from p_obs + v_obs t*; with ``relative_velocity``,
+  obstacle is taken at its closest approach within the horizon T
+  (``docs/references.md#moving-obstacles``): t* = clamp(−Δp·Δv / ‖Δv‖², 0, T),
+  Δp = p_obs − q, Δv = v_obs − v_robot, and repelled from p_obs + v_obs t*; with ``relative_velocity``,
   each one's barrier is felt its braking distance ρm = v_RO² / 2a earlier while it
   comes closer (Ge & Cui 2002).
 * **The field's direction at the pose** (:meth:`Field.direction`), F = −∇U with the paper's

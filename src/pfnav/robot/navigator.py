@@ -263,8 +263,8 @@ class Navigator:
                            goal_velocity=None) -> tuple[float, float, float]:
         """The univector field's direction at the pose, to arrive at the ball moving along
         ``approach`` (radians), composed with the avoidance of the nearest robot (Kim et
-        al. 2001; Lim et al. 2008, ``REFERENCES.md``; how: ``approach.Univector``), as a
-        unit vector; and the nearest robot's distance."""
+        al. 2001; Lim et al. 2008, ``docs/references.md#univector-field``; how:
+        ``approach.Univector``), as a unit vector; and the nearest robot's distance."""
         x, y, theta, _, _, gx, gy, flat, speeds, _ = self._inputs(
             pose, goal, obstacles, obstacle_velocities, goal_velocity)
         univector = cast(approaches.Univector,

@@ -110,8 +110,8 @@ class Control:
 
 @dataclass(frozen=True)
 class Prediction:
-    """Where the other robots will be, given their velocities (``REFERENCES.md``, moving
-    obstacles).
+    """Where the other robots will be, given their velocities
+    (``docs/references.md#moving-obstacles``).
 
     | setting | unit | default | what it does |
     |---|---|---|---|

@@ -2,10 +2,10 @@
 walls with the corner triangles and the goals, the goal areas, the marks, and the
 mirror that shows a team the field as if it attacked +x.
 
-Sources: ``REFERENCES.md`` (the league: field 1.5 × 1.3 m, goals 0.4 × 0.1 m, goal area
-0.7 m wide and 0.15 m deep, ball radius 0.0215 m, kick-off places); the IEEE VSSS rules for
-the 7 cm corner triangles and the free-ball marks (0.375 m from the centre along x and 0.4 m
-along y).
+Sources (``docs/references.md#field``): the league (field 1.5 × 1.3 m, goals 0.4 × 0.1 m,
+goal area 0.7 m wide and 0.15 m deep, ball radius 0.0215 m, kick-off places); the IEEE VSSS
+rules for the 7 cm corner triangles and the free-ball marks (0.375 m from the centre along
+x and 0.4 m along y).
 """
 
 from __future__ import annotations

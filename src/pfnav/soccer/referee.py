@@ -1,7 +1,7 @@
 """The referee, after the VSSS rules in their simple form: a goal when the ball has wholly
 crossed the goal line between the posts, a kick-off after it, and a free ball when the
-ball has been stuck (slower than 0.1 m/s) for 10 s (VSSReferee's numbers,
-``REFERENCES.md``). The free ball is put on its quadrant's mark wherever it stood (the
+ball has been stuck (slower than 0.1 m/s) for 10 s (VSSReferee waits 5 s;
+``docs/references.md#referee``). The free ball is put on its quadrant's mark wherever it stood (the
 league gives a penalty or a goal kick inside a goal area; that is left out here).
 
 Places are in the field's frame; ``left`` is the team defending the goal at x = 0.
