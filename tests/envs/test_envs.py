@@ -126,14 +126,16 @@ def test_evaluate_and_the_bench_command():
         ("pfnav/Match-v0", "baseline"), ("pfnav/Match-v0", "random")]
 
 
-def test_the_readme_example_runs():
+def test_the_docs_example_runs():
+    import re
     from pathlib import Path
 
-    readme = (Path(__file__).parents[2] / "README.md").read_text(encoding="utf-8")
-    code = readme.split("## Learning environments (Gymnasium)", 1)[1].split("```python", 1)[1]
-    code = code.split("```", 1)[0]
+    # The example of docs/envs.md, found by its anchor (the comment above its block).
+    page = (Path(__file__).parents[2] / "docs" / "envs.md").read_text(encoding="utf-8")
+    found = re.findall(r"<!-- example: envs -->\n```python\n(.*?)\n```", page, re.S)
+    assert len(found) == 1
     scope: dict = {}
-    exec(compile(code, "README", "exec"), scope)  # noqa: S102 - the README's own example
+    exec(compile(found[0], "docs/envs.md", "exec"), scope)  # noqa: S102 - our own docs
     assert scope["frame"].shape[2] == 3 and (scope["terminated"] or scope["truncated"])
 
 

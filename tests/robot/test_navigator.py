@@ -172,15 +172,18 @@ def test_the_navigator_benchmark_reports_every_measurement():
     assert sum(data["scenes"]["outcomes"].values()) == 5
 
 
-def test_the_readme_control_loop_runs_and_reaches_the_ball():
+def test_the_docs_control_loop_runs_and_reaches_the_ball():
+    import re
     from pathlib import Path
 
-    readme = (Path(__file__).parents[2] / "README.md").read_text(encoding="utf-8")
-    code = readme.split("## The robot in motion", 1)[1].split("```python", 1)[1]
-    code = code.split("```", 1)[0]
+    # The loop of docs/navigator.md, found by its anchor (the comment above its block).
+    page = (Path(__file__).parents[2] / "docs" / "navigator.md").read_text(encoding="utf-8")
+    found = re.findall(r"<!-- example: navigator-loop -->\n```python\n(.*?)\n```", page, re.S)
+    assert len(found) == 1
+    code = found[0]
     assert len(code.strip().splitlines()) <= 16
     space: dict = {}
-    exec(compile(code, "README.md", "exec"), space)  # noqa: S102 - our own README
+    exec(compile(code, "docs/navigator.md", "exec"), space)  # noqa: S102 - our own docs
     assert space["frame"] < 599  # it broke out of the loop: the ball was reached
     assert math.hypot(space["x"] - 0.1, space["y"] - 1.2) < 0.06
 
