@@ -27,9 +27,9 @@ play and open play (no script) are then played on ``--fresh`` restarts of anothe
 (the seed plus 1,000,003, as ``pfnav tune`` holds its scenes out); the best of the
 candidates there is **cut short**: its tail trimmed by ``--cut-step`` ticks (5) at a
 time, each trim scored on the same fresh restarts, for as long as the score does not
-drop (the scripts as first found ran on into the opponent's kicker; the README's "The
-set plays"). The shipped plays were found with 40 scripts, 200 restarts, the best five on
-600 fresh ones, then cut by hand where their touches began.
+drop (the scripts as first found ran on into the opponent's kicker: "How they were
+found" in docs/notes/set-plays.md). The shipped plays were found with 40 scripts, 200
+restarts, the best five on 600 fresh ones, then cut by hand where their touches began.
 
 **Output.** A table for each play: the best candidates, the shipped constant and open
 play, each on the search's restarts and on the fresh ones, and the cut script, with the

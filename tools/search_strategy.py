@@ -1,6 +1,6 @@
-"""The joint search of the ``pfnav`` strategy's settings (the README's "A joint search of
-sixteen settings, not kept"), written again so that it can be re-run after the physics or
-the strategy changes.
+"""The joint search of the ``pfnav`` strategy's settings ("A joint search of sixteen
+settings, not kept" in docs/notes/match-strategy.md), written again so that it can be
+re-run after the physics or the strategy changes.
 
 **It is ``pfnav tune --bench match`` with a wider space and one objective**, so it is a
 thin wrapper, not a second search engine: it adds a bench, ``strategy-joint``, to
@@ -14,7 +14,7 @@ matches, resumable with ``--storage``). What it adds to ``pfnav tune --bench mat
   ``strike``, ``clear``, ``switch_m``, ``hold_s``, ``push``, ``keeper_r``, ``run_up``
   (``SPACE``: each over a range about its default; ``bench match`` tunes the first seven
   but ``hold_s`` and ``run_up``). The defaults are read from ``Roles``'s signature, not
-  restated. The README's search also moved eight of ``soccer/roles.py``'s module constants
+  restated. The notes' search also moved eight of ``soccer/roles.py``'s module constants
   (``PRESSURE``, ``PRESSURE_S``, ``LANE``, ``DEFLECT_V``, ``DEFLECT_X``, ``DEFLECT_F``,
   ``DEFENDER_R``, ``KEEPER_X``) through a subclass that set them; they are not settings,
   and this script leaves them alone (it changes nothing in the package);
@@ -29,7 +29,7 @@ matches, resumable with ``--storage``). What it adds to ``pfnav tune --bench mat
   plus 1,000,003), in one table; ``--json FILE`` (or ``-``) writes that and
   ``run_study``'s report.
 
-The README's search ran 110 trials with 20 random first; ``run_study``'s TPE takes
+The notes' search ran 110 trials with 20 random first; ``run_study``'s TPE takes
 Optuna's default of 10 random trials first (a hook it lacks: the number of startup
 trials, or a space and a scorer passed in rather than registered).
 
@@ -38,7 +38,7 @@ of 4 matches of 30 s, with 4 held-out matches (20 matches, 600 s of play), took 
 one core: about 1 s a 60 s match. Extrapolated: a full run with the defaults (110 trials
 of 60 matches, then the shipped settings, the best and the top four on 200 held-out
 matches each: about 7,600 matches of 60 s) takes about two hours on one core and one with
-``--jobs 2`` on two free cores (the README's search took 44 minutes for its 110 trials on
+``--jobs 2`` on two free cores (the notes' search took 44 minutes for its 110 trials on
 two).
 
 Run it from the repository root (with pfnav installed, or ``PYTHONPATH=src``; it needs
