@@ -280,3 +280,20 @@ def test_the_plan_example_gives_what_its_comment_says():
     result = pfnav.plan("paper-1")
     assert (result.outcome.value, result.steps, round(result.length, 3)) == (
         "reached", 2115, 1.692)
+
+
+def test_the_scenario_page_has_a_row_for_every_key_the_schema_takes():
+    from pfnav.scenarios import schema
+
+    page = (ROOT / "docs" / "scenarios.md").read_text(encoding="utf-8")
+    rows = set(re.findall(r"^\| `([\w.]+)` \|", page, re.M))
+    for where, model in schema._KEYS.items():
+        if where == ("field", "walls"):
+            continue  # its eta and d0 are those of params, in field.walls's row
+        prefix = "" if where in ((), ("obstacles",)) else ".".join(where) + "."
+        for name in model.model_fields:
+            assert prefix + name in rows, f"docs/scenarios.md: no row for {prefix + name}"
+    # and each group the navigator section takes is named on the page
+    from pfnav.robot.settings import GROUPS
+    for group in GROUPS:
+        assert f"`{group}`" in page
