@@ -297,3 +297,41 @@ def test_the_scenario_page_has_a_row_for_every_key_the_schema_takes():
     from pfnav.robot.settings import GROUPS
     for group in GROUPS:
         assert f"`{group}`" in page
+
+
+def _table_indices(table: str) -> list[int]:
+    """The observation indices a ``Num | Observation`` table names: a row ``n`` is one, a
+    row ``a + bk`` is a for each k of the range ``(k = 0…m`` its group's first row gives."""
+    out: list[int] = []
+    ranges: dict[str, int] = {}
+    for num, what in re.findall(r"^\| ([^|]+?) \| ([^|]+?) \|", table, re.M):
+        if num.isdigit():
+            out.append(int(num))
+            continue
+        pattern = re.fullmatch(r"(\d+) \+ (\d+)([a-z])", num)
+        if pattern is None:
+            continue  # the header
+        a, b, k = int(pattern.group(1)), int(pattern.group(2)), pattern.group(3)
+        given = re.search(rf"\({k} = 0…(\d+)", what)
+        if given:
+            ranges[k] = int(given.group(1))
+        out += [a + b * n for n in range(ranges[k] + 1)]
+    return out
+
+
+def test_the_envs_tables_name_every_observation_value_once():
+    pytest.importorskip("gymnasium")
+    import gymnasium
+
+    import pfnav.envs  # noqa: F401 - registers the environments
+
+    page = (ROOT / "docs" / "envs.md").read_text(encoding="utf-8")
+    for env_id in ("pfnav/Reach-v0", "pfnav/Match-v0"):
+        table = page.split(f"`{env_id}`, `Box(", 1)[1].split("\n\n", 2)[1]
+        env = gymnasium.make(env_id)
+        size = env.observation_space.shape[0]
+        assert f"`{env_id}`, `Box(-1.2, 1.2, ({size},), float32)`" in page
+        assert sorted(_table_indices(table)) == list(range(size)), env_id
+        assert env.action_space.shape == (2,)
+    actions = page.split("| Num | Action |", 1)[1].split("\n\n", 1)[0]
+    assert _table_indices("| Num | Action |" + actions) == [0, 1]
