@@ -335,3 +335,21 @@ def test_the_envs_tables_name_every_observation_value_once():
         assert env.action_space.shape == (2,)
     actions = page.split("| Num | Action |", 1)[1].split("\n\n", 1)[0]
     assert _table_indices("| Num | Action |" + actions) == [0, 1]
+
+
+def test_the_match_page_names_every_teamframe_field_and_record_key(tmp_path):
+    import json
+
+    from pfnav.soccer import MatchConfig, TeamFrame, play, write_record
+
+    page = (ROOT / "docs" / "match.md").read_text(encoding="utf-8")
+    rows = re.findall(r"^\| `(\w+)` \|", page, re.M)
+    assert [f for f in TeamFrame._fields if f in rows] == list(TeamFrame._fields)
+    lines = write_record(play(MatchConfig(seconds=0.1)), tmp_path / "m.jsonl").read_text(
+        encoding="utf-8").splitlines()
+    documented = {name: re.search(rf"^\| {name} \| (.*) \|$", page, re.M).group(1)
+                  for name in ("the first: the header", "one a tick", "the last")}
+    for line, name in [(lines[0], "the first: the header"), (lines[1], "one a tick"),
+                       (lines[-1], "the last")]:
+        for key in json.loads(line):
+            assert f"`{key}`" in documented[name] or f'"{key}"' in documented[name], (name, key)
