@@ -139,14 +139,15 @@ class TableBlock:
         lines += [row(r) for r in self.rows]
         return "\n".join(lines)
 
-    def cell(self, first: str | None, header: str) -> str | None:
-        """The cell in the row whose first cell is ``first`` (the first row: None), under
-        ``header`` (None where there is none)."""
+    def cell(self, first: str | tuple[str, ...] | None, header: str) -> str | None:
+        """The cell in the first row that starts with ``first`` (a cell or the first few;
+        None: the first row), under ``header`` (None where there is none)."""
         if header not in self.headers:
             return None
         k = self.headers.index(header)
+        lead = (first,) if isinstance(first, str) else first or ()
         for r in self.rows:
-            if r and (first is None or r[0] == first):
+            if r and tuple(r[:len(lead)]) == lead:
                 return r[k]
         return None
 
@@ -230,7 +231,7 @@ def render_blocks(bench: str, data: dict) -> MarkdownConsole:
 # ---------------------------------------------------------------- what each benchmark is
 
 
-def cell(table: int, first: str | None, header: str) -> Callable[[MarkdownConsole], str]:
+def cell(table: int, first: str | tuple[str, ...] | None, header: str) -> Callable[[MarkdownConsole], str]:
     """A headline number: the cell of table ``table`` in the row starting ``first``, under
     ``header``."""
     def pick(console: MarkdownConsole) -> str:
@@ -352,7 +353,10 @@ BENCHES: dict[str, Bench] = {
         "and ends at its first goal, so its episodes are mostly a kick-off and the first "
         "play after it.",
         "pfnav bench envs --episodes 50",
-        (("Reach-v0, Navigator's mean return", cell(0, "pfnav/Reach-v0", "mean return")),)),
+        (("Reach-v0, the Navigator's mean return",
+          cell(0, ("pfnav/Reach-v0", "baseline"), "mean return")),
+         ("Match-v0, the strategy's", cell(0, ("pfnav/Match-v0", "baseline"), "mean return")),
+         ("random actions'", cell(0, ("pfnav/Match-v0", "random"), "mean return")))),
 }
 
 def compare(load: str) -> str:
@@ -423,6 +427,24 @@ def load_text(values) -> str:
     return ", ".join(f"{v:.2f}" for v in values)
 
 
+def same_run(a: str, b: str) -> bool:
+    """Whether two ``pfnav bench`` command lines differ in their ``--jobs`` alone."""
+    import shlex
+
+    def bare(command: str) -> list[str]:
+        words, out = shlex.split(command), []
+        skip = False
+        for w in words:
+            if skip:
+                skip = False
+            elif w in ("--jobs", "-j"):
+                skip = True
+            elif not w.startswith("--jobs="):
+                out.append(w)
+        return out
+    return bare(a) == bare(b)
+
+
 def rerun(name: str, command: str) -> str:
     """The ``tools/run_benchmarks.py`` line that measures ``command`` again."""
     import shlex
@@ -443,7 +465,11 @@ def page(rec: dict, console: MarkdownConsole) -> str:
                   "terminal. To measure again and redraw the pages:"), "",
              "```console", f"$ {rerun(name, command)}",
              "$ python tools/render_benchmarks.py", "```", ""]
-    if command != meta.readme_command:
+    if same_run(command, meta.readme_command) and command != meta.readme_command:
+        parts += [wrap(f"The README's older figures came from `{meta.readme_command}`: the "
+                       "same run on other processes (`--jobs` changes the times, not what "
+                       "a seeded run counts)."), ""]
+    elif command != meta.readme_command:
         parts += [wrap(f"The README's older figures came from a larger or another run, "
                        f"`{meta.readme_command}`; this one is sized for the shared machine "
                        f"below ({rec.get('wall_s', DASH)} s of wall time)."), ""]

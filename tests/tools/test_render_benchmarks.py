@@ -8,6 +8,7 @@ import importlib
 import io
 import json
 import math
+import re
 import sys
 from pathlib import Path
 
@@ -77,10 +78,11 @@ def _terminal_rows(bench, data):
     importlib.import_module(f"pfnav.bench.{bench}").render(_nan(data), console)
     rows = []
     for text in console.export_text().splitlines():
+        text = text.replace("┃", "│")  # the header row's rule is heavy
         if "│" in text:
             cells = [c.strip() for c in text.strip().strip("│").split("│")]
-            rows.append([_tool().DASH if ("-" in c or "nan" in c) and not any(
-                ch.isdigit() for ch in c) else c for c in cells])
+            rows.append([_tool().DASH if re.fullmatch(r"(?:-|nan|[\s%°,\[\]]|µs|mm|s)+", c)
+                         else c for c in cells])
     return rows
 
 
@@ -276,3 +278,13 @@ def test_run_benchmarks_wraps_the_json_with_the_run(tmp_path):
         run.main(["--data", str(tmp_path), "nope"])
     assert exc.value.code == 2
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_run_differing_in_jobs_alone_is_the_same_run():
+    """The page says the README's run was the same one when only --jobs differs, and a
+    smaller one otherwise."""
+    tool = _tool()
+    assert tool.same_run("pfnav bench motion --n 500 --seed 0",
+                         "pfnav bench motion --n 500 --seed 0 --jobs 2")
+    assert not tool.same_run("pfnav bench motion --n 50 --seed 0",
+                             "pfnav bench motion --n 500 --seed 0 --jobs 2")
