@@ -324,7 +324,7 @@ BENCHES: dict[str, Bench] = {
         "at the left end in half of them and the free ball on either side's mark by turns, "
         "played for `--seconds` (10) or to the first goal: who scored first, and (A − B) a "
         "restart.",
-        "pfnav bench restarts --n 300 --jobs 2",
+        "pfnav bench restarts --n 300 --seed 0 --jobs 2",  # the README says seed 0
         (("A's kick-off, (A − B) a restart", cell(0, "A's kick-off", "(A − B) a restart")),)),
     "scale": Bench(
         "Sweeps on processes and Dask",
