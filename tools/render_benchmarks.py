@@ -315,7 +315,7 @@ BENCHES: dict[str, Bench] = {
         "Navigator code loads once a process). A side's touches are the contacts its robots "
         "drove into; the real-time factor is the match's time over its wall time.",
         "pfnav bench match --n 20 --seed 0",
-        (("A v B, goal difference", cell(0, None, "goal difference [95% t]")),
+        (("goal difference (A − B)", cell(0, None, "goal difference [95% t]")),
          ("real-time factor", cell(0, None, "real-time factor (median, slowest)")))),
     "restarts": Bench(
         "Set plays after restarts",
@@ -498,16 +498,19 @@ def headlines(rec: dict, console: MarkdownConsole) -> list[tuple[str, str]]:
     return [(label, pick(console)) for label, pick in BENCHES[rec["bench"]].headlines]
 
 
-def headline_table(rendered: dict, link: Callable[[str], str]) -> str:
+def headline_table(rendered: dict, link: Callable[[str], str], *, runs: bool = True) -> str:
     """The headline numbers of every benchmark with a record, a row each, linking its
-    page (``link(bench)``)."""
-    lines = ["| benchmark | headline numbers | run |", "|---|---|---|"]
+    page (``link(bench)``); with ``runs``, a column of the command, version and date."""
+    lines = (["| benchmark | headline numbers | run |", "|---|---|---|"] if runs else
+             ["| benchmark | headline numbers |", "|---|---|"])
     for name, (rec, console) in rendered.items():
         nums = "; ".join(f"{escape(label)}: **{escape(value)}**"
                          for label, value in headlines(rec, console))
-        lines.append(f"| [{BENCHES[name].title}]({link(name)}) | {nums or DASH} "
-                     f"| `{escape(rec['command'])}`, pfnav {escape(str(rec['version']))}, "
-                     f"{escape(str(rec['date'])[:10])} |")
+        row = f"| [{BENCHES[name].title}]({link(name)}) | {nums or DASH} |"
+        if runs:
+            row += (f" `{escape(rec['command'])}`, pfnav {escape(str(rec['version']))}, "
+                    f"{escape(str(rec['date'])[:10])} |")
+        lines.append(row)
     return "\n".join(lines)
 
 
@@ -532,7 +535,8 @@ def index(rendered: dict) -> str:
 def readme_block(rendered: dict) -> str:
     """The README's headline block, the markers included."""
     return "\n".join([START, GENERATED, "",
-                      headline_table(rendered, lambda name: f"docs/benchmarks/{name}.md"),
+                      headline_table(rendered, lambda name: f"docs/benchmarks/{name}.md",
+                                     runs=False),
                       "", END])
 
 
