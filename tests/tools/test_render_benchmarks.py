@@ -225,6 +225,9 @@ def test_a_readme_without_markers_is_left_alone(tmp_path, capsys):
     ("{", "not a readable JSON record"),
     ('{"format": "other"}', "expected a record of format"),
     ('{"format": "pfnav-bench-record/1", "bench": "quality"}', "the record lacks"),
+    (json.dumps({"format": "pfnav-bench-record/1", "bench": "speed", "version": "0",
+                 "date": "d", "command": "c", "machine": {}, "data": {}}),
+     "does not match the file's name"),
 ])
 def test_a_bad_record_is_one_line_exit_2(tmp_path, capsys, text, says):
     """A record that is not JSON, not of this format or incomplete: one line naming the
@@ -288,3 +291,20 @@ def test_a_run_differing_in_jobs_alone_is_the_same_run():
                          "pfnav bench motion --n 500 --seed 0 --jobs 2")
     assert not tool.same_run("pfnav bench motion --n 50 --seed 0",
                              "pfnav bench motion --n 500 --seed 0 --jobs 2")
+
+
+def test_every_bench_command_has_a_page():
+    """Each `pfnav bench` command is a page of the renderer (a new one fails here until it
+    has its words, its headline and a record)."""
+    from pfnav.benchcli import bench_app
+
+    assert set(_tool().BENCHES) == {c.name for c in bench_app.registered_commands}
+    assert set(_tool("run_benchmarks").benches()) == set(_tool().BENCHES)
+
+
+def test_a_missing_folder_is_one_line_exit_2(tmp_path, capsys):
+    """--data or --out that is not a folder: one line naming the option, exit 2."""
+    with pytest.raises(SystemExit) as exc:
+        _tool().main(["--data", str(tmp_path / "none"), "--out", str(tmp_path)])
+    assert exc.value.code == 2
+    assert "--data:" in capsys.readouterr().err
