@@ -561,6 +561,9 @@ def render_all(data: Path, out: Path) -> tuple[dict[Path, str], dict]:
             rec = read_record(path)
             try:
                 console = render_blocks(name, rec["data"])
+            except ImportError as exc:  # vss needs protobuf, scale dask.distributed
+                raise RenderError(f"{path}: pfnav.bench.{name} cannot be imported ({exc}); "
+                                  'its extra: pip install ".[test]"') from None
             except (KeyError, TypeError, IndexError, AttributeError, ValueError) as exc:
                 raise RenderError(f"{path}: pfnav.bench.{name}.render cannot draw its data "
                                   f"({type(exc).__name__}: {exc})") from None
