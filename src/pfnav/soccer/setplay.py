@@ -9,7 +9,8 @@ its own half (``free_ball``, ``FREE_BALL_PLAY``, 0.35 s, written for the mark on
 and mirrored on its right) the robot beside the ball turns toward the near wall, then runs
 on: the chasers carry the ball out of that corner in the same way. Both were found by a
 random search of two-phase scripts against ``chaser``, then cut short where the rest only
-ran into the opponent (see the README): set pieces against that kind of opponent. The
+ran into the opponent (``tools/search_set_plays.py`` re-runs it; ``docs/notes/set-plays.md``
+has the runs): set pieces against that kind of opponent. The
 other side's kick-off and a free ball in the opponent half are played as open play (no
 script found better there).
 
