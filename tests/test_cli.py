@@ -312,7 +312,7 @@ def test_the_extras_modules_are_pyprojects_extras():
     extras = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())[
         "project"]["optional-dependencies"]
     for extra, requirements in extras.items():
-        if extra in ("test", "lint"):
+        if extra in ("test", "lint", "docs"):  # for developing: nothing in pfnav imports them
             continue
         for requirement in requirements:
             name = re.match(r"[A-Za-z0-9_.-]+", requirement).group(0).lower()
