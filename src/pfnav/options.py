@@ -87,3 +87,7 @@ Vision = Annotated[str, typer.Option(
 Commands = Annotated[str, typer.Option(
     "--commands", help="The wheel commands' HOST:PORT: where vss sends and fake-sim "
     "listens (FIRASim's default).")]
+WheelRadius = Annotated[str, typer.Option(
+    "--wheel-radius", help="The simulator's wheel radius (m), which wheel commands in "
+    "rad/s are over: a number from 0.005 to 0.05, or firasim (0.02, FIRASim's robot) or "
+    "rsoccer (0.026).")]

@@ -21,6 +21,7 @@ from pfnav.options import (
     Seconds,
     Seed,
     Vision,
+    WheelRadius,
     Yellow,
 )
 
@@ -152,6 +153,7 @@ def vss_command(
     silence: float = typer.Option(0.5, "--silence", help="Stop the robots when vision is "
                                   "silent this long (s)."),
     rate: Rate = 60.0,
+    wheel_radius: WheelRadius = "firasim",
 ):
     """Play a team on FIRASim's protocol: vision packets in, wheel commands out.
 
@@ -162,11 +164,12 @@ def vss_command(
         if seconds is not None and not seconds > 0:
             raise fail(f"--seconds: expected a positive number (got {seconds})")
         client = VssClient(team, strategy, address(vision, "--vision"),
-                           address(commands, "--commands"), rate_hz=rate, silence_s=silence)
+                           address(commands, "--commands"), rate_hz=rate, silence_s=silence,
+                           wheel_radius=wheel_radius)
         client.open()
     typer.echo(f"pfnav vss: {team} ({strategy}) listening for vision on "
-               f"{_where(client.vision)}, sending commands to {_where(client.target)}",
-               err=True)
+               f"{_where(client.vision)}, sending commands to {_where(client.target)} "
+               f"(rad/s over a {client.wheel_radius:g} m wheel)", err=True)
     try:
         stats = client.run(seconds)
     except KeyboardInterrupt:
@@ -201,6 +204,7 @@ def fake_sim_command(
     vision: Vision = "127.0.0.1:10002",
     commands: Commands = "127.0.0.1:20011",
     wait: float = typer.Option(0.5, "--wait", help="How long to wait a frame for commands."),
+    wheel_radius: WheelRadius = "firasim",
 ):
     """A fake FIRASim: pfnav's match on the league's protocol, in lockstep with a client."""
     from pfnav.soccer.teams import make
@@ -217,9 +221,11 @@ def fake_sim_command(
         sides["yellow" if remote == "blue" else "blue"] = opponent
         config = match_config(seconds=seconds, seed=seed, **sides)
         fake = FakeSimulator(config, remote, address(vision, "--vision"),
-                             address(commands, "--commands"), wait_s=wait)
+                             address(commands, "--commands"), wait_s=wait,
+                             wheel_radius=wheel_radius)
     typer.echo(f"pfnav fake-sim: sending vision to {_where(fake.vision)}, listening for "
-               f"{remote}'s commands on {_where(fake.commands)}", err=True)
+               f"{remote}'s commands on {_where(fake.commands)} (rad/s over a "
+               f"{fake.wheel_radius:g} m wheel)", err=True)
     try:
         result = fake.play()
     finally:

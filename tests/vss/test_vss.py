@@ -51,7 +51,7 @@ def test_the_frame_conversion_for_both_teams():
     assert to_view(0.7, 0.0, 0.0, yellow=False) == pytest.approx((1.45, 0.65, 0.0))
     x, y, th = to_view(0.7, 0.0, 0.0, yellow=True)
     assert (x, y) == pytest.approx((0.05, 0.65)) and abs(th) == pytest.approx(math.pi)
-    assert to_m_s(to_rad_s(1.2)) == pytest.approx(1.2) and to_rad_s(0.026) == 1.0
+    assert to_m_s(to_rad_s(1.2, 0.02), 0.02) == pytest.approx(1.2) and to_rad_s(0.02, 0.02) == 1.0
 
 
 def _env(step=0, robots=3, **ball):
@@ -68,7 +68,7 @@ def test_the_client_replies_with_three_commands_in_rad_s():
     out = m.Packet.FromString(client.handle(_env().SerializeToString()))
     cmds = out.cmd.robot_commands
     assert [c.id for c in cmds] == [0, 1, 2] and all(c.yellowteam for c in cmds)
-    assert all(abs(c.wheel_left) <= 1.2 / 0.026 + 1e-9 for c in cmds)
+    assert all(abs(c.wheel_left) <= 1.2 / 0.02 + 1e-9 for c in cmds)
 
 
 @pytest.mark.parametrize("data", [
@@ -313,7 +313,7 @@ def test_a_strategys_non_finite_speeds_are_sent_as_a_stop_and_counted():
     client = VssClient("blue", "chaser")
     out = m.Packet.FromString(client.packet([(math.nan, 1.0), (0.5, 0.5), (math.inf, "x")]))
     wheels = [(c.wheel_left, c.wheel_right) for c in out.cmd.robot_commands]
-    assert wheels == [(0.0, 0.0), (to_rad_s(0.5), to_rad_s(0.5)), (0.0, 0.0)]
+    assert wheels == [(0.0, 0.0), (to_rad_s(0.5, 0.02), to_rad_s(0.5, 0.02)), (0.0, 0.0)]
     assert client.stats["bad_commands"] == 2
 
 

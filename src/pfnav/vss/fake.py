@@ -3,15 +3,22 @@
 Each tick it sends an ``Environment`` (the frame the camera shows, in FIRASim's frame:
 centre origin; blue defends −x) to the vision address, waits up to ``wait_s`` for a
 ``Packet`` on its commands address, drives the remote team's robots by the latest one
-(rad/s → m/s; the last commands held where none came) and plays the other team by its
-strategy in-process. It runs in lockstep with its client, not against the clock, so that
-a match through the sockets is the match in-process. Unicast 127.0.0.1 by default.
+(rad/s → m/s over ``wheel_radius``, FIRASim's 0.02 m by default; the last commands held
+where none came) and plays the other team by its strategy in-process. It runs in lockstep
+with its client, not against the clock, so that a match through the sockets is the match
+in-process. Unicast 127.0.0.1 by default.
 
-A wheel command that is not finite or is beyond ``MAX_COMMAND`` (100 rad/s, 2.6 m/s: over
-twice a wheel's top speed of 1.2 m/s) is refused: that robot is held at (0, 0) and
-``refused`` counts it, so nothing a sender puts on the wire brings NaN into the physics.
-Commands within the bound are held to the robot's limits by the physics, as any. The
-remote team is named ``remote`` in the result (its config's strategy is not played).
+Its frames are FIRASim's (2021 generation): ``step`` the simulated time in milliseconds,
+the ball's centre at its height (z = its radius, 0.0215 m: a team that reads frames
+through protobuf's JSON conversion, which drops fields at their defaults, still finds the
+ball at the centre mark), the robots' and the ball's velocities those the camera tells.
+
+A wheel command that is not finite or is beyond ``MAX_COMMAND`` (1,000 rad/s, 20 m/s on
+FIRASim's wheel: league teams send up to about 190 rad/s, FIRASim's motors' target
+speed) is refused: that robot is held at (0, 0) and ``refused`` counts it, so nothing a
+sender puts on the wire brings NaN into the physics. Commands within the bound are held to
+the robot's limits by the physics (1.2 m/s), as any. The remote team is named ``remote``
+in the result (its config's strategy is not played).
 """
 
 from __future__ import annotations
@@ -28,23 +35,31 @@ from pfnav.soccer.field import GOAL_DEPTH, GOAL_WIDTH, LENGTH, WIDTH
 from pfnav.soccer.match import Game, MatchConfig, MatchResult
 from pfnav.vss import messages as m
 from pfnav.vss.client import MAX_PACKET, listen
-from pfnav.vss.frames import from_field, to_m_s
+from pfnav.vss.frames import BALL_RADIUS, FIRASIM_WHEEL_RADIUS, from_field, step_ms, to_m_s
+from pfnav.vss.frames import wheel_radius as _radius
 
 #: The largest wheel command taken (rad/s); anything beyond, or not finite, is refused.
-MAX_COMMAND = 100.0
+MAX_COMMAND = 1000.0
 
 
 class FakeSimulator:
     """pfnav's match as a FIRASim: ``remote`` (blue or yellow) is played by a client over
-    the sockets; the config's strategy for that team is not used."""
+    the sockets; the config's strategy for that team is not used. ``wheel_radius`` (m, or
+    ``firasim`` / ``rsoccer``) is its robots' wheels', which the remote team's rad/s turn
+    into m/s over."""
 
     def __init__(self, config: MatchConfig, remote: str = "blue",
                  vision: tuple[str, int] = ("127.0.0.1", 10002),
-                 commands: tuple[str, int] = ("127.0.0.1", 20011), wait_s: float = 0.5):
+                 commands: tuple[str, int] = ("127.0.0.1", 20011), wait_s: float = 0.5,
+                 wheel_radius: float | str = FIRASIM_WHEEL_RADIUS):
         if remote not in ("blue", "yellow"):
             raise PfnavError(f"--remote: expected 'blue' or 'yellow' (got '{remote}')")
         if not config.blue_left:
             raise PfnavError("blue_left: FIRASim's blue defends −x, the left end")
+        if config.rate_hz > 1000.0:
+            raise PfnavError(f"rate_hz: FIRASim's step counts milliseconds: at most 1000 Hz "
+                             f"(got {config.rate_hz:g})")
+        self.wheel_radius = _radius(wheel_radius)
         self.game = Game(config)
         self.remote = remote
         self.robots = range(0, 3) if remote == "blue" else range(3, 6)
@@ -60,12 +75,12 @@ class FakeSimulator:
         """This tick's vision packet."""
         game = self.game
         poses, ball, speeds, ball_v = game.view()
-        env = m.Environment(step=game.ticks, goals_blue=game.score[0],
-                            goals_yellow=game.score[1])
+        env = m.Environment(step=step_ms(game.ticks, game.config.rate_hz),
+                            goals_blue=game.score[0], goals_yellow=game.score[1])
         env.field.length, env.field.width = LENGTH, WIDTH
         env.field.goal_width, env.field.goal_depth = GOAL_WIDTH, GOAL_DEPTH
         bx, by, _ = from_field(ball[0], ball[1], 0.0)
-        env.frame.ball.x, env.frame.ball.y = bx, by
+        env.frame.ball.x, env.frame.ball.y, env.frame.ball.z = bx, by, BALL_RADIUS
         env.frame.ball.vx, env.frame.ball.vy = ball_v
         for k, (pose, v) in enumerate(zip(poses, speeds)):
             x, y, th = from_field(*pose)
@@ -87,7 +102,8 @@ class FakeSimulator:
                 left, right = c.wheel_left, c.wheel_right
                 # Written so that NaN fails the comparisons: refused, as ±inf and 1e300.
                 if -MAX_COMMAND <= left <= MAX_COMMAND and -MAX_COMMAND <= right <= MAX_COMMAND:
-                    self.held[k] = (to_m_s(left), to_m_s(right))
+                    self.held[k] = (to_m_s(left, self.wheel_radius),
+                                    to_m_s(right, self.wheel_radius))
                 else:
                     self.held[k] = (0.0, 0.0)
                     self.stats["refused"] += 1
