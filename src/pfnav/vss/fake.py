@@ -56,9 +56,6 @@ class FakeSimulator:
             raise PfnavError(f"--remote: expected 'blue' or 'yellow' (got '{remote}')")
         if not config.blue_left:
             raise PfnavError("blue_left: FIRASim's blue defends −x, the left end")
-        if config.rate_hz > 1000.0:
-            raise PfnavError(f"rate_hz: FIRASim's step counts milliseconds: at most 1000 Hz "
-                             f"(got {config.rate_hz:g})")
         self.wheel_radius = _radius(wheel_radius)
         self.game = Game(config)
         self.remote = remote
