@@ -34,8 +34,8 @@ class DiffDrive:
     - ``size``: the body's side, 0.075 m (the league's 7.5 cm cube).
     - ``track``: the distance between the wheels, 0.075 m (rSoccer's VSS robot: an
       effective 0.075–0.0775 m).
-    - ``wheel_radius``: 0.026 m (rSoccer's VSS robot; FIRASim takes wheel speeds in rad/s,
-      the linear speed over this radius).
+    - ``wheel_radius``: 0.026 m (rSoccer's VSS robot; FIRASim's is 0.02 m, and its rad/s
+      are converted over ``vss``'s ``--wheel-radius``, not this).
     - ``max_speed``: the top speed of a wheel, 1.2 m/s (rSoccer: 440 rpm on a 0.026 m
       wheel, 1.198 m/s).
     - ``max_accel``: the largest change of a wheel's speed, 7.6 m/s² (measured in rSoccer).
