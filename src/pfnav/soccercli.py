@@ -152,21 +152,41 @@ def vss_command(
     silence: float = typer.Option(0.5, "--silence", help="Stop the robots when vision is "
                                   "silent this long (s)."),
     rate: Rate = 60.0,
+    referee: Optional[str] = typer.Option(
+        None, "--referee", help="Play under the league's referee (VSSReferee): listen for "
+        "its commands on this HOST:PORT (its default is a multicast group: point it at "
+        "127.0.0.1)."),
+    replacer: Optional[str] = typer.Option(
+        None, "--replacer", help="With --referee: the HOST:PORT placements go to "
+        "(default 127.0.0.1:10004, VSSReferee's port)."),
 ):
     """Play a team on FIRASim's protocol: vision packets in, wheel commands out.
 
-    It stops after --seconds (default: when interrupted); --rate is the simulator's."""
+    It stops after --seconds (default: when interrupted); --rate is the simulator's. With
+    --referee it stops on the referee's STOP and HALT and answers each foul with a
+    placement."""
     from pfnav.vss.client import VssClient, address
+    from pfnav.vss.referee import REPLACER, RefereeLink
 
     with user_errors():
         if seconds is not None and not seconds > 0:
             raise fail(f"--seconds: expected a positive number (got {seconds})")
         client = VssClient(team, strategy, address(vision, "--vision"),
                            address(commands, "--commands"), rate_hz=rate, silence_s=silence)
+        if replacer is not None and referee is None:
+            raise fail("--replacer: placements go to the referee: give --referee too")
+        if referee is not None:
+            place_to = address(replacer, "--replacer") if replacer is not None else REPLACER
+            client.referee = RefereeLink(client.strategy, client.yellow,
+                                         address(referee, "--referee"), place_to,
+                                         client.stats)
         client.open()
     typer.echo(f"pfnav vss: {team} ({strategy}) listening for vision on "
                f"{_where(client.vision)}, sending commands to {_where(client.target)}",
                err=True)
+    if client.referee is not None:
+        typer.echo(f"pfnav vss: listening for the referee on {_where(client.referee.referee)},"
+                   f" sending placements to {_where(client.referee.replacer)}", err=True)
     try:
         stats = client.run(seconds)
     except KeyboardInterrupt:

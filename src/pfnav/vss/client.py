@@ -31,6 +31,7 @@ import socket
 import statistics
 import time
 from collections.abc import Iterator
+from typing import TYPE_CHECKING
 
 from google.protobuf.message import DecodeError
 
@@ -39,6 +40,9 @@ from pfnav.soccer.strategy import TeamFrame
 from pfnav.soccer.teams import make
 from pfnav.vss import messages as m
 from pfnav.vss.frames import to_rad_s, to_view, velocity_to_view
+
+if TYPE_CHECKING:
+    from pfnav.vss.referee import RefereeLink
 
 #: FIRASim's defaults: vision (sent to a multicast group by FIRASim; pfnav listens on
 #: unicast, so point FIRASim's vision at 127.0.0.1) and commands.
@@ -182,6 +186,7 @@ class VssClient:
         self.latency = Latency()
         self._in: socket.socket | None = None
         self._out: socket.socket | None = None
+        self.referee: RefereeLink | None = None  # where the league's referee plays
 
     # -- the pure part: bytes in, bytes out --------------------------------------------
 
@@ -262,6 +267,8 @@ class VssClient:
         if frame is None:
             self.stats["dropped"] += 1
             return None
+        if self.referee is not None and self.referee.stopped:
+            return self.packet([(0.0, 0.0)] * 3)
         wheels = self.strategy.act(frame)
         return self.packet(wheels)
 
@@ -271,6 +278,8 @@ class VssClient:
         """Bind the vision address; a socket to send from."""
         self._in = listen(self.vision, "--vision")
         self._out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        if self.referee is not None:
+            self.referee.open()
 
     def close(self) -> None:
         """Close the sockets."""
@@ -278,6 +287,8 @@ class VssClient:
             if s is not None:
                 s.close()
         self._in = self._out = None
+        if self.referee is not None:
+            self.referee.close()
 
     def _send(self, data: bytes) -> None:
         assert self._out is not None
@@ -297,9 +308,17 @@ class VssClient:
         heard = time.monotonic()
         stopped = False
         while time.monotonic() < end and not (until is not None and until()):
-            ready, _, _ = select.select([self._in], [], [], min(0.05, self.silence_s))
+            link = self.referee
+            ref = link.socket if link is not None else None
+            ready, _, _ = select.select([self._in] + ([ref] if ref is not None else []), [], [],
+                                        min(0.05, self.silence_s))
             now = time.monotonic()
-            if not ready:
+            if link is not None and ref in ready:
+                was = link.stopped
+                link.serve()
+                if link.stopped and not was:
+                    self._send(self.packet([(0.0, 0.0)] * 3))  # at once, not next frame
+            if self._in not in ready:
                 if not stopped and now - heard > self.silence_s:
                     self._send(self.packet([(0.0, 0.0)] * 3))
                     self.stats["stops"] += 1
