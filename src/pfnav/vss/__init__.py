@@ -1,1 +1,2 @@
-"""The league's simulator protocol (FIRASim): messages, frames, a client, a fake."""
+"""The league's simulator protocol (FIRASim) and referee protocol (VSSRef): messages,
+frames, a client, a fake, the referee's commands and placements."""

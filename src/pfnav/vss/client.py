@@ -31,7 +31,7 @@ import socket
 import statistics
 import time
 from collections.abc import Iterator
-from typing import TYPE_CHECKING
+from typing import Any
 
 from google.protobuf.message import DecodeError
 
@@ -40,9 +40,6 @@ from pfnav.soccer.strategy import TeamFrame
 from pfnav.soccer.teams import make
 from pfnav.vss import messages as m
 from pfnav.vss.frames import to_rad_s, to_view, velocity_to_view
-
-if TYPE_CHECKING:
-    from pfnav.vss.referee import RefereeLink
 
 #: FIRASim's defaults: vision (sent to a multicast group by FIRASim; pfnav listens on
 #: unicast, so point FIRASim's vision at 127.0.0.1) and commands.
@@ -186,7 +183,7 @@ class VssClient:
         self.latency = Latency()
         self._in: socket.socket | None = None
         self._out: socket.socket | None = None
-        self.referee: RefereeLink | None = None  # where the league's referee plays
+        self.referee: Any = None  # a vss.referee.RefereeLink where the league's referee plays
 
     # -- the pure part: bytes in, bytes out --------------------------------------------
 

@@ -29,6 +29,7 @@ from google.protobuf.message import DecodeError
 from pfnav.soccer.field import CENTRE
 from pfnav.units import wrap
 from pfnav.vss import messages as m
+from pfnav.vss.client import listen
 from pfnav.vss.placement import FOULS, place
 
 #: VSSReferee's defaults are multicast 224.5.23.2:10003 for commands and port 10004 for
@@ -116,8 +117,6 @@ class RefereeLink:
 
     def open(self) -> None:
         """Bind the referee's address; a socket to send placements from."""
-        from pfnav.vss.client import listen
-
         self._in = listen(self.referee, "--referee")
         self._in.setblocking(False)
         self._out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
