@@ -221,11 +221,22 @@ def fake_sim_command(
     vision: Vision = "127.0.0.1:10002",
     commands: Commands = "127.0.0.1:20011",
     wait: float = typer.Option(0.5, "--wait", help="How long to wait a frame for commands."),
+    referee_to: Optional[str] = typer.Option(
+        None, "--referee-to", help="Play the league's referee too: send the remote team "
+        "VSSRef commands at this HOST:PORT (its vss --referee) and take its placements."),
+    placements: Optional[str] = typer.Option(
+        None, "--placements", help="With --referee-to: the HOST:PORT to hear placements on "
+        "(default 127.0.0.1:10004)."),
 ):
-    """A fake FIRASim: pfnav's match on the league's protocol, in lockstep with a client."""
+    """A fake FIRASim: pfnav's match on the league's protocol, in lockstep with a client.
+
+    With --referee-to it sends the remote team a KICKOFF at each kick-off and a FREE_BALL at
+    each free ball, waits up to --wait for its placement, then GAME_ON."""
     from pfnav.soccer.teams import make
     from pfnav.vss.client import address
     from pfnav.vss.fake import FakeSimulator
+    from pfnav.vss.fakeref import FakeReferee
+    from pfnav.vss.referee import REPLACER
 
     with user_errors():
         if remote not in ("blue", "yellow"):
@@ -236,13 +247,28 @@ def fake_sim_command(
         sides = {"blue": "idle", "yellow": "idle"}  # the remote team's: named "remote"
         sides["yellow" if remote == "blue" else "blue"] = opponent
         config = match_config(seconds=seconds, seed=seed, **sides)
+        if placements is not None and referee_to is None:
+            raise fail("--placements: they answer the referee's commands: give --referee-to")
+        to = address(referee_to, "--referee-to") if referee_to is not None else None
+        heard = address(placements, "--placements") if placements is not None else REPLACER
         fake = FakeSimulator(config, remote, address(vision, "--vision"),
                              address(commands, "--commands"), wait_s=wait)
+        if to is not None:
+            try:
+                fake.referee = FakeReferee(fake, to, heard)
+            except BaseException:
+                fake.close()
+                raise
     typer.echo(f"pfnav fake-sim: sending vision to {_where(fake.vision)}, listening for "
                f"{remote}'s commands on {_where(fake.commands)}", err=True)
+    if to is not None:
+        typer.echo(f"pfnav fake-sim: sending the referee's commands to {_where(to)}, "
+                   f"listening for placements on {_where(heard)}", err=True)
     try:
         result = fake.play()
     finally:
         fake.close()
     typer.echo(result.summary())
     typer.echo(", ".join(f"{k} {v}" for k, v in fake.stats.items()))
+    if fake.referee is not None:
+        typer.echo("referee: " + ", ".join(f"{k} {v}" for k, v in fake.referee.stats.items()))

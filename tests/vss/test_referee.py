@@ -293,3 +293,100 @@ def test_vss_says_where_it_listens_for_the_referee():
     assert f"listening for the referee on 127.0.0.1:{referee}" in r.stderr
     assert f"sending placements to 127.0.0.1:{replacer}" in r.stderr
     assert "ref_commands 0, ref_dropped 0, placements 0" in r.stdout
+
+
+class _Placed(_Still):
+    """Drives ahead, and places its robots on its own kick-off places."""
+
+    POSES = [(0.1, 0.65, 0.0), (0.6, 0.45, 0.0), (0.45, 0.9, 0.0)]
+
+    def placement(self, foul, ours, ball):
+        return self.POSES
+
+
+def test_fake_sim_plays_the_referee_and_takes_the_remote_teams_placement():
+    from pfnav.soccer.match import MatchConfig
+    from pfnav.vss.fake import FakeSimulator
+    from pfnav.vss.fakeref import FakeReferee
+
+    vision, commands = ("127.0.0.1", free_port()), ("127.0.0.1", free_port())
+    referee, replacer = ("127.0.0.1", free_port()), ("127.0.0.1", free_port())
+    config = MatchConfig(seconds=1.0, seed=1, blue="idle", yellow="chaser", periods=2)
+    client = VssClient("blue", "chaser", vision, commands, silence_s=5.0)
+    client.strategy = _Placed()
+    client.referee = RefereeLink(client.strategy, False, referee, replacer, client.stats)
+    client.open()
+    fake = FakeSimulator(config, "blue", vision, commands, wait_s=1.0)
+    fake.referee = FakeReferee(fake, referee, replacer)
+    thread = threading.Thread(target=client.run, kwargs={"until": lambda: fake.done})
+    thread.start()
+    try:
+        result = fake.play(record=True)
+    finally:
+        fake.close()
+        thread.join(5.0)
+        client.close()
+    # the kick-off at the start and the one at half time: both placed as the team said
+    assert fake.referee.stats == {"commands": 4, "placements": 2, "bad_placements": 0,
+                                  "no_placements": 0}
+    assert client.stats["placements"] == 2 and client.stats["own_placements"] == 2
+    first = result.ticks[0][1]
+    for k, (x, y, _) in enumerate(_Placed.POSES):
+        assert math.dist(first[k][:2], (x, y)) < 0.02  # one tick of driving at most
+    assert not client.referee.stopped and client.referee.half == "SECOND_HALF"
+
+
+def test_the_fake_refuses_an_illegal_or_foreign_placement():
+    from pfnav.soccer.match import MatchConfig
+    from pfnav.vss.fake import FakeSimulator
+    from pfnav.vss.fakeref import FakeReferee, quadrant
+
+    assert [quadrant(*p) for p in ((1, 1), (-1, 1), (-1, -1), (1, -1), (0, 0))] == \
+        [1, 2, 3, 4, 3]
+    fake = FakeSimulator(MatchConfig(seconds=0.1), "yellow", ("127.0.0.1", free_port()),
+                         ("127.0.0.1", free_port()), wait_s=0.01)
+    ref = FakeReferee(fake, ("127.0.0.1", free_port()), ("127.0.0.1", free_port()))
+    try:
+        link = RefereeLink(_Still(), True, ("127.0.0.1", 1))
+        good = link.command(_cmd("KICKOFF", "YELLOW"))
+        assert ref._poses(good, "KICKOFF", True) is not None
+        blue = RefereeLink(_Still(), False, ("127.0.0.1", 1)).command(_cmd("KICKOFF"))
+        two = m.RefPlacement.FromString(good)
+        del two.world.robots[2]
+        stacked = m.RefPlacement.FromString(good)
+        stacked.world.robots[1].x = stacked.world.robots[0].x
+        stacked.world.robots[1].y = stacked.world.robots[0].y
+        nan = m.RefPlacement.FromString(good)
+        nan.world.robots[0].orientation = math.nan
+        for bad in (blue, two.SerializeToString(), stacked.SerializeToString(),
+                    nan.SerializeToString(), b"\xff" * 9, good + b"\x00" * MAX_PACKET):
+            assert ref._poses(bad, "KICKOFF", True) is None
+    finally:
+        fake.close()
+        ref.close()
+
+
+@pytest.mark.parametrize("args,words", [
+    (["--referee-to", "224.5.23.2:10003"], "--referee-to: 224.5.23.2 is not a unicast"),
+    (["--placements", "127.0.0.1:10004"], "--placements: they answer"),
+    (["--referee-to", "127.0.0.1:10003", "--placements", "0.0.0.0:1"],
+     "--placements: 0.0.0.0 is not a unicast"),
+])
+def test_a_bad_fake_referee_option_is_one_line_and_exit_2(args, words):
+    r = CliRunner().invoke(app, ["fake-sim", "--seconds", "0.1", "--wait", "0.01",
+                                 "--vision", f"127.0.0.1:{free_port()}",
+                                 "--commands", f"127.0.0.1:{free_port()}", *args])
+    assert r.exit_code == 2, r.output
+    lines = [line for line in r.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("pfnav: error: ") and words in lines[0]
+
+
+def test_fake_sim_with_the_referee_and_nobody_answering():
+    r = CliRunner().invoke(app, ["fake-sim", "--seconds", "0.1", "--wait", "0.01",
+                                 "--vision", f"127.0.0.1:{free_port()}",
+                                 "--commands", f"127.0.0.1:{free_port()}",
+                                 "--referee-to", f"127.0.0.1:{free_port()}",
+                                 "--placements", f"127.0.0.1:{free_port()}"])
+    assert r.exit_code == 0, r.output
+    assert "referee: commands 2, placements 0, bad_placements 0, no_placements 1" in r.stdout
+    assert "sending the referee's commands to 127.0.0.1:" in r.stderr

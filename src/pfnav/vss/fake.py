@@ -20,6 +20,7 @@ import dataclasses
 import select
 import socket
 import time
+from typing import Any
 
 from google.protobuf.message import DecodeError
 
@@ -55,6 +56,7 @@ class FakeSimulator:
         self.done = False
         self._in = listen(commands, "--commands")
         self._out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.referee: Any = None  # a vss.fakeref.FakeReferee where it plays the league's referee
 
     def environment(self) -> bytes:
         """This tick's vision packet."""
@@ -100,6 +102,8 @@ class FakeSimulator:
         ticks: list[tuple] = []
         started = time.perf_counter()
         try:
+            if self.referee is not None:
+                self.referee.start()
             for _ in range(game.config.ticks):
                 self._out.sendto(self.environment(), self.vision)
                 self.stats["frames"] += 1
@@ -123,6 +127,8 @@ class FakeSimulator:
                     ticks.append((game.ticks * game.dt, game.poses, game.ball,
                                   game.commands, tuple(game.score)))
                 game.settle(call)
+                if self.referee is not None:
+                    self.referee.settled(call)
         finally:
             self.done = True
         result = game.result(time.perf_counter() - started, ticks)
@@ -136,3 +142,5 @@ class FakeSimulator:
         """Close the sockets."""
         self._in.close()
         self._out.close()
+        if self.referee is not None:
+            self.referee.close()
