@@ -177,6 +177,8 @@ def vss_command(
             raise fail("--replacer: placements go to the referee: give --referee too")
         if referee is not None:
             place_to = address(replacer, "--replacer") if replacer is not None else REPLACER
+            _apart({"--vision": client.vision, "--referee": address(referee, "--referee")})
+            _apart({"--commands": client.target, "--replacer": place_to})
             client.referee = RefereeLink(client.strategy, client.yellow,
                                          address(referee, "--referee"), place_to,
                                          client.stats)
@@ -194,6 +196,13 @@ def vss_command(
     finally:
         client.close()
     typer.echo(_vss_line(stats, client.latency))
+
+
+def _apart(addresses: dict[str, tuple[str, int]]) -> None:
+    """Two options' addresses, which must differ (one socket cannot be both)."""
+    (a, first), (b, second) = addresses.items()
+    if first == second:
+        raise fail(f"{b}: {_where(second)} is {a}'s address too; give each its own port")
 
 
 def _where(address: tuple[str, int]) -> str:
@@ -251,6 +260,9 @@ def fake_sim_command(
             raise fail("--placements: they answer the referee's commands: give --referee-to")
         to = address(referee_to, "--referee-to") if referee_to is not None else None
         heard = address(placements, "--placements") if placements is not None else REPLACER
+        if to is not None:
+            _apart({"--vision": address(vision, "--vision"), "--referee-to": to})
+            _apart({"--commands": address(commands, "--commands"), "--placements": heard})
         fake = FakeSimulator(config, remote, address(vision, "--vision"),
                              address(commands, "--commands"), wait_s=wait)
         if to is not None:

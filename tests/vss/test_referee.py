@@ -276,6 +276,9 @@ def test_a_flood_of_commands_is_read_a_burst_at_a_time():
     (["--referee", "127.0.0.1:10003", "--replacer", "255.255.255.255:10004"],
      "--replacer: 255.255.255.255 is not a unicast"),
     (["--replacer", "127.0.0.1:10004"], "--replacer: placements go to the referee"),
+    (["--referee", "127.0.0.1:10002"], "--referee: 127.0.0.1:10002 is --vision's address"),
+    (["--referee", "127.0.0.1:10003", "--replacer", "127.0.0.1:20011"],
+     "--replacer: 127.0.0.1:20011 is --commands's address"),
 ])
 def test_a_bad_referee_option_is_one_line_and_exit_2(args, words):
     r = CliRunner().invoke(app, ["vss", "--seconds", "0.1", *args])
@@ -371,6 +374,8 @@ def test_the_fake_refuses_an_illegal_or_foreign_placement():
     (["--placements", "127.0.0.1:10004"], "--placements: they answer"),
     (["--referee-to", "127.0.0.1:10003", "--placements", "0.0.0.0:1"],
      "--placements: 0.0.0.0 is not a unicast"),
+    (["--referee-to", "127.0.0.1:9", "--placements", "127.0.0.1:8", "--commands",
+      "127.0.0.1:8"], "--placements: 127.0.0.1:8 is --commands's address"),
 ])
 def test_a_bad_fake_referee_option_is_one_line_and_exit_2(args, words):
     r = CliRunner().invoke(app, ["fake-sim", "--seconds", "0.1", "--wait", "0.01",
