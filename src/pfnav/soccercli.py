@@ -166,22 +166,17 @@ def vss_command(
     --referee it stops on the referee's STOP and HALT and answers each foul with a
     placement."""
     from pfnav.vss.client import VssClient, address
-    from pfnav.vss.referee import REPLACER, RefereeLink
+    from pfnav.vss.referee import RefereeLink
 
     with user_errors():
         if seconds is not None and not seconds > 0:
             raise fail(f"--seconds: expected a positive number (got {seconds})")
         client = VssClient(team, strategy, address(vision, "--vision"),
                            address(commands, "--commands"), rate_hz=rate, silence_s=silence)
-        if replacer is not None and referee is None:
-            raise fail("--replacer: placements go to the referee: give --referee too")
-        if referee is not None:
-            place_to = address(replacer, "--replacer") if replacer is not None else REPLACER
-            _apart({"--vision": client.vision, "--referee": address(referee, "--referee")})
-            _apart({"--commands": client.target, "--replacer": place_to})
-            client.referee = RefereeLink(client.strategy, client.yellow,
-                                         address(referee, "--referee"), place_to,
-                                         client.stats)
+        ref = _referee(referee, replacer, ("--referee", "--replacer"), client.vision,
+                       client.target)
+        if ref is not None:
+            client.referee = RefereeLink(client.strategy, client.yellow, *ref, client.stats)
         client.open()
     typer.echo(f"pfnav vss: {team} ({strategy}) listening for vision on "
                f"{_where(client.vision)}, sending commands to {_where(client.target)}",
@@ -198,11 +193,28 @@ def vss_command(
     typer.echo(_vss_line(stats, client.latency))
 
 
-def _apart(addresses: dict[str, tuple[str, int]]) -> None:
-    """Two options' addresses, which must differ (one socket cannot be both)."""
-    (a, first), (b, second) = addresses.items()
-    if first == second:
-        raise fail(f"{b}: {_where(second)} is {a}'s address too; give each its own port")
+def _referee(referee: str | None, placements: str | None, options: tuple[str, str],
+             vision: tuple[str, int], commands: tuple[str, int]
+             ) -> tuple[tuple[str, int], tuple[str, int]] | None:
+    """The referee's commands' address and its placements' (``options`` name the two), or
+    None where the referee does not play; neither may be the vision's or commands' own
+    address (one socket cannot be both: on Linux both would bind and one go deaf)."""
+    from pfnav.vss.client import address
+    from pfnav.vss.referee import REPLACER
+
+    if referee is None:
+        if placements is not None:
+            raise fail(f"{options[1]}: placements answer the referee's commands: give "
+                       f"{options[0]} too")
+        return None
+    ref = address(referee, options[0])
+    placed = address(placements, options[1]) if placements is not None else REPLACER
+    for name, mine, other, theirs in ((options[0], ref, "--vision", vision),
+                                      (options[1], placed, "--commands", commands)):
+        if mine == theirs:
+            raise fail(f"{name}: {_where(mine)} is {other}'s address too; give each its "
+                       "own port")
+    return ref, placed
 
 
 def _where(address: tuple[str, int]) -> str:
@@ -245,7 +257,6 @@ def fake_sim_command(
     from pfnav.vss.client import address
     from pfnav.vss.fake import FakeSimulator
     from pfnav.vss.fakeref import FakeReferee
-    from pfnav.vss.referee import REPLACER
 
     with user_errors():
         if remote not in ("blue", "yellow"):
@@ -256,26 +267,21 @@ def fake_sim_command(
         sides = {"blue": "idle", "yellow": "idle"}  # the remote team's: named "remote"
         sides["yellow" if remote == "blue" else "blue"] = opponent
         config = match_config(seconds=seconds, seed=seed, **sides)
-        if placements is not None and referee_to is None:
-            raise fail("--placements: they answer the referee's commands: give --referee-to")
-        to = address(referee_to, "--referee-to") if referee_to is not None else None
-        heard = address(placements, "--placements") if placements is not None else REPLACER
-        if to is not None:
-            _apart({"--vision": address(vision, "--vision"), "--referee-to": to})
-            _apart({"--commands": address(commands, "--commands"), "--placements": heard})
+        ref = _referee(referee_to, placements, ("--referee-to", "--placements"),
+                       address(vision, "--vision"), address(commands, "--commands"))
         fake = FakeSimulator(config, remote, address(vision, "--vision"),
                              address(commands, "--commands"), wait_s=wait)
-        if to is not None:
+        if ref is not None:
             try:
-                fake.referee = FakeReferee(fake, to, heard)
+                fake.referee = FakeReferee(fake, *ref)
             except BaseException:
                 fake.close()
                 raise
     typer.echo(f"pfnav fake-sim: sending vision to {_where(fake.vision)}, listening for "
                f"{remote}'s commands on {_where(fake.commands)}", err=True)
-    if to is not None:
-        typer.echo(f"pfnav fake-sim: sending the referee's commands to {_where(to)}, "
-                   f"listening for placements on {_where(heard)}", err=True)
+    if ref is not None:
+        typer.echo(f"pfnav fake-sim: sending the referee's commands to {_where(ref[0])}, "
+                   f"listening for placements on {_where(ref[1])}", err=True)
     try:
         result = fake.play()
     finally:

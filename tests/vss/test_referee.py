@@ -275,7 +275,8 @@ def test_a_flood_of_commands_is_read_a_burst_at_a_time():
     (["--referee", "10003"], "--referee: expected HOST:PORT"),
     (["--referee", "127.0.0.1:10003", "--replacer", "255.255.255.255:10004"],
      "--replacer: 255.255.255.255 is not a unicast"),
-    (["--replacer", "127.0.0.1:10004"], "--replacer: placements go to the referee"),
+    (["--replacer", "127.0.0.1:10004"],
+     "--replacer: placements answer the referee's commands: give --referee too"),
     (["--referee", "127.0.0.1:10002"], "--referee: 127.0.0.1:10002 is --vision's address"),
     (["--referee", "127.0.0.1:10003", "--replacer", "127.0.0.1:20011"],
      "--replacer: 127.0.0.1:20011 is --commands's address"),
@@ -371,7 +372,8 @@ def test_the_fake_refuses_an_illegal_or_foreign_placement():
 
 @pytest.mark.parametrize("args,words", [
     (["--referee-to", "224.5.23.2:10003"], "--referee-to: 224.5.23.2 is not a unicast"),
-    (["--placements", "127.0.0.1:10004"], "--placements: they answer"),
+    (["--placements", "127.0.0.1:10004"],
+     "--placements: placements answer the referee's commands: give --referee-to too"),
     (["--referee-to", "127.0.0.1:10003", "--placements", "0.0.0.0:1"],
      "--placements: 0.0.0.0 is not a unicast"),
     (["--referee-to", "127.0.0.1:9", "--placements", "127.0.0.1:8", "--commands",
