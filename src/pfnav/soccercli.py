@@ -154,11 +154,21 @@ def vss_command(
                                   "silent this long (s)."),
     rate: Rate = 60.0,
     wheel_radius: WheelRadius = "firasim",
+    referee: Optional[str] = typer.Option(
+        None, "--referee", help="Play under the league's referee (VSSReferee): listen for "
+        "its commands on this HOST:PORT (its default is a multicast group: point it at "
+        "127.0.0.1)."),
+    replacer: Optional[str] = typer.Option(
+        None, "--replacer", help="With --referee: the HOST:PORT placements go to "
+        "(default 127.0.0.1:10004, VSSReferee's port)."),
 ):
     """Play a team on FIRASim's protocol: vision packets in, wheel commands out.
 
-    It stops after --seconds (default: when interrupted); --rate is the simulator's."""
+    It stops after --seconds (default: when interrupted); --rate is the simulator's. With
+    --referee it stops on the referee's STOP and HALT and answers each foul with a
+    placement."""
     from pfnav.vss.client import VssClient, address
+    from pfnav.vss.referee import RefereeLink
 
     with user_errors():
         if seconds is not None and not seconds > 0:
@@ -166,10 +176,17 @@ def vss_command(
         client = VssClient(team, strategy, address(vision, "--vision"),
                            address(commands, "--commands"), rate_hz=rate, silence_s=silence,
                            wheel_radius=wheel_radius)
+        ref = _referee(referee, replacer, ("--referee", "--replacer"), client.vision,
+                       client.target)
+        if ref is not None:
+            client.referee = RefereeLink(client.strategy, client.yellow, *ref, client.stats)
         client.open()
     typer.echo(f"pfnav vss: {team} ({strategy}) listening for vision on "
                f"{_where(client.vision)}, sending commands to {_where(client.target)} "
                f"(rad/s over a {client.wheel_radius:g} m wheel)", err=True)
+    if client.referee is not None:
+        typer.echo(f"pfnav vss: listening for the referee on {_where(client.referee.referee)},"
+                   f" sending placements to {_where(client.referee.replacer)}", err=True)
     try:
         stats = client.run(seconds)
     except KeyboardInterrupt:
@@ -177,6 +194,30 @@ def vss_command(
     finally:
         client.close()
     typer.echo(_vss_line(stats, client.latency))
+
+
+def _referee(referee: str | None, placements: str | None, options: tuple[str, str],
+             vision: tuple[str, int], commands: tuple[str, int]
+             ) -> tuple[tuple[str, int], tuple[str, int]] | None:
+    """The referee's commands' address and its placements' (``options`` name the two), or
+    None where the referee does not play; neither may be the vision's or commands' own
+    address (one socket cannot be both: on Linux both would bind and one go deaf)."""
+    from pfnav.vss.client import address
+    from pfnav.vss.referee import REPLACER
+
+    if referee is None:
+        if placements is not None:
+            raise fail(f"{options[1]}: placements answer the referee's commands: give "
+                       f"{options[0]} too")
+        return None
+    ref = address(referee, options[0])
+    placed = address(placements, options[1]) if placements is not None else REPLACER
+    for name, mine, other, theirs in ((options[0], ref, "--vision", vision),
+                                      (options[1], placed, "--commands", commands)):
+        if mine == theirs:
+            raise fail(f"{name}: {_where(mine)} is {other}'s address too; give each its "
+                       "own port")
+    return ref, placed
 
 
 def _where(address: tuple[str, int]) -> str:
@@ -193,6 +234,37 @@ def _vss_line(stats: dict, latency) -> str:
     return line
 
 
+def _fake_simulator(remote, opponent, seconds, seed, vision, commands, wait, wheel_radius,
+                    referee_to, placements):
+    """fake-sim's simulator (and its referee, with --referee-to), its options checked: the
+    FakeSimulator and the referee's (commands, placements) addresses, or None."""
+    from pfnav.soccer.teams import make
+    from pfnav.vss.client import address
+    from pfnav.vss.fake import FakeSimulator
+    from pfnav.vss.fakeref import FakeReferee
+
+    if remote not in ("blue", "yellow"):
+        raise fail(f"--remote: expected 'blue' or 'yellow' (got '{remote}')")
+    if not 0.0 < wait <= 60.0:
+        raise fail(f"--wait: expected a number of seconds in (0, 60] (got {wait})")
+    make(opponent, option="--opponent")  # a bad one named as the option it came from
+    sides = {"blue": "idle", "yellow": "idle"}  # the remote team's: named "remote"
+    sides["yellow" if remote == "blue" else "blue"] = opponent
+    config = match_config(seconds=seconds, seed=seed, **sides)
+    ref = _referee(referee_to, placements, ("--referee-to", "--placements"),
+                   address(vision, "--vision"), address(commands, "--commands"))
+    fake = FakeSimulator(config, remote, address(vision, "--vision"),
+                         address(commands, "--commands"), wait_s=wait,
+                         wheel_radius=wheel_radius)
+    if ref is not None:
+        try:
+            fake.referee = FakeReferee(fake, *ref)
+        except BaseException:
+            fake.close()
+            raise
+    return fake, ref
+
+
 @soccer_app.command("fake-sim")
 def fake_sim_command(
     remote: str = typer.Option("blue", "--remote", help="The team a client plays over the "
@@ -205,30 +277,31 @@ def fake_sim_command(
     commands: Commands = "127.0.0.1:20011",
     wait: float = typer.Option(0.5, "--wait", help="How long to wait a frame for commands."),
     wheel_radius: WheelRadius = "firasim",
+    referee_to: Optional[str] = typer.Option(
+        None, "--referee-to", help="Play the league's referee too: send the remote team "
+        "VSSRef commands at this HOST:PORT (its vss --referee) and take its placements."),
+    placements: Optional[str] = typer.Option(
+        None, "--placements", help="With --referee-to: the HOST:PORT to hear placements on "
+        "(default 127.0.0.1:10004)."),
 ):
-    """A fake FIRASim: pfnav's match on the league's protocol, in lockstep with a client."""
-    from pfnav.soccer.teams import make
-    from pfnav.vss.client import address
-    from pfnav.vss.fake import FakeSimulator
+    """A fake FIRASim: pfnav's match on the league's protocol, in lockstep with a client.
 
+    With --referee-to it sends the remote team a KICKOFF at each kick-off and a FREE_BALL at
+    each free ball, waits up to --wait for its placement, then GAME_ON."""
     with user_errors():
-        if remote not in ("blue", "yellow"):
-            raise fail(f"--remote: expected 'blue' or 'yellow' (got '{remote}')")
-        if not 0.0 < wait <= 60.0:
-            raise fail(f"--wait: expected a number of seconds in (0, 60] (got {wait})")
-        make(opponent, option="--opponent")  # a bad one named as the option it came from
-        sides = {"blue": "idle", "yellow": "idle"}  # the remote team's: named "remote"
-        sides["yellow" if remote == "blue" else "blue"] = opponent
-        config = match_config(seconds=seconds, seed=seed, **sides)
-        fake = FakeSimulator(config, remote, address(vision, "--vision"),
-                             address(commands, "--commands"), wait_s=wait,
-                             wheel_radius=wheel_radius)
+        fake, ref = _fake_simulator(remote, opponent, seconds, seed, vision, commands, wait,
+                                    wheel_radius, referee_to, placements)
     typer.echo(f"pfnav fake-sim: sending vision to {_where(fake.vision)}, listening for "
                f"{remote}'s commands on {_where(fake.commands)} (rad/s over a "
                f"{fake.wheel_radius:g} m wheel)", err=True)
+    if ref is not None:
+        typer.echo(f"pfnav fake-sim: sending the referee's commands to {_where(ref[0])}, "
+                   f"listening for placements on {_where(ref[1])}", err=True)
     try:
         result = fake.play()
     finally:
         fake.close()
     typer.echo(result.summary())
     typer.echo(", ".join(f"{k} {v}" for k, v in fake.stats.items()))
+    if fake.referee is not None:
+        typer.echo("referee: " + ", ".join(f"{k} {v}" for k, v in fake.referee.stats.items()))

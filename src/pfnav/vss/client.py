@@ -43,6 +43,7 @@ import statistics
 import time
 from collections import deque
 from collections.abc import Iterator
+from typing import Any
 
 from google.protobuf.message import DecodeError
 
@@ -212,6 +213,7 @@ class VssClient:
         self.latency = Latency()
         self._in: socket.socket | None = None
         self._out: socket.socket | None = None
+        self.referee: Any = None  # a vss.referee.RefereeLink where the league's referee plays
 
     # -- the pure part: bytes in, bytes out --------------------------------------------
 
@@ -328,6 +330,8 @@ class VssClient:
         if frame is None:
             self.stats["dropped"] += 1
             return None
+        if self.referee is not None and self.referee.stopped:
+            return self.packet([(0.0, 0.0)] * 3)
         wheels = self.strategy.act(frame)
         return self.packet(wheels)
 
@@ -337,6 +341,8 @@ class VssClient:
         """Bind the vision address; a socket to send from."""
         self._in = listen(self.vision, "--vision")
         self._out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        if self.referee is not None:
+            self.referee.open()
 
     def close(self) -> None:
         """Close the sockets."""
@@ -344,6 +350,8 @@ class VssClient:
             if s is not None:
                 s.close()
         self._in = self._out = None
+        if self.referee is not None:
+            self.referee.close()
 
     def _send(self, data: bytes) -> None:
         assert self._out is not None
@@ -363,9 +371,17 @@ class VssClient:
         heard = time.monotonic()
         stopped = False
         while time.monotonic() < end and not (until is not None and until()):
-            ready, _, _ = select.select([self._in], [], [], min(0.05, self.silence_s))
+            link = self.referee
+            ref = link.socket if link is not None else None
+            ready, _, _ = select.select([self._in] + ([ref] if ref is not None else []), [], [],
+                                        min(0.05, self.silence_s))
             now = time.monotonic()
-            if not ready:
+            if link is not None and ref in ready:
+                was = link.stopped
+                link.serve()
+                if link.stopped and not was:
+                    self._send(self.packet([(0.0, 0.0)] * 3))  # at once, not next frame
+            if self._in not in ready:
                 if not stopped and now - heard > self.silence_s:
                     self._send(self.packet([(0.0, 0.0)] * 3))
                     self.stats["stops"] += 1
