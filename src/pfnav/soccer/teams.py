@@ -1,5 +1,5 @@
 """Strategies by name: the registered ones (``strategy.STRATEGIES``: ``pfnav``,
-``chaser``, ``idle``) or, for a caller in its own process (the command line, Python), any
+``chaser``, ``idle``, ``univector``) or, for a caller in its own process (the command line, Python), any
 importable ``module:Class``.
 
 A spec from outside the process (the viewer's WebSocket) is made with
@@ -17,6 +17,7 @@ from collections.abc import Callable
 from typing import cast
 
 import pfnav.soccer.roles  # noqa: F401 - registers "pfnav"
+import pfnav.soccer.univector  # noqa: F401 - registers "univector"
 from pfnav.errors import PfnavError, cut, unknown
 from pfnav.robot.drive import DiffDrive
 from pfnav.soccer.strategy import STRATEGIES, Strategy
