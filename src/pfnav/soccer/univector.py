@@ -51,6 +51,10 @@ TURN_GAIN = 10.0
 #: within ``AT_PLACE`` (m).
 PLACE_GAIN = 6.0
 AT_PLACE = 0.01
+#: A robot spins with the ball within its reach and this (m) of its centre; one not the
+#: keeper only with the ball no more than ``SPIN_AHEAD`` (m) ahead of its centre along x.
+SPIN_MARGIN = 0.01
+SPIN_AHEAD = 0.0
 #: The attacker's run-up that the walls must leave room for behind the ball (m).
 RUN_UP = 0.05
 #: The midfielder keeps its centre this far in front of its goal area (m, a robot's reach).
@@ -67,9 +71,9 @@ class Univector:
     ``clear`` (1: the keeper clears a slow ball in its area; 0: it holds its line)."""
 
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
-                 push: float = 0.05, lookahead: float = 0.1, contest: float = 0.15,
+                 push: float = 0.05, lookahead: float = 0.0, contest: float = 0.15,
                  cover: float = 0.3, follow: float = 0.3, switch_m: float = 0.1,
-                 clear: float = 1.0):
+                 clear: float = 1.0, clear_v: float = CLEAR_V, spin: float = 1.0):
         self.robot = DiffDrive() if robot is None else robot
         checks.number(rate_hz, "rate_hz", gt=0.0, le=10_000.0)
         self.push = checks.number(push, "push", ge=0.0, le=0.5)
@@ -79,7 +83,10 @@ class Univector:
         self.follow = checks.number(follow, "follow", ge=0.0, le=LENGTH)
         self.switch_m = checks.number(switch_m, "switch_m", ge=0.0, le=10.0)
         self.clear = checks.number(clear, "clear", ge=0.0, le=1.0) >= 0.5
+        self.clear_v = checks.number(clear_v, "clear_v", ge=0.0, le=10.0)
+        self.spin = checks.number(spin, "spin", ge=0.0, le=1.0) >= 0.5
         self.back = self.robot.half + BALL_RADIUS
+        self.touch2 = (self.robot.reach + BALL_RADIUS + SPIN_MARGIN) ** 2
         self.reset()
 
     def reset(self) -> None:
@@ -92,8 +99,10 @@ class Univector:
         """On its line where the ball would cross it; a slow ball in its area cleared."""
         robot = self.robot
         bx, by = frame.ball
+        if (spun := self.spun(pose, frame, True)) is not None:
+            return spun
         if (self.clear and in_goal_area(bx, by, left=True) and bx > pose[0]
-                and math.hypot(*frame.ball_velocity) < CLEAR_V):
+                and math.hypot(*frame.ball_velocity) < self.clear_v):
             return drive_at(pose, frame.ball, robot.max_speed, robot)
         y = place_y(robot, frame)
         x, py, theta = pose
@@ -109,6 +118,19 @@ class Univector:
             return max(-top, min(top, -half)), max(-top, min(top, half))
         return self.go(pose, (KEEPER_X, y))
 
+    def spun(self, pose, frame: TeamFrame, keeper: bool) -> tuple[float, float] | None:
+        """A spin that sweeps the ball against the robot toward the other end (the
+        keeper's, always; another's in its own half with the ball not ahead of it), or
+        None."""
+        bx, by = frame.ball
+        x, y, _ = pose
+        if not self.spin or (bx - x) ** 2 + (by - y) ** 2 > self.touch2:
+            return None
+        if not keeper and (bx > 0.5 * LENGTH or bx > x + SPIN_AHEAD):
+            return None
+        top = self.robot.max_speed
+        return (top, -top) if by > y else (-top, top)  # clockwise sweeps +y toward +x
+
     def go(self, pose, place) -> tuple[float, float]:
         """To ``place`` at full speed, slowing over the last stretch; still there."""
         d = math.hypot(place[0] - pose[0], place[1] - pose[1])
@@ -120,6 +142,8 @@ class Univector:
         """Robot ``k`` on the univector field to the point ``push`` beyond the (led) ball,
         turned away from the nearest robot it avoids."""
         robot = self.robot
+        if (spun := self.spun(pose, frame, False)) is not None:
+            return spun
         x, y, _ = pose
         bx = frame.ball[0] + self.lookahead * frame.ball_velocity[0]
         by = frame.ball[1] + self.lookahead * frame.ball_velocity[1]
