@@ -55,6 +55,9 @@ AT_PLACE = 0.01
 #: keeper only with the ball no more than ``SPIN_AHEAD`` (m) ahead of its centre along x.
 SPIN_MARGIN = 0.01
 SPIN_AHEAD = 0.0
+#: The attacker runs through the ball from within this cone behind it (m across per m
+#: back, about 27°), else it goes round to the point ``stage`` behind it first.
+STAGE_CONE = 0.5
 #: The attacker's run-up that the walls must leave room for behind the ball (m).
 RUN_UP = 0.05
 #: The midfielder keeps its centre this far in front of its goal area (m, a robot's reach).
@@ -73,7 +76,8 @@ class Univector:
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
                  push: float = 0.05, lookahead: float = 0.0, contest: float = 0.15,
                  cover: float = 0.3, follow: float = 0.3, switch_m: float = 0.1,
-                 clear: float = 1.0, clear_v: float = CLEAR_V, spin: float = 1.0):
+                 clear: float = 1.0, clear_v: float = CLEAR_V, spin: float = 1.0,
+                 gain: float = 10.0, stage: float = 0.0):
         self.robot = DiffDrive() if robot is None else robot
         checks.number(rate_hz, "rate_hz", gt=0.0, le=10_000.0)
         self.push = checks.number(push, "push", ge=0.0, le=0.5)
@@ -84,6 +88,8 @@ class Univector:
         self.switch_m = checks.number(switch_m, "switch_m", ge=0.0, le=10.0)
         self.clear = checks.number(clear, "clear", ge=0.0, le=1.0) >= 0.5
         self.clear_v = checks.number(clear_v, "clear_v", ge=0.0, le=10.0)
+        self.stage = checks.number(stage, "stage", ge=0.0, le=0.5)
+        self.gain = checks.number(gain, "gain", gt=0.0, le=100.0)
         self.spin = checks.number(spin, "spin", ge=0.0, le=1.0) >= 0.5
         self.back = self.robot.half + BALL_RADIUS
         self.touch2 = (self.robot.reach + BALL_RADIUS + SPIN_MARGIN) ** 2
@@ -156,7 +162,13 @@ class Univector:
                                    WIDTH)
         a = asked if fitted is None else fitted
         c, s = math.cos(a), math.sin(a)
-        tx, ty = bx + self.push * c, by + self.push * s
+        # Behind the ball (within the cone behind it), the point beyond it; else first
+        # the point ``stage`` behind it, so that the spirals bring it round the ball.
+        along = (x - bx) * c + (y - by) * s
+        across = abs((y - by) * c - (x - bx) * s)
+        lead = self.push if (not self.stage or along < 0.0
+                             and across < STAGE_CONE * -along + AT_PLACE) else -self.stage
+        tx, ty = bx + lead * c, by + lead * s
         px = c * (x - tx) + s * (y - ty)
         py = -s * (x - tx) + c * (y - ty)
         phi = move_to_goal(px, py, SPIRAL_RADIUS, SPIRAL_GAIN) + a
@@ -183,7 +195,7 @@ class Univector:
             if g > 1e-3:
                 phi += g * wrap(math.atan2(y - oy, x - ox) - phi)
         return drive_at(pose, (x + CARROT * math.cos(phi), y + CARROT * math.sin(phi)),
-                        robot.max_speed, robot)
+                        robot.max_speed, robot, self.gain)
 
     def midfielder(self, pose, frame: TeamFrame) -> tuple[float, float]:
         """Covering the ball from its own goal in its own half; following the attack in
