@@ -14,6 +14,9 @@
 - **midfielder** (the other): with the ball in its own half, it covers on the line from
   its goal's centre to the ball, ``cover`` from the ball (out of its goal area); in the
   opponent half it follows the attack, ``follow`` behind the ball on its line to the goal.
+- A robot with the ball against it (the keeper anywhere, the others in their own half with
+  the ball not ahead of them) **spins**, the face that meets the ball sweeping it toward
+  the other end.
 
 Every robot runs at full speed (no dynamic window, no planner): each command is a heading
 and a speed (``strategy.drive_at``). Per tick it loops over plain floats; the settings are
@@ -71,7 +74,12 @@ class Univector:
     leads to), ``lookahead`` (s the ball is led by along its velocity), ``contest`` (m:
     opponents nearer the ball are not avoided), ``cover`` and ``follow`` (m, the
     midfielder's distances from the ball), ``switch_m`` (m, the attacker's hysteresis),
-    ``clear`` (1: the keeper clears a slow ball in its area; 0: it holds its line)."""
+    ``clear`` (1: the keeper clears a ball in its area slower than ``clear_v`` m/s; 0: it
+    holds its line), ``spin`` (1: a robot with the ball against it spins it away),
+    ``gain`` (rad/s per rad of heading error, ``drive_at``'s) and ``stage`` (m: from
+    outside the cone behind the ball, the attacker goes round to this far behind it first;
+    0, the default, follows the field to the point beyond the ball from anywhere). Each is
+    checked here: a bad one is a one-line error naming it."""
 
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
                  push: float = 0.05, lookahead: float = 0.0, contest: float = 0.15,
@@ -111,7 +119,7 @@ class Univector:
                 and math.hypot(*frame.ball_velocity) < self.clear_v):
             return drive_at(pose, frame.ball, robot.max_speed, robot)
         y = place_y(robot, frame)
-        x, py, theta = pose
+        x, _, theta = pose
         if abs(x - KEEPER_X) < ON_LINE:
             if abs(math.cos(theta)) < ALONG:
                 return keep_line(robot, pose, y)
