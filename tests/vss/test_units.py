@@ -8,7 +8,7 @@ import threading
 from pathlib import Path
 
 import pytest
-from google.protobuf import descriptor_pb2, descriptor_pool, json_format, message_factory
+from google.protobuf import json_format
 from typer.testing import CliRunner
 
 from pfnav.cli import app
@@ -33,33 +33,8 @@ PROTO_2020 = Path(__file__).parent / "proto2020"
 def _classes_2020() -> dict:
     """FIRASim's 2020 messages, built from tests/vss/proto2020 in a pool of their own
     (with the package's reader of the .proto files)."""
-    pool = descriptor_pool.DescriptorPool()
-    parsed = {name: m.parse((PROTO_2020 / name).read_text("utf-8"))
-              for name in ("common.proto", "packet.proto")}
-    where = {msg: pkg for pkg, _, messages in parsed.values() for msg in messages}
-    classes = {}
-    scalars = {"double": descriptor_pb2.FieldDescriptorProto.TYPE_DOUBLE,
-               "uint32": descriptor_pb2.FieldDescriptorProto.TYPE_UINT32}
-    for name, (package, imports, messages) in parsed.items():
-        proto = descriptor_pb2.FileDescriptorProto(name=name, package=package, syntax="proto3")
-        proto.dependency.extend(imports)
-        for msg, fields in messages.items():
-            mp = proto.message_type.add(name=msg)
-            for repeated, kind, field, number in fields:
-                fp = mp.field.add(name=field, number=number, json_name=field)
-                fp.label = (descriptor_pb2.FieldDescriptorProto.LABEL_REPEATED if repeated
-                            else descriptor_pb2.FieldDescriptorProto.LABEL_OPTIONAL)
-                if kind in scalars:
-                    fp.type = scalars[kind]
-                else:
-                    simple = kind.rsplit(".", 1)[-1]
-                    fp.type = descriptor_pb2.FieldDescriptorProto.TYPE_MESSAGE
-                    fp.type_name = f".{where[simple]}.{simple}"
-        pool.Add(proto)
-        for msg in messages:
-            classes[msg] = message_factory.GetMessageClass(
-                pool.FindMessageTypeByName(f"{package}.{msg}"))
-    return classes
+    return m.build({name: (PROTO_2020 / name).read_text("utf-8")
+                    for name in ("common.proto", "packet.proto")})
 
 
 OLD = _classes_2020()

@@ -31,6 +31,7 @@ import math
 
 from pfnav import checks
 from pfnav.robot.drive import DiffDrive
+from pfnav.robot.settings import Approach
 from pfnav.robot.univector import feasible_approach, move_to_goal
 from pfnav.soccer.attack import aim
 from pfnav.soccer.field import AREA_DEPTH, BALL_RADIUS, LENGTH, WIDTH, in_goal_area
@@ -39,11 +40,12 @@ from pfnav.soccer.strategy import TeamFrame, drive_at, strategy
 from pfnav.units import wrap
 
 #: Lim, Choi, Kim & Kim (IFAC 2008)'s evolved constants (m): the spirals' radius de and
-#: gain kr, the avoidance's full-weight gap dmin and width δ.
-SPIRAL_RADIUS = 0.0537
-SPIRAL_GAIN = 0.0415
-AVOID_DISTANCE = 0.0348
-AVOID_WIDTH = 0.0457
+#: gain kr, the avoidance's full-weight gap dmin and width δ (the Navigator's own, said once
+#: in its ``Approach`` settings).
+SPIRAL_RADIUS = Approach.spiral_radius
+SPIRAL_GAIN = Approach.spiral_gain
+AVOID_DISTANCE = Approach.avoid_distance
+AVOID_WIDTH = Approach.avoid_width
 #: A heading is driven at by a point this far along it (m; ``drive_at`` takes a point).
 CARROT = 0.1
 #: The keeper's line turn: facing within this of along the line (|cos θ| below it), it

@@ -71,10 +71,19 @@ def parse(text: str) -> tuple[str, list[str], dict[str, list[tuple[bool, str, st
 
 
 def _build(files: tuple[str, ...]) -> dict[str, Any]:
+    """The message classes of the package's ``proto/`` files (``build``)."""
+    folder = resources.files("pfnav.vss").joinpath("proto")
+    return build({name: folder.joinpath(name).read_text("utf-8") for name in files})
+
+
+def build(texts: dict[str, str]) -> dict[str, Any]:
+    """Message classes (and enums, as name → number) by simple name, from .proto texts by
+    file name (in dependency order), in a descriptor pool of their own: two protocols that
+    both name a ``Robot`` do not clash."""
     pool = descriptor_pool.DescriptorPool()
     parsed, enumed = {}, {}
-    for name in files:
-        text = resources.files("pfnav.vss").joinpath("proto").joinpath(name).read_text("utf-8")
+    files = tuple(texts)
+    for name, text in texts.items():
         parsed[name], enumed[name] = parse(text), enums(text)
     where = {msg: pkg for pkg, _, messages in parsed.values() for msg in messages}
     kinds = {e: parsed[name][0] for name in files for e in enumed[name]}
