@@ -66,19 +66,32 @@ def test_a_ball_off_target_is_no_goal():
 
 
 def test_the_free_ball_rule_fires_in_a_match():
-    r = play(MatchConfig(seconds=10.5, blue="idle", yellow="idle"), start=(AWAY, (0.3, 0.3)))
-    assert len(r.free_balls) == 1 and r.free_balls[0] == pytest.approx(10.0, abs=0.02)
+    r = play(MatchConfig(seconds=5.5, blue="idle", yellow="idle"), start=(AWAY, (0.3, 0.3)))
+    assert len(r.free_balls) == 1 and r.free_balls[0] == pytest.approx(5.0, abs=0.02)
+    assert r.fouls == [(r.free_balls[0], "free-ball", "")]
     t = r.free_balls[0]
     after = next(tick for tick in r.ticks if tick[0] > t + 1e-9)
     assert after[2] == pytest.approx((0.375, 0.25), abs=1e-3)
-    assert r.ball_stuck_s == pytest.approx(10.5, abs=0.05)
+    assert r.ball_stuck_s == pytest.approx(5.5, abs=0.05)
 
 
-def test_two_periods_kick_off_again_at_half_time():
+def test_two_periods_change_ends_and_kick_off_again_at_half_time():
     r = play(MatchConfig(seconds=4.0, blue="chaser", yellow="chaser", periods=2), record=True)
     half = r.ticks[len(r.ticks) // 2]  # the first tick of the second half
     assert half[2] == pytest.approx((0.75, 0.65), abs=1e-3)
-    assert half[1][5][0] == pytest.approx(0.85, abs=0.02)  # yellow kicks off the second
+    assert all(p[0] > 0.75 for p in half[1][:3])  # blue on the right now
+    assert half[1][5][0] == pytest.approx(0.65, abs=0.02)  # yellow kicks off the second
+
+
+def test_after_half_time_the_goal_at_x_0_is_yellows_and_scores_for_blue():
+    game = Game(MatchConfig(seconds=2.0, blue="idle", yellow="idle", periods=2))
+    while game.ticks < game.config.ticks // 2:
+        game.settle(game.tick())
+    game.physics.place(game.physics.state()[0], (0.15, 0.5), (-1.5, 0.0))  # past the keeper
+    game.poses, game.ball, game.ball_velocity = game.physics.state()
+    for _ in range(30):
+        game.settle(game.tick())
+    assert game.score == [1, 0] and game.goals[0][1] == "blue"
 
 
 def test_the_same_seed_gives_the_same_record_byte_for_byte(tmp_path):

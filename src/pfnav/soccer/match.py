@@ -5,6 +5,13 @@ the goal at x = 0 unless ``blue_left`` is False. Each team sees the camera's fra
 own view (``strategy.TeamFrame``). The seed draws the camera's noise and a small jitter of
 the places at each restart (±1 cm, ±0.2 rad), so that two seeds give two matches; the same
 seed gives the same match, to the bit.
+
+The referee is ``soccer/referee`` (VSSReferee's rules). At each restart (the kick-off,
+after a goal, each foul, half time) each team's strategy places its robots
+(``Strategy.placement``, in its own view; ``soccer/placement``); a missing or illegal
+placement is put on the referee's default, the goalkeeper's place given to the team's
+goalkeeper by VSSReferee's rule (the robot longest in its goal area). With two periods
+the teams change ends at half time and the team that did not kick off first kicks off.
 """
 
 from __future__ import annotations
@@ -17,10 +24,26 @@ import numpy as np
 from pfnav import checks
 from pfnav.errors import cut
 from pfnav.robot.drive import DiffDrive
+from pfnav.soccer import placement
 from pfnav.soccer.camera import Camera
-from pfnav.soccer.field import LENGTH, WIDTH, mirror_poses
+from pfnav.soccer.field import (
+    AREA_DEPTH,
+    CENTRE,
+    FREE_BALL_X,
+    FREE_BALL_Y,
+    LENGTH,
+    WIDTH,
+    mirror_poses,
+)
 from pfnav.soccer.physics import Physics
-from pfnav.soccer.referee import FREE_BALL, GOAL_LEFT, GOAL_RIGHT, Referee, free_ball, kick_off
+from pfnav.soccer.referee import (
+    FOULS,
+    FREE_BALL,
+    GOAL_LEFT,
+    GOAL_RIGHT,
+    Referee,
+    kick_off,
+)
 from pfnav.soccer.result import MAX_SECONDS, MAX_TICKS, TEAMS, MatchConfig, MatchResult, TickRecord
 from pfnav.soccer.strategy import TeamFrame
 from pfnav.soccer.teams import make
@@ -66,18 +89,24 @@ class Game:
                              seed=int(seeds[1].generate_state(1)[0]))
         self.physics = Physics(robot, c.rate_hz, substeps=c.substeps,
                                first=(0, 1, 2) if c.blue_left else (3, 4, 5))
-        self.referee = Referee(c.rate_hz)
         self.dt = 1.0 / c.rate_hz
         self.left_team = 0 if c.blue_left else 1
+        self.referee = Referee(c.rate_hz, left_team=self.left_team)
         self.score = [0, 0]
         self.goals: list[tuple[float, str]] = []
         self.frees: list[float] = []
+        #: The fouls called: (time, kind, the team that takes the kick or "" for a free ball).
+        self.fouls: list[tuple[float, str, str]] = []
+        #: The last restart: (VSSRef's foul name, the team that takes it or -1).
+        self.last_restart: tuple[str, int] = ("KICKOFF", self.left_team)
         self.distance = [0.0] * 6
         self.slow = 0
         self.ticks = 0
         self._half = c.ticks // 2 if c.periods == 2 else -1
+        self._first = self.left_team  # the team that kicks off the match
+        self.poses, self.ball, self.ball_velocity = self.physics.state()
         if start is None:
-            self._restart(*kick_off(left_kicks=True))
+            self._place("KICKOFF", 0)
         else:
             if len(start[0]) != 6:
                 raise checks.ScenarioError(f"expected 6 poses (got {len(start[0])})",
@@ -142,7 +171,7 @@ class Game:
         if ball_v[0] * ball_v[0] + ball_v[1] * ball_v[1] < self.referee.stuck_speed ** 2:
             self.slow += 1
         self.ticks += 1
-        return self.referee.judge(ball, ball_v)
+        return self.referee.judge(ball, ball_v, poses)
 
     def _bad_wheels(self, team: int, wheels) -> checks.ScenarioError:
         """The error for a team's ``act()`` that did not give 3 pairs of finite wheel speeds:
@@ -173,7 +202,8 @@ class Game:
                                     key=TEAMS[team])
 
     def settle(self, call: str | None) -> None:
-        """Act on the referee's call (and half time): the score, a kick-off, a free ball."""
+        """Act on the referee's call (and half time): the score, the foul, each team's
+        placement for the restart."""
         now = self.ticks * self.dt
         left = self.left_team
         if call in (GOAL_LEFT, GOAL_RIGHT):
@@ -181,24 +211,87 @@ class Game:
             scorer = (1 - left) if call == GOAL_LEFT else left
             self.score[scorer] += 1
             self.goals.append((now, TEAMS[scorer]))
-            self._restart(*kick_off(left_kicks=(call == GOAL_LEFT)))
-        elif call == FREE_BALL:
-            self.frees.append(now)
-            poses = self.poses
-            placed, spot = free_ball(poses if left == 0 else poses[3:] + poses[:3], self.ball)
-            self._restart(placed, spot)
-        elif self.ticks == self._half:  # half time: the other team kicks off
-            self._restart(*kick_off(left_kicks=False))
+        elif call in FOULS:
+            side = self.referee.kicker
+            team = -1 if side < 0 else (left if side == 0 else 1 - left)
+            self.fouls.append((now, call, TEAMS[team] if team >= 0 else ""))
+            if call == FREE_BALL:
+                self.frees.append(now)
+        if self.ticks == self._half:  # half time: ends change, the other team kicks off
+            self.referee.swap()
+            self.left_team = 1 - left
+            self._place("KICKOFF", 0 if self.left_team != self._first else 1)
+        elif call in (GOAL_LEFT, GOAL_RIGHT):
+            self._place("KICKOFF", 0 if call == GOAL_LEFT else 1)
+        elif call in FOULS:
+            self._place(FOULS[call], self.referee.kicker)
         else:
             return
         self.poses, self.ball, self.ball_velocity = self.physics.state()
+
+    def _ball_place(self, foul: str, kicker: int) -> tuple[float, float]:
+        """Where the referee puts the ball for ``foul`` (field frame; ``kicker`` the side
+        that takes it, 0 left, 1 right): the centre, the free ball's quadrant mark, the
+        penalty mark before the other side's goal, beside the kicker's goal area."""
+        cx, cy = CENTRE
+        if foul == "FREE_BALL":
+            bx, by = self.ball
+            return (cx + (FREE_BALL_X if bx >= cx else -FREE_BALL_X),
+                    cy + (FREE_BALL_Y if by >= cy else -FREE_BALL_Y))
+        if foul == "KICKOFF":
+            return cx, cy
+        if foul == "PENALTY_KICK":
+            x, y = cx + placement.PENALTY_X, cy
+        else:  # a goal kick
+            x, y = AREA_DEPTH, cy + placement.GOAL_KICK_Y
+        return (x, y) if kicker == 0 else (LENGTH - x, WIDTH - y)
+
+    def _place(self, foul: str, kicker: int) -> None:
+        """Both teams placed for ``foul`` (VSSRef's name; ``kicker`` the side that takes
+        it, −1 none), each by its strategy where it gives a legal placement, by the
+        referee's default else, then put down."""
+        ball = self._ball_place(foul, kicker)
+        places: list[tuple[float, float, float]] = []
+        for side in (0, 1):
+            team = self.left_team if side == 0 else 1 - self.left_team
+            seen = ball if side == 0 else (LENGTH - ball[0], WIDTH - ball[1])
+            ours = side == kicker
+            poses = placement.own(self.teams[team], foul, ours, seen)
+            if poses is None:
+                poses = self._default(foul, ours, seen, team, side)
+            places.extend(poses if side == 0 else mirror_poses(poses))
+        team = -1 if kicker < 0 else (self.left_team if kicker == 0 else 1 - self.left_team)
+        self.last_restart = (foul, team)
+        self._restart(places, ball)
+
+    def _default(self, foul: str, ours: bool, ball, team: int, side: int) -> list:
+        """The referee's placement of ``team`` (on ``side``) in its view: the goalkeeper's
+        place to its goalkeeper (``Referee.goalkeeper``), the attacker's to the nearer of
+        the other two to the ball (at a kick-off, the supporter's to the lower-numbered),
+        the supporter's to the last. A kick-off is ``referee.kick_off``'s places (the
+        kicker 0.1 m from the ball), the rest ``placement.default``'s."""
+        if foul == "KICKOFF":
+            keeper, first, second = kick_off(left_kicks=ours)[0][:3]
+        else:
+            keeper, first, second = placement.default(foul, ours, ball)
+        k = self.referee.goalkeeper(team)
+        a, b = [j for j in range(3) if j != k]
+        if foul != "KICKOFF":  # the attacker's place (first) to the nearer of a and b
+            now = self.poses[3 * team:3 * team + 3]
+            if side == 1:
+                now = mirror_poses(now)
+            if math.dist(now[b][:2], ball) < math.dist(now[a][:2], ball):
+                a, b = b, a
+        out = [keeper, keeper, keeper]
+        out[a], out[b] = first, second
+        return out
 
     def result(self, wall: float = 0.0, ticks=None) -> MatchResult:
         """What happened so far; ``ticks`` the record kept (a TickRecord, or a list of
         (time, poses, ball, wheels, score) tuples)."""
         return MatchResult(self.config, list(self.score), list(self.goals), list(self.frees),
                            list(self.physics.contacts), list(self.distance),
-                           self.slow * self.dt, wall, ticks or [])
+                           self.slow * self.dt, wall, ticks or [], list(self.fouls))
 
 
 def play(config: MatchConfig | None = None, *, robot: DiffDrive | None = None,

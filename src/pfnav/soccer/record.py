@@ -20,8 +20,8 @@ blue's 0–2 then yellow's 3–5. Every number of a tick is rounded to 6 decimal
 | header | `rate_hz` | ticks a second | Hz |
 | header | `noise_m` | the camera's noise, per axis | m |
 | header | `delay_ticks` | the camera's delay | ticks |
-| header | `periods` | 1, or 2 (a kick-off by the other team at half time) | — |
-| header | `blue_left` | whether blue defends the goal at x = 0 | — |
+| header | `periods` | 1, or 2 (at half time the ends change and the other team kicks off) | — |
+| header | `blue_left` | whether blue defends the goal at x = 0 (in the first half) | — |
 | header | `substeps` | the physics' steps a tick | — |
 | tick | `t` | the time at the end of the tick | s |
 | tick | `robots` | 6 × [x, y, θ], after the tick's physics | m, m, rad |
@@ -34,6 +34,9 @@ blue's 0–2 then yellow's 3–5. Every number of a tick is rounded to 6 decimal
 | report | `score` | `{"blue", "yellow"}` | goals |
 | report | `goals` | `[{"t", "team"}]`, each goal's time and scorer | s |
 | report | `free_balls` | the times of the free balls | s |
+| report | `fouls` | `[{"t", "kind", "team"}]`: time, kind, the team that takes the kick | s |
+| report | `fouls_by_kind` | `{"free-ball", "penalty-kick", "goal-kick"}`, the fouls of each kind | — |
+| report | `fouls_committed` | `{"blue", "yellow"}`, the penalty and goal kicks a team gave the other | — |
 | report | `contacts.total` | the robot contacts, the sum of the three below | — |
 | report | `contacts.blue_drove_into`, `.yellow_drove_into`, `.both_at_fault` | who drove into whom | — |
 | report | `contacts.blue_caused`, `.yellow_caused` | a team's, both at fault for each | — |
@@ -135,8 +138,18 @@ def report_text(rep: dict) -> str:
              f"({printable(rep['yellow'])})   {rep['seconds']:g} s, seed {rep['seed']}"]
     for goal in rep["goals"]:
         lines.append(f"  goal  {goal['t']:7.2f} s  {printable(goal['team'])}")
-    for t in rep["free_balls"]:
-        lines.append(f"  free ball  {t:7.2f} s")
+    if "fouls" in rep:  # a record from before the league's fouls has the free balls only
+        for foul in rep["fouls"]:
+            by = f"  {printable(foul['team'])}'s kick" if foul["team"] else ""
+            lines.append(f"  {foul['kind'].replace('-', ' ')}  {foul['t']:7.2f} s{by}")
+        kinds = rep["fouls_by_kind"]
+        lines.append("fouls: " + ", ".join(f"{kinds[k]} {k.replace('-', ' ')}"
+                                           for k in kinds) + "; committed: blue "
+                     f"{rep['fouls_committed']['blue']}, yellow "
+                     f"{rep['fouls_committed']['yellow']}")
+    else:
+        for t in rep["free_balls"]:
+            lines.append(f"  free ball  {t:7.2f} s")
     c = rep["contacts"]
     if "both_at_fault" in c:
         parts = (f"blue drove into {c['blue_drove_into']}, yellow into "

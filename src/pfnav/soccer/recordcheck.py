@@ -121,6 +121,8 @@ def check_report(rep: object, where: str) -> dict:
         if not _is_number(t) or not 0.0 <= t <= MAX_TIME_S:
             raise _bad(where, f"{p}free_balls.{k}", f"expected a number from 0 to "
                        f"{MAX_TIME_S:g}", t)
+    if "fouls" in rep:  # missing in a record from before the league's fouls
+        _fouls(rep, where, p)
     contacts = _mapping(rep, "contacts", where, p)
     at = p + "contacts."
     total = _whole(contacts, "total", where, at)
@@ -141,6 +143,42 @@ def check_report(rep: object, where: str) -> dict:
         if key in rep:
             _number(rep, key, where, p, hi=1e12)
     return rep
+
+
+#: The fouls a report counts (``soccer.result.FOUL_KINDS``).
+FOUL_KINDS = ("free-ball", "penalty-kick", "goal-kick")
+
+
+def _fouls(rep: dict, where: str, p: str) -> None:
+    """The report's fouls: each one's time, kind and the team that takes the kick ("" for
+    a free ball), their counts by kind and each team's committed, which must agree."""
+    counts = dict.fromkeys(FOUL_KINDS, 0)
+    taken = {"blue": 0, "yellow": 0}
+    for k, foul in enumerate(_list(rep, "fouls", where, p)):
+        at = f"{p}fouls.{k}."
+        if not isinstance(foul, dict):
+            raise _bad(where, at[:-1], "expected a JSON object", foul)
+        _number(foul, "t", where, at, hi=MAX_TIME_S)
+        kind = _get(foul, "kind", where, at + "kind")
+        if kind not in FOUL_KINDS:
+            raise _bad(where, at + "kind", "expected one of " + ", ".join(FOUL_KINDS), kind)
+        team = _get(foul, "team", where, at + "team")
+        if team not in (("",) if kind == "free-ball" else TEAMS):
+            raise _bad(where, at + "team", "expected '' for a free ball, 'blue' or 'yellow' "
+                       "else", team)
+        counts[kind] += 1
+        if team:
+            taken[team] += 1
+    by_kind = _mapping(rep, "fouls_by_kind", where, p)
+    for kind in FOUL_KINDS:
+        if _whole(by_kind, kind, where, p + "fouls_by_kind.") != counts[kind]:
+            raise PfnavError(f"{where}: {p}fouls_by_kind.{kind}: {by_kind[kind]}, but the "
+                             f"fouls list {counts[kind]}")
+    committed = _mapping(rep, "fouls_committed", where, p)
+    for team, other in (("blue", "yellow"), ("yellow", "blue")):
+        if _whole(committed, team, where, p + "fouls_committed.") != taken[other]:
+            raise PfnavError(f"{where}: {p}fouls_committed.{team}: {committed[team]}, but "
+                             f"the fouls list {taken[other]} kicks for {other}")
 
 
 #: A tick's columns in a block: t, the poses, the ball, the wheels, the score.

@@ -16,6 +16,8 @@ from pfnav import checks
 from pfnav.soccer.record import report_text
 
 TEAMS = ("blue", "yellow")
+#: The fouls the referee calls, as the report names them (``soccer/referee``).
+FOUL_KINDS = ("free-ball", "penalty-kick", "goal-kick")
 #: A match's length at most (s): an hour of play, 216,000 ticks at 60 Hz.
 MAX_SECONDS = 3600.0
 #: A match's ticks at most, whatever its rate: an hour at 60 Hz (a record of them all
@@ -65,7 +67,8 @@ class MatchResult:
     """What happened: the score (blue, yellow), the goals (time, team), the free balls'
     times, the robot–robot contacts (tick, a, b, at fault: a robot or −1 for both), the
     distance each robot ran (m), the time the ball was slower than the referee's stuck
-    speed (s), and how fast it ran (``wall_s``, not part of the record)."""
+    speed (s), how fast it ran (``wall_s``, not part of the record), and the fouls the
+    referee called (time, kind: ``referee.FOULS``, the team that takes the kick or "")."""
 
     config: MatchConfig
     score: list[int]
@@ -76,6 +79,7 @@ class MatchResult:
     ball_stuck_s: float
     wall_s: float = 0.0
     ticks: Sequence[tuple] = field(default_factory=list, repr=False)
+    fouls: list[tuple[float, str, str]] = field(default_factory=list)
 
     @property
     def time_s(self) -> float:
@@ -93,6 +97,12 @@ class MatchResult:
         return sum(1 for c in self.contacts if c[3] in span or (c[3] == -1 and (
             c[1] in span or c[2] in span)))
 
+    def committed(self, team: int) -> int:
+        """Fouls a team committed: the penalty kicks and goal kicks the other team takes
+        (a free ball is nobody's)."""
+        other = TEAMS[1 - team]
+        return sum(1 for _, kind, by in self.fouls if by == other)
+
     def per_minute(self, team: int) -> float:
         """``caused(team)`` a minute of play."""
         return self.caused(team) * 60.0 / self.time_s
@@ -108,6 +118,11 @@ class MatchResult:
             "score": {"blue": self.score[0], "yellow": self.score[1]},
             "goals": [{"t": round(t, 4), "team": team} for t, team in self.goals],
             "free_balls": [round(t, 4) for t in self.free_balls],
+            "fouls": [{"t": round(t, 4), "kind": kind, "team": team}
+                      for t, kind, team in self.fouls],
+            "fouls_by_kind": {kind: sum(1 for f in self.fouls if f[1] == kind)
+                              for kind in FOUL_KINDS},
+            "fouls_committed": {"blue": self.committed(0), "yellow": self.committed(1)},
             "contacts": {  # who drove into whom: the three parts add up to the total
                 "total": len(self.contacts),
                 "blue_drove_into": sum(1 for c in self.contacts if 0 <= c[3] < 3),

@@ -132,6 +132,7 @@ class Roles:
         self.switch_m = checks.number(switch_m, "switch_m", ge=0.0, le=10.0)
         hold_s = checks.number(hold_s, "hold_s", ge=0.0, le=60.0)
         self.hold = max(1, int(round(hold_s * rate_hz)))
+        self.seen: TeamFrame | None = None
         self.reset()
 
     def reset(self) -> None:
@@ -147,6 +148,13 @@ class Roles:
             nav.reset()
         for nav in self.runners:
             nav.reset()
+
+    def placement(self, foul: str, ours: bool,
+                  ball: tuple[float, float]) -> list[tuple[float, float, float]] | None:
+        """Where the team stands for ``foul`` (``Strategy.placement``): at a kick-off and a
+        free ball the places its set plays are written for (``setplay.placement``), the
+        referee's default for the rest (None)."""
+        return setplay.placement(foul, ours, ball, self.seen)
 
     def places(self, frame: TeamFrame) -> tuple[tuple[float, float], ...]:
         """The goalkeeper's, the defender's and the attacker's places now
@@ -182,6 +190,7 @@ class Roles:
     def act(self, frame: TeamFrame) -> list[tuple[float, float]]:
         """The wheel speeds of the three robots, each by its role, played on the frame
         brought ``lead`` ticks ahead; a set play's robot by its script."""
+        self.seen = frame  # for a placement: the last frame, as the camera showed it
         frame = self.lead.ahead(frame)
         where = assign.places(self.robot, frame)
         roles = self.assign(frame, where)

@@ -21,7 +21,8 @@ from __future__ import annotations
 
 import math
 
-from pfnav.soccer.field import FREE_BALL_X, FREE_BALL_Y, LENGTH, WIDTH
+from pfnav.soccer.field import FREE_BALL_X, FREE_BALL_Y, KICK_OFF, LENGTH, WIDTH
+from pfnav.soccer.referee import BESIDE, kick_off
 from pfnav.soccer.strategy import TeamFrame
 
 #: Set plays: (left, right) wheel speeds (m/s) held for so many ticks at ``PLAY_RATE_HZ``
@@ -79,3 +80,28 @@ def choose(frame: TeamFrame, kick_off: Script, free_ball: Script,
             if (p[0] - bx) ** 2 + (p[1] - by) ** 2 < reach * reach:
                 return k, script
     return none
+
+
+def placement(foul: str, ours: bool, ball: tuple[float, float],
+              frame: TeamFrame | None) -> list[tuple[float, float, float]] | None:
+    """The pfnav team's placement for ``foul`` (``Strategy.placement``, in its view): the
+    places its set plays are written for, from the last ``frame`` it saw. A kick-off: the
+    goalkeeper 0.675 m, robot 1 0.4 m and robot 2 (the kicker at ours, 0.1 m) 0.2 m from
+    the centre; a free ball: the robot nearest the ball 0.2 m behind the mark, the nearer
+    its goal of the other two in goal, the third on the mirror mark across the long axis.
+    None (the referee's default) for the rest, and for a free ball before any frame."""
+    if foul == "KICKOFF":
+        return kick_off(left_kicks=ours)[0][:3]
+    if foul != "FREE_BALL" or frame is None:
+        return None
+    cy = 0.5 * WIDTH
+    own, (bx, by) = frame.own, frame.ball
+    near = min(range(3), key=lambda i: (own[i][0] - bx) ** 2 + (own[i][1] - by) ** 2)
+    rest = [i for i in range(3) if i != near]
+    keeper = min(rest, key=lambda i: abs(own[i][0]))
+    other = rest[0] if rest[1] == keeper else rest[1]
+    out = [(0.0, 0.0, 0.0)] * 3
+    out[near] = (ball[0] - BESIDE, ball[1], 0.0)
+    out[keeper] = (0.5 * LENGTH - KICK_OFF["goalkeeper"], cy, 0.0)
+    out[other] = (ball[0] - BESIDE, WIDTH - ball[1], 0.0)
+    return out

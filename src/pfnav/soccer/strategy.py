@@ -8,6 +8,7 @@ A strategy is a class with this interface (see :class:`Strategy`), registered by
         def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None): ...
         def reset(self) -> None: ...              # a kick-off or a free ball: a new play
         def act(self, frame: TeamFrame) -> list[tuple[float, float]]: ...
+        def placement(self, foul, ours, ball): ...  # optional: where to stand at a restart
 
 ``act`` gets the frame as the team sees it, in its own view: its goal at x = 0, attacking
 +x (the field turned half round for the team on the right; wheel speeds need no change).
@@ -76,9 +77,22 @@ class Strategy(Protocol):
     - ``robot``: the :class:`~pfnav.robot.drive.DiffDrive` every robot of the match is
       (its size, wheel track, top wheel speed and acceleration), ``None`` for the default.
 
-    A match calls ``reset()`` after each restart (a kick-off, a free ball: the robots were
+    A match calls ``reset()`` after each restart (a kick-off, a foul: the robots were
     carried, not driven), then ``act(frame)`` once a tick for as long as play goes on. The
     same instance plays a whole match, both halves; it is never shared between matches.
+
+    Optional, ``placement(foul, ours, ball)``: where the team's robots stand at a restart,
+    asked before it (``soccer/placement``; pfnav's referee and ``pfnav vss --referee``
+    ask the same). ``foul`` is VSSRef's name (``"KICKOFF"``, ``"FREE_BALL"``,
+    ``"PENALTY_KICK"``, ``"GOAL_KICK"``; ``"FREE_KICK"`` from the league's referee only),
+    ``ours`` whether the team takes the kick, ``ball`` where the referee puts the ball (in
+    the team's view). It returns three (x, y, θ) in the order of ``frame.own``, or None for
+    the referee's default. A placement that ``placement.check`` finds illegal (outside the
+    field, robots overlapping or on the ball, more than one in its own goal area, any in
+    the opponent's, too near the ball when not taking the kick, on the wrong half at a
+    kick-off or a penalty), or one that raises, is put on the default
+    (``placement.default``, the goalkeeper's place to the robot longest in the goal area).
+    A strategy without it always gets the default.
     """
 
     def reset(self) -> None:
