@@ -20,17 +20,20 @@ SOCCER = Path(roles.__file__).parent
 #: Seeded matches and drills that reach every part of the pfnav strategy (the roles, the
 #: strike and the push, the deflection, the keeper's slide and clear, the spin, both set
 #: plays, the late camera, 30 Hz, the ends swapped, its settings off), and their records'
-#: digests as they were before the strategy was split into modules (issue 28).
+#: digests as they were before the strategy was split into modules (issue 28), two of them
+#: re-pinned under VSSReferee's rules (issue 30 item 3): the two periods now change ends at
+#: half time, and at the 30 Hz match's kick-off after its goal chaser's goalkeeper place
+#: goes to its robot 2, the one longest in its goal area (the referee's default).
 MATCHES: dict[str, tuple[dict, tuple[float, float] | None, str]] = {
     "pfnav v chaser": (dict(seconds=10, seed=0), None, "c01088e2ca86c060"),
     "pfnav v pfnav, two periods": (dict(seconds=10, seed=1, yellow="pfnav", periods=2), None,
-                                   "de217ed38f81c249"),
+                                   "dc6f53a5b9d1e0c2"),
     "late camera, lead 3": (dict(seconds=10, seed=2, noise_m=0.002, delay_ticks=2,
                                  blue="pfnav[lead=3]"), None, "cc4927a6afa16f94"),
     "30 Hz, ends swapped, settings off": (dict(
         seconds=10, seed=3, rate_hz=30.0, blue_left=False,
         blue="pfnav[kickoff=0,deflect=0,spin=0,guard=0,contest=0.12,far=0.3]"), None,
-        "7f0ee1e1d8b9dcb4"),
+        "4363eb3eee06a819"),
     "free ball, left mark": (dict(seconds=4, seed=5), (0.2, 1.2), "d96b8ab0bd734afe"),
     "free ball, right mark": (dict(seconds=4, seed=6), (0.3, 0.1), "a9bc11a0260ae278"),
 }

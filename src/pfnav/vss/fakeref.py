@@ -1,10 +1,11 @@
 """The league's referee in the fake simulator: pfnav's referee's calls sent as VSSRef
 commands to the remote team, its placements taken.
 
-pfnav's own referee (``soccer/referee.py``) calls goals, the free ball and half time; the
+pfnav's own referee (``soccer/referee.py``) calls goals, the fouls and half time; the
 game puts both teams down on its own places. :class:`FakeReferee` then tells the remote
 team (``VSSRef_Command`` to ``--referee-to``): KICKOFF (the team that kicks off) after a
-goal, at the start and at half time, FREE_BALL with the ball's quadrant, and waits up to
+goal, at the start and at half time, FREE_BALL with the ball's quadrant, PENALTY_KICK and
+GOAL_KICK with the team that takes it, and waits up to
 ``wait_s`` (in lockstep, as the frames) for its ``VSSRef_Placement`` on ``--placements``.
 A placement of the remote team's three robots, in its colour, finite and legal by
 ``placement.check``, puts them where it says; anything else leaves pfnav's places and is
@@ -23,7 +24,7 @@ import numpy as np
 from google.protobuf.message import DecodeError
 
 from pfnav.soccer.field import CENTRE
-from pfnav.soccer.referee import FREE_BALL, GOAL_LEFT, GOAL_RIGHT
+from pfnav.soccer.referee import FREE_BALL, GOAL_KICK, GOAL_LEFT, GOAL_RIGHT, PENALTY_KICK
 from pfnav.vss import messages as m
 from pfnav.vss.client import listen
 from pfnav.vss.frames import to_view
@@ -80,6 +81,9 @@ class FakeReferee:
         elif call == FREE_BALL:
             bx, by = game.ball
             self._call("FREE_BALL", "NONE", quadrant(bx - CENTRE[0], by - CENTRE[1]))
+        elif call in (PENALTY_KICK, GOAL_KICK):  # the team that takes it
+            foul, team = game.last_restart
+            self._call(foul, "BLUE" if team == 0 else "YELLOW", 0)
         elif c.periods == 2 and game.ticks == c.ticks // 2:
             self._call("KICKOFF", "YELLOW", 0)
 
