@@ -58,14 +58,16 @@ def match_command(
     yellow: Yellow = "chaser",
     noise: Noise = 0.0,
     delay: Delay = 0,
-    periods: int = typer.Option(1, "--periods", help="1, or 2 halves (the other team kicks "
-                                "off the second)."),
+    periods: int = typer.Option(1, "--periods", help="1, or 2 halves of half --seconds "
+                                "each: the ends change at half time and the other team kicks "
+                                "off (a league match: --seconds 600 --periods 2)."),
     as_json: Json = False,
     gif_file: Gif = None,
     record_file: Optional[Path] = typer.Option(None, "--record", help="Write every tick to "
                                                "a JSON Lines file (pfnav replay reads it)."),
 ):
-    """Play a 3 v 3 match in simulation (pymunk physics, the VSSS referee) and report it."""
+    """Play a 3 v 3 match in simulation (pymunk physics, VSSReferee's rules: goals, the
+    free ball, penalty and goal kicks) and report it."""
     from pfnav.soccer.match import play
     from pfnav.soccer.record import read_record, write_record
 

@@ -2,10 +2,12 @@
 
 ``pfnav bench match``: match i of seed S is seeded from (S, i) alone; strategy A plays blue
 and B yellow, blue defending the goal at x = 0 in the even matches and the other end in the
-odd ones. Per match: the score, the contacts each side's robots drove into, the real-time
-factor. In all: A's wins, draws and losses, the mean goal difference (A − B) with its 95 %
-Student-t interval, each side's contacts a minute, and the real-time factor (median, and
-the slowest match; each process warms up once first, untimed).
+odd ones. Per match: the score, the contacts each side's robots drove into, the fouls the
+referee called by kind and those each side committed (the penalty and goal kicks it gave
+the other; ``soccer/referee``, VSSReferee's rules), the real-time factor. In all: A's wins,
+draws and losses, the mean goal difference (A − B) with its 95 % Student-t interval, each
+side's contacts a minute, the fouls by kind and each side's committed, and the real-time
+factor (median, and the slowest match; each process warms up once first, untimed).
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ import numpy as np
 
 from pfnav.bench.dispatch import run_chunks
 from pfnav.soccer.match import MatchConfig, play
+from pfnav.soccer.referee import GOAL_KICK, PENALTY_KICK
 
 
 def match_seed(seed: int, i: int) -> int:
@@ -43,6 +46,9 @@ def match_row(task) -> dict:
             "a_goals": r.score[0], "b_goals": r.score[1],
             "a_contacts_per_min": r.per_minute(0), "b_contacts_per_min": r.per_minute(1),
             "contacts": len(r.contacts), "free_balls": len(r.free_balls),
+            "penalty_kicks": sum(1 for f in r.fouls if f[1] == PENALTY_KICK),
+            "goal_kicks": sum(1 for f in r.fouls if f[1] == GOAL_KICK),
+            "a_fouls": r.committed(0), "b_fouls": r.committed(1),
             "real_time_factor": r.real_time_factor}
 
 
@@ -97,6 +103,10 @@ def summarise(rows: list[dict], *, a: str, b: str, n: int, seed: int, seconds: f
         if rows else math.nan,
         "b_contacts_per_min": statistics.fmean(r["b_contacts_per_min"] for r in rows)
         if rows else math.nan,
+        "free_balls": sum(r["free_balls"] for r in rows),
+        "penalty_kicks": sum(r["penalty_kicks"] for r in rows),
+        "goal_kicks": sum(r["goal_kicks"] for r in rows),
+        "a_fouls": sum(r["a_fouls"] for r in rows), "b_fouls": sum(r["b_fouls"] for r in rows),
         "real_time_factor_median": statistics.median(rtf) if rtf else math.nan,
         "real_time_factor_min": min(rtf) if rtf else math.nan,
     }
@@ -120,13 +130,16 @@ def render(summary: dict, console) -> None:
     t = Table(title=f"{s['n']} matches of {s['seconds']:g} s (seed {s['seed']}{camera(s)}): "
                     f"{s['a']} (A) v {s['b']} (B), ends swapped in half")
     for col in ("A wins", "draws", "A losses", "goals A : B", "goal difference [95% t]",
-                "A touches/min", "B touches/min", "real-time factor (median, slowest)"):
+                "A touches/min", "B touches/min", "fouls: free ball, penalty, goal kick",
+                "fouls committed A : B", "real-time factor (median, slowest)"):
         t.add_column(col, justify="right")
     t.add_row(str(s["wins"]), str(s["draws"]), str(s["losses"]),
               f"{s['a_goals']} : {s['b_goals']}",
               f"{fmt(s['goal_difference_mean'], '+.2f')} [{fmt(s['goal_difference_low'], '+.2f')}"
               f", {fmt(s['goal_difference_high'], '+.2f')}]",
               fmt(s["a_contacts_per_min"], ".2f"), fmt(s["b_contacts_per_min"], ".2f"),
+              f"{s['free_balls']}, {s['penalty_kicks']}, {s['goal_kicks']}",
+              f"{s['a_fouls']} : {s['b_fouls']}",
               f"{fmt(s['real_time_factor_median'], '.0f')}x, "
               f"{fmt(s['real_time_factor_min'], '.0f')}x")
     console.print(t)
