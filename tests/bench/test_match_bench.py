@@ -16,7 +16,8 @@ def test_t_interval_at_the_edges():
 
 def _row(a, b, **kw):
     return {"a_goals": a, "b_goals": b, "a_contacts_per_min": 1.0, "b_contacts_per_min": 3.0,
-            "real_time_factor": 80.0, **kw}
+            "real_time_factor": 80.0, "free_balls": 2, "penalty_kicks": 1, "goal_kicks": 0,
+            "a_fouls": 1, "b_fouls": 0, **kw}
 
 
 @pytest.mark.parametrize("rows,wins,draws,losses", [
@@ -28,6 +29,9 @@ def test_summarise_counts_all_wins_none_and_one_match(rows, wins, draws, losses)
     assert (s["wins"], s["draws"], s["losses"]) == (wins, draws, losses)
     assert s["goal_difference_low"] <= s["goal_difference_mean"] <= s["goal_difference_high"]
     assert s["a_contacts_per_min"] == 1.0 and s["real_time_factor_min"] == 80.0
+    n = len(rows)
+    assert (s["free_balls"], s["penalty_kicks"], s["goal_kicks"]) == (2 * n, n, 0)
+    assert (s["a_fouls"], s["b_fouls"]) == (n, 0)
 
 
 def test_summarise_of_no_match_is_nan_not_an_error():
@@ -37,3 +41,11 @@ def test_summarise_of_no_match_is_nan_not_an_error():
 
 def test_match_seeds_depend_on_the_seed_and_index_only():
     assert match_seed(0, 1) == match_seed(0, 1) != match_seed(0, 2) != match_seed(1, 1)
+
+
+def test_a_match_row_counts_the_fouls():
+    from pfnav.bench.match import match_row
+
+    row = match_row((0, 0, 5.5, "idle", "idle", {}))  # the ball still on the centre mark
+    assert (row["free_balls"], row["penalty_kicks"], row["goal_kicks"]) == (1, 0, 0)
+    assert row["a_fouls"] == row["b_fouls"] == 0

@@ -57,10 +57,11 @@ def test_the_attacker_arrives_behind_the_ball_facing_the_goal_and_scores(start):
     assert r.score[0] == 1
 
 
-@pytest.mark.xfail(strict=True, reason="under VSSReferee's rules (soccer/referee) univector's "
-                   "keeper and midfielder crowd its goal area with the ball: 10 penalty kicks "
-                   "against it in these 16 matches (4 against chaser), 22-24 in goals; its fix "
-                   "is univector's (issue 30 item 6), not the referee's")
+@pytest.mark.xfail(strict=True, reason="under VSSReferee's rules (soccer/referee) these 16 "
+                   "seeds go 22 : 24: 10 penalty kicks against univector (its keeper and "
+                   "midfielder crowd its goal area with the ball), 4 against chaser; over 100 "
+                   "matches (pfnav bench match -n 100) it still wins, +0.68 [+0.40, +0.96]. "
+                   "Crowding its area less is univector's to fix (issue 30 item 6)")
 def test_it_beats_chaser_over_a_seeded_set():
     # 16 matches of 60 s, ends swapped in half (about 6 s); 40 gave +0.65 a match under the
     # old referee (free balls only).

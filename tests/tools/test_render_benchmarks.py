@@ -157,6 +157,7 @@ def test_none_and_nan_are_a_dash_in_every_renderer_that_formats_them():
     table, = tool.render_blocks("match", match).tables()
     row, = table.rows
     assert row[4] == "+1.00 [–, –]" and row[5] == "–" and row[6] == "2.00"
+    assert row[7] == row[8] == "–"  # a summary from before the fouls were counted
     md = table.markdown()
     assert "nan" not in md and "None" not in md
 

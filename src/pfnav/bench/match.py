@@ -138,8 +138,10 @@ def render(summary: dict, console) -> None:
               f"{fmt(s['goal_difference_mean'], '+.2f')} [{fmt(s['goal_difference_low'], '+.2f')}"
               f", {fmt(s['goal_difference_high'], '+.2f')}]",
               fmt(s["a_contacts_per_min"], ".2f"), fmt(s["b_contacts_per_min"], ".2f"),
-              f"{s['free_balls']}, {s['penalty_kicks']}, {s['goal_kicks']}",
-              f"{s['a_fouls']} : {s['b_fouls']}",
+              # a summary from before the league's fouls has none: a dash
+              f"{s['free_balls']}, {s['penalty_kicks']}, {s['goal_kicks']}"
+              if "penalty_kicks" in s else "-",
+              f"{s['a_fouls']} : {s['b_fouls']}" if "a_fouls" in s else "-",
               f"{fmt(s['real_time_factor_median'], '.0f')}x, "
               f"{fmt(s['real_time_factor_min'], '.0f')}x")
     console.print(t)
