@@ -166,3 +166,9 @@ def test_free_ball_places_are_apart_and_on_the_quadrants_mark(ball):
     assert abs(spot[0] - 0.75) == pytest.approx(0.375)
     assert abs(spot[1] - 0.65) == pytest.approx(0.4)
     _apart(placed, spot)
+
+
+def test_the_reports_foul_kinds_are_the_referees():
+    from pfnav.soccer.recordcheck import FOUL_KINDS
+
+    assert tuple(ref.VSSREF_FOULS) == FOUL_KINDS

@@ -37,10 +37,10 @@ from pfnav.soccer.field import (
 )
 from pfnav.soccer.physics import Physics
 from pfnav.soccer.referee import (
-    FOULS,
     FREE_BALL,
     GOAL_LEFT,
     GOAL_RIGHT,
+    VSSREF_FOULS,
     Referee,
     kick_off,
 )
@@ -211,7 +211,7 @@ class Game:
             scorer = (1 - left) if call == GOAL_LEFT else left
             self.score[scorer] += 1
             self.goals.append((now, TEAMS[scorer]))
-        elif call in FOULS:
+        elif call in VSSREF_FOULS:
             side = self.referee.kicker
             team = -1 if side < 0 else (left if side == 0 else 1 - left)
             self.fouls.append((now, call, TEAMS[team] if team >= 0 else ""))
@@ -223,8 +223,8 @@ class Game:
             self._place("KICKOFF", 0 if self.left_team != self._first else 1)
         elif call in (GOAL_LEFT, GOAL_RIGHT):
             self._place("KICKOFF", 0 if call == GOAL_LEFT else 1)
-        elif call in FOULS:
-            self._place(FOULS[call], self.referee.kicker)
+        elif call in VSSREF_FOULS:
+            self._place(VSSREF_FOULS[call], self.referee.kicker)
         else:
             return
         self.poses, self.ball, self.ball_velocity = self.physics.state()

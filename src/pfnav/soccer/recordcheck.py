@@ -145,7 +145,7 @@ def check_report(rep: object, where: str) -> dict:
     return rep
 
 
-#: The fouls a report counts (``soccer.result.FOUL_KINDS``).
+#: The fouls a report counts, as ``soccer/referee`` names them (a test holds the two equal).
 FOUL_KINDS = ("free-ball", "penalty-kick", "goal-kick")
 
 

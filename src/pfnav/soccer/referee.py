@@ -41,8 +41,8 @@ GOAL_RIGHT = "goal-right"  # the ball in the goal at x = LENGTH: a goal for the 
 FREE_BALL = "free-ball"
 PENALTY_KICK = "penalty-kick"
 GOAL_KICK = "goal-kick"
-#: The fouls, as the report counts them, and VSSRef's name of each (``soccer/placement``).
-FOULS = {FREE_BALL: "FREE_BALL", PENALTY_KICK: "PENALTY_KICK", GOAL_KICK: "GOAL_KICK"}
+#: The fouls, as the report names them, and VSSRef's name of each (``soccer/placement.FOULS``).
+VSSREF_FOULS = {FREE_BALL: "FREE_BALL", PENALTY_KICK: "PENALTY_KICK", GOAL_KICK: "GOAL_KICK"}
 #: How close the kicking-off team's attacker stands to the centre (m), inside the
 #: other's 0.2 m: the conceding side has the ball.
 KICKER = 0.1

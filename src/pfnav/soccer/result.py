@@ -14,10 +14,10 @@ import numpy as np
 
 from pfnav import checks
 from pfnav.soccer.record import report_text
+from pfnav.soccer.recordcheck import FOUL_KINDS
 
 TEAMS = ("blue", "yellow")
-#: The fouls the referee calls, as the report names them (``soccer/referee``).
-FOUL_KINDS = ("free-ball", "penalty-kick", "goal-kick")
+
 #: A match's length at most (s): an hour of play, 216,000 ticks at 60 Hz.
 MAX_SECONDS = 3600.0
 #: A match's ticks at most, whatever its rate: an hour at 60 Hz (a record of them all
@@ -68,7 +68,7 @@ class MatchResult:
     times, the robot–robot contacts (tick, a, b, at fault: a robot or −1 for both), the
     distance each robot ran (m), the time the ball was slower than the referee's stuck
     speed (s), how fast it ran (``wall_s``, not part of the record), and the fouls the
-    referee called (time, kind: ``referee.FOULS``, the team that takes the kick or "")."""
+    referee called (time, kind: ``FOUL_KINDS``, the team that takes the kick or "")."""
 
     config: MatchConfig
     score: list[int]
