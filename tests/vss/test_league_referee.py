@@ -271,7 +271,7 @@ def test_a_flood_of_commands_is_read_a_burst_at_a_time():
 
 
 @pytest.mark.parametrize("args,words", [
-    (["--referee", "224.5.23.2:10003"], "--referee: 224.5.23.2 is not a unicast"),
+    (["--referee", "239.5.23.2:10003"], "--referee: 239.5.23.2 is not a unicast"),
     (["--referee", "10003"], "--referee: expected HOST:PORT"),
     (["--referee", "127.0.0.1:10003", "--replacer", "255.255.255.255:10004"],
      "--replacer: 255.255.255.255 is not a unicast"),
@@ -371,7 +371,7 @@ def test_the_fake_refuses_an_illegal_or_foreign_placement():
 
 
 @pytest.mark.parametrize("args,words", [
-    (["--referee-to", "224.5.23.2:10003"], "--referee-to: 224.5.23.2 is not a unicast"),
+    (["--referee-to", "239.5.23.2:10003"], "--referee-to: 239.5.23.2 is not a unicast"),
     (["--placements", "127.0.0.1:10004"],
      "--placements: placements answer the referee's commands: give --referee-to too"),
     (["--referee-to", "127.0.0.1:10003", "--placements", "0.0.0.0:1"],

@@ -1,15 +1,6 @@
 """Where a team puts its robots for a foul the league's referee calls (VSSReferee's
-``VSSRef_Placement``), and whether a placement is legal.
-
-Everything here is in the team's own view (``soccer.strategy``: pfnav's field frame, the
-origin at a corner, the team defending the goal at x = 0), so that one placement serves
-blue and yellow. The referee's facts (docs/references.md#referee): the ball goes at the
-centre for a kick-off, on the ball's quadrant's mark for a free ball, on the penalty mark
-(0.375 m from the centre) for a penalty kick or a free kick, beside the goal area for a
-goal kick; the kick-off places are the goalkeeper 0.675 m, the supporter 0.4 m and the
-attacker 0.2 m from the centre on the team's own half; at a free ball one robot of each
-team stands 0.2 m beside the ball. Robot 0 is the goalkeeper, 1 the attacker (the kicker),
-2 the supporter.
+``VSSRef_Placement``), and whether a placement is legal, in the team's own view; the
+referee's facts are in ``soccer/placement``'s docstring and docs/references.md#referee.
 
 The placements themselves and their check are ``soccer/placement``'s (shared with pfnav's
 own referee); here is what is FIRASim's: the quadrants' numbers and the ball's places.

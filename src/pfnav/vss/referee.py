@@ -32,8 +32,8 @@ from pfnav.vss import messages as m
 from pfnav.vss.client import listen
 from pfnav.vss.placement import FOULS, place
 
-#: VSSReferee's defaults are multicast 224.5.23.2:10003 for commands and port 10004 for
-#: placements; pfnav listens and sends on unicast only.
+#: VSSReferee sends its commands to a multicast group and takes placements on port 10004
+#: (docs/references.md#referee); pfnav listens and sends on unicast only.
 REPLACER = ("127.0.0.1", 10004)
 #: The referee's transition time (s): a placement must reach it within this.
 TRANSITION_S = 4.0
