@@ -282,12 +282,7 @@ def parser() -> toolargs.Parser:
                    help="first goals a touch by pfnav costs in the score (0)")
     p.add_argument("--opponent", default="chaser",
                    help="the opponent strategy, registered name or module:Class (chaser)")
-    p.add_argument("-s", "--seed", type=toolargs.whole(0, 2**31 - 1), default=0,
-                   help="the search's seed: the scripts and the restarts (0)")
-    p.add_argument("-j", "--jobs", type=toolargs.whole(1, 256), default=1,
-                   help="local processes (1)")
-    p.add_argument("--json", type=toolargs.json_target, default=None, metavar="FILE",
-                   help="write the result as JSON to FILE (- for standard output)")
+    toolargs.add_common(p, 0, "the search's seed: the scripts and the restarts")
     return p
 
 

@@ -180,15 +180,10 @@ def parser() -> toolargs.Parser:
                    help="pfnav's touches over chaser's allowed before the penalty (0.085)")
     p.add_argument("--penalty", type=toolargs.number(0.0, 1000.0), default=10.0,
                    help="goals the score loses a unit of touch ratio above the limit (10)")
-    p.add_argument("-s", "--seed", type=toolargs.whole(0, 2**31 - 1), default=31,
-                   help="the study's seed: its trials and its matches (31)")
-    p.add_argument("-j", "--jobs", type=toolargs.whole(1, 256), default=1,
-                   help="local processes (1)")
     p.add_argument("--storage", default=None,
                    help="an Optuna storage (sqlite:///joint.db): the study resumes there; "
                         "resume with the same arguments")
-    p.add_argument("--json", type=toolargs.json_target, default=None, metavar="FILE",
-                   help="write the result as JSON to FILE (- for standard output)")
+    toolargs.add_common(p, 31, "the study's seed: its trials and its matches")
     return p
 
 

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import NoReturn
 
 from pfnav.files import atomic_path
+from pfnav.options import MAX_JOBS, MAX_SEED
 from pfnav.report import finite
 
 #: The exit code for bad input, as pfnav's commands give it.
@@ -61,6 +62,17 @@ def number(low: float, high: float) -> Callable[[str], float]:
                 f"expected a number from {low:g} to {high:g} (got {text!r})")
         return value
     return parse
+
+
+def add_common(p: argparse.ArgumentParser, seed: int, seed_help: str) -> None:
+    """The options every search takes, with pfnav's own ranges (``pfnav.options``): -s/--seed
+    (``seed`` its default), -j/--jobs and --json FILE."""
+    p.add_argument("-s", "--seed", type=whole(0, MAX_SEED), default=seed,
+                   help=f"{seed_help} ({seed})")
+    p.add_argument("-j", "--jobs", type=whole(1, MAX_JOBS), default=1,
+                   help="local processes (1)")
+    p.add_argument("--json", type=json_target, default=None, metavar="FILE",
+                   help="write the result as JSON to FILE (- for standard output)")
 
 
 def json_target(text: str) -> str:
