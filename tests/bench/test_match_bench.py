@@ -17,7 +17,8 @@ def test_t_interval_at_the_edges():
 def _row(a, b, **kw):
     return {"a_goals": a, "b_goals": b, "a_contacts_per_min": 1.0, "b_contacts_per_min": 3.0,
             "real_time_factor": 80.0, "free_balls": 2, "penalty_kicks": 1, "goal_kicks": 0,
-            "a_fouls": 1, "b_fouls": 0, **kw}
+            "a_fouls": 1, "b_fouls": 0, "a_away": 0, "b_away": 2, "a_away_per_min": 0.0,
+            "b_away_per_min": 2.0, **kw}
 
 
 @pytest.mark.parametrize("rows,wins,draws,losses", [
@@ -32,6 +33,7 @@ def test_summarise_counts_all_wins_none_and_one_match(rows, wins, draws, losses)
     n = len(rows)
     assert (s["free_balls"], s["penalty_kicks"], s["goal_kicks"]) == (2 * n, n, 0)
     assert (s["a_fouls"], s["b_fouls"]) == (n, 0)
+    assert (s["a_away"], s["b_away"], s["b_away_per_min"]) == (0, 2 * n, 2.0)
 
 
 def test_summarise_of_no_match_is_nan_not_an_error():

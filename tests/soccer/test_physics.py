@@ -75,7 +75,7 @@ def test_a_contact_is_counted_once_and_laid_on_the_robot_that_drove_into_the_oth
     cmd = [(0.8, 0.8)] + [(0.0, 0.0)] * 5
     _run(p, cmd, 40)
     assert len(p.contacts) == 1
-    tick, a, b, fault = p.contacts[0]
+    tick, a, b, fault, _away = p.contacts[0]
     assert {a, b} == {0, 1} and fault == 0
 
 

@@ -341,9 +341,10 @@ def test_the_contacts_parts_add_up_to_their_total_in_a_match(rough):
 
 
 def test_both_at_fault_is_counted_once_in_the_parts():
-    # (tick, a, b, at fault): blue 0 and yellow 3 both; blue 0 and 1 both; blue 0 into
-    # yellow 4; yellow 5 into blue 1.
-    contacts = [(1, 0, 3, -1), (2, 0, 1, -1), (3, 0, 4, 0), (4, 5, 1, 5)]
+    # (tick, a, b, at fault, away from the ball): blue 0 and yellow 3 both; blue 0 and 1
+    # both; blue 0 into yellow 4; yellow 5 into blue 1.
+    contacts = [(1, 0, 3, -1, False), (2, 0, 1, -1, False), (3, 0, 4, 0, False),
+                (4, 5, 1, 5, False)]
     r = MatchResult(MatchConfig(seconds=1.0), [0, 0], [], [], contacts, [0.0] * 6, 0.0)
     rep = r.report()["contacts"]
     assert (rep["blue_drove_into"], rep["yellow_drove_into"], rep["both_at_fault"]) == (1, 1, 2)

@@ -45,7 +45,9 @@ def _digest(result) -> str:
     n = len(t)
     for a in (t.times[:n], t.poses[:n], t.balls[:n], t.wheels[:n], t.scores[:n]):
         h.update(np.ascontiguousarray(a).tobytes())
-    h.update(repr(result.contacts).encode())
+    # The contacts as the physics makes them (tick, a, b, at fault): the flag for a contact
+    # away from the ball (issue 30 item 7) is read, not simulated, so the pins stand.
+    h.update(repr([c[:4] for c in result.contacts]).encode())
     return h.hexdigest()[:16]
 
 

@@ -4,10 +4,13 @@
 and B yellow, blue defending the goal at x = 0 in the even matches and the other end in the
 odd ones. Per match: the score, the contacts each side's robots drove into, the fouls the
 referee called by kind and those each side committed (the penalty and goal kicks it gave
-the other; ``soccer/referee``, VSSReferee's rules), the real-time factor. In all: A's wins,
-draws and losses, the mean goal difference (A − B) with its 95 % Student-t interval, each
-side's contacts a minute, the fouls by kind and each side's committed, and the real-time
-factor (median, and the slowest match; each process warms up once first, untimed).
+the other; ``soccer/referee``, VSSReferee's rules), the contacts each side caused away from
+the ball (both robots' centres over 0.15 m from the ball's as the contact began; both at
+fault counts for each), the real-time factor. In all: A's wins, draws and losses, the mean
+goal difference (A − B) with its 95 % Student-t interval, each side's contacts a minute and
+those away from the ball a minute, the fouls by kind and each side's committed, and the
+real-time factor (median, and the slowest match; each process warms up once first,
+untimed).
 """
 
 from __future__ import annotations
@@ -45,6 +48,9 @@ def match_row(task) -> dict:
     return {"match": i, "seed": c.seed, "a_left": c.blue_left,
             "a_goals": r.score[0], "b_goals": r.score[1],
             "a_contacts_per_min": r.per_minute(0), "b_contacts_per_min": r.per_minute(1),
+            "a_away": r.caused_away(0), "b_away": r.caused_away(1),
+            "a_away_per_min": r.caused_away(0) * 60.0 / r.time_s,
+            "b_away_per_min": r.caused_away(1) * 60.0 / r.time_s,
             "contacts": len(r.contacts), "free_balls": len(r.free_balls),
             "penalty_kicks": sum(1 for f in r.fouls if f[1] == PENALTY_KICK),
             "goal_kicks": sum(1 for f in r.fouls if f[1] == GOAL_KICK),
@@ -63,9 +69,14 @@ def run_matches(n: int, seed: int, seconds: float = 60.0, a: str = "pfnav",
     """One row a match, in order: here, on ``jobs`` local processes or a Dask
     ``scheduler`` (a match a task). The real-time factor is each match's own, in the
     process that played it."""
-    tasks = [(i, seed, seconds, a, b, config) for i in range(n)]
-    return run_chunks(match_chunk, tasks, chunk=1, jobs=jobs, scheduler=scheduler,
-                      progress=progress)
+    return run_chunks(match_chunk, match_tasks(n, seed, seconds, a, b, **config), chunk=1,
+                      jobs=jobs, scheduler=scheduler, progress=progress)
+
+
+def match_tasks(n: int, seed: int, seconds: float, a: str, b: str, **config) -> list[tuple]:
+    """The ``match_row`` tasks of N matches of A v B (``config``: MatchConfig keys), to run
+    with ``match_chunk`` alone or beside other pairings' (``bench/targets``)."""
+    return [(i, seed, seconds, a, b, config) for i in range(n)]
 
 
 def t_interval(values: list[float], level: float = 0.95) -> tuple[float, float, float]:
@@ -103,6 +114,11 @@ def summarise(rows: list[dict], *, a: str, b: str, n: int, seed: int, seconds: f
         if rows else math.nan,
         "b_contacts_per_min": statistics.fmean(r["b_contacts_per_min"] for r in rows)
         if rows else math.nan,
+        "a_away": sum(r["a_away"] for r in rows), "b_away": sum(r["b_away"] for r in rows),
+        "a_away_per_min": statistics.fmean(r["a_away_per_min"] for r in rows)
+        if rows else math.nan,
+        "b_away_per_min": statistics.fmean(r["b_away_per_min"] for r in rows)
+        if rows else math.nan,
         "free_balls": sum(r["free_balls"] for r in rows),
         "penalty_kicks": sum(r["penalty_kicks"] for r in rows),
         "goal_kicks": sum(r["goal_kicks"] for r in rows),
@@ -130,7 +146,8 @@ def render(summary: dict, console) -> None:
     t = Table(title=f"{s['n']} matches of {s['seconds']:g} s (seed {s['seed']}{camera(s)}): "
                     f"{s['a']} (A) v {s['b']} (B), ends swapped in half")
     for col in ("A wins", "draws", "A losses", "goals A : B", "goal difference [95% t]",
-                "A touches/min", "B touches/min", "fouls: free ball, penalty, goal kick",
+                "A touches/min", "B touches/min", "away from the ball A : B /min",
+                "fouls: free ball, penalty, goal kick",
                 "fouls committed A : B", "real-time factor (median, slowest)"):
         t.add_column(col, justify="right")
     t.add_row(str(s["wins"]), str(s["draws"]), str(s["losses"]),
@@ -138,6 +155,9 @@ def render(summary: dict, console) -> None:
               f"{fmt(s['goal_difference_mean'], '+.2f')} [{fmt(s['goal_difference_low'], '+.2f')}"
               f", {fmt(s['goal_difference_high'], '+.2f')}]",
               fmt(s["a_contacts_per_min"], ".2f"), fmt(s["b_contacts_per_min"], ".2f"),
+              # a summary from before the count away from the ball has none: a dash
+              f"{fmt(s['a_away_per_min'], '.2f')} : {fmt(s['b_away_per_min'], '.2f')}"
+              if "a_away_per_min" in s else "-",
               # a summary from before the league's fouls has none: a dash
               f"{s['free_balls']}, {s['penalty_kicks']}, {s['goal_kicks']}"
               if "penalty_kicks" in s else "-",

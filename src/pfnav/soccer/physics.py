@@ -58,6 +58,10 @@ WALL_ELASTICITY, WALL_FRICTION = 0.6, 0.2
 #: Two robots that close on each other within this of the same speed (m/s, along the
 #: contact's normal, at the point of contact) are both at fault.
 BOTH_AT_FAULT = 0.05
+#: A contact away from the ball begins with both robots' centres farther than this from the
+#: ball's centre (m, centre to centre; issue 30 item 7: "touches caused away from the ball
+#: (both robots more than 0.15 m from it)"). Measured at the contact's start only.
+AWAY_FROM_BALL_M = 0.15
 #: The deepest overlap of two bodies the engine lets stand for a moment (m): two robots
 #: closing at twice the top speed move 10 mm in a 240 Hz substep before the contact is
 #: found, and it is pushed out over the next few. A match of chasers, the roughest play,
@@ -91,9 +95,10 @@ class Physics:
         self.shapes: dict[pymunk.Shape, int] = {}
         self._add_robots(robots, first)
         self.wheels = np.zeros((robots, 2))
-        #: Robot–robot touches as they begin (tick, a, b, at fault: a, b or −1 for both);
-        #: a pair that touches again within DEBOUNCE_S of parting counts once.
-        self.contacts: list[tuple[int, int, int, int]] = []
+        #: Robot–robot touches as they begin (tick, a, b, at fault: a, b or −1 for both,
+        #: away from the ball: both centres farther than AWAY_FROM_BALL_M from the ball's
+        #: as it began); a pair that touches again within DEBOUNCE_S of parting counts once.
+        self.contacts: list[tuple[int, int, int, int, bool]] = []
         self.tick = 0
         self._apart: dict[tuple[int, int], int] = {}
         self.debounce = max(1, int(round(DEBOUNCE_S * rate_hz)))
@@ -157,7 +162,9 @@ class Physics:
     def _contact(self, arbiter: pymunk.Arbiter, space, data) -> None:
         """Count a robot–robot contact as it begins, and who drove into whom: the robot
         whose surface closed on the other the faster along the contact normal, at the
-        point of contact (both, within ``BOTH_AT_FAULT``)."""
+        point of contact (both, within ``BOTH_AT_FAULT``), and whether it began away from
+        the ball (both robots' centres farther than ``AWAY_FROM_BALL_M`` from the ball's
+        centre). Only read: nothing here changes a body."""
         sa, sb = arbiter.shapes
         a, b = self.shapes[sa], self.shapes[sb]
         parted = self._apart.get((min(a, b), max(a, b)))
@@ -177,7 +184,11 @@ class Physics:
         close_b = -(vb.x * nx + vb.y * ny)
         fault = -1 if abs(close_a - close_b) < BOTH_AT_FAULT else (
             a if close_a > close_b else b)
-        self.contacts.append((self.tick, a, b, fault))
+        bx, by = self.ball.position
+        (ax, ay), (cx, cy) = body_a.position, body_b.position
+        away = (math.hypot(ax - bx, ay - by) > AWAY_FROM_BALL_M
+                and math.hypot(cx - bx, cy - by) > AWAY_FROM_BALL_M)
+        self.contacts.append((self.tick, a, b, fault, away))
 
     def _separate(self, arbiter: pymunk.Arbiter, space, data) -> None:
         """Note when two robots part, so that a touch again at once is the same one."""

@@ -41,6 +41,8 @@ blue's 0–2 then yellow's 3–5. Every number of a tick is rounded to 6 decimal
 | report | `contacts.blue_drove_into`, `.yellow_drove_into`, `.both_at_fault` | who drove into whom | — |
 | report | `contacts.blue_caused`, `.yellow_caused` | a team's, both at fault for each | — |
 | report | `contacts.blue_per_minute`, `.yellow_per_minute` | ``caused`` a minute of play | 1/min |
+| report | `contacts.away_from_ball` | begun with both robots over 0.15 m from the ball, centres | — |
+| report | `contacts.blue_caused_away`, `.yellow_caused_away` | a team's of those, both at fault for each | — |
 | report | `ball_stuck_s` | the time the ball was slower than the referee's stuck speed | s |
 | report | `distance_m` | `{"blue0", …, "yellow2"}`, the distance each robot ran | m |
 
@@ -48,7 +50,8 @@ A record is read back from a regular file only (a pipe or a device is refused be
 is opened), a line at a time into arrays sized by a first pass that counts the lines: the
 memory it takes is its arrays' (about 280 bytes a tick), whatever the text. Every value
 is checked against the shape ``write_record`` writes, the report's included
-(``soccer/recordcheck``).
+(``soccer/recordcheck``); a record from before the contacts away from the ball has none of
+their three keys and is read as before.
 """
 
 from __future__ import annotations
@@ -131,8 +134,8 @@ def write_record(result, path) -> Path:
 def report_text(rep: dict) -> str:
     """The report (``MatchResult.report()``'s mapping, or a record's) as a few lines for the
     terminal: the score, the goals and free balls, the robot contacts and who drove into
-    whom (the parts add up to the total), the time the ball was stuck, the distance each
-    robot ran and, where it was timed, the real-time factor."""
+    whom (the parts add up to the total), those away from the ball, the time the ball was
+    stuck, the distance each robot ran and, where it was timed, the real-time factor."""
     score = rep["score"]
     lines = [f"blue ({printable(rep['blue'])}) {score['blue']} : {score['yellow']} yellow "
              f"({printable(rep['yellow'])})   {rep['seconds']:g} s, seed {rep['seed']}"]
@@ -159,6 +162,10 @@ def report_text(rep: dict) -> str:
                  "both at fault counted for each")
     lines.append(f"robot contacts: {c['total']} ({parts}); ball stuck "
                  f"{rep['ball_stuck_s']:.1f} s")
+    if "away_from_ball" in c:  # a record from before it has no count away from the ball
+        lines.append(f"away from the ball: {c['away_from_ball']} (blue caused "
+                     f"{c['blue_caused_away']}, yellow {c['yellow_caused_away']}, both at "
+                     "fault counted for each)")
     lines.append("distance run (m): " + ", ".join(
         f"{k} {rep['distance_m'][k]:.1f}" for k in DISTANCE_KEYS))
     if "wall_s" in rep and "real_time_factor" in rep:

@@ -102,7 +102,8 @@ def check_header(line: dict, where: str) -> dict:
 
 def check_report(rep: object, where: str) -> dict:
     """The report as ``MatchResult.report(timing=False)`` writes it; the contacts' parts
-    (blue drove into, yellow, both at fault) may be missing in an older record."""
+    (blue drove into, yellow, both at fault) and those away from the ball may be missing
+    in an older record."""
     if not isinstance(rep, dict):
         raise PfnavError(f"{where}: report: expected a JSON object")
     p = "report."
@@ -135,6 +136,7 @@ def check_report(rep: object, where: str) -> dict:
         if sum(_whole(contacts, key, where, at) for key in parts) != total:
             raise PfnavError(f"{where}: {at}total: {total}, but its parts ({', '.join(parts)}) "
                              "add up to " + str(sum(contacts[key] for key in parts)))
+    _away(contacts, total, where, at)
     _number(rep, "ball_stuck_s", where, p, hi=MAX_TIME_S)
     distance = _mapping(rep, "distance_m", where, p)
     for key in DISTANCE_KEYS:
@@ -143,6 +145,29 @@ def check_report(rep: object, where: str) -> dict:
         if key in rep:
             _number(rep, key, where, p, hi=1e12)
     return rep
+
+
+#: The report's counts of the contacts begun away from the ball (all three, or none in a
+#: record from before them).
+AWAY_KEYS = ("away_from_ball", "blue_caused_away", "yellow_caused_away")
+
+
+def _away(contacts: dict, total: int, where: str, at: str) -> None:
+    """The contacts away from the ball: none of ``AWAY_KEYS`` (an older record) or all
+    three, at most the contacts, and each team's at most the contacts away and at most
+    those it caused (a contact both at fault counts for each team, so the two may add up
+    to more than the contacts away)."""
+    if not any(key in contacts for key in AWAY_KEYS):
+        return
+    away = _whole(contacts, "away_from_ball", where, at)
+    if away > total:
+        raise PfnavError(f"{where}: {at}away_from_ball: {away}, more than the {total} "
+                         "contacts")
+    for key in AWAY_KEYS[1:]:
+        mine, caused = _whole(contacts, key, where, at), contacts[key[:-len("_away")]]
+        if mine > min(away, caused):
+            raise PfnavError(f"{where}: {at}{key}: {mine}, more than the {away} contacts "
+                             f"away from the ball or the {caused} the team caused")
 
 
 #: The fouls a report counts, as ``soccer/referee`` names them (a test holds the two equal).

@@ -65,16 +65,17 @@ class MatchConfig:
 @dataclass
 class MatchResult:
     """What happened: the score (blue, yellow), the goals (time, team), the free balls'
-    times, the robot–robot contacts (tick, a, b, at fault: a robot or −1 for both), the
-    distance each robot ran (m), the time the ball was slower than the referee's stuck
-    speed (s), how fast it ran (``wall_s``, not part of the record), and the fouls the
-    referee called (time, kind: ``FOUL_KINDS``, the team that takes the kick or "")."""
+    times, the robot–robot contacts (tick, a, b, at fault: a robot or −1 for both, begun
+    away from the ball: ``physics.Physics.contacts``), the distance each robot ran (m),
+    the time the ball was slower than the referee's stuck speed (s), how fast it ran
+    (``wall_s``, not part of the record), and the fouls the referee called (time, kind:
+    ``FOUL_KINDS``, the team that takes the kick or "")."""
 
     config: MatchConfig
     score: list[int]
     goals: list[tuple[float, str]]
     free_balls: list[float]
-    contacts: list[tuple[int, int, int, int]]
+    contacts: list[tuple[int, int, int, int, bool]]
     distance_m: list[float]
     ball_stuck_s: float
     wall_s: float = 0.0
@@ -91,11 +92,18 @@ class MatchResult:
         """Match time over the wall time it took."""
         return self.time_s / self.wall_s if self.wall_s > 0.0 else math.inf
 
-    def caused(self, team: int) -> int:
-        """Contacts a team's robots drove into (both at fault counts for each)."""
+    def caused(self, team: int, *, away: bool = False) -> int:
+        """Contacts a team's robots drove into (both at fault counts for each); with
+        ``away``, only those that began away from the ball (both robots' centres farther
+        than ``physics.AWAY_FROM_BALL_M`` from the ball's)."""
         span = range(3 * team, 3 * team + 3)
-        return sum(1 for c in self.contacts if c[3] in span or (c[3] == -1 and (
-            c[1] in span or c[2] in span)))
+        return sum(1 for c in self.contacts if (c[4] or not away) and (c[3] in span or (
+            c[3] == -1 and (c[1] in span or c[2] in span))))
+
+    def caused_away(self, team: int) -> int:
+        """``caused(team, away=True)``: the touches away from the ball a team's robots
+        drove into, what its navigation controls (issue 30 item 7)."""
+        return self.caused(team, away=True)
 
     def committed(self, team: int) -> int:
         """Fouls a team committed: the penalty kicks and goal kicks the other team takes
@@ -131,6 +139,10 @@ class MatchResult:
                 "blue_caused": self.caused(0), "yellow_caused": self.caused(1),
                 "blue_per_minute": round(self.per_minute(0), 3),
                 "yellow_per_minute": round(self.per_minute(1), 3),
+                # begun away from the ball, and each team's of those (both for each)
+                "away_from_ball": sum(1 for c in self.contacts if c[4]),
+                "blue_caused_away": self.caused_away(0),
+                "yellow_caused_away": self.caused_away(1),
             },
             "ball_stuck_s": round(self.ball_stuck_s, 4),
             "distance_m": {TEAMS[k // 3] + str(k % 3): round(d, 4)
