@@ -127,6 +127,7 @@ nav:
       - Motion: benchmarks/motion.md
       - Match: benchmarks/match.md
       - Restarts: benchmarks/restarts.md
+      - Targets: benchmarks/targets.md
       - Scale: benchmarks/scale.md
       - FIRASim client: benchmarks/vss.md
       - Environments: benchmarks/envs.md

@@ -326,6 +326,17 @@ BENCHES: dict[str, Bench] = {
         "restart.",
         "pfnav bench restarts --n 300 --seed 0 --jobs 2",  # the README says seed 0
         (("A's kick-off, (A − B) a restart", cell(0, "A's kick-off", "(A − B) a restart")),)),
+    "targets": Bench(
+        "Issue 30's targets",
+        "The targets issue 30 sets the `pfnav` team, each measured in one run and judged "
+        "met or missed: N matches of each pairing (against `chaser`, against `univector` "
+        "and against itself) under the league's rules, and from them the wins, the goal "
+        "differences, the conduct (touches caused away from the ball, fouls committed) and "
+        "the real-time factor.",
+        "pfnav bench targets --n 200 --seed 0 --seconds 60",
+        (("targets met", line(r"^(\d+ of \d+) targets met")),
+         ("v chaser, goal difference", cell(0, "pfnav v chaser: goal difference",
+                                            "measured [95%]")))),
     "scale": Bench(
         "Sweeps on processes and Dask",
         "The quality benchmark's work by chunks of scenes (25 a task), in this process, on "

@@ -220,6 +220,41 @@ def bench_restarts_command(
                   units=n * len(restarts.KINDS))
 
 
+@bench_app.command("targets")
+def bench_targets_command(
+    n: Count = 200,
+    seed: Seed = 0,
+    seconds: Seconds = 60.0,
+    team: str = typer.Option("pfnav", "--team", help="The team under test (A): a registered "
+                             "strategy (pfnav, with its settings in brackets) or "
+                             "module:Class."),
+    jobs: Jobs = 1,
+    scheduler: Scheduler = None,
+    as_json: Json = False,
+):
+    """Issue 30's targets for the team: N matches of each pairing (v chaser, v univector,
+    v itself), every target met or missed, in one table.
+
+    The wins, the goal differences, the conduct (touches caused away from the ball, fouls
+    committed) and the real-time factor, each with its threshold."""
+    from pfnav.bench import targets
+    from pfnav.soccer.teams import make
+    from pfnav.soccercli import match_config
+
+    with user_errors():
+        config = match_config(seconds=seconds, seed=seed)
+        make(team, config.rate_hz, option="--team")
+
+    def work(client, advance):
+        rows = targets.run_targets(n, seed, seconds, team, jobs=jobs, scheduler=client,
+                                   progress=advance)
+        summary = targets.summarise(rows, team=team, n=n, seed=seed, seconds=seconds)
+        return {**summary, "matches": rows}, None
+
+    run_bench(targets, work, units=n * len(targets.OPPONENTS), label="matches",
+              as_json=as_json, scheduler=scheduler)
+
+
 @bench_app.command("envs")
 def bench_envs_command(
     episodes: int = typer.Option(50, "--episodes", min=1, help="Episodes a policy."),
