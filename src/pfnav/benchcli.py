@@ -225,9 +225,7 @@ def bench_targets_command(
     n: Count = 200,
     seed: Seed = 0,
     seconds: Seconds = 60.0,
-    team: str = typer.Option("pfnav", "--team", help="The team under test (A): a registered "
-                             "strategy (pfnav, with its settings in brackets) or "
-                             "module:Class."),
+    blue: Blue = "pfnav",
     jobs: Jobs = 1,
     scheduler: Scheduler = None,
     as_json: Json = False,
@@ -236,14 +234,14 @@ def bench_targets_command(
     v itself), every target met or missed, in one table.
 
     The wins, the goal differences, the conduct (touches caused away from the ball, fouls
-    committed) and the real-time factor, each with its threshold."""
+    committed) and the real-time factor, each with its threshold; --blue is the team under
+    test (A)."""
     from pfnav.bench import targets
-    from pfnav.soccer.teams import make
     from pfnav.soccercli import match_config
 
+    team = blue
     with user_errors():
-        config = match_config(seconds=seconds, seed=seed)
-        make(team, config.rate_hz, option="--team")
+        match_config(seconds=seconds, seed=seed, blue=team)
 
     def work(client, advance):
         rows = targets.run_targets(n, seed, seconds, team, jobs=jobs, scheduler=client,

@@ -34,6 +34,7 @@ def test_zero_within_holds_its_ends_and_misses_an_interval_wholly_above_or_below
 
 @pytest.mark.parametrize("mine,theirs,met", [
     (0, 0, True), (1, 0, False), (1, 10, True), (2, 19, False), (3, 30, True), (0, 5, True),
+    (7, 70, True), (29, 290, True), (29, 289, False),
     (4, 30, False),
 ])
 def test_a_tenth_of_chasers_touches_is_judged_on_the_counts_without_dividing(mine, theirs,
@@ -153,7 +154,7 @@ def test_the_targets_table_prints_every_target_met_or_missed(tiny):
 
 
 def test_a_bad_team_is_one_line_naming_the_option():
-    r = runner.invoke(app, ["bench", "targets", "-n", "1", "--team", "nobody"])
+    r = runner.invoke(app, ["bench", "targets", "-n", "1", "--blue", "nobody"])
     assert r.exit_code == 2
     lines = [ln for ln in r.output.splitlines() if ln.strip()]
-    assert len(lines) == 1 and "--team" in lines[0], r.output
+    assert len(lines) == 1 and "--blue" in lines[0], r.output

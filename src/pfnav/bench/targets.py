@@ -2,7 +2,7 @@
 missed, in one table.
 
 ``pfnav bench targets``: N matches of ``--seconds`` of each pairing, the team under test
-(``--team``, ``pfnav``) as A against ``chaser``, against ``univector`` and against itself,
+(``--blue``, ``pfnav``) as A against ``chaser``, against ``univector`` and against itself,
 under the league's rules (``soccer/referee``), played as ``bench match`` plays them (match
 i of each pairing seeded from (seed, i) alone, ends swapped in half, one warm-up a process;
 ``bench/match``'s rows and summaries). The targets (issue 30, "Targets"):
@@ -27,20 +27,21 @@ fault: on each; ``soccer/physics``). Chaser's reference is its own touches in th
 matches, not chaser's against chaser: there both sides face the same play for the same
 time, and chaser, which steers round nothing, shows what a team without a navigation layer
 causes against the team under test. It is also the stricter yardstick: a team that keeps
-clear of chaser's robots lowers chaser's count too, while chaser against chaser, six
-robots piling on one ball, causes about twice as many (20 matches of 60 s: 49 a side a
-match, against 21 by chaser v pfnav), so a tenth of that would let through twice as many
-touches. It needs no more matches either. The ratio is
-judged as 10 · A's ≤ chaser's on the counts, so that no touch away from the ball by either
-side (0 ≤ 0) meets it and chaser's none with any of A's misses it, without a division. The
-fouls committed are the penalty and goal kicks a side gave the other (a free ball is
-nobody's); a target with no value (no match) is missed.
+clear of chaser's robots lowers chaser's count too, while chaser against chaser, six robots
+piling on one ball, causes about twice as many (20 matches of 60 s: 49 a side a match,
+against 21 by chaser v pfnav), so a tenth of that would let through twice as many touches.
+It needs no more matches either. The ratio is judged as 10 · A's ≤ chaser's on the counts,
+so that no touch away from the ball by either side (0 ≤ 0) meets it and chaser's none with
+any of A's misses it, without a division. The fouls committed are the penalty and goal
+kicks a side gave the other (a free ball is nobody's); a target with no value (no match) is
+missed.
 """
 
 from __future__ import annotations
 
 import math
 import statistics
+from fractions import Fraction
 
 from pfnav.bench import match
 from pfnav.bench.dispatch import run_chunks
@@ -49,8 +50,9 @@ from pfnav.bench.metrics import wilson
 #: The win rates and mean goal differences the team must reach (issue 30, "Targets").
 WINS_V_CHASER, GOALS_V_CHASER = 0.80, 2.0
 WINS_V_UNIVECTOR, GOALS_V_UNIVECTOR = 0.60, 1.0
-#: The team's touches caused away from the ball at most this share of chaser's.
-AWAY_SHARE = 0.1
+#: The team's touches caused away from the ball at most this share of chaser's (exact: a
+#: count of exactly a tenth meets it, whatever the floats would round to).
+AWAY_SHARE = Fraction(1, 10)
 #: A match at least this many times faster than real time, in one process.
 REAL_TIME = 50.0
 #: The opponents the team plays; "itself" is the team under test.
@@ -97,10 +99,10 @@ def zero_within(low, high) -> bool:
     return _finite(low, high) and low <= 0.0 <= high
 
 
-def within_share(mine: int, theirs: int, share: float = AWAY_SHARE) -> bool:
-    """``mine`` at most ``share`` of ``theirs``, on the counts (mine / share ≤ theirs): no
-    division, so that theirs of 0 is met by mine of 0 alone."""
-    return mine <= share * theirs if share > 0.0 else mine == 0
+def within_share(mine: int, theirs: int, share: Fraction = AWAY_SHARE) -> bool:
+    """``mine`` at most ``share`` of ``theirs``, on the counts, exactly (mine ≤ share ·
+    theirs): no division, so that theirs of 0 is met by mine of 0 alone."""
+    return mine <= share * theirs
 
 
 def _wins(team: str, name: str, s: dict, threshold: float) -> dict:
@@ -141,7 +143,7 @@ def targets(team: str, pairings: dict[str, dict], rows: dict[str, list[dict]]) -
            _goals(team, "univector", univector, GOALS_V_UNIVECTOR),
            _goals(team, "itself", itself, None),
            judged("chaser_away", f"conduct v chaser: touches caused away from the ball, {team}'s / "
-                  "chaser's", f"≤ {AWAY_SHARE:g}", "share",
+                  "chaser's", f"≤ {float(AWAY_SHARE):g}", "share",
                   mine / theirs if theirs else None, bool(rows["chaser"])
                   and within_share(mine, theirs),
                   note=f"{team} {mine} : chaser {theirs}")]
