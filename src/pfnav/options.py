@@ -87,6 +87,17 @@ Vision = Annotated[str, typer.Option(
 Commands = Annotated[str, typer.Option(
     "--commands", help="The wheel commands' HOST:PORT: where vss sends and fake-sim "
     "listens (FIRASim's default).")]
+Realtime = Annotated[bool, typer.Option(
+    "--realtime", help="Pace the frames at the simulator's rate against the wall clock (at "
+    "60 Hz a frame every 1/60 s, on absolute deadlines: no drift), as FIRASim does for "
+    "teams that take their time step from the clock; off, as fast as the client answers.")]
+Transition = Annotated[float, typer.Option(
+    "--transition", help="With --referee-to: the seconds of frames held under STOP after "
+    "each placement before GAME_ON, and under HALT at the end (VSSReferee's transition "
+    "time: 4); 0 to 60.")]
+Periods = Annotated[int, typer.Option(
+    "--periods", help="1, or 2 halves of half --seconds each: the ends change at half time "
+    "and the other team kicks off (a league match: --seconds 600 --periods 2).")]
 WheelRadius = Annotated[str, typer.Option(
     "--wheel-radius", help="The simulator's wheel radius (m), which wheel commands in "
     "rad/s are over: a number from 0.005 to 0.05, or firasim (0.02, FIRASim's robot) or "

@@ -17,9 +17,12 @@ from pfnav.options import (
     Json,
     MaybeSeconds,
     Noise,
+    Periods,
     Rate,
+    Realtime,
     Seconds,
     Seed,
+    Transition,
     Vision,
     WheelRadius,
     Yellow,
@@ -58,9 +61,7 @@ def match_command(
     yellow: Yellow = "chaser",
     noise: Noise = 0.0,
     delay: Delay = 0,
-    periods: int = typer.Option(1, "--periods", help="1, or 2 halves of half --seconds "
-                                "each: the ends change at half time and the other team kicks "
-                                "off (a league match: --seconds 600 --periods 2)."),
+    periods: Periods = 1,
     as_json: Json = False,
     gif_file: Gif = None,
     record_file: Optional[Path] = typer.Option(None, "--record", help="Write every tick to "
@@ -237,30 +238,31 @@ def _vss_line(stats: dict, latency) -> str:
 
 
 def _fake_simulator(remote, opponent, seconds, seed, vision, commands, wait, wheel_radius,
-                    referee_to, placements):
+                    referee_to, placements, realtime=False, transition=4.0, periods=1):
     """fake-sim's simulator (and its referee, with --referee-to), its options checked: the
     FakeSimulator and the referee's (commands, placements) addresses, or None."""
     from pfnav.soccer.teams import make
     from pfnav.vss.client import address
     from pfnav.vss.fake import FakeSimulator
-    from pfnav.vss.fakeref import FakeReferee
+    from pfnav.vss.fakeref import FakeReferee, transition_frames
 
     if remote not in ("blue", "yellow"):
         raise fail(f"--remote: expected 'blue' or 'yellow' (got '{remote}')")
     if not 0.0 < wait <= 60.0:
         raise fail(f"--wait: expected a number of seconds in (0, 60] (got {wait})")
+    transition_frames(transition, 60.0)  # checked with or without the referee
     make(opponent, option="--opponent")  # a bad one named as the option it came from
     sides = {"blue": "idle", "yellow": "idle"}  # the remote team's: named "remote"
     sides["yellow" if remote == "blue" else "blue"] = opponent
-    config = match_config(seconds=seconds, seed=seed, **sides)
+    config = match_config(seconds=seconds, seed=seed, periods=periods, **sides)
     ref = _referee(referee_to, placements, ("--referee-to", "--placements"),
                    address(vision, "--vision"), address(commands, "--commands"))
     fake = FakeSimulator(config, remote, address(vision, "--vision"),
                          address(commands, "--commands"), wait_s=wait,
-                         wheel_radius=wheel_radius)
+                         wheel_radius=wheel_radius, realtime=realtime)
     if ref is not None:
         try:
-            fake.referee = FakeReferee(fake, *ref)
+            fake.referee = FakeReferee(fake, *ref, transition_s=transition)
         except BaseException:
             fake.close()
             raise
@@ -285,14 +287,19 @@ def fake_sim_command(
     placements: Optional[str] = typer.Option(
         None, "--placements", help="With --referee-to: the HOST:PORT to hear placements on "
         "(default 127.0.0.1:10004)."),
+    transition: Transition = 4.0,
+    periods: Periods = 1,
+    realtime: Realtime = False,
 ):
     """A fake FIRASim: pfnav's match on the league's protocol, in lockstep with a client.
 
-    With --referee-to it sends the remote team a KICKOFF at each kick-off and a FREE_BALL at
-    each free ball, waits up to --wait for its placement, then GAME_ON."""
+    With --referee-to it plays VSSReferee too: STOP, then a KICKOFF, a FREE_BALL, a
+    PENALTY_KICK or a GOAL_KICK at each restart; it waits up to --wait for the placement,
+    holds --transition under STOP, then GAME_ON; HALT at the end."""
     with user_errors():
         fake, ref = _fake_simulator(remote, opponent, seconds, seed, vision, commands, wait,
-                                    wheel_radius, referee_to, placements)
+                                    wheel_radius, referee_to, placements, realtime,
+                                    transition, periods)
     typer.echo(f"pfnav fake-sim: sending vision to {_where(fake.vision)}, listening for "
                f"{remote}'s commands on {_where(fake.commands)} (rad/s over a "
                f"{fake.wheel_radius:g} m wheel)", err=True)
@@ -306,4 +313,5 @@ def fake_sim_command(
     typer.echo(result.summary())
     typer.echo(", ".join(f"{k} {v}" for k, v in fake.stats.items()))
     if fake.referee is not None:
-        typer.echo("referee: " + ", ".join(f"{k} {v}" for k, v in fake.referee.stats.items()))
+        typer.echo("referee: " + ", ".join(f"{k} {v}" for k, v in fake.referee.stats.items())
+                   + f"; at the end {fake.referee.half}")

@@ -321,7 +321,7 @@ def test_fake_sim_plays_the_referee_and_takes_the_remote_teams_placement():
     client.referee = RefereeLink(client.strategy, False, referee, replacer, client.stats)
     client.open()
     fake = FakeSimulator(config, "blue", vision, commands, wait_s=1.0)
-    fake.referee = FakeReferee(fake, referee, replacer)
+    fake.referee = FakeReferee(fake, referee, replacer, transition_s=0.1)
     thread = threading.Thread(target=client.run, kwargs={"until": lambda: fake.done})
     thread.start()
     try:
@@ -331,13 +331,14 @@ def test_fake_sim_plays_the_referee_and_takes_the_remote_teams_placement():
         thread.join(5.0)
         client.close()
     # the kick-off at the start and the one at half time: both placed as the team said
-    assert fake.referee.stats == {"commands": 4, "placements": 2, "bad_placements": 0,
+    # (each with STOP before and after, then GAME_ON; HALT at the end)
+    assert fake.referee.stats == {"commands": 9, "placements": 2, "bad_placements": 0,
                                   "no_placements": 0}
     assert client.stats["placements"] == 2 and client.stats["own_placements"] == 2
     first = result.ticks[0][1]
     for k, (x, y, _) in enumerate(_Placed.POSES):
         assert math.dist(first[k][:2], (x, y)) < 0.02  # one tick of driving at most
-    assert not client.referee.stopped and client.referee.half == "SECOND_HALF"
+    assert client.referee.stopped and client.referee.half == "SECOND_HALF"  # halted
 
 
 def test_the_fake_refuses_an_illegal_or_foreign_placement():
@@ -393,7 +394,9 @@ def test_fake_sim_with_the_referee_and_nobody_answering():
                                  "--vision", f"127.0.0.1:{free_port()}",
                                  "--commands", f"127.0.0.1:{free_port()}",
                                  "--referee-to", f"127.0.0.1:{free_port()}",
-                                 "--placements", f"127.0.0.1:{free_port()}"])
+                                 "--placements", f"127.0.0.1:{free_port()}",
+                                 "--transition", "0"])
     assert r.exit_code == 0, r.output
-    assert "referee: commands 2, placements 0, bad_placements 0, no_placements 1" in r.stdout
+    assert "referee: commands 5, placements 0, bad_placements 0, no_placements 1; at the " \
+        "end FIRST_HALF" in r.stdout
     assert "sending the referee's commands to 127.0.0.1:" in r.stderr

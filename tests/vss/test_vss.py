@@ -173,8 +173,7 @@ def test_only_unicast_addresses_are_taken():
 def test_the_fake_refuses_what_it_cannot_play():
     with pytest.raises(PfnavError, match="--remote"):
         FakeSimulator(MatchConfig(), "red")
-    with pytest.raises(PfnavError, match="blue_left"):
-        FakeSimulator(MatchConfig(blue_left=False))
+    # (yellow on the left it plays: FIRASim's frame turned, tests/vss/test_fake_league.py)
 
 
 @pytest.mark.parametrize("args,words", [

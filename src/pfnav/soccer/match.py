@@ -27,7 +27,6 @@ from pfnav.robot.drive import DiffDrive
 from pfnav.soccer import placement
 from pfnav.soccer.camera import Camera
 from pfnav.soccer.field import (
-    AREA_DEPTH,
     CENTRE,
     FREE_BALL_X,
     FREE_BALL_Y,
@@ -83,8 +82,9 @@ class Game:
         robot = self.robot = DiffDrive() if robot is None else robot
         self.teams = [make(c.blue, c.rate_hz, robot, option="blue"),
                       make(c.yellow, c.rate_hz, robot, option="yellow")]
-        seeds = np.random.SeedSequence(c.seed).spawn(2)
+        seeds = np.random.SeedSequence(c.seed).spawn(3)  # the first two as before a third
         self._jitter = np.random.default_rng(seeds[0])
+        self._coin = np.random.default_rng(seeds[2])  # a goal kick's side (VSSReferee's)
         self.camera = Camera(c.rate_hz, c.noise_m, c.delay_ticks,
                              seed=int(seeds[1].generate_state(1)[0]))
         self.physics = Physics(robot, c.rate_hz, substeps=c.substeps,
@@ -173,6 +173,24 @@ class Game:
         self.ticks += 1
         return self.referee.judge(ball, ball_v, poses)
 
+    def hold(self, commands, ball: tuple[float, float] | None = None) -> None:
+        """One frame while the league's referee holds play (STOP, HALT; the fake
+        simulator's): the physics stepped on ``commands`` (six wheel pairs, m/s), the
+        match's clock, its referee and the strategies standing; ``ball`` where given is
+        put back there at rest after the step (a halted game's ball, as VSSReferee holds
+        it)."""
+        physics = self.physics
+        tick = physics.tick
+        physics.step(commands)
+        physics.tick = tick  # the touches while held stand on the match's clock too
+        if ball is not None:
+            physics.ball.position = (float(ball[0]), float(ball[1]))
+            physics.ball.velocity = (0.0, 0.0)
+            physics.space.reindex_shapes_for_body(physics.ball)
+        self.commands = [tuple(c) for c in commands]
+        self.poses, self.ball, self.ball_velocity = physics.state()
+        self._view = None
+
     def _bad_wheels(self, team: int, wheels) -> checks.ScenarioError:
         """The error for a team's ``act()`` that did not give 3 pairs of finite wheel speeds:
         it names the strategy and the first robot whose pair is wrong."""
@@ -242,8 +260,8 @@ class Game:
             return cx, cy
         if foul == "PENALTY_KICK":
             x, y = cx + placement.PENALTY_X, cy
-        else:  # a goal kick
-            x, y = AREA_DEPTH, cy + placement.GOAL_KICK_Y
+        else:  # a goal kick: the side the referee's goalkeeper would take, at random
+            x, y = placement.goal_kick_ball(bool(self._coin.random() < 0.5))
         return (x, y) if kicker == 0 else (LENGTH - x, WIDTH - y)
 
     def _place(self, foul: str, kicker: int) -> None:
@@ -251,18 +269,27 @@ class Game:
         it, −1 none), each by its strategy where it gives a legal placement, by the
         referee's default else, then put down."""
         ball = self._ball_place(foul, kicker)
-        places: list[tuple[float, float, float]] = []
-        for side in (0, 1):
+        placed: list[list[tuple[float, float, float]]] = [[], []]
+        for side in ((kicker, 1 - kicker) if foul == "GOAL_KICK" else (0, 1)):
             team = self.left_team if side == 0 else 1 - self.left_team
             seen = ball if side == 0 else (LENGTH - ball[0], WIDTH - ball[1])
             ours = side == kicker
             poses = placement.own(self.teams[team], foul, ours, seen)
+            if foul == "GOAL_KICK" and ours and poses is not None:
+                upper = placement.keeper_side(poses)  # the ball to its goalkeeper's side
+                if upper is not None and upper != (seen[1] >= CENTRE[1]):
+                    moved = placement.goal_kick_ball(upper)
+                    if placement.check(poses, foul, True, moved) is None:
+                        seen = moved
+                        ball = moved if side == 0 else (LENGTH - moved[0], WIDTH - moved[1])
+                    else:
+                        poses = None
             if poses is None:
                 poses = self._default(foul, ours, seen, team, side)
-            places.extend(poses if side == 0 else mirror_poses(poses))
+            placed[side] = poses if side == 0 else mirror_poses(poses)
         team = -1 if kicker < 0 else (self.left_team if kicker == 0 else 1 - self.left_team)
         self.last_restart = (foul, team)
-        self._restart(places, ball)
+        self._restart(placed[0] + placed[1], ball)
 
     def _default(self, foul: str, ours: bool, ball, team: int, side: int) -> list:
         """The referee's placement of ``team`` (on ``side``) in its view: the goalkeeper's

@@ -6,10 +6,12 @@ origin at a corner, the team defending the goal at x = 0), so that one placement
 blue and yellow. The referee's facts (docs/references.md#referee): the ball goes at the
 centre for a kick-off, on the ball's quadrant's mark for a free ball, on the penalty mark
 (0.375 m from the centre) for a penalty kick or a free kick, beside the goal area for a
-goal kick; the kick-off places are the goalkeeper 0.675 m, the supporter 0.4 m and the
-attacker 0.2 m from the centre on the team's own half; at a free ball one robot of each
-team stands 0.2 m beside the ball. In a default placement robot 0 is the goalkeeper, 1 the
-attacker (the kicker), 2 the supporter.
+goal kick, on the side (upper or lower) of the kicking team's robot placed in its goal
+area (VSSReferee's ``placeFrame``; its own default goalkeeper takes a side at random:
+:func:`goal_kick_ball`, :func:`keeper_side`); the kick-off places are the goalkeeper
+0.675 m, the supporter 0.4 m and the attacker 0.2 m from the centre on the team's own
+half; at a free ball one robot of each team stands 0.2 m beside the ball. In a default
+placement robot 0 is the goalkeeper, 1 the attacker (the kicker), 2 the supporter.
 
 A strategy may place its robots itself with a method ``placement(foul, ours, ball)``
 (``soccer.strategy.Strategy``: the foul's name, whether the team takes the kick, where the
@@ -69,9 +71,10 @@ def default(foul: str, ours: bool, ball: tuple[float, float]) -> list[Pose]:
     if foul == "FREE_BALL":
         return [_HOME, (bx - BESIDE, by, 0.0), (_CX - 0.3, _CY + away, 0.0)]
     if foul == "GOAL_KICK":
-        if ours:
-            keeper = (0.075, _CY + 0.2, math.atan2(by - _CY - 0.2, bx - 0.075))
-            return [keeper, (0.45, _CY + 0.3, 0.0), (0.35, _CY - 0.3, 0.0)]
+        if ours:  # the goalkeeper on the ball's side, facing it (VSSReferee's)
+            side = 1.0 if by >= _CY else -1.0
+            keeper = (0.075, _CY + side * 0.2, math.atan2(by - _CY - side * 0.2, bx - 0.075))
+            return [keeper, (0.45, _CY + side * 0.3, 0.0), (0.35, _CY - side * 0.3, 0.0)]
         return [_HOME, (_CX + 0.225, _CY + 0.1, 0.0), (_CX + 0.15, _CY - 0.3, 0.0)]
     # a penalty kick or a free kick: the ball on a mark on the axis
     if ours:
@@ -80,6 +83,23 @@ def default(foul: str, ours: bool, ball: tuple[float, float]) -> list[Pose]:
         return [(0.05, _CY, 0.5 * math.pi), (_CX + 0.1, _CY + 0.3, math.pi),
                 (_CX + 0.1, _CY - 0.3, math.pi)]
     return [_HOME, (bx - 0.075, _CY + 0.4, 0.0), (bx - 0.075, _CY - 0.4, 0.0)]
+
+
+def goal_kick_ball(upper: bool) -> tuple[float, float]:
+    """A goal kick's ball in the kicking team's view: beside its goal area, on the upper
+    (y above the centre) or the lower side."""
+    return AREA_DEPTH, _CY + (GOAL_KICK_Y if upper else -GOAL_KICK_Y)
+
+
+def keeper_side(poses: list[Pose]) -> bool | None:
+    """The side a goal kick's ball goes on for the kicking team's ``poses`` (its view):
+    True upper, False lower, as its robot in its own goal area stands (VSSReferee's: y at
+    or above the centre is the upper side); None where none is in the area."""
+    side = None
+    for x, y, _ in poses:
+        if _in_area(x, y, own=True):
+            side = y >= _CY
+    return side
 
 
 def _in_area(x: float, y: float, own: bool) -> bool:
@@ -137,8 +157,6 @@ def _poses(value: Any) -> list[Pose] | None:
     if len(poses) != 3 or not all(math.isfinite(v) for p in poses for v in p):
         return None
     return poses
-
-
 
 
 def own(strategy: Any, foul: str, ours: bool, ball: tuple[float, float]) -> list[Pose] | None:

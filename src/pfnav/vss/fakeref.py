@@ -1,16 +1,30 @@
 """The league's referee in the fake simulator: pfnav's referee's calls sent as VSSRef
-commands to the remote team, its placements taken.
+commands to the remote team, its placements taken, in VSSReferee's order.
 
 pfnav's own referee (``soccer/referee.py``) calls goals, the fouls and half time; the
 game puts both teams down on its own places. :class:`FakeReferee` then tells the remote
-team (``VSSRef_Command`` to ``--referee-to``): KICKOFF (the team that kicks off) after a
-goal, at the start and at half time, FREE_BALL with the ball's quadrant, PENALTY_KICK and
-GOAL_KICK with the team that takes it, and waits up to
-``wait_s`` (in lockstep, as the frames) for its ``VSSRef_Placement`` on ``--placements``.
+team (``VSSRef_Command`` to ``--referee-to``) as VSSReferee does (its ``Referee::loop``
+and ``halfPassed``, docs/references.md#referee):
+
+- at the start STOP, then KICKOFF for the team that kicks off; at half time STOP, then
+  KICKOFF for the other team (VSSReferee's long stop between them is cut short);
+- after a goal KICKOFF for the team that conceded; FREE_BALL with the ball's quadrant;
+  PENALTY_KICK and GOAL_KICK with the team that takes it (FREE_KICK is never called in
+  3 v 3: no checker of VSSReferee's calls it and its 3 v 3 places for it are off the field);
+- after each of those, it waits up to ``wait_s`` (in lockstep, as the frames) for the
+  team's ``VSSRef_Placement`` on ``--placements``, puts the robots down, sends STOP and
+  holds ``transition_s`` of frames (the referee's transition time, 4 s: robots placed,
+  play stopped), then GAME_ON;
+- at the end of the match HALT, and ``transition_s`` of frames with the game halted (the
+  ball held where it is).
+
 A placement of the remote team's three robots, in its colour, finite and legal by
 ``placement.check``, puts them where it says; anything else leaves pfnav's places and is
-counted (``bad_placements``; none in time: ``no_placements``). Then GAME_ON. Packets are
-bounded as the client's: at most ``MAX_PACKET`` bytes, ``BURST`` read a wait.
+counted (``bad_placements``; none in time: ``no_placements``). A goal kick's ball goes
+beside the goal area on the side of the kicking team's robot placed in its goal area
+(VSSReferee's ``placeFrame``), the remote team's as for pfnav's own. Packets are bounded
+as the client's: at most ``MAX_PACKET`` bytes, ``BURST`` read a wait. The command's
+timestamp is the half's clock (s), which stands while play is held, as VSSReferee's.
 """
 
 from __future__ import annotations
@@ -23,13 +37,19 @@ import time
 import numpy as np
 from google.protobuf.message import DecodeError
 
+from pfnav.errors import PfnavError
 from pfnav.soccer.field import CENTRE
+from pfnav.soccer.placement import goal_kick_ball, keeper_side
 from pfnav.soccer.referee import FREE_BALL, GOAL_KICK, GOAL_LEFT, GOAL_RIGHT, PENALTY_KICK
 from pfnav.vss import messages as m
 from pfnav.vss.client import listen
 from pfnav.vss.frames import to_view
 from pfnav.vss.placement import check
-from pfnav.vss.referee import BURST, MAX_PACKET
+from pfnav.vss.referee import BURST, MAX_PACKET, TRANSITION_S
+
+#: The longest transition taken (s): a minute of frames at most.
+MAX_TRANSITION_S = 60.0
+_COLOR = {0: "BLUE", 1: "YELLOW", -1: "NONE"}
 
 
 def quadrant(x: float, y: float) -> int:
@@ -40,17 +60,30 @@ def quadrant(x: float, y: float) -> int:
     return 4 if x > 0.0 else 3
 
 
+def transition_frames(seconds: float, rate_hz: float) -> int:
+    """The frames a transition of ``seconds`` holds at ``rate_hz``; a number outside
+    [0, ``MAX_TRANSITION_S``] (or not one) is a one-line error naming --transition."""
+    if not 0.0 <= seconds <= MAX_TRANSITION_S:
+        raise PfnavError(f"--transition: expected a number of seconds in [0, "
+                         f"{MAX_TRANSITION_S:g}] (got {seconds})")
+    return int(round(seconds * rate_hz))
+
+
 class FakeReferee:
     """The referee's half of the fake simulator ``fake`` (a ``vss.fake.FakeSimulator``):
-    commands to ``to``, placements heard on ``placements``."""
+    commands to ``to``, placements heard on ``placements``; ``transition_s`` (s) of frames
+    held under STOP before each GAME_ON and under HALT at the end."""
 
-    def __init__(self, fake, to: tuple[str, int], placements: tuple[str, int]):
+    def __init__(self, fake, to: tuple[str, int], placements: tuple[str, int],
+                 transition_s: float = TRANSITION_S):
+        self.frames = transition_frames(transition_s, fake.game.config.rate_hz)
         self.fake = fake
         self.to = to
         self.yellow = fake.remote == "yellow"
         self.color = m.COLOR["YELLOW" if self.yellow else "BLUE"]
         self.stats = {"commands": 0, "placements": 0, "bad_placements": 0,
                       "no_placements": 0}
+        self.half = "NO_HALF"
         self._in = listen(placements, "--placements")
         self._in.setblocking(False)
         self.placements = placements
@@ -59,9 +92,11 @@ class FakeReferee:
     def _send(self, foul: str, color: str = "NONE", where: int = 0) -> None:
         game = self.fake.game
         c = game.config
-        half = "SECOND_HALF" if c.periods == 2 and game.ticks >= c.ticks // 2 else "FIRST_HALF"
+        second = c.periods == 2 and game.ticks >= c.ticks // 2
+        self.half = "SECOND_HALF" if second else "FIRST_HALF"
+        clock = game.ticks - (c.ticks // 2 if second else 0)  # the half's, as VSSReferee's
         cmd = m.RefCommand(foul=m.FOUL[foul], teamcolor=m.COLOR[color], foulQuadrant=where,
-                           timestamp=game.ticks * game.dt, gameHalf=m.HALF[half])
+                           timestamp=clock * game.dt, gameHalf=m.HALF[self.half])
         try:
             self._out.sendto(cmd.SerializeToString(), self.to)
             self.stats["commands"] += 1
@@ -69,41 +104,54 @@ class FakeReferee:
             pass  # nobody listening yet: UDP
 
     def start(self) -> None:
-        """The match's first kick-off (blue's)."""
-        self._call("KICKOFF", "BLUE", 0)
+        """The match's start: STOP, then the first kick-off, for the team the game placed
+        to kick off."""
+        self._send("STOP")
+        self._call("KICKOFF", _COLOR[self.fake.game.last_restart[1]], 0)
 
     def settled(self, call: str | None) -> None:
-        """After the game settled ``call``: the command for the restart it made, if any."""
+        """After the game settled ``call``: the commands for the restart it made, if any."""
         game = self.fake.game
         c = game.config
-        if call in (GOAL_LEFT, GOAL_RIGHT):  # the team whose goal it is kicks off
-            self._call("KICKOFF", "BLUE" if call == GOAL_LEFT else "YELLOW", 0)
+        if c.periods == 2 and game.ticks == c.ticks // 2:  # half time: the other team
+            self._send("STOP")
+            self._call("KICKOFF", _COLOR[game.last_restart[1]], 0)
+        elif call in (GOAL_LEFT, GOAL_RIGHT):  # the team whose goal it is kicks off
+            self._call("KICKOFF", _COLOR[game.last_restart[1]], 0)
         elif call == FREE_BALL:
-            bx, by = game.ball
-            self._call("FREE_BALL", "NONE", quadrant(bx - CENTRE[0], by - CENTRE[1]))
+            bx, by, _ = self.fake.to_firasim(*game.ball)
+            self._call("FREE_BALL", "NONE", quadrant(bx, by))
         elif call in (PENALTY_KICK, GOAL_KICK):  # the team that takes it
             foul, team = game.last_restart
-            self._call(foul, "BLUE" if team == 0 else "YELLOW", 0)
-        elif c.periods == 2 and game.ticks == c.ticks // 2:
-            self._call("KICKOFF", "YELLOW", 0)
+            self._call(foul, _COLOR[team], 0)
+
+    def end(self) -> None:
+        """The match's end: HALT, and the frames held with the game halted."""
+        self._send("HALT")
+        self.fake.hold(self.frames, halted=True)
 
     def _call(self, foul: str, color: str, where: int) -> None:
-        """Send the foul, take the remote team's placement (or leave pfnav's), GAME_ON."""
+        """Send the foul, take the remote team's placement (or leave pfnav's), STOP while
+        the robots stand placed, then GAME_ON."""
         self._send(foul, color, where)
-        poses = self._wait(foul, color == ("YELLOW" if self.yellow else "BLUE"))
-        if poses is not None:
+        placed = self._wait(foul, color == ("YELLOW" if self.yellow else "BLUE"))
+        if placed is not None:
+            poses, ball = placed
             game = self.fake.game
-            placed = list(game.poses)
+            now = list(game.poses)
             first = 3 if self.yellow else 0
             for k, pose in enumerate(poses):
-                placed[first + k] = pose
-            game.physics.place(np.asarray(placed), game.ball)
+                now[first + k] = pose
+            game.physics.place(np.asarray(now), ball)
             game.camera.reset()
             game.poses, game.ball, game.ball_velocity = game.physics.state()
+        self._send("STOP")
+        self.fake.hold(self.frames)
         self._send("GAME_ON")
 
     def _wait(self, foul: str, ours: bool):
-        """The remote team's placement (its three poses in pfnav's field frame), or None."""
+        """The remote team's placement (its three poses in pfnav's field frame, and the
+        ball's place), or None."""
         deadline = time.monotonic() + self.fake.wait_s
         reads = 0
         while reads < BURST:
@@ -116,17 +164,18 @@ class FakeReferee:
             except (BlockingIOError, InterruptedError):
                 continue
             reads += 1
-            poses = self._poses(data, foul, ours)
-            if poses is not None:
+            placed = self._poses(data, foul, ours)
+            if placed is not None:
                 self.stats["placements"] += 1
-                return poses
+                return placed
             self.stats["bad_placements"] += 1
         self.stats["no_placements"] += 1
         return None
 
     def _poses(self, data: bytes, foul: str, ours: bool):
-        """A placement packet's three poses in the field frame, if it is the remote team's
-        and legal; None else."""
+        """A placement packet's three poses in the field frame and the ball's place, if it
+        is the remote team's and legal; None else. At its goal kick the ball goes to the
+        side of its robot in its goal area (VSSReferee's)."""
         if len(data) > MAX_PACKET:
             return None
         try:
@@ -144,11 +193,19 @@ class FakeReferee:
                     or abs(r.orientation) > 1e6:
                 return None
             theta = math.radians(r.orientation)
-            field.append((r.x + CENTRE[0], r.y + CENTRE[1], theta))
+            field.append(self.fake.from_firasim(r.x, r.y, theta))
             view.append(to_view(r.x, r.y, theta, self.yellow))
-        bx, by = self.fake.game.ball
-        ball = to_view(bx - CENTRE[0], by - CENTRE[1], 0.0, self.yellow)[:2]
-        return field if check(view, foul, ours, ball) is None else None
+        ball = self.fake.game.ball
+        bx, by, _ = self.fake.to_firasim(*ball)
+        seen = to_view(bx, by, 0.0, self.yellow)[:2]
+        if foul == "GOAL_KICK" and ours:
+            upper = keeper_side(view)
+            if upper is not None and upper != (seen[1] >= CENTRE[1]):
+                seen = goal_kick_ball(upper)
+                x, y = (CENTRE[0] - seen[0], CENTRE[1] - seen[1]) if self.yellow else \
+                    (seen[0] - CENTRE[0], seen[1] - CENTRE[1])
+                ball = self.fake.from_firasim(x, y)[:2]
+        return (field, ball) if check(view, foul, ours, seen) is None else None
 
     def close(self) -> None:
         """Close the sockets."""

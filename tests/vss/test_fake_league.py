@@ -1,0 +1,224 @@
+"""fake-sim as a whole league (issue 30 item 4): VSSReferee's STOP before each GAME_ON and
+HALT at the end, the remote team's robots still while play is held, the team that really
+kicks off announced, the goal kick's ball on its goalkeeper's side, and --realtime."""
+
+import math
+import select
+import socket
+import threading
+import time
+
+import pytest
+from typer.testing import CliRunner
+
+from pfnav.cli import app
+from pfnav.net import free_port
+from pfnav.soccer.field import CENTRE, LENGTH
+from pfnav.soccer.match import MatchConfig
+from pfnav.vss import messages as m
+from pfnav.vss.client import VssClient
+from pfnav.vss.fake import FakeSimulator
+from pfnav.vss.fakeref import FakeReferee
+from pfnav.vss.referee import RefereeLink
+
+_FOULS = {number: name for name, number in m.FOUL.items()}
+_COLORS = {number: name for name, number in m.COLOR.items()}
+_HALVES = {number: name for name, number in m.HALF.items()}
+
+
+class _Driving:
+    """Drives ahead at 0.5 m/s whenever it plays."""
+
+    def reset(self):
+        pass
+
+    def act(self, frame):
+        return [(0.5, 0.5)] * 3
+
+
+class _Heard(RefereeLink):
+    """A referee link that keeps every command it takes: (foul, team, half)."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.heard = []
+
+    def command(self, data):
+        cmd = m.RefCommand.FromString(data)
+        self.heard.append((_FOULS[cmd.foul], _COLORS[cmd.teamcolor], _HALVES[cmd.gameHalf]))
+        return super().command(data)
+
+
+def _league(config, remote="blue", transition_s=0.1, referee=True, strategy=None):
+    """A match through the fake with its referee and a client (listening to the referee
+    where ``referee``): the result, the fake and the client."""
+    vision, commands = ("127.0.0.1", free_port()), ("127.0.0.1", free_port())
+    to, placements = ("127.0.0.1", free_port()), ("127.0.0.1", free_port())
+    client = VssClient(remote, "chaser", vision, commands, silence_s=5.0)
+    if strategy is not None:
+        client.strategy = strategy
+    if referee:
+        client.referee = _Heard(client.strategy, remote == "yellow", to, placements,
+                                client.stats)
+    client.open()
+    fake = FakeSimulator(config, remote, vision, commands, wait_s=1.0)
+    fake.referee = FakeReferee(fake, to, placements, transition_s=transition_s)
+    thread = threading.Thread(target=client.run, kwargs={"until": lambda: fake.done})
+    thread.start()
+    try:
+        result = fake.play(record=True)
+    finally:
+        fake.close()
+        thread.join(5.0)
+        client.close()
+    return result, fake, client
+
+
+def test_the_fake_sends_vssreferees_commands_in_its_order():
+    # VSSReferee: STOP, then the kick-off; after the placements STOP for the transition,
+    # then GAME_ON; at half time STOP and the other team's kick-off; HALT at the end.
+    config = MatchConfig(seconds=1.0, seed=1, blue="idle", yellow="idle", periods=2)
+    result, fake, client = _league(config, transition_s=0.1)
+    assert client.referee.heard == [
+        ("STOP", "NONE", "FIRST_HALF"), ("KICKOFF", "BLUE", "FIRST_HALF"),
+        ("STOP", "NONE", "FIRST_HALF"), ("GAME_ON", "NONE", "FIRST_HALF"),
+        ("STOP", "NONE", "SECOND_HALF"), ("KICKOFF", "YELLOW", "SECOND_HALF"),
+        ("STOP", "NONE", "SECOND_HALF"), ("GAME_ON", "NONE", "SECOND_HALF"),
+        ("HALT", "NONE", "SECOND_HALF")]
+    # 0.1 s of frames held after each of the two placements and at the end; the
+    # match's 60 frames besides
+    assert fake.stats["held"] == 3 * 6 and fake.stats["frames"] == 60 + 3 * 6
+    assert result.config.seconds == 1.0 and fake.referee.half == "SECOND_HALF"
+    assert fake.referee.stats["placements"] == 2 and client.referee.stopped
+
+
+def test_the_remote_team_stops_on_halt_and_stop_end_to_end():
+    # pfnav's client stops its robots on HALT: over the 0.5 s halted at the end they
+    # brake and stand; a team that does not listen to the referee drives on.
+    config = MatchConfig(seconds=0.5, seed=2, blue="idle", yellow="idle")
+    moved = {}
+    for listens in (True, False):
+        result, fake, _ = _league(config, transition_s=0.5, referee=listens,
+                                  strategy=_Driving())
+        at_halt = result.ticks[-1][1][:3]
+        moved[listens] = max(math.dist(a[:2], b[:2])
+                             for a, b in zip(at_halt, fake.game.poses[:3]))
+        if listens:
+            assert all(fake.held[k] == (0.0, 0.0) for k in range(3))
+        assert fake.game.ball == pytest.approx(result.ticks[-1][2])  # held while halted
+    assert moved[True] < 0.03 < 0.15 < moved[False]
+
+
+def test_the_team_that_really_kicks_off_is_announced():
+    # Yellow on the left kicks off first: KICKOFF YELLOW; and FIRASim's frame is turned
+    # so that blue still defends −x (VSSReferee does not change ends).
+    config = MatchConfig(seconds=0.2, seed=3, blue="idle", yellow="idle", blue_left=False)
+    _, fake, client = _league(config, remote="yellow", transition_s=0.0)
+    assert client.referee.heard[1] == ("KICKOFF", "YELLOW", "FIRST_HALF")
+    env = m.Environment.FromString(fake.environment())
+    assert max(r.x for r in env.frame.robots_blue) < 0.0 < min(
+        r.x for r in env.frame.robots_yellow)
+    assert fake.referee.stats["placements"] == 1
+
+
+def test_the_remote_teams_goal_kick_puts_the_ball_by_its_goalkeeper():
+    fake = FakeSimulator(MatchConfig(seconds=0.1), "yellow", ("127.0.0.1", free_port()),
+                         ("127.0.0.1", free_port()), wait_s=0.01)
+    ref = FakeReferee(fake, ("127.0.0.1", free_port()), ("127.0.0.1", free_port()))
+    try:
+        link = RefereeLink(_Driving(), True, ("127.0.0.1", 1))
+        # yellow's goal kick with the ball below its goal area in its view...
+        fake.game.ball = (LENGTH - 0.15, CENTRE[1] + 0.3535)
+        cy = CENTRE[1]
+        upper = link.placement([(0.075, cy + 0.2, 0.0), (0.45, cy + 0.3, 0.0),
+                                (0.35, cy - 0.3, 0.0)])
+        poses, ball = ref._poses(upper, "GOAL_KICK", True)
+        # ...and its goalkeeper placed above: the ball goes above (below in the field)
+        assert ball == pytest.approx((LENGTH - 0.15, cy - 0.3535))
+        assert poses[0][:2] == pytest.approx((LENGTH - 0.075, cy - 0.2))
+        lower = link.placement([(0.075, cy - 0.2, 0.0), (0.45, cy - 0.3, 0.0),
+                                (0.35, cy + 0.3, 0.0)])
+        assert ref._poses(lower, "GOAL_KICK", True)[1] == pytest.approx(fake.game.ball)
+    finally:
+        fake.close()
+        ref.close()
+
+
+def _answering(vision, commands, stall_at=-1, stall_s=0.0):
+    """A client thread that answers each vision frame with zero wheels at once (but for
+    frame ``stall_at``, answered ``stall_s`` late); it stops on its own after silence."""
+    inbox = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    inbox.bind(vision)
+    out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    packet = m.Packet()
+    for k in range(3):
+        packet.cmd.robot_commands.add(id=k, yellowteam=False, wheel_left=0.0,
+                                      wheel_right=0.0)
+    reply = packet.SerializeToString()
+
+    def serve():
+        seen = 0
+        while select.select([inbox], [], [], 1.0)[0]:
+            inbox.recv(65536)
+            if seen == stall_at:
+                time.sleep(stall_s)
+            seen += 1
+            out.sendto(reply, commands)
+        inbox.close()
+        out.close()
+
+    thread = threading.Thread(target=serve)
+    thread.start()
+    return thread
+
+
+@pytest.mark.parametrize("stall_s", [0.0, 0.2])
+def test_realtime_paces_frames_at_the_rate_without_drift(stall_s):
+    # 90 frames at 60 Hz take 1.5 s, a slow frame (0.2 s) caught up, not added on;
+    # without --realtime the same match goes as fast as the client answers.
+    config = MatchConfig(seconds=1.5, blue="idle", yellow="idle")
+    took = {}
+    for realtime in (True, False):
+        vision, commands = ("127.0.0.1", free_port()), ("127.0.0.1", free_port())
+        fake = FakeSimulator(config, "blue", vision, commands, wait_s=1.0,
+                             realtime=realtime)
+        thread = _answering(vision, commands, stall_at=30, stall_s=stall_s)
+        try:
+            started = time.monotonic()
+            fake.play()
+            took[realtime] = time.monotonic() - started
+        finally:
+            fake.close()
+            thread.join(5.0)
+        assert fake.stats["frames"] == 90
+    assert 89 / 60 <= took[True] < 1.5 + 0.15
+    assert took[False] < 0.6 * took[True]
+
+
+@pytest.mark.parametrize("args,words", [
+    (["--transition", "-1"], "--transition: expected a number of seconds in [0, 60]"),
+    (["--transition", "nan"], "--transition: expected a number of seconds in [0, 60]"),
+    (["--transition", "61", "--referee-to", "127.0.0.1:9"], "--transition: expected"),
+    (["--periods", "3"], "--periods"),
+])
+def test_a_bad_league_option_is_one_line_and_exit_2(args, words):
+    r = CliRunner().invoke(app, ["fake-sim", "--seconds", "0.1", "--wait", "0.01",
+                                 "--vision", f"127.0.0.1:{free_port()}",
+                                 "--commands", f"127.0.0.1:{free_port()}", *args])
+    assert r.exit_code == 2, r.output
+    lines = [line for line in r.stderr.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("pfnav: error: ") and words in lines[0]
+
+
+def test_fake_sim_reports_the_half_and_runs_realtime():
+    started = time.monotonic()
+    r = CliRunner().invoke(app, ["fake-sim", "--seconds", "0.5", "--wait", "0.01",
+                                 "--periods", "2", "--realtime", "--transition", "0",
+                                 "--vision", f"127.0.0.1:{free_port()}",
+                                 "--commands", f"127.0.0.1:{free_port()}",
+                                 "--referee-to", f"127.0.0.1:{free_port()}",
+                                 "--placements", f"127.0.0.1:{free_port()}"])
+    assert r.exit_code == 0, r.output
+    assert time.monotonic() - started >= 29 / 60  # paced, nobody answering
+    assert "commands 9, placements 0, bad_placements 0, no_placements 2; at the end " \
+        "SECOND_HALF" in r.stdout
