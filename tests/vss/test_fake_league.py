@@ -3,14 +3,22 @@ HALT at the end, the remote team's robots still while play is held, the team tha
 kicks off announced, the goal kick's ball on its goalkeeper's side, and --realtime."""
 
 import math
+import os
+import re
 import select
+import shlex
+import signal
 import socket
+import subprocess
+import sys
 import threading
 import time
+from pathlib import Path
 
 import pytest
 from typer.testing import CliRunner
 
+import pfnav
 from pfnav.cli import app
 from pfnav.net import free_port
 from pfnav.soccer.field import CENTRE, LENGTH
@@ -222,3 +230,60 @@ def test_fake_sim_reports_the_half_and_runs_realtime():
     assert time.monotonic() - started >= 29 / 60  # paced, nobody answering
     assert "commands 9, placements 0, bad_placements 0, no_placements 2; at the end " \
         "SECOND_HALF" in r.stdout
+
+
+def _documented_pair():
+    """The two commands of docs/firasim.md's league-pair example, as argument lists."""
+    text = (Path(__file__).parents[2] / "docs" / "firasim.md").read_text(encoding="utf-8")
+    block = re.search(r"<!-- example: league-pair -->\n```console\n(.*?)```", text, re.S)
+    assert block, "docs/firasim.md: no league-pair example"
+    lines = [line[2:] for line in block.group(1).splitlines() if line.startswith("$ ")]
+    assert len(lines) == 2
+    return [shlex.split(line) for line in lines]
+
+
+@pytest.mark.slow  # two processes start (about 10 s)
+def test_the_documented_league_pair_plays_a_match_on_127_0_0_1():
+    # The page's two commands, run together as written but for tiny counts and free
+    # ports (the same port for both where the page has one): a whole match, refereed.
+    client, fake = _documented_pair()
+    assert client[:2] == ["pfnav", "vss"] and fake[:2] == ["pfnav", "fake-sim"]
+    ports: dict[str, str] = {}
+
+    def local(words):
+        return [re.sub(r"127\.0\.0\.1:(\d+)",
+                       lambda g: "127.0.0.1:" + ports.setdefault(g.group(1), str(free_port())),
+                       w) for w in words]
+
+    shared = {"--vision": "10002", "--commands": "20011"}
+    client = local(client) + [x for k, p in shared.items()
+                              for x in (k, local([f"127.0.0.1:{p}"])[0])] + [
+        "--replacer", local(["127.0.0.1:10004"])[0]]
+    fake = local(fake) + [x for k, p in shared.items()
+                          for x in (k, local([f"127.0.0.1:{p}"])[0])] + [
+        "--placements", local(["127.0.0.1:10004"])[0], "--transition", "0.1"]
+    fake[fake.index("--seconds") + 1] = "1"
+    env = dict(os.environ, PYTHONPATH=str(Path(pfnav.__file__).parents[1]))
+    run = [sys.executable, "-c", "import sys; from pfnav.cli import main; sys.exit(main())"]
+    vss = subprocess.Popen(run + client[1:], env=env, stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, text=True)
+    try:
+        assert vss.stderr is not None
+        heard = ""
+        while "listening for the referee" not in heard:  # bound before fake-sim sends
+            line = vss.stderr.readline()
+            assert line, f"pfnav vss ended: {heard}"
+            heard += line
+        played = subprocess.run(run + fake[1:], env=env, capture_output=True, text=True,
+                                timeout=120)
+    finally:
+        vss.send_signal(signal.SIGINT)
+        out, err = vss.communicate(timeout=30)
+    assert played.returncode == 0, played.stderr
+    lines = played.stdout.splitlines()
+    assert lines[-1].startswith("referee: commands ") and lines[-1].endswith(
+        "bad_placements 0, no_placements 0; at the end SECOND_HALF"), lines[-1]
+    taken = int(re.search(r" placements (\d+),", lines[-1]).group(1))
+    assert taken >= 2  # the two kick-offs at least, each the remote team's own
+    answered = re.search(r"ref_commands (\d+), ref_dropped 0, placements (\d+)", out)
+    assert answered and int(answered.group(2)) == taken, out + err
