@@ -226,8 +226,12 @@ def test_fake_sim_reports_the_half_and_runs_realtime():
                                  "--commands", f"127.0.0.1:{free_port()}",
                                  "--referee-to", f"127.0.0.1:{free_port()}",
                                  "--placements", f"127.0.0.1:{free_port()}"])
+    took = time.monotonic() - started
     assert r.exit_code == 0, r.output
-    assert time.monotonic() - started >= 29 / 60  # paced, nobody answering
+    # paced, nobody answering: the frames held while the placements are awaited (0.01 s)
+    # go on at the rate too
+    frames = int(re.search(r"^frames (\d+),", r.stdout, re.M).group(1))
+    assert 30 < frames <= 30 + 2 and (frames - 1) / 60 <= took < frames / 60 + 1.0
     assert "commands 9, placements 0, bad_placements 0, no_placements 2; at the end " \
         "SECOND_HALF" in r.stdout
 

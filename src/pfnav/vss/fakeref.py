@@ -11,8 +11,9 @@ and ``halfPassed``, docs/references.md#referee):
 - after a goal KICKOFF for the team that conceded; FREE_BALL with the ball's quadrant;
   PENALTY_KICK and GOAL_KICK with the team that takes it (FREE_KICK is never called in
   3 v 3: no checker of VSSReferee's calls it and its 3 v 3 places for it are off the field);
-- after each of those, it waits up to ``wait_s`` (in lockstep, as the frames) for the
-  team's ``VSSRef_Placement`` on ``--placements``, puts the robots down, sends STOP and
+- after each of those, it waits up to ``wait_s`` for the team's ``VSSRef_Placement`` on
+  ``--placements`` (in lockstep, as the frames; paced by the clock, frames held go on
+  meanwhile), puts the robots down, sends STOP and
   holds ``transition_s`` of frames (the referee's transition time, 4 s: robots placed,
   play stopped), then GAME_ON;
 - at the end of the match HALT, and ``transition_s`` of frames with the game halted (the
@@ -151,12 +152,19 @@ class FakeReferee:
 
     def _wait(self, foul: str, ours: bool):
         """The remote team's placement (its three poses in pfnav's field frame, and the
-        ball's place), or None."""
+        ball's place), or None. In lockstep the frames wait for it; paced by the clock
+        (``realtime``) they go on, held, while the team places, as FIRASim's do."""
         deadline = time.monotonic() + self.fake.wait_s
         reads = 0
         while reads < BURST:
             left = deadline - time.monotonic()
-            ready, _, _ = select.select([self._in], [], [], max(0.0, left))
+            if self.fake.realtime:
+                ready, _, _ = select.select([self._in], [], [], 0.0)
+                if not ready and left > 0.0:
+                    self.fake.hold(1)
+                    continue
+            else:
+                ready, _, _ = select.select([self._in], [], [], max(0.0, left))
             if not ready:
                 break
             try:
