@@ -98,6 +98,10 @@ def test_the_fake_sends_vssreferees_commands_in_its_order():
     assert fake.stats["held"] == 3 * 6 and fake.stats["frames"] == 60 + 3 * 6
     assert result.config.seconds == 1.0 and fake.referee.half == "SECOND_HALF"
     assert fake.referee.stats["placements"] == 2 and client.referee.stopped
+    # after half time blue defends pfnav's x = LENGTH; FIRASim's frame is turned, so the
+    # client's own-half placement lands on that half
+    assert all(x > LENGTH / 2 for x, _, _ in result.ticks[30][1][:3])
+    assert all(x < LENGTH / 2 for x, _, _ in result.ticks[0][1][:3])
 
 
 def test_the_remote_team_stops_on_halt_and_stop_end_to_end():
