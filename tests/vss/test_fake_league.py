@@ -133,6 +133,29 @@ def test_the_team_that_really_kicks_off_is_announced():
     assert fake.referee.stats["placements"] == 1
 
 
+class _OnTheirs(_Driving):
+    """Stands still; at a free ball puts its attacker where the other team's stands."""
+
+    def act(self, frame):
+        return [(0.0, 0.0)] * 3
+
+    def placement(self, foul, ours, ball):
+        if foul != "FREE_BALL":
+            return None
+        return [(0.075, CENTRE[1], 0.0), (ball[0] + 0.2, ball[1], 0.0), (0.4, 0.3, 0.0)]
+
+
+def test_a_placement_on_the_other_teams_robots_is_halted_and_placed_by_the_referee():
+    # VSSReferee's collision: HALT, then the foul again and the referee's own places.
+    config = MatchConfig(seconds=5.5, blue="idle", yellow="idle")  # a free ball at 5 s
+    _, fake, client = _league(config, transition_s=0.05, strategy=_OnTheirs())
+    heard = [h[0] for h in client.referee.heard]
+    assert heard[4:] == ["FREE_BALL", "HALT", "FREE_BALL", "STOP", "GAME_ON", "HALT"]
+    assert fake.referee.stats["collisions"] == 1 and fake.referee.stats["placements"] == 2
+    mine, theirs = fake.game.poses[:3], fake.game.poses[3:]
+    assert min(math.dist(p[:2], q[:2]) for p in mine for q in theirs) > 0.1
+
+
 def test_the_remote_teams_goal_kick_puts_the_ball_by_its_goalkeeper():
     fake = FakeSimulator(MatchConfig(seconds=0.1), "yellow", ("127.0.0.1", free_port()),
                          ("127.0.0.1", free_port()), wait_s=0.01)
@@ -236,8 +259,8 @@ def test_fake_sim_reports_the_half_and_runs_realtime():
     # go on at the rate too
     frames = int(re.search(r"^frames (\d+),", r.stdout, re.M).group(1))
     assert 30 < frames <= 30 + 2 and (frames - 1) / 60 <= took < frames / 60 + 1.0
-    assert "commands 9, placements 0, bad_placements 0, no_placements 2; at the end " \
-        "SECOND_HALF" in r.stdout
+    assert "commands 9, placements 0, bad_placements 0, no_placements 2, collisions 0; " \
+        "at the end SECOND_HALF" in r.stdout
 
 
 def _documented_pair():
@@ -290,7 +313,7 @@ def test_the_documented_league_pair_plays_a_match_on_127_0_0_1():
     assert played.returncode == 0, played.stderr
     lines = played.stdout.splitlines()
     assert lines[-1].startswith("referee: commands ") and lines[-1].endswith(
-        "bad_placements 0, no_placements 0; at the end SECOND_HALF"), lines[-1]
+        "bad_placements 0, no_placements 0, collisions 0; at the end SECOND_HALF"), lines[-1]
     taken = int(re.search(r" placements (\d+),", lines[-1]).group(1))
     assert taken >= 2  # the two kick-offs at least, each the remote team's own
     answered = re.search(r"ref_commands (\d+), ref_dropped 0, placements (\d+)", out)

@@ -333,7 +333,7 @@ def test_fake_sim_plays_the_referee_and_takes_the_remote_teams_placement():
     # the kick-off at the start and the one at half time: both placed as the team said
     # (each with STOP before and after, then GAME_ON; HALT at the end)
     assert fake.referee.stats == {"commands": 9, "placements": 2, "bad_placements": 0,
-                                  "no_placements": 0}
+                                  "no_placements": 0, "collisions": 0}
     assert client.stats["placements"] == 2 and client.stats["own_placements"] == 2
     first = result.ticks[0][1]
     for k, (x, y, _) in enumerate(_Placed.POSES):
@@ -397,6 +397,6 @@ def test_fake_sim_with_the_referee_and_nobody_answering():
                                  "--placements", f"127.0.0.1:{free_port()}",
                                  "--transition", "0"])
     assert r.exit_code == 0, r.output
-    assert "referee: commands 5, placements 0, bad_placements 0, no_placements 1; at the " \
-        "end FIRST_HALF" in r.stdout
+    assert "referee: commands 5, placements 0, bad_placements 0, no_placements 1, collisions 0; " \
+        "at the end FIRST_HALF" in r.stdout
     assert "sending the referee's commands to 127.0.0.1:" in r.stderr

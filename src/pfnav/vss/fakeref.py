@@ -17,7 +17,9 @@ and ``halfPassed``, docs/references.md#referee):
   holds ``transition_s`` of frames (the referee's transition time, 4 s: robots placed,
   play stopped), then GAME_ON;
 - at the end of the match HALT, and ``transition_s`` of frames with the game halted (the
-  ball held where it is).
+  ball held where it is); HALT too where the team's placement collides with the other
+  team's robots (VSSReferee's ``checkIfCollides``), then the foul again, and the
+  referee's own places (``collisions``).
 
 A placement of the remote team's three robots, in its colour, finite and legal by
 ``placement.check``, puts them where it says; anything else leaves pfnav's places and is
@@ -45,7 +47,7 @@ from pfnav.soccer.referee import FREE_BALL, GOAL_KICK, GOAL_LEFT, GOAL_RIGHT, PE
 from pfnav.vss import messages as m
 from pfnav.vss.client import listen
 from pfnav.vss.frames import to_view
-from pfnav.vss.placement import check
+from pfnav.vss.placement import SEPARATION, check
 from pfnav.vss.referee import BURST, MAX_PACKET, TRANSITION_S
 
 #: The longest transition taken (s): a minute of frames at most.
@@ -83,7 +85,7 @@ class FakeReferee:
         self.yellow = fake.remote == "yellow"
         self.color = m.COLOR["YELLOW" if self.yellow else "BLUE"]
         self.stats = {"commands": 0, "placements": 0, "bad_placements": 0,
-                      "no_placements": 0}
+                      "no_placements": 0, "collisions": 0}
         self.half = "NO_HALF"
         self._in = listen(placements, "--placements")
         self._in.setblocking(False)
@@ -133,12 +135,21 @@ class FakeReferee:
 
     def _call(self, foul: str, color: str, where: int) -> None:
         """Send the foul, take the remote team's placement (or leave pfnav's), STOP while
-        the robots stand placed, then GAME_ON."""
+        the robots stand placed, then GAME_ON. A placement that collides with the other
+        team's robots is VSSReferee's collision: HALT, then the foul again with the
+        referee's own places (its operator's call, ``processCollisionDecision``)."""
+        self._drain()
         self._send(foul, color, where)
         placed = self._wait(foul, color == ("YELLOW" if self.yellow else "BLUE"))
+        game = self.fake.game
+        if placed is not None and self._collides(placed[0]):
+            self.stats["collisions"] += 1
+            self._send("HALT")
+            self.fake.hold(self.frames, halted=True)
+            self._send(foul, color, where)  # its answer is not taken (drained next time)
+            placed = None
         if placed is not None:
             poses, ball = placed
-            game = self.fake.game
             now = list(game.poses)
             first = 3 if self.yellow else 0
             for k, pose in enumerate(poses):
@@ -149,6 +160,20 @@ class FakeReferee:
         self._send("STOP")
         self.fake.hold(self.frames)
         self._send("GAME_ON")
+
+    def _collides(self, poses) -> bool:
+        """Whether a remote robot placed at ``poses`` (field frame) would stand within
+        ``SEPARATION`` of one of the other team's (VSSReferee's ``checkIfCollides``)."""
+        others = self.fake.game.poses[0:3] if self.yellow else self.fake.game.poses[3:6]
+        return any(math.dist(p[:2], q[:2]) <= SEPARATION for p in poses for q in others)
+
+    def _drain(self) -> None:
+        """Pass over the placements left waiting (late, or answers to a foul re-sent)."""
+        for _ in range(BURST):
+            try:
+                self._in.recv(MAX_PACKET + 1)
+            except (BlockingIOError, InterruptedError):
+                return
 
     def _wait(self, foul: str, ours: bool):
         """The remote team's placement (its three poses in pfnav's field frame, and the
