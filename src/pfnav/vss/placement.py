@@ -49,8 +49,11 @@ def quadrant_mark(quadrant: int, yellow: bool) -> tuple[float, float]:
 
 def ball_place(foul: str, ours: bool, quadrant: int, yellow: bool) -> tuple[float, float]:
     """Where the referee puts the ball for ``foul`` (``ours``: the team takes the kick), in
-    the team's view. A goal kick's ball goes beside the goal area on the side its
-    goalkeeper stands (VSSReferee's): :func:`default` puts it on the upper side."""
+    the team's view. A goal kick's ball goes beside the goal area on the side of the
+    kicking team's robot placed in its area (VSSReferee's), which the team does not know
+    when it is asked: the kicker is asked with the ball on its upper side, where
+    :func:`default` then stands its goalkeeper (so the ball goes there); the other team
+    with the ball where the kicker's default would put it."""
     if foul == "FREE_BALL":
         return quadrant_mark(quadrant, yellow)
     if foul in ("PENALTY_KICK", "FREE_KICK"):
