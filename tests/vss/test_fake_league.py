@@ -292,7 +292,8 @@ def test_the_documented_league_pair_plays_a_match_on_127_0_0_1():
         "--replacer", local(["127.0.0.1:10004"])[0]]
     fake = local(fake) + [x for k, p in shared.items()
                           for x in (k, local([f"127.0.0.1:{p}"])[0])] + [
-        "--placements", local(["127.0.0.1:10004"])[0], "--transition", "0.1"]
+        "--placements", local(["127.0.0.1:10004"])[0], "--transition", "0.1",
+        "--wait", "10"]  # a loaded machine's client answers late; a missed answer fails
     fake[fake.index("--seconds") + 1] = "1"
     env = dict(os.environ, PYTHONPATH=str(Path(pfnav.__file__).parents[1]))
     run = [sys.executable, "-c", "import sys; from pfnav.cli import main; sys.exit(main())"]
