@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import json
 import math
 import os
@@ -110,6 +111,25 @@ def warn_radians(raw, source: str) -> None:
                       "angle_deg); were they meant in radians?", PfnavWarning, stacklevel=3)
 
 
+#: Each built-in validated once: its name -> (a deep copy of the mapping it was validated
+#: from, the Scenario). A Scenario is frozen all the way down (its parts are frozen
+#: dataclasses and tuples), so the one returned each time cannot be changed through it;
+#: the copy catches a change to ``BUILTINS`` itself, which is validated anew, as before.
+_BUILTIN_CACHE: dict[str, tuple[dict, Scenario]] = {}
+
+
+def builtin_scenario(name: str) -> Scenario:
+    """The built-in ``name`` as a Scenario, validated on first use and then shared (about
+    2 µs against the 400 µs of a validation; ``pfnav bench speed`` measures the two)."""
+    raw = BUILTINS[name]
+    cached = _BUILTIN_CACHE.get(name)
+    if cached is not None and cached[0] == raw:
+        return cached[1]
+    scenario = validate(dict(raw), source=name)
+    _BUILTIN_CACHE[name] = (copy.deepcopy(raw), scenario)
+    return scenario
+
+
 def load_scenario(x: Scenario | Mapping | str | os.PathLike) -> Scenario:
     """A Scenario from a built-in name, a file path, or a mapping of the file's keys."""
     if isinstance(x, Scenario):
@@ -122,7 +142,7 @@ def load_scenario(x: Scenario | Mapping | str | os.PathLike) -> Scenario:
             f"expected a built-in name, a path or a mapping, got {type(x).__name__}")
     text = os.fspath(x)
     if text in BUILTINS:
-        return validate(dict(BUILTINS[text]), source=text)
+        return builtin_scenario(text)
     path = Path(text)
     if not path.is_file():
         what = "no such file" if not path.exists() else "not a file"
