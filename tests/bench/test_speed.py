@@ -27,4 +27,9 @@ def test_bench_speed_json_has_the_expected_keys():
     assert [r["obstacles"] for r in data["obstacles"]] == [10, 10_000]
     assert all(r["outcome"] == "step_limit" and r["steps"] == 2000 for r in data["obstacles"])
     assert set(data["ratios"]) == {"paper1_speedup_vs_python", "paper1_speedup_vs_reference",
-                                   "obstacles_10000_vs_10_per_step"}
+                                   "obstacles_10000_vs_10_per_step", "paper1_vs_c",
+                                   "paper1_by_name_vs_scenario"}
+    assert [r["scenario"] for r in data["versus_c"]["rows"]] == ["paper-1", "paper-2",
+                                                                 "paper-3"]
+    for row in data["versus_c"]["rows"]:
+        assert row.get("c_agrees", True) and row["by_name_vs_scenario"] > 0

@@ -8,6 +8,12 @@ Rows:
   NumPy reference (``plan(engine="reference")``), (c) the kernel through the public API
   (``plan(engine="kernel")``: packing, the compiled loop, the PlanResult) and (c') the
   compiled loop alone on a packed problem; the speed-ups are (a)/(c) and (b)/(c).
+* paper-1, paper-2, paper-3 against a plain C loop of the same descent
+  (``bench/creference.py``, compiled here with the system's compiler; the column is
+  skipped where there is none): ``plan(scenario)`` and the C loop timed in interleaved
+  rounds (each round a median over calls; the table gives the median over rounds, and
+  the ratio's median), their step counts and end points printed side by side; and
+  ``plan(name)`` beside ``plan(scenario)`` (a built-in is validated once).
 * ``plan_many`` over K random soccer scenes (default 10,000): the whole call.
 * per step with 10 and with 10,000 obstacles (points and turned squares at the same
   density, 2.5 per m² as five robots on the FIRA field, a clear lane for a 2,000-step
@@ -30,6 +36,7 @@ from collections.abc import Callable
 import numba
 import numpy as np
 
+from pfnav.bench import creference
 from pfnav.bench.baseline import descend_python
 from pfnav.geometry import Obstacle
 from pfnav.planners.api import plan, plan_many
@@ -44,6 +51,8 @@ from pfnav.version import __version__
 
 TARGETS = {
     "paper1_kernel_us": 100.0,
+    "paper1_vs_c": 1.25,
+    "paper1_by_name_vs_scenario": 1.2,
     "paper1_speedup_vs_python": 20.0,
     "batch_10000_s": 1.5,
     "obstacles_10000_vs_10_per_step": 3.0,
@@ -158,14 +167,60 @@ def time_lane(obstacles: int, budget: float = 0.5) -> dict:
     }
 
 
+#: Interleaved rounds of the C comparison, and the calls each round's median is over.
+C_ROUNDS, C_CALLS = 9, 200
+#: How far the C loop's end point may lie from the kernel's (m): the same arithmetic
+#: gives the same bits, but a compiler may differ in the last one.
+C_END_TOLERANCE = 1e-9
+
+
+def against_c(names=("paper-1", "paper-2", "paper-3"), rounds: int = C_ROUNDS,
+              calls: int = C_CALLS) -> dict:
+    """``plan(scenario)`` against the plain C loop, and ``plan(name)`` against
+    ``plan(scenario)``, in interleaved rounds; the C column is None where it could not
+    be built or does not cover the scenario (``note`` says why)."""
+    reference, how = creference.build()
+    rows = []
+    for name in names:
+        scenario = load_scenario(name)
+        result = plan(scenario)
+        c_run = reference.run(scenario) if reference and creference.covers(scenario) else None
+        per: dict[str, list] = {"plan_s": [], "by_name_s": [], "c_s": []}
+        for _ in range(rounds):
+            per["plan_s"].append(_median_time(lambda: plan(scenario), calls))  # noqa: B023
+            per["by_name_s"].append(_median_time(lambda: plan(name), calls))  # noqa: B023
+            if c_run is not None and reference is not None:
+                per["c_s"].append(float(np.median(reference.run(scenario, calls).times)))
+        row = {"scenario": name, "steps": result.steps, "outcome": result.outcome.value,
+               "final": [float(v) for v in result.path[-1, :2]], "rounds": rounds,
+               "calls": calls, "plan_s": statistics.median(per["plan_s"]),
+               "by_name_s": statistics.median(per["by_name_s"]),
+               "by_name_vs_scenario": statistics.median(
+                   b / a for a, b in zip(per["plan_s"], per["by_name_s"]))}
+        if c_run is not None:
+            row.update(
+                c_s=statistics.median(per["c_s"]), c_steps=c_run.steps,
+                c_outcome=c_run.outcome, c_final=list(c_run.final),
+                c_end_gap_m=math.hypot(c_run.final[0] - row["final"][0],
+                                       c_run.final[1] - row["final"][1]),
+                plan_vs_c=statistics.median(a / c for a, c in zip(per["plan_s"], per["c_s"])))
+            row["c_agrees"] = (c_run.steps == result.steps and c_run.outcome == row["outcome"]
+                               and row["c_end_gap_m"] <= C_END_TOLERANCE)
+        rows.append(row)
+    note = how if reference is not None else f"C column skipped: {how}"
+    return {"compiler": how if reference is not None else None, "note": note, "rows": rows}
+
+
 def units(n: int) -> int:
     """The steps ``run`` counts for its ``progress``: compiling, the three paper
-    scenarios, the ``n`` random scenes, ``plan_many``, and the two obstacle counts."""
-    return 1 + 3 + n + 1 + 2
+    scenarios, the ``n`` random scenes, ``plan_many``, the two obstacle counts and the
+    C comparison."""
+    return 1 + 3 + n + 1 + 2 + 1
 
 
 def run(n: int = 200, seed: int = 0, batch: int = 10_000,
-        progress: Callable[[int], None] | None = None) -> dict:
+        progress: Callable[[int], None] | None = None, c_rounds: int = C_ROUNDS,
+        c_calls: int = C_CALLS) -> dict:
     """Every measurement of the module's docstring, as one JSON-ready mapping;
     ``progress(1)`` after each of its ``units(n)`` steps (outside the timed calls)."""
     say = progress or (lambda k: None)
@@ -189,6 +244,8 @@ def run(n: int = 200, seed: int = 0, batch: int = 10_000,
     for obstacles in (10, 10_000):
         lanes.append(time_lane(obstacles))
         say(1)
+    versus_c = against_c(rounds=c_rounds, calls=c_calls)
+    say(1)
     p1 = paper[0]
     after = machine()
     after["load_average_before"] = before["load_average"]
@@ -200,11 +257,14 @@ def run(n: int = 200, seed: int = 0, batch: int = 10_000,
         "batch": {"scenarios": batch, "seconds": t_batch, "plans_per_s": batch / t_batch,
                   "steps": steps, "steps_per_s": steps / t_batch},
         "obstacles": lanes,
+        "versus_c": versus_c,
         "ratios": {
             "paper1_speedup_vs_python": p1["python_s"] / p1["kernel_s"],
             "paper1_speedup_vs_reference": p1["reference_s"] / p1["kernel_s"],
             "obstacles_10000_vs_10_per_step":
                 lanes[1]["kernel_per_step_s"] / lanes[0]["kernel_per_step_s"],
+            "paper1_vs_c": versus_c["rows"][0].get("plan_vs_c"),
+            "paper1_by_name_vs_scenario": versus_c["rows"][0]["by_name_vs_scenario"],
         },
         "targets": TARGETS,
     }
@@ -279,6 +339,9 @@ def render(data: dict, console=None) -> None:
                       f"{r['kernel_per_step_s'] * 1e9:,.0f} ns",
                       f"{r['no_grid_per_step_s'] * 1e9:,.0f} ns", _us(r["plan_call_s"]))
     console.print(lanes)
+    versus_c = data.get("versus_c")  # (a record from before issue 31 has none)
+    if versus_c:
+        _render_c(versus_c, console)
     t, q = data["targets"], data["ratios"]
     p1 = data["paper"][0]
     checks = Table(title="Targets")
@@ -295,7 +358,7 @@ def render(data: dict, console=None) -> None:
         ("per step, 10,000 vs 10 obstacles", q["obstacles_10000_vs_10_per_step"],
          t["obstacles_10000_vs_10_per_step"], "{:.2f}×",
          q["obstacles_10000_vs_10_per_step"] <= t["obstacles_10000_vs_10_per_step"]),
-    ):
+    ) + _c_targets(t, q):
         bound = "≤" if "vs pure" not in label else "≥"
         checks.add_row(label, fmt.format(value), f"{bound} {fmt.format(target)}",
                        "yes" if ok else "[red]no[/red]")
@@ -303,6 +366,52 @@ def render(data: dict, console=None) -> None:
     if b["scenarios"] != 10_000:
         console.print(f"(the plan_many target is for 10,000 scenes; this run used "
                       f"{b['scenarios']:,})")
+
+
+def _render_c(versus_c: dict, console) -> None:
+    """The C comparison's table, and how the C loop was built (or why not)."""
+    from rich.table import Table
+
+    rows = versus_c["rows"]
+    with_c = versus_c["compiler"] is not None
+    r0 = rows[0]
+    table = Table(title=f"Against a plain C loop of the same descent (median of {r0['rounds']} "
+                  f"interleaved rounds, each a median of {r0['calls']} calls)")
+    cols = ["scenario", "steps", "plan(scenario)", "plan(name)", "name ÷ scenario"]
+    if with_c:
+        cols += ["C steps", "C loop", "plan ÷ C", "end points apart"]
+    for col in cols:
+        table.add_column(col, justify="left" if col == "scenario" else "right")
+    for r in rows:
+        cells = [r["scenario"], f"{r['steps']:,}", _us(r["plan_s"]), _us(r["by_name_s"]),
+                 f"{r['by_name_vs_scenario']:.2f}×"]
+        if with_c and "c_s" in r:
+            agree = "" if r["c_agrees"] else " [red](differs)[/red]"
+            cells += [f"{r['c_steps']:,}{agree}", _us(r["c_s"]), f"{r['plan_vs_c']:.2f}×",
+                      f"{r['c_end_gap_m']:.1e} m"]
+        elif with_c:
+            cells += ["—", "not covered", "—", "—"]
+        table.add_row(*cells)
+    console.print(table)
+    if with_c:
+        console.print(f"(the C loop: {versus_c['note']}; it computes the poses' x, y, the "
+                      "stopping rule and the length, not the heading, the collision test or "
+                      "the clearance that plan() also gives)")
+    else:
+        console.print(f"({versus_c['note']})")
+
+
+def _c_targets(t: dict, q: dict) -> tuple:
+    """The issue-31 rows of the targets table, where the record has them."""
+    out: tuple = ()
+    if q.get("paper1_vs_c") is not None and "paper1_vs_c" in t:
+        out += (("paper-1, plan() ÷ the C loop", q["paper1_vs_c"], t["paper1_vs_c"],
+                 "{:.2f}×", q["paper1_vs_c"] <= t["paper1_vs_c"]),)
+    if q.get("paper1_by_name_vs_scenario") is not None and "paper1_by_name_vs_scenario" in t:
+        out += (("paper-1, plan(name) ÷ plan(scenario)", q["paper1_by_name_vs_scenario"],
+                 t["paper1_by_name_vs_scenario"], "{:.2f}×",
+                 q["paper1_by_name_vs_scenario"] <= t["paper1_by_name_vs_scenario"]),)
+    return out
 
 
 def main(n: int, seed: int, batch: int, as_json: bool) -> dict:
