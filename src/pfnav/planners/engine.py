@@ -114,7 +114,9 @@ def descend_scenario(scenario, goal=None, start=None, *, field=None,
         field = scenario.potential(goal)  # a term the kernel does not pack from a scenario
     if engine != "reference":
         problem_module = compiled("problem")
-        if field is None:
+        if field is None and goal is scenario.goal and start is scenario.start:
+            problem = problem_module.scenario_problem(scenario)  # packed once a Scenario
+        elif field is None:
             problem = problem_module.pack_scenario(scenario, goal, start)
         else:
             problem = problem_module.pack_field(

@@ -433,9 +433,12 @@ def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 <<
         track = scratch_track(max_poses)
         steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), track)
     n = steps + 1
-    # θ over the chord's dx row, then x, y, θ copied out together.
-    headings(problem.start_theta, first, track[2:4, :n], out=track[2, :n])
-    path = track[:3, :n].copy().T
+    # x and y copied out, θ computed straight into its row (one pass less than θ into
+    # the track and the three rows copied).
+    out = np.empty((3, n))
+    out[:2] = track[:2, :n]
+    headings(problem.start_theta, first, track[2:4, :n], out=out[2])
+    path = out.T
     minimum = None if math.isnan(mx) else (float(mx), float(my))
     return path, outcome, minimum, (None if hit == NO_HIT else int(hit)), clearance, length
 

@@ -7,6 +7,7 @@ and the caller falls back to the reference. The arrays' columns and slots are na
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -140,6 +141,32 @@ def pack_scenario(scenario, goal=None, start=None, detector: ProgressWindow | No
     rows = obstacle_rows(scenario.obstacles, 1.0)  # the field's are the world's
     return Problem(np.array(kinds, dtype=np.int64), np.array(terms, dtype=float), rows, rows,
                    np.array(_scalars(scenario, start, goal, detector or DEFAULT_DETECTOR)))
+
+
+#: Each Scenario's own descent, packed once: id -> (a weak reference to it, its Problem).
+#: A Scenario is frozen, so its packing cannot change; the entry goes with the scenario.
+#: (The kernel only reads a Problem's arrays.)
+_PACKED: dict[int, tuple[weakref.ref, Problem]] = {}
+
+
+def _forget(key: int, ref: weakref.ref) -> None:
+    """Drop a dead scenario's entry (unless the slot already holds another's)."""
+    if _PACKED.get(key, (None,))[0] is ref:
+        del _PACKED[key]
+
+
+def scenario_problem(scenario) -> Problem:
+    """``pack_scenario(scenario)``, its own descent, packed on the first plan of this
+    Scenario object and then reused: a plan from the same Scenario (or a built-in, which
+    is one shared Scenario) skips the packing (about 6 µs of paper-1's 90)."""
+    key = id(scenario)
+    hit = _PACKED.get(key)
+    if hit is not None and hit[0]() is scenario:
+        return hit[1]
+    problem = pack_scenario(scenario)
+    ref = weakref.ref(scenario, lambda dead, key=key: _forget(key, dead))
+    _PACKED[key] = (ref, problem)
+    return problem
 
 
 def pack_field(field, start, goal, *, delta, tolerance, max_steps, world,
