@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import weakref
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 
@@ -164,7 +165,7 @@ def scenario_problem(scenario) -> Problem:
     if hit is not None and hit[0]() is scenario:
         return hit[1]
     problem = pack_scenario(scenario)
-    ref = weakref.ref(scenario, lambda dead, key=key: _forget(key, dead))
+    ref = weakref.ref(scenario, partial(_forget, key))
     _PACKED[key] = (ref, problem)
     return problem
 
