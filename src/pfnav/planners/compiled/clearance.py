@@ -38,15 +38,29 @@ def unit_at(track, i):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def run_gaps(track, a, b, cx, cy, kind, h, oc, os_, rh, out):
-    """The smallest exact gap of poses a … b − 1 to one body. The loops have no branch,
-    so that they are vectorised."""
+def run_gaps(track, a, b, cx, cy, kind, h, oc, os_, rh, out, bar):
+    """The smallest exact gap of poses a … b − 1 to one body, where it is below ``bar``
+    (else a value of at least ``bar``: the caller keeps the smaller of the two).
+
+    A square body: the separating-axis distance of each pose first (a lower bound of its
+    gap), in a loop with no branch, so that it is vectorised; then the exact gap of the
+    poses whose bound is below ``bar`` only (on paper-1, 15 of the 469 poses in reach of
+    the nearest body). The others cannot be nearer than ``bar``. A point or a disc: the
+    exact gap of every pose, vectorised."""
     if kind == SQUARE:
         for i in range(a, b):
             rc, rs = unit_at(track, i)
-            sep, lx, ly, bx, by, cr, sr = square_frames(cx - track[0, i], cy - track[1, i],
-                                                         rc, rs, rh, h, oc, os_)
-            out[i - a] = square_apart(sep, lx, ly, bx, by, cr, sr, rh, h)
+            out[i - a] = square_frames(cx - track[0, i], cy - track[1, i], rc, rs, rh, h, oc,
+                                       os_)[0]
+        best = math.inf
+        for k in range(b - a):
+            if out[k] < bar:
+                i = a + k
+                rc, rs = unit_at(track, i)
+                sep, lx, ly, bx, by, cr, sr = square_frames(cx - track[0, i], cy - track[1, i],
+                                                             rc, rs, rh, h, oc, os_)
+                best = min(best, square_apart(sep, lx, ly, bx, by, cr, sr, rh, h))
+        return best
     else:
         for i in range(a, b):
             rc, rs = unit_at(track, i)
@@ -120,7 +134,7 @@ def path_clearance(track, n, wob, rh, stride, bodies, count):
                     break
                 i += 1
             best = min(best, run_gaps(track, a, i, cx, cy, wob[j, KIND],
-                                       wob[j, HALF], wob[j, COS], wob[j, SIN], rh, out))
+                                       wob[j, HALF], wob[j, COS], wob[j, SIN], rh, out, best))
     return best
 
 
