@@ -28,6 +28,9 @@ def test_the_c_loop_takes_the_kernels_steps_to_its_end_point(c_loop, name):
     assert run.final == tuple(kernel.path[-1, :2])  # the same arithmetic: the same bits
     assert run.length == pytest.approx(kernel.length, abs=1e-12)
     assert len(run.times) == 3 and (run.times > 0).all()
+    with_heading = c_loop.run(scenario, heading=True)
+    assert with_heading.steps == kernel.steps and with_heading.final == run.final
+    assert np.abs(with_heading.theta - kernel.path[:, 2]).max() <= speed.C_THETA_TOLERANCE
 
 
 @needs_cc
@@ -46,6 +49,7 @@ def test_the_bench_prints_the_c_column_on_a_tiny_count():
     row = data["rows"][0]
     assert data["compiler"] and row["c_agrees"] and row["c_steps"] == row["steps"] == 2115
     assert row["c_s"] > 0 and row["plan_vs_c"] > 0 and row["by_name_vs_scenario"] > 0
+    assert row["c_heading_s"] > 0 and row["c_theta_gap_rad"] <= speed.C_THETA_TOLERANCE
     console = Console(width=200, record=True)
     speed._render_c(data, console)
     text = console.export_text()

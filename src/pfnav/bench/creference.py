@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from pfnav.fields.repulsive import MIN_DISTANCE
-from pfnav.planners.step import DEFAULT_DETECTOR
+from pfnav.planners.step import DEFAULT_DETECTOR, HEADING_CHORD
 
 #: How long the compiler may take (seconds).
 COMPILE_TIMEOUT_S = 60.0
@@ -55,13 +55,17 @@ static double now(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* The paper's descent, `repeats` times, each run's seconds into times[].
+/* The paper's descent, `repeats` times, each run's seconds into times[]. With
+   `heading`, each pose's heading too, as the kernel's: the chord back to the latest pose
+   at least `chord` (HEADING_CHORD·δ) away, kept while shorter than δ/2, θ = atan2 of it
+   (the start's θ before the first chord), into ts[].
    Returns the outcome code; counts[0] = steps; out = final x, final y, length. */
 long pf_descend(const double *cx, const double *cy, long n, double xi, double eta,
                 double d0, double min_distance, double goal_x, double goal_y,
-                double start_x, double start_y, double delta, double tol,
-                long max_steps, long window, double ratio, double *xs, double *ys,
-                long capacity, long repeats, double *times, long *counts, double *out)
+                double start_x, double start_y, double start_theta, double delta,
+                double tol, long max_steps, long window, double ratio, long heading,
+                double chord, double *xs, double *ys, double *ts, long capacity,
+                long repeats, double *times, long *counts, double *out)
 {
     long outcome = 3, i = 0;
     double x = start_x, y = start_y, length = 0.0;
@@ -69,10 +73,16 @@ long pf_descend(const double *cx, const double *cy, long n, double xi, double et
     const double tol2 = tol * tol;
     const double below = ratio * (double)window * delta;
     const double stuck2 = below * below;
+    const double chord2 = chord * chord;
+    const double half_delta2 = (0.5 * delta) * (0.5 * delta);
     for (long rep = 0; rep < repeats; rep++) {
         double t0 = now();
         outcome = 3; i = 0; x = start_x; y = start_y; length = 0.0;
         xs[0] = x; ys[0] = y;
+        long tail = 0;
+        double cdx = 0.0, cdy = 0.0;
+        int chorded = 0;
+        if (heading) ts[0] = start_theta;
         for (;;) {
             if (i >= window && i > 0) {
                 double dx = xs[i] - xs[i - window], dy = ys[i] - ys[i - window];
@@ -109,6 +119,14 @@ long pf_descend(const double *cx, const double *cy, long n, double xi, double et
             xs[i] = nx; ys[i] = ny;
             length += sqrt((nx - x) * (nx - x) + (ny - y) * (ny - y));
             x = nx; y = ny;
+            if (heading) {
+                while (tail + 1 < i && (x - xs[tail + 1]) * (x - xs[tail + 1])
+                       + (y - ys[tail + 1]) * (y - ys[tail + 1]) >= chord2)
+                    tail++;
+                double dx = x - xs[tail], dy = y - ys[tail];
+                if (dx * dx + dy * dy >= half_delta2) { cdx = dx; cdy = dy; chorded = 1; }
+                ts[i] = chorded ? atan2(cdy, cdx) : start_theta;
+            }
         }
         times[rep] = now() - t0;
     }
@@ -133,14 +151,15 @@ def covers(scenario) -> bool:
 
 @dataclass(frozen=True)
 class CRun:
-    """One scenario's C descent: its outcome, steps, end point, length and the seconds
-    of each timed run."""
+    """One scenario's C descent: its outcome, steps, end point, length, the seconds of
+    each timed run, and the headings (radians, each pose's; None unless asked)."""
 
     outcome: str
     steps: int
     final: tuple[float, float]
     length: float
     times: np.ndarray
+    theta: np.ndarray | None = None
 
 
 _D, _L, _P = ctypes.c_double, ctypes.c_long, ctypes.c_void_p
@@ -152,29 +171,34 @@ class CReference:
     def __init__(self, library: ctypes.CDLL, compiler_path: str):
         self.compiler = compiler_path
         self._fn = library.pf_descend
-        self._fn.argtypes = [_P, _P, _L, _D, _D, _D, _D, _D, _D, _D, _D, _D, _D, _L, _L, _D,
-                             _P, _P, _L, _L, _P, _P, _P]
+        self._fn.argtypes = [_P, _P, _L, _D, _D, _D, _D, _D, _D, _D, _D, _D, _D, _D, _L, _L,
+                             _D, _L, _D, _P, _P, _P, _L, _L, _P, _P, _P]
         self._fn.restype = _L
 
-    def run(self, scenario, repeats: int = 1) -> CRun:
-        """The scenario's descent ``repeats`` times (``covers(scenario)`` must hold)."""
+    def run(self, scenario, repeats: int = 1, heading: bool = False) -> CRun:
+        """The scenario's descent ``repeats`` times (``covers(scenario)`` must hold); with
+        ``heading``, each pose's θ too (libm's atan2: within an ulp of NumPy's)."""
         if not covers(scenario):
             raise ValueError(f"the C loop does not cover {scenario.name}")
         cx = np.array([o.center[0] for o in scenario.obstacles], dtype=float)
         cy = np.array([o.center[1] for o in scenario.obstacles], dtype=float)
         capacity = scenario.max_steps + 1
-        xs, ys = np.empty(capacity), np.empty(capacity)
+        xs, ys, ts = np.empty(capacity), np.empty(capacity), np.empty(capacity)
         times = np.empty(max(1, repeats))
         counts = np.zeros(1, dtype=np.int64)
         out = np.empty(3)
         p, d = scenario.params, DEFAULT_DETECTOR
         code = self._fn(cx.ctypes.data, cy.ctypes.data, len(cx), p.xi, p.eta, p.d0,
                         MIN_DISTANCE, scenario.goal[0], scenario.goal[1], scenario.start[0],
-                        scenario.start[1], p.delta, scenario.tolerance, scenario.max_steps,
-                        d.window, d.ratio, xs.ctypes.data, ys.ctypes.data, capacity,
-                        len(times), times.ctypes.data, counts.ctypes.data, out.ctypes.data)
-        return CRun(C_OUTCOMES.get(int(code), str(code)), int(counts[0]),
-                    (float(out[0]), float(out[1])), float(out[2]), times)
+                        scenario.start[1], scenario.start[2], p.delta, scenario.tolerance,
+                        scenario.max_steps, d.window, d.ratio, int(heading),
+                        HEADING_CHORD * p.delta, xs.ctypes.data, ys.ctypes.data,
+                        ts.ctypes.data, capacity, len(times), times.ctypes.data,
+                        counts.ctypes.data, out.ctypes.data)
+        steps = int(counts[0])
+        return CRun(C_OUTCOMES.get(int(code), str(code)), steps,
+                    (float(out[0]), float(out[1])), float(out[2]), times,
+                    ts[: steps + 1].copy() if heading else None)
 
 
 def build() -> tuple[CReference | None, str]:

@@ -12,7 +12,9 @@ Rows:
   (``bench/creference.py``, compiled here with the system's compiler; the column is
   skipped where there is none): ``plan(scenario)`` and the C loop timed in interleaved
   rounds (each round a median over calls; the table gives the median over rounds, and
-  the ratio's median), their step counts and end points printed side by side; and
+  the ratio's median), their step counts and end points printed side by side; the C loop
+  again with each pose's heading (the chord and libm's atan2, as a C programmer would
+  write it), for scale; and
   ``plan(name)`` beside ``plan(scenario)`` (a built-in is validated once).
 * ``plan_many`` over K random soccer scenes (default 10,000): the whole call.
 * per step with 10 and with 10,000 obstacles (points and turned squares at the same
@@ -172,6 +174,9 @@ C_ROUNDS, C_CALLS = 9, 200
 #: How far the C loop's end point may lie from the kernel's (m): the same arithmetic
 #: gives the same bits, but a compiler may differ in the last one.
 C_END_TOLERANCE = 1e-9
+#: How far the C loop's headings may lie from the kernel's (radians): libm's atan2 and
+#: NumPy's (SIMD where the processor has it) differ in the last bit or two.
+C_THETA_TOLERANCE = 1e-12
 
 
 def against_c(names=("paper-1", "paper-2", "paper-3"), rounds: int = C_ROUNDS,
@@ -185,12 +190,14 @@ def against_c(names=("paper-1", "paper-2", "paper-3"), rounds: int = C_ROUNDS,
         scenario = load_scenario(name)
         result = plan(scenario)
         c_run = reference.run(scenario) if reference and creference.covers(scenario) else None
-        per: dict[str, list] = {"plan_s": [], "by_name_s": [], "c_s": []}
+        per: dict[str, list] = {"plan_s": [], "by_name_s": [], "c_s": [], "c_heading_s": []}
         for _ in range(rounds):
             per["plan_s"].append(_median_time(lambda: plan(scenario), calls))  # noqa: B023
             per["by_name_s"].append(_median_time(lambda: plan(name), calls))  # noqa: B023
             if c_run is not None and reference is not None:
                 per["c_s"].append(float(np.median(reference.run(scenario, calls).times)))
+                per["c_heading_s"].append(float(np.median(
+                    reference.run(scenario, calls, heading=True).times)))
         row = {"scenario": name, "steps": result.steps, "outcome": result.outcome.value,
                "final": [float(v) for v in result.path[-1, :2]], "rounds": rounds,
                "calls": calls, "plan_s": statistics.median(per["plan_s"]),
@@ -198,14 +205,20 @@ def against_c(names=("paper-1", "paper-2", "paper-3"), rounds: int = C_ROUNDS,
                "by_name_vs_scenario": statistics.median(
                    b / a for a, b in zip(per["plan_s"], per["by_name_s"]))}
         if c_run is not None:
+            theta = reference.run(scenario, heading=True).theta  # type: ignore[union-attr]
             row.update(
                 c_s=statistics.median(per["c_s"]), c_steps=c_run.steps,
+                c_heading_s=statistics.median(per["c_heading_s"]),
+                c_theta_gap_rad=float(np.abs(theta - result.path[:, 2]).max()),
+                plan_vs_c_heading=statistics.median(
+                    a / c for a, c in zip(per["plan_s"], per["c_heading_s"])),
                 c_outcome=c_run.outcome, c_final=list(c_run.final),
                 c_end_gap_m=math.hypot(c_run.final[0] - row["final"][0],
                                        c_run.final[1] - row["final"][1]),
                 plan_vs_c=statistics.median(a / c for a, c in zip(per["plan_s"], per["c_s"])))
             row["c_agrees"] = (c_run.steps == result.steps and c_run.outcome == row["outcome"]
-                               and row["c_end_gap_m"] <= C_END_TOLERANCE)
+                               and row["c_end_gap_m"] <= C_END_TOLERANCE
+                               and row["c_theta_gap_rad"] <= C_THETA_TOLERANCE)
         rows.append(row)
     note = how if reference is not None else f"C column skipped: {how}"
     return {"compiler": how if reference is not None else None, "note": note, "rows": rows}
@@ -379,7 +392,8 @@ def _render_c(versus_c: dict, console) -> None:
                   f"interleaved rounds, each a median of {r0['calls']} calls)")
     cols = ["scenario", "steps", "plan(scenario)", "plan(name)", "name ÷ scenario"]
     if with_c:
-        cols += ["C steps", "C loop", "plan ÷ C", "end points apart"]
+        cols += ["C steps", "C loop", "plan ÷ C", "C + heading", "plan ÷ C + heading",
+                 "end points apart"]
     for col in cols:
         table.add_column(col, justify="left" if col == "scenario" else "right")
     for r in rows:
@@ -388,15 +402,19 @@ def _render_c(versus_c: dict, console) -> None:
         if with_c and "c_s" in r:
             agree = "" if r["c_agrees"] else " [red](differs)[/red]"
             cells += [f"{r['c_steps']:,}{agree}", _us(r["c_s"]), f"{r['plan_vs_c']:.2f}×",
+                      _us(r["c_heading_s"]), f"{r['plan_vs_c_heading']:.2f}×",
                       f"{r['c_end_gap_m']:.1e} m"]
         elif with_c:
-            cells += ["—", "not covered", "—", "—"]
+            cells += ["—", "not covered", "—", "—", "—", "—"]
         table.add_row(*cells)
     console.print(table)
     if with_c:
         console.print(f"(the C loop: {versus_c['note']}; it computes the poses' x, y, the "
                       "stopping rule and the length, not the heading, the collision test or "
-                      "the clearance that plan() also gives)")
+                      "the clearance that plan() also gives; C + heading adds each pose's "
+                      "heading, the kernel's chord and libm's atan2, within "
+                      f"{C_THETA_TOLERANCE:g} rad of plan()'s; the target is against the "
+                      "C loop)")
     else:
         console.print(f"({versus_c['note']})")
 
