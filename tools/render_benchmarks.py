@@ -288,7 +288,10 @@ BENCHES: dict[str, Bench] = {
         "In one process: a plain pure-Python loop of the paper's method (the `math` module "
         "only), the NumPy reference and the compiled kernel, on the paper's scenes and on "
         "N seeded random soccer scenes; then `plan_many` over K random scenes, and the cost "
-        "of a step with 10 and with 10,000 obstacles; and the targets of issue 4.",
+        "of a step with 10 and with 10,000 obstacles; then `plan()` on the paper's scenes "
+        "against a plain C loop of the same descent, built with the system's compiler "
+        "(skipped where there is none), and `plan(name)` against `plan(scenario)`, in "
+        "interleaved rounds; and the targets of issues 4 and 31.",
         "pfnav bench speed --n 200",
         (("paper-1, kernel plan()", cell(0, "paper-1", "kernel plan()")),
          ("paper-1, × pure Python", cell(0, "paper-1", "× Python")))),
