@@ -97,7 +97,7 @@ from pfnav.planners.compiled.layout import (
 )
 from pfnav.planners.compiled.neighbours import GEO_WIDEST, LIST_MARGIN, build_grid, gather
 from pfnav.planners.compiled.problem import Problem
-from pfnav.planners.compiled.scratch import headings, scratch_track
+from pfnav.planners.compiled.scratch import scratch_track
 from pfnav.planners.compiled.step import (
     FULL,
     NO_DIRECTION,
@@ -437,7 +437,9 @@ def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 <<
     # the track and the three rows copied).
     out = np.empty((3, n))
     out[:2] = track[:2, :n]
-    headings(problem.start_theta, first, track[2:4, :n], out=out[2])
+    theta = out[2]
+    np.arctan2(track[3, :n], track[2, :n], out=theta)  # ``headings``, inline
+    theta[: n if first < 0 else first] = problem.start_theta
     path = out.T
     minimum = None if math.isnan(mx) else (float(mx), float(my))
     return path, outcome, minimum, (None if hit == NO_HIT else int(hit)), clearance, length

@@ -24,10 +24,15 @@ def scratch_track(size: int) -> np.ndarray:
     """
     if size > SCRATCH_POSES:
         return np.empty((4, size))
+    last = getattr(_SCRATCH, "last", None)  # the view handed out last, and its size
+    if last is not None and last[0] == size:
+        return last[1]
     buf = getattr(_SCRATCH, "buf", None)
     if buf is None or buf.size < 4 * size:
         buf = _SCRATCH.buf = np.empty(4 * SCRATCH_POSES)
-    return buf[: 4 * size].reshape(4, size)
+    view = buf[: 4 * size].reshape(4, size)
+    _SCRATCH.last = (size, view)
+    return view
 
 
 def headings(start_theta: float, first_chord: int, chord: np.ndarray, out=None) -> np.ndarray:
