@@ -133,6 +133,8 @@ class Roles:
         hold_s = checks.number(hold_s, "hold_s", ge=0.0, le=60.0)
         self.hold = max(1, int(round(hold_s * rate_hz)))
         self.seen: TeamFrame | None = None
+        self.rate_hz = rate_hz
+        self.restart: tuple | None = None  # the placement's (foul, ours, ball)
         self.reset()
 
     def reset(self) -> None:
@@ -141,7 +143,7 @@ class Roles:
         self.held = self.hold
         self.kicker: int | None = None  # the set play's robot; −1: none this play
         self.striking = [False] * 3  # robot k's strike begun
-        self.script: list[tuple[float, float]] = []
+        self.script: setplay.Play = []
         self.played = 0  # the set play's ticks run
         self.lead.reset()
         for nav in self.navigators:
@@ -151,9 +153,10 @@ class Roles:
 
     def placement(self, foul: str, ours: bool,
                   ball: tuple[float, float]) -> list[tuple[float, float, float]] | None:
-        """Where the team stands for ``foul`` (``Strategy.placement``): at a kick-off and a
-        free ball the places its set plays are written for (``setplay.placement``), the
-        referee's default for the rest (None)."""
+        """Where the team stands for ``foul`` (``Strategy.placement``): the places its set
+        plays are written for (``setplay.placement``; None, the referee's default, for the
+        league's free kick), the foul kept for the restart's first frame."""
+        self.restart = (foul, bool(ours), (float(ball[0]), float(ball[1])))
         return setplay.placement(foul, ours, ball, self.seen)
 
     def places(self, frame: TeamFrame) -> tuple[tuple[float, float], ...]:
@@ -216,9 +219,12 @@ class Roles:
         runs, its robot's command in ``out`` is the script's."""
         if self.kicker is None:
             self.kicker, self.script = setplay.choose(
-                frame, self.kick_off_play, self.free_ball_play, self.free_ball_mirrored)
+                frame, self.kick_off_play, self.free_ball_play, self.free_ball_mirrored,
+                self.restart, self.robot, self.rate_hz)
+            self.restart = None  # asked again before the next restart
         if self.played < len(self.script):
-            out[self.kicker] = self.script[self.played]
+            out[self.kicker] = setplay.command(self.script, self.played,
+                                               frame.own[self.kicker], frame)
             self.played += 1
 
     def _goalkeeper(self, k, pose, place, frame, others, velocities) -> tuple[float, float]:
