@@ -105,7 +105,7 @@ def test_animate_shows_a_bar_on_a_terminal_and_nothing_more_elsewhere(tmp_path, 
 
 @pytest.mark.parametrize("args,count", [
     (["bench", "match", "--n", "2", "--seconds", "1", "--json"], "2/2"),
-    (["bench", "restarts", "--n", "1", "--seconds", "0.5", "--json"], "4/4"),
+    (["bench", "restarts", "--n", "1", "--seconds", "0.5", "--json"], "8/8"),
     (["bench", "motion", "--n", "1", "--json"], "1/1"),
     (["bench", "quality", "--n", "3", "--methods", "paper", "--json"], "3/3"),
     (["tune", "--trials", "2", "--n", "2", "--json"], "tune"),

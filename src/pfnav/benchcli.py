@@ -210,7 +210,8 @@ def bench_restarts_command(
     delay: Delay = 0,
     as_json: Json = False,
 ):
-    """Who scores first after each kind of restart (kick-offs, free balls): set plays.
+    """Who scores first after each kind of restart (kick-offs, free balls, penalty kicks,
+    goal kicks): set plays.
 
     Each is played --seconds at most: it ends at its first goal."""
     from pfnav.bench import restarts

@@ -82,7 +82,7 @@ def test_bench_restarts_counts_who_scores_first_after_each_kind():
     assert r.exit_code == 0, r.output
     data = json.loads(r.stdout)
     assert [k["kind"] for k in data["kinds"]] == list(KINDS)
-    assert len(data["restarts"]) == 8
+    assert len(data["restarts"]) == 2 * len(KINDS) == 16
     for k in data["kinds"]:
         assert k["restarts"] == 2 and k["a_first"] + k["b_first"] + k["neither"] == 2
         rows = [x for x in data["restarts"] if x["kind"] == k["kind"]]
@@ -118,7 +118,7 @@ def test_the_benches_play_through_the_camera_they_are_given(monkeypatch):
     seen.clear()
     r = run("bench", "restarts", "--n", "1", "--seconds", "1", "--delay", "2")
     assert r.exit_code == 0 and "camera" in r.stdout and "late" in r.stdout
-    assert len(seen) == 4 and set(seen) == {(0.0, 2)}
+    assert len(seen) == len(restarts_bench.KINDS) and set(seen) == {(0.0, 2)}
     r = run("bench", "match", "--n", "1", "--seconds", "1")
     assert r.exit_code == 0 and "late" not in r.stdout  # a perfect camera: not named
 

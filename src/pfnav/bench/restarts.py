@@ -1,11 +1,15 @@
 """The restarts benchmark: who scores first after each kind of restart.
 
 ``pfnav bench restarts``: N restarts of each kind (A's kick-off, B's kick-off, a free ball
-in A's half, one in B's half), each played for ``seconds`` or to its first goal, strategy A
-blue and B yellow. Restart i of a kind is seeded from (seed, kind, i) alone: the places the
-referee gives (the free ball on a mark on one side or the other, by i), jittered as a
-match jitters them (±1 cm, ±0.2 rad), A at the left end when i is even. It measures set
-plays: what a strategy does with the ball put down, away from the rest of a match.
+in A's half, one in B's half, A's penalty kick, B's, A's goal kick, B's), each played for
+``seconds`` or to its first goal, strategy A blue and B yellow. Restart i of a kind is
+seeded from (seed, kind, i) alone: the places (the free ball on a mark on one side or the
+other, by i; the goal kick's ball beside the goal area on one side or the other, by i),
+jittered as a match jitters them (±1 cm, ±0.2 rad), A at the left end when i is even. At a
+kick-off and a free ball the places are the referee's; at a penalty and a goal kick each
+team's own placement where it gives a legal one (``placement.place``: asked as a match
+asks it, so that a strategy knows the restart), the referee's default else. It measures
+set plays: what a strategy does with the ball put down, away from the rest of a match.
 """
 
 from __future__ import annotations
@@ -14,18 +18,60 @@ import numpy as np
 
 from pfnav.bench.dispatch import run_chunks
 from pfnav.bench.match import camera
-from pfnav.soccer.field import CENTRE, FREE_BALL_X, FREE_BALL_Y
+from pfnav.soccer import placement
+from pfnav.soccer.field import (
+    AREA_DEPTH,
+    CENTRE,
+    FREE_BALL_X,
+    FREE_BALL_Y,
+    LENGTH,
+    WIDTH,
+    mirror_poses,
+)
 from pfnav.soccer.match import JITTER_M, JITTER_RAD, Game, MatchConfig
 from pfnav.soccer.referee import GOAL_LEFT, GOAL_RIGHT, free_ball, kick_off
 
-KINDS = ("A's kick-off", "B's kick-off", "free ball in A's half", "free ball in B's half")
+KINDS = ("A's kick-off", "B's kick-off", "free ball in A's half", "free ball in B's half",
+         "A's penalty kick", "B's penalty kick", "A's goal kick", "B's goal kick")
+#: The kinds from the fourth on: the foul and whether A takes it.
+SET_PIECES = {4: ("PENALTY_KICK", True), 5: ("PENALTY_KICK", False),
+              6: ("GOAL_KICK", True), 7: ("GOAL_KICK", False)}
 
 
-def places(kind: int, i: int, seed: int):
-    """Restart i of ``kind``: (blue's and yellow's poses, blue's first, in the field's
-    frame; the ball; whether A, blue, is at the left end)."""
+def set_piece(kind: int, i: int, teams) -> tuple[list, tuple[float, float]]:
+    """The places of restart i of a penalty or goal kick ``kind`` (the left team's three,
+    then the right's, in the field's frame) and the ball, each team (``teams``: blue's
+    strategy and yellow's) placed by its own placement where legal, the default else; the
+    ball where the referee puts it, the goal kick's on one side of the goal area or the
+    other by i."""
+    foul, a_kicks = SET_PIECES[kind]
     a_left = i % 2 == 0
-    if kind < 2:
+    cx, cy = CENTRE
+    if foul == "PENALTY_KICK":
+        ball = (cx + placement.PENALTY_X, cy)  # in the kicking team's view
+    else:
+        ball = (AREA_DEPTH, cy + (placement.GOAL_KICK_Y if (i // 2) % 2 == 0
+                                  else -placement.GOAL_KICK_Y))
+    left_kicks = a_kicks == a_left
+    out = []
+    for left in (True, False):
+        team = teams[0] if left == a_left else teams[1]
+        ours = left == left_kicks
+        seen = ball if ours else (LENGTH - ball[0], WIDTH - ball[1])
+        poses = placement.place(team, foul, ours, seen)[0]
+        out.extend(poses if left else mirror_poses(poses))
+    field_ball = ball if left_kicks else (LENGTH - ball[0], WIDTH - ball[1])
+    return out, field_ball
+
+
+def places(kind: int, i: int, seed: int, teams=None):
+    """Restart i of ``kind``: (blue's and yellow's poses, blue's first, in the field's
+    frame; the ball; whether A, blue, is at the left end); ``teams`` (blue's strategy and
+    yellow's) place themselves at a penalty and a goal kick."""
+    a_left = i % 2 == 0
+    if kind in SET_PIECES:
+        poses, ball = set_piece(kind, i, teams)
+    elif kind < 2:
         poses, ball = kick_off(left_kicks=(kind == 0) == a_left)
     else:
         in_a = kind == 2
@@ -45,9 +91,17 @@ def restart_row(task) -> dict:
     """One restart: ``task`` = (kind, index, seed, seconds, strategy A, strategy B, config
     keys: the camera's). Who scores first (``A``, ``B`` or None) and when (s)."""
     kind, i, seed, seconds, a, b, config = task
-    poses, ball, a_left = places(kind, i, seed)
-    game = Game(MatchConfig(seconds=seconds, seed=seed, blue=a, yellow=b, blue_left=a_left,
-                            **config), start=(poses, ball))
+    a_left = i % 2 == 0
+    match = MatchConfig(seconds=seconds, seed=seed, blue=a, yellow=b, blue_left=a_left,
+                        **config)
+    if kind in SET_PIECES:  # the match's strategies asked for their placements, then put
+        game = Game(match, start=(kick_off(True)[0], CENTRE))  # down where they asked
+        poses, ball, _ = places(kind, i, seed, game.teams)
+        game.physics.place(poses, ball)
+        game.poses, game.ball, game.ball_velocity = game.physics.state()
+    else:
+        poses, ball, _ = places(kind, i, seed)
+        game = Game(match, start=(poses, ball))
     for tick in range(game.config.ticks):
         call = game.tick()
         if call in (GOAL_LEFT, GOAL_RIGHT):
