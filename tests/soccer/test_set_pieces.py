@@ -46,6 +46,9 @@ def test_every_placement_is_the_teams_own_and_legal(foul, blue_left):
             for ball in BALLS[foul]:
                 seen = ball if ours else (LENGTH - ball[0], WIDTH - ball[1])
                 poses = placement.own(team, foul, ours, seen)
+                if foul == "GOAL_KICK" and not ours:  # the referee's default, kept
+                    assert poses is None and team.placement(foul, ours, seen) is None
+                    continue
                 assert poses is not None, (foul, ours, seen)
                 assert placement.check(poses, foul, ours, seen) is None
     # The league's free kick is left to the referee's default, and so is a ball put where
@@ -142,15 +145,6 @@ def test_the_goal_kick_is_struck_out_toward_the_middle():
             game.tick()
         x, y = _mine(game.ball, a_left)
         assert x > 0.4 and abs(y - CY) < abs(y0 - CY) - 0.1, (i, x, y)
-
-
-def test_at_the_other_sides_goal_kick_two_robots_press_its_ways_out():
-    ball = (LENGTH - AREA_DEPTH, CY - placement.GOAL_KICK_Y)  # in the pressing team's view
-    poses = Roles().placement("GOAL_KICK", False, ball)
-    assert poses is not None and placement.check(poses, "GOAL_KICK", False, ball) is None
-    near = sorted(math.dist(p[:2], ball) for p in poses)
-    assert near[:2] == pytest.approx([setplay.PRESS, setplay.PRESS])
-    assert poses[0][0] == pytest.approx(KEEPER_X)
 
 
 def test_the_restarts_bench_has_the_penalty_and_goal_kicks_of_each_side():

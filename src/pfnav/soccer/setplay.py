@@ -29,8 +29,9 @@ to place itself for (``placement``: the ``Roles`` keep it to the restart's first
   ball will (``KEEP_S``).
 - **its goal kick**: robot 2 behind the ball, outside the goal area, struck out along
   ``GOAL_KICK_ANGLE`` from +x toward the middle (``GOAL_KICK_S``); robot 1 up the near wing.
-- **the other side's goal kick**: robots 1 and 2 ``PRESS`` from the ball, on its ways out
-  along the wall and toward the middle; played as open play.
+- **the other side's goal kick**: the referee's default placement (two robots pressing
+  the ball's ways out, 0.2 m from it, did worse against ``chaser``: ``docs/notes/
+  set-plays.md``), then open play.
 
 Robot 0 is the goalkeeper at every placement but the free ball's, as ``Roles.reset`` makes
 it. A play runs only where its robot stands where the placement put it (the referee may
@@ -96,9 +97,6 @@ GOAL_KICK_BACK = 0.1
 #: The goal kick's strike runs this long (s): the ball met, no further (on, it ran into
 #: the opponents come for the ball).
 GOAL_KICK_S = 0.2
-#: At the other side's goal kick, two robots stand this far from the ball (m: the
-#: placement's 0.19 m and a centimetre).
-PRESS = 0.2
 #: A steered play's robot runs it only within this of where the placement put it (m).
 PLACED_R = 0.05
 #: At a penalty, robot 1 (and at theirs robot 2) stands ``HALF_GAP`` off the half-way line
@@ -106,7 +104,7 @@ PLACED_R = 0.05
 HALF_GAP = 0.02
 PENALTY_WING = 0.25
 #: At a goal kick the keeper stands ``KEEPER_SHIFT`` off its goal's axis toward the ball
-#: (m); at ours robot 1 ``WING`` up the field from the ball (m) and ``WING_Y`` nearer the
+#: (m); robot 1 ``WING`` up the field from the ball (m) and ``WING_Y`` nearer the
 #: wall.
 KEEPER_SHIFT = 0.1
 WING = 0.35
@@ -204,7 +202,7 @@ def steered(frame: TeamFrame, restart, robot: DiffDrive, rate_hz: float) -> tupl
         return none
     cy = 0.5 * WIDTH
     places = placement(foul, ours, ball, frame)
-    if places is None or not (ours or foul == "PENALTY_KICK"):
+    if places is None:
         return none
     k = 2 if ours else 0
     if math.hypot(frame.own[k][0] - places[k][0], frame.own[k][1] - places[k][1]) > PLACED_R:
@@ -237,14 +235,14 @@ def placement(foul: str, ours: bool, ball: tuple[float, float],
     goalkeeper 0.675 m, robot 1 0.4 m and robot 2 (the kicker at ours, 0.1 m) 0.2 m from
     the centre; a free ball: the robot nearest the ball 0.2 m behind the mark, the nearer
     its goal of the other two in goal, the third on the mirror mark across the long axis;
-    a penalty kick and a goal kick, each side's (``penalty``, ``goal_kick``), where legal
-    (``placement.check``: a ball the league's referee puts elsewhere). None (the referee's
-    default) else, for the rest (the league's free kick), and for a free ball before any
-    frame."""
+    a penalty kick, each side's (``penalty``), and our goal kick (``goal_kick``), where
+    legal (``placement.check``: a ball the league's referee puts elsewhere). None (the
+    referee's default) else, for the other side's goal kick, for the league's free kick,
+    and for a free ball before any frame."""
     if foul == "KICKOFF":
         return kick_off(left_kicks=ours)[0][:3]
-    if foul in ("PENALTY_KICK", "GOAL_KICK"):
-        places = (penalty if foul == "PENALTY_KICK" else goal_kick)(ours, ball)
+    if foul == "PENALTY_KICK" or foul == "GOAL_KICK" and ours:
+        places = penalty(ours, ball) if foul == "PENALTY_KICK" else goal_kick(ball)
         return places if check(places, foul, ours, ball) is None else None
     if foul != "FREE_BALL" or frame is None:
         return None
@@ -276,20 +274,14 @@ def penalty(ours: bool, ball: tuple[float, float]) -> list[Pose]:
             (cx + HALF_GAP, cy - PENALTY_WING, math.pi)]
 
 
-def goal_kick(ours: bool, ball: tuple[float, float]) -> list[Pose]:
-    """A goal kick's places: the keeper on its line, toward the ball's side; at ours the
+def goal_kick(ball: tuple[float, float]) -> list[Pose]:
+    """The places for our goal kick: the keeper on its line, toward the ball's side; the
     kicker ``GOAL_KICK_BACK`` behind the ball on its way out (``GOAL_KICK_ANGLE``), robot 1
-    ``WING`` up the field by the wall; at theirs robots 1 and 2 ``PRESS`` from the ball, on
-    its way along the wall and its way toward the middle, facing it."""
+    ``WING`` up the field by the wall."""
     cy = 0.5 * WIDTH
     bx, by = ball
     side = 1.0 if by > cy else -1.0
-    home = (keeper.KEEPER_X, cy + side * KEEPER_SHIFT, 0.5 * math.pi)
-    if ours:
-        c, s = math.cos(GOAL_KICK_ANGLE), math.sin(GOAL_KICK_ANGLE)
-        return [home, (bx + WING, by + side * WING_Y, 0.0),
-                (bx - GOAL_KICK_BACK * c, by + side * GOAL_KICK_BACK * s,
-                 -side * GOAL_KICK_ANGLE)]
-    d = PRESS * math.sqrt(0.5)
-    return [home, (bx - PRESS, by, 0.0),
-            (bx - d, by - side * d, math.atan2(side, 1.0))]
+    c, s = math.cos(GOAL_KICK_ANGLE), math.sin(GOAL_KICK_ANGLE)
+    return [(keeper.KEEPER_X, cy + side * KEEPER_SHIFT, 0.5 * math.pi),
+            (bx + WING, by + side * WING_Y, 0.0),
+            (bx - GOAL_KICK_BACK * c, by + side * GOAL_KICK_BACK * s, -side * GOAL_KICK_ANGLE)]
