@@ -21,10 +21,10 @@ to place itself for (``placement``: the ``Roles`` keep it to the restart's first
   line to the goal's corner on its left, ``PENALTY_AIM`` from the axis; at the first frame
   it keeps that corner, or takes the other where the goalkeeper it sees stands toward it
   (``COVERS``), and runs at the ball along the line at full speed (``STRIKE_S``); the
-  keeper stands on its line, robot 1 on the half-way line behind the ball, for the
+  keeper stands on its line, robot 1 behind the half-way line (``REBOUND``), for the
   rebound.
 - **the other side's penalty**: the keeper (robot 0) on its line facing along it, robots 1
-  and 2 just over the half-way line; at the first frame the keeper slides to where the
+  and 2 over the half-way line; at the first frame the keeper slides to where the
   taker's line through the ball crosses its line, then, once the ball rolls, to where the
   ball will (``KEEP_S``).
 - **its goal kick**: robot 2 behind the ball, outside the goal area, struck out along
@@ -84,9 +84,10 @@ PENALTY_AIM = 0.155
 #: The taker is placed facing the corner on its left (+y); it aims at the other where the
 #: goalkeeper stands this share of the way there.
 COVERS = 0.5
-#: A penalty's strike runs this long (s), its robot heading for the point ``LOOK`` (m) ahead
+#: A penalty's strike runs this long (s; 0.4 s ran on into the keeper: −0.19 a restart
+#: against univector, −0.14 so), its robot heading for the point ``LOOK`` (m) ahead
 #: of it on the ball's line to the aim (a pursuit that brings it onto the line).
-STRIKE_S = 0.4
+STRIKE_S = 0.25
 LOOK = 0.1
 #: The keeper facing a penalty slides for this long (s).
 KEEP_S = 2.0
@@ -99,10 +100,16 @@ GOAL_KICK_BACK = 0.1
 GOAL_KICK_S = 0.2
 #: A steered play's robot runs it only within this of where the placement put it (m).
 PLACED_R = 0.05
-#: At a penalty, robot 1 (and at theirs robot 2) stands ``HALF_GAP`` off the half-way line
-#: on the side the rules allow (m), at theirs ``PENALTY_WING`` off the axis (m).
-HALF_GAP = 0.02
-PENALTY_WING = 0.25
+#: At the other side's penalty the keeper stands ``PENALTY_KEEPER_X`` from its goal line
+#: and robots 1 and 2 ``HALF_GAP`` over the half-way line, ``PENALTY_WING`` off the axis
+#: (m; the referee's default places: on pfnav's line, 0.02 m over the line and 0.25 m off
+#: it, ``bench restarts`` gave −0.57 a restart against univector, −0.46 on these); at
+#: ours robot 1 stands ``REBOUND`` behind the half-way line on the axis (m; off it, it
+#: stood on the other side's default place).
+PENALTY_KEEPER_X = 0.05
+HALF_GAP = 0.1
+PENALTY_WING = 0.3
+REBOUND = 0.1
 #: At a goal kick the keeper stands ``KEEPER_SHIFT`` off its goal's axis toward the ball
 #: (m); robot 1 ``WING`` up the field from the ball (m) and ``WING_Y`` nearer the
 #: wall.
@@ -261,16 +268,15 @@ def placement(foul: str, ours: bool, ball: tuple[float, float],
 
 def penalty(ours: bool, ball: tuple[float, float]) -> list[Pose]:
     """A penalty kick's places: the keeper on its line facing along it; at ours the taker
-    ``TAKER_BACK`` behind the ball, robot 1 behind it on the half-way line (the rebound);
-    at theirs robots 1 and 2 just over the half-way line, ``PENALTY_WING`` off the axis,
-    facing home."""
+    ``TAKER_BACK`` behind the ball on its line to the left corner, robot 1 ``REBOUND``
+    behind the half-way line (the rebound); at theirs robots 1 and 2 ``HALF_GAP`` over the
+    half-way line, ``PENALTY_WING`` off the axis, facing home."""
     cx, cy = 0.5 * LENGTH, 0.5 * WIDTH
-    home = (keeper.KEEPER_X, cy, 0.5 * math.pi)
     if ours:
         a = math.atan2(cy + PENALTY_AIM - ball[1], LENGTH - ball[0])
-        return [home, (cx - HALF_GAP, ball[1], 0.0),
+        return [(keeper.KEEPER_X, cy, 0.5 * math.pi), (cx - REBOUND, cy, 0.0),
                 (ball[0] - TAKER_BACK * math.cos(a), ball[1] - TAKER_BACK * math.sin(a), a)]
-    return [home, (cx + HALF_GAP, cy + PENALTY_WING, math.pi),
+    return [(PENALTY_KEEPER_X, cy, 0.5 * math.pi), (cx + HALF_GAP, cy + PENALTY_WING, math.pi),
             (cx + HALF_GAP, cy - PENALTY_WING, math.pi)]
 
 
