@@ -20,9 +20,9 @@ In the team's own view (its goal at x = 0, attacking +x); each part in its modul
 - **The deflection** (``deflect``, ``soccer/deflection``): the attacker and the defender
   meet a rolling ball in its way, where it will be, and stand there with a face set to
   send it on at the opponent goal.
-- **Set plays** at a restart (``kickoff``, ``free_ball``; ``soccer/setplay``:
-  ``KICK_OFF_PLAY``, ``FREE_BALL_PLAY``), run by the robot beside the ball: a short script
-  of wheel speeds, open loop, then open play.
+- **Set plays** at a restart (``soccer/setplay``), run by the robot beside the ball: at a
+  kick-off and a free ball a script of wheel speeds (``kickoff``, ``free_ball``), at a
+  penalty and a goal kick a steered strike or the keeper's slide; then open play.
 - **A late camera** (``lead``): each frame is brought ``lead`` ticks ahead before it is
   played (``soccer/lead``: own robots along the commands sent, the rest along their
   velocities); set it to the camera's delay in frames, plus one. 0, the default, plays
