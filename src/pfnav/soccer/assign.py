@@ -2,7 +2,9 @@
 
 - **goalkeeper**: on its goal line, where the ball would cross it (``soccer/keeper``);
 - **defender**: on the line from its goal to the ball (the shot lane), ``DEFENDER_R`` out
-  or half way (``DEFENDER_SHARE``), whichever is nearer the goal;
+  or half way (``DEFENDER_SHARE``), whichever is nearer the goal, and never inside its goal
+  area: out along the lane to ``AREA_MARGIN`` beyond the area's edge (two of a team in its
+  area with the ball for 3 s is a penalty, the goalkeeper counted);
 - **attacker**: behind the ball on the line it is to be pushed along (``soccer/attack``).
 
 Roles are assigned each tick by the cheapest of the six assignments (each robot's distance
@@ -23,7 +25,7 @@ import math
 
 from pfnav.robot.drive import DiffDrive
 from pfnav.soccer.attack import behind
-from pfnav.soccer.field import WIDTH
+from pfnav.soccer.field import AREA_DEPTH, AREA_WIDTH, WIDTH
 from pfnav.soccer.keeper import KEEPER_X, place_y
 from pfnav.soccer.strategy import TeamFrame
 
@@ -37,6 +39,9 @@ KEEPING = [[o for o in ORDERS if o[k] == GOALKEEPER] for k in range(3)]
 #: the ball, at most.
 DEFENDER_R = 0.35
 DEFENDER_SHARE = 0.5
+#: The defender's place stays this far outside its goal area (m, its centre from the
+#: area's edge: the referee counts a robot by its centre).
+AREA_MARGIN = 0.04
 #: A robot ahead of the ball (nearer the opponent end) is this much further from the
 #: attacker's place (m of cost per m ahead): the way round the ball is longer.
 AHEAD_COST = 2.0
@@ -44,16 +49,34 @@ AHEAD_COST = 2.0
 Place = tuple[float, float]
 
 
-def places(robot: DiffDrive, frame: TeamFrame) -> tuple[Place, Place, Place]:
-    """The goalkeeper's, the defender's and the attacker's places now."""
+def places(robot: DiffDrive, frame: TeamFrame,
+           keep_out: bool = True) -> tuple[Place, Place, Place]:
+    """The goalkeeper's, the defender's and the attacker's places now; with ``keep_out``,
+    the defender's is never inside its goal area (``AREA_MARGIN``)."""
     bx, by = frame.ball
     ky = place_y(robot, frame)
     gx, gy = 0.0, 0.5 * WIDTH
     dx, dy = bx - gx, by - gy
     dist = math.hypot(dx, dy) or 1.0
+    ux, uy = dx / dist, dy / dist
     r = min(DEFENDER_R, DEFENDER_SHARE * dist)
+    if keep_out:
+        if ux < 0.0:  # the ball behind the goal line: the lane along it, out of the mouth
+            ux, uy = (0.0, math.copysign(1.0, uy)) if uy else (1.0, 0.0)
+        elif not (ux or uy):  # the ball on the goal's centre: straight out
+            ux = 1.0
+        r = max(r, out_of_area(ux, uy))
     ax, ay = behind(robot, bx, by)
-    return (KEEPER_X, ky), (gx + r * dx / dist, gy + r * dy / dist), (ax, ay)
+    return (KEEPER_X, ky), (gx + r * ux, gy + r * uy), (ax, ay)
+
+
+def out_of_area(ux: float, uy: float) -> float:
+    """How far from the goal's centre along the unit direction (ux, uy) the way leaves the
+    goal area by ``AREA_MARGIN`` (through its front or its side); ``ux`` >= 0 and the
+    direction a unit one."""
+    front = (AREA_DEPTH + AREA_MARGIN) / ux if ux > 1e-9 else math.inf
+    side = (0.5 * AREA_WIDTH + AREA_MARGIN) / abs(uy) if abs(uy) > 1e-9 else math.inf
+    return min(front, side)
 
 
 def costs(own, where, bx: float) -> list[list[float]]:

@@ -12,8 +12,8 @@ import math
 
 from pfnav.robot.drive import DiffDrive, held, wheels
 from pfnav.robot.navigator import Navigator
-from pfnav.soccer.field import POST_HIGH, POST_LOW, WIDTH, in_goal_area
-from pfnav.soccer.strategy import TeamFrame
+from pfnav.soccer.field import BALL_RADIUS, POST_HIGH, POST_LOW, WIDTH, in_goal_area
+from pfnav.soccer.strategy import TeamFrame, drive_at
 from pfnav.units import wrap
 
 #: The goalkeeper's line, its centre's x (m): just in front of the goal line.
@@ -41,6 +41,12 @@ SLIDE_GAIN = 12.0
 TURN_GAIN = 10.0
 LINE_GAIN = 8.0
 LINE_STEER = 0.5
+#: A stuck ball beside the keeper is pushed along its line; before that, a keeper turned more than 15° off along the line (|cos θ| above
+#: ``UNSTICK_SQUARE``, sin 15°) within ``UNSTICK_OFF`` (m) of turning room from the end wall
+#: (its corners sweep its reach) steps out from the wall first: turning there, its corner
+#: caught on the post.
+UNSTICK_SQUARE = 0.26
+UNSTICK_OFF = 0.01
 #: The slide stops this short of a teammate's reach (m), beyond the two bodies' touch.
 MATE_GAP = 0.005
 
@@ -59,11 +65,18 @@ def place_y(robot: DiffDrive, frame: TeamFrame) -> float:
     return min(max(ky, POST_LOW + margin), POST_HIGH - margin)
 
 
-def clears(pose, frame: TeamFrame) -> bool:
-    """Whether the keeper at ``pose`` clears the ball: slow, in its goal area, ahead of it."""
+def clears(pose, frame: TeamFrame, stuck: bool = False) -> bool:
+    """Whether the keeper at ``pose`` clears the ball: slow, in its goal area, and ahead of
+    it (x beyond its own); ``stuck`` (still there a while, ``Roles``'s ``stuck_s``: the
+    referee's penalty comes at 5 s) also one beside it, farther out than the keeper along
+    the line from the goal's centre through the ball (a ball beside the post, against the
+    end wall, is cleared along it; one behind the keeper, toward its goal, is not)."""
     bx, by = frame.ball
-    return (in_goal_area(bx, by, left=True) and bx > pose[0]
-            and math.hypot(*frame.ball_velocity) < CLEAR_V)
+    if not in_goal_area(bx, by, left=True) or math.hypot(*frame.ball_velocity) >= CLEAR_V:
+        return False
+    if bx > pose[0]:
+        return True
+    return stuck and bx * (bx - pose[0]) + (by - 0.5 * WIDTH) * (by - pose[1]) > 0.0
 
 
 def clear(nav: Navigator, pose, frame: TeamFrame, others, velocities) -> tuple[float, float]:
@@ -73,6 +86,32 @@ def clear(nav: Navigator, pose, frame: TeamFrame, others, velocities) -> tuple[f
     cmd = nav.step(pose, frame.ball, others, velocities, frame.ball_velocity,
                    approach=math.atan2(by - 0.5 * WIDTH, bx))
     return cmd.left, cmd.right
+
+
+def unstick(robot: DiffDrive, pose, frame: TeamFrame) -> tuple[float, float]:
+    """A ball stuck in the goal area cleared at once. One level with the keeper along x
+    (beside it, against the end wall by a post; ``clears`` takes only one farther out than
+    the keeper from the goal's centre) is pushed along the line, away from the goal: the
+    keeper squares up to face along the line first (out from the wall where its corners
+    would catch, ``UNSTICK_SQUARE``, ``UNSTICK_OFF``), then drives at full speed. Any other
+    is driven at at full speed (the way round it, by the walls, comes too late)."""
+    bx, by = frame.ball
+    x, y, theta = pose
+    top = robot.max_speed
+    if abs(bx - x) >= robot.half + BALL_RADIUS:
+        return drive_at(pose, frame.ball, top, robot)
+    if abs(math.cos(theta)) > UNSTICK_SQUARE:  # not along the line: square up
+        if x < robot.reach + UNSTICK_OFF:
+            return drive_at(pose, (robot.reach + 2.0 * UNSTICK_OFF, y), top, robot)
+        error = wrap(0.5 * math.pi - theta)
+        if abs(error) > 0.5 * math.pi:
+            error = wrap(error - math.pi)
+        return held(*wheels(0.0, TURN_GAIN * error, robot.track), top)
+    sign = 1.0 if math.sin(theta) >= 0.0 else -1.0  # the face along +y or −y
+    along = 1.0 if by > y else -1.0
+    left, right = wheels(top * along * sign, TURN_GAIN * wrap(0.5 * math.pi * sign - theta),
+                         robot.track)
+    return held(left, right, top)
 
 
 def on_line(pose, place) -> bool:

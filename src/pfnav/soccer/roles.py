@@ -58,6 +58,7 @@ from pfnav.soccer.field import (
 )
 from pfnav.soccer.keeper import KEEPER_X
 from pfnav.soccer.lead import Lead
+from pfnav.soccer.referee import STUCK_S
 from pfnav.soccer.setplay import FREE_BALL_PLAY, KICK_OFF_PLAY
 from pfnav.soccer.strategy import TeamFrame, strategy
 
@@ -72,6 +73,10 @@ ROLES = assign.ROLES
 #: drives into it).
 SPIN_MARGIN = 0.01
 SPIN_BEHIND = 0.02
+#: The ball is still in our goal area, for the keeper's ``stuck_s``, while slower than its
+#: clear (``keeper.CLEAR_V``, m/s, squared here): a ball it pushes out slowly stays stuck
+#: until out (the referee's own stuck speed is 0.1 m/s).
+STILL_V2 = keeper.CLEAR_V ** 2
 #: The thresholds that were this module's and are read, each tick, from their own module
 #: now: reading one here is an error that says where it went (setting one here would change
 #: nothing).
@@ -109,7 +114,8 @@ class Roles:
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True,
                  guard: bool = True, run_up: float = 0.1, push: float = 0.3,
                  keeper_r: float = 0.4, deflect: bool = True, kickoff: bool = True,
-                 free_ball: bool = True, lead: float = 0):
+                 free_ball: bool = True, lead: float = 0,
+                 stuck_s: float = 2.0, keep_out: bool = True):
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
@@ -133,6 +139,10 @@ class Roles:
         hold_s = checks.number(hold_s, "hold_s", ge=0.0, le=60.0)
         self.hold = max(1, int(round(hold_s * rate_hz)))
         self.seen: TeamFrame | None = None
+        stuck_s = checks.number(stuck_s, "stuck_s", ge=0.0, le=STUCK_S)
+        self.stuck = max(1, int(round(stuck_s * rate_hz)))
+        self.still = 0  # ticks the ball has been still in our goal area (``assign``)
+        self.keep_out = bool(keep_out)
         self.reset()
 
     def reset(self) -> None:
@@ -159,7 +169,7 @@ class Roles:
     def places(self, frame: TeamFrame) -> tuple[tuple[float, float], ...]:
         """The goalkeeper's, the defender's and the attacker's places now
         (``soccer/assign``)."""
-        return assign.places(self.robot, frame)
+        return assign.places(self.robot, frame, self.keep_out)
 
     def aim(self, bx: float, by: float) -> tuple[float, float]:
         """The unit direction the ball at (bx, by) is to be pushed in (``attack.aim``)."""
@@ -173,7 +183,11 @@ class Roles:
     def assign(self, frame: TeamFrame, places=None) -> list[int]:
         """Each robot's role (an index into ROLES), with hysteresis (``places``: this
         frame's, where the caller has them; ``soccer/assign``)."""
-        places = assign.places(self.robot, frame) if places is None else places
+        places = self.places(frame) if places is None else places
+        bx, by = frame.ball
+        vx, vy = frame.ball_velocity
+        still = in_goal_area(bx, by, left=True) and vx * vx + vy * vy < STILL_V2
+        self.still = self.still + 1 if still else 0
         cost = assign.costs(frame.own, places, frame.ball[0])
 
         def total(order) -> float:
@@ -192,7 +206,7 @@ class Roles:
         brought ``lead`` ticks ahead; a set play's robot by its script."""
         self.seen = frame  # for a placement: the last frame, as the camera showed it
         frame = self.lead.ahead(frame)
-        where = assign.places(self.robot, frame)
+        where = self.places(frame)
         roles = self.assign(frame, where)
         out = []
         everyone = [(p[0], p[1]) for p in frame.own + frame.opponents]
@@ -224,9 +238,12 @@ class Roles:
     def _goalkeeper(self, k, pose, place, frame, others, velocities) -> tuple[float, float]:
         """The goalkeeper: a spin, a clear, a slide along its line, or to its place."""
         nav = self.navigators[k]
-        if self.spin and (spun := self._spun(k, pose, frame)) is not None:
+        stuck = self.still >= self.stuck  # a spin that has not moved it will not
+        if not stuck and self.spin and (spun := self._spun(k, pose, frame)) is not None:
             return spun
-        if keeper.clears(pose, frame):
+        if keeper.clears(pose, frame, stuck):
+            if stuck:
+                return keeper.unstick(self.robot, pose, frame)
             return keeper.clear(nav, pose, frame, others, velocities)
         if keeper.on_line(pose, place):
             nav.reset()
