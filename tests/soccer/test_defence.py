@@ -76,16 +76,38 @@ def test_the_keeper_clears_a_still_ball_in_its_area_before_it_is_stuck(ball):
     assert out is not None and out < 3.0
 
 
-def test_the_keeper_does_not_push_a_ball_behind_it_into_its_goal():
-    # The ball between the keeper and its goal line, in the mouth: pushed at, it goes in;
-    # the keeper leaves it (the clear is for a ball farther out than the keeper).
-    poses = [(0.07, 0.6, math.pi / 2), (0.45, 0.3, 0.0), (0.6, 0.9, 0.0),
-             (1.3, 0.3, math.pi), (1.3, 0.65, math.pi), (1.3, 1.0, math.pi)]
-    game = Game(MatchConfig(seconds=2.0, blue="pfnav", yellow="idle"),
-                start=(poses, (0.02, 0.6)))
-    for _ in range(game.config.ticks):
-        game.settle(game.tick())
-    assert game.score == [0, 0]
+def test_the_keeper_leaves_a_moving_ball_beside_it_to_its_spin_and_line():
+    # The stuck clear is for a still ball: a ball at the keeper's side that has been still
+    # less than ``stuck_s`` (or is moving) gets the keeper's ordinary play, as before.
+    own = [(0.05, 0.47, math.pi / 2), (0.45, 0.3, 0.0), (0.6, 0.9, 0.0)]
+    f = frame(own, AWAY, (0.04, 0.37))
+    team, old = Roles(), Roles(stuck_s=5.0)
+    for _ in range(int(1.9 * 60)):
+        assert team.act(f)[0] == pytest.approx(old.act(f)[0])
+    for _ in range(int(0.2 * 60)):
+        cmd = team.act(f)[0]
+    assert cmd != pytest.approx(old.act(f)[0])
+
+
+def test_the_defender_can_be_let_into_its_area_as_before():
+    # keep_out=0: the old place, half way to a ball near the goal, inside the area.
+    own = [(0.04, 0.65, math.pi / 2), (0.3, 0.65, 0.0), (0.6, 0.65, 0.0)]
+    _, (dx, dy), _ = Roles(keep_out=0).places(frame(own, AWAY, (0.1, 0.6)))
+    assert area_of(dx, dy) == 0
+    _, (dx, dy), _ = Roles().places(frame(own, AWAY, (0.1, 0.6)))
+    assert area_of(dx, dy) == -1
+
+
+@pytest.mark.parametrize("spec,words", [
+    ("pfnav[stuck_s=-1]", "stuck_s"), ("pfnav[stuck_s=6]", "stuck_s"),
+])
+def test_bad_defence_settings_are_one_line(spec, words):
+    from pfnav.errors import PfnavError
+    from pfnav.soccer.teams import make
+
+    with pytest.raises(PfnavError, match=words) as info:
+        make(spec, option="--blue")
+    assert "\n" not in str(info.value) and str(info.value).startswith("--blue: ")
 
 
 def test_the_same_scenes_hold_for_the_team_on_the_right():

@@ -74,8 +74,8 @@ def out_of_area(ux: float, uy: float) -> float:
     """How far from the goal's centre along the unit direction (ux, uy) the way leaves the
     goal area by ``AREA_MARGIN`` (through its front or its side); ``ux`` >= 0 and the
     direction a unit one."""
-    front = (AREA_DEPTH + AREA_MARGIN) / ux if ux > 1e-9 else math.inf
-    side = (0.5 * AREA_WIDTH + AREA_MARGIN) / abs(uy) if abs(uy) > 1e-9 else math.inf
+    front = (AREA_DEPTH + AREA_MARGIN) / ux if ux > 0.0 else math.inf
+    side = (0.5 * AREA_WIDTH + AREA_MARGIN) / abs(uy) if uy else math.inf
     return min(front, side)
 
 

@@ -41,10 +41,11 @@ SLIDE_GAIN = 12.0
 TURN_GAIN = 10.0
 LINE_GAIN = 8.0
 LINE_STEER = 0.5
-#: A stuck ball beside the keeper is pushed along its line; before that, a keeper turned more than 15° off along the line (|cos θ| above
-#: ``UNSTICK_SQUARE``, sin 15°) within ``UNSTICK_OFF`` (m) of turning room from the end wall
-#: (its corners sweep its reach) steps out from the wall first: turning there, its corner
-#: caught on the post.
+#: A stuck ball beside the keeper is pushed along its line (``unstick``), the keeper
+#: squared up first: turned more than 15° off along the line (|cos θ| above
+#: ``UNSTICK_SQUARE``, sin 15°), it turns on the spot, stepping out from the end wall first
+#: where it has less than ``UNSTICK_OFF`` (m) of room to turn (its corners sweep its reach;
+#: turning there, a corner caught on the post).
 UNSTICK_SQUARE = 0.26
 UNSTICK_OFF = 0.01
 #: The slide stops this short of a teammate's reach (m), beyond the two bodies' touch.
@@ -63,6 +64,15 @@ def place_y(robot: DiffDrive, frame: TeamFrame) -> float:
         ky = by
     margin = POST_MARGIN * robot.half
     return min(max(ky, POST_LOW + margin), POST_HIGH - margin)
+
+
+def lies_in_area(frame: TeamFrame) -> bool:
+    """Whether the ball lies in the goal area slower than ``CLEAR_V`` (``Roles`` counts the
+    ticks for its ``stuck_s``: a ball the keeper pushes out slowly is still stuck until it is
+    out; the referee's own stuck speed is 0.1 m/s)."""
+    bx, by = frame.ball
+    vx, vy = frame.ball_velocity
+    return in_goal_area(bx, by, left=True) and vx * vx + vy * vy < CLEAR_V * CLEAR_V
 
 
 def clears(pose, frame: TeamFrame, stuck: bool = False) -> bool:

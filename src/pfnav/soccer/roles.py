@@ -11,9 +11,10 @@ In the team's own view (its goal at x = 0, attacking +x); each part in its modul
   alone.
 - **goalkeeper** (``soccer/keeper``): on its goal line between the posts, where the ball
   would cross it; there, facing along the line, it slides with either face, stopping short
-  of a teammate in its way; it clears a slow ball in its goal area outward.
-- **defender** (``soccer/assign``): on the line from its goal to the ball (the shot lane),
-  0.35 m out or half way, whichever is nearer the goal; in its own half (``clear``),
+  of a teammate in its way; it clears a slow ball in its goal area outward, and one slow
+  there ``stuck_s`` even beside it, along its line (a still ball there is a penalty at 5 s).
+- **defender** (``soccer/assign``): on the shot lane 0.35 m out or half way, whichever is
+  nearer the goal, out of its goal area (``keep_out``); in its own half (``clear``),
   behind the ball and the team's nearest to it, it attacks the ball instead.
 - A robot with the ball against it in its own half **spins** so that the face meeting the
   ball sweeps it toward the other end (``spin``, ``SPIN_MARGIN``).
@@ -73,10 +74,6 @@ ROLES = assign.ROLES
 #: drives into it).
 SPIN_MARGIN = 0.01
 SPIN_BEHIND = 0.02
-#: The ball is still in our goal area, for the keeper's ``stuck_s``, while slower than its
-#: clear (``keeper.CLEAR_V``, m/s, squared here): a ball it pushes out slowly stays stuck
-#: until out (the referee's own stuck speed is 0.1 m/s).
-STILL_V2 = keeper.CLEAR_V ** 2
 #: The thresholds that were this module's and are read, each tick, from their own module
 #: now: reading one here is an error that says where it went (setting one here would change
 #: nothing).
@@ -139,8 +136,7 @@ class Roles:
         hold_s = checks.number(hold_s, "hold_s", ge=0.0, le=60.0)
         self.hold = max(1, int(round(hold_s * rate_hz)))
         self.seen: TeamFrame | None = None
-        stuck_s = checks.number(stuck_s, "stuck_s", ge=0.0, le=STUCK_S)
-        self.stuck = max(1, int(round(stuck_s * rate_hz)))
+        self.stuck = max(1, round(checks.number(stuck_s, "stuck_s", ge=0.0, le=STUCK_S) * rate_hz))
         self.still = 0  # ticks the ball has been still in our goal area (``assign``)
         self.keep_out = bool(keep_out)
         self.reset()
@@ -184,10 +180,7 @@ class Roles:
         """Each robot's role (an index into ROLES), with hysteresis (``places``: this
         frame's, where the caller has them; ``soccer/assign``)."""
         places = self.places(frame) if places is None else places
-        bx, by = frame.ball
-        vx, vy = frame.ball_velocity
-        still = in_goal_area(bx, by, left=True) and vx * vx + vy * vy < STILL_V2
-        self.still = self.still + 1 if still else 0
+        self.still = self.still + 1 if keeper.lies_in_area(frame) else 0
         cost = assign.costs(frame.own, places, frame.ball[0])
 
         def total(order) -> float:
@@ -242,9 +235,8 @@ class Roles:
         if not stuck and self.spin and (spun := self._spun(k, pose, frame)) is not None:
             return spun
         if keeper.clears(pose, frame, stuck):
-            if stuck:
-                return keeper.unstick(self.robot, pose, frame)
-            return keeper.clear(nav, pose, frame, others, velocities)
+            return (keeper.unstick(self.robot, pose, frame) if stuck
+                    else keeper.clear(nav, pose, frame, others, velocities))
         if keeper.on_line(pose, place):
             nav.reset()
             y = keeper.short_of_mates(self.robot, k, pose, place[1], frame.own)

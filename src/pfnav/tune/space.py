@@ -9,7 +9,7 @@ their directions.
   its prediction horizon, cruise, turn gain, lookahead, d0 and dodge; objectives
   ``success``, ``time`` (median time to the ball, s), ``collisions`` (share of scenes).
 - ``match``: the ``pfnav`` strategy against ``chaser``: far, contest, strike, clear,
-  switch_m, push, keeper_r; objectives ``goal_difference`` (mean) and ``touches``
+  switch_m, push, keeper_r, stuck_s; objectives ``goal_difference`` (mean) and ``touches``
   (pfnav's a minute).
 """
 
@@ -35,7 +35,8 @@ RANGES: dict[str, dict[str, tuple[float, float, bool]]] = {
     "match": {"far": (0.1, 2.0, False), "contest": (0.0, 0.3, False),
               "strike": (0.05, 0.5, False), "clear": (0.0, 1.0, False),
               "switch_m": (0.0, 0.3, False), "push": (0.0, 0.5, False),
-              "keeper_r": (0.0, 0.8, False)},
+              "keeper_r": (0.0, 0.8, False),
+              "stuck_s": (0.0, 5.0, False)},
 }
 
 
