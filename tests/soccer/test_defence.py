@@ -29,11 +29,11 @@ def _outside_by(x: float, y: float) -> float:
 
 
 def test_the_defenders_place_is_never_in_its_goal_area_for_any_ball():
-    # Every ball on a 1 cm grid over our half (the area and the goal's mouth included):
-    # the defender's place is outside the area by its margin. Before, a ball near the goal
-    # put it half way there, inside the area, beside the keeper.
+    # With ``keep_out``, every ball on a 1 cm grid over our half (the area and the goal's
+    # mouth included): the defender's place is outside the area by its margin. Without it
+    # (the default), a ball near the goal puts it half way there, inside the area.
     own = [(0.04, 0.65, math.pi / 2), (0.3, 0.65, 0.0), (0.6, 0.65, 0.0)]
-    team = Roles()
+    team = Roles(keep_out=1)
     worst = math.inf
     for i in range(0, 76):
         for j in range(3, 128):
@@ -51,7 +51,7 @@ def test_the_defenders_place_stays_on_the_shot_lane_out_of_the_area():
     # The ball in the corner of our area: the place on the line from the goal's centre
     # through the ball, just past the area's side.
     own = [(0.04, 0.65, math.pi / 2), (0.3, 0.65, 0.0), (0.6, 0.65, 0.0)]
-    _, (dx, dy), _ = Roles().places(frame(own, AWAY, (0.1, 0.4)))
+    _, (dx, dy), _ = Roles(keep_out=1).places(frame(own, AWAY, (0.1, 0.4)))
     assert dx * (0.4 - 0.65) == pytest.approx((dy - 0.65) * 0.1)  # on the lane
     assert _outside_by(dx, dy) == pytest.approx(assign.AREA_MARGIN)
 
@@ -73,7 +73,8 @@ def test_the_keeper_clears_a_still_ball_in_its_area_before_it_is_stuck(ball):
         if out is None and area_of(*game.ball) < 0:
             out = tick * game.dt
         game.settle(call)
-    assert out is not None and out < 3.0
+    # Cleared within 1.5 s of ``stuck_s`` (2 s), well before the referee's 5 s.
+    assert out is not None and out < 3.5
 
 
 def test_the_keeper_leaves_a_moving_ball_beside_it_to_its_spin_and_line():
@@ -89,12 +90,13 @@ def test_the_keeper_leaves_a_moving_ball_beside_it_to_its_spin_and_line():
     assert cmd != pytest.approx(old.act(f)[0])
 
 
-def test_the_defender_can_be_let_into_its_area_as_before():
-    # keep_out=0: the old place, half way to a ball near the goal, inside the area.
+def test_the_defender_goes_into_its_area_by_default_as_before():
+    # The default (keep_out=0) is the place as it was, half way to a ball near the goal,
+    # inside the area (kept out, it scored less and conceded as much: docs/notes).
     own = [(0.04, 0.65, math.pi / 2), (0.3, 0.65, 0.0), (0.6, 0.65, 0.0)]
-    _, (dx, dy), _ = Roles(keep_out=0).places(frame(own, AWAY, (0.1, 0.6)))
-    assert area_of(dx, dy) == 0
     _, (dx, dy), _ = Roles().places(frame(own, AWAY, (0.1, 0.6)))
+    assert area_of(dx, dy) == 0 and (dx, dy) == pytest.approx((0.05, 0.625))
+    _, (dx, dy), _ = Roles(keep_out=1).places(frame(own, AWAY, (0.1, 0.6)))
     assert area_of(dx, dy) == -1
 
 

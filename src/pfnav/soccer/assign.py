@@ -2,9 +2,10 @@
 
 - **goalkeeper**: on its goal line, where the ball would cross it (``soccer/keeper``);
 - **defender**: on the line from its goal to the ball (the shot lane), ``DEFENDER_R`` out
-  or half way (``DEFENDER_SHARE``), whichever is nearer the goal, and never inside its goal
-  area: out along the lane to ``AREA_MARGIN`` beyond the area's edge (two of a team in its
-  area with the ball for 3 s is a penalty, the goalkeeper counted);
+  or half way (``DEFENDER_SHARE``), whichever is nearer the goal; with ``keep_out``
+  (``Roles``'s, off by default) never inside its goal area: out along the lane to
+  ``AREA_MARGIN`` beyond the area's edge (two of a team in its area with the ball for 3 s
+  is a penalty, the goalkeeper counted);
 - **attacker**: behind the ball on the line it is to be pushed along (``soccer/attack``).
 
 Roles are assigned each tick by the cheapest of the six assignments (each robot's distance
@@ -50,7 +51,7 @@ Place = tuple[float, float]
 
 
 def places(robot: DiffDrive, frame: TeamFrame,
-           keep_out: bool = True) -> tuple[Place, Place, Place]:
+           keep_out: bool = False) -> tuple[Place, Place, Place]:
     """The goalkeeper's, the defender's and the attacker's places now; with ``keep_out``,
     the defender's is never inside its goal area (``AREA_MARGIN``)."""
     bx, by = frame.ball
@@ -58,15 +59,16 @@ def places(robot: DiffDrive, frame: TeamFrame,
     gx, gy = 0.0, 0.5 * WIDTH
     dx, dy = bx - gx, by - gy
     dist = math.hypot(dx, dy) or 1.0
-    ux, uy = dx / dist, dy / dist
     r = min(DEFENDER_R, DEFENDER_SHARE * dist)
-    if keep_out:
-        if ux < 0.0:  # the ball behind the goal line: the lane along it, out of the mouth
-            ux, uy = (0.0, math.copysign(1.0, uy)) if uy else (1.0, 0.0)
-        elif not (ux or uy):  # the ball on the goal's centre: straight out
-            ux = 1.0
-        r = max(r, out_of_area(ux, uy))
     ax, ay = behind(robot, bx, by)
+    if not keep_out:
+        return (KEEPER_X, ky), (gx + r * dx / dist, gy + r * dy / dist), (ax, ay)
+    ux, uy = dx / dist, dy / dist
+    if ux < 0.0:  # the ball behind the goal line: the lane along it, out of the mouth
+        ux, uy = (0.0, math.copysign(1.0, uy)) if uy else (1.0, 0.0)
+    elif not (ux or uy):  # the ball on the goal's centre: straight out
+        ux = 1.0
+    r = max(r, out_of_area(ux, uy))
     return (KEEPER_X, ky), (gx + r * ux, gy + r * uy), (ax, ay)
 
 

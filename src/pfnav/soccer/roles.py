@@ -14,7 +14,7 @@ In the team's own view (its goal at x = 0, attacking +x); each part in its modul
   of a teammate in its way; it clears a slow ball in its goal area outward, and one slow
   there ``stuck_s`` even beside it, along its line (a still ball there is a penalty at 5 s).
 - **defender** (``soccer/assign``): on the shot lane 0.35 m out or half way, whichever is
-  nearer the goal, out of its goal area (``keep_out``); in its own half (``clear``),
+  nearer the goal (with ``keep_out``, never in its goal area); in its own half (``clear``),
   behind the ball and the team's nearest to it, it attacks the ball instead.
 - A robot with the ball against it in its own half **spins** so that the face meeting the
   ball sweeps it toward the other end (``spin``, ``SPIN_MARGIN``).
@@ -112,7 +112,7 @@ class Roles:
                  guard: bool = True, run_up: float = 0.1, push: float = 0.3,
                  keeper_r: float = 0.4, deflect: bool = True, kickoff: bool = True,
                  free_ball: bool = True, lead: float = 0,
-                 stuck_s: float = 2.0, keep_out: bool = True):
+                 stuck_s: float = 2.0, keep_out: bool = False):
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
