@@ -92,7 +92,7 @@ def test_the_keeper_leaves_a_moving_ball_beside_it_to_its_spin_and_line():
 
 def test_the_defender_goes_into_its_area_by_default_as_before():
     # The default (keep_out=0) is the place as it was, half way to a ball near the goal,
-    # inside the area (kept out, it scored less and conceded as much: docs/notes).
+    # inside the area (kept out, a tie over 200 matches with more touches: docs/notes).
     own = [(0.04, 0.65, math.pi / 2), (0.3, 0.65, 0.0), (0.6, 0.65, 0.0)]
     _, (dx, dy), _ = Roles().places(frame(own, AWAY, (0.1, 0.6)))
     assert area_of(dx, dy) == 0 and (dx, dy) == pytest.approx((0.05, 0.625))
