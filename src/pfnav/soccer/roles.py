@@ -11,9 +11,10 @@ In the team's own view (its goal at x = 0, attacking +x); each part in its modul
   alone.
 - **goalkeeper** (``soccer/keeper``): on its goal line between the posts, where the ball
   would cross it; there, facing along the line, it slides with either face, stopping short
-  of a teammate in its way; it clears a slow ball in its goal area outward.
-- **defender** (``soccer/assign``): on the line from its goal to the ball (the shot lane),
-  0.35 m out or half way, whichever is nearer the goal; in its own half (``clear``),
+  of a teammate in its way; it clears a slow ball in its goal area outward, and one slow
+  there ``stuck_s`` even beside it, along its line (a still ball there is a penalty at 5 s).
+- **defender** (``soccer/assign``): on the shot lane 0.35 m out or half way, whichever is
+  nearer the goal (with ``keep_out``, never in its goal area); in its own half (``clear``),
   behind the ball and the team's nearest to it, it attacks the ball instead.
 - A robot with the ball against it in its own half **spins** so that the face meeting the
   ball sweeps it toward the other end (``spin``, ``SPIN_MARGIN``).
@@ -58,6 +59,7 @@ from pfnav.soccer.field import (
 )
 from pfnav.soccer.keeper import KEEPER_X
 from pfnav.soccer.lead import Lead
+from pfnav.soccer.referee import STUCK_S
 from pfnav.soccer.setplay import FREE_BALL_PLAY, KICK_OFF_PLAY
 from pfnav.soccer.strategy import TeamFrame, strategy
 
@@ -109,7 +111,8 @@ class Roles:
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True,
                  guard: bool = True, run_up: float = 0.1, push: float = 0.3,
                  keeper_r: float = 0.4, deflect: bool = True, kickoff: bool = True,
-                 free_ball: bool = True, lead: float = 0):
+                 free_ball: bool = True, lead: float = 0,
+                 stuck_s: float = 2.0, keep_out: bool = False):
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
@@ -135,6 +138,9 @@ class Roles:
         self.seen: TeamFrame | None = None
         self.rate_hz = rate_hz
         self.restart: tuple | None = None  # the placement's (foul, ours, ball)
+        self.stuck = max(1, round(checks.number(stuck_s, "stuck_s", ge=0.0, le=STUCK_S) * rate_hz))
+        self.still = 0  # ticks the ball has been still in our goal area (``assign``)
+        self.keep_out = bool(keep_out)
         self.reset()
 
     def reset(self) -> None:
@@ -162,7 +168,7 @@ class Roles:
     def places(self, frame: TeamFrame) -> tuple[tuple[float, float], ...]:
         """The goalkeeper's, the defender's and the attacker's places now
         (``soccer/assign``)."""
-        return assign.places(self.robot, frame)
+        return assign.places(self.robot, frame, self.keep_out)
 
     def aim(self, bx: float, by: float) -> tuple[float, float]:
         """The unit direction the ball at (bx, by) is to be pushed in (``attack.aim``)."""
@@ -176,7 +182,8 @@ class Roles:
     def assign(self, frame: TeamFrame, places=None) -> list[int]:
         """Each robot's role (an index into ROLES), with hysteresis (``places``: this
         frame's, where the caller has them; ``soccer/assign``)."""
-        places = assign.places(self.robot, frame) if places is None else places
+        places = self.places(frame) if places is None else places
+        self.still = self.still + 1 if keeper.lies_in_area(frame) else 0
         cost = assign.costs(frame.own, places, frame.ball[0])
 
         def total(order) -> float:
@@ -195,7 +202,7 @@ class Roles:
         brought ``lead`` ticks ahead; a set play's robot by its script."""
         self.seen = frame  # for a placement: the last frame, as the camera showed it
         frame = self.lead.ahead(frame)
-        where = assign.places(self.robot, frame)
+        where = self.places(frame)
         roles = self.assign(frame, where)
         out = []
         everyone = [(p[0], p[1]) for p in frame.own + frame.opponents]
@@ -230,10 +237,12 @@ class Roles:
     def _goalkeeper(self, k, pose, place, frame, others, velocities) -> tuple[float, float]:
         """The goalkeeper: a spin, a clear, a slide along its line, or to its place."""
         nav = self.navigators[k]
-        if self.spin and (spun := self._spun(k, pose, frame)) is not None:
+        stuck = self.still >= self.stuck  # a spin that has not moved it will not
+        if not stuck and self.spin and (spun := self._spun(k, pose, frame)) is not None:
             return spun
-        if keeper.clears(pose, frame):
-            return keeper.clear(nav, pose, frame, others, velocities)
+        if keeper.clears(pose, frame, stuck):
+            return (keeper.unstick(self.robot, pose, frame) if stuck
+                    else keeper.clear(nav, pose, frame, others, velocities))
         if keeper.on_line(pose, place):
             nav.reset()
             y = keeper.short_of_mates(self.robot, k, pose, place[1], frame.own)
