@@ -256,11 +256,15 @@ def bench_targets_command(
 @bench_app.command("envs")
 def bench_envs_command(
     episodes: int = typer.Option(50, "--episodes", min=1, help="Episodes a policy."),
+    vector_steps: int = typer.Option(
+        200, "--vector-steps", min=0, max=100_000,
+        help="Steps a round of the steps-a-second rows (one env, 8 sync, 8 async); 0: none."),
     seed: Seed = 0,
     as_json: Json = False,
 ):
     """The Gymnasium environments' baselines (pfnav's Navigator, the pfnav strategy)
-    against random actions: mean return over seeded episodes."""
+    against random actions: mean return over seeded episodes; and their steps a second,
+    one environment and 8 vectorised (gymnasium.make_vec, sync and async)."""
     from pfnav.bench import envs as table
 
     try:
@@ -276,9 +280,16 @@ def bench_envs_command(
                 rows.append({"env": name, "policy": label,
                              **evaluate(env, pol, episodes, seed)})
                 advance(1)
-        return {"episodes": episodes, "seed": seed, "rows": rows}, None
+        data = {"episodes": episodes, "seed": seed, "rows": rows}
+        if vector_steps:
+            from pfnav.envs import vector
 
-    run_bench(table, work, units=4, label="policies", as_json=as_json)
+            data["vector"] = vector.measure(("pfnav/Reach-v0", "pfnav/Match-v0"),
+                                            vector_steps, seed, progress=lambda: advance(1))
+        return data, None
+
+    run_bench(table, work, units=4 + (6 * 3 if vector_steps else 0), label="runs",
+              as_json=as_json)
 
 
 @bench_app.command("vss")

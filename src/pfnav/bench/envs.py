@@ -1,6 +1,8 @@
 """The Gymnasium environments' baselines (pfnav's Navigator, the pfnav strategy) against
-random actions: the table of ``pfnav bench envs``. The episodes are run by the command
-(``pfnav.envs.evaluate``, an extra: the benchmarks' room does not import the environments)."""
+random actions: the table of ``pfnav bench envs``, and the environments' steps a second, one
+and 8 vectorised (``gymnasium.make_vec``, sync and async). The episodes are run by the command
+(``pfnav.envs.evaluate`` and ``pfnav.envs.vector``, an extra: the benchmarks' room does not
+import the environments)."""
 
 from __future__ import annotations
 
@@ -19,3 +21,17 @@ def render(data: dict, console) -> None:
                       f"{r['stdev_return']:.2f}", f"{r['mean_steps']:.0f}",
                       ", ".join(f"{k} {v}" for k, v in sorted(r["ends"].items())))
     console.print(table)
+    vector = data.get("vector")
+    if vector:  # records from before the vector rows have none
+        single = {r["env"]: r["steps_per_s"] for r in vector if r["mode"] == "single"}
+        first = vector[0]
+        table = Table(title=f"Steps a second on random actions ({first['steps']} steps a "
+                      f"round, median of {first['rounds']} interleaved rounds)")
+        for col in ("environment", "mode", "envs", "steps/s", "x one env"):
+            table.add_column(col, justify="left" if col in ("environment", "mode")
+                             else "right")
+        for r in vector:
+            base = single.get(r["env"])
+            table.add_row(r["env"], r["mode"], str(r["envs"]), f"{r['steps_per_s']:,.0f}",
+                          f"{r['steps_per_s'] / base:.2f}" if base else "")
+        console.print(table)
