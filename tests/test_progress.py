@@ -111,7 +111,7 @@ def test_animate_shows_a_bar_on_a_terminal_and_nothing_more_elsewhere(tmp_path, 
     (["tune", "--trials", "2", "--n", "2", "--json"], "tune"),
     # bars of unknown length: elapsed time only
     (["bench", "navigator", "--n", "1", "--calls", "10", "--json"], ""),
-    (["bench", "envs", "--episodes", "1", "--json"], ""),
+    (["bench", "envs", "--episodes", "1", "--vector-steps", "2", "--json"], ""),
     (["bench", "vss", "--seconds", "0.2", "--json"], ""),
 ])
 def test_bench_and_tune_print_nothing_extra_off_a_terminal_and_a_bar_on_one(args, count,

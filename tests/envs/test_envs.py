@@ -118,12 +118,24 @@ def test_evaluate_and_the_bench_command():
 
     out = evaluate(ReachEnv(seconds=0.5), None, episodes=2, seed=5)
     assert out["episodes"] == 2 and sum(out["ends"].values()) == 2
-    r = CliRunner().invoke(app, ["bench", "envs", "--episodes", "1", "--json"])
+    r = CliRunner().invoke(app, ["bench", "envs", "--episodes", "1", "--vector-steps", "2",
+                                 "--json"])
     assert r.exit_code == 0, r.output
-    rows = json.loads(r.stdout)["rows"]
+    data = json.loads(r.stdout)
+    rows = data["rows"]
     assert [(x["env"], x["policy"]) for x in rows] == [
         ("pfnav/Reach-v0", "baseline"), ("pfnav/Reach-v0", "random"),
         ("pfnav/Match-v0", "baseline"), ("pfnav/Match-v0", "random")]
+    # Steps a second: each environment one, 8 in one process, 8 in a process each.
+    assert [(x["env"], x["mode"], x["envs"]) for x in data["vector"]] == [
+        (e, m, n) for e in ("pfnav/Reach-v0", "pfnav/Match-v0")
+        for m, n in (("single", 1), ("sync", 8), ("async", 8))]
+    assert all(x["steps_per_s"] > 0 and x["steps"] == 2 for x in data["vector"])
+    r = CliRunner().invoke(app, ["bench", "envs", "--episodes", "1", "--vector-steps", "0",
+                                 "--json"])
+    assert r.exit_code == 0 and "vector" not in json.loads(r.stdout)
+    r = CliRunner().invoke(app, ["bench", "envs", "--vector-steps", "-1"])
+    assert r.exit_code == 2 and "--vector-steps" in r.output
 
 
 def test_the_docs_example_runs():

@@ -5,9 +5,10 @@ The environments need no vector entry point of their own: ``gymnasium.make_vec(i
 num_envs=8, vectorization_mode="sync")`` (or ``"async"``) wraps ``num_envs`` registered
 environments, each with its ``TimeLimit``, seeds sub-environment i with ``seed + i`` and
 resets a finished one on its next step (Gymnasium's next-step autoreset). One step of a
-sub-environment is the match's physics and strategies, a hundred microseconds or more,
-against a few microseconds of the wrappers and the sync loop: a native vector env would
-save those few per cent only (measured: the ``single`` row against ``sync``).
+sub-environment is the match's physics and strategies, 130 µs or more; Gymnasium's
+batching (the wrappers, the loop, the infos) is about 5 µs of it, and a native vector env
+that steps the environments in one loop was measured at 3 µs: no measurable gain, so there
+is none (the ``single`` row against ``sync`` shows what the batching costs).
 """
 
 from __future__ import annotations
@@ -35,6 +36,7 @@ def steps_per_second(env_id: str, mode: str, steps: int, seed: int = 0,
     the environments are closed (async: its processes joined) however it ends."""
     if mode not in MODES:
         raise ValueError(f"mode: expected one of {', '.join(MODES)} (got {mode!r})")
+    env: gymnasium.Env | gymnasium.vector.VectorEnv
     if mode == "single":
         env = gymnasium.make(env_id)
         count = 1
