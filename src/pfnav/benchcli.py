@@ -258,7 +258,8 @@ def bench_envs_command(
     episodes: int = typer.Option(50, "--episodes", min=1, help="Episodes a policy."),
     vector_steps: int = typer.Option(
         200, "--vector-steps", min=0, max=100_000,
-        help="Steps a round of the steps-a-second rows (one env, 8 sync, 8 async); 0: none."),
+        help="Steps a round of 8 environments, sync and async, for the steps a second "
+             "(one environment: 8 times as many); 0: none."),
     seed: Seed = 0,
     as_json: Json = False,
 ):

@@ -165,3 +165,18 @@ def test_measure_gives_a_row_per_env_and_mode_and_the_bench_prints_them():
     console = Console(record=True, width=120)
     table.render({"episodes": 1, "seed": 0, "rows": []}, console)  # an old record
     assert "Steps a second" not in console.export_text()
+
+
+def test_measure_gives_every_mode_the_same_sub_env_steps_interleaved(monkeypatch):
+    calls = []
+
+    def fake(env_id, mode, steps, seed):
+        calls.append((env_id, mode, steps, seed))
+        return float(len(calls))
+
+    monkeypatch.setattr(vector, "steps_per_second", fake)
+    rows = vector.measure(("a", "b"), steps=5, rounds=3, modes=("single", "sync"))
+    assert calls[:4] == [("a", "single", 5 * vector.NUM_ENVS, 0), ("a", "sync", 5, 0),
+                         ("b", "single", 5 * vector.NUM_ENVS, 0), ("b", "sync", 5, 0)]
+    assert [c[3] for c in calls[4::4]] == [1, 2]  # a seed a round
+    assert [r["steps_per_s"] for r in rows] == [5.0, 6.0, 7.0, 8.0]  # each its median

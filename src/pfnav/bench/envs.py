@@ -25,8 +25,9 @@ def render(data: dict, console) -> None:
     if vector:  # records from before the vector rows have none
         single = {r["env"]: r["steps_per_s"] for r in vector if r["mode"] == "single"}
         first = vector[0]
-        table = Table(title=f"Steps a second on random actions ({first['steps']} steps a "
-                      f"round, median of {first['rounds']} interleaved rounds)")
+        table = Table(title=f"Steps a second on random actions ({first['steps']} steps of "
+                      f"8 environments a round, one environment as many; the median of "
+                      f"{first['rounds']} interleaved rounds)")
         for col in ("environment", "mode", "envs", "steps/s", "x one env"):
             table.add_column(col, justify="left" if col in ("environment", "mode")
                              else "right")

@@ -62,12 +62,15 @@ def measure(env_ids: tuple[str, ...], steps: int, seed: int = 0, rounds: int = R
             modes: tuple[str, ...] = MODES, progress=None) -> list[dict]:
     """Steps a second of each environment in each mode: ``rounds`` interleaved rounds
     (every environment and mode once a round, so that the machine's load falls on all
-    alike), a row each with the median; ``progress()`` is called after each row's round."""
+    alike), a row each with the median; ``progress()`` is called after each row's round.
+    Every mode takes the same sub-environment steps: ``steps`` of ``NUM_ENVS`` vectorised,
+    ``NUM_ENVS × steps`` of the single one."""
     rates: dict[tuple[str, str], list[float]] = {(e, m): [] for e in env_ids for m in modes}
     for r in range(rounds):
         for env_id in env_ids:
             for mode in modes:
-                rates[env_id, mode].append(steps_per_second(env_id, mode, steps, seed + r))
+                n = steps * NUM_ENVS if mode == "single" else steps
+                rates[env_id, mode].append(steps_per_second(env_id, mode, n, seed + r))
                 if progress is not None:
                     progress()
     return [{"env": e, "mode": m, "envs": 1 if m == "single" else NUM_ENVS,
