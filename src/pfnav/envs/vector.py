@@ -32,8 +32,10 @@ def steps_per_second(env_id: str, mode: str, steps: int, seed: int = 0,
     """Sub-environment steps a second of ``env_id`` on random actions (seeded by ``seed``):
     ``steps`` steps of one environment (``mode`` ``"single"``) or of ``num_envs`` of them
     vectorised (``"sync"``, ``"async"``: ``num_envs × steps`` steps). Only the steps are
-    timed (an episode that ends is reset, the reset timed too), not making or closing;
-    the environments are closed (async: its processes joined) however it ends."""
+    timed (an episode that ends is reset, the reset timed too), not making or closing,
+    nor drawing the actions (drawn first: a draw a step, eight times as many draws for one
+    environment, would weigh unequally); the environments are closed (async: its
+    processes joined) however it ends."""
     if mode not in MODES:
         raise ValueError(f"mode: expected one of {', '.join(MODES)} (got {mode!r})")
     env: gymnasium.Env | gymnasium.vector.VectorEnv
@@ -45,11 +47,12 @@ def steps_per_second(env_id: str, mode: str, steps: int, seed: int = 0,
         count = num_envs
     try:
         env.action_space.seed(seed)
+        actions = [env.action_space.sample() for _ in range(steps)]  # not timed
         env.reset(seed=seed)
-        sample, step = env.action_space.sample, env.step
+        step = env.step
         start = time.perf_counter()
-        for _ in range(steps):
-            _, _, terminated, truncated, _ = step(sample())
+        for action in actions:
+            _, _, terminated, truncated, _ = step(action)
             if count == 1 and (terminated or truncated):
                 env.reset()
         elapsed = time.perf_counter() - start
