@@ -77,7 +77,7 @@ def test_soccer_modules_hold_at_most_350_lines_and_functions_at_most_60():
 
 #: The modules that run each tick: the strategy's and the physics'.
 PER_TICK = ("roles.py", "assign.py", "attack.py", "keeper.py", "deflection.py", "setplay.py",
-            "lead.py", "physics.py")
+            "lead.py", "physics.py", "charge.py")
 #: What a per-tick function may write as a number: none, one, two, three (the robots), a
 #: half. Every threshold, gain and share is a named module constant with its unit.
 PLAIN = {0, 1, 2, 3, 0.5}

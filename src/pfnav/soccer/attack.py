@@ -130,3 +130,18 @@ def through(robot: DiffDrive, nav: Navigator, guard: bool, pose, frame: TeamFram
             (bx, by, frame.ball_velocity[0], frame.ball_velocity[1],
              robot.half + BALL_RADIUS, True))
     return left, right
+
+
+def round_to(robot: DiffDrive, nav: Navigator, runner: Navigator, far: float, pose,
+             frame: TeamFrame, others, velocities, ux: float, uy: float) -> tuple[float, float]:
+    """Round to behind the ball, to meet it along (``ux``, ``uy``): more than ``far`` from
+    there, straight there at full speed by the field alone (the ``runner``); nearer, by
+    ``nav``'s approach."""
+    place = behind(robot, frame.ball[0], frame.ball[1])
+    if math.hypot(pose[0] - place[0], pose[1] - place[1]) > far:
+        cmd = runner.step(pose, place, others, velocities, frame.ball_velocity)
+        nav.reset()
+    else:
+        cmd = nav.step(pose, frame.ball, others, velocities, frame.ball_velocity,
+                       approach=math.atan2(uy, ux))
+    return cmd.left, cmd.right

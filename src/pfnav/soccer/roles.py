@@ -40,10 +40,9 @@ importable from here as before (the set plays are read from here, at constructio
 
 from __future__ import annotations
 
-import math
-
 import pfnav.soccer.assign as assign
 import pfnav.soccer.attack as attack
+import pfnav.soccer.charge as charge
 import pfnav.soccer.deflection as deflection
 import pfnav.soccer.keeper as keeper
 import pfnav.soccer.setplay as setplay
@@ -53,6 +52,7 @@ from pfnav.robot import Approach, Control, Escape, Navigator
 from pfnav.robot.drive import DiffDrive
 from pfnav.soccer.field import (
     BALL_RADIUS,
+    GOAL_WIDTH,
     LENGTH,
     in_goal_area,
 )
@@ -109,7 +109,9 @@ class Roles:
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True,
                  guard: bool = True, run_up: float = 0.1, push: float = 0.3,
                  keeper_r: float = 0.4, deflect: bool = True, kickoff: bool = True,
-                 free_ball: bool = True, lead: float = 0):
+                 free_ball: bool = True, lead: float = 0,
+                 charge: float = 0.0, shoot: float = 0.0, support: float = 0.0,
+                 ahead_s: float = 0.0):
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
@@ -133,6 +135,10 @@ class Roles:
         hold_s = checks.number(hold_s, "hold_s", ge=0.0, le=60.0)
         self.hold = max(1, int(round(hold_s * rate_hz)))
         self.seen: TeamFrame | None = None
+        self.charge = checks.number(charge, "charge", ge=0.0, le=10.0)
+        self.shoot = checks.number(shoot, "shoot", ge=0.0, le=0.5 * GOAL_WIDTH)
+        self.support = checks.number(support, "support", ge=0.0, le=LENGTH)
+        self.ahead_s = checks.number(ahead_s, "ahead_s", ge=0.0, le=2.0)
         self.reset()
 
     def reset(self) -> None:
@@ -203,6 +209,9 @@ class Roles:
             role = roles[k]
             if role == assign.GOALKEEPER:
                 out.append(self._goalkeeper(k, pose, where[role], frame, others, velocities))
+            elif role == assign.DEFENDER and self.support and frame.ball[0] > 0.5 * LENGTH:
+                out.append(charge.support(self.robot, self.navigators[k], self.support, pose,
+                                          frame.ball, others, velocities))
             elif role == assign.DEFENDER:
                 out.append(self._defender(k, pose, where[role], frame, others, velocities))
             else:
@@ -300,6 +309,9 @@ class Roles:
         bx, by = frame.ball
         ux, uy = attack.aim(self.robot, bx, by)
         ex, ey = pose[0] - bx, pose[1] - by
+        if ex * ex + ey * ey < self.charge * self.charge:
+            return charge.charge(self.robot, k, pose, frame, self.contest, self.shoot,
+                                 self.ahead_s)
         along, across = ex * ux + ey * uy, -ex * uy + ey * ux
         # Opponents at the ball are contested, not avoided; teammates (the first two of
         # ``others``) and the rest are obstacles.
@@ -316,7 +328,8 @@ class Roles:
         if along > -attack.WRONG_SIDE:  # on the wrong side: go round the ball, not through it
             others = others + [frame.ball]
             velocities = velocities + [frame.ball_velocity]
-        return self._round(k, pose, frame, others, velocities, ux, uy)
+        return attack.round_to(self.robot, nav, self.runners[k], self.far, pose, frame, others,
+                               velocities, ux, uy)
 
     def _avoided(self, others, bx: float, by: float) -> list[int]:
         """Which of ``others`` the attacker avoids: its teammates (the first two) and the
@@ -324,18 +337,3 @@ class Roles:
         near = self.contest * self.contest
         return [j for j, o in enumerate(others)
                 if j < 2 or (o[0] - bx) ** 2 + (o[1] - by) ** 2 > near]
-
-    def _round(self, k, pose, frame, others, velocities, ux: float,
-               uy: float) -> tuple[float, float]:
-        """Round to behind the ball, to meet it along (``ux``, ``uy``): more than ``far``
-        from there, straight there at full speed by the field alone (the runner); nearer,
-        by the Navigator's approach."""
-        nav = self.navigators[k]
-        behind = attack.behind(self.robot, frame.ball[0], frame.ball[1])
-        if math.hypot(pose[0] - behind[0], pose[1] - behind[1]) > self.far:
-            cmd = self.runners[k].step(pose, behind, others, velocities, frame.ball_velocity)
-            nav.reset()
-        else:
-            cmd = nav.step(pose, frame.ball, others, velocities, frame.ball_velocity,
-                           approach=math.atan2(uy, ux))
-        return cmd.left, cmd.right

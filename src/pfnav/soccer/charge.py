@@ -1,0 +1,137 @@
+"""The ``pfnav`` strategy's charge: the attacker near the ball on Kim et al.'s univector
+field, at full speed, with no dynamic window, to a point ``CHARGE_BEYOND`` past the ball on
+its line to the opponent goal (``attack.aim``, turned to fit the walls), so that it arrives
+behind the ball facing the goal and drives on through it; the robots it avoids (its
+teammates, and opponents more than ``contest`` from the ball) turn it away from the
+nearest by Lim et al.'s composition. Opponents at the ball are contested: driven through
+with the ball.
+
+Within ``charge`` of the ball (``Roles``'s setting; 0 turns it off) the attacker charges;
+farther off it runs to the place behind the ball as before (``soccer/roles``: the runner,
+then the Navigator's approach). The field is the one ``univector`` (the baseline) plays
+with, said once in ``robot/univector``; the constants are the Navigator's ``Approach``
+settings' (Lim et al.'s evolved ones). Per tick it loops over plain floats.
+
+In the team's own view (its goal at x = 0, attacking +x), as ``soccer/roles``.
+"""
+
+from __future__ import annotations
+
+import math
+
+from pfnav.robot.drive import DiffDrive
+from pfnav.robot.navigator import Navigator
+from pfnav.robot.settings import Approach
+from pfnav.robot.univector import feasible_approach, move_to_goal
+from pfnav.soccer.attack import aim
+from pfnav.soccer.field import BALL_RADIUS, LENGTH, WIDTH
+from pfnav.soccer.strategy import TeamFrame, drive_at
+from pfnav.units import wrap
+
+#: How far past the ball the field leads (m): the robot arrives moving through it.
+CHARGE_BEYOND = 0.05
+#: The run-up the walls must leave behind the ball (m).
+CHARGE_RUN_UP = 0.05
+#: The heading is driven at by a point this far along it (m; ``drive_at`` takes a point),
+#: at this turn gain (rad/s per rad).
+CARROT = 0.1
+CHARGE_GAIN = 10.0
+#: A weight below this turns nothing (Lim et al.'s Gaussian never reaches 0).
+AVOID_FLOOR = 1e-3
+#: An opponent within this of the opponent goal's centre (m) is its goalkeeper, for
+#: ``open_side``.
+KEEPER_NEAR = 0.3
+#: Lim et al.'s constants (m): the spirals' radius and gain, the avoidance's full-weight gap
+#: and its width.
+SPIRAL_RADIUS = Approach.spiral_radius
+SPIRAL_GAIN = Approach.spiral_gain
+AVOID_DISTANCE = Approach.avoid_distance
+AVOID_WIDTH = Approach.avoid_width
+
+
+def open_side(frame: TeamFrame, shoot: float) -> float:
+    """The y to shoot at on the opponent goal line: ``shoot`` (m) off its centre on the side
+    away from the opponent nearest the goal's centre, where one stands within
+    ``KEEPER_NEAR`` of it; else the centre."""
+    cy = 0.5 * WIDTH
+    if not shoot:
+        return cy
+    near2, oy = KEEPER_NEAR * KEEPER_NEAR, cy
+    seen = False
+    for o in frame.opponents:
+        d2 = (o[0] - LENGTH) ** 2 + (o[1] - cy) ** 2
+        if d2 < near2:
+            near2, oy, seen = d2, o[1], True
+    if not seen:
+        return cy
+    return cy - shoot if oy > cy else cy + shoot
+
+
+def aim_at(robot: DiffDrive, bx: float, by: float, ty: float) -> tuple[float, float]:
+    """The unit direction to push the ball at (bx, by) in: at (LENGTH, ``ty``), or along a
+    side wall it lies against (``attack.aim``'s rule)."""
+    if ty == 0.5 * WIDTH:
+        return aim(robot, bx, by)
+    ux, uy = LENGTH - bx, ty - by
+    wall = robot.half + BALL_RADIUS
+    if (by < wall and uy > 0.0) or (by > WIDTH - wall and uy < 0.0):
+        return 1.0, 0.0
+    n = math.hypot(ux, uy) or 1.0
+    return ux / n, uy / n
+
+
+def charge(robot: DiffDrive, k: int, pose, frame: TeamFrame, contest: float,
+           shoot: float = 0.0, ahead_s: float = 0.0) -> tuple[float, float]:
+    """Robot ``k``'s wheel speeds on the univector field through the ball (see the
+    module), turned away from the nearest robot it avoids: a teammate, or an opponent more
+    than ``contest`` (m) from the ball; at the goal's open side ``shoot`` off its centre
+    (``open_side``); the ball led ``ahead_s`` (s) along its velocity."""
+    x, y, _ = pose
+    back = robot.half + BALL_RADIUS
+    bx = min(max(frame.ball[0] + ahead_s * frame.ball_velocity[0], back), LENGTH - back)
+    by = min(max(frame.ball[1] + ahead_s * frame.ball_velocity[1], back), WIDTH - back)
+    ux, uy = aim_at(robot, bx, by, open_side(frame, shoot))
+    asked = math.atan2(uy, ux)
+    fitted = feasible_approach(bx, by, asked, back, CHARGE_RUN_UP, robot.half, LENGTH, WIDTH)
+    a = asked if fitted is None else fitted
+    c, s = math.cos(a), math.sin(a)
+    tx, ty = bx + CHARGE_BEYOND * c, by + CHARGE_BEYOND * s
+    px = c * (x - tx) + s * (y - ty)
+    py = -s * (x - tx) + c * (y - ty)
+    phi = move_to_goal(px, py, SPIRAL_RADIUS, SPIRAL_GAIN) + a
+    near2 = math.inf
+    ox = oy = 0.0
+    for j, o in enumerate(frame.own):
+        if j != k:
+            d2 = (o[0] - x) ** 2 + (o[1] - y) ** 2
+            if d2 < near2:
+                near2, ox, oy = d2, o[0], o[1]
+    c2 = contest * contest
+    fx, fy = frame.ball
+    for o in frame.opponents:
+        if (o[0] - fx) ** 2 + (o[1] - fy) ** 2 > c2:
+            d2 = (o[0] - x) ** 2 + (o[1] - y) ** 2
+            if d2 < near2:
+                near2, ox, oy = d2, o[0], o[1]
+    if near2 < math.inf:
+        gap = math.sqrt(near2) - robot.size
+        g = 1.0 if gap <= AVOID_DISTANCE else math.exp(
+            -((gap - AVOID_DISTANCE) ** 2) / (2.0 * AVOID_WIDTH * AVOID_WIDTH))
+        if g > AVOID_FLOOR:
+            phi += g * wrap(math.atan2(y - oy, x - ox) - phi)
+    return drive_at(pose, (x + CARROT * math.cos(phi), y + CARROT * math.sin(phi)),
+                    robot.max_speed, robot, CHARGE_GAIN)
+
+
+def support(robot: DiffDrive, nav: Navigator, behind: float, pose, ball, others,
+            velocities) -> tuple[float, float]:
+    """The defender's wheel speeds with the ball in the opponent half (``support``): by its
+    Navigator to ``behind`` (m) behind the ball on its line to the opponent goal
+    (``attack.aim``), kept a reach inside the walls."""
+    bx, by = ball
+    ux, uy = aim(robot, bx, by)
+    r = robot.reach
+    place = (min(max(bx - behind * ux, r), LENGTH - r),
+             min(max(by - behind * uy, r), WIDTH - r))
+    cmd = nav.step(pose, place, others, velocities)
+    return cmd.left, cmd.right
