@@ -58,13 +58,29 @@ def test_the_charging_attacker_still_avoids_an_opponent_away_from_the_ball():
     assert left > right + 0.3  # clockwise, away from the opponent
 
 
-def test_the_charge_begins_within_charge_of_the_ball():
-    own = OWN + [(0.3, 0.9, 0.0)]
-    ball = (0.75, 0.65)
+def test_the_charge_begins_within_charge_of_the_ball_behind_it_or_under_pressure():
+    # 0.45 m behind the ball, 3 cm off its line to the goal (inside the cone): charged
+    # within ``charge`` 0.6 m, not within 0.4 m.
+    own = OWN + [(0.55, 0.68, 0.0)]
+    ball = (1.0, 0.65)
     opponents = [(1.45, 0.65, 0.0)] + FAR
     by_field = charge.charge(DiffDrive(), 2, own[2], frame(own, opponents, ball), 0.15)
     assert attacker(Roles(charge=0.6), own, opponents, ball) == pytest.approx(by_field)
     assert attacker(Roles(charge=0.4), own, opponents, ball) != pytest.approx(by_field)
+    # Beside the ball (outside the cone), no opponent within 0.5 m of the ball: time to
+    # line up, so it goes round by its approach as without the charge; with one 0.3 m from
+    # the ball (pressure), it charges from there.
+    side = OWN + [(0.9, 0.4, 1.2)]
+    free = [(1.45, 1.2, 0.0)] + FAR
+    assert attacker(Roles(charge=0.6), side, free, ball) == pytest.approx(
+        attacker(Roles(charge=0.0), side, free, ball))
+    pressed = [(1.3, 0.65, 0.0)] + FAR
+    assert attacker(Roles(charge=0.6), side, pressed, ball) == pytest.approx(
+        charge.charge(DiffDrive(), 2, side[2], frame(side, pressed, ball), 0.15))
+    assert attacker(Roles(charge=0.6), side, pressed, ball) != pytest.approx(
+        attacker(Roles(charge=0.0), side, pressed, ball))
+    assert charge.behind_ball(-0.3, 0.16, 0.5) and not charge.behind_ball(-0.3, 0.18, 0.5)
+    assert not charge.behind_ball(0.01, 0.0, 0.5)
 
 
 def test_the_charge_shoots_at_the_open_side_of_the_goal():
@@ -127,7 +143,8 @@ def test_support_place_is_behind_the_ball_inside_the_walls():
 @pytest.mark.parametrize("spec,words", [
     ("pfnav[charge=-1]", "charge"), ("pfnav[charge=nan]", "charge"),
     ("pfnav[shoot=0.3]", "shoot"), ("pfnav[support=-0.1]", "support"),
-    ("pfnav[support=9]", "support"),
+    ("pfnav[support=9]", "support"), ("pfnav[ahead_s=-1]", "ahead_s"),
+    ("pfnav[cone=-0.5]", "cone"),
 ])
 def test_bad_attack_settings_are_one_line(spec, words):
     with pytest.raises(PfnavError, match=words) as info:

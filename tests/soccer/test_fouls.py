@@ -105,7 +105,9 @@ def test_a_legal_placement_is_taken_and_an_illegal_one_replaced(monkeypatch):
 
 
 def test_the_same_seed_gives_the_same_match_with_fouls():
-    config = MatchConfig(seconds=30.0, seed=4, blue="pfnav", yellow="chaser")
+    # pfnav's attack before its charge (issue 30): this seed's match has both fouls.
+    config = MatchConfig(seconds=30.0, seed=4, blue="pfnav[charge=0,contest=0]",
+                         yellow="chaser")
     a, b = play(config), play(config)
     assert {f[1] for f in a.fouls} == {"free-ball", "goal-kick"}
     assert a.fouls == b.fouls and a.report(timing=False) == b.report(timing=False)

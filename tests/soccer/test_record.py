@@ -212,7 +212,7 @@ BAD = [  # (what the lines become, words in the error)
      "report.score: 1 : 0, but the last tick's score is 0 : 0"),
     (lambda ls, p: ls[:-1] + [_report_with(p, contacts={**p.report()["contacts"],
                                                         "both_at_fault": 99})],
-     "report.contacts.total: 5, but its parts"),
+     "report.contacts.total: 8, but its parts"),
     (lambda ls, p: ls[:-1] + [_report_with(p, distance_m={"blue0": 1.0})],
      "report.distance_m.blue1: missing"),
     (lambda ls, p: ls[:-1] + [_report_with(p, seed=float("nan"))], "report.seed"),
@@ -274,7 +274,7 @@ def test_replay_prints_the_report_match_printed(played, tmp_path):
     summary = played.summary().splitlines()
     assert summary[-1].startswith("real-time factor")  # the one line a record has not
     assert printed == summary[:-1] + ["record: 120 ticks, 2 s"]
-    assert any(line.startswith("robot contacts: 5 (") for line in printed)
+    assert any(line.startswith("robot contacts: 8 (") for line in printed)
     assert any(line.startswith("distance run (m): blue0 ") for line in printed)
 
 
@@ -297,7 +297,8 @@ def test_an_older_records_contacts_print_without_their_parts(played, tmp_path):
     path.write_text("\n".join(lines[:-1] + [json.dumps(rep)]) + "\n")
     r = run("replay", str(path))
     assert r.exit_code == 0, r.output
-    assert "robot contacts: 5 (blue drove into 0, yellow into 5, both at fault counted for " \
+    # 8 since pfnav's charge (issue 30): its attacker contests the ball.
+    assert "robot contacts: 8 (blue drove into 1, yellow into 8, both at fault counted for " \
            "each)" in r.stdout
 
 

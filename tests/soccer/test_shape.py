@@ -23,19 +23,22 @@ SOCCER = Path(roles.__file__).parent
 #: digests as they were before the strategy was split into modules (issue 28), two of them
 #: re-pinned under VSSReferee's rules (issue 30 item 3): the two periods now change ends at
 #: half time, and at the 30 Hz match's kick-off after its goal chaser's goalkeeper place
-#: goes to its robot 2, the one longest in its goal area (the referee's default).
+#: goes to its robot 2, the one longest in its goal area (the referee's default). The five
+#: with the attacker's defaults re-pinned for its charge (issue 30: ``charge`` 0.6 m and
+#: ``contest`` 0.15 m, ``soccer/charge``); the one with its settings off turns the charge
+#: off too, and is the match it was.
 MATCHES: dict[str, tuple[dict, tuple[float, float] | None, str]] = {
-    "pfnav v chaser": (dict(seconds=10, seed=0), None, "c01088e2ca86c060"),
+    "pfnav v chaser": (dict(seconds=10, seed=0), None, "2e70109d5936a6ca"),
     "pfnav v pfnav, two periods": (dict(seconds=10, seed=1, yellow="pfnav", periods=2), None,
-                                   "dc6f53a5b9d1e0c2"),
+                                   "2b19665481d0ece1"),
     "late camera, lead 3": (dict(seconds=10, seed=2, noise_m=0.002, delay_ticks=2,
-                                 blue="pfnav[lead=3]"), None, "cc4927a6afa16f94"),
+                                 blue="pfnav[lead=3]"), None, "ddedd6f6bd58d576"),
     "30 Hz, ends swapped, settings off": (dict(
         seconds=10, seed=3, rate_hz=30.0, blue_left=False,
-        blue="pfnav[kickoff=0,deflect=0,spin=0,guard=0,contest=0.12,far=0.3]"), None,
-        "4363eb3eee06a819"),
-    "free ball, left mark": (dict(seconds=4, seed=5), (0.2, 1.2), "d96b8ab0bd734afe"),
-    "free ball, right mark": (dict(seconds=4, seed=6), (0.3, 0.1), "a9bc11a0260ae278"),
+        blue="pfnav[kickoff=0,deflect=0,spin=0,guard=0,contest=0.12,far=0.3,charge=0]"),
+        None, "4363eb3eee06a819"),
+    "free ball, left mark": (dict(seconds=4, seed=5), (0.2, 1.2), "bca29079ee64d91c"),
+    "free ball, right mark": (dict(seconds=4, seed=6), (0.3, 0.1), "3fc204e5d9410a15"),
 }
 
 

@@ -119,13 +119,14 @@ def test_the_attackers_strike_is_checked_by_its_window_against_a_robot_beside_it
     opponents = [(0.50, 0.755, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)]
     ball = (0.57, 0.65)
     f = frame(own, opponents, ball)
-    bare = Roles(guard=False).act(f)[2]
+    old = dict(charge=0.0, contest=0.0)  # the strike, not the charge (tests/soccer/test_charge)
+    bare = Roles(guard=False, **old).act(f)[2]
     assert bare == pytest.approx(drive_at(own[2], ball, 1.2, DiffDrive()))
-    guarded = Roles().act(f)[2]
+    guarded = Roles(**old).act(f)[2]
     assert guarded != pytest.approx(bare)
     # With the opponent gone, the guarded strike is the bare one.
     clear = frame(own, [(1.3, 0.65, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)], ball)
-    assert Roles().act(clear)[2] == pytest.approx(Roles(guard=False).act(clear)[2])
+    assert Roles(**old).act(clear)[2] == pytest.approx(Roles(guard=False, **old).act(clear)[2])
 
 
 def test_the_keeper_goes_where_a_ball_rolling_at_the_goal_crosses_and_level_with_one_along_it():
@@ -148,31 +149,32 @@ def test_the_keeper_goes_where_a_ball_rolling_at_the_goal_crosses_and_level_with
 
 
 def test_the_attacker_pushes_a_ball_ahead_of_it_at_once_under_pressure_where_the_way_is_clear():
-    # The attacker 14 cm from the ball, the ball ahead of it (toward the opponent end) but
-    # 45° off its line to the goal: not lined up, so without ``push`` it goes round. An
-    # opponent 0.25 m from the ball, behind it: pressure, not in the way.
+    # The push, without the charge (``charge=0``; tests/soccer/test_charge). The attacker
+    # 14 cm from the ball, the ball ahead of it (toward the opponent end) but 45° off its
+    # line to the goal: not lined up, so without ``push`` it goes round. An opponent
+    # 0.25 m from the ball, behind it: pressure, not in the way.
     own = [(0.04, 0.65, math.pi / 2), (0.3, 0.4, 0.0), (0.6, 0.5, 0.8)]
     ball = (0.7, 0.6)
     away = [(0.75, 0.35, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)]
     through = drive_at(own[2], ball, 1.2, DiffDrive())
-    assert Roles().act(frame(own, away, ball))[2] == pytest.approx(through)
-    assert Roles(push=0.0).act(frame(own, away, ball))[2] != pytest.approx(through)
+    assert Roles(charge=0.0).act(frame(own, away, ball))[2] == pytest.approx(through)
+    assert Roles(push=0.0, charge=0.0).act(frame(own, away, ball))[2] != pytest.approx(through)
     # An opponent 15 cm beyond the ball on the push's line: no push, the approach as
     # without one.
     for opponents in ([(0.85, 0.7, 0.0)] + away[1:],
                       [(1.3, 0.65, 0.0)] + away[1:]):  # no opponent near: time to line up
         f = frame(own, opponents, ball)
-        assert Roles().act(f)[2] == pytest.approx(Roles(push=0.0).act(f)[2])
+        assert Roles(charge=0.0).act(f)[2] == pytest.approx(Roles(push=0.0, charge=0.0).act(f)[2])
     # The ball behind it (toward its own goal): no push either.
     f = frame(own[:2] + [(0.8, 0.7, 0.8)], away, ball)
-    assert Roles().act(f)[2] == pytest.approx(Roles(push=0.0).act(f)[2])
+    assert Roles(charge=0.0).act(f)[2] == pytest.approx(Roles(push=0.0, charge=0.0).act(f)[2])
     # The nearest opponent 0.65 m off, still: no pressure; coming at the ball at 1 m/s
     # (there in 0.65 s): pressure, a push.
     far = [(0.7, 1.25, 0.0), (1.3, 0.3, 0.0), (1.3, 1.0, 0.0)]
     for speed, pushed in ((0.0, False), (1.0, True)):
         f = frame(own, far, ball)._replace(
             opponent_velocities=[(0.0, -speed), (0.0, 0.0), (0.0, 0.0)])
-        assert (Roles().act(f)[2] == pytest.approx(through)) is pushed
+        assert (Roles(charge=0.0).act(f)[2] == pytest.approx(through)) is pushed
 
 
 def test_the_goalkeeper_keeps_its_role_near_its_goal():

@@ -105,6 +105,17 @@ def pushing(bx: float, by: float, dx: float, dy: float, opponents, speeds) -> bo
     return pressed
 
 
+def pressed(bx: float, by: float, opponents, speeds) -> bool:
+    """Whether the ball at (bx, by) is under pressure: an opponent within ``PRESSURE`` of
+    it, or coming at it to be there within ``PRESSURE_S``."""
+    for o, (u, v) in zip(opponents, speeds):
+        ox, oy = o[0] - bx, o[1] - by
+        d2 = ox * ox + oy * oy
+        if d2 < PRESSURE * PRESSURE or -(ox * u + oy * v) * PRESSURE_S > d2:
+            return True
+    return False
+
+
 def strikes(held_on: bool, strike: float, pose, ex: float, ey: float, along: float,
             across: float) -> bool:
     """Whether the strike runs this tick: the robot ``along`` and ``across`` the ball's

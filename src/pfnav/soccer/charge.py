@@ -36,6 +36,8 @@ CHARGE_RUN_UP = 0.05
 #: at this turn gain (rad/s per rad).
 CARROT = 0.1
 CHARGE_GAIN = 10.0
+#: The charge's cone behind the ball is this much wider than ``cone`` × the way back (m).
+CONE_SLACK = 0.02
 #: A weight below this turns nothing (Lim et al.'s Gaussian never reaches 0).
 AVOID_FLOOR = 1e-3
 #: An opponent within this of the opponent goal's centre (m) is its goalkeeper, for
@@ -47,6 +49,13 @@ SPIRAL_RADIUS = Approach.spiral_radius
 SPIRAL_GAIN = Approach.spiral_gain
 AVOID_DISTANCE = Approach.avoid_distance
 AVOID_WIDTH = Approach.avoid_width
+
+
+def behind_ball(along: float, across: float, cone: float) -> bool:
+    """Whether a robot ``along`` and ``across`` the ball's line to the goal (m; ``along`` < 0
+    behind the ball) is roughly behind it: within ``cone`` (m across per m back) and
+    ``CONE_SLACK`` of the line."""
+    return along < 0.0 and abs(across) < CONE_SLACK - cone * along
 
 
 def open_side(frame: TeamFrame, shoot: float) -> float:

@@ -105,13 +105,13 @@ class Roles:
 
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
                  switch_m: float = 0.1, hold_s: float = 0.5, far: float = 1.0,
-                 contest: float = 0.0, cruise: float = 1.0, dodge: bool = False,
+                 contest: float = 0.15, cruise: float = 1.0, dodge: bool = False,
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True,
                  guard: bool = True, run_up: float = 0.1, push: float = 0.3,
                  keeper_r: float = 0.4, deflect: bool = True, kickoff: bool = True,
                  free_ball: bool = True, lead: float = 0,
-                 charge: float = 0.0, shoot: float = 0.0, support: float = 0.0,
-                 ahead_s: float = 0.0):
+                 charge: float = 0.6, shoot: float = 0.0, support: float = 0.0,
+                 ahead_s: float = 0.0, cone: float = 0.5):
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
@@ -139,6 +139,7 @@ class Roles:
         self.shoot = checks.number(shoot, "shoot", ge=0.0, le=0.5 * GOAL_WIDTH)
         self.support = checks.number(support, "support", ge=0.0, le=LENGTH)
         self.ahead_s = checks.number(ahead_s, "ahead_s", ge=0.0, le=2.0)
+        self.cone = checks.number(cone, "cone", ge=0.0, le=100.0)
         self.reset()
 
     def reset(self) -> None:
@@ -309,10 +310,12 @@ class Roles:
         bx, by = frame.ball
         ux, uy = attack.aim(self.robot, bx, by)
         ex, ey = pose[0] - bx, pose[1] - by
-        if ex * ex + ey * ey < self.charge * self.charge:
+        along, across = ex * ux + ey * uy, -ex * uy + ey * ux
+        if ex * ex + ey * ey < self.charge * self.charge and (charge.behind_ball(
+                along, across, self.cone) or attack.pressed(bx, by, frame.opponents,
+                                                            frame.opponent_velocities)):
             return charge.charge(self.robot, k, pose, frame, self.contest, self.shoot,
                                  self.ahead_s)
-        along, across = ex * ux + ey * uy, -ex * uy + ey * ux
         # Opponents at the ball are contested, not avoided; teammates (the first two of
         # ``others``) and the rest are obstacles.
         keep = self._avoided(others, bx, by)
