@@ -12,11 +12,13 @@ the approach, and the robot rocked short of the ball). Within ``push`` of the ba
 the ball ahead of it (nearer the opponent end) and no opponent in the way (``LANE`` beyond
 the ball, a robot's width), it pushes the ball at once, the way it stands, through the
 window: a ball sent on past the opponents is one they chase toward their own goal.
-Opponents within ``contest`` of the ball are contested, not avoided (the default, 0,
-contests none: 0.12 m gave twice the touches and no more goals); teammates always are
-avoided; on the wrong side of the ball (``WRONG_SIDE``) the ball is an obstacle too, so
-that it goes round rather than push it back. More than ``far`` from the ball it runs to
-the place behind it by the paper's field alone.
+Opponents within ``contest`` of the ball are contested, not avoided (0.15 m, the league's
+line between a contest at the ball and a touch away from it; under the old conduct rule it
+was 0); teammates always are avoided; on the wrong side of the ball (``WRONG_SIDE``) the
+ball is an obstacle too, so that it goes round rather than push it back. More than ``far``
+from the ball it runs to the place behind it by the paper's field alone. Within
+``charge`` of the ball, behind it or under pressure, it charges instead
+(``soccer/charge``).
 
 In the team's own view (its goal at x = 0, attacking +x), as ``soccer/roles``; the
 settings named in quotes are ``Roles``'s.

@@ -6,9 +6,15 @@ teammates, and opponents more than ``contest`` from the ball) turn it away from 
 nearest by Lim et al.'s composition. Opponents at the ball are contested: driven through
 with the ball.
 
-Within ``charge`` of the ball (``Roles``'s setting; 0 turns it off) the attacker charges;
-farther off it runs to the place behind the ball as before (``soccer/roles``: the runner,
-then the Navigator's approach). The field is the one ``univector`` (the baseline) plays
+Within ``charge`` of the ball (``Roles``'s setting; 0 turns it off) the attacker charges
+where it is roughly behind the ball (``behind_ball``: within ``cone`` of its line to the
+goal) or an opponent presses the ball (``attack.pressed``); from beside a free ball, or
+farther off, it goes round to behind the ball as before (``soccer/roles``: the runner, then
+the Navigator's staged approach, the strike). The charge runs without the dynamic window:
+with it (checked against the robots it avoids) it lost the ball it contests (−0.62 against
+−0.07 over 40 matches with univector). With ``shoot`` it aims at the goal's open side
+(``open_side``); with ``ahead_s`` it leads a rolling ball; with ``support`` the defender
+follows an attack in the opponent half (``support``). The field is the one ``univector`` (the baseline) plays
 with, said once in ``robot/univector``; the constants are the Navigator's ``Approach``
 settings' (Lim et al.'s evolved ones). Per tick it loops over plain floats.
 

@@ -3,12 +3,15 @@ each robot driven there by a :class:`pfnav.Navigator` among the other five robot
 
 In the team's own view (its goal at x = 0, attacking +x); each part in its module:
 
-- **attacker** (``soccer/attack``): the ball, met along its line to the opponent goal's
-  centre, staged behind it; lined up, a strike through it at full speed (with ``guard``,
-  through its Navigator's dynamic window); a push at once, under pressure, with the way
-  clear (``push``). Opponents within ``contest`` of the ball are contested, not avoided;
-  more than ``far`` from the ball it runs to the place behind it by the paper's field
-  alone.
+- **attacker** (``soccer/attack``, ``soccer/charge``): within ``charge`` of the ball,
+  behind it (``cone``) or with an opponent pressing it, a charge on the univector field
+  through it at full speed, no window, contesting opponents within ``contest`` of the ball
+  and avoiding the rest (``shoot``: at the goal's open side; ``ahead_s``: the ball led).
+  Else the ball, met along its line to the opponent goal's centre, staged behind it;
+  lined up, a strike through it at full speed (with ``guard``, through its Navigator's
+  window); a push at once, under pressure, with the way clear (``push``); more than
+  ``far`` from the ball it runs to the place behind it by the paper's field alone.
+  With ``support``, the defender stands that far behind an attack in the opponent half.
 - **goalkeeper** (``soccer/keeper``): on its goal line between the posts, where the ball
   would cross it; there, facing along the line, it slides with either face, stopping short
   of a teammate in its way; it clears a slow ball in its goal area outward.
