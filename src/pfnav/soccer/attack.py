@@ -12,11 +12,13 @@ the approach, and the robot rocked short of the ball). Within ``push`` of the ba
 the ball ahead of it (nearer the opponent end) and no opponent in the way (``LANE`` beyond
 the ball, a robot's width), it pushes the ball at once, the way it stands, through the
 window: a ball sent on past the opponents is one they chase toward their own goal.
-Opponents within ``contest`` of the ball are contested, not avoided (the default, 0,
-contests none: 0.12 m gave twice the touches and no more goals); teammates always are
-avoided; on the wrong side of the ball (``WRONG_SIDE``) the ball is an obstacle too, so
-that it goes round rather than push it back. More than ``far`` from the ball it runs to
-the place behind it by the paper's field alone.
+Opponents within ``contest`` of the ball are contested, not avoided (0.15 m, the league's
+line between a contest at the ball and a touch away from it; under the old conduct rule it
+was 0); teammates always are avoided; on the wrong side of the ball (``WRONG_SIDE``) the
+ball is an obstacle too, so that it goes round rather than push it back. More than ``far``
+from the ball it runs to the place behind it by the paper's field alone. Within
+``charge`` of the ball, behind it or under pressure, it charges instead
+(``soccer/charge``).
 
 In the team's own view (its goal at x = 0, attacking +x), as ``soccer/roles``; the
 settings named in quotes are ``Roles``'s.
@@ -105,6 +107,17 @@ def pushing(bx: float, by: float, dx: float, dy: float, opponents, speeds) -> bo
     return pressed
 
 
+def pressed(bx: float, by: float, opponents, speeds) -> bool:
+    """Whether the ball at (bx, by) is under pressure: an opponent within ``PRESSURE`` of
+    it, or coming at it to be there within ``PRESSURE_S``."""
+    for o, (u, v) in zip(opponents, speeds):
+        ox, oy = o[0] - bx, o[1] - by
+        d2 = ox * ox + oy * oy
+        if d2 < PRESSURE * PRESSURE or -(ox * u + oy * v) * PRESSURE_S > d2:
+            return True
+    return False
+
+
 def strikes(held_on: bool, strike: float, pose, ex: float, ey: float, along: float,
             across: float) -> bool:
     """Whether the strike runs this tick: the robot ``along`` and ``across`` the ball's
@@ -130,3 +143,18 @@ def through(robot: DiffDrive, nav: Navigator, guard: bool, pose, frame: TeamFram
             (bx, by, frame.ball_velocity[0], frame.ball_velocity[1],
              robot.half + BALL_RADIUS, True))
     return left, right
+
+
+def round_to(robot: DiffDrive, nav: Navigator, runner: Navigator, far: float, pose,
+             frame: TeamFrame, others, velocities, ux: float, uy: float) -> tuple[float, float]:
+    """Round to behind the ball, to meet it along (``ux``, ``uy``): more than ``far`` from
+    there, straight there at full speed by the field alone (the ``runner``); nearer, by
+    ``nav``'s approach."""
+    place = behind(robot, frame.ball[0], frame.ball[1])
+    if math.hypot(pose[0] - place[0], pose[1] - place[1]) > far:
+        cmd = runner.step(pose, place, others, velocities, frame.ball_velocity)
+        nav.reset()
+    else:
+        cmd = nav.step(pose, frame.ball, others, velocities, frame.ball_velocity,
+                       approach=math.atan2(uy, ux))
+    return cmd.left, cmd.right

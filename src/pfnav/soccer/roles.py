@@ -3,12 +3,15 @@ each robot driven there by a :class:`pfnav.Navigator` among the other five robot
 
 In the team's own view (its goal at x = 0, attacking +x); each part in its module:
 
-- **attacker** (``soccer/attack``): the ball, met along its line to the opponent goal's
-  centre, staged behind it; lined up, a strike through it at full speed (with ``guard``,
-  through its Navigator's dynamic window); a push at once, under pressure, with the way
-  clear (``push``). Opponents within ``contest`` of the ball are contested, not avoided;
-  more than ``far`` from the ball it runs to the place behind it by the paper's field
-  alone.
+- **attacker** (``soccer/attack``, ``soccer/charge``): within ``charge`` of the ball,
+  behind it (``cone``) or with an opponent pressing it, a charge on the univector field
+  through it at full speed, no window, contesting opponents within ``contest`` of the ball
+  and avoiding the rest (``shoot``: at the goal's open side; ``ahead_s``: the ball led).
+  Else the ball, met along its line to the opponent goal's centre, staged behind it;
+  lined up, a strike through it at full speed (with ``guard``, through its Navigator's
+  window); a push at once, under pressure, with the way clear (``push``); more than
+  ``far`` from the ball it runs to the place behind it by the paper's field alone.
+  With ``support``, the defender stands that far behind an attack in the opponent half.
 - **goalkeeper** (``soccer/keeper``): on its goal line between the posts, where the ball
   would cross it; there, facing along the line, it slides with either face, stopping short
   of a teammate in its way; it clears a slow ball in its goal area outward, and one slow
@@ -41,10 +44,9 @@ importable from here as before (the set plays are read from here, at constructio
 
 from __future__ import annotations
 
-import math
-
 import pfnav.soccer.assign as assign
 import pfnav.soccer.attack as attack
+import pfnav.soccer.charge as charge
 import pfnav.soccer.deflection as deflection
 import pfnav.soccer.keeper as keeper
 import pfnav.soccer.setplay as setplay
@@ -54,6 +56,7 @@ from pfnav.robot import Approach, Control, Escape, Navigator
 from pfnav.robot.drive import DiffDrive
 from pfnav.soccer.field import (
     BALL_RADIUS,
+    GOAL_WIDTH,
     LENGTH,
     in_goal_area,
 )
@@ -107,12 +110,14 @@ class Roles:
 
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None,
                  switch_m: float = 0.1, hold_s: float = 0.5, far: float = 1.0,
-                 contest: float = 0.0, cruise: float = 1.0, dodge: bool = False,
+                 contest: float = 0.15, cruise: float = 1.0, dodge: bool = False,
                  strike: float = 0.25, clear: float = 0.5, spin: bool = True,
                  guard: bool = True, run_up: float = 0.1, push: float = 0.3,
                  keeper_r: float = 0.4, deflect: bool = True, kickoff: bool = True,
                  free_ball: bool = True, lead: float = 0,
-                 stuck_s: float = 2.0, keep_out: bool = False):
+                 stuck_s: float = 2.0, keep_out: bool = False,
+                 charge: float = 0.6, shoot: float = 0.0, support: float = 0.0,
+                 ahead_s: float = 0.0, cone: float = 0.5):
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
@@ -141,6 +146,11 @@ class Roles:
         self.stuck = max(1, round(checks.number(stuck_s, "stuck_s", ge=0.0, le=STUCK_S) * rate_hz))
         self.still = 0  # ticks the ball has been still in our goal area (``assign``)
         self.keep_out = bool(keep_out)
+        self.charge = checks.number(charge, "charge", ge=0.0, le=10.0)
+        self.shoot = checks.number(shoot, "shoot", ge=0.0, le=0.5 * GOAL_WIDTH)
+        self.support = checks.number(support, "support", ge=0.0, le=LENGTH)
+        self.ahead_s = checks.number(ahead_s, "ahead_s", ge=0.0, le=2.0)
+        self.cone = checks.number(cone, "cone", ge=0.0, le=100.0)
         self.reset()
 
     def reset(self) -> None:
@@ -213,6 +223,9 @@ class Roles:
             role = roles[k]
             if role == assign.GOALKEEPER:
                 out.append(self._goalkeeper(k, pose, where[role], frame, others, velocities))
+            elif role == assign.DEFENDER and self.support and frame.ball[0] > 0.5 * LENGTH:
+                out.append(charge.support(self.robot, self.navigators[k], self.support, pose,
+                                          frame.ball, others, velocities))
             elif role == assign.DEFENDER:
                 out.append(self._defender(k, pose, where[role], frame, others, velocities))
             else:
@@ -316,6 +329,11 @@ class Roles:
         ux, uy = attack.aim(self.robot, bx, by)
         ex, ey = pose[0] - bx, pose[1] - by
         along, across = ex * ux + ey * uy, -ex * uy + ey * ux
+        if ex * ex + ey * ey < self.charge * self.charge and (charge.behind_ball(
+                along, across, self.cone) or attack.pressed(bx, by, frame.opponents,
+                                                            frame.opponent_velocities)):
+            return charge.charge(self.robot, k, pose, frame, self.contest, self.shoot,
+                                 self.ahead_s)
         # Opponents at the ball are contested, not avoided; teammates (the first two of
         # ``others``) and the rest are obstacles.
         keep = self._avoided(others, bx, by)
@@ -331,7 +349,8 @@ class Roles:
         if along > -attack.WRONG_SIDE:  # on the wrong side: go round the ball, not through it
             others = others + [frame.ball]
             velocities = velocities + [frame.ball_velocity]
-        return self._round(k, pose, frame, others, velocities, ux, uy)
+        return attack.round_to(self.robot, nav, self.runners[k], self.far, pose, frame, others,
+                               velocities, ux, uy)
 
     def _avoided(self, others, bx: float, by: float) -> list[int]:
         """Which of ``others`` the attacker avoids: its teammates (the first two) and the
@@ -339,18 +358,3 @@ class Roles:
         near = self.contest * self.contest
         return [j for j, o in enumerate(others)
                 if j < 2 or (o[0] - bx) ** 2 + (o[1] - by) ** 2 > near]
-
-    def _round(self, k, pose, frame, others, velocities, ux: float,
-               uy: float) -> tuple[float, float]:
-        """Round to behind the ball, to meet it along (``ux``, ``uy``): more than ``far``
-        from there, straight there at full speed by the field alone (the runner); nearer,
-        by the Navigator's approach."""
-        nav = self.navigators[k]
-        behind = attack.behind(self.robot, frame.ball[0], frame.ball[1])
-        if math.hypot(pose[0] - behind[0], pose[1] - behind[1]) > self.far:
-            cmd = self.runners[k].step(pose, behind, others, velocities, frame.ball_velocity)
-            nav.reset()
-        else:
-            cmd = nav.step(pose, frame.ball, others, velocities, frame.ball_velocity,
-                           approach=math.atan2(uy, ux))
-        return cmd.left, cmd.right
