@@ -26,9 +26,11 @@ SOCCER = Path(roles.__file__).parent
 #: goes to its robot 2, the one longest in its goal area (the referee's default). The five
 #: with the attacker's defaults re-pinned for its charge (issue 30: ``charge`` 0.6 m and
 #: ``contest`` 0.15 m, ``soccer/charge``); the one with its settings off turns the charge
-#: off too, and is the match it was.
+#: off too, and is the match it was. "pfnav v chaser" re-pinned again with the charge and
+#: the set plays together: chaser concedes a penalty kick at 8.35 s, taken by pfnav's
+#: penalty play (issue 30 item 5; neither branch alone reached that penalty).
 MATCHES: dict[str, tuple[dict, tuple[float, float] | None, str]] = {
-    "pfnav v chaser": (dict(seconds=10, seed=0), None, "2e70109d5936a6ca"),
+    "pfnav v chaser": (dict(seconds=10, seed=0), None, "8e83a92b91c41c9b"),
     "pfnav v pfnav, two periods": (dict(seconds=10, seed=1, yellow="pfnav", periods=2), None,
                                    "2b19665481d0ece1"),
     "late camera, lead 3": (dict(seconds=10, seed=2, noise_m=0.002, delay_ticks=2,

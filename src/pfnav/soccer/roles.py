@@ -20,7 +20,7 @@ In the team's own view (its goal at x = 0, attacking +x); each part in its modul
   nearer the goal (with ``keep_out``, never in its goal area); in its own half (``clear``),
   behind the ball and the team's nearest to it, it attacks the ball instead.
 - A robot with the ball against it in its own half **spins** so that the face meeting the
-  ball sweeps it toward the other end (``spin``, ``SPIN_MARGIN``).
+  ball sweeps it toward the other end (``spin``, ``soccer/spin``).
 - **The deflection** (``deflect``, ``soccer/deflection``): the attacker and the defender
   meet a rolling ball in its way, where it will be, and stand there with a face set to
   send it on at the opponent goal.
@@ -50,12 +50,12 @@ import pfnav.soccer.charge as charge
 import pfnav.soccer.deflection as deflection
 import pfnav.soccer.keeper as keeper
 import pfnav.soccer.setplay as setplay
+import pfnav.soccer.spin as spin
 from pfnav import checks
 from pfnav.errors import ScenarioError
 from pfnav.robot import Approach, Control, Escape, Navigator
 from pfnav.robot.drive import DiffDrive
 from pfnav.soccer.field import (
-    BALL_RADIUS,
     GOAL_WIDTH,
     LENGTH,
     in_goal_area,
@@ -66,17 +66,10 @@ from pfnav.soccer.referee import STUCK_S
 from pfnav.soccer.setplay import FREE_BALL_PLAY, KICK_OFF_PLAY
 from pfnav.soccer.strategy import TeamFrame, strategy
 
-__all__ = ["FREE_BALL_PLAY", "KEEPER_X", "KICK_OFF_PLAY", "ROLES", "SPIN_BEHIND", "SPIN_MARGIN",
-           "Roles"]
+__all__ = ["FREE_BALL_PLAY", "KEEPER_X", "KICK_OFF_PLAY", "ROLES", "Roles"]
 
 #: The roles' names, by index (``soccer/assign``).
 ROLES = assign.ROLES
-#: A robot spins with the ball against it: within ``SPIN_MARGIN`` of its reach (m, centre
-#: to centre, the ball's radius added), no more than ``SPIN_BEHIND`` behind its centre along
-#: x (m), and no teammate within two reaches and ``SPIN_MARGIN`` (a spin beside a teammate
-#: drives into it).
-SPIN_MARGIN = 0.01
-SPIN_BEHIND = 0.02
 #: The thresholds that were this module's and are read, each tick, from their own module
 #: now: reading one here is an error that says where it went (setting one here would change
 #: nothing).
@@ -85,7 +78,7 @@ MOVED = {**dict.fromkeys(("LANE", "LANE_HALF", "PRESSURE", "PRESSURE_S", "STRIKE
          **dict.fromkeys(("DEFLECT_V", "DEFLECT_X", "DEFLECT_AHEAD", "DEFLECT_S", "DEFLECT_F",
                           "DEFLECT_AT", "DEFLECT_WALL"), "deflection"),
          **dict.fromkeys(("KICKER_R", "BESIDE_R", "MARK_R", "STILL"), "setplay"),
-         "DEFENDER_R": "assign"}
+         "DEFENDER_R": "assign", "SPIN_MARGIN": "spin", "SPIN_BEHIND": "spin"}
 
 
 def __getattr__(name: str):
@@ -297,23 +290,8 @@ class Roles:
                                    velocities)
 
     def _spun(self, k: int, pose, frame: TeamFrame) -> tuple[float, float] | None:
-        """With the ball against it (``SPIN_MARGIN``) and no teammate beside it, a spin
-        that makes the face meeting the ball sweep it toward the other end (ω × r along
-        +x); else None."""
-        robot = self.robot
-        rx, ry = frame.ball[0] - pose[0], frame.ball[1] - pose[1]
-        if rx * rx + ry * ry < (robot.reach + BALL_RADIUS + SPIN_MARGIN) ** 2 \
-                and rx > -SPIN_BEHIND \
-                and not self._mate_near(k, frame, 2.0 * robot.reach + SPIN_MARGIN):
-            top = robot.max_speed
-            return (top, -top) if ry > 0.0 else (-top, top)
-        return None
-
-    def _mate_near(self, k: int, frame: TeamFrame, r: float) -> bool:
-        """Whether a teammate of robot k is within r of it (centres)."""
-        x, y = frame.own[k][0], frame.own[k][1]
-        return any((p[0] - x) ** 2 + (p[1] - y) ** 2 < r * r
-                   for j, p in enumerate(frame.own) if j != k)
+        """Robot k's spin with the ball against it, or None (``soccer/spin``)."""
+        return spin.spun(self.robot, k, pose, frame)
 
     def _nearest_to_ball(self, k: int, frame: TeamFrame) -> bool:
         """Whether robot k is the team's nearest to the ball."""

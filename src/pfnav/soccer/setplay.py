@@ -84,10 +84,13 @@ PENALTY_AIM = 0.155
 #: The taker is placed facing the corner on its left (+y); it aims at the other where the
 #: goalkeeper stands this share of the way there.
 COVERS = 0.5
-#: A penalty's strike runs this long (s; 0.4 s ran on into the keeper: −0.19 a restart
-#: against univector, −0.14 so), its robot heading for the point ``LOOK`` (m) ahead
-#: of it on the ball's line to the aim (a pursuit that brings it onto the line).
-STRIKE_S = 0.25
+#: A penalty's strike runs this long (s), its robot heading for the point ``LOOK`` (m)
+#: ahead of it on the ball's line to the aim (a pursuit that brings it onto the line).
+#: Since the attacker's charge, 0.25 s handed a struck ball to the charge, which turned it
+#: off line (5 of 6 against an idle keeper); 0.45 s follows through: 6 of 6, and against
+#: univector +0.02 against −0.075 a restart over 200 (seed 1; seed 0, 100: −0.02, +0.02).
+#: Before the charge 0.4 s ran on into the keeper (−0.19 a restart against univector).
+STRIKE_S = 0.45
 LOOK = 0.1
 #: The keeper facing a penalty slides for this long (s).
 KEEP_S = 2.0
