@@ -264,9 +264,11 @@ def bench_envs_command(
     seed: Seed = 0,
     as_json: Json = False,
 ):
-    """The Gymnasium environments' baselines (pfnav's Navigator, the pfnav strategy)
-    against random actions: mean return over seeded episodes; and their steps a second,
-    one environment and 8 vectorised (gymnasium.make_vec, sync and async)."""
+    """The Gymnasium environments' baselines against random actions, and steps a second.
+
+    The baselines (pfnav's Navigator, the pfnav strategy) and random actions: mean return
+    over seeded episodes; the steps a second of one environment and of 8 vectorised
+    (gymnasium.make_vec, sync and async)."""
     from pfnav.bench import envs as table
 
     try:

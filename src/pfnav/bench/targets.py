@@ -85,18 +85,19 @@ def judged(key: str, target: str, threshold: str, kind: str, value, met: bool, *
             "low": low, "high": high, "met": bool(met), "note": note}
 
 
-def _finite(*values) -> bool:
+def _numbers(*values) -> bool:
+    """Whether every value is a number, neither None nor NaN nor infinite."""
     return all(v is not None and math.isfinite(v) for v in values)
 
 
 def at_least(value, threshold: float) -> bool:
     """``value ≥ threshold`` (a missing value is not)."""
-    return _finite(value) and value >= threshold
+    return _numbers(value) and value >= threshold
 
 
 def zero_within(low, high) -> bool:
     """0 inside [low, high], the ends included (a missing interval does not hold it)."""
-    return _finite(low, high) and low <= 0.0 <= high
+    return _numbers(low, high) and low <= 0.0 <= high
 
 
 def within_share(mine: int, theirs: int, share: Fraction = AWAY_SHARE) -> bool:
