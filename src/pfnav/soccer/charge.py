@@ -96,11 +96,10 @@ def aim_at(robot: DiffDrive, bx: float, by: float, ty: float) -> tuple[float, fl
 
 
 def charge(robot: DiffDrive, k: int, pose, frame: TeamFrame, contest: float,
-           shoot: float = 0.0, ahead_s: float = 0.0, berth: float = 0.0) -> tuple[float, float]:
+           shoot: float = 0.0, ahead_s: float = 0.0) -> tuple[float, float]:
     """Robot ``k``'s wheel speeds on the univector field through the ball (see the
     module), turned away from the nearest robot it avoids: a teammate, or an opponent more
-    than ``contest`` (m) from the ball, fully while their gap is within ``berth`` (m) more
-    than the avoidance's ``AVOID_DISTANCE``; at the goal's open side ``shoot`` off its centre
+    than ``contest`` (m) from the ball; at the goal's open side ``shoot`` off its centre
     (``open_side``); the ball led ``ahead_s`` (s) along its velocity."""
     x, y, _ = pose
     back = robot.half + BALL_RADIUS
@@ -131,9 +130,8 @@ def charge(robot: DiffDrive, k: int, pose, frame: TeamFrame, contest: float,
                 near2, ox, oy = d2, o[0], o[1]
     if near2 < math.inf:
         gap = math.sqrt(near2) - robot.size
-        full = AVOID_DISTANCE + berth
-        g = 1.0 if gap <= full else math.exp(
-            -((gap - full) ** 2) / (2.0 * AVOID_WIDTH * AVOID_WIDTH))
+        g = 1.0 if gap <= AVOID_DISTANCE else math.exp(
+            -((gap - AVOID_DISTANCE) ** 2) / (2.0 * AVOID_WIDTH * AVOID_WIDTH))
         if g > AVOID_FLOOR:
             phi += g * wrap(math.atan2(y - oy, x - ox) - phi)
     return drive_at(pose, (x + CARROT * math.cos(phi), y + CARROT * math.sin(phi)),

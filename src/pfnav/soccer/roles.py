@@ -6,8 +6,7 @@ In the team's own view (its goal at x = 0, attacking +x); each part in its modul
 - **attacker** (``soccer/attack``, ``soccer/charge``): within ``charge`` of the ball,
   behind it (``cone``) or with an opponent pressing it, a charge on the univector field
   through it at full speed, no window, contesting opponents within ``contest`` of the ball
-  and avoiding the rest, fully within ``berth`` (``shoot``: at the goal's open side;
-  ``ahead_s``: the ball led).
+  and avoiding the rest (``shoot``: at the goal's open side; ``ahead_s``: the ball led).
   Else the ball, met along its line to the opponent goal's centre, staged behind it;
   lined up, a strike through it at full speed (with ``guard``, through its Navigator's
   window); a push at once, under pressure, with the way clear (``push``); more than
@@ -111,7 +110,7 @@ class Roles:
                  free_ball: bool = True, lead: float = 0,
                  stuck_s: float = 2.0, keep_out: bool = False,
                  charge: float = 0.6, shoot: float = 0.0, support: float = 0.0,
-                 ahead_s: float = 0.0, cone: float = 0.5, berth: float = 0.0):
+                 ahead_s: float = 0.0, cone: float = 0.5):
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
@@ -145,7 +144,6 @@ class Roles:
         self.support = checks.number(support, "support", ge=0.0, le=LENGTH)
         self.ahead_s = checks.number(ahead_s, "ahead_s", ge=0.0, le=2.0)
         self.cone = checks.number(cone, "cone", ge=0.0, le=100.0)
-        self.berth = checks.number(berth, "berth", ge=0.0, le=1.0)
         self.reset()
 
     def reset(self) -> None:
@@ -313,7 +311,7 @@ class Roles:
                 along, across, self.cone) or attack.pressed(bx, by, frame.opponents,
                                                             frame.opponent_velocities)):
             return charge.charge(self.robot, k, pose, frame, self.contest, self.shoot,
-                                 self.ahead_s, self.berth)
+                                 self.ahead_s)
         # Opponents at the ball are contested, not avoided; teammates (the first two of
         # ``others``) and the rest are obstacles.
         keep = self._avoided(others, bx, by)

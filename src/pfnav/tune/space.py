@@ -9,7 +9,7 @@ their directions.
   its prediction horizon, cruise, turn gain, lookahead, d0 and dodge; objectives
   ``success``, ``time`` (median time to the ball, s), ``collisions`` (share of scenes).
 - ``match``: the ``pfnav`` strategy against ``chaser``: far, contest, strike, clear,
-  switch_m, push, keeper_r, stuck_s, the attack's charge, shoot, support, ahead_s and berth;
+  switch_m, push, keeper_r, stuck_s, the attack's charge, shoot, support and ahead_s;
   objectives ``goal_difference`` (mean) and ``touches`` (pfnav's a minute).
 """
 
@@ -38,8 +38,7 @@ RANGES: dict[str, dict[str, tuple[float, float, bool]]] = {
               "keeper_r": (0.0, 0.8, False),
               "stuck_s": (0.0, 5.0, False),
               "charge": (0.0, 1.5, False), "shoot": (0.0, 0.15, False),
-              "support": (0.0, 0.6, False), "ahead_s": (0.0, 0.5, False),
-              "berth": (0.0, 0.3, False)},
+              "support": (0.0, 0.6, False), "ahead_s": (0.0, 0.5, False)},
 }
 
 
