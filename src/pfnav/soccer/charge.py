@@ -27,34 +27,23 @@ import math
 
 from pfnav.robot.drive import DiffDrive
 from pfnav.robot.navigator import Navigator
-from pfnav.robot.settings import Approach
-from pfnav.robot.univector import feasible_approach, move_to_goal
+from pfnav.robot.univector import feasible_approach
 from pfnav.soccer.attack import aim
 from pfnav.soccer.field import BALL_RADIUS, LENGTH, WIDTH
-from pfnav.soccer.strategy import TeamFrame, drive_at
-from pfnav.units import wrap
+from pfnav.soccer.strategy import TeamFrame
+from pfnav.soccer.univector import steer
 
 #: How far past the ball the field leads (m): the robot arrives moving through it.
 CHARGE_BEYOND = 0.05
 #: The run-up the walls must leave behind the ball (m).
 CHARGE_RUN_UP = 0.05
-#: The heading is driven at by a point this far along it (m; ``drive_at`` takes a point),
-#: at this turn gain (rad/s per rad).
-CARROT = 0.1
+#: Its turn gain (rad/s per rad; the field and its avoidance are ``univector.steer``'s).
 CHARGE_GAIN = 10.0
 #: The charge's cone behind the ball is this much wider than ``cone`` × the way back (m).
 CONE_SLACK = 0.02
-#: A weight below this turns nothing (Lim et al.'s Gaussian never reaches 0).
-AVOID_FLOOR = 1e-3
 #: An opponent within this of the opponent goal's centre (m) is its goalkeeper, for
 #: ``open_side``.
 KEEPER_NEAR = 0.3
-#: Lim et al.'s constants (m): the spirals' radius and gain, the avoidance's full-weight gap
-#: and its width.
-SPIRAL_RADIUS = Approach.spiral_radius
-SPIRAL_GAIN = Approach.spiral_gain
-AVOID_DISTANCE = Approach.avoid_distance
-AVOID_WIDTH = Approach.avoid_width
 
 
 def behind_ball(along: float, across: float, cone: float) -> bool:
@@ -101,7 +90,6 @@ def charge(robot: DiffDrive, k: int, pose, frame: TeamFrame, contest: float,
     module), turned away from the nearest robot it avoids: a teammate, or an opponent more
     than ``contest`` (m) from the ball; at the goal's open side ``shoot`` off its centre
     (``open_side``); the ball led ``ahead_s`` (s) along its velocity."""
-    x, y, _ = pose
     back = robot.half + BALL_RADIUS
     bx = min(max(frame.ball[0] + ahead_s * frame.ball_velocity[0], back), LENGTH - back)
     by = min(max(frame.ball[1] + ahead_s * frame.ball_velocity[1], back), WIDTH - back)
@@ -111,31 +99,7 @@ def charge(robot: DiffDrive, k: int, pose, frame: TeamFrame, contest: float,
     a = asked if fitted is None else fitted
     c, s = math.cos(a), math.sin(a)
     tx, ty = bx + CHARGE_BEYOND * c, by + CHARGE_BEYOND * s
-    px = c * (x - tx) + s * (y - ty)
-    py = -s * (x - tx) + c * (y - ty)
-    phi = move_to_goal(px, py, SPIRAL_RADIUS, SPIRAL_GAIN) + a
-    near2 = math.inf
-    ox = oy = 0.0
-    for j, o in enumerate(frame.own):
-        if j != k:
-            d2 = (o[0] - x) ** 2 + (o[1] - y) ** 2
-            if d2 < near2:
-                near2, ox, oy = d2, o[0], o[1]
-    c2 = contest * contest
-    fx, fy = frame.ball
-    for o in frame.opponents:
-        if (o[0] - fx) ** 2 + (o[1] - fy) ** 2 > c2:
-            d2 = (o[0] - x) ** 2 + (o[1] - y) ** 2
-            if d2 < near2:
-                near2, ox, oy = d2, o[0], o[1]
-    if near2 < math.inf:
-        gap = math.sqrt(near2) - robot.size
-        g = 1.0 if gap <= AVOID_DISTANCE else math.exp(
-            -((gap - AVOID_DISTANCE) ** 2) / (2.0 * AVOID_WIDTH * AVOID_WIDTH))
-        if g > AVOID_FLOOR:
-            phi += g * wrap(math.atan2(y - oy, x - ox) - phi)
-    return drive_at(pose, (x + CARROT * math.cos(phi), y + CARROT * math.sin(phi)),
-                    robot.max_speed, robot, CHARGE_GAIN)
+    return steer(robot, k, pose, frame, a, (tx, ty), contest, CHARGE_GAIN)
 
 
 def support(robot: DiffDrive, nav: Navigator, behind: float, pose, ball, others,

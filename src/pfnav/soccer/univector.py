@@ -48,6 +48,8 @@ AVOID_DISTANCE = Approach.avoid_distance
 AVOID_WIDTH = Approach.avoid_width
 #: A heading is driven at by a point this far along it (m; ``drive_at`` takes a point).
 CARROT = 0.1
+#: A weight below this turns nothing (Lim et al.'s Gaussian never reaches 0).
+AVOID_FLOOR = 1e-3
 #: The keeper's line turn: facing within this of along the line (|cos θ| below it), it
 #: slides; else it turns on the spot (rad/s per rad).
 ALONG = 0.5
@@ -67,6 +69,43 @@ STAGE_CONE = 0.5
 RUN_UP = 0.05
 #: The midfielder keeps its centre this far in front of its goal area (m, a robot's reach).
 AREA_MARGIN = 0.055
+
+
+def steer(robot: DiffDrive, k: int, pose, frame: TeamFrame, a: float, target,
+          contest: float, gain: float) -> tuple[float, float]:
+    """Robot ``k``'s wheel speeds on Kim's univector field: the spirals to ``target``
+    (x, y) arrived at along the heading ``a`` (rad), turned away from the nearest robot it
+    avoids by Lim et al.'s composition (a Gaussian weight on the gap between the two
+    bodies): a teammate, or an opponent more than ``contest`` (m) from the ball; driven at
+    a point ``CARROT`` along the heading, full speed, at ``gain`` (rad/s per rad)."""
+    x, y = pose[0], pose[1]
+    c, s = math.cos(a), math.sin(a)
+    tx, ty = target
+    px = c * (x - tx) + s * (y - ty)
+    py = -s * (x - tx) + c * (y - ty)
+    phi = move_to_goal(px, py, SPIRAL_RADIUS, SPIRAL_GAIN) + a
+    near2 = math.inf
+    ox = oy = 0.0
+    for j, o in enumerate(frame.own):
+        if j != k:
+            d2 = (o[0] - x) ** 2 + (o[1] - y) ** 2
+            if d2 < near2:
+                near2, ox, oy = d2, o[0], o[1]
+    c2 = contest * contest
+    fx, fy = frame.ball
+    for o in frame.opponents:
+        if (o[0] - fx) ** 2 + (o[1] - fy) ** 2 > c2:
+            d2 = (o[0] - x) ** 2 + (o[1] - y) ** 2
+            if d2 < near2:
+                near2, ox, oy = d2, o[0], o[1]
+    if near2 < math.inf:
+        gap = math.sqrt(near2) - robot.size
+        g = 1.0 if gap <= AVOID_DISTANCE else math.exp(
+            -((gap - AVOID_DISTANCE) ** 2) / (2.0 * AVOID_WIDTH * AVOID_WIDTH))
+        if g > AVOID_FLOOR:
+            phi += g * wrap(math.atan2(y - oy, x - ox) - phi)
+    return drive_at(pose, (x + CARROT * math.cos(phi), y + CARROT * math.sin(phi)),
+                    robot.max_speed, robot, gain)
 
 
 @strategy("univector")
@@ -179,33 +218,7 @@ class Univector:
         lead = self.push if (not self.stage or along < 0.0
                              and across < STAGE_CONE * -along + AT_PLACE) else -self.stage
         tx, ty = bx + lead * c, by + lead * s
-        px = c * (x - tx) + s * (y - ty)
-        py = -s * (x - tx) + c * (y - ty)
-        phi = move_to_goal(px, py, SPIRAL_RADIUS, SPIRAL_GAIN) + a
-        # Lim et al.'s composition: the nearest robot avoided (teammates; opponents away
-        # from the ball), by a Gaussian weight on the gap between the two bodies.
-        near2 = math.inf
-        ox = oy = 0.0
-        for j, o in enumerate(frame.own):
-            if j != k:
-                d2 = (o[0] - x) ** 2 + (o[1] - y) ** 2
-                if d2 < near2:
-                    near2, ox, oy = d2, o[0], o[1]
-        c2 = self.contest * self.contest
-        fx, fy = frame.ball
-        for o in frame.opponents:
-            if (o[0] - fx) ** 2 + (o[1] - fy) ** 2 > c2:
-                d2 = (o[0] - x) ** 2 + (o[1] - y) ** 2
-                if d2 < near2:
-                    near2, ox, oy = d2, o[0], o[1]
-        if near2 < math.inf:
-            gap = math.sqrt(near2) - robot.size
-            g = 1.0 if gap <= AVOID_DISTANCE else math.exp(
-                -((gap - AVOID_DISTANCE) ** 2) / (2.0 * AVOID_WIDTH * AVOID_WIDTH))
-            if g > 1e-3:
-                phi += g * wrap(math.atan2(y - oy, x - ox) - phi)
-        return drive_at(pose, (x + CARROT * math.cos(phi), y + CARROT * math.sin(phi)),
-                        robot.max_speed, robot, self.gain)
+        return steer(robot, k, pose, frame, a, (tx, ty), self.contest, self.gain)
 
     def midfielder(self, pose, frame: TeamFrame) -> tuple[float, float]:
         """Covering the ball from its own goal in its own half; following the attack in
