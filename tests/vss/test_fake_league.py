@@ -319,3 +319,31 @@ def test_the_documented_league_pair_plays_a_match_on_127_0_0_1():
     assert taken >= 2  # the two kick-offs at least, each the remote team's own
     answered = re.search(r"ref_commands (\d+), ref_dropped 0, placements (\d+)", out)
     assert answered and int(answered.group(2)) == taken, out + err
+
+
+def test_a_flood_of_bad_commands_does_not_hold_a_frame_back():
+    # A team that never stops sending garbage: a frame reads at most a burst of it and
+    # goes on (before, the fake read packets as long as any were waiting: without end).
+    commands = ("127.0.0.1", free_port())
+    fake = FakeSimulator(MatchConfig(seconds=0.1), "blue", ("127.0.0.1", free_port()),
+                         commands, wait_s=0.05)
+    stop = threading.Event()
+
+    def flood():
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+            while not stop.is_set():
+                s.sendto(b"\xff" * 32, commands)
+
+    worker = threading.Thread(target=flood, daemon=True)
+    worker.start()
+    try:
+        time.sleep(0.05)
+        started = time.monotonic()
+        fake._exchange()
+        took = time.monotonic() - started
+    finally:
+        stop.set()
+        worker.join(timeout=5)
+        fake.close()
+    assert took < 2.0
+    assert fake.stats["dropped"] <= 64 and fake.stats["waits"] == 1

@@ -54,6 +54,9 @@ from pfnav.vss.frames import wheel_radius as _radius
 
 #: The largest wheel command taken (rad/s); anything beyond, or not finite, is refused.
 MAX_COMMAND = 1000.0
+#: At most this many command packets are read a frame: a flood from the team cannot hold a
+#: frame back without end (the rest wait for the next frame).
+PACKETS_A_FRAME = 64
 
 
 class FakeSimulator:
@@ -159,7 +162,7 @@ class FakeSimulator:
         if self.realtime:  # the next frame's deadline
             deadline = min(deadline, self._start + self.stats["frames"] * self.period)
         got = False
-        while True:
+        for _ in range(PACKETS_A_FRAME):
             left = deadline - time.monotonic() if not got else 0.0
             ready, _, _ = select.select([self._in], [], [], max(0.0, left))
             if not ready:
