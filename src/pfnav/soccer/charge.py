@@ -14,9 +14,9 @@ the Navigator's staged approach, the strike). The charge runs without the dynami
 with it (checked against the robots it avoids) it lost the ball it contests (−0.62 against
 −0.07 over 40 matches with univector). With ``shoot`` it aims at the goal's open side
 (``open_side``); with ``ahead_s`` it leads a rolling ball; with ``support`` the defender
-follows an attack in the opponent half (``support``). The field is the one ``univector`` (the baseline) plays
-with, said once in ``robot/univector``; the constants are the Navigator's ``Approach``
-settings' (Lim et al.'s evolved ones). Per tick it loops over plain floats.
+follows an attack in the opponent half (``support``). The field and its avoidance are
+the baseline's own, written once (``soccer/univector.steer``; its constants the Navigator's
+``Approach`` settings, Lim et al.'s evolved ones). Per tick it loops over plain floats.
 
 In the team's own view (its goal at x = 0, attacking +x), as ``soccer/roles``.
 """
