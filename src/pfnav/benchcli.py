@@ -241,6 +241,8 @@ def bench_targets_command(
     from pfnav.soccercli import match_config
 
     team = blue
+    if n < 2:  # one match's "interval" is its value alone: v itself would be judged on it
+        raise fail(f"--n: at least 2 for the targets (an interval needs two matches; got {n})")
     with user_errors():
         match_config(seconds=seconds, seed=seed, blue=team)
 

@@ -154,7 +154,16 @@ def test_the_targets_table_prints_every_target_met_or_missed(tiny):
 
 
 def test_a_bad_team_is_one_line_naming_the_option():
-    r = runner.invoke(app, ["bench", "targets", "-n", "1", "--blue", "nobody"])
+    r = runner.invoke(app, ["bench", "targets", "-n", "2", "--blue", "nobody"])
     assert r.exit_code == 2
     lines = [ln for ln in r.output.splitlines() if ln.strip()]
     assert len(lines) == 1 and "--blue" in lines[0], r.output
+
+
+def test_one_match_is_refused_as_no_interval_rather_than_judged_on_its_value():
+    # with one match, t_interval's interval is the value itself: v itself's "0 within"
+    # would be judged on a point (met only by a draw), so the bench asks for two
+    r = runner.invoke(app, ["bench", "targets", "-n", "1", "--seconds", "1"])
+    assert r.exit_code == 2
+    lines = [ln for ln in r.output.splitlines() if ln.strip()]
+    assert len(lines) == 1 and "--n" in lines[0] and "at least 2" in lines[0], r.output
