@@ -4,8 +4,8 @@ mirror that shows a team the field as if it attacked +x.
 
 Sources (``docs/references.md#field``): the league (field 1.5 × 1.3 m, goals 0.4 × 0.1 m,
 goal area 0.7 m wide and 0.15 m deep, ball radius 0.0215 m, kick-off places); the IEEE VSSS
-rules for the 7 cm corner triangles and the free-ball marks (0.375 m from the centre along
-x and 0.4 m along y).
+rules for the 7 cm corner triangles, the centre circle (0.2 m in radius) and the free-ball
+marks (0.375 m from the centre along x and 0.4 m along y).
 """
 
 from __future__ import annotations
@@ -23,6 +23,8 @@ AREA_WIDTH = 0.7
 AREA_DEPTH = 0.15
 BALL_RADIUS = 0.0215
 CENTRE = (0.5 * LENGTH, 0.5 * WIDTH)
+#: The centre circle's radius (m).
+CENTRE_RADIUS = 0.2
 #: The posts' y: the goal mouth spans (POST_LOW, POST_HIGH) at x = 0 and x = LENGTH.
 POST_LOW = 0.5 * (WIDTH - GOAL_WIDTH)
 POST_HIGH = 0.5 * (WIDTH + GOAL_WIDTH)

@@ -47,8 +47,9 @@ blue's 0–2 then yellow's 3–5. Every number of a tick is rounded to 6 decimal
 | report | `distance_m` | `{"blue0", …, "yellow2"}`, the distance each robot ran | m |
 
 A record is read back from a regular file only (a pipe or a device is refused before it
-is opened), a line at a time into arrays sized by a first pass that counts the lines: the
-memory it takes is its arrays' (about 280 bytes a tick), whatever the text. Every value
+is opened; the viewer's upload comes as bytes, ``parse_record``), a line at a time into
+arrays sized by a first pass that counts the lines: the memory it takes is its arrays'
+(about 280 bytes a tick), whatever the text. Every value
 is checked against the shape ``write_record`` writes, the report's included
 (``soccer/recordcheck``); a record from before the contacts away from the ball has none of
 their three keys and is read as before.
@@ -56,6 +57,7 @@ their three keys and is read as before.
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import stat
@@ -80,8 +82,8 @@ from pfnav.soccer.recordcheck import (
 )
 
 __all__ = ["CHUNK", "DISTANCE_KEYS", "FORMAT", "MAX_COUNT", "MAX_LINE_BYTES", "MAX_RECORD_BYTES",
-           "MAX_RECORD_TICKS", "MAX_TIME_S", "TEAMS", "VERSION", "Recording", "printable",
-           "read_record", "report_text", "write_record"]
+           "MAX_RECORD_TICKS", "MAX_TIME_S", "TEAMS", "VERSION", "Recording", "parse_record",
+           "printable", "read_record", "report_text", "write_record"]
 
 #: The largest record read back (bytes): an hour of play at 300 Hz.
 MAX_RECORD_BYTES = 512 * 1024 * 1024
@@ -262,14 +264,25 @@ def read_record(path) -> Recording:
     path = Path(path)
     with _open(path) as src:
         try:
-            lines = _count_lines(src, path)
-            if lines > MAX_RECORD_TICKS + 2:
-                raise PfnavError(f"{path}: {lines} lines; a record is read up to "
-                                 f"{MAX_RECORD_TICKS} ticks")
-            src.seek(0)
-            return _read(src, path, lines)
+            return _parse(src, path)
         except OSError as exc:  # /proc/self/mem: EIO
             raise PfnavError(f"{path}: cannot read: {exc.strerror or exc}") from None
+
+
+def parse_record(data: bytes, name: str = "<upload>") -> Recording:
+    """A record's bytes (the viewer's upload) read as ``read_record`` reads a file: the
+    same checks and bounds, the messages naming ``name`` and the line."""
+    return _parse(io.BytesIO(data), Path(name))
+
+
+def _parse(src, path: Path) -> Recording:
+    """The record in ``src`` (binary, seekable): the lines counted, then read."""
+    lines = _count_lines(src, path)
+    if lines > MAX_RECORD_TICKS + 2:
+        raise PfnavError(f"{path}: {lines} lines; a record is read up to "
+                         f"{MAX_RECORD_TICKS} ticks")
+    src.seek(0)
+    return _read(src, path, lines)
 
 
 def _read(src, path: Path, capacity: int) -> Recording:

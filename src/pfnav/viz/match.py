@@ -18,6 +18,7 @@ from pfnav.soccer.field import (
     AREA_WIDTH,
     BALL_RADIUS,
     CENTRE,
+    CENTRE_RADIUS,
     GOAL_DEPTH,
     LENGTH,
     WIDTH,
@@ -39,7 +40,7 @@ def draw_pitch(ax) -> None:
     ax.plot(pts[:, 0], pts[:, 1], color="black", lw=1.5, zorder=1)
     cx, cy = CENTRE
     ax.plot([cx, cx], [0.0, WIDTH], color=COLORS["line"], lw=0.8, zorder=1)
-    ax.add_patch(Circle(CENTRE, 0.2, fill=False, edgecolor=COLORS["line"], lw=0.8, zorder=1))
+    ax.add_patch(Circle(CENTRE, CENTRE_RADIUS, fill=False, edgecolor=COLORS["line"], lw=0.8, zorder=1))
     for x0, x1 in ((0.0, AREA_DEPTH), (LENGTH, LENGTH - AREA_DEPTH)):
         lo, hi = cy - 0.5 * AREA_WIDTH, cy + 0.5 * AREA_WIDTH
         ax.plot([x0, x1, x1, x0], [lo, lo, hi, hi], color=COLORS["line"], lw=0.8, zorder=1)
