@@ -45,11 +45,11 @@ def page(request):
 
 
 def _canvas_point(page, x, y):
-    """Screen coordinates of the field point (x, y) m."""
+    """Screen coordinates of the field point (x, y) m, by the page's own view of the field
+    (which leaves room around it for the league's goals)."""
     box = page.locator("#field").bounding_box()
-    size = page.evaluate("window.pfnav.state.scenario.field.size")
-    k = box["width"] / size[0]
-    return box["x"] + x * k, box["y"] + box["height"] - y * k
+    px, py = page.evaluate(f"window.pfnav.toCanvas({x}, {y})")
+    return box["x"] + 1 + px, box["y"] + 1 + py  # inside the canvas' 1 px border
 
 
 def _drag(page, start, end, steps=25):

@@ -45,8 +45,8 @@ from pfnav.soccer.referee import AREA_S, FREE_BALL, GOAL_LEFT, GOAL_RIGHT, STUCK
 from pfnav.soccer.result import TEAMS
 from pfnav.soccer.teams import make
 
-__all__ = ["MAX_MESSAGE", "MAX_RECORD_TEXT", "MAX_REPLAY_TICKS", "PITCH", "Refused", "add_live",
-           "replay", "ticks_asked", "upload_text"]
+__all__ = ["MAX_MESSAGE", "MAX_RECORD_TEXT", "MAX_REPLAY_TICKS", "PITCH", "Calls", "Refused",
+           "add_live", "match_config", "replay", "ticks_asked", "upload_text"]
 
 #: A WebSocket message's text at most (characters): ``{"ticks": 240}`` is 14.
 MAX_MESSAGE = 1024
@@ -134,7 +134,7 @@ def ticks_asked(message: Mapping[str, Any]) -> int:
     return min(k, LIMITS["ticks_per_message"])
 
 
-def _match_config(q) -> MatchConfig:
+def match_config(q) -> MatchConfig:
     """The match a WebSocket's query asks for, both strategies checked as registered
     names before the Game is built (nothing is imported: ``module:Class`` is refused)."""
     seconds = float(q.get("seconds", "60"))
@@ -376,7 +376,7 @@ def add_live(app: FastAPI, most: int, idle: float) -> None:
 
     async def _match(ws: WebSocket) -> None:
         try:
-            config = _match_config(ws.query_params)
+            config = match_config(ws.query_params)
             game = await run_in_threadpool(Game, config)
         except (PfnavError, ValueError) as exc:
             await ws.send_json({"error": cut(str(exc), 300)})

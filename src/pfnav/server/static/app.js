@@ -1,4 +1,5 @@
-// pfnav viewer: the plan view (drag, plan, field) and the match view (a WebSocket).
+// pfnav viewer: the plan view (drag, plan, field), the run view and the match view (a
+// WebSocket, or a record replayed), each on the league's field as the server gives it.
 "use strict";
 const $ = (id) => document.getElementById(id);
 const canvas = $("field"), ctx = canvas.getContext("2d");
@@ -8,9 +9,108 @@ const state = { scenario: null, method: null, plan: null, field: null, drag: nul
 // Read by the browser test: each redrawn plan's wait since the first move it answers (ms).
 window.pfnav = { latencies: [], plans: 0, state };
 
-function scale() { return canvas.width / state.scenario.field.size[0]; }
-function toCanvas(x, y) { const s = scale(); return [x * s, canvas.height - y * s]; }
-function toField(px, py) { const s = scale(); return [px / s, (canvas.height - py) / s]; }
+// --- the league's field, drawn in every view --------------------------------------------
+// PITCH is GET /api/pitch: the field's numbers from soccer/field (the physics' walls), never
+// a copy here. A view maps the field's frame (m, origin at a corner) to a canvas, at one
+// scale; on the league's field it leaves room for the goals' pockets behind the lines.
+let PITCH = null;
+const COLORS = { outside: "#c4cfbf", field: "#e9f2e4", line: "#5b7b52", wall: "#1e2a1c",
+                 blue: "#1f5fd1", yellow: "#e8c21a", ball: "#f08a24",
+                 goal: { blue: "#b3c8f3", yellow: "#f3e19a", none: "#d5dad1" },
+                 label: { blue: "#173f8f", yellow: "#6f5a00" } };
+window.pfnav.colors = COLORS;
+const MARGIN_M = 0.03;  // around the walls (m)
+
+function isLeague(size) {
+  return PITCH !== null && Math.abs(size[0] - PITCH.length) < 1e-9 && Math.abs(size[1] - PITCH.width) < 1e-9;
+}
+
+function makeView(cv, size) {
+  const league = isLeague(size), mx = league ? PITCH.goal_depth + MARGIN_M : 0, my = league ? MARGIN_M : 0;
+  const spanX = size[0] + 2 * mx, spanY = size[1] + 2 * my;
+  const k = Math.min(cv.width / spanX, cv.height / spanY);
+  const ox = (cv.width - spanX * k) / 2 + mx * k, oy = (cv.height + spanY * k) / 2 - my * k;
+  return { canvas: cv, scale: k, league, size,
+           toCanvas: (x, y) => [ox + x * k, oy - y * k],
+           toField: (px, py) => [(px - ox) / k, (oy - py) / k] };
+}
+
+function polygon(c, v, pts) {
+  c.beginPath();
+  pts.forEach(([x, y], i) => { const [px, py] = v.toCanvas(x, y); i ? c.lineTo(px, py) : c.moveTo(px, py); });
+  c.closePath();
+}
+
+function box(c, v, [[x0, y0], [x1, y1]]) {
+  const [px, py] = v.toCanvas(x0, y1);
+  return [px, py, (x1 - x0) * v.scale, (y1 - y0) * v.scale];
+}
+
+// The ground: outside the walls, the field inside them, the goals tinted by the team that
+// defends each (ends = [the left goal's team, the right's], or null: no teams).
+function drawGround(c, v, ends) {
+  c.fillStyle = COLORS.outside; c.fillRect(0, 0, v.canvas.width, v.canvas.height);
+  c.fillStyle = COLORS.field;
+  if (!v.league) { c.fillRect(...box(c, v, [[0, 0], v.size])); return; }
+  polygon(c, v, PITCH.outline); c.fill();
+  PITCH.goals.forEach((g, side) => { c.fillStyle = COLORS.goal[ends ? ends[side] : "none"]; c.fillRect(...box(c, v, g)); });
+}
+
+// The lines over the ground (and over a heat map): the centre line and circle, the goal
+// areas, the free-ball and penalty marks, the walls, the ends' names in their goals.
+function drawLines(c, v, ends) {
+  c.save();
+  if (!v.league) { c.strokeStyle = COLORS.wall; c.lineWidth = 2; c.strokeRect(...box(c, v, [[0, 0], v.size])); c.restore(); return; }
+  const k = v.scale, [cx, cy] = PITCH.centre;
+  c.strokeStyle = COLORS.line; c.lineWidth = 2; c.beginPath();
+  c.moveTo(...v.toCanvas(cx, 0)); c.lineTo(...v.toCanvas(cx, PITCH.width));
+  const [pcx, pcy] = v.toCanvas(cx, cy);
+  c.moveTo(pcx + PITCH.centre_radius * k, pcy); c.arc(pcx, pcy, PITCH.centre_radius * k, 0, 2 * Math.PI);
+  for (const [[x0, y0], [x1, y1]] of PITCH.areas) {  // three sides: the fourth is the goal line
+    const line = x0 === 0 ? [[0, y0], [x1, y0], [x1, y1], [0, y1]] : [[x1, y0], [x0, y0], [x0, y1], [x1, y1]];
+    line.forEach(([x, y], i) => (i ? c.lineTo(...v.toCanvas(x, y)) : c.moveTo(...v.toCanvas(x, y))));
+  }
+  const arm = 0.015 * k;
+  for (const [x, y] of PITCH.free_ball_marks) {
+    const [px, py] = v.toCanvas(x, y);
+    c.moveTo(px - arm, py); c.lineTo(px + arm, py); c.moveTo(px, py - arm); c.lineTo(px, py + arm);
+  }
+  c.stroke();
+  c.fillStyle = COLORS.line;
+  for (const [x, y] of PITCH.penalty_marks) { const [px, py] = v.toCanvas(x, y); c.beginPath(); c.arc(px, py, 3, 0, 2 * Math.PI); c.fill(); }
+  c.strokeStyle = COLORS.wall; c.lineWidth = 3; polygon(c, v, PITCH.outline); c.stroke();
+  if (ends) {
+    c.font = "bold 13px system-ui, sans-serif"; c.textAlign = "center"; c.textBaseline = "middle";
+    PITCH.goals.forEach(([[x0], [x1]], side) => {
+      const [px, py] = v.toCanvas(0.5 * (x0 + x1), cy);
+      c.save(); c.translate(px, py); c.rotate(side === 0 ? -Math.PI / 2 : Math.PI / 2);
+      c.fillStyle = COLORS.label[ends[side]]; c.fillText(ends[side].toUpperCase(), 0, 0); c.restore();
+    });
+  }
+  c.restore();
+}
+
+function drawRobot(c, v, [x, y, th], color, ghost) {
+  const k = v.scale, h = 0.5 * (PITCH ? PITCH.robot_size : 0.075) * k, [px, py] = v.toCanvas(x, y);
+  c.save(); c.translate(px, py); c.rotate(-th); c.globalAlpha = ghost ? 0.4 : 1;
+  c.fillStyle = color; c.fillRect(-h, -h, 2 * h, 2 * h);
+  if (ghost) { c.setLineDash([3, 3]); c.strokeStyle = "#000"; c.lineWidth = 1; c.strokeRect(-h, -h, 2 * h, 2 * h); }
+  c.fillStyle = "#000"; c.fillRect(0.8 * h, -h, 0.2 * h, 2 * h); c.restore();
+}
+
+function drawBall(c, v, [x, y], ghost) {
+  const [px, py] = v.toCanvas(x, y), r = (PITCH ? PITCH.ball_radius : 0.0215) * v.scale;
+  c.save(); c.globalAlpha = ghost ? 0.45 : 1; c.fillStyle = COLORS.ball;
+  c.beginPath(); c.arc(px, py, r, 0, 2 * Math.PI); c.fill();
+  if (ghost) { c.setLineDash([2, 2]); c.strokeStyle = "#000"; c.stroke(); }
+  c.restore();
+}
+
+function planView() { return makeView(canvas, state.scenario.field.size); }
+function scale() { return planView().scale; }
+function toCanvas(x, y) { return planView().toCanvas(x, y); }
+function toField(px, py) { return planView().toField(px, py); }
+window.pfnav.toCanvas = toCanvas;
 
 async function api(path, body) {
   const r = await fetch(path, body === undefined ? {} :
@@ -89,7 +189,9 @@ function drawContours(f, lo, hi) {
 
 function draw() {
   const s = state.scenario; if (!s) return;
+  const v = planView();
   ctx.clearRect(0, 0, canvas.width, canvas.height);
+  drawGround(ctx, v, null);
   const f = state.field;
   if (f) {
     const nx = f.x.length, ny = f.y.length, img = ctx.createImageData(nx, ny);
@@ -101,7 +203,10 @@ function draw() {
     }
     const off = document.createElement("canvas"); off.width = nx; off.height = ny;
     off.getContext("2d").putImageData(img, 0, 0);
-    ctx.imageSmoothingEnabled = true; ctx.drawImage(off, 0, 0, canvas.width, canvas.height);
+    ctx.save();
+    if (v.league) { polygon(ctx, v, PITCH.outline); ctx.clip(); }  // not over the corner triangles
+    ctx.imageSmoothingEnabled = true; ctx.drawImage(off, ...box(ctx, v, [[0, 0], s.field.size]));
+    ctx.restore();
     drawContours(f, lo, hi);
     if (f.fx) {
       ctx.strokeStyle = "rgba(255,255,255,0.8)"; ctx.lineWidth = 1;
@@ -111,7 +216,8 @@ function draw() {
       }
     }
   }
-  const k = scale(), d0 = s.params.d0;
+  drawLines(ctx, v, null);
+  const k = v.scale, d0 = s.params.d0;
   for (const o of s.obstacles) {
     const size = o.size || 0.075, [px, py] = toCanvas(o.center[0], o.center[1]);
     ctx.strokeStyle = "rgba(59,74,107,0.6)"; ctx.setLineDash([4, 4]);
@@ -190,7 +296,10 @@ async function loadBuiltin(name) {
 }
 
 async function init() {
-  const [methods, names] = await Promise.all([api("/api/methods"), api("/api/scenarios")]);
+  const [methods, names, pitchGeometry] = await Promise.all([api("/api/methods"), api("/api/scenarios"),
+                                                           api("/api/pitch")]);
+  PITCH = pitchGeometry; window.pfnav.pitch = PITCH;
+  drawMatch(null);
   for (const m of methods) $("method").add(new Option(m.name, m.name));
   for (const n of names) $("builtin").add(new Option(n, n));
   $("builtin").value = "paper-2";
@@ -216,44 +325,226 @@ async function init() {
 }
 
 // --- the match view ---------------------------------------------------------------------
+// Every state received (a live match's, a tick a message, or a record's frames) is kept in
+// `match.frames` (at most PITCH.max_ticks + 1: the longest match), so that the match can be
+// played, paused, stepped a tick either way, sped from ×¼ to ×8 and scrubbed with the
+// slider; a live match is asked for ticks only as far as the cursor needs them.
 const pitch = $("pitch"), pctx = pitch.getContext("2d");
-const live = { ws: null, playing: false, speed: 1, last: null };
+const match = { frames: [], shown: -1, cursor: 0, playing: false, speed: 1, rate: 60, ws: null,
+                inflight: 0, over: false, source: null, holdUntil: 0, calls: [], seconds: 60 };
+window.pfnav.match = match;
+// The layers drawn over a state (intent.js's): f(ctx, state, view) after the field, the
+// ball and the robots; a click on the pitch is a "pfnav-pick" event in field coordinates.
+window.pfnavLayers = window.pfnavLayers || [];
+const HOLD_MS = 600;        // a restart's placements shown as ghosts this long at ×1 (ms)
+const AHEAD_TICKS = 6;      // asked ahead of the cursor while playing, × the speed
+const MAX_INFLIGHT = 16;    // messages sent and not answered yet
+const TEAM_NAMES = ["blue", "yellow"];
+
+function matchView() { return makeView(pitch, [PITCH.length, PITCH.width]); }
+function current() { return match.shown >= 0 ? match.frames[match.shown] : null; }
+window.pfnavRedraw = () => drawMatch(current());
+
+pitch.addEventListener("click", (e) => {
+  if (!PITCH) return;
+  const r = pitch.getBoundingClientRect(), sx = pitch.width / r.width;
+  const [x, y] = matchView().toField((e.clientX - r.left) * sx, (e.clientY - r.top) * sx);
+  pitch.dispatchEvent(new CustomEvent("pfnav-pick", { detail: { x, y, state: current() } }));
+});
+
+const words = (name) => name.replace(/[_-]/g, " ").toLowerCase();
+function restartOf(m) { return m && m.events ? m.events.find((e) => e.kind === "restart") : undefined; }
+
+function refereeText(r) {
+  if (!r) return "";
+  const who = (e) => (e.team ? ` (${e.team}'s)` : "") + (e.quadrant ? ` in Q${e.quadrant}` : "");
+  const now = r.state === "GAME_ON" ? "game on" : r.state === "HALT" ? "full time"
+    : `stop: ${words(r.state)}${who(r.last)}, placing`;
+  const last = r.last ? `last restart ${words(r.last.restart)}${who(r.last)} at ${r.last.t.toFixed(2)} s` : "";
+  const clocks = r.stuck_s === null ? "" : ` · ball still ${r.stuck_s.toFixed(1)}/${PITCH.stuck_s} s`
+    + (r.area_s > 0 ? ` · area ${r.area_s.toFixed(1)}/${PITCH.area_s} s` : "");
+  return `${now} · ${last} · ${r.left} defends the left goal` + (r.period === 2 ? " (2nd half)" : "") + clocks;
+}
 
 function drawMatch(m) {
-  const k = pitch.width / 1.5, H = pitch.height;
-  pctx.clearRect(0, 0, pitch.width, H);
-  pctx.strokeStyle = "#5b7b52"; pctx.beginPath(); pctx.moveTo(pitch.width / 2, 0); pctx.lineTo(pitch.width / 2, H); pctx.stroke();
-  m.robots.forEach(([x, y, th], i) => {
-    pctx.save(); pctx.translate(x * k, H - y * k); pctx.rotate(-th);
-    pctx.fillStyle = i < 3 ? "#1f5fd1" : "#e8c21a"; pctx.fillRect(-0.0375 * k, -0.0375 * k, 0.075 * k, 0.075 * k);
-    pctx.fillStyle = "#000"; pctx.fillRect(0.03 * k, -0.0375 * k, 0.0075 * k, 0.075 * k); pctx.restore();
-  });
-  pctx.fillStyle = "#f08a24"; pctx.beginPath(); pctx.arc(m.ball[0] * k, H - m.ball[1] * k, 0.0215 * k, 0, 2 * Math.PI); pctx.fill();
+  if (!PITCH) return;
+  const v = matchView();
+  const left = m && m.referee ? m.referee.left : "blue", ends = [left, left === "blue" ? "yellow" : "blue"];
+  pctx.clearRect(0, 0, pitch.width, pitch.height);
+  drawGround(pctx, v, ends); drawLines(pctx, v, ends);
+  if (!m) return;
+  // At a restart: the scene before the call, and where the robots and the ball are put.
+  const restart = restartOf(m), scene = restart ? restart.before : m;
+  if (restart) {
+    restart.robots.forEach((p, i) => drawRobot(pctx, v, p, i < 3 ? COLORS.blue : COLORS.yellow, true));
+    drawBall(pctx, v, restart.ball, true);
+  }
+  scene.robots.forEach((p, i) => drawRobot(pctx, v, p, i < 3 ? COLORS.blue : COLORS.yellow, false));
+  drawBall(pctx, v, scene.ball, false);
+  for (const f of window.pfnavLayers) {
+    try { f(pctx, m, v); } catch (e) { console.error(e); }
+  }
   $("score").textContent = `blue ${m.score[0]} : ${m.score[1]} yellow`;
-  $("clock").textContent = `${m.t.toFixed(1)} s` + (m.over ? " (full time)" : "");
+  const ref = $("referee");
+  ref.textContent = refereeText(m.referee); ref.dataset.state = m.referee ? m.referee.state : "";
   const names = ["goalkeeper", "defender", "attacker"];
   $("roles").textContent = m.roles ? "blue: " + m.roles.map((r, i) => `${i} ${names[r]}`).join(", ") : "";
 }
 
-function startMatch() {
-  if (live.ws) { live.playing = true; return; }
-  const q = new URLSearchParams({ seed: $("seed").value, blue: $("blue").value, yellow: $("yellow").value });
-  live.ws = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws/match?${q}`);
-  live.ws.onmessage = (e) => {
-    const m = JSON.parse(e.data);
-    if (m.error) { $("score").textContent = m.error; live.ws = null; return; }
-    drawMatch(m); live.last = m;
-    if (m.over) { live.playing = false; live.ws.close(); live.ws = null; return; }
-    if (live.playing) requestAnimationFrame(() => live.ws && live.ws.send(JSON.stringify({ ticks: live.speed })));
-  };
-  live.ws.onopen = () => { live.playing = true; live.ws.send(JSON.stringify({ ticks: live.speed })); };
+function show(i) {
+  match.shown = i;
+  const m = match.frames[i];
+  drawMatch(m);
+  $("scrub").value = String(i);
+  $("clock").textContent = `${m.t.toFixed(2)} s · tick ${i}` + (m.over ? " (full time)" : "");
+  $("timeline-cursor").style.left = `${Math.min(100, 100 * m.t / match.seconds)}%`;
 }
 
-$("play").addEventListener("click", () => { const was = live.playing; startMatch();
-  if (!was && live.ws && live.ws.readyState === 1) live.ws.send(JSON.stringify({ ticks: live.speed })); });
-$("pause").addEventListener("click", () => { live.playing = false; });
-$("speed1").addEventListener("click", () => { live.speed = 1; });
-$("speed4").addEventListener("click", () => { live.speed = 4; });
+function eventText(e) {
+  const t = `${e.t.toFixed(2)} s  `;
+  if (e.kind === "goal") return `${t}goal: ${e.team}`;
+  if (e.kind === "foul") return `${t}${words(e.foul)}` + (e.team ? `: ${e.team}'s kick` : "") + (e.quadrant ? ` (Q${e.quadrant})` : "");
+  return `${t}half time: ${e.left} defends the left goal`;
+}
+
+function renderTimeline() {
+  const bar = $("timeline-bar"), list = $("events");
+  bar.querySelectorAll(".mark").forEach((n) => n.remove());
+  list.replaceChildren();
+  for (const e of match.calls) {
+    const mark = document.createElement("span"), item = document.createElement("li");
+    mark.className = `mark ${e.kind}`; mark.style.left = `${Math.min(100, 100 * e.t / match.seconds)}%`;
+    mark.title = item.textContent = eventText(e); item.className = e.kind; item.dataset.kind = e.kind;
+    if (e.kind === "foul") item.dataset.foul = e.foul;
+    for (const n of [mark, item]) n.addEventListener("click", () => seek(e.tick));
+    bar.appendChild(mark); list.appendChild(item);
+  }
+}
+
+function addFrame(m) {
+  if (match.frames.length > PITCH.max_ticks) return;  // bounded: the longest match
+  const i = match.frames.length;
+  match.frames.push(m);
+  if (m.referee) match.seconds = m.referee.seconds || match.seconds;
+  const calls = (m.events || []).filter((e) => e.kind !== "restart");
+  for (const e of calls) match.calls.push({ ...e, tick: i });
+  if (calls.length) renderTimeline();
+  $("scrub").max = String(match.frames.length - 1);
+}
+
+function closeLive() {
+  if (match.ws) { const ws = match.ws; match.ws = null; ws.close(); }
+  match.inflight = 0;
+}
+
+function resetMatch(source, rate) {
+  closeLive();
+  Object.assign(match, { frames: [], shown: -1, cursor: 0, playing: false, over: false, source,
+                         rate, holdUntil: 0, calls: [] });
+  $("match-error").textContent = ""; $("scrub").max = "0"; $("scrub").value = "0";
+  renderTimeline();
+}
+
+function send(k) { match.ws.send(JSON.stringify({ ticks: k })); match.inflight += 1; }
+
+function startLive() {
+  resetMatch("live", 60);
+  const q = new URLSearchParams({ seed: $("seed").value, blue: $("blue").value, yellow: $("yellow").value });
+  if ($("seconds")) q.set("seconds", $("seconds").value);
+  match.seconds = $("seconds") ? Number($("seconds").value) || 60 : 60;
+  const ws = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws/match?${q}`);
+  match.ws = ws;
+  ws.onopen = () => { if (match.ws === ws) send(0); };  // the kick-off, before any tick
+  ws.onmessage = (e) => {
+    if (match.ws !== ws) return;
+    match.inflight = Math.max(0, match.inflight - 1);
+    const m = JSON.parse(e.data);
+    if (m.error) { $("match-error").textContent = m.error; closeLive(); match.playing = false; return; }
+    addFrame(m);
+    if (m.over) { match.over = true; closeLive(); }
+  };
+  ws.onclose = () => { if (match.ws === ws) { match.ws = null; match.inflight = 0; } };
+  match.playing = true;
+}
+
+// Ask a live match for the ticks the cursor needs: a tick a message, so that every tick
+// is kept, a few messages in flight at once.
+function pump() {
+  const ws = match.ws;
+  if (!ws || ws.readyState !== 1 || match.over) return;
+  const want = Math.floor(match.cursor) + (match.playing ? Math.ceil(AHEAD_TICKS * Math.max(1, match.speed)) : 0);
+  while (match.inflight < MAX_INFLIGHT && match.frames.length - 1 + match.inflight < want) send(1);
+}
+
+function seek(i) {
+  match.playing = false;
+  match.cursor = Math.max(0, Math.min(i, match.frames.length - 1));
+}
+
+let lastNow = null;
+function loop(now) {
+  const dt = lastNow === null ? 0 : Math.min(0.1, (now - lastNow) / 1000);
+  lastNow = now;
+  const last = match.frames.length - 1;
+  if (match.playing && last >= 0 && now >= match.holdUntil) {
+    let next = Math.min(match.cursor + dt * match.rate * match.speed, match.ws ? last + 1 : last);
+    for (let j = match.shown + 1; j <= Math.min(Math.floor(next), last); j++) {
+      if (restartOf(match.frames[j])) {  // hold on the placements before play resumes
+        next = j; match.holdUntil = now + Math.min(1500, HOLD_MS / match.speed); break;
+      }
+    }
+    match.cursor = next;
+    if (!match.ws && match.cursor >= last) match.playing = false;
+  }
+  pump();
+  const i = Math.min(Math.floor(match.cursor), last);
+  if (i >= 0 && i !== match.shown) show(i);
+  requestAnimationFrame(loop);
+}
+requestAnimationFrame(loop);
+
+$("new-match").addEventListener("click", startLive);
+$("play").addEventListener("click", () => {
+  if (!match.frames.length && !match.ws) { startLive(); return; }
+  if (!match.ws && match.shown >= match.frames.length - 1) match.cursor = 0;  // from the start again
+  match.holdUntil = 0; match.playing = true;
+});
+$("pause").addEventListener("click", () => { match.playing = false; match.cursor = Math.max(0, match.shown); });
+$("step").addEventListener("click", () => {
+  match.playing = false;
+  const top = match.ws && !match.over ? match.frames.length : match.frames.length - 1;
+  match.cursor = Math.max(0, Math.min(match.shown + 1, top));
+});
+$("step-back").addEventListener("click", () => { match.playing = false; match.cursor = Math.max(0, match.shown - 1); });
+$("scrub").addEventListener("input", () => seek(Number($("scrub").value)));
+document.querySelectorAll(".speeds button").forEach((b) => b.addEventListener("click", () => {
+  match.speed = Number(b.dataset.speed);
+  document.querySelectorAll(".speeds button").forEach((o) => o.classList.toggle("on", o === b));
+}));
+
+// A record (pfnav match --record) opened from the page: gzipped here unless it is already,
+// so that more of a match fits the server's 1 MiB body, and read by the server with
+// pfnav replay's reader; its frames are state messages, drawn and scrubbed as a live one.
+async function openRecord(file) {
+  let body = new Uint8Array(await file.arrayBuffer());
+  if (!(body[0] === 0x1f && body[1] === 0x8b) && typeof CompressionStream !== "undefined") {
+    const zipped = new Blob([body]).stream().pipeThrough(new CompressionStream("gzip"));
+    body = new Uint8Array(await new Response(zipped).arrayBuffer());
+  }
+  const r = await fetch("/api/record", { method: "POST", body,
+                                          headers: { "content-type": "application/octet-stream" } });
+  const data = await r.json();
+  if (!r.ok) throw new Error(typeof data.detail === "string" ? data.detail : JSON.stringify(data.detail));
+  resetMatch("record", data.rate_hz);
+  match.seconds = data.header.seconds; match.over = true;
+  for (const m of data.frames) addFrame(m);
+  match.playing = true;
+}
+$("record").addEventListener("change", async (e) => {
+  const file = e.target.files[0]; if (!file) return;
+  e.target.value = "";
+  try { await openRecord(file); } catch (err) { $("match-error").textContent = String(err.message || err); }
+});
 
 // --- the run view: a simulated run of the plan view's scene, played back -----------------
 const road = $("road"), rctx = road.getContext("2d");
@@ -261,19 +552,18 @@ const run = { data: null, i: 0, playing: false, speed: 1 };
 
 function drawRun() {
   const d = run.data; if (!d) return;
-  const size = state.scenario.field.size, k = road.width / size[0], H = road.height;
+  const v = makeView(road, state.scenario.field.size), k = v.scale;
   const tick = d.per_tick[Math.min(run.i, d.per_tick.length - 1)];
-  rctx.clearRect(0, 0, road.width, H);
+  rctx.clearRect(0, 0, road.width, road.height);
+  drawGround(rctx, v, null); drawLines(rctx, v, null);
   rctx.strokeStyle = "#c0392b"; rctx.lineWidth = 2; rctx.beginPath();
-  d.per_tick.slice(0, run.i + 1).forEach((t, j) => { const x = t.robot[0] * k, y = H - t.robot[1] * k; j ? rctx.lineTo(x, y) : rctx.moveTo(x, y); });
+  d.per_tick.slice(0, run.i + 1).forEach((t, j) => { const [x, y] = v.toCanvas(t.robot[0], t.robot[1]); j ? rctx.lineTo(x, y) : rctx.moveTo(x, y); });
   rctx.stroke();
   rctx.fillStyle = "#3b4a6b";
-  for (const [x, y] of tick.obstacles) rctx.fillRect(x * k - 0.0375 * k, H - y * k - 0.0375 * k, 0.075 * k, 0.075 * k);
-  rctx.fillStyle = "#f08a24"; rctx.beginPath(); rctx.arc(tick.ball[0] * k, H - tick.ball[1] * k, 0.0215 * k, 0, 2 * Math.PI); rctx.fill();
+  for (const [x, y] of tick.obstacles) { const [px, py] = v.toCanvas(x, y); rctx.fillRect(px - 0.0375 * k, py - 0.0375 * k, 0.075 * k, 0.075 * k); }
+  drawBall(rctx, v, tick.ball, false);
   const [x, y, deg] = tick.robot;
-  rctx.save(); rctx.translate(x * k, H - y * k); rctx.rotate(-deg * Math.PI / 180);
-  rctx.fillStyle = "#1f6fb2"; rctx.fillRect(-0.0375 * k, -0.0375 * k, 0.075 * k, 0.075 * k);
-  rctx.fillStyle = "#000"; rctx.fillRect(0.03 * k, -0.0375 * k, 0.0075 * k, 0.075 * k); rctx.restore();
+  drawRobot(rctx, v, [x, y, deg * Math.PI / 180], "#1f6fb2", false);
   $("run-clock").textContent = `${tick.t.toFixed(2)} s`;
   if (run.i >= d.per_tick.length - 1) $("run-outcome").textContent = `${d.outcome.replace("_", " ")} in ${d.time_s.toFixed(2)} s`;
 }
