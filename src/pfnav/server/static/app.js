@@ -551,8 +551,9 @@ const road = $("road"), rctx = road.getContext("2d");
 const run = { data: null, i: 0, playing: false, speed: 1 };
 
 function drawRun() {
-  const d = run.data; if (!d) return;
+  const d = run.data; if (!state.scenario || !PITCH) return;
   const v = makeView(road, state.scenario.field.size), k = v.scale;
+  if (!d) { drawGround(rctx, v, null); drawLines(rctx, v, null); return; }  // the field, before a run
   const tick = d.per_tick[Math.min(run.i, d.per_tick.length - 1)];
   rctx.clearRect(0, 0, road.width, road.height);
   drawGround(rctx, v, null); drawLines(rctx, v, null);
@@ -592,6 +593,7 @@ for (const [tab, view] of VIEWS) {
   $(tab).addEventListener("click", () => {
     document.querySelectorAll(".tab").forEach((t) => t.classList.toggle("active", t.id === tab));
     for (const [, v] of VIEWS) $(v).hidden = v !== view;
+    if (view === "run-view") drawRun();
   });
 }
 
