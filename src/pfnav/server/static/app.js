@@ -325,13 +325,18 @@ async function init() {
 }
 
 // --- the match view ---------------------------------------------------------------------
-// Every state received (a live match's, a tick a message, or a record's frames) is kept in
-// `match.frames` (at most PITCH.max_ticks + 1: the longest match), so that the match can be
-// played, paused, stepped a tick either way, sped from ×¼ to ×8 and scrubbed with the
-// slider; a live match is asked for ticks only as far as the cursor needs them.
+// Every state received (a live match's or a record's frames) is kept in `match.frames` (at
+// most PITCH.max_ticks + 1: the longest match), with its tick in `match.ticks`, so that the
+// match can be played, paused, stepped a tick either way, sped from ×¼ to ×8 and scrubbed
+// with the slider. The cursor is a tick (match time × rate); the frame shown is the last
+// one at or before it. A live match is asked a tick a message, as far ahead of the cursor
+// as it needs, so that every tick is kept; only where the server falls behind the speed
+// asked (the cursor waiting at the last frame) it is asked a few ticks a message, and
+// those stretches keep every few ticks.
 const pitch = $("pitch"), pctx = pitch.getContext("2d");
-const match = { frames: [], shown: -1, cursor: 0, playing: false, speed: 1, rate: 60, ws: null,
-                inflight: 0, over: false, source: null, holdUntil: 0, calls: [], seconds: 60 };
+const match = { frames: [], ticks: [], shown: -1, cursor: 0, playing: false, speed: 1, rate: 60,
+                ws: null, inflight: 0, asked: 0, over: false, source: null, holdUntil: 0,
+                calls: [], seconds: 60 };
 window.pfnav.match = match;
 // The layers drawn over a state (intent.js's): f(ctx, state, view) after the field, the
 // ball and the robots; a click on the pitch is a "pfnav-pick" event in field coordinates.
@@ -339,6 +344,7 @@ window.pfnavLayers = window.pfnavLayers || [];
 const HOLD_MS = 600;        // a restart's placements shown as ghosts this long at ×1 (ms)
 const AHEAD_TICKS = 6;      // asked ahead of the cursor while playing, × the speed
 const MAX_INFLIGHT = 16;    // messages sent and not answered yet
+const MAX_BATCH = 8;        // ticks a message at most, where the server falls behind
 const TEAM_NAMES = ["blue", "yellow"];
 
 function matchView() { return makeView(pitch, [PITCH.length, PITCH.width]); }
@@ -396,7 +402,7 @@ function show(i) {
   const m = match.frames[i];
   drawMatch(m);
   $("scrub").value = String(i);
-  $("clock").textContent = `${m.t.toFixed(2)} s · tick ${i}` + (m.over ? " (full time)" : "");
+  $("clock").textContent = `${m.t.toFixed(2)} s · tick ${match.ticks[i]}` + (m.over ? " (full time)" : "");
   $("timeline-cursor").style.left = `${Math.min(100, 100 * m.t / match.seconds)}%`;
 }
 
@@ -424,7 +430,7 @@ function renderTimeline() {
 function addFrame(m) {
   if (match.frames.length > PITCH.max_ticks) return;  // bounded: the longest match
   const i = match.frames.length;
-  match.frames.push(m);
+  match.frames.push(m); match.ticks.push(Math.round(m.t * match.rate));
   if (m.referee) match.seconds = m.referee.seconds || match.seconds;
   const calls = (m.events || []).filter((e) => e.kind !== "restart");
   for (const e of calls) match.calls.push({ ...e, tick: i });
@@ -439,13 +445,13 @@ function closeLive() {
 
 function resetMatch(source, rate) {
   closeLive();
-  Object.assign(match, { frames: [], shown: -1, cursor: 0, playing: false, over: false, source,
-                         rate, holdUntil: 0, calls: [] });
+  Object.assign(match, { frames: [], ticks: [], shown: -1, cursor: 0, playing: false, over: false,
+                         source, rate, holdUntil: 0, calls: [], asked: 0 });
   $("match-error").textContent = ""; $("scrub").max = "0"; $("scrub").value = "0";
   renderTimeline();
 }
 
-function send(k) { match.ws.send(JSON.stringify({ ticks: k })); match.inflight += 1; }
+function send(k) { match.ws.send(JSON.stringify({ ticks: k })); match.inflight += 1; match.asked += k; }
 
 function startLive() {
   resetMatch("live", 60);
@@ -461,43 +467,54 @@ function startLive() {
     const m = JSON.parse(e.data);
     if (m.error) { $("match-error").textContent = m.error; closeLive(); match.playing = false; return; }
     addFrame(m);
-    if (m.over) { match.over = true; closeLive(); }
+    if (m.over) { match.over = true; closeLive(); } else pump();  // not waiting for a frame
   };
   ws.onclose = () => { if (match.ws === ws) { match.ws = null; match.inflight = 0; } };
   match.playing = true;
 }
 
-// Ask a live match for the ticks the cursor needs: a tick a message, so that every tick
-// is kept, a few messages in flight at once.
+// Ask a live match for the ticks the cursor needs (`asked`: the tick it will be at once
+// every message sent is answered), a few messages in flight at once.
 function pump() {
   const ws = match.ws;
   if (!ws || ws.readyState !== 1 || match.over) return;
+  const last = match.ticks.length ? match.ticks[match.ticks.length - 1] : 0;
+  const starved = match.playing && match.cursor >= last && match.speed > 1;
   const want = Math.floor(match.cursor) + (match.playing ? Math.ceil(AHEAD_TICKS * Math.max(1, match.speed)) : 0);
-  while (match.inflight < MAX_INFLIGHT && match.frames.length - 1 + match.inflight < want) send(1);
+  while (match.inflight < MAX_INFLIGHT && match.asked < want) {
+    send(starved ? Math.min(MAX_BATCH, Math.ceil(match.speed)) : 1);
+  }
+}
+
+// The last frame at or before tick `t` (-1 before the first).
+function frameAt(t) {
+  let lo = 0, hi = match.ticks.length - 1, at = -1;
+  while (lo <= hi) { const mid = (lo + hi) >> 1; if (match.ticks[mid] <= t) { at = mid; lo = mid + 1; } else hi = mid - 1; }
+  return at;
 }
 
 function seek(i) {
   match.playing = false;
-  match.cursor = Math.max(0, Math.min(i, match.frames.length - 1));
+  if (match.frames.length) match.cursor = match.ticks[Math.max(0, Math.min(i, match.frames.length - 1))];
 }
 
 let lastNow = null;
 function loop(now) {
   const dt = lastNow === null ? 0 : Math.min(0.1, (now - lastNow) / 1000);
   lastNow = now;
-  const last = match.frames.length - 1;
+  const last = match.frames.length - 1, end = last >= 0 ? match.ticks[last] : 0;
   if (match.playing && last >= 0 && now >= match.holdUntil) {
-    let next = Math.min(match.cursor + dt * match.rate * match.speed, match.ws ? last + 1 : last);
-    for (let j = match.shown + 1; j <= Math.min(Math.floor(next), last); j++) {
+    let next = Math.min(match.cursor + dt * match.rate * match.speed, match.ws ? end + 1 : end);
+    for (let j = match.shown + 1; j <= last && match.ticks[j] <= next; j++) {
       if (restartOf(match.frames[j])) {  // hold on the placements before play resumes
-        next = j; match.holdUntil = now + Math.min(1500, HOLD_MS / match.speed); break;
+        next = match.ticks[j]; match.holdUntil = now + Math.min(1500, HOLD_MS / match.speed); break;
       }
     }
     match.cursor = next;
-    if (!match.ws && match.cursor >= last) match.playing = false;
+    if (!match.ws && match.cursor >= end) match.playing = false;
   }
   pump();
-  const i = Math.min(Math.floor(match.cursor), last);
+  const i = frameAt(match.cursor);
   if (i >= 0 && i !== match.shown) show(i);
   requestAnimationFrame(loop);
 }
@@ -506,16 +523,17 @@ requestAnimationFrame(loop);
 $("new-match").addEventListener("click", startLive);
 $("play").addEventListener("click", () => {
   if (!match.frames.length && !match.ws) { startLive(); return; }
-  if (!match.ws && match.shown >= match.frames.length - 1) match.cursor = 0;  // from the start again
+  if (!match.ws && match.shown >= match.frames.length - 1) match.cursor = match.ticks[0];  // from the start again
   match.holdUntil = 0; match.playing = true;
 });
-$("pause").addEventListener("click", () => { match.playing = false; match.cursor = Math.max(0, match.shown); });
-$("step").addEventListener("click", () => {
+$("pause").addEventListener("click", () => { match.playing = false; if (match.shown >= 0) match.cursor = match.ticks[match.shown]; });
+$("step").addEventListener("click", () => {  // past the last frame of a live match: a tick more asked
   match.playing = false;
-  const top = match.ws && !match.over ? match.frames.length : match.frames.length - 1;
-  match.cursor = Math.max(0, Math.min(match.shown + 1, top));
+  if (match.shown < 0) return;
+  match.cursor = match.shown + 1 < match.frames.length ? match.ticks[match.shown + 1]
+    : match.ws && !match.over ? match.ticks[match.shown] + 1 : match.ticks[match.shown];
 });
-$("step-back").addEventListener("click", () => { match.playing = false; match.cursor = Math.max(0, match.shown - 1); });
+$("step-back").addEventListener("click", () => { match.playing = false; seek(match.shown - 1); });
 $("scrub").addEventListener("input", () => seek(Number($("scrub").value)));
 document.querySelectorAll(".speeds button").forEach((b) => b.addEventListener("click", () => {
   match.speed = Number(b.dataset.speed);
@@ -538,7 +556,7 @@ async function openRecord(file) {
   resetMatch("record", data.rate_hz);
   match.seconds = data.header.seconds; match.over = true;
   for (const m of data.frames) addFrame(m);
-  match.playing = true;
+  match.cursor = match.ticks[0]; match.playing = true;
 }
 $("record").addEventListener("change", async (e) => {
   const file = e.target.files[0]; if (!file) return;
