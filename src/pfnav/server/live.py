@@ -207,9 +207,12 @@ class Calls:
                 "area_s": max(*ref.crowd, *ref.siege) * game.dt}
 
 
-def _play(game: Game, k: int, lock: threading.Lock, calls: Calls) -> dict:
+def _play(game: Game, k: int, lock: threading.Lock, calls: Calls | None = None) -> dict:
     """``k`` more ticks (at most to the end), played holding ``lock``, and the state after
-    them."""
+    them; ``calls``: the match's referee calls so far (the socket keeps one a match; without
+    it, those of these ticks only)."""
+    if calls is None:
+        calls = Calls(game)
     with lock:
         for _ in range(max(0, min(k, game.config.ticks - game.ticks))):
             call = game.tick()
