@@ -25,7 +25,8 @@ step is then plain float arithmetic on them and two compiled calls (the look-ahe
 the window; ``engine="reference"`` runs their Python), no objects made per obstacle, and
 deterministic: the same inputs in the same order give the same commands. What it keeps
 between ticks is the last command, the face it drives with, whether it is lined up
-behind the ball (its approach method's), and a progress window. Every per-tick
+behind the ball (its approach method's), a progress window, and (for the viewer, never
+read back) the last step's goal, approach and direction (``aim``). Every per-tick
 threshold is a named constant with its unit in the module of its step.
 """
 
@@ -204,6 +205,9 @@ class Navigator:
     def reset(self) -> None:
         """Forget the last command, the face, the progress and any escape: a new run."""
         self.last = WheelCommand(0.0, 0.0)
+        #: The last step's (pose as given, goal x, y, approach taken, direction x, y), or
+        #: None since a reset: what the viewer draws (``server/intent``); never read here.
+        self.aim: tuple | None = None
         self._steer.reset()
         self.trapped = False
         self._progress: Progress | None = None
@@ -315,6 +319,7 @@ class Navigator:
         threat = self._threat(x, y, theta, flat, speeds) if speeds and self.dodge else None
         if threat is not None:
             fx, fy = threat
+        self.aim = (pose, gx, gy, approach, fx, fy)  # read by the viewer (server/intent)
         norm = math.sqrt(fx * fx + fy * fy)
         if not (norm > 0.0 and math.isfinite(norm)):  # a minimum of U: hold still
             self.last = WheelCommand(*limit(0.0, 0.0, last.left, last.right, self.robot, self.dt))

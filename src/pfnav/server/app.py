@@ -43,6 +43,8 @@ from pfnav.planners.registry import METHODS
 from pfnav.report import finite
 from pfnav.scenarios.builtin import BUILTINS
 from pfnav.scenarios.io import load_scenario, read_text
+from pfnav.server import intent
+from pfnav.server.intent import intent_of
 from pfnav.server import work as jobs
 from pfnav.server.guard import Guard
 from pfnav.server.work import LIMITS, BadInput, Busy, Pool, scenario_of
@@ -50,7 +52,7 @@ from pfnav.soccer.match import Game, MatchConfig
 from pfnav.soccer.teams import make
 
 __all__ = ["LIMITS", "BadInput", "app", "create_app", "scenario_of"]
-ASSETS = {"app.js": "text/javascript", "style.css": "text/css"}
+ASSETS = {"app.js": "text/javascript", "intent.js": "text/javascript", "style.css": "text/css"}
 #: A WebSocket message's text at most (characters): ``{"ticks": 240}`` is 14.
 MAX_MESSAGE = 1024
 
@@ -160,11 +162,13 @@ def _play(game: Game, k: int, lock: threading.Lock) -> dict:
         for _ in range(max(0, min(k, game.config.ticks - game.ticks))):
             game.settle(game.tick())
     roles = getattr(game.teams[0], "roles", None)
-    return finite({
+    state = {
         "t": game.ticks * game.dt, "robots": [list(p) for p in game.poses],
         "ball": list(game.ball), "score": list(game.score),
         "roles": list(roles) if roles is not None else None,
-        "over": game.ticks >= game.config.ticks})
+        "over": game.ticks >= game.config.ticks}
+    state["intent"] = intent_of(game)
+    return finite(state)
 
 
 def create_app(host: str = "127.0.0.1", port: int = 8000, *, pool: Pool | None = None,
@@ -264,6 +268,8 @@ def create_app(host: str = "127.0.0.1", port: int = 8000, *, pool: Pool | None =
         if not isinstance(data, dict):
             raise BadInput("<upload>: expected a mapping of a scenario's keys")
         return {"scenario": scenario_of(data).to_mapping()}
+
+    intent.add_routes(app, work, _match_config, BadInput)
 
     @app.websocket("/ws/match")
     async def match_socket(ws: WebSocket) -> None:

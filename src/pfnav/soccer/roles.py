@@ -206,6 +206,7 @@ class Roles:
         self.seen = frame  # for a placement: the last frame, as the camera showed it
         frame = self.lead.ahead(frame)
         where = self.places(frame)
+        self.ahead, self.where = frame, where  # what it played on, for the viewer (intent)
         roles = self.assign(frame, where)
         out = []
         everyone = [(p[0], p[1]) for p in frame.own + frame.opponents]

@@ -147,6 +147,11 @@ class Univector:
     def reset(self) -> None:
         """A new play: robot 2 attacks, as at kick-off."""
         self.attacker = 2
+        #: For the viewer (``server/intent``), never read here: the last frame played, the
+        #: attacker's target and approach (x, y, rad), the midfielder's place.
+        self.seen: TeamFrame | None = None
+        self.aimed: tuple[float, float, float] | None = None
+        self.covering: tuple[float, float] | None = None
 
     # -- the roles --------------------------------------------------------------------
 
@@ -218,6 +223,7 @@ class Univector:
         lead = self.push if (not self.stage or along < 0.0
                              and across < STAGE_CONE * -along + AT_PLACE) else -self.stage
         tx, ty = bx + lead * c, by + lead * s
+        self.aimed = (tx, ty, a)  # the attacker's target and approach, for the viewer
         return steer(robot, k, pose, frame, a, (tx, ty), self.contest, self.gain)
 
     def midfielder(self, pose, frame: TeamFrame) -> tuple[float, float]:
@@ -236,6 +242,7 @@ class Univector:
         r = self.robot.reach
         px = min(max(px, r), LENGTH - r)
         py = min(max(py, r), WIDTH - r)
+        self.covering = (px, py)  # the midfielder's place, for the viewer
         return self.go(pose, (px, py))
 
     def cost(self, pose, frame: TeamFrame) -> float:
@@ -249,6 +256,7 @@ class Univector:
 
     def act(self, frame: TeamFrame) -> list[tuple[float, float]]:
         """The goalkeeper's, then the attacker's and the midfielder's wheel speeds."""
+        self.seen = frame  # the frame played, for the viewer (``server/intent``)
         own = frame.own
         other = 3 - self.attacker
         if self.cost(own[other], frame) < self.cost(own[self.attacker], frame) - self.switch_m:

@@ -218,6 +218,15 @@ async function init() {
 // --- the match view ---------------------------------------------------------------------
 const pitch = $("pitch"), pctx = pitch.getContext("2d");
 const live = { ws: null, playing: false, speed: 1, last: null };
+// The layers drawn over a state (intent.js's): f(ctx, state, view) after the field, the
+// ball and the robots; a click on the pitch is a "pfnav-pick" event in field coordinates.
+window.pfnavLayers = [];
+window.pfnavRedraw = () => { if (live.last) drawMatch(live.last); };
+pitch.addEventListener("click", (e) => {
+  const k = pitch.width / 1.5, r = pitch.getBoundingClientRect(), sx = pitch.width / r.width;
+  const x = (e.clientX - r.left) * sx / k, y = (pitch.height - (e.clientY - r.top) * sx) / k;
+  pitch.dispatchEvent(new CustomEvent("pfnav-pick", { detail: { x, y, state: live.last } }));
+});
 
 function drawMatch(m) {
   const k = pitch.width / 1.5, H = pitch.height;
@@ -229,6 +238,8 @@ function drawMatch(m) {
     pctx.fillStyle = "#000"; pctx.fillRect(0.03 * k, -0.0375 * k, 0.0075 * k, 0.075 * k); pctx.restore();
   });
   pctx.fillStyle = "#f08a24"; pctx.beginPath(); pctx.arc(m.ball[0] * k, H - m.ball[1] * k, 0.0215 * k, 0, 2 * Math.PI); pctx.fill();
+  const view = { toCanvas: (x, y) => [x * k, H - y * k], scale: k, canvas: pitch };
+  for (const f of window.pfnavLayers) f(pctx, m, view);
   $("score").textContent = `blue ${m.score[0]} : ${m.score[1]} yellow`;
   $("clock").textContent = `${m.t.toFixed(1)} s` + (m.over ? " (full time)" : "");
   const names = ["goalkeeper", "defender", "attacker"];
@@ -238,6 +249,7 @@ function drawMatch(m) {
 function startMatch() {
   if (live.ws) { live.playing = true; return; }
   const q = new URLSearchParams({ seed: $("seed").value, blue: $("blue").value, yellow: $("yellow").value });
+  if ($("seconds")) q.set("seconds", $("seconds").value);
   live.ws = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws/match?${q}`);
   live.ws.onmessage = (e) => {
     const m = JSON.parse(e.data);
