@@ -180,6 +180,7 @@ def field_job(ask: dict) -> dict:
     robot's wheels among the others at their velocities (``window_core.rollout``, as the
     Navigator's window rolls them): its wheels, its verdict (safe, soft, vetoed), the time
     of its contact and its end point; and the wheels it had, rolled out the same way."""
+    ask = FieldAsk.model_validate(ask).model_dump()  # the route's checks, for any caller
     k = ask["robot"]
     x, y, theta = ask["robots"][k]
     goal = ask["goal"] if ask["goal"] is not None else ask["ball"]
