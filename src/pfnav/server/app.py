@@ -44,9 +44,9 @@ from pfnav.report import finite
 from pfnav.scenarios.builtin import BUILTINS
 from pfnav.scenarios.io import load_scenario, read_text
 from pfnav.server import intent
-from pfnav.server.intent import intent_of
 from pfnav.server import work as jobs
 from pfnav.server.guard import Guard
+from pfnav.server.intent import intent_of
 from pfnav.server.work import LIMITS, BadInput, Busy, Pool, scenario_of
 from pfnav.soccer.match import Game, MatchConfig
 from pfnav.soccer.teams import make

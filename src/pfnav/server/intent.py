@@ -56,7 +56,7 @@ MAX_COORD = 10.0
 GRID = (75, 65)
 #: The window's verdicts by name (``window_core``'s NONE, SOFT, HARD).
 VERDICTS = {0: "safe", SOFT: "soft", HARD: "vetoed"}
-_NO_INTENT = {"role": None, "goal": None, "approach": None, "direction": None}
+_NO_INTENT: dict[str, Any] = {"role": None, "goal": None, "approach": None, "direction": None}
 
 
 def _angle(x: float, y: float) -> float | None:

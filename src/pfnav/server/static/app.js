@@ -223,8 +223,9 @@ const live = { ws: null, playing: false, speed: 1, last: null };
 window.pfnavLayers = [];
 window.pfnavRedraw = () => { if (live.last) drawMatch(live.last); };
 pitch.addEventListener("click", (e) => {
-  const k = pitch.width / 1.5, r = pitch.getBoundingClientRect(), sx = pitch.width / r.width;
-  const x = (e.clientX - r.left) * sx / k, y = (pitch.height - (e.clientY - r.top) * sx) / k;
+  const k = pitch.width / 1.5, r = pitch.getBoundingClientRect();
+  const x = (e.clientX - r.left) * pitch.width / r.width / k;
+  const y = (pitch.height - (e.clientY - r.top) * pitch.height / r.height) / k;
   pitch.dispatchEvent(new CustomEvent("pfnav-pick", { detail: { x, y, state: live.last } }));
 });
 

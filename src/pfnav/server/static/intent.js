@@ -64,6 +64,18 @@
     ctx.strokeStyle = "#000"; ctx.lineWidth = 2; ctx.beginPath(); ctx.arc(hx, hy, 5, 0, 2 * Math.PI); ctx.stroke();
   }
 
+  function outlines(ctx, state, view) {  // the robots seen again through the heat map
+    const h = 0.0375 * view.scale;
+    state.robots.forEach(([x, y, th], i) => {
+      const [px, py] = view.toCanvas(x, y);
+      ctx.save(); ctx.translate(px, py); ctx.rotate(-th); ctx.lineWidth = 2;
+      ctx.strokeStyle = i < 3 ? "#1f5fd1" : "#e8c21a"; ctx.strokeRect(-h, -h, 2 * h, 2 * h);
+      ctx.restore();
+    });
+    const [bx, by] = view.toCanvas(state.ball[0], state.ball[1]);
+    ctx.fillStyle = "#f08a24"; ctx.beginPath(); ctx.arc(bx, by, 0.0215 * view.scale, 0, 2 * Math.PI); ctx.fill();
+  }
+
   async function askField(state) {
     if (it.busy || it.picked === null) return;
     const k = it.picked, me = state.intent[k], key = keyOf(state);
@@ -93,7 +105,7 @@
     if (it.picked !== null && (on.field || on.window)) {
       const f = it.field;
       if (f && f.key === keyOf(state)) {
-        if (on.field) drawField(ctx, f.data, view);
+        if (on.field) { drawField(ctx, f.data, view); outlines(ctx, state, view); }
         if (on.window) drawWindow(ctx, f.data, state, view);
       } else askField(state);
     }
@@ -183,6 +195,7 @@
     for (const side of ["blue", "yellow"]) {
       const text = $(side), select = document.createElement("select"), box = document.createElement("details");
       select.id = `${side}-name`; box.id = `${side}-settings`;
+      box.style.maxHeight = "14em"; box.style.overflowY = "auto";  // the aside stays short
       for (const s of strategies) select.add(new Option(s.name, s.name));
       select.value = text.value; text.hidden = true;
       text.after(select); text.parentElement.after(box);
