@@ -10,7 +10,11 @@ FastAPI serves (``/openapi.json``, ``/docs``).
 - ``POST /api/yaml`` / ``POST /api/load``: a scenario to the YAML ``pfnav plan`` reads, and
   such a text back to a mapping (to save and load in the browser; nothing touches the
   server's files).
-- ``WS /ws/match``: a live match, played a few ticks at a time as the page asks.
+- ``WS /ws/match``: a live match, played a few ticks at a time as the page asks; each
+  state carries each robot's intent (``intent``).
+- ``GET /api/strategies``, ``POST /api/teams``, ``POST /api/intent/field``: the registered
+  strategies and their settings, a match's teams checked, a picked robot's field and
+  dynamic window at a state (``intent``).
 
 Every request's work is bounded (``LIMITS``): robots, steps, grid cells, match length and
 ticks a message; a body of at most 1 MiB (``guard``); a plan, a field or a run within a

@@ -243,6 +243,8 @@ def _range(cls, name: str) -> tuple[float | None, float | None]:
             found = _BOUND.search(exc.message) if exc.key == name else None
             if found:
                 bounds[i] = float(found.group(3))
+        except Exception:  # noqa: BLE001 - a setting it refuses otherwise: no range known
+            pass
     return bounds[0], bounds[1]
 
 
