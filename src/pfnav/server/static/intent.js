@@ -69,7 +69,7 @@
     state.robots.forEach(([x, y, th], i) => {
       const [px, py] = view.toCanvas(x, y);
       ctx.save(); ctx.translate(px, py); ctx.rotate(-th); ctx.lineWidth = 2;
-      ctx.strokeStyle = i < 3 ? "#1f5fd1" : "#e8c21a"; ctx.strokeRect(-h, -h, 2 * h, 2 * h);
+      ctx.strokeStyle = i < 3 ? "#1f5fd1" : "#6b5800"; ctx.strokeRect(-h, -h, 2 * h, 2 * h);
       ctx.restore();
     });
     const [bx, by] = view.toCanvas(state.ball[0], state.ball[1]);
@@ -120,8 +120,13 @@
       }
       if (on.direction && me.direction !== null) arrow(ctx, px, py, me.direction, 34, "#111", 2);
       if (on.role && me.role) {
+        // Beside the robot, inside the pitch: to its left near the right edge, below it
+        // near the top.
+        const d = 0.045 * view.scale, right = px > view.canvas.width - 90;
         ctx.font = "12px system-ui, sans-serif"; ctx.fillStyle = "#111";
-        ctx.fillText(me.role, px + 0.045 * view.scale, py - 0.045 * view.scale);
+        ctx.textAlign = right ? "right" : "left";
+        ctx.fillText(me.role, px + (right ? -d : d), py < 2 * d ? py + d + 10 : py - d);
+        ctx.textAlign = "left";
       }
       if (i === it.picked) { ctx.strokeStyle = "#d62728"; ctx.lineWidth = 2;
         ctx.beginPath(); ctx.arc(px, py, 0.065 * view.scale, 0, 2 * Math.PI); ctx.stroke(); }
