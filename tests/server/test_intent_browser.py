@@ -5,26 +5,39 @@ import os
 from pathlib import Path
 
 import pytest
-
-from tests.server.test_browser import find_chromium
+from test_browser import find_chromium  # (its directory is on the path: no packages here)
 
 ARTEFACTS = Path(os.environ.get("PFNAV_ARTEFACTS", Path(__file__).parents[2] / "artefacts"))
-#: The pitch's colours at a 60 × 52 grid of its pixels (every 12.5 px), as a flat list.
-SAMPLE = """() => {
-  const c = document.getElementById("pitch"), d = c.getContext("2d").getImageData(
-    0, 0, c.width, c.height).data, out = [];
-  for (let j = 0; j < 52; j++) for (let i = 0; i < 60; i++) {
-    const k = 4 * (Math.floor((j + 0.5) * c.height / 52) * c.width + Math.floor((i + 0.5) * c.width / 60));
-    out.push(d[k], d[k + 1], d[k + 2]);
-  }
-  return out;
+#: The pitch's pixels kept in the page under a name (every pixel: a thin arrow counts).
+SNAP = """(name) => {
+  const c = document.getElementById("pitch");
+  const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+  (window.snaps = window.snaps || {})[name] = d;
+}"""
+#: The share of the pitch's pixels that differ between two kept snapshots.
+DIFF = """([a, b]) => {
+  const x = window.snaps[a], y = window.snaps[b]; let n = 0;
+  for (let k = 0; k < x.length; k += 4)
+    if (x[k] !== y[k] || x[k + 1] !== y[k + 1] || x[k + 2] !== y[k + 2]) n++;
+  return n / (x.length / 4);
 }"""
 
 
-def changed(a, b) -> float:
-    """The share of sampled pixels whose colour differs between two samples."""
-    n = len(a) // 3
-    return sum(a[3 * i:3 * i + 3] != b[3 * i:3 * i + 3] for i in range(n)) / n
+class Pitch:
+    """Snapshots of the pitch in the page, compared there."""
+
+    def __init__(self, page):
+        self.page, self.n = page, 0
+
+    def snap(self) -> str:
+        """Keep the pitch's pixels now; their name."""
+        self.n += 1
+        self.page.evaluate(SNAP, str(self.n))
+        return str(self.n)
+
+    def changed(self, a: str, b: str) -> float:
+        """The share of pixels that differ between snapshots ``a`` and ``b``."""
+        return self.page.evaluate(DIFF, [a, b])
 
 
 @pytest.fixture(scope="module")
@@ -82,7 +95,8 @@ def test_clicking_a_robot_shows_its_field_and_the_layers_toggle(page):
     state = page.evaluate("window.pfnavIntent.lastState")
     assert "20.0" not in page.locator("#clock").inner_text() and len(state["intent"]) == 6
     assert state["intent"][3]["role"] == "goalkeeper"  # yellow is univector, as picked
-    bare = page.evaluate(SAMPLE)
+    pitch = Pitch(page)
+    bare = pitch.snap()
     # Click the blue goalkeeper: its field is drawn over the whole pitch.
     box = page.locator("#pitch").bounding_box()
     k = box["width"] / 1.5
@@ -90,23 +104,24 @@ def test_clicking_a_robot_shows_its_field_and_the_layers_toggle(page):
     page.mouse.click(box["x"] + x * k, box["y"] + box["height"] - y * k)
     page.wait_for_function("window.pfnavIntent.field !== null", timeout=20_000)
     assert page.evaluate("window.pfnavIntent.picked") == 0
-    shown = page.evaluate(SAMPLE)
-    assert changed(bare, shown) > 0.5  # the heat map, where the pitch was plain
+    shown = pitch.snap()
+    assert pitch.changed(bare, shown) > 0.5  # the heat map, where the pitch was plain
     ARTEFACTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(ARTEFACTS / "intent-match.png"))
     # Each layer off takes its drawing away.
     page.uncheck("#layer-field")
-    no_field = page.evaluate(SAMPLE)
-    assert changed(shown, no_field) > 0.5 and changed(bare, no_field) < 0.1
+    no_field = pitch.snap()
+    assert pitch.changed(shown, no_field) > 0.5 and pitch.changed(bare, no_field) < 0.1
     page.uncheck("#layer-window")
-    no_window = page.evaluate(SAMPLE)
-    assert 0 < changed(no_field, no_window) < 0.1
+    no_window = pitch.snap()
+    assert 0 < pitch.changed(no_field, no_window) < 0.1
     for name in ("goal", "approach", "direction", "role"):
-        before = page.evaluate(SAMPLE)
+        before = pitch.snap()
         page.uncheck(f"#layer-{name}")
-        after = page.evaluate(SAMPLE)
-        if name != "approach":  # an approach only where a goal is drawn (off just now)
-            assert 0 < changed(before, after) < 0.1, name
+        after = pitch.snap()
+        # Drawn where the state has one (an approach only with its goal, off just now).
+        if name != "approach" and any(me[name] is not None for me in state["intent"]):
+            assert 0 < pitch.changed(before, after) < 0.1, name
     page.check("#layer-field")
     page.wait_for_function("window.pfnavIntent.field !== null", timeout=20_000)
     # An earlier tick (as scrubbing back draws one): its own field is asked for and drawn.
