@@ -29,7 +29,7 @@ POSES = [(0.3, 0.3, 0.0), (0.3, 1.0, 0.0), (0.6, 0.2, 0.0), (1.2, 0.2, 0.0), (1.
 START = (POSES, (1.4, 0.65), (1.5, 0.0))
 SCRIPTED = MatchConfig(seconds=5.5, blue="idle", yellow="idle")
 #: The keys of every state message, the match's before this issue and the referee's.
-STATE_KEYS = {"t", "robots", "ball", "score", "roles", "over", "referee", "events"}
+STATE_KEYS = {"t", "robots", "ball", "score", "roles", "over", "referee", "events", "intent"}
 REFEREE_KEYS = {"state", "last", "left", "period", "seconds", "stuck_s", "area_s"}
 
 
@@ -140,7 +140,7 @@ def test_an_uploaded_record_comes_back_as_state_messages(scripted_record):
     ticks = [json.loads(x) for x in lines[1:-1]]
     frames = data["frames"]
     assert len(frames) == len(ticks) == 330 and data["rate_hz"] == 60.0
-    assert all(set(f) == STATE_KEYS for f in frames)
+    assert all(set(f) == STATE_KEYS - {"intent"} for f in frames)  # a record keeps no intent
     assert [f["robots"] for f in frames] == [t["robots"] for t in ticks]
     assert [f["score"] for f in frames] == [t["score"] for t in ticks]
     assert data["header"]["blue"] == "idle" and data["report"]["score"]["blue"] == 1

@@ -164,8 +164,8 @@ def test_scrubbing_back_shows_an_earlier_tick(page, record):
 def test_scrubbing_a_live_match_back_and_stepping_it_on(page):
     page.click("#tab-match")
     page.click("#speed8")  # faster than the server: a few ticks a message then
-    page.fill("#blue", "idle")  # quick to build and to tick: the test is the page's
-    page.fill("#yellow", "chaser")
+    page.select_option("#blue-name", "idle")  # quick to build and to tick: the test is
+    page.select_option("#yellow-name", "chaser")  # the page's
     page.click("#new-match")
     page.wait_for_function("window.pfnav.match.shown > 45", timeout=20_000)
     page.click("#pause")
@@ -181,7 +181,7 @@ def test_scrubbing_a_live_match_back_and_stepping_it_on(page):
     page.wait_for_function(f"window.pfnav.match.shown === {len(ticks)}", timeout=5_000)
     assert page.evaluate(f"window.pfnav.match.ticks[{len(ticks)}]") == ticks[-1] + 1
     page.click("#speed1")
-    page.fill("#blue", "pfnav")
+    page.select_option("#blue-name", "pfnav")
 
 
 def test_an_uploaded_record_replays_to_its_end_and_a_bad_one_says_why(page, record, tmp_path):

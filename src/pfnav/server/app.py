@@ -16,6 +16,10 @@ FastAPI serves (``/openapi.json``, ``/docs``).
   message carries the referee's state and the calls since the last one (``live``).
 - ``POST /api/record``: a ``pfnav match --record`` file's bytes (or gzipped), read by
   ``pfnav replay``'s reader, answered as state messages to replay and scrub (``live``).
+  Each state also carries each robot's intent (``intent``).
+- ``GET /api/strategies``, ``POST /api/teams``, ``POST /api/intent/field``: the registered
+  strategies and their settings, a match's teams checked, a picked robot's field and
+  dynamic window at a state (``intent``).
 
 Every request's work is bounded (``LIMITS``): robots, steps, grid cells, match length and
 ticks a message; a body of at most 1 MiB (``guard``), a record at most 16 MiB unzipped and
@@ -42,9 +46,10 @@ from pfnav.errors import PfnavError, cut
 from pfnav.planners.registry import METHODS
 from pfnav.scenarios.builtin import BUILTINS
 from pfnav.scenarios.io import load_scenario, read_text
+from pfnav.server import intent
 from pfnav.server import work as jobs
 from pfnav.server.guard import Guard
-from pfnav.server.live import add_live
+from pfnav.server.live import add_live, match_config
 from pfnav.server.work import LIMITS, BadInput, Busy, Pool, scenario_of
 
 __all__ = ["LIMITS", "BadInput", "app", "create_app", "scenario_of"]
@@ -156,6 +161,7 @@ def create_app(host: str = "127.0.0.1", port: int = 8000, *, pool: Pool | None =
             raise BadInput(f"unknown built-in '{cut(name)}'; allowed: {', '.join(BUILTINS)}")
         return load_scenario(name).to_mapping()
 
+    intent.add_routes(app, work, match_config, BadInput)
     add_live(app, most, idle)
 
     @app.post("/api/plan")

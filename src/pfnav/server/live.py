@@ -36,6 +36,7 @@ from starlette.concurrency import run_in_threadpool
 from pfnav.errors import PfnavError, cut
 from pfnav.report import finite
 from pfnav.robot.drive import ROBOT_SIZE
+from pfnav.server.intent import intent_of
 from pfnav.server.work import LIMITS, BadInput, Busy
 from pfnav.soccer import field
 from pfnav.soccer.match import Game, MatchConfig
@@ -227,6 +228,7 @@ def _play(game: Game, k: int, lock: threading.Lock, calls: Calls | None = None) 
         "roles": list(roles) if roles is not None else None,
         "over": game.ticks >= game.config.ticks,
         "referee": calls.state(game), "events": calls.take()}
+    state["intent"] = intent_of(game)
     return finite(state)
 
 

@@ -348,6 +348,7 @@ const MAX_BATCH = 8;        // ticks a message at most, where the server falls b
 const TEAM_NAMES = ["blue", "yellow"];
 
 function matchView() { return makeView(pitch, [PITCH.length, PITCH.width]); }
+window.pfnav.matchView = matchView;  // the browser tests click where a robot is
 function current() { return match.shown >= 0 ? match.frames[match.shown] : null; }
 window.pfnavRedraw = () => drawMatch(current());
 

@@ -1,0 +1,140 @@
+"""Each robot's intent drawn over the match view, and the teams picked, in a real browser:
+headless Chromium (Playwright) against the server on 127.0.0.1 (``static/intent.js``)."""
+
+import os
+from pathlib import Path
+
+import pytest
+from test_browser import find_chromium  # (its directory is on the path: no packages here)
+
+ARTEFACTS = Path(os.environ.get("PFNAV_ARTEFACTS", Path(__file__).parents[2] / "artefacts"))
+#: The pitch's pixels kept in the page under a name (every pixel: a thin arrow counts).
+SNAP = """(name) => {
+  const c = document.getElementById("pitch");
+  const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+  (window.snaps = window.snaps || {})[name] = d;
+}"""
+#: The share of the pitch's pixels that differ between two kept snapshots.
+DIFF = """([a, b]) => {
+  const x = window.snaps[a], y = window.snaps[b]; let n = 0;
+  for (let k = 0; k < x.length; k += 4)
+    if (x[k] !== y[k] || x[k + 1] !== y[k + 1] || x[k + 2] !== y[k + 2]) n++;
+  return n / (x.length / 4);
+}"""
+
+
+class Pitch:
+    """Snapshots of the pitch in the page, compared there."""
+
+    def __init__(self, page):
+        self.page, self.n = page, 0
+
+    def snap(self) -> str:
+        """Keep the pitch's pixels now; their name."""
+        self.n += 1
+        self.page.evaluate(SNAP, str(self.n))
+        return str(self.n)
+
+    def changed(self, a: str, b: str) -> float:
+        """The share of pixels that differ between snapshots ``a`` and ``b``."""
+        return self.page.evaluate(DIFF, [a, b])
+
+
+@pytest.fixture(scope="module")
+def page(request):
+    chromium = find_chromium()
+    server_url = request.getfixturevalue("server_url")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium,
+                                    args=["--no-sandbox", "--disable-gpu"])
+        page = browser.new_page(viewport={"width": 1300, "height": 900})
+        page.goto(server_url + "/")
+        page.wait_for_selector("#yellow-name option[value=univector]", state="attached",
+                               timeout=30_000)
+        page.click("#tab-match")
+        yield page
+        browser.close()
+
+
+@pytest.mark.slow
+def test_the_teams_are_picked_with_their_settings_and_a_bad_one_is_named(page):
+    names = page.eval_on_selector_all("#blue-name option", "os => os.map(o => o.value)")
+    assert {"pfnav", "chaser", "univector", "idle"} <= set(names)
+    page.select_option("#yellow-name", "univector")
+    page.click("#blue-settings summary")
+    far = page.locator("#blue-settings input[data-key=far]")
+    assert far.get_attribute("max") == "10" and far.get_attribute("placeholder") == "1"
+    far.fill("99")
+    far.dispatch_event("change")
+    page.wait_for_function("document.querySelector('#teams-error').textContent.includes('far')",
+                           timeout=10_000)
+    assert page.locator("#teams-error").inner_text().startswith("blue: ")
+    far.fill("0.8")
+    far.dispatch_event("change")
+    page.wait_for_function("document.querySelector('#teams-error').textContent === ''",
+                           timeout=10_000)
+    assert page.input_value("#blue") == "pfnav[far=0.8]"
+    assert page.input_value("#yellow") == "univector"
+    page.fill("#seconds", "20")
+    page.dispatch_event("#seconds", "change")
+
+
+@pytest.mark.slow
+def test_clicking_a_robot_shows_its_field_and_the_layers_toggle(page):
+    page.click("#speed4")
+    page.click("#play")
+    page.wait_for_function("parseFloat(document.querySelector('#clock').textContent) > 1.0",
+                           timeout=30_000)
+    page.evaluate("window.earlier = window.pfnavIntent.lastState")
+    page.wait_for_function("parseFloat(document.querySelector('#clock').textContent) > 2.5",
+                           timeout=30_000)
+    page.click("#pause")
+    page.wait_for_timeout(500)  # the last answer in flight drawn
+    state = page.evaluate("window.pfnavIntent.lastState")
+    assert "20.0" not in page.locator("#clock").inner_text() and len(state["intent"]) == 6
+    assert state["intent"][3]["role"] == "goalkeeper"  # yellow is univector, as picked
+    pitch = Pitch(page)
+    bare = pitch.snap()
+    # Click the blue goalkeeper: its field is drawn over the whole pitch.
+    box = page.locator("#pitch").bounding_box()
+    x, y = state["robots"][0][:2]
+    px, py = page.evaluate(f"window.pfnav.matchView().toCanvas({x}, {y})")
+    s = box["width"] / page.evaluate("document.querySelector('#pitch').width")
+    page.mouse.click(box["x"] + px * s, box["y"] + py * s)
+    page.wait_for_function("window.pfnavIntent.field !== null", timeout=20_000)
+    assert page.evaluate("window.pfnavIntent.picked") == 0
+    shown = pitch.snap()
+    assert pitch.changed(bare, shown) > 0.5  # the heat map, where the pitch was plain
+    ARTEFACTS.mkdir(parents=True, exist_ok=True)
+    page.screenshot(path=str(ARTEFACTS / "intent-match.png"))
+    # Each layer off takes its drawing away.
+    page.uncheck("#layer-field")
+    no_field = pitch.snap()
+    assert pitch.changed(shown, no_field) > 0.5 and pitch.changed(bare, no_field) < 0.1
+    page.uncheck("#layer-window")
+    no_window = pitch.snap()
+    assert 0 < pitch.changed(no_field, no_window) < 0.1
+    for name in ("goal", "approach", "direction", "role"):
+        before = pitch.snap()
+        page.uncheck(f"#layer-{name}")
+        after = pitch.snap()
+        # Drawn where the state has one (an approach only with its goal, off just now).
+        if name != "approach" and any(me[name] is not None for me in state["intent"]):
+            assert 0 < pitch.changed(before, after) < 0.1, name
+    page.check("#layer-field")
+    page.wait_for_function("window.pfnavIntent.field !== null", timeout=20_000)
+    # An earlier tick (as scrubbing back draws one): its own field is asked for and drawn.
+    later = page.evaluate("window.pfnavIntent.field.data.u")
+    page.evaluate("drawMatch(window.earlier)")
+    page.wait_for_function("window.pfnavIntent.field && window.pfnavIntent.field.key === "
+                           "`0@${window.earlier.t}`", timeout=20_000)
+    assert page.evaluate("window.pfnavIntent.field.data.u") != later
+    for name in ("window", "goal", "approach", "direction", "role"):
+        page.check(f"#layer-{name}")
+    page.evaluate("window.pfnavRedraw()")
+    page.wait_for_function("window.pfnavIntent.field.key === `0@${window.pfnavIntent"
+                           ".lastState.t}`", timeout=20_000)
+    page.wait_for_timeout(200)
+    page.screenshot(path=str(ARTEFACTS / "intent-match-all-layers.png"))
