@@ -26,10 +26,10 @@ from collections.abc import Sequence
 
 import numpy as np
 import pymunk
+from pymunk._chipmunk import lib as _chipmunk
 
-from pfnav.robot.drive import DiffDrive, limit
+from pfnav.robot.drive import DiffDrive
 from pfnav.soccer.field import BALL_RADIUS, outline
-from pfnav.units import wrap
 
 #: Collision types.
 WALL, BALL, ROBOT = 1, 2, 3
@@ -68,6 +68,14 @@ AWAY_FROM_BALL_M = 0.15
 #: reaches 3.1 mm (tests/soccer/test_physics.py).
 TOLERANCE = 0.006
 
+# Chipmunk's functions that pymunk's properties and ``Space.step`` call (``Physics.step``).
+_STEP = _chipmunk.cpSpaceStep
+_ANGLE = _chipmunk.cpBodyGetAngle
+_POSITION = _chipmunk.cpBodyGetPosition
+_VELOCITY = _chipmunk.cpBodyGetVelocity
+_SET_VELOCITY = _chipmunk.cpBodySetVelocity
+_SET_TURN = _chipmunk.cpBodySetAngularVelocity
+
 
 class Physics:
     """The walls, the ball and the robots (blue 0–2, then yellow 3–5) in a pymunk space.
@@ -94,7 +102,14 @@ class Physics:
         self.controls: list[pymunk.Body] = []
         self.shapes: dict[pymunk.Shape, int] = {}
         self._add_robots(robots, first)
-        self.wheels = np.zeros((robots, 2))
+        self._wheels = [0.0] * (2 * robots)  # the wheels now, left and right a robot
+        # What a tick reads and sets, as Chipmunk's pointers (``step``): each robot's body
+        # and control body, the ball, the space; the limits of ``drive.limit``.
+        self._pointers = [(b._body, c._body) for b, c in zip(self.bodies, self.controls)]
+        self._ball = self.ball._body
+        self._space = space._space
+        self._top = self.robot.max_speed
+        self._change = self.robot.max_accel * self.dt
         #: Robot–robot touches as they begin (tick, a, b, at fault: a, b or −1 for both,
         #: away from the ball: both centres farther than AWAY_FROM_BALL_M from the ball's
         #: as it began); a pair that touches again within DEBOUNCE_S of parting counts once.
@@ -212,53 +227,85 @@ class Physics:
             control.velocity, control.angular_velocity = (0.0, 0.0), 0.0
         self.ball.position = (float(ball[0]), float(ball[1]))
         self.ball.velocity = (float(ball_velocity[0]), float(ball_velocity[1]))
-        self.wheels[:] = 0.0
+        self._wheels[:] = [0.0] * len(self._wheels)
         self._apart.clear()  # carried, not driven: the next touch is a new one
         for body in self.bodies + [self.ball]:
             self.space.reindex_shapes_for_body(body)
 
     def step(self, commands) -> None:
         """One tick: the wheel commands (robots × 2, left and right, m/s) held to the
-        robot's limits, then ``substeps`` steps of the engine."""
-        robot, dt = self.robot, self.dt
-        track = robot.track
-        wheels = self.wheels
-        speeds = []
-        for k in range(len(self.bodies)):
-            left, right = limit(float(commands[k][0]), float(commands[k][1]),
-                                wheels[k, 0], wheels[k, 1], robot, dt)
-            wheels[k, 0], wheels[k, 1] = left, right
-            speeds.append((0.5 * (left + right), (right - left) / track))
-        # The control bodies move along the chord of each robot's arc over the tick (the
-        # heading θ + ω dt / 2): set once a tick, not once a substep, for speed.
-        for body, control, (v, omega) in zip(self.bodies, self.controls, speeds):
-            a = body.angle + 0.5 * omega * dt
-            control.velocity = (v * math.cos(a), v * math.sin(a))
-            control.angular_velocity = omega
+        robot's limits (``drive.limit``'s arithmetic, inline), then ``substeps`` steps of
+        the engine.
+
+        The bodies are read and set, and the engine stepped, through Chipmunk's own
+        functions (``pymunk._chipmunk.lib``, what pymunk's properties and ``Space.step``
+        call, without their Python layers: the same calls on the same numbers, so the same
+        bits). ``Space.step``'s own work around the call is for bodies and shapes added or
+        removed while it runs and post-step callbacks, which this space never has."""
+        dt = self.dt
+        top, change, track = self._top, self._change, self.robot.track
+        wheels = self._wheels
+        get_angle, set_velocity, set_turn = _ANGLE, _SET_VELOCITY, _SET_TURN
+        cos, sin = math.cos, math.sin
+        for k, (body, control) in enumerate(self._pointers):
+            left, right = float(commands[k][0]), float(commands[k][1])
+            most = max(abs(left), abs(right))  # drive.held
+            if most > top:
+                scale = top / most
+                left, right = left * scale, right * scale
+            last_left, last_right = wheels[2 * k], wheels[2 * k + 1]
+            dl = left - last_left
+            dr = right - last_right
+            biggest = max(abs(dl), abs(dr))
+            if biggest > change:
+                scale = change / biggest
+                left = last_left + dl * scale
+                right = last_right + dr * scale
+            wheels[2 * k], wheels[2 * k + 1] = left, right
+            v, omega = 0.5 * (left + right), (right - left) / track
+            # The control body moves along the chord of the robot's arc over the tick (the
+            # heading θ + ω dt / 2): set once a tick, not once a substep, for speed.
+            a = get_angle(body) + 0.5 * omega * dt
+            set_velocity(control, (v * cos(a), v * sin(a)))
+            set_turn(control, omega)
         h = dt / self.substeps
-        ball = self.ball
+        ball = self._ball
         slow = self.rolling * h
-        step = self.space.step
-        for _ in range(self.substeps):
-            step(h)
-            bvx, bvy = ball.velocity
-            s = math.hypot(bvx, bvy)
-            if s > 0.0:
-                kept = (s - slow) / s
-                ball.velocity = (bvx * kept, bvy * kept) if kept > 0.0 else (0.0, 0.0)
+        space = self._space
+        step, get_velocity, hypot = _STEP, _VELOCITY, math.hypot
+        self.space._locked = True  # as Space.step has it: an add in a callback waits
+        try:
+            for _ in range(self.substeps):
+                step(space, h)
+                bv = get_velocity(ball)
+                bvx, bvy = bv.x, bv.y
+                s = hypot(bvx, bvy)
+                if s > 0.0:
+                    kept = (s - slow) / s
+                    set_velocity(ball, (bvx * kept, bvy * kept) if kept > 0.0 else (0.0, 0.0))
+        finally:
+            self.space._locked = False
         self.tick += 1
 
     def state(self) -> tuple[list[tuple[float, float, float]], tuple[float, float],
                              tuple[float, float]]:
-        """The robots' poses [(x, y, θ), ...] (θ in (−π, π]), the ball's position and its
-        velocity, as plain floats."""
+        """The robots' poses [(x, y, θ), ...] (θ in (−π, π], ``units.wrap``'s formula),
+        the ball's position and its velocity, as plain floats."""
+        get_position, get_angle = _POSITION, _ANGLE
+        atan2, sin, cos = math.atan2, math.sin, math.cos
         poses = []
-        for b in self.bodies:
-            x, y = b.position
-            poses.append((x, y, wrap(b.angle)))
-        ball = self.ball
-        (bx, by), (vx, vy) = ball.position, ball.velocity
-        return poses, (bx, by), (vx, vy)
+        for body, _ in self._pointers:
+            p = get_position(body)
+            a = get_angle(body)
+            poses.append((p.x, p.y, atan2(sin(a), cos(a))))
+        ball = self._ball
+        p, v = _POSITION(ball), _VELOCITY(ball)
+        return poses, (p.x, p.y), (v.x, v.y)
+
+    @property
+    def wheels(self) -> np.ndarray:
+        """The wheel speeds now (robots × 2, left and right, m/s), as held to the limits."""
+        return np.array(self._wheels).reshape(-1, 2)
 
     def velocities(self) -> list[tuple[float, float, float]]:
         """Each robot's velocity (vx, vy, m/s) and turn rate (ω, rad/s)."""
