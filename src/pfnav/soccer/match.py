@@ -67,6 +67,24 @@ def _frame(t, poses, ball, speeds, ball_speed, score, team: int, left: bool) -> 
                      (mine, theirs))
 
 
+def _plain(wheels) -> list[tuple[float, float]] | None:
+    """A team's three wheel pairs where they are what every strategy gives (a list or
+    tuple of three pairs of finite Python floats): as tuples, checked without NumPy; None
+    for anything else, which ``Game.tick`` checks through NumPy."""
+    if (type(wheels) is not list and type(wheels) is not tuple) or len(wheels) != 3:
+        return None
+    out = []
+    for pair in wheels:
+        if (type(pair) is not tuple and type(pair) is not list) or len(pair) != 2:
+            return None
+        left, right = pair
+        if type(left) is not float or type(right) is not float or not (
+                math.isfinite(left) and math.isfinite(right)):
+            return None
+        out.append((left, right))
+    return out
+
+
 class Game:
     """A match one tick at a time: ``tick()`` asks both strategies for their commands (any
     robot's may be given instead: a learner's, in ``envs``), steps the physics and judges.
@@ -149,14 +167,18 @@ class Game:
             frame = _frame(t, seen, seen_ball, speeds, seen_ball_v, self.score, team,
                            left=(team == self.left_team))
             wheels = self.teams[team].act(frame)
-            try:  # one cheap check of the three commands: never a NaN into the physics
-                given_wheels = np.asarray(wheels, dtype=float)
-                good = given_wheels.shape == (3, 2) and bool(np.isfinite(given_wheels).all())
-            except (TypeError, ValueError):
-                good = False
-            if not good:
-                raise self._bad_wheels(team, wheels)
-            commands.extend(map(tuple, given_wheels.tolist()))
+            pairs = _plain(wheels)
+            if pairs is None:
+                try:  # one check of the three commands: never a NaN into the physics
+                    given_wheels = np.asarray(wheels, dtype=float)
+                    good = given_wheels.shape == (3, 2) and bool(
+                        np.isfinite(given_wheels).all())
+                except (TypeError, ValueError):
+                    good = False
+                if not good:
+                    raise self._bad_wheels(team, wheels)
+                pairs = list(map(tuple, given_wheels.tolist()))
+            commands.extend(pairs)
         if given:
             for k, w in given.items():
                 commands[k] = (float(w[0]), float(w[1]))
@@ -165,9 +187,9 @@ class Game:
         self.commands = commands
         last = self.poses
         poses, ball, ball_v = self.poses, self.ball, self.ball_velocity = physics.state()
-        for k in range(6):
-            self.distance[k] += math.hypot(poses[k][0] - last[k][0],
-                                           poses[k][1] - last[k][1])
+        distance, hypot = self.distance, math.hypot
+        for k, (p, q) in enumerate(zip(poses, last)):
+            distance[k] += hypot(p[0] - q[0], p[1] - q[1])
         if ball_v[0] * ball_v[0] + ball_v[1] * ball_v[1] < self.referee.stuck_speed ** 2:
             self.slow += 1
         self.ticks += 1

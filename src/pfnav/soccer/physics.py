@@ -30,6 +30,7 @@ from pymunk._chipmunk import lib as _chipmunk
 
 from pfnav.robot.drive import DiffDrive
 from pfnav.soccer.field import BALL_RADIUS, outline
+from pfnav.units import wrap
 
 #: Collision types.
 WALL, BALL, ROBOT = 1, 2, 3
@@ -289,15 +290,13 @@ class Physics:
 
     def state(self) -> tuple[list[tuple[float, float, float]], tuple[float, float],
                              tuple[float, float]]:
-        """The robots' poses [(x, y, θ), ...] (θ in (−π, π], ``units.wrap``'s formula),
+        """The robots' poses [(x, y, θ), ...] (θ in (−π, π]),
         the ball's position and its velocity, as plain floats."""
         get_position, get_angle = _POSITION, _ANGLE
-        atan2, sin, cos = math.atan2, math.sin, math.cos
         poses = []
         for body, _ in self._pointers:
             p = get_position(body)
-            a = get_angle(body)
-            poses.append((p.x, p.y, atan2(sin(a), cos(a))))
+            poses.append((p.x, p.y, wrap(get_angle(body))))
         ball = self._ball
         p, v = _POSITION(ball), _VELOCITY(ball)
         return poses, (p.x, p.y), (v.x, v.y)
