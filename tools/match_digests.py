@@ -38,7 +38,7 @@ import toolargs  # beside this script: its folder is first on the path
 
 from pfnav.bench.match import match_seed
 from pfnav.errors import PfnavError
-from pfnav.soccer.match import MatchConfig, MatchResult, play
+from pfnav.soccer.match import MatchConfig, MatchResult, TickRecord, play
 from pfnav.soccer.teams import make
 
 #: The pairings played by default (A blue, B yellow).
@@ -51,6 +51,7 @@ def digest(result: MatchResult) -> str:
     """A match's record and outcome hashed (sha256, the first 16 hex digits)."""
     h = hashlib.sha256()
     t = result.ticks
+    assert isinstance(t, TickRecord)  # ``play`` keeps one
     n = len(t)
     for a in (t.times[:n], t.poses[:n], t.balls[:n], t.wheels[:n], t.scores[:n]):
         h.update(np.ascontiguousarray(a).tobytes())
