@@ -16,7 +16,11 @@ def wrap(angle: float) -> float:
     >>> round(wrap(2.5 * math.pi), 12)
     1.570796326795
     """
-    return math.atan2(math.sin(angle), math.cos(angle))
+    return _atan2(_sin(angle), _cos(angle))
+
+
+# ``wrap`` runs some twenty times a match tick: its three functions bound once.
+_atan2, _sin, _cos = math.atan2, math.sin, math.cos
 
 
 def wrap_array(angles) -> np.ndarray:

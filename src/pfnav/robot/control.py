@@ -72,19 +72,31 @@ class Steering:
     def speed(self, x, y, bx, by, e, nearest, following, approaching, dodging) -> float:
         """The speed (m/s, ≥ 0) at (x, y) with the ball at (bx, by), heading error ``e``,
         the nearest robot at ``nearest`` (m); on an escape path, an approach or a dodge."""
-        speed = self.cruise * max(0.0, math.cos(e))
+        # Each min and max of two written out, with the choices they make (max(a, b) is a
+        # unless b > a; min(a, b) a unless b < a): this runs for every Navigator step.
+        c = math.cos(e)
+        speed = self.cruise * (c if c > 0.0 else 0.0)
         if dodging:
             return speed
-        accel = self._accel
+        accel, sqrt = self._accel, math.sqrt
         to_goal = math.hypot(bx - x, by - y)
-        speed = min(speed, math.sqrt(accel * max(to_goal - self._half, 0.0))
-                    + self._ball_creep)
+        gap = to_goal - self._half
+        cap = sqrt(accel * (0.0 if 0.0 > gap else gap)) + self._ball_creep
+        if cap < speed:
+            speed = cap
         if following:
-            speed = min(speed, self._walk)
+            if self._walk < speed:
+                speed = self._walk
         elif approaching:
-            near = max(0.0, to_goal - self._spiral)
-            speed = min(speed, self._approach + math.sqrt(accel * near))
+            near = to_goal - self._spiral
+            cap = self._approach + sqrt(accel * (near if near > 0.0 else 0.0))
+            if cap < speed:
+                speed = cap
         room = nearest - self._contact
         if room < self.d0:
-            speed = min(speed, max(self._crowd_creep, math.sqrt(self.brake * max(room, 0.0))))
+            cap = sqrt(self.brake * (0.0 if 0.0 > room else room))
+            if not cap > self._crowd_creep:  # max(creep, cap): creep unless cap > creep
+                cap = self._crowd_creep
+            if cap < speed:
+                speed = cap
         return speed

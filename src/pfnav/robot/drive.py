@@ -91,7 +91,9 @@ def wheels(v: float, omega: float, track: float) -> tuple[float, float]:
 def held(left: float, right: float, top: float) -> tuple[float, float]:
     """Wheel speeds of at most ``top`` each: both scaled by one factor where one is
     over, so that the arc's curvature is kept."""
-    most = max(abs(left), abs(right))
+    most, other = abs(left), abs(right)
+    if other > most:  # max(most, other), written out: this runs a dozen times a tick
+        most = other
     if most > top:
         scale = top / most
         return left * scale, right * scale
@@ -107,7 +109,9 @@ def limit(left: float, right: float, last_left: float, last_right: float,
     step = robot.max_accel * dt
     dl = left - last_left
     dr = right - last_right
-    biggest = max(abs(dl), abs(dr))
+    biggest, other = abs(dl), abs(dr)
+    if other > biggest:
+        biggest = other
     if biggest > step:
         scale = step / biggest
         left = last_left + dl * scale

@@ -65,13 +65,14 @@ class Field:
         comes closer, else None."""
         centres = list(flat)
         margins = None
+        hypot = math.hypot
         if speeds is not None:
             vrx, vry = v * math.cos(theta), v * math.sin(theta)
             if self.relative_velocity:
                 margins = []
                 for k in range(0, len(flat), 2):
                     ox, oy = flat[k] - x, flat[k + 1] - y
-                    r = math.hypot(ox, oy)
+                    r = hypot(ox, oy)
                     closing = ((vrx - speeds[k]) * ox + (vry - speeds[k + 1]) * oy) / r \
                         if r > 0.0 else 0.0
                     margins.append(closing * closing / (2.0 * self.brake) if closing > 0.0
@@ -83,12 +84,18 @@ class Field:
                 dv2 = dvx * dvx + dvy * dvy
                 if dv2 > 0.0:
                     t = -((flat[k] - x) * dvx + (flat[k + 1] - y) * dvy) / dv2
-                    t = min(max(t, 0.0), horizon)
+                    # min(max(t, 0.0), horizon) written out (the same choices, NaN too).
+                    if 0.0 > t:
+                        t = 0.0
+                    if horizon < t:
+                        t = horizon
                     centres[k] += ovx * t
                     centres[k + 1] += ovy * t
         nearest = math.inf
         for k in range(0, len(centres), 2):
-            nearest = min(nearest, math.hypot(x - centres[k], y - centres[k + 1]))
+            d = hypot(x - centres[k], y - centres[k + 1])
+            if d < nearest:  # min(nearest, d)
+                nearest = d
         return centres, nearest, margins
 
     #: The field alone keeps nothing: it is the "none" approach method too

@@ -322,7 +322,9 @@ class Navigator:
         # 4. Heading control with two faces; 5. the speed.
         steer = self._steer
         e = steer.face(wrap(math.atan2(fy, fx) - theta))
-        omega = max(-self._max_omega, min(self._max_omega, self.turn_gain * e))
+        top, omega = self._max_omega, self.turn_gain * e
+        omega = omega if omega < top else top  # min(top, ω): top unless ω < top (NaN: top)
+        omega = omega if omega > -top else -top  # max(−top, ω)
         speed = steer.speed(x, y, bx, by, e, nearest, follow is not None,
                             approach is not None, threat is not None)
         left, right = wheels(speed if steer.forward else -speed, omega, self.robot.track)

@@ -250,14 +250,18 @@ class Physics:
         cos, sin = math.cos, math.sin
         for k, (body, control) in enumerate(self._pointers):
             left, right = float(commands[k][0]), float(commands[k][1])
-            most = max(abs(left), abs(right))  # drive.held
+            most, other = abs(left), abs(right)  # drive.held
+            if other > most:
+                most = other
             if most > top:
                 scale = top / most
                 left, right = left * scale, right * scale
             last_left, last_right = wheels[2 * k], wheels[2 * k + 1]
             dl = left - last_left
             dr = right - last_right
-            biggest = max(abs(dl), abs(dr))
+            biggest, other = abs(dl), abs(dr)
+            if other > biggest:
+                biggest = other
             if biggest > change:
                 scale = change / biggest
                 left = last_left + dl * scale

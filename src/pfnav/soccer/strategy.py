@@ -126,8 +126,11 @@ def drive_at(pose: Pose, target: Point, speed: float, robot: DiffDrive,
     forward = abs(error) <= 0.5 * math.pi
     e = error if forward else wrap(error - math.pi)
     top = 2.0 * robot.max_speed / robot.track
-    omega = max(-top, min(top, gain * e))
-    v = speed * max(0.0, math.cos(e)) * (1.0 if forward else -1.0)
+    omega = gain * e
+    omega = omega if omega < top else top  # min(top, ω), max(−top, ω), written out
+    omega = omega if omega > -top else -top
+    c = math.cos(e)
+    v = speed * (c if c > 0.0 else 0.0) * (1.0 if forward else -1.0)  # max(0, cos e)
     left, right = wheels(v, omega, robot.track)
     return held(left, right, robot.max_speed)
 
