@@ -12,6 +12,12 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "pfnav"
 NAMEDTUPLE_API = frozenset({"_replace", "_asdict", "_fields", "_make"})
 #: Whose private names a method may read: its own object and its own class.
 OWN = frozenset({"self", "cls"})
+#: A third party's handles that have no public accessor, read only where named: pymunk's
+#: Chipmunk pointers, through which the match physics reads, sets and steps its bodies
+#: (issue 31: pymunk's Python properties and ``Space.step`` were a third of its tick;
+#: ``tests/soccer/test_tick_speed.py`` holds the two paths to the same bits).
+FOREIGN = {"soccer/physics.py": frozenset({"b._body", "c._body", "self.ball._body",
+                                           "space._space"})}
 
 
 def private_reaches(tree: ast.AST) -> list[tuple[int, str]]:
@@ -35,9 +41,11 @@ def private_reaches(tree: ast.AST) -> list[tuple[int, str]]:
 def test_no_module_reaches_into_anothers_private_names():
     found = {}
     for path in sorted(SRC.rglob("*.py")):
-        hits = private_reaches(ast.parse(path.read_text(encoding="utf-8")))
+        where = str(path.relative_to(SRC))
+        hits = [hit for hit in private_reaches(ast.parse(path.read_text(encoding="utf-8")))
+                if hit[1] not in FOREIGN.get(where, ())]
         if hits:
-            found[str(path.relative_to(SRC))] = hits
+            found[where] = hits
     assert found == {}
 
 

@@ -22,10 +22,10 @@ import time
 import numpy as np
 
 from pfnav import checks
-from pfnav.errors import cut
 from pfnav.robot.drive import DiffDrive
 from pfnav.soccer import placement
 from pfnav.soccer.camera import Camera
+from pfnav.soccer.commands import checked
 from pfnav.soccer.field import (
     CENTRE,
     FREE_BALL_X,
@@ -65,24 +65,6 @@ def _frame(t, poses, ball, speeds, ball_speed, score, team: int, left: bool) -> 
                      [(-u, -v) for u, v in speeds[own]], [(-u, -v) for u, v in speeds[opp]],
                      (LENGTH - ball[0], WIDTH - ball[1]), (-ball_speed[0], -ball_speed[1]),
                      (mine, theirs))
-
-
-def _plain(wheels) -> list[tuple[float, float]] | None:
-    """A team's three wheel pairs where they are what every strategy gives (a list or
-    tuple of three pairs of finite Python floats): as tuples, checked without NumPy; None
-    for anything else, which ``Game.tick`` checks through NumPy."""
-    if (type(wheels) is not list and type(wheels) is not tuple) or len(wheels) != 3:
-        return None
-    out = []
-    for pair in wheels:
-        if (type(pair) is not tuple and type(pair) is not list) or len(pair) != 2:
-            return None
-        left, right = pair
-        if type(left) is not float or type(right) is not float or not (
-                math.isfinite(left) and math.isfinite(right)):
-            return None
-        out.append((left, right))
-    return out
 
 
 class Game:
@@ -166,19 +148,8 @@ class Game:
         for team in (0, 1):
             frame = _frame(t, seen, seen_ball, speeds, seen_ball_v, self.score, team,
                            left=(team == self.left_team))
-            wheels = self.teams[team].act(frame)
-            pairs = _plain(wheels)
-            if pairs is None:
-                try:  # one check of the three commands: never a NaN into the physics
-                    given_wheels = np.asarray(wheels, dtype=float)
-                    good = given_wheels.shape == (3, 2) and bool(
-                        np.isfinite(given_wheels).all())
-                except (TypeError, ValueError):
-                    good = False
-                if not good:
-                    raise self._bad_wheels(team, wheels)
-                pairs = list(map(tuple, given_wheels.tolist()))
-            commands.extend(pairs)
+            spec = self.config.blue if team == 0 else self.config.yellow
+            commands.extend(checked(self.teams[team].act(frame), team, spec))
         if given:
             for k, w in given.items():
                 commands[k] = (float(w[0]), float(w[1]))
@@ -212,34 +183,6 @@ class Game:
         self.commands = [tuple(c) for c in commands]
         self.poses, self.ball, self.ball_velocity = physics.state()
         self._view = None
-
-    def _bad_wheels(self, team: int, wheels) -> checks.ScenarioError:
-        """The error for a team's ``act()`` that did not give 3 pairs of finite wheel speeds:
-        it names the strategy and the first robot whose pair is wrong."""
-        spec = self.config.blue if team == 0 else self.config.yellow
-        what = f"the strategy '{cut(spec, 80)}'"
-        try:
-            count = len(wheels)
-        except TypeError:
-            count = -1
-        if count != 3 or isinstance(wheels, (str, bytes)):
-            got = f"{count} commands" if count >= 0 and not isinstance(wheels, (str, bytes)) \
-                else checks.show(wheels)
-            return checks.ScenarioError(f"{what}: act() returned {got} for 3 robots; expected "
-                                        "3 pairs of wheel speeds (m/s)", key=TEAMS[team])
-        for k, pair in enumerate(wheels):
-            try:
-                left, right = (float(v) for v in pair)
-                if math.isfinite(left) and math.isfinite(right):
-                    continue
-            except (TypeError, ValueError):
-                pass
-            return checks.ScenarioError(f"{what}: act() gave robot {TEAMS[team]}{k} the wheel "
-                                        f"speeds {checks.show(pair)}; expected 2 finite "
-                                        "numbers (m/s)", key=TEAMS[team])
-        return checks.ScenarioError(f"{what}: act() returned {checks.show(wheels)}; "
-                                    "expected 3 pairs of finite wheel speeds (m/s)",
-                                    key=TEAMS[team])
 
     def settle(self, call: str | None) -> None:
         """Act on the referee's call (and half time): the score, the foul, each team's

@@ -242,7 +242,8 @@ class Physics:
         functions (``pymunk._chipmunk.lib``, what pymunk's properties and ``Space.step``
         call, without their Python layers: the same calls on the same numbers, so the same
         bits). ``Space.step``'s own work around the call is for bodies and shapes added or
-        removed while it runs and post-step callbacks, which this space never has."""
+        removed while it runs and post-step callbacks, which this space never has: its
+        callbacks (``_contact``, ``_separate``) only read."""
         dt = self.dt
         top, change, track = self._top, self._change, self.robot.track
         wheels = self._wheels
@@ -278,18 +279,14 @@ class Physics:
         slow = self.rolling * h
         space = self._space
         step, get_velocity, hypot = _STEP, _VELOCITY, math.hypot
-        self.space._locked = True  # as Space.step has it: an add in a callback waits
-        try:
-            for _ in range(self.substeps):
-                step(space, h)
-                bv = get_velocity(ball)
-                bvx, bvy = bv.x, bv.y
-                s = hypot(bvx, bvy)
-                if s > 0.0:
-                    kept = (s - slow) / s
-                    set_velocity(ball, (bvx * kept, bvy * kept) if kept > 0.0 else (0.0, 0.0))
-        finally:
-            self.space._locked = False
+        for _ in range(self.substeps):
+            step(space, h)
+            bv = get_velocity(ball)
+            bvx, bvy = bv.x, bv.y
+            s = hypot(bvx, bvy)
+            if s > 0.0:
+                kept = (s - slow) / s
+                set_velocity(ball, (bvx * kept, bvy * kept) if kept > 0.0 else (0.0, 0.0))
         self.tick += 1
 
     def state(self) -> tuple[list[tuple[float, float, float]], tuple[float, float],
