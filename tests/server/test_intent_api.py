@@ -104,7 +104,8 @@ def test_the_strategies_are_listed_with_their_settings_and_ranges():
     got = client.get("/api/strategies")
     assert got.status_code == 200
     by_name = {s["name"]: s for s in got.json()}
-    assert set(by_name) == {"pfnav", "chaser", "idle", "univector"}
+    # the built-ins at least (other tests register strategies of their own with @strategy)
+    assert {"pfnav", "chaser", "idle", "univector"} <= set(by_name)
     far = next(s for s in by_name["pfnav"]["settings"] if s["name"] == "far")
     assert far == {"name": "far", "kind": "number", "default": 1.0, "min": 0.0, "max": 10.0}
     dodge = next(s for s in by_name["pfnav"]["settings"] if s["name"] == "dodge")
