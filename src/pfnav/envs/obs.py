@@ -17,6 +17,10 @@ SPEED = 1.198
 TURN = math.radians(1716.0)
 CLIP = 1.2
 DEAD = 0.05
+#: The bounds as the float32 observation compares them (``np.clip``'s cast of ±CLIP).
+_LOW, _HIGH = np.float32(-CLIP), np.float32(CLIP)
+#: The action dtypes read without a conversion.
+_FLOATS = (np.dtype(np.float32), np.dtype(np.float64))
 
 
 def pos(x: float, y: float) -> tuple[float, float]:
@@ -30,23 +34,28 @@ def unpos(u: float, v: float) -> tuple[float, float]:
 
 
 def clipped(values: list[float]) -> np.ndarray:
-    """The observation as float32, each value within ±CLIP."""
-    return np.clip(np.asarray(values, dtype=np.float32), -CLIP, CLIP)
+    """The observation as float32, each value within ±CLIP (``np.clip``'s values, by its two
+    ufuncs: ``np.clip`` itself is a Python layer over them, a few µs a call)."""
+    out = np.array(values, dtype=np.float32)
+    return np.minimum(np.maximum(out, _LOW, out=out), _HIGH, out=out)
 
 
 def wheels(action) -> tuple[float, float]:
     """An action (two values in [−1, 1]) as wheel speeds (m/s), the dead band stopped.
     Beyond ±1 (inf too) is clipped; NaN is a ValueError, not driven (it would make every
-    later observation and reward NaN)."""
-    given = np.asarray(action, dtype=float).reshape(2)
-    if np.isnan(given).any():
+    later observation and reward NaN). A float array of shape (2,), what a policy and the
+    action space give, is read as it is; anything else through ``np.asarray`` (the same
+    values: a float32 is exact as a float)."""
+    if type(action) is np.ndarray and action.shape == (2,) and action.dtype in _FLOATS:
+        a, b = action.tolist()
+    else:
+        a, b = np.asarray(action, dtype=float).reshape(2).tolist()
+    if a != a or b != b:
         raise ValueError(f"action: expected 2 wheel speeds in [-1, 1], not NaN (got "
-                         f"{given.tolist()})")
-    out = []
-    for a in np.clip(given, -1.0, 1.0):
-        v = float(a) * SPEED
-        out.append(0.0 if abs(v) < DEAD else v)
-    return out[0], out[1]
+                         f"{[a, b]})")
+    left = (-1.0 if a < -1.0 else 1.0 if a > 1.0 else a) * SPEED
+    right = (-1.0 if b < -1.0 else 1.0 if b > 1.0 else b) * SPEED
+    return (0.0 if abs(left) < DEAD else left), (0.0 if abs(right) < DEAD else right)
 
 
 def action(left: float, right: float) -> np.ndarray:

@@ -22,6 +22,7 @@ from gymnasium import spaces
 
 from pfnav import checks
 from pfnav.envs import obs as o
+from pfnav.envs.world import World
 from pfnav.robot.drive import DiffDrive
 from pfnav.robot.navigator import Navigator
 from pfnav.robot.simulate import ball_gap
@@ -45,6 +46,7 @@ class Wander:
     def __init__(self, rate_hz: float = 60.0, robot: DiffDrive | None = None):
         self.robot = DiffDrive() if robot is None else robot
         self.rng = np.random.default_rng(0)
+        #: Each robot's point and speed ((x, y), m/s), None before the first.
         self.targets: list = [None, None, None]
 
     def reset(self) -> None:
@@ -53,14 +55,22 @@ class Wander:
 
     def act(self, frame: TeamFrame) -> list[tuple[float, float]]:
         """Each robot toward its point; a new one within 5 cm of it."""
-        out = []
-        for k, pose in enumerate(frame.own):
-            t = self.targets[k]
-            if t is None or math.hypot(pose[0] - t[0], pose[1] - t[1]) < 0.05:
-                t = self.targets[k] = (float(self.rng.uniform(0.1, LENGTH - 0.1)),
-                                       float(self.rng.uniform(0.1, WIDTH - 0.1)),
-                                       float(self.rng.uniform(0.2, 0.8)))
-            out.append(drive_at(pose, (t[0], t[1]), t[2], self.robot))
+        return self.commands(frame.own)
+
+    def commands(self, own, agent: bool = False) -> list:
+        """``act`` from the team's poses alone (in its own view), which is all it reads;
+        with ``agent``, robot 0 is the learner's: its point is kept as before (the draws
+        stay in their order) but its command, which the learner's replaces, is None."""
+        out: list = []
+        targets, robot = self.targets, self.robot
+        for k, pose in enumerate(own):
+            t = targets[k]
+            if t is None or math.hypot(pose[0] - t[0][0], pose[1] - t[0][1]) < 0.05:
+                rng = self.rng
+                t = targets[k] = ((float(rng.uniform(0.1, LENGTH - 0.1)),
+                                   float(rng.uniform(0.1, WIDTH - 0.1))),
+                                  float(rng.uniform(0.2, 0.8)))
+            out.append(None if agent and k == 0 else drive_at(pose, t[0], t[1], robot))
         return out
 
 
@@ -162,19 +172,20 @@ class ReachEnv(gymnasium.Env):
         self.observation_space = spaces.Box(-o.CLIP, o.CLIP, (31,), np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
         self.game: Game | None = None
+        self._world: World | None = None
         self.ended = False
 
     def _observe(self) -> np.ndarray:
-        game = self.game
-        assert game is not None
+        world = self._world
+        assert world is not None
+        game, vel = world.game, world.velocities
         poses, (bx, by), (bvx, bvy) = game.poses, game.ball, game.ball_velocity
-        vel = game.physics.velocities()
         x, y, th = poses[0]
-        out = [*o.pos(bx, by), bvx / o.SPEED, bvy / o.SPEED, *o.pos(x, y), math.sin(th),
-               math.cos(th), vel[0][0] / o.SPEED, vel[0][1] / o.SPEED, vel[0][2] / o.TURN]
+        speed = o.SPEED
+        out = [*o.pos(bx, by), bvx / speed, bvy / speed, *o.pos(x, y), math.sin(th),
+               math.cos(th), vel[0][0] / speed, vel[0][1] / speed, vel[0][2] / o.TURN]
         for k in range(1, 6):
-            out += [*o.pos(poses[k][0], poses[k][1]), vel[k][0] / o.SPEED,
-                    vel[k][1] / o.SPEED]
+            out += [*o.pos(poses[k][0], poses[k][1]), vel[k][0] / speed, vel[k][1] / speed]
         return o.clipped(out)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -191,6 +202,7 @@ class ReachEnv(gymnasium.Env):
         self.game = Game(config, start=(poses, points[6], ball_v))
         for team in self.game.teams:
             team.rng = np.random.default_rng(int(rng.integers(2**62)))  # type: ignore[attr-defined]
+        self._world = World(self.game)
         self.steps = 0
         self.ended = False
         self._gap = gap(self.game.poses[0], self.game.ball)
@@ -198,15 +210,19 @@ class ReachEnv(gymnasium.Env):
 
     def step(self, action):
         """One frame with the agent's wheels (``ValueError`` for a NaN action)."""
-        game = ready(self)
-        wheels = o.wheels(action)
-        touches = len(game.physics.contacts)
-        call = game.tick({0: wheels})
+        ready(self)
+        world = self._world
+        assert world is not None
+        agent = o.wheels(action)
+        contacts = world.physics.contacts
+        touches = len(contacts)
+        call = world.step(agent)  # Game.tick({0: agent}), lean (envs/world.py)
         self.steps += 1
+        game = world.game
         now = gap(game.poses[0], game.ball)
         reward = 5.0 * (self._gap - now)
         self._gap = now
-        hit = any(0 in c[1:3] for c in game.physics.contacts[touches:])
+        hit = len(contacts) > touches and any(0 in c[1:3] for c in contacts[touches:])
         reached = now <= TOUCH
         terminated = reached or hit or call is not None and call.startswith("goal")
         if reached:
