@@ -23,6 +23,7 @@ from gymnasium import spaces
 from pfnav import checks
 from pfnav.envs import obs as o
 from pfnav.envs.reach import ready
+from pfnav.envs.world import velocities
 from pfnav.soccer.field import CENTRE, LENGTH
 from pfnav.soccer.match import Game, MatchConfig
 from pfnav.soccer.referee import GOAL_LEFT, GOAL_RIGHT
@@ -31,6 +32,8 @@ from pfnav.soccer.teams import make
 
 #: The episode's default length (steps), as registered (``max_episode_steps``).
 MAX_EPISODE_STEPS = 1200
+#: Who scored, by the referee's call (``info["goal"]``; None for any other call).
+_SCORER = {GOAL_RIGHT: "blue", GOAL_LEFT: "yellow"}
 
 
 def _potential(ball, agent) -> tuple[float, float]:
@@ -128,15 +131,17 @@ class MatchEnv(gymnasium.Env):
         game = self.game
         assert game is not None
         poses, (bx, by), (bvx, bvy) = game.poses, game.ball, game.ball_velocity
-        vel = game.physics.velocities()
-        out = [*o.pos(bx, by), bvx / o.SPEED, bvy / o.SPEED]
+        vel = velocities(game.physics)
+        speed, turn = o.SPEED, o.TURN
+        out = [*o.pos(bx, by), bvx / speed, bvy / speed]
         for k in range(3):
             x, y, th = poses[k]
-            out += [*o.pos(x, y), math.sin(th), math.cos(th), vel[k][0] / o.SPEED,
-                    vel[k][1] / o.SPEED, vel[k][2] / o.TURN]
+            vx, vy, w = vel[k]
+            out += [*o.pos(x, y), math.sin(th), math.cos(th), vx / speed, vy / speed,
+                    w / turn]
         for k in range(3, 6):
-            out += [*o.pos(poses[k][0], poses[k][1]), vel[k][0] / o.SPEED,
-                    vel[k][1] / o.SPEED, vel[k][2] / o.TURN]
+            vx, vy, w = vel[k]
+            out += [*o.pos(poses[k][0], poses[k][1]), vx / speed, vy / speed, w / turn]
         return o.clipped(out)
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
@@ -157,18 +162,21 @@ class MatchEnv(gymnasium.Env):
         game = ready(self)
         call = game.tick({0: o.wheels(action)})
         self.steps += 1
-        ball_gain, near = _potential(game.ball, game.poses[0])
-        reward = 2.0 * (ball_gain - self._last[0]) + 0.5 * (self._last[1] - near)
+        ball = game.ball
+        now = _potential(ball, game.poses[0])
+        reward = 2.0 * (now[0] - self._last[0]) + 0.5 * (self._last[1] - now[1])
         terminated = call in (GOAL_LEFT, GOAL_RIGHT)
         if terminated:
             reward += 10.0 if call == GOAL_RIGHT else -10.0
-        else:
+        elif call is not None or game.config.periods == 2:  # else settle() has nothing to do
             game.settle(call)  # a free ball: put down, play on
-        self._last = _potential(game.ball, game.poses[0])
+            if game.ball is not ball:  # put down elsewhere: the potential from there
+                now = _potential(game.ball, game.poses[0])
+        self._last = now
         truncated = not terminated and self.steps >= self.max_steps
         self.ended = terminated or truncated
-        info = {"goal": {GOAL_RIGHT: "blue", GOAL_LEFT: "yellow"}.get(call or "")}
-        return self._observe(), float(reward), bool(terminated), bool(truncated), info
+        return (self._observe(), float(reward), bool(terminated), bool(truncated),
+                {"goal": _SCORER.get(call)})
 
     def render(self):
         """The field from above (``render_mode="rgb_array"``); the agent in red."""
