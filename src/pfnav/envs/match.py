@@ -176,7 +176,7 @@ class MatchEnv(gymnasium.Env):
         truncated = not terminated and self.steps >= self.max_steps
         self.ended = terminated or truncated
         return (self._observe(), float(reward), bool(terminated), bool(truncated),
-                {"goal": _SCORER.get(call)})
+                {"goal": _SCORER.get(call or "")})
 
     def render(self):
         """The field from above (``render_mode="rgb_array"``); the agent in red."""
