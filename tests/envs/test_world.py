@@ -60,7 +60,12 @@ def test_a_nan_action_is_refused_in_every_form(given):
 
 
 def test_the_clipped_observation_is_np_clip_s():
-    values = [1.3, -1.3, 1.2, -1.2, 1.19999999, 0.5, -0.0, 1e9, -1e9, 1.2000000476837158]
-    got = o.clipped(values)
-    assert got.dtype == np.float32
-    assert got.tobytes() == np.clip(np.asarray(values, dtype=np.float32), -1.2, 1.2).tobytes()
+    edges = [1.3, -1.3, 1.2, -1.2, 1.19999999, 0.5, -0.0, 1e9, -1e9, 1.2000000476837158,
+             1.2 + 2e-16, -1.2000000476837158, 1.1999999284744263, 1.19999995]
+    rng = np.random.default_rng(0)
+    for values in [edges] + [list(rng.choice(edges + list(rng.uniform(-2, 2, 8)), 31))
+                             for _ in range(200)]:
+        got = o.clipped(values)
+        assert got.dtype == np.float32
+        expected = np.clip(np.asarray(values, dtype=np.float32), -1.2, 1.2)
+        assert got.tobytes() == expected.tobytes()

@@ -17,8 +17,6 @@ SPEED = 1.198
 TURN = math.radians(1716.0)
 CLIP = 1.2
 DEAD = 0.05
-#: The bounds as the float32 observation compares them (``np.clip``'s cast of ±CLIP).
-_LOW, _HIGH = np.float32(-CLIP), np.float32(CLIP)
 #: The action dtypes read without a conversion.
 _FLOATS = (np.dtype(np.float32), np.dtype(np.float64))
 
@@ -34,10 +32,11 @@ def unpos(u: float, v: float) -> tuple[float, float]:
 
 
 def clipped(values: list[float]) -> np.ndarray:
-    """The observation as float32, each value within ±CLIP (``np.clip``'s values, by its two
-    ufuncs: ``np.clip`` itself is a Python layer over them, a few µs a call)."""
-    out = np.array(values, dtype=np.float32)
-    return np.minimum(np.maximum(out, _LOW, out=out), _HIGH, out=out)
+    """The observation as float32, each value within ±CLIP: clipped as floats, then made
+    float32, which gives ``np.clip``'s values on the float32 array (rounding keeps the
+    order, and ±CLIP rounds to its bounds) in half its time."""
+    return np.array([CLIP if v > CLIP else -CLIP if v < -CLIP else v for v in values],
+                    dtype=np.float32)
 
 
 def wheels(action) -> tuple[float, float]:
