@@ -72,13 +72,14 @@ class World:
 
     def read(self) -> None:
         """The bodies' state into the game (``Physics.state()``'s) and ``velocities``."""
+        position, angle, velocity, turn = _position, _angle, _velocity, _turn
         poses, angles, speeds = [], [], []
         for b in self._robots:
-            p, a, v = _position(b), _angle(b), _velocity(b)
+            p, a, v = position(b), angle(b), velocity(b)
             angles.append(a)
             poses.append((p.x, p.y, wrap(a)))
-            speeds.append((v.x, v.y, _turn(b)))
-        p, v = _position(self._ball), _velocity(self._ball)
+            speeds.append((v.x, v.y, turn(b)))
+        p, v = position(self._ball), velocity(self._ball)
         game = self.game
         game.poses, game.ball, game.ball_velocity = poses, (p.x, p.y), (v.x, v.y)
         self.velocities, self._angles = speeds, angles
@@ -97,26 +98,27 @@ class World:
         # Physics.step: the wheels held to the robot's limits, the control bodies along
         # the chord of each arc, the engine's substeps with the ball's rolling friction.
         robot, dt, track = self.robot, self.dt, self.robot.track
-        wheels = self.wheels
-        angles = self._angles
+        wheels, angles = self.wheels, self._angles
+        set_velocity, set_turn, cos, sin = _set_velocity, _set_turn, math.cos, math.sin
         for k, control in enumerate(self._controls):
-            last = wheels[k]
-            left, right = limit(float(commands[k][0]), float(commands[k][1]), last[0],
-                                last[1], robot, dt)
+            last, command = wheels[k], commands[k]
+            left, right = limit(float(command[0]), float(command[1]), last[0], last[1],
+                                robot, dt)
             wheels[k] = (left, right)
             v, omega = 0.5 * (left + right), (right - left) / track
             a = angles[k] + 0.5 * omega * dt
-            _set_velocity(control, (v * math.cos(a), v * math.sin(a)))
-            _set_turn(control, omega)
+            set_velocity(control, (v * cos(a), v * sin(a)))
+            set_turn(control, omega)
         space, ball, h, slow = self._space, self._ball, self._h, self._slow
+        space_step, velocity, hypot = _space_step, _velocity, math.hypot
         for _ in range(self.substeps):
-            _space_step(space, h)
-            bv = _velocity(ball)
+            space_step(space, h)
+            bv = velocity(ball)
             bvx, bvy = bv.x, bv.y
-            s = math.hypot(bvx, bvy)
+            s = hypot(bvx, bvy)
             if s > 0.0:
                 kept = (s - slow) / s
-                _set_velocity(ball, (bvx * kept, bvy * kept) if kept > 0.0 else (0.0, 0.0))
+                set_velocity(ball, (bvx * kept, bvy * kept) if kept > 0.0 else (0.0, 0.0))
         self.physics.tick += 1
         game.commands = commands
         self.read()
