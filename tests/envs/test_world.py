@@ -30,7 +30,7 @@ def test_the_lean_step_is_the_game_tick(seed):
         assert world.game.ball_velocity == game.ball_velocity
         assert world.velocities == game.physics.velocities() == velocities(game.physics)
         assert world.physics.contacts == game.physics.contacts
-        assert world.wheels == [tuple(w) for w in game.physics.wheels.tolist()]
+        assert world.physics.wheels.tolist() == game.physics.wheels.tolist()
     assert world.physics.contacts  # robots touched: the callbacks ran in both
     assert world.game.ticks == game.ticks == world.physics.tick == 600
 

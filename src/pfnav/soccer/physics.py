@@ -76,6 +76,7 @@ _POSITION = _chipmunk.cpBodyGetPosition
 _VELOCITY = _chipmunk.cpBodyGetVelocity
 _SET_VELOCITY = _chipmunk.cpBodySetVelocity
 _SET_TURN = _chipmunk.cpBodySetAngularVelocity
+_TURN = _chipmunk.cpBodyGetAngularVelocity
 
 
 class Physics:
@@ -308,11 +309,13 @@ class Physics:
         return np.array(self._wheels).reshape(-1, 2)
 
     def velocities(self) -> list[tuple[float, float, float]]:
-        """Each robot's velocity (vx, vy, m/s) and turn rate (ω, rad/s)."""
+        """Each robot's velocity (vx, vy, m/s) and turn rate (ω, rad/s), read through
+        Chipmunk's own functions as :meth:`state` reads the poses."""
         out = []
-        for b in self.bodies:
-            vx, vy = b.velocity
-            out.append((vx, vy, b.angular_velocity))
+        get_velocity, get_turn = _VELOCITY, _TURN
+        for body, _ in self._pointers:
+            v = get_velocity(body)
+            out.append((v.x, v.y, get_turn(body)))
         return out
 
     def overlap(self) -> float:
