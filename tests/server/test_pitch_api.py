@@ -7,6 +7,7 @@ import json
 import math
 import threading
 
+import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 
@@ -186,9 +187,61 @@ def test_a_bad_upload_is_a_422_naming_what_is_wrong(scripted_record):
         assert status == 422 and words in detail, (body[:40], detail)
 
 
-def test_an_upload_over_the_guard_s_body_bound_is_413_unread():
-    r = client.post("/api/record", content=b"x" * (LIMITS["body_bytes"] + 1))
-    assert r.status_code == 413 and "at most" in r.json()["detail"]
+def test_an_upload_over_the_record_s_body_bound_is_413_unread():
+    for size in (LIMITS["record_bytes"] + 1, 1 << 30):  # a length declared, and streamed
+        body = b"x" * size if size < (1 << 30) else iter([b"x" * (1 << 20)] * 1025)
+        r = client.post("/api/record", content=body)
+        assert r.status_code == 413 and f"at most {LIMITS['record_bytes']}" in r.json()[
+            "detail"]
+
+
+def test_only_the_record_s_route_takes_more_than_the_guard_s_one_mib():
+    assert LIMITS["body_bytes"] == 1 << 20 < LIMITS["record_bytes"]
+    big = b"x" * (LIMITS["body_bytes"] + 1)
+    for path in ("/api/plan", "/api/field", "/api/load", "/api/teams", "/api/intent/field",
+                 "/api/record/", "/api/recordx"):
+        r = client.post(path, content=big, headers={"content-type": "application/json"})
+        assert r.status_code == 413 and f"at most {LIMITS['body_bytes']} " in r.json()[
+            "detail"], path
+
+
+def _long_record(scripted: bytes, ticks: int) -> bytes:
+    """A record of ``ticks`` ticks at 60 Hz: the scripted record's header and report around
+    robots and a ball wandering at random (every number at the 6 decimals a record writes,
+    so that it zips no better than a match's)."""
+    lines = scripted.split(b"\n")
+    head, report = json.loads(lines[0]), lines[-2]
+    head["seconds"] = ticks / 60.0
+    rng = np.random.default_rng(1)
+    walk = np.cumsum(rng.normal(0.0, 0.004, (ticks, 32)), axis=0)
+    poses = 0.65 + 0.5 * np.sin(walk[:, :18]).reshape(ticks, 6, 3)
+    ball, wheels = 0.65 + 0.5 * np.sin(walk[:, 18:20]), np.sin(walk[:, 20:]).reshape(ticks, 6, 2)
+    score = json.loads(lines[-3])["score"]  # the report's
+    out = [json.dumps(head).encode()]
+    for i in range(ticks):
+        out.append(json.dumps({
+            "t": round((i + 1) / 60.0, 6), "robots": np.round(poses[i], 6).tolist(),
+            "ball": np.round(ball[i], 6).tolist(), "wheels": np.round(wheels[i], 6).tolist(),
+            "score": score}, separators=(",", ":")).encode())
+    return b"\n".join([*out, report, b""])
+
+
+@pytest.mark.slow
+def test_a_record_of_the_longest_match_opens(scripted_record):
+    """A 600 s match's record (LIMITS["match_seconds"] at 60 Hz), gzipped as the page sends
+    it, is under the record's body bound and replays every tick; a tick more is refused."""
+    ticks = int(LIMITS["match_seconds"] * 60)
+    raw = _long_record(scripted_record.read_bytes(), ticks)
+    assert len(raw) <= live.MAX_RECORD_TEXT
+    zipped = gzip.compress(raw, 6)  # CompressionStream's level
+    assert LIMITS["body_bytes"] < len(zipped) <= LIMITS["record_bytes"]
+    r = client.post("/api/record", content=zipped)
+    assert r.status_code == 200, r.text[:300]
+    frames = r.json()["frames"]
+    assert len(frames) == ticks == live.MAX_REPLAY_TICKS and frames[-1]["t"] == 600.0
+    more = _long_record(scripted_record.read_bytes(), ticks + 1)
+    status, detail = _detail(gzip.compress(more, 6))
+    assert status == 422 and f"{ticks + 1} ticks" in detail
 
 
 def test_a_record_longer_than_the_longest_match_is_refused(monkeypatch, scripted_record):

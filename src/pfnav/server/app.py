@@ -22,13 +22,14 @@ FastAPI serves (``/openapi.json``, ``/docs``).
   dynamic window at a state (``intent``).
 
 Every request's work is bounded (``LIMITS``): robots, steps, grid cells, match length and
-ticks a message; a body of at most 1 MiB (``guard``), a record at most 16 MiB unzipped and
-one read at a time; a plan, a field or a run within a time budget, in a worker process
-(``work``); at most 4 live matches, their ticks played in a worker thread. Bad or over-bound
-input is a 422 with a message naming the key (never the input echoed back); nothing reads or
-writes a file on the server (a scenario comes as a mapping, never a path). Only the Host and
-Origin of the address it listens on are answered (``guard``), and a match's strategies are
-registered names only: no request makes the server import or call code of its choosing.
+ticks a message; a body of at most 1 MiB (``guard``), a record's at most 8 MiB sent (a 600 s
+match's is 2.4 to 4.5 MB gzipped), 16 MiB unzipped, and one read at a time; a plan, a field
+or a run within a time budget, in a worker process (``work``); at most 4 live matches, their
+ticks played in a worker thread. Bad or over-bound input is a 422 with a message naming the
+key (never the input echoed back); nothing reads or writes a file on the server (a scenario
+comes as a mapping, never a path). Only the Host and Origin of the address it listens on are
+answered (``guard``), and a match's strategies are registered names only: no request makes
+the server import or call code of its choosing.
 """
 
 from __future__ import annotations
@@ -116,7 +117,8 @@ def create_app(host: str = "127.0.0.1", port: int = 8000, *, pool: Pool | None =
     most = LIMITS["matches"] if matches is None else matches
     idle = LIMITS["idle_seconds"] if idle_s is None else idle_s
     app.state.pool, app.state.live = work, {"matches": 0}
-    app.add_middleware(Guard, host=host, port=port, max_body=LIMITS["body_bytes"])
+    app.add_middleware(Guard, host=host, port=port, max_body=LIMITS["body_bytes"],
+                       bodies={"/api/record": LIMITS["record_bytes"]})
 
     @app.exception_handler(BadInput)
     async def bad_input(request, exc: BadInput):

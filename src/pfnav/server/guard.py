@@ -10,12 +10,14 @@ most ``max_body`` bytes, before any route parses it.
   ``Origin`` is taken: browsers always send one, and a hijacking needs a browser; a
   script on this machine can reach the port anyway.
 - The body: a ``Content-Length`` over the bound, or more bytes than that streamed, is a
-  413 at once; nothing of it is parsed.
+  413 at once; nothing of it is parsed. The bound is ``max_body`` for every route but those
+  named in ``bodies`` (a path: its own bound, e.g. a match record's upload).
 """
 
 from __future__ import annotations
 
 import ipaddress
+from collections.abc import Mapping
 
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
@@ -43,13 +45,15 @@ def allowed(host: str, port: int) -> tuple[frozenset[str], frozenset[str]]:
 
 
 class Guard:
-    """The middleware (see the module): ``app`` behind it, served on ``host``:``port``."""
+    """The middleware (see the module): ``app`` behind it, served on ``host``:``port``; a
+    body of at most ``max_body`` bytes, or ``bodies[path]`` for the paths it names."""
 
     def __init__(self, app: ASGIApp, host: str = "127.0.0.1", port: int = 8000,
-                 max_body: int = 1 << 20):
+                 max_body: int = 1 << 20, bodies: Mapping[str, int] | None = None):
         self.app = app
         self.hosts, self.origins = allowed(host, port)
         self.max_body = max_body
+        self.bodies = dict(bodies or {})
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         """Check one request, then hand it on."""
@@ -73,11 +77,12 @@ class Guard:
             await _plain(send, 400, "this server answers only to the Host it listens on "
                          "(127.0.0.1, localhost, [::1] or --host, with the port)")
             return
+        most = self.bodies.get(scope.get("path", ""), self.max_body)
         declared = headers.get(b"content-length")
         if declared is not None and (not declared.strip().isdigit()
                                      or len(declared.strip()) > 18  # int() refuses 4,300
-                                     or int(declared) > self.max_body):
-            await _plain(send, 413, f"a body of at most {self.max_body} bytes")
+                                     or int(declared) > most):
+            await _plain(send, 413, f"a body of at most {most} bytes")
             return
         chunks: list[bytes] = []
         size = 0
@@ -87,8 +92,8 @@ class Guard:
                 return
             body = message.get("body", b"")
             size += len(body)
-            if size > self.max_body:
-                await _plain(send, 413, f"a body of at most {self.max_body} bytes")
+            if size > most:
+                await _plain(send, 413, f"a body of at most {most} bytes")
                 return
             chunks.append(body)
             if not message.get("more_body", False):

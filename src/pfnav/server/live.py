@@ -17,8 +17,9 @@ uploaded to be replayed.
   same gzipped, as the page sends it), read by ``pfnav replay``'s reader
   (``soccer.record.parse_record``: every check of a file), answered as the frames of
   the state messages' shape, so that the page draws and scrubs it as a live match. At
-  most the guard's body (1 MiB sent), ``MAX_RECORD_TEXT`` bytes once unzipped and
-  ``MAX_REPLAY_TICKS`` ticks; one record read at a time.
+  most ``LIMITS["record_bytes"]`` sent (8 MiB: the guard's bound for this route only; a
+  600 s match's record is about 13 MB, 2.4 to 4.5 MB gzipped), ``MAX_RECORD_TEXT`` bytes
+  once unzipped and ``MAX_REPLAY_TICKS`` ticks; one record read at a time.
 """
 
 from __future__ import annotations
@@ -54,7 +55,8 @@ MAX_MESSAGE = 1024
 #: The most ticks the page keeps and a record replays: the longest live match at 60 Hz.
 MAX_REPLAY_TICKS = int(LIMITS["match_seconds"] * 60)
 #: An uploaded record's text at most once unzipped (bytes): a record of MAX_REPLAY_TICKS
-#: ticks is about 13 MB (about 360 bytes a tick).
+#: ticks is about 13 MB (about 360 bytes a tick; the widest a tick's line can be written
+#: is about 410, 14.8 MB).
 MAX_RECORD_TEXT = 16 << 20
 _CX, _CY = field.CENTRE
 
@@ -355,7 +357,7 @@ def add_live(app: FastAPI, most: int, idle: float) -> None:
     @app.post("/api/record", openapi_extra={"requestBody": {"content": {
         "application/octet-stream": {"schema": {"type": "string", "format": "binary"}}},
         "required": True, "description": "A record's bytes (pfnav match --record), or the "
-        "same gzipped; at most 1 MiB sent."}})
+        "same gzipped; at most LIMITS['record_bytes'] (8 MiB) sent."}})
     async def record_route(request: Request) -> dict:
         """A match record replayed: its header, its report and every tick as a state
         message (``frames``), read as ``pfnav replay`` reads a file."""

@@ -39,6 +39,7 @@ from pfnav.scenarios.io import load_scenario
 LIMITS: dict[str, Any] = {"obstacles": 50, "max_steps": 20_000, "grid_cells": 120 * 120,
                           "path_points": 2_000, "match_seconds": 600, "ticks_per_message": 240,
                           "yaml_bytes": 256 * 1024, "rate_hz": 240, "body_bytes": 1 << 20,
+                          "record_bytes": 8 << 20,
                           "work_seconds": 5.0, "workers": 2, "matches": 4,
                           "idle_seconds": 300.0}
 

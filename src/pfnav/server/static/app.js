@@ -542,7 +542,7 @@ document.querySelectorAll(".speeds button").forEach((b) => b.addEventListener("c
 }));
 
 // A record (pfnav match --record) opened from the page: gzipped here unless it is already,
-// so that more of a match fits the server's 1 MiB body, and read by the server with
+// so that the longest match fits the server's 8 MiB bound for a record, and read with
 // pfnav replay's reader; its frames are state messages, drawn and scrubbed as a live one.
 async function openRecord(file) {
   let body = new Uint8Array(await file.arrayBuffer());
