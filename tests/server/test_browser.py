@@ -12,6 +12,12 @@ import pytest
 ARTEFACTS = Path(os.environ.get("PFNAV_ARTEFACTS", Path(__file__).parents[2] / "artefacts"))
 #: Set (to anything but "" or "0") where the browser tests must run: .ci/run sets it.
 REQUIRE = "PFNAV_REQUIRE_BROWSER"
+#: How long a browser test waits on the server's work (ms): a record read, a match's ticks,
+#: a field, on a loaded 2-core CI machine. A wait returns as soon as its condition holds,
+#: so a generous bound costs a passing test nothing.
+SERVER_MS = 30_000
+#: How long it waits on the page's own work (ms): a redraw after a click or a seek.
+PAGE_MS = 10_000
 
 
 def find_chromium(which=shutil.which, environ=os.environ):
@@ -39,7 +45,7 @@ def page(request):
         page = browser.new_page(viewport={"width": 1200, "height": 800})
         page.goto(server_url + "/")
         page.wait_for_function("window.pfnav.plans > 0 && window.pfnav.state.field !== null",
-                               timeout=30_000)
+                               timeout=2 * SERVER_MS)  # the first plan: imports, a worker
         yield page
         browser.close()
 
@@ -61,7 +67,7 @@ def _drag(page, start, end, steps=25):
         page.wait_for_timeout(16)
     page.mouse.up()
     page.wait_for_function("!window.pfnav.state.planBusy && window.pfnav.state.pendingSince"
-                           " === null", timeout=20_000)
+                           " === null", timeout=SERVER_MS)
 
 
 @pytest.mark.slow
@@ -99,7 +105,7 @@ def test_dragging_a_robot_moves_it_and_the_plan_follows(page):
 def test_switching_the_method_replans_and_a_screenshot_is_kept(page):
     page.select_option("#method", "subgoals")
     page.wait_for_function("document.querySelector('#outcome').textContent"
-                           ".startsWith('subgoals:')", timeout=20_000)
+                           ".startsWith('subgoals:')", timeout=SERVER_MS)
     assert not page.locator("#run-view").is_visible()  # one view at a time
     assert not page.locator("#match-view").is_visible()
     ARTEFACTS.mkdir(parents=True, exist_ok=True)
@@ -114,7 +120,7 @@ def test_a_live_match_plays_over_the_websocket(page):
     page.click("#speed4")
     page.click("#play")
     page.wait_for_function("parseFloat(document.querySelector('#clock').textContent) > 1.0",
-                           timeout=30_000)
+                           timeout=SERVER_MS)
     page.click("#pause")
     assert page.locator("#score").inner_text().startswith("blue ")
     assert "attacker" in page.locator("#roles").inner_text()
@@ -126,7 +132,7 @@ def test_a_simulated_run_plays_back(page):
     page.click("#run-speed4")
     page.click("#simulate")
     page.wait_for_function("document.querySelector('#run-outcome').textContent.length > 0",
-                           timeout=30_000)
+                           timeout=SERVER_MS)
     assert page.locator("#run-outcome").inner_text().split()[0] in (
         "reached", "collision", "local", "timeout")
     assert float(page.locator("#run-clock").inner_text().split()[0]) > 0.0

@@ -1,11 +1,15 @@
 """Each robot's intent drawn over the match view, and the teams picked, in a real browser:
 headless Chromium (Playwright) against the server on 127.0.0.1 (``static/intent.js``)."""
 
+import json
 import os
 from pathlib import Path
 
 import pytest
-from test_browser import find_chromium  # (its directory is on the path: no packages here)
+from test_browser import (  # (its directory is on the path: no packages here)
+    SERVER_MS,
+    find_chromium,
+)
 
 ARTEFACTS = Path(os.environ.get("PFNAV_ARTEFACTS", Path(__file__).parents[2] / "artefacts"))
 #: The pitch's pixels kept in the page under a name (every pixel: a thin arrow counts).
@@ -20,6 +24,12 @@ DIFF = """([a, b]) => {
   for (let k = 0; k < x.length; k += 4)
     if (x[k] !== y[k] || x[k + 1] !== y[k + 1] || x[k + 2] !== y[k + 2]) n++;
   return n / (x.length / 4);
+}"""
+
+#: A kept snapshot's pixel (r, g, b) at canvas point (px, py).
+PIXEL = """([name, px, py]) => {
+  const c = document.getElementById("pitch"), k = 4 * (Math.round(py) * c.width + Math.round(px));
+  return Array.from(window.snaps[name].slice(k, k + 3));
 }"""
 
 
@@ -52,7 +62,7 @@ def page(request):
         page = browser.new_page(viewport={"width": 1300, "height": 900})
         page.goto(server_url + "/")
         page.wait_for_selector("#yellow-name option[value=univector]", state="attached",
-                               timeout=30_000)
+                               timeout=2 * SERVER_MS)
         page.click("#tab-match")
         yield page
         browser.close()
@@ -69,12 +79,12 @@ def test_the_teams_are_picked_with_their_settings_and_a_bad_one_is_named(page):
     far.fill("99")
     far.dispatch_event("change")
     page.wait_for_function("document.querySelector('#teams-error').textContent.includes('far')",
-                           timeout=10_000)
+                           timeout=SERVER_MS)
     assert page.locator("#teams-error").inner_text().startswith("blue: ")
     far.fill("0.8")
     far.dispatch_event("change")
     page.wait_for_function("document.querySelector('#teams-error').textContent === ''",
-                           timeout=10_000)
+                           timeout=SERVER_MS)
     assert page.input_value("#blue") == "pfnav[far=0.8]"
     assert page.input_value("#yellow") == "univector"
     page.fill("#seconds", "20")
@@ -86,25 +96,31 @@ def test_clicking_a_robot_shows_its_field_and_the_layers_toggle(page):
     page.click("#speed4")
     page.click("#play")
     page.wait_for_function("parseFloat(document.querySelector('#clock').textContent) > 1.0",
-                           timeout=30_000)
+                           timeout=SERVER_MS)
     page.evaluate("window.earlier = window.pfnavIntent.lastState")
     page.wait_for_function("parseFloat(document.querySelector('#clock').textContent) > 2.5",
-                           timeout=30_000)
+                           timeout=SERVER_MS)
     page.click("#pause")
-    page.wait_for_timeout(500)  # the last answer in flight drawn
+    page.wait_for_function("window.pfnav.match.inflight === 0", timeout=SERVER_MS)
     state = page.evaluate("window.pfnavIntent.lastState")
     assert "20.0" not in page.locator("#clock").inner_text() and len(state["intent"]) == 6
     assert state["intent"][3]["role"] == "goalkeeper"  # yellow is univector, as picked
     pitch = Pitch(page)
     bare = pitch.snap()
     # Click the blue goalkeeper: its field is drawn over the whole pitch.
+    asks = []
+    page.on("request", lambda r: asks.append(r) if r.url.endswith("/api/intent/field") else 0)
     box = page.locator("#pitch").bounding_box()
     x, y = state["robots"][0][:2]
     px, py = page.evaluate(f"window.pfnav.matchView().toCanvas({x}, {y})")
     s = box["width"] / page.evaluate("document.querySelector('#pitch').width")
     page.mouse.click(box["x"] + px * s, box["y"] + py * s)
-    page.wait_for_function("window.pfnavIntent.field !== null", timeout=20_000)
+    page.wait_for_function("window.pfnavIntent.field !== null", timeout=SERVER_MS)
     assert page.evaluate("window.pfnavIntent.picked") == 0
+    # The window is asked with the state's ball velocity (the ball rolled out as it moves).
+    asked = json.loads(asks[0].post_data)
+    assert asked["ball"] == state["ball"] and len(state["ball_velocity"]) == 2
+    assert asked["ball_velocity"] == state["ball_velocity"]
     shown = pitch.snap()
     assert pitch.changed(bare, shown) > 0.5  # the heat map, where the pitch was plain
     ARTEFACTS.mkdir(parents=True, exist_ok=True)
@@ -124,17 +140,30 @@ def test_clicking_a_robot_shows_its_field_and_the_layers_toggle(page):
         if name != "approach" and any(me[name] is not None for me in state["intent"]):
             assert 0 < pitch.changed(before, after) < 0.1, name
     page.check("#layer-field")
-    page.wait_for_function("window.pfnavIntent.field !== null", timeout=20_000)
+    page.wait_for_function("window.pfnavIntent.field !== null", timeout=SERVER_MS)
+    # The field alone: drawn inside the walls, never over the corner triangles.
+    page.evaluate("window.pfnavRedraw()")
+    alone = pitch.snap()
+    assert pitch.changed(bare, alone) > 0.5
+    pitch_geometry = page.evaluate("window.pfnav.pitch")
+    c, (length, width) = pitch_geometry["corner"], (pitch_geometry["length"],
+                                                    pitch_geometry["width"])
+    for cx, cy, sx, sy in ((0, 0, 1, 1), (length, 0, -1, 1), (0, width, 1, -1),
+                           (length, width, -1, -1)):
+        x, y = cx + sx * 0.2 * c, cy + sy * 0.2 * c  # deep in the triangle, beyond the wall
+        px, py = page.evaluate(f"window.pfnav.matchView().toCanvas({x}, {y})")
+        assert page.evaluate(PIXEL, [alone, px, py]) == page.evaluate(PIXEL, [bare, px, py]), (
+            "the field drawn in the corner", x, y)
     # An earlier tick (as scrubbing back draws one): its own field is asked for and drawn.
     later = page.evaluate("window.pfnavIntent.field.data.u")
     page.evaluate("drawMatch(window.earlier)")
     page.wait_for_function("window.pfnavIntent.field && window.pfnavIntent.field.key === "
-                           "`0@${window.earlier.t}`", timeout=20_000)
+                           "`0@${window.earlier.t}`", timeout=SERVER_MS)
     assert page.evaluate("window.pfnavIntent.field.data.u") != later
     for name in ("window", "goal", "approach", "direction", "role"):
         page.check(f"#layer-{name}")
     page.evaluate("window.pfnavRedraw()")
     page.wait_for_function("window.pfnavIntent.field.key === `0@${window.pfnavIntent"
-                           ".lastState.t}`", timeout=20_000)
+                           ".lastState.t}`", timeout=SERVER_MS)
     page.wait_for_timeout(200)
     page.screenshot(path=str(ARTEFACTS / "intent-match-all-layers.png"))

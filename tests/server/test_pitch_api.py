@@ -30,8 +30,20 @@ POSES = [(0.3, 0.3, 0.0), (0.3, 1.0, 0.0), (0.6, 0.2, 0.0), (1.2, 0.2, 0.0), (1.
 START = (POSES, (1.4, 0.65), (1.5, 0.0))
 SCRIPTED = MatchConfig(seconds=5.5, blue="idle", yellow="idle")
 #: The keys of every state message, the match's before this issue and the referee's.
-STATE_KEYS = {"t", "robots", "ball", "score", "roles", "over", "referee", "events", "intent"}
+STATE_KEYS = {"t", "robots", "ball", "ball_velocity", "score", "roles", "over", "referee",
+              "events", "intent"}
 REFEREE_KEYS = {"state", "last", "left", "period", "seconds", "stuck_s", "area_s"}
+
+
+def test_each_state_carries_the_ball_s_velocity_as_the_physics_has_it():
+    game = Game(SCRIPTED, start=START)  # the ball rolled at 1.5 m/s toward yellow's goal
+    lock = threading.Lock()
+    state = live._play(game, 1, lock)
+    assert state["ball_velocity"] == list(game.ball_velocity)
+    assert 1.0 < state["ball_velocity"][0] <= 1.5 and abs(state["ball_velocity"][1]) < 1e-6
+    game.physics.ball.velocity = (0.25, -0.5)  # a ball turned: the next state says so
+    vx, vy = live._play(game, 1, lock)["ball_velocity"]
+    assert (vx, vy) == tuple(game.ball_velocity) and 0.1 < vx < 0.25 and -0.5 < vy < -0.3
 
 
 def _messages(game, k=1):
@@ -142,6 +154,7 @@ def test_an_uploaded_record_comes_back_as_state_messages(scripted_record):
     frames = data["frames"]
     assert len(frames) == len(ticks) == 330 and data["rate_hz"] == 60.0
     assert all(set(f) == STATE_KEYS - {"intent"} for f in frames)  # a record keeps no intent
+    assert all(f["ball_velocity"] is None for f in frames)  # nor the ball's velocity
     assert [f["robots"] for f in frames] == [t["robots"] for t in ticks]
     assert [f["score"] for f in frames] == [t["score"] for t in ticks]
     assert data["header"]["blue"] == "idle" and data["report"]["score"]["blue"] == 1

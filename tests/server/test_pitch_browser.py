@@ -6,7 +6,7 @@ an uploaded record replayed."""
 import math
 
 import pytest
-from test_browser import find_chromium
+from test_browser import PAGE_MS, SERVER_MS, find_chromium
 from test_pitch_api import SCRIPTED, START
 
 from pfnav.soccer import field
@@ -28,7 +28,8 @@ def page(request):
                                     args=["--no-sandbox", "--disable-gpu"])
         page = browser.new_page(viewport={"width": 1250, "height": 1000})
         page.goto(server_url + "/")
-        page.wait_for_function("window.pfnav.plans > 0 && window.pfnav.pitch", timeout=30_000)
+        page.wait_for_function("window.pfnav.plans > 0 && window.pfnav.pitch",
+                               timeout=2 * SERVER_MS)  # the first plan: imports, a worker
         yield page
         browser.close()
 
@@ -105,14 +106,14 @@ def _open(page, path):
     page.click("#tab-match")
     page.set_input_files("#record", str(path))
     page.wait_for_function("window.pfnav.match.source === 'record' && "
-                           "window.pfnav.match.frames.length > 0", timeout=10_000)
+                           "window.pfnav.match.frames.length > 0", timeout=SERVER_MS)
     page.click("#pause")
 
 
 def _seek(page, tick):
     page.evaluate(f"""() => {{ const s = document.getElementById("scrub");
         s.value = "{tick}"; s.dispatchEvent(new Event("input")); }}""")
-    page.wait_for_function(f"window.pfnav.match.shown === {tick}", timeout=5_000)
+    page.wait_for_function(f"window.pfnav.match.shown === {tick}", timeout=PAGE_MS)
 
 
 def test_the_timeline_lists_the_scripted_match_s_goal_and_foul(page, record):
@@ -127,7 +128,7 @@ def test_the_timeline_lists_the_scripted_match_s_goal_and_foul(page, record):
     assert page.locator("#timeline-bar .mark.foul").count() == 1
     # A click on the foul shows its tick: play stopped, the ghosts where the robots go.
     items.nth(1).click()
-    page.wait_for_function("window.pfnav.match.shown === 304", timeout=5_000)
+    page.wait_for_function("window.pfnav.match.shown === 304", timeout=PAGE_MS)
     assert page.locator("#referee").get_attribute("data-state") == "FREE_BALL"
     assert page.locator("#referee").inner_text().startswith("stop: free ball in Q1")
     ghost = page.evaluate("window.pfnav.match.frames[304].events[1].ball")
@@ -155,10 +156,10 @@ def test_scrubbing_back_shows_an_earlier_tick(page, record):
     assert _near(_pixel(page, "pitch", "matchView()", *early["ball"]), ball, 20)
     assert not _near(_pixel(page, "pitch", "matchView()", *late["ball"]), ball, 60)
     page.click("#step")
-    page.wait_for_function("window.pfnav.match.shown === 101", timeout=5_000)
+    page.wait_for_function("window.pfnav.match.shown === 101", timeout=PAGE_MS)
     page.click("#step-back")
     page.click("#step-back")
-    page.wait_for_function("window.pfnav.match.shown === 99", timeout=5_000)
+    page.wait_for_function("window.pfnav.match.shown === 99", timeout=PAGE_MS)
 
 
 def test_scrubbing_a_live_match_back_and_stepping_it_on(page):
@@ -167,9 +168,9 @@ def test_scrubbing_a_live_match_back_and_stepping_it_on(page):
     page.select_option("#blue-name", "idle")  # quick to build and to tick: the test is
     page.select_option("#yellow-name", "chaser")  # the page's
     page.click("#new-match")
-    page.wait_for_function("window.pfnav.match.shown > 45", timeout=20_000)
+    page.wait_for_function("window.pfnav.match.shown > 45", timeout=2 * SERVER_MS)  # + a build
     page.click("#pause")
-    page.wait_for_function("window.pfnav.match.inflight === 0", timeout=5_000)
+    page.wait_for_function("window.pfnav.match.inflight === 0", timeout=SERVER_MS)
     ticks = page.evaluate("window.pfnav.match.ticks")
     assert ticks[0] == 0 and all(b > a for a, b in zip(ticks, ticks[1:]))
     assert page.evaluate("window.pfnav.match.frames[0].t") == 0.0  # the kick-off's state
@@ -178,7 +179,7 @@ def test_scrubbing_a_live_match_back_and_stepping_it_on(page):
     assert ticks[40] < ticks[-1]
     _seek(page, len(ticks) - 1)
     page.click("#step")  # past the ticks played: one more asked of the server
-    page.wait_for_function(f"window.pfnav.match.shown === {len(ticks)}", timeout=5_000)
+    page.wait_for_function(f"window.pfnav.match.shown === {len(ticks)}", timeout=SERVER_MS)
     assert page.evaluate(f"window.pfnav.match.ticks[{len(ticks)}]") == ticks[-1] + 1
     page.click("#speed1")
     page.select_option("#blue-name", "pfnav")
@@ -189,7 +190,7 @@ def test_an_uploaded_record_replays_to_its_end_and_a_bad_one_says_why(page, reco
     page.click("#speed8")
     _seek(page, 250)
     page.click("#play")
-    page.wait_for_function("!window.pfnav.match.playing", timeout=10_000)
+    page.wait_for_function("!window.pfnav.match.playing", timeout=SERVER_MS)  # page timers
     assert page.evaluate("window.pfnav.match.shown") == 329
     assert page.locator("#score").inner_text() == "blue 1 : 0 yellow"
     assert "(full time)" in page.locator("#clock").inner_text()
@@ -197,6 +198,6 @@ def test_an_uploaded_record_replays_to_its_end_and_a_bad_one_says_why(page, reco
     bad.write_text("not a record\n")
     page.set_input_files("#record", str(bad))
     page.wait_for_function("document.getElementById('match-error').textContent.length > 0",
-                           timeout=5_000)
+                           timeout=SERVER_MS)
     assert page.locator("#match-error").inner_text().startswith("record:1: not JSON")
     page.click("#speed1")

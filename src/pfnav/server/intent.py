@@ -160,7 +160,8 @@ class FieldAsk(BaseModel):
     velocities: list[Pair] = Field(min_length=6, max_length=6, description="The six "
                                    "velocities (vx, vy): the intents' ``velocity``.")
     ball: Pair = Field(description="The ball (x, y).")
-    ball_velocity: Pair = Field(default=[0.0, 0.0], description="The ball's velocity.")
+    ball_velocity: Pair = Field(default=[0.0, 0.0], description="The ball's velocity "
+                                "(vx, vy): the state's ``ball_velocity``.")
     robot: int = Field(ge=0, le=5, description="Which robot (0–2 blue, 3–5 yellow).")
     goal: Pair | None = Field(default=None, description="Its goal (default: the ball).")
     approach: Annotated[float, Field(ge=-MAX_COORD, le=MAX_COORD, allow_inf_nan=False)] \

@@ -8,7 +8,8 @@ uploaded to be replayed.
   areas, the centre circle, the free-ball and penalty marks, the robot's and the ball's
   sizes, the referee's clocks' limits and how many ticks the page keeps at most.
 - ``WS /ws/match``: the page sends ``{"ticks": k}`` and gets the state after them:
-  ``t``, ``robots``, ``ball``, ``score``, ``roles``, ``over`` as before, and
+  ``t``, ``robots``, ``ball``, ``score``, ``roles``, ``over`` as before, ``ball_velocity``
+  (the physics', so that a picked robot's window rolls the ball out as it moves), and
   ``referee`` (the referee's state now) and ``events`` (what it called since the last
   message; see ``docs/viewer.md`` for their keys). Every tick played is the Game's: the
   calls are read off what ``Game.settle`` already keeps (``goals``, ``fouls``,
@@ -226,8 +227,8 @@ def _play(game: Game, k: int, lock: threading.Lock, calls: Calls | None = None) 
     roles = getattr(game.teams[0], "roles", None)
     state = {
         "t": game.ticks * game.dt, "robots": [list(p) for p in game.poses],
-        "ball": list(game.ball), "score": list(game.score),
-        "roles": list(roles) if roles is not None else None,
+        "ball": list(game.ball), "ball_velocity": list(game.ball_velocity),
+        "score": list(game.score), "roles": list(roles) if roles is not None else None,
         "over": game.ticks >= game.config.ticks,
         "referee": calls.state(game), "events": calls.take()}
     state["intent"] = intent_of(game)
@@ -256,7 +257,8 @@ def upload_text(body: bytes) -> bytes:
 
 def replay(body: bytes) -> dict[str, Any]:
     """``POST /api/record``'s answer: the record's header and report, and its ticks as
-    state messages (``frames``): each tick's robots, ball and score, the referee's state
+    state messages (``frames``): each tick's robots, ball and score (``ball_velocity``
+    null: a record keeps none), the referee's state
     (its clocks unknown: ``null``) and the events of that tick, read off the report. A
     restart's places are the next tick's (a record keeps the ticks before each restart
     put the robots down)."""
@@ -320,7 +322,8 @@ def replay(body: bytes) -> dict[str, Any]:
         second = 0 < half <= i + 1
         frames.append({
             "t": float(rec.times[i]), "robots": rec.poses[i].tolist(),
-            "ball": rec.balls[i].tolist(), "score": rec.scores[i].tolist(), "roles": None,
+            "ball": rec.balls[i].tolist(), "ball_velocity": None,  # a record keeps none
+            "score": rec.scores[i].tolist(), "roles": None,
             "over": over, "events": events.get(i, []),
             "referee": {"state": "HALT" if over and now == "GAME_ON" else now,
                         "last": last, "left": TEAMS[first if not second else 1 - first],

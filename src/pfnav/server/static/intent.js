@@ -39,14 +39,25 @@
     }
     const off = document.createElement("canvas"); off.width = nx; off.height = ny;
     off.getContext("2d").putImageData(img, 0, 0);
-    const [x0, y0] = view.toCanvas(0, 1.3), [x1, y1] = view.toCanvas(1.5, 0);
-    ctx.save(); ctx.globalAlpha = 0.55; ctx.imageSmoothingEnabled = true;
-    ctx.drawImage(off, x0, y0, x1 - x0, y1 - y0); ctx.restore();
+    // The grid covers the field's rectangle; the map and its arrows are drawn inside the
+    // walls only (GET /api/pitch's outline: not over the corner triangles).
+    const pitch = window.pfnav && window.pfnav.pitch;
+    const [x0, y0] = view.toCanvas(0, pitch ? pitch.width : 1.3);
+    const [x1, y1] = view.toCanvas(pitch ? pitch.length : 1.5, 0);
+    ctx.save();
+    if (pitch) {
+      ctx.beginPath();
+      pitch.outline.forEach(([x, y], i) => { const [px, py] = view.toCanvas(x, y); i ? ctx.lineTo(px, py) : ctx.moveTo(px, py); });
+      ctx.closePath(); ctx.clip();
+    }
+    ctx.globalAlpha = 0.55; ctx.imageSmoothingEnabled = true;
+    ctx.drawImage(off, x0, y0, x1 - x0, y1 - y0); ctx.globalAlpha = 1;
     ctx.strokeStyle = "rgba(255,255,255,0.8)"; ctx.lineWidth = 1;
     for (let j = 1; j < ny; j += 4) for (let i = 1; i < nx; i += 4) {
       const [px, py] = view.toCanvas(f.x[i], f.y[j]);
       ctx.beginPath(); ctx.moveTo(px, py); ctx.lineTo(px + 8 * f.fx[j][i], py - 8 * f.fy[j][i]); ctx.stroke();
     }
+    ctx.restore();
   }
 
   const VERDICT = { safe: "#1a9850", soft: "#f39c12", vetoed: "#c0392b" };
@@ -83,8 +94,8 @@
     try {
       const r = await fetch("/api/intent/field", { method: "POST", headers: { "content-type": "application/json" },
         body: JSON.stringify({ robots: state.robots, velocities: state.intent.map((i) => i.velocity || [0, 0]),
-                               ball: state.ball, robot: k, goal: me.goal, approach: me.approach,
-                               command: me.command }) });
+                               ball: state.ball, ball_velocity: state.ball_velocity || [0, 0],
+                               robot: k, goal: me.goal, approach: me.approach, command: me.command }) });
       const data = await r.json();
       if (!r.ok) throw new Error(typeof data.detail === "string" ? data.detail : JSON.stringify(data.detail));
       it.field = { key, data }; it.fields += 1; it.error = null;
