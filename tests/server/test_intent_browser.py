@@ -154,6 +154,16 @@ def test_clicking_a_robot_shows_its_field_and_the_layers_toggle(page):
         px, py = page.evaluate(f"window.pfnav.matchView().toCanvas({x}, {y})")
         assert page.evaluate(PIXEL, [alone, px, py]) == page.evaluate(PIXEL, [bare, px, py]), (
             "the field drawn in the corner", x, y)
+    # Under the robots: each keeps its team's colour over the heat map (the scene drawn is
+    # the one before the call at a restart's tick).
+    drawn = page.evaluate("(restartOf(window.pfnavIntent.lastState) || {}).before || "
+                          "window.pfnavIntent.lastState")
+    colours = page.evaluate("window.pfnav.colors")
+    for i, (x, y, _) in enumerate(drawn["robots"]):
+        px, py = page.evaluate(f"window.pfnav.matchView().toCanvas({x}, {y})")
+        rgb = page.evaluate(PIXEL, [alone, px, py])
+        want = colours["blue" if i < 3 else "yellow"]
+        assert rgb == [int(want[k:k + 2], 16) for k in (1, 3, 5)], (i, rgb, want)
     # An earlier tick (as scrubbing back draws one): its own field is asked for and drawn.
     later = page.evaluate("window.pfnavIntent.field.data.u")
     page.evaluate("drawMatch(window.earlier)")
@@ -167,3 +177,14 @@ def test_clicking_a_robot_shows_its_field_and_the_layers_toggle(page):
                            ".lastState.t}`", timeout=SERVER_MS)
     page.wait_for_timeout(200)
     page.screenshot(path=str(ARTEFACTS / "intent-match-all-layers.png"))
+    # The role labels, in the pitch and none over another (moved a line off one there).
+    labels = page.evaluate("window.pfnavIntent.labels")
+    width, height = page.evaluate("[document.querySelector('#pitch').width, "
+                                  "document.querySelector('#pitch').height]")
+    assert len(labels) == sum(me["role"] is not None for me in
+                              page.evaluate("window.pfnavIntent.lastState.intent"))
+    for n, a in enumerate(labels):
+        assert 0 <= a["x"] and a["x"] + a["w"] <= width and 11 <= a["y"] <= height, a
+        for b in labels[n + 1:]:
+            apart = a["x"] + a["w"] <= b["x"] or b["x"] + b["w"] <= a["x"]
+            assert apart or abs(a["y"] - b["y"]) >= 14, (a, b)

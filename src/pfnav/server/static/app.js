@@ -94,7 +94,9 @@ function drawRobot(c, v, [x, y, th], color, ghost) {
   const k = v.scale, h = 0.5 * (PITCH ? PITCH.robot_size : 0.075) * k, [px, py] = v.toCanvas(x, y);
   c.save(); c.translate(px, py); c.rotate(-th); c.globalAlpha = ghost ? 0.4 : 1;
   c.fillStyle = color; c.fillRect(-h, -h, 2 * h, 2 * h);
-  if (ghost) { c.setLineDash([3, 3]); c.strokeStyle = "#000"; c.lineWidth = 1; c.strokeRect(-h, -h, 2 * h, 2 * h); }
+  // Edged: a yellow robot stays seen on a heat map's yellow (the ghost dashed).
+  c.strokeStyle = "#000"; c.lineWidth = 1; if (ghost) c.setLineDash([3, 3]);
+  c.strokeRect(-h, -h, 2 * h, 2 * h);
   c.fillStyle = "#000"; c.fillRect(0.8 * h, -h, 0.2 * h, 2 * h); c.restore();
 }
 
@@ -341,6 +343,9 @@ window.pfnav.match = match;
 // The layers drawn over a state (intent.js's): f(ctx, state, view) after the field, the
 // ball and the robots; a click on the pitch is a "pfnav-pick" event in field coordinates.
 window.pfnavLayers = window.pfnavLayers || [];
+// Drawn under the lines, the robots and the ball (f(ctx, state, view), as the layers): a
+// heat map there leaves the robots' colours and the lines as they are.
+window.pfnavUnderlays = window.pfnavUnderlays || [];
 const HOLD_MS = 600;        // a restart's placements shown as ghosts this long at ×1 (ms)
 const AHEAD_TICKS = 6;      // asked ahead of the cursor while playing, × the speed
 const MAX_INFLIGHT = 16;    // messages sent and not answered yet
@@ -378,7 +383,11 @@ function drawMatch(m) {
   const v = matchView();
   const left = m && m.referee ? m.referee.left : "blue", ends = [left, left === "blue" ? "yellow" : "blue"];
   pctx.clearRect(0, 0, pitch.width, pitch.height);
-  drawGround(pctx, v, ends); drawLines(pctx, v, ends);
+  drawGround(pctx, v, ends);
+  if (m) for (const f of window.pfnavUnderlays) {
+    try { f(pctx, m, v); } catch (e) { console.error(e); }
+  }
+  drawLines(pctx, v, ends);
   if (!m) return;
   // At a restart: the scene before the call, and where the robots and the ball are put.
   const restart = restartOf(m), scene = restart ? restart.before : m;

@@ -1,7 +1,8 @@
 // pfnav viewer: each robot's intent over the match view (its role, goal, approach and its
 // Navigator's direction; for a robot picked by a click, its field and its dynamic window),
 // and the two teams picked from the registered strategies with their settings.
-// It draws through app.js's window.pfnavLayers and listens for its "pfnav-pick" events.
+// It draws through app.js's window.pfnavLayers (the heat map through window.pfnavUnderlays,
+// under the robots) and listens for its "pfnav-pick" events.
 "use strict";
 (() => {
   const $ = (id) => document.getElementById(id);
@@ -75,18 +76,6 @@
     ctx.strokeStyle = "#000"; ctx.lineWidth = 2; ctx.beginPath(); ctx.arc(hx, hy, 5, 0, 2 * Math.PI); ctx.stroke();
   }
 
-  function outlines(ctx, state, view) {  // the robots seen again through the heat map
-    const h = 0.0375 * view.scale;
-    state.robots.forEach(([x, y, th], i) => {
-      const [px, py] = view.toCanvas(x, y);
-      ctx.save(); ctx.translate(px, py); ctx.rotate(-th); ctx.lineWidth = 2;
-      ctx.strokeStyle = i < 3 ? "#1f5fd1" : "#6b5800"; ctx.strokeRect(-h, -h, 2 * h, 2 * h);
-      ctx.restore();
-    });
-    const [bx, by] = view.toCanvas(state.ball[0], state.ball[1]);
-    ctx.fillStyle = "#f08a24"; ctx.beginPath(); ctx.arc(bx, by, 0.0215 * view.scale, 0, 2 * Math.PI); ctx.fill();
-  }
-
   async function askField(state) {
     if (it.busy || it.picked === null) return;
     const k = it.picked, me = state.intent[k], key = keyOf(state);
@@ -116,10 +105,10 @@
     if (it.picked !== null && (on.field || on.window)) {
       const f = it.field;
       if (f && f.key === keyOf(state)) {
-        if (on.field) { drawField(ctx, f.data, view); outlines(ctx, state, view); }
         if (on.window) drawWindow(ctx, f.data, state, view);
       } else askField(state);
     }
+    const labels = it.labels = [];  // the role labels placed: {i, x, y (baseline), w} px
     state.intent.forEach((me, i) => {
       const [x, y, th] = state.robots[i], [px, py] = view.toCanvas(x, y), colour = i < 3 ? "#1f5fd1" : "#a88a00";
       if (on.goal && me.goal) {
@@ -132,12 +121,19 @@
       if (on.direction && me.direction !== null) arrow(ctx, px, py, me.direction, 34, "#111", 2);
       if (on.role && me.role) {
         // Beside the robot, inside the pitch: to its left near the right edge, below it
-        // near the top.
+        // near the top; in its team's colour on a light edge (readable on a heat map);
+        // moved a line down (up near the bottom) off a label already there.
         const d = 0.045 * view.scale, right = px > view.canvas.width - 90;
-        ctx.font = "12px system-ui, sans-serif"; ctx.fillStyle = "#111";
-        ctx.textAlign = right ? "right" : "left";
-        ctx.fillText(me.role, px + (right ? -d : d), py < 2 * d ? py + d + 10 : py - d);
-        ctx.textAlign = "left";
+        ctx.font = "12px system-ui, sans-serif";
+        const w = ctx.measureText(me.role).width, x = right ? px - d - w : px + d;
+        let y = py < 2 * d ? py + d + 10 : py - d;
+        const step = y > view.canvas.height - 40 ? -14 : 14;
+        for (let n = 0; n < 6 && labels.some((b) => x < b.x + b.w && b.x < x + w && Math.abs(y - b.y) < 14); n++) y += step;
+        labels.push({ i, x, y, w });
+        const colours = (window.pfnav && window.pfnav.colors) ? window.pfnav.colors.label : {};
+        ctx.lineJoin = "round"; ctx.lineWidth = 3; ctx.strokeStyle = "rgba(255,255,255,0.85)";
+        ctx.strokeText(me.role, x, y);
+        ctx.fillStyle = (i < 3 ? colours.blue : colours.yellow) || "#111"; ctx.fillText(me.role, x, y);
       }
       if (i === it.picked) { ctx.strokeStyle = "#d62728"; ctx.lineWidth = 2;
         ctx.beginPath(); ctx.arc(px, py, 0.065 * view.scale, 0, 2 * Math.PI); ctx.stroke(); }
@@ -224,6 +220,12 @@
 
   window.pfnavLayers = window.pfnavLayers || [];
   window.pfnavLayers.push(layer);
+  // The picked robot's field under the lines and the robots (app.js draws them over it).
+  window.pfnavUnderlays = window.pfnavUnderlays || [];
+  window.pfnavUnderlays.push((ctx, state, view) => {
+    const f = it.field;
+    if (state.intent && it.picked !== null && it.on.field && f && f.key === keyOf(state)) drawField(ctx, f.data, view);
+  });
   const canvas = $("pitch");
   if (canvas) canvas.addEventListener("pfnav-pick", pick);
   layerToggles();
