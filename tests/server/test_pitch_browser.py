@@ -104,9 +104,13 @@ def test_the_goals_areas_circle_and_corners_are_drawn_where_the_field_model_puts
 
 def _open(page, path):
     page.click("#tab-match")
+    # The frames of this upload (a new array), not those of a record opened before: else
+    # the pause lands before the answer, which then starts play.
+    page.evaluate("window.framesBefore = window.pfnav.match.frames")
     page.set_input_files("#record", str(path))
-    page.wait_for_function("window.pfnav.match.source === 'record' && "
-                           "window.pfnav.match.frames.length > 0", timeout=SERVER_MS)
+    page.wait_for_function("window.pfnav.match.source === 'record' && window.pfnav.match"
+                           ".frames !== window.framesBefore && window.pfnav.match.playing",
+                           timeout=SERVER_MS)
     page.click("#pause")
 
 
