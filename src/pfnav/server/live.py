@@ -8,7 +8,8 @@ uploaded to be replayed.
   areas, the centre circle, the free-ball and penalty marks, the robot's and the ball's
   sizes, the referee's clocks' limits and how many ticks the page keeps at most.
 - ``WS /ws/match``: the page sends ``{"ticks": k}`` and gets the state after them:
-  ``t``, ``robots``, ``ball``, ``score``, ``roles``, ``over`` as before, and
+  ``t``, ``robots``, ``ball``, ``score``, ``roles``, ``over`` as before, ``ball_velocity``
+  (the physics', so that a picked robot's window rolls the ball out as it moves), and
   ``referee`` (the referee's state now) and ``events`` (what it called since the last
   message; see ``docs/viewer.md`` for their keys). Every tick played is the Game's: the
   calls are read off what ``Game.settle`` already keeps (``goals``, ``fouls``,
@@ -17,8 +18,9 @@ uploaded to be replayed.
   same gzipped, as the page sends it), read by ``pfnav replay``'s reader
   (``soccer.record.parse_record``: every check of a file), answered as the frames of
   the state messages' shape, so that the page draws and scrubs it as a live match. At
-  most the guard's body (1 MiB sent), ``MAX_RECORD_TEXT`` bytes once unzipped and
-  ``MAX_REPLAY_TICKS`` ticks; one record read at a time.
+  most ``LIMITS["record_bytes"]`` sent (8 MiB: the guard's bound for this route only; a
+  600 s match's record is about 13 MB, 2.4 to 4.5 MB gzipped), ``MAX_RECORD_TEXT`` bytes
+  once unzipped and ``MAX_REPLAY_TICKS`` ticks; one record read at a time.
 """
 
 from __future__ import annotations
@@ -54,7 +56,8 @@ MAX_MESSAGE = 1024
 #: The most ticks the page keeps and a record replays: the longest live match at 60 Hz.
 MAX_REPLAY_TICKS = int(LIMITS["match_seconds"] * 60)
 #: An uploaded record's text at most once unzipped (bytes): a record of MAX_REPLAY_TICKS
-#: ticks is about 13 MB (about 360 bytes a tick).
+#: ticks is about 13 MB (about 360 bytes a tick; the widest a tick's line can be written
+#: is about 410, 14.8 MB).
 MAX_RECORD_TEXT = 16 << 20
 _CX, _CY = field.CENTRE
 
@@ -224,8 +227,8 @@ def _play(game: Game, k: int, lock: threading.Lock, calls: Calls | None = None) 
     roles = getattr(game.teams[0], "roles", None)
     state = {
         "t": game.ticks * game.dt, "robots": [list(p) for p in game.poses],
-        "ball": list(game.ball), "score": list(game.score),
-        "roles": list(roles) if roles is not None else None,
+        "ball": list(game.ball), "ball_velocity": list(game.ball_velocity),
+        "score": list(game.score), "roles": list(roles) if roles is not None else None,
         "over": game.ticks >= game.config.ticks,
         "referee": calls.state(game), "events": calls.take()}
     state["intent"] = intent_of(game)
@@ -254,7 +257,8 @@ def upload_text(body: bytes) -> bytes:
 
 def replay(body: bytes) -> dict[str, Any]:
     """``POST /api/record``'s answer: the record's header and report, and its ticks as
-    state messages (``frames``): each tick's robots, ball and score, the referee's state
+    state messages (``frames``): each tick's robots, ball and score (``ball_velocity``
+    null: a record keeps none), the referee's state
     (its clocks unknown: ``null``) and the events of that tick, read off the report. A
     restart's places are the next tick's (a record keeps the ticks before each restart
     put the robots down)."""
@@ -318,7 +322,8 @@ def replay(body: bytes) -> dict[str, Any]:
         second = 0 < half <= i + 1
         frames.append({
             "t": float(rec.times[i]), "robots": rec.poses[i].tolist(),
-            "ball": rec.balls[i].tolist(), "score": rec.scores[i].tolist(), "roles": None,
+            "ball": rec.balls[i].tolist(), "ball_velocity": None,  # a record keeps none
+            "score": rec.scores[i].tolist(), "roles": None,
             "over": over, "events": events.get(i, []),
             "referee": {"state": "HALT" if over and now == "GAME_ON" else now,
                         "last": last, "left": TEAMS[first if not second else 1 - first],
@@ -355,7 +360,7 @@ def add_live(app: FastAPI, most: int, idle: float) -> None:
     @app.post("/api/record", openapi_extra={"requestBody": {"content": {
         "application/octet-stream": {"schema": {"type": "string", "format": "binary"}}},
         "required": True, "description": "A record's bytes (pfnav match --record), or the "
-        "same gzipped; at most 1 MiB sent."}})
+        "same gzipped; at most LIMITS['record_bytes'] (8 MiB) sent."}})
     async def record_route(request: Request) -> dict:
         """A match record replayed: its header, its report and every tick as a state
         message (``frames``), read as ``pfnav replay`` reads a file."""
