@@ -33,8 +33,10 @@ def find_chromium(which=shutil.which, environ=os.environ):
     pytest.skip(reason)
 
 
-@pytest.fixture(scope="module")
-def page(request):
+def open_page(request, width: int, height: int, ready):
+    """A page of the viewer in headless chromium at ``width`` × ``height``, given once
+    ``ready(page)`` has waited for what the module's tests need (a generator for a
+    module fixture to ``yield from``); chromium is looked for before the server starts."""
     chromium = find_chromium()  # before the server starts: nothing to start without it
     server_url = request.getfixturevalue("server_url")
     from playwright.sync_api import sync_playwright
@@ -42,12 +44,18 @@ def page(request):
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=chromium,
                                     args=["--no-sandbox", "--disable-gpu"])
-        page = browser.new_page(viewport={"width": 1200, "height": 800})
+        page = browser.new_page(viewport={"width": width, "height": height})
         page.goto(server_url + "/")
-        page.wait_for_function("window.pfnav.plans > 0 && window.pfnav.state.field !== null",
-                               timeout=2 * SERVER_MS)  # the first plan: imports, a worker
+        ready(page)
         yield page
         browser.close()
+
+
+@pytest.fixture(scope="module")
+def page(request):
+    yield from open_page(request, 1200, 800, lambda page: page.wait_for_function(
+        "window.pfnav.plans > 0 && window.pfnav.state.field !== null",
+        timeout=2 * SERVER_MS))  # the first plan: imports, a worker
 
 
 def _canvas_point(page, x, y):

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 from test_browser import (  # (its directory is on the path: no packages here)
     SERVER_MS,
-    find_chromium,
+    open_page,
 )
 
 ARTEFACTS = Path(os.environ.get("PFNAV_ARTEFACTS", Path(__file__).parents[2] / "artefacts"))
@@ -50,22 +50,15 @@ class Pitch:
         return self.page.evaluate(DIFF, [a, b])
 
 
+def _teams_listed(page) -> None:
+    page.wait_for_selector("#yellow-name option[value=univector]", state="attached",
+                           timeout=2 * SERVER_MS)
+    page.click("#tab-match")
+
+
 @pytest.fixture(scope="module")
 def page(request):
-    chromium = find_chromium()
-    server_url = request.getfixturevalue("server_url")
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium,
-                                    args=["--no-sandbox", "--disable-gpu"])
-        page = browser.new_page(viewport={"width": 1300, "height": 900})
-        page.goto(server_url + "/")
-        page.wait_for_selector("#yellow-name option[value=univector]", state="attached",
-                               timeout=2 * SERVER_MS)
-        page.click("#tab-match")
-        yield page
-        browser.close()
+    yield from open_page(request, 1300, 900, _teams_listed)
 
 
 @pytest.mark.slow

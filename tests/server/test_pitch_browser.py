@@ -6,7 +6,7 @@ an uploaded record replayed."""
 import math
 
 import pytest
-from test_browser import PAGE_MS, SERVER_MS, find_chromium
+from test_browser import PAGE_MS, SERVER_MS, open_page
 from test_pitch_api import SCRIPTED, START
 
 from pfnav.soccer import field
@@ -19,19 +19,9 @@ CX, CY = field.CENTRE
 
 @pytest.fixture(scope="module")
 def page(request):
-    chromium = find_chromium()
-    server_url = request.getfixturevalue("server_url")
-    from playwright.sync_api import sync_playwright
-
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium,
-                                    args=["--no-sandbox", "--disable-gpu"])
-        page = browser.new_page(viewport={"width": 1250, "height": 1000})
-        page.goto(server_url + "/")
-        page.wait_for_function("window.pfnav.plans > 0 && window.pfnav.pitch",
-                               timeout=2 * SERVER_MS)  # the first plan: imports, a worker
-        yield page
-        browser.close()
+    yield from open_page(request, 1250, 1000, lambda page: page.wait_for_function(
+        "window.pfnav.plans > 0 && window.pfnav.pitch",
+        timeout=2 * SERVER_MS))  # the first plan: imports, a worker
 
 
 @pytest.fixture(scope="module")

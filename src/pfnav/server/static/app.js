@@ -168,6 +168,23 @@ function heat(v) {  // 0..1 → a viridis-like ramp
   return stops[i].map((c, k) => Math.round(c + f * (stops[i + 1][k] - c)));
 }
 
+// U on a grid (f.x, f.y, f.u; null: clipped) as an nx × ny image on the heat ramp from its
+// lowest value to its highest, row 0 at the top, at opacity alpha (0..255); with its range.
+// The Plan view's map and intent.js's picked robot's map.
+function heatImage(f, alpha) {
+  const nx = f.x.length, ny = f.y.length, img = new ImageData(nx, ny);
+  let lo = Infinity, hi = -Infinity;
+  for (const row of f.u) for (const v of row) if (v !== null) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+  for (let j = 0; j < ny; j++) for (let i = 0; i < nx; i++) {
+    const v = f.u[j][i], c = heat(v === null ? 1 : (v - lo) / ((hi - lo) || 1)), k = 4 * ((ny - 1 - j) * nx + i);
+    img.data[k] = c[0]; img.data[k + 1] = c[1]; img.data[k + 2] = c[2]; img.data[k + 3] = alpha;
+  }
+  const image = document.createElement("canvas"); image.width = nx; image.height = ny;
+  image.getContext("2d").putImageData(img, 0, 0);
+  return { image, lo, hi };
+}
+window.pfnav.heatImage = heatImage;
+
 // Contour lines of the clipped potential: marching squares over the grid, 12 levels.
 function drawContours(f, lo, hi) {
   const nx = f.x.length, ny = f.y.length, u = (i, j) => (f.u[j][i] === null ? hi : f.u[j][i]);
@@ -196,15 +213,7 @@ function draw() {
   drawGround(ctx, v, null);
   const f = state.field;
   if (f) {
-    const nx = f.x.length, ny = f.y.length, img = ctx.createImageData(nx, ny);
-    let lo = Infinity, hi = -Infinity;
-    for (const row of f.u) for (const v of row) if (v !== null) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
-    for (let j = 0; j < ny; j++) for (let i = 0; i < nx; i++) {
-      const v = f.u[j][i], c = heat(v === null ? 1 : (v - lo) / ((hi - lo) || 1)), k = 4 * ((ny - 1 - j) * nx + i);
-      img.data[k] = c[0]; img.data[k + 1] = c[1]; img.data[k + 2] = c[2]; img.data[k + 3] = 150;
-    }
-    const off = document.createElement("canvas"); off.width = nx; off.height = ny;
-    off.getContext("2d").putImageData(img, 0, 0);
+    const nx = f.x.length, ny = f.y.length, { image: off, lo, hi } = heatImage(f, 150);
     ctx.save();
     if (v.league) { polygon(ctx, v, PITCH.outline); ctx.clip(); }  // not over the corner triangles
     ctx.imageSmoothingEnabled = true; ctx.drawImage(off, ...box(ctx, v, [[0, 0], s.field.size]));

@@ -24,22 +24,8 @@
     ctx.lineTo(x1 - h * Math.cos(a + 0.45), y1 - h * Math.sin(a + 0.45)); ctx.fill();
   }
 
-  function heat(v) {  // 0..1 → the Plan view's viridis-like ramp
-    const stops = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
-    const t = Math.max(0, Math.min(1, v)) * (stops.length - 1), i = Math.min(stops.length - 2, Math.floor(t)), f = t - i;
-    return stops[i].map((c, k) => Math.round(c + f * (stops[i + 1][k] - c)));
-  }
-
   function drawField(ctx, f, view) {
-    const nx = f.x.length, ny = f.y.length, img = new ImageData(nx, ny);
-    let lo = Infinity, hi = -Infinity;
-    for (const row of f.u) for (const v of row) if (v !== null) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
-    for (let j = 0; j < ny; j++) for (let i = 0; i < nx; i++) {
-      const v = f.u[j][i], c = heat(v === null ? 1 : (v - lo) / ((hi - lo) || 1)), k = 4 * ((ny - 1 - j) * nx + i);
-      img.data[k] = c[0]; img.data[k + 1] = c[1]; img.data[k + 2] = c[2]; img.data[k + 3] = 255;
-    }
-    const off = document.createElement("canvas"); off.width = nx; off.height = ny;
-    off.getContext("2d").putImageData(img, 0, 0);
+    const nx = f.x.length, ny = f.y.length, off = window.pfnav.heatImage(f, 255).image;  // app.js's
     // The grid covers the field's rectangle; the map and its arrows are drawn inside the
     // walls only (GET /api/pitch's outline: not over the corner triangles).
     const pitch = window.pfnav && window.pfnav.pitch;
