@@ -28,9 +28,12 @@ SOCCER = Path(roles.__file__).parent
 #: ``contest`` 0.15 m, ``soccer/charge``); the one with its settings off turns the charge
 #: off too, and is the match it was. "pfnav v chaser" re-pinned again with the charge and
 #: the set plays together: chaser concedes a penalty kick at 8.35 s, taken by pfnav's
-#: penalty play (issue 30 item 5; neither branch alone reached that penalty).
+#: penalty play (issue 30 item 5; neither branch alone reached that penalty). And again
+#: for ``crowd_s`` (1.5 s, ``soccer/crowd``): that penalty kick was chaser's to take, for
+#: pfnav's crowd (its keeper and its attacker in its own area with the ball from 5.35 s);
+#: its attacker leaves the area at 6.85 s now, and no penalty is called.
 MATCHES: dict[str, tuple[dict, tuple[float, float] | None, str]] = {
-    "pfnav v chaser": (dict(seconds=10, seed=0), None, "8e83a92b91c41c9b"),
+    "pfnav v chaser": (dict(seconds=10, seed=0), None, "2037e1fa41514236"),
     "pfnav v pfnav, two periods": (dict(seconds=10, seed=1, yellow="pfnav", periods=2), None,
                                    "2b19665481d0ece1"),
     "late camera, lead 3": (dict(seconds=10, seed=2, noise_m=0.002, delay_ticks=2,

@@ -142,8 +142,8 @@ def test_each_space_starts_from_the_defaults_it_tunes():
                                   "dodge_margin": 0.02}
     assert defaults("match") == {"far": 1.0, "contest": 0.15, "strike": 0.25, "clear": 0.5,
                                  "switch_m": 0.1, "push": 0.3, "keeper_r": 0.4,
-                                 "stuck_s": 2.0, "charge": 0.6, "shoot": 0.0, "support": 0.0,
-                                 "ahead_s": 0.0}
+                                 "stuck_s": 2.0, "crowd_s": 1.5, "charge": 0.6, "shoot": 0.0,
+                                 "support": 0.0, "ahead_s": 0.0}
     # ... and each one is its home's: the Navigator's groups, Params, Roles's keywords.
     homes = {"quality": {f.name: f.default for f in dataclasses.fields(Params)},
              "match": {k: p.default for k, p in inspect.signature(Roles).parameters.items()},

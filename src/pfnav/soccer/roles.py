@@ -16,6 +16,8 @@ In the team's own view (its goal at x = 0, attacking +x); each part in its modul
   would cross it; there, facing along the line, it slides with either face, stopping short
   of a teammate in its way; it clears a slow ball in its goal area outward, and one slow
   there ``stuck_s`` even beside it, along its line (a still ball there is a penalty at 5 s).
+- **a crowded area** (``crowd_s``, ``soccer/crowd``): the ball and two of the team in its
+  goal area that long, the field players in it leave (3 s of it is a penalty).
 - **defender** (``soccer/assign``): on the shot lane 0.35 m out or half way, whichever is
   nearer the goal (with ``keep_out``, never in its goal area); in its own half (``clear``),
   behind the ball and the team's nearest to it, it attacks the ball instead.
@@ -55,6 +57,7 @@ from pfnav import checks
 from pfnav.errors import ScenarioError
 from pfnav.robot import Approach, Control, Escape, Navigator
 from pfnav.robot.drive import DiffDrive
+from pfnav.soccer.crowd import Crowd
 from pfnav.soccer.field import (
     GOAL_WIDTH,
     LENGTH,
@@ -110,7 +113,7 @@ class Roles:
                  free_ball: bool = True, lead: float = 0,
                  stuck_s: float = 2.0, keep_out: bool = False,
                  charge: float = 0.6, shoot: float = 0.0, support: float = 0.0,
-                 ahead_s: float = 0.0, cone: float = 0.5):
+                 ahead_s: float = 0.0, cone: float = 0.5, crowd_s: float = 1.5):
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
@@ -144,6 +147,7 @@ class Roles:
         self.support = checks.number(support, "support", ge=0.0, le=LENGTH)
         self.ahead_s = checks.number(ahead_s, "ahead_s", ge=0.0, le=2.0)
         self.cone = checks.number(cone, "cone", ge=0.0, le=100.0)
+        self.crowd = Crowd(crowd_s, rate_hz)
         self.reset()
 
     def reset(self) -> None:
@@ -155,6 +159,7 @@ class Roles:
         self.script: setplay.Play = []
         self.played = 0  # the set play's ticks run
         self.lead.reset()
+        self.crowd.reset()
         for nav in self.navigators:
             nav.reset()
         for nav in self.runners:
@@ -223,6 +228,7 @@ class Roles:
                 out.append(self._defender(k, pose, where[role], frame, others, velocities))
             else:
                 out.append(self._attacker(k, pose, frame, others, velocities))
+        self.crowd.leave(self.robot, frame, roles, out)
         self._run_set_play(frame, out)
         self.lead.sent_now(out)
         return out

@@ -9,7 +9,8 @@ their directions.
   its prediction horizon, cruise, turn gain, lookahead, d0 and dodge; objectives
   ``success``, ``time`` (median time to the ball, s), ``collisions`` (share of scenes).
 - ``match``: the ``pfnav`` strategy against ``chaser``: far, contest, strike, clear,
-  switch_m, push, keeper_r, stuck_s, the attack's charge, shoot, support and ahead_s;
+  switch_m, push, keeper_r, stuck_s, crowd_s, the attack's charge, shoot, support and
+  ahead_s;
   objectives ``goal_difference`` (mean) and ``touches`` (pfnav's a minute).
 """
 
@@ -36,7 +37,7 @@ RANGES: dict[str, dict[str, tuple[float, float, bool]]] = {
               "strike": (0.05, 0.5, False), "clear": (0.0, 1.0, False),
               "switch_m": (0.0, 0.3, False), "push": (0.0, 0.5, False),
               "keeper_r": (0.0, 0.8, False),
-              "stuck_s": (0.0, 5.0, False),
+              "stuck_s": (0.0, 5.0, False), "crowd_s": (0.0, 3.0, False),
               "charge": (0.0, 1.5, False), "shoot": (0.0, 0.15, False),
               "support": (0.0, 0.6, False), "ahead_s": (0.0, 0.5, False)},
 }
