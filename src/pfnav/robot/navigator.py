@@ -322,14 +322,11 @@ class Navigator:
         self.aim = (pose, gx, gy, approach, fx, fy)  # read by the viewer (server/intent)
         norm = math.sqrt(fx * fx + fy * fy)
         if not (norm > 0.0 and math.isfinite(norm)):  # a minimum of U: hold still
-            self.last = WheelCommand(*limit(0.0, 0.0, last.left, last.right, self.robot, self.dt))
-            return self.last
+            return self._hold_still(last)
         # 4. Heading control with two faces; 5. the speed.
         steer = self._steer
         e = steer.face(wrap(math.atan2(fy, fx) - theta))
-        top, omega = self._max_omega, self.turn_gain * e
-        omega = omega if omega < top else top  # min(top, ω): top unless ω < top (NaN: top)
-        omega = omega if omega > -top else -top  # max(−top, ω)
+        omega = self._turn_rate(e)
         speed = steer.speed(x, y, bx, by, e, nearest, follow is not None,
                             approach is not None, threat is not None)
         left, right = wheels(speed if steer.forward else -speed, omega, self.robot.track)
@@ -340,6 +337,18 @@ class Navigator:
         left, right = limit(left, right, last.left, last.right, self.robot, self.dt)
         self.last = WheelCommand(left, right)
         return self.last
+
+    def _hold_still(self, last: WheelCommand) -> WheelCommand:
+        """At a minimum of U: the wheels brought towards 0 within the limits."""
+        self.last = WheelCommand(*limit(0.0, 0.0, last.left, last.right, self.robot, self.dt))
+        return self.last
+
+    def _turn_rate(self, e: float) -> float:
+        """Step 4's turn rate: the gain times the heading error ``e``, held to ±max_omega
+        (min and max written out: top unless ω < top, NaN included, then −top likewise)."""
+        top, omega = self._max_omega, self.turn_gain * e
+        omega = omega if omega < top else top
+        return omega if omega > -top else -top
 
     def _held(self, x, y, theta, bx, by, gx, gy, flat, speeds, asked, approach):
         """Step 1, held (no net progress over ``stuck_s``): where the walls barely allow
