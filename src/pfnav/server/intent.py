@@ -276,12 +276,14 @@ def listing() -> list[dict]:
 
 
 class TeamsBody(BaseModel):
-    """A match's two teams (registered names with ``[key=number,...]``), seed, length."""
+    """A match's two teams (registered names with ``[key=number,...]``), seed, length and
+    periods (1 or 2)."""
 
     blue: str = Field(default="pfnav", max_length=500)
     yellow: str = Field(default="chaser", max_length=500)
     seed: str = Field(default="0", max_length=40)
     seconds: str = Field(default="60", max_length=40)
+    periods: str = Field(default="1", max_length=40)
 
 
 def add_routes(app: FastAPI, work, config_of, bad_input) -> None:
@@ -297,13 +299,14 @@ def add_routes(app: FastAPI, work, config_of, bad_input) -> None:
 
     @app.post("/api/teams")
     def teams(body: TeamsBody) -> dict:
-        """A match's teams, seed and length checked as ``/ws/match`` checks its query: a
+        """A match's teams, seed, length and periods checked as ``/ws/match`` checks its query: a
         422 naming the key (``blue: 'pfnav[far=99]': far: ...``) or the match's settings."""
         try:
             c = config_of(body.model_dump())
         except (PfnavError, ValueError) as exc:
             raise bad_input(cut(str(exc), 300)) from None
-        return {"blue": c.blue, "yellow": c.yellow, "seed": c.seed, "seconds": c.seconds}
+        return {"blue": c.blue, "yellow": c.yellow, "seed": c.seed, "seconds": c.seconds,
+                "periods": c.periods}
 
     @app.post("/api/intent/field")
     def intent_field(body: FieldAsk) -> dict:

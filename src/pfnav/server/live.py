@@ -140,15 +140,20 @@ def ticks_asked(message: Mapping[str, Any]) -> int:
 
 def match_config(q) -> MatchConfig:
     """The match a WebSocket's query asks for, both strategies checked as registered
-    names before the Game is built (nothing is imported: ``module:Class`` is refused)."""
+    names before the Game is built (nothing is imported: ``module:Class`` is refused);
+    ``periods`` 1, or 2 (the ends change at half time, as ``pfnav match --periods 2``)."""
     seconds = float(q.get("seconds", "60"))
     if not 0 < seconds <= LIMITS["match_seconds"]:
         raise PfnavError(f"seconds: at most {LIMITS['match_seconds']:g}")
     seed = q.get("seed", "0")
     if len(seed) > 20:
         raise PfnavError("seed: expected a whole number from 0 to 2**63 - 1")
+    periods = q.get("periods", "1")
+    if periods not in ("1", "2"):
+        raise PfnavError("periods: expected 1 or 2 (two halves of half the seconds each: "
+                         "the ends change at half time)")
     config = MatchConfig(seconds=seconds, seed=int(seed), blue=q.get("blue", "pfnav"),
-                         yellow=q.get("yellow", "chaser"))
+                         yellow=q.get("yellow", "chaser"), periods=int(periods))
     make(config.blue, config.rate_hz, option="blue", allow_import=False)
     make(config.yellow, config.rate_hz, option="yellow", allow_import=False)
     return config
@@ -370,7 +375,7 @@ def add_live(app: FastAPI, most: int, idle: float) -> None:
     async def match_socket(ws: WebSocket) -> None:
         """A live match: the page sends ``{"ticks": k}`` (at most 240 a message) and gets
         the state after them; ``seed``, ``blue``, ``yellow`` (registered strategies
-        only), ``seconds`` in the query. At most a few at once; the ticks are played in
+        only), ``seconds``, ``periods`` (1 or 2) in the query. At most a few at once; the ticks are played in
         a worker thread, so that the event loop keeps answering."""
         await ws.accept()
         if live["matches"] >= most:

@@ -476,6 +476,7 @@ function startLive() {
   resetMatch("live", 60);
   const q = new URLSearchParams({ seed: $("seed").value, blue: $("blue").value, yellow: $("yellow").value });
   if ($("seconds")) q.set("seconds", $("seconds").value);
+  if ($("periods")) q.set("periods", $("periods").value);  // intent.js' select: 1 or 2
   match.seconds = $("seconds") ? Number($("seconds").value) || 60 : 60;
   const ws = new WebSocket(`${location.protocol === "https:" ? "wss" : "ws"}://${location.host}/ws/match?${q}`);
   match.ws = ws;

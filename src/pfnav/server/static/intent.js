@@ -161,7 +161,7 @@
   async function check() {
     for (const side of ["blue", "yellow"]) $(side).value = spec(side);
     const body = { blue: $("blue").value, yellow: $("yellow").value, seed: $("seed").value,
-                   seconds: $("seconds").value };
+                   seconds: $("seconds").value, periods: $("periods").value };
     const r = await fetch("/api/teams", { method: "POST", headers: { "content-type": "application/json" }, body: JSON.stringify(body) });
     const data = await r.json();
     $("teams-error").textContent = r.ok ? "" : (typeof data.detail === "string" ? data.detail : JSON.stringify(data.detail));
@@ -189,7 +189,13 @@
     const seconds = Object.assign(document.createElement("label"), { textContent: "seconds " });
     seconds.append(Object.assign(document.createElement("input"), { id: "seconds", type: "number", value: "60", min: "1", max: "600" }));
     seed.parentElement.after(seconds);
-    $("seconds").addEventListener("change", check); seed.addEventListener("change", check);
+    // One period, or two halves (the ends change at half time): pfnav match --periods.
+    const periods = Object.assign(document.createElement("label"), { textContent: "periods " });
+    const halves = Object.assign(document.createElement("select"), { id: "periods", title: "2: two halves, the ends change at half time" });
+    for (const n of ["1", "2"]) halves.add(new Option(n, n));
+    periods.append(halves);
+    seconds.after(periods);
+    for (const input of [seed, $("seconds"), halves]) input.addEventListener("change", check);
     for (const side of ["blue", "yellow"]) {
       const text = $(side), select = document.createElement("select"), box = document.createElement("details");
       select.id = `${side}-name`; box.id = `${side}-settings`;
