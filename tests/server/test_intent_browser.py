@@ -82,6 +82,16 @@ def test_the_teams_are_picked_with_their_settings_and_a_bad_one_is_named(page):
     assert page.input_value("#yellow") == "univector"
     page.fill("#seconds", "20")
     page.dispatch_event("#seconds", "change")
+    # The periods: a select of 1 and 2, sent in the teams' body and the socket's query.
+    assert page.eval_on_selector_all("#periods option", "os => os.map(o => o.value)") == [
+        "1", "2"]
+    with page.expect_request(lambda r: r.url.endswith("/api/teams")) as sent:
+        page.select_option("#periods", "2")
+    assert json.loads(sent.value.post_data)["periods"] == "2"
+    with page.expect_websocket() as opened:
+        page.click("#new-match")
+    assert "periods=2" in opened.value.url and "seconds=20" in opened.value.url
+    page.select_option("#periods", "1")
 
 
 @pytest.mark.slow
