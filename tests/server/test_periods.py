@@ -5,7 +5,9 @@ import pytest
 from fastapi.testclient import TestClient
 from starlette.websockets import WebSocketDisconnect
 
+from pfnav.errors import PfnavError
 from pfnav.server.app import LIMITS, create_app
+from pfnav.server.live import match_config
 from pfnav.server.work import Pool
 
 POOL = Pool(1, LIMITS["work_seconds"])
@@ -66,3 +68,17 @@ def test_the_teams_route_checks_and_answers_periods():
         got = client.post("/api/teams", json={**body, "periods": bad})
         assert got.status_code == 422
         assert got.json()["detail"] == REFUSED
+
+
+@pytest.mark.parametrize("query, key", [
+    ("seconds=x", "seconds"), ("seconds=nan", "seconds"), ("seconds=inf", "seconds"),
+    ("seconds=0", "seconds"), ("seconds=601", "seconds"), ("seconds=" + "9" * 400, "seconds"),
+    ("seed=x", "seed"), ("seed=-1", "seed"), ("seed=1.5", "seed"), ("seed=", "seed"),
+    ("seed=9223372036854775808", "seed"), ("seed=" + "9" * 400, "seed"),
+])
+def test_a_bad_seconds_or_seed_is_refused_naming_its_key_without_echoing_it(query, key):
+    # before: Python's own float()/int() message, the key unnamed and the value repeated
+    with pytest.raises(PfnavError) as err:
+        match_config(dict([query.split("=", 1)]))
+    message = str(err.value)
+    assert message.startswith(f"{key}: expected") and "99999" not in message, message

@@ -26,6 +26,7 @@ uploaded to be replayed.
 from __future__ import annotations
 
 import json
+import math
 import threading
 import zlib
 from collections.abc import Mapping
@@ -142,11 +143,16 @@ def match_config(q) -> MatchConfig:
     """The match a WebSocket's query asks for, both strategies checked as registered
     names before the Game is built (nothing is imported: ``module:Class`` is refused);
     ``periods`` 1, or 2 (the ends change at half time, as ``pfnav match --periods 2``)."""
-    seconds = float(q.get("seconds", "60"))
+    text = q.get("seconds", "60")
+    try:  # a number's text, short; NaN and infinity fail the range below
+        seconds = float(text) if len(text) <= 32 else math.nan
+    except ValueError:
+        seconds = math.nan
     if not 0 < seconds <= LIMITS["match_seconds"]:
-        raise PfnavError(f"seconds: at most {LIMITS['match_seconds']:g}")
+        raise PfnavError(f"seconds: expected a number above 0 and at most "
+                         f"{LIMITS['match_seconds']:g}")
     seed = q.get("seed", "0")
-    if len(seed) > 20:
+    if not (seed.isascii() and seed.isdigit() and len(seed) <= 19 and int(seed) < 2**63):
         raise PfnavError("seed: expected a whole number from 0 to 2**63 - 1")
     periods = q.get("periods", "1")
     if periods not in ("1", "2"):
