@@ -180,12 +180,21 @@ def test_clicking_a_robot_shows_its_field_and_the_layers_toggle(page):
                            ".lastState.t}`", timeout=SERVER_MS)
     page.wait_for_timeout(200)
     page.screenshot(path=str(ARTEFACTS / "intent-match-all-layers.png"))
-    # The role labels, in the pitch and none over another (moved a line off one there).
+    # The role labels, in the pitch and none over another (moved a line off one there):
+    # drawn for a state with two blue robots on one spot, whose labels would lie on each
+    # other where they were not moved apart.
+    page.evaluate("""() => {
+        const s = JSON.parse(JSON.stringify(window.pfnavIntent.lastState));
+        s.robots[1] = [...s.robots[0]];
+        s.intent[0].role = "goalkeeper"; s.intent[1].role = "defender";
+        drawMatch(s);
+    }""")
     labels = page.evaluate("window.pfnavIntent.labels")
     width, height = page.evaluate("[document.querySelector('#pitch').width, "
                                   "document.querySelector('#pitch').height]")
     assert len(labels) == sum(me["role"] is not None for me in
                               page.evaluate("window.pfnavIntent.lastState.intent"))
+    assert {0, 1} <= {a["i"] for a in labels}
     for n, a in enumerate(labels):
         assert 0 <= a["x"] and a["x"] + a["w"] <= width and 11 <= a["y"] <= height, a
         for b in labels[n + 1:]:
