@@ -257,7 +257,9 @@ def test_the_compiled_look_ahead_equals_the_reference(settings):
 def test_the_look_ahead_is_one_function_compiled_or_run_as_its_own_python():
     from pfnav.planners.compiled import lookahead
 
-    for engine, runs in (("kernel", lookahead.lookahead),
+    # The kernel engine's one call runs the compiled look-ahead (and the prediction);
+    # the reference runs the look-ahead's own Python.
+    for engine, runs in (("kernel", lookahead.direction),
                          ("reference", lookahead.lookahead.py_func)):
         for method in ("stage", "ditch"):
             nav = Navigator(engine=engine, approach=method)

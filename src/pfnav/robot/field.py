@@ -16,22 +16,24 @@ they will be, and the point a few steps of eq. (6) ahead of the pose.
   steps ahead does not. The paper's ditch (``robot/approach.py``) is a term of the same
   loop.
 
-The loop is one function (``planners/compiled/lookahead.py``): compiled, or its own
-Python under ``engine="reference"``. A :class:`Field` is made once by the Navigator and
-handed to its approach method, so that each reads the field through these public
-methods; with no approach asked, the field is the method itself.
+The prediction and the loop are one function each (``planners/field_core.predict``,
+``planners/compiled/lookahead.lookahead``), run as their Python under
+``engine="reference"`` (and by :meth:`Field.predicted` always); compiled, the Navigator's
+direction is one call of both (``compiled/lookahead.direction``), the same bits. A
+:class:`Field` is made once by the Navigator and handed to its approach method, so that
+each reads the field through these public methods; with no approach asked, the field is
+the method itself.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
-from typing import Any
 
 import numpy as np
 
 from pfnav.fields.repulsive import MIN_DISTANCE
 from pfnav.planners.engine import compiled
+from pfnav.planners.field_core import predict
 
 #: No margins and no centres (the compiled look-ahead's stand-in for an empty list).
 _NONE = np.zeros(0)
@@ -56,46 +58,24 @@ class Field:
         self.steps, self.step = steps, step
         self.reference = engine == "reference"
         self._kernel = None
+        #: The settings the compiled call reads, packed once in its order
+        #: (``compiled/lookahead.FIELD``).
+        self.params = np.array([xi, eta, d0, barrier_n, 1.0 if walls else 0.0, self.length,
+                                self.width, steps, step, MIN_DISTANCE,
+                                1.0 if relative_velocity else 0.0, brake, horizon],
+                               dtype=_F64)
 
     def predicted(self, x: float, y: float, theta: float, flat, speeds, v: float):
         """The obstacles' centres as the field takes them (flat [x0, y0, ...]): each at
         its closest approach to the robot (at (x, y), heading θ, driving at ``v``) within
         the horizon, given velocities (``speeds``, flat, or None); the nearest one's
         distance; and, with ``relative_velocity``, each one's braking distance while it
-        comes closer, else None."""
+        comes closer, else None (``planners/field_core.predict``, as Python)."""
         centres = list(flat)
-        margins = None
-        hypot = math.hypot
-        if speeds is not None:
-            vrx, vry = v * math.cos(theta), v * math.sin(theta)
-            if self.relative_velocity:
-                margins = []
-                for k in range(0, len(flat), 2):
-                    ox, oy = flat[k] - x, flat[k + 1] - y
-                    r = hypot(ox, oy)
-                    closing = ((vrx - speeds[k]) * ox + (vry - speeds[k + 1]) * oy) / r \
-                        if r > 0.0 else 0.0
-                    margins.append(closing * closing / (2.0 * self.brake) if closing > 0.0
-                                   else 0.0)
-            horizon = self.horizon
-            for k in range(0, len(flat), 2):
-                ovx, ovy = speeds[k], speeds[k + 1]
-                dvx, dvy = ovx - vrx, ovy - vry
-                dv2 = dvx * dvx + dvy * dvy
-                if dv2 > 0.0:
-                    t = -((flat[k] - x) * dvx + (flat[k + 1] - y) * dvy) / dv2
-                    # min(max(t, 0.0), horizon) written out (the same choices, NaN too).
-                    if 0.0 > t:
-                        t = 0.0
-                    if horizon < t:
-                        t = horizon
-                    centres[k] += ovx * t
-                    centres[k + 1] += ovy * t
-        nearest = math.inf
-        for k in range(0, len(centres), 2):
-            d = hypot(x - centres[k], y - centres[k + 1])
-            if d < nearest:  # min(nearest, d)
-                nearest = d
+        moving = speeds is not None
+        margins = [0.0] * (len(flat) // 2) if moving and self.relative_velocity else None
+        nearest = predict(x, y, theta, flat, speeds, moving, v, margins is not None,
+                          self.brake, self.horizon, centres, margins)
         return centres, nearest, margins
 
     #: The field alone keeps nothing: it is the "none" approach method too
@@ -115,24 +95,25 @@ class Field:
         nearest one's distance: the direction the field gives (fx, fy, nearest).
         ``approach`` is unread (the field alone); ``ditch`` the paper's approach terms,
         (ux, uy, bx, by, d0b, k), or None."""
+        if not self.reference:  # the prediction and the look-ahead in one compiled call
+            kernel = self._kernel
+            if kernel is None:
+                kernel = self._kernel = compiled("lookahead").direction
+            return kernel(x, y, theta, gx, gy, v, np.array(flat, dtype=_F64) if flat else _NONE,
+                          _NONE if not speeds else np.array(speeds, dtype=_F64),
+                          speeds is not None, self.params,
+                          _NONE if ditch is None else np.array(ditch, dtype=_F64))
         centres, nearest, margins = self.predicted(x, y, theta, flat, speeds, v)
         kernel = self._kernel
         if kernel is None:
-            lookahead = compiled("lookahead").lookahead
-            kernel = self._kernel = lookahead.py_func if self.reference else lookahead
-        cs: Any
-        ms: Any
-        if self.reference:
-            cs, ms = centres, (() if margins is None else margins)
-        else:
-            cs = np.array(centres, dtype=_F64) if centres else _NONE
-            ms = _NONE if margins is None else np.array(margins, dtype=_F64)
+            kernel = self._kernel = compiled("lookahead").lookahead.py_func
+        ms = () if margins is None else margins
         if ditch is None:
-            px, py = kernel(x, y, gx, gy, cs, ms, margins is not None, self.xi, self.eta,
+            px, py = kernel(x, y, gx, gy, centres, ms, margins is not None, self.xi, self.eta,
                             self.d0, self.n, self.walls, self.length, self.width, self.steps,
                             self.step, MIN_DISTANCE, False, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
         else:
-            px, py = kernel(x, y, gx, gy, cs, ms, margins is not None, self.xi, self.eta,
+            px, py = kernel(x, y, gx, gy, centres, ms, margins is not None, self.xi, self.eta,
                             self.d0, self.n, self.walls, self.length, self.width, self.steps,
                             self.step, MIN_DISTANCE, True, *ditch)
         return px - x, py - y, nearest

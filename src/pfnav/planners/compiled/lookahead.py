@@ -15,18 +15,49 @@ The one callee, eq. (3)'s ``barrier_slope`` for the walls, is the compiled scala
 under both (``fields.repulsive.barrier_slope``). The bit-exact twin tests
 (``tests/robot/test_safety.py``) keep the compiled loop and its Python equal.
 
-Beside it stays the Navigator's other per-tick loop in Python, the obstacles' predicted
-places (``robot/field.py``): it makes the list this function reads and runs once a tick,
-not once a step, so a kernel call of its own would cost more than it saves.
+Before it, the obstacles' predicted places (``planners/field_core.predict``, which
+``Field.predicted`` runs as Python): :func:`direction` is the Navigator's one call a
+frame for the field, the prediction and the look-ahead together, the prediction being
+``predict``'s own code compiled with CPython's ``hypot`` (``field_core.exact_hypot``:
+numba's is libm's, which rounds differently). One call, not two, because a call costs
+more than the prediction's arithmetic: about 1.3 µs to pass the look-ahead's 24
+arguments, against 11 here with the field's settings packed once (:data:`FIELD`).
 """
 
 from __future__ import annotations
 
 import math
+import types
 
 import numba
+import numpy as np
 
+from pfnav.planners import field_core
 from pfnav.planners.compiled.fields import barrier_slope
+
+#: The slots of a Field's packed settings (``robot/field.py``'s ``Field.params``), in order:
+#: the gains, the reach, Ge & Cui's exponent (0: the paper's barrier), the walls (1.0 or
+#: 0.0), the field's size, the look-ahead's steps and step, the smallest distance, the
+#: braking margins (1.0 or 0.0), the braking deceleration and the horizon.
+FIELD = ("xi", "eta", "d0", "n", "walls", "length", "width", "steps", "delta", "floor",
+         "relative", "brake", "horizon")
+XI, ETA, D0, N, WALLS, LENGTH, WIDTH, STEPS, DELTA, FLOOR, RELATIVE, BRAKE, HORIZON = range(13)
+
+#: ``field_core.exact_hypot`` compiled: ``math.hypot``'s bits under numba.
+exact_hypot = numba.njit(cache=True, error_model="numpy")(field_core.exact_hypot)
+
+
+def _bound(function, **names):
+    """``function``'s own code (the same code object) with the globals ``names`` bound
+    to others: how the compiled prediction reaches :data:`exact_hypot` where the Python
+    calls ``math.hypot``."""
+    return types.FunctionType(function.__code__, {**function.__globals__, **names},
+                              function.__name__, function.__defaults__, function.__closure__)
+
+
+#: ``field_core.predict`` compiled (its code, with ``hypot`` the exact one).
+predict = numba.njit(cache=True, error_model="numpy")(
+    _bound(field_core.predict, hypot=exact_hypot))
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -106,3 +137,29 @@ def lookahead(x, y, gx, gy, centres, margins, use_margins, xi, eta, d0, n, walls
         px = px + delta * fx / norm
         py = py + delta * fy / norm
     return px, py
+
+
+@numba.njit(cache=True, error_model="numpy")
+def direction(x, y, theta, gx, gy, v, flat, speeds, moving, params, ditch):
+    """``Field.direction`` in one call: the obstacles ``flat`` predicted (:data:`predict`,
+    given ``speeds`` where ``moving``, the robot driving at ``v``), then the look-ahead
+    toward (gx, gy) among them, with the paper's ditch where ``ditch`` holds its six
+    terms (ux, uy, bx, by, d0b, k; empty: none). ``params`` a Field's (:data:`FIELD`).
+    Returns (fx, fy, nearest): the vector to the point reached, the nearest one's
+    distance."""
+    relative = moving and params[RELATIVE] != 0.0
+    centres = flat.copy()
+    margins = np.empty(flat.size // 2 if relative else 0)
+    nearest = predict(x, y, theta, flat, speeds, moving, v, relative, params[BRAKE],
+                      params[HORIZON], centres, margins)
+    n, steps, walls = int(params[N]), int(params[STEPS]), params[WALLS] != 0.0
+    if ditch.size == 0:
+        px, py = lookahead(x, y, gx, gy, centres, margins, relative, params[XI], params[ETA],
+                           params[D0], n, walls, params[LENGTH], params[WIDTH], steps,
+                           params[DELTA], params[FLOOR], False, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    else:
+        px, py = lookahead(x, y, gx, gy, centres, margins, relative, params[XI], params[ETA],
+                           params[D0], n, walls, params[LENGTH], params[WIDTH], steps,
+                           params[DELTA], params[FLOOR], True, ditch[0], ditch[1], ditch[2],
+                           ditch[3], ditch[4], ditch[5])
+    return px - x, py - y, nearest
