@@ -94,3 +94,31 @@ def test_one_compiled_call_gives_the_pythons_direction_to_the_bit(settings):
         assert _bits(got) == _bits(want), (k, settings)
         assert got[2] == reference.predicted(x, y, theta, flat, speeds, v)[1]
     assert kernel._kernel is lookahead.direction
+
+
+@pytest.mark.parametrize("approach", [None, "stage", "univector", "ditch"])
+def test_a_compiled_navigator_steps_as_its_python_among_moving_robots(approach):
+    # The whole step, kernel against reference: the field's one call, and the window
+    # given the arrays that call made (not made again), the same commands to the bit.
+    from pfnav.robot.navigator import Navigator
+
+    kernel = Navigator(approach=approach) if approach else Navigator()
+    reference = (Navigator(approach=approach, engine="reference") if approach
+                 else Navigator(engine="reference"))
+    rng = np.random.default_rng(37)
+    reused = 0
+    for k in range(300):
+        pose = (float(rng.uniform(0.05, 1.45)), float(rng.uniform(0.05, 1.25)),
+                float(rng.uniform(-3.1, 3.1)))
+        ball = (float(rng.uniform(0.1, 1.4)), float(rng.uniform(0.1, 1.2)))
+        n = int(rng.integers(0, 6))
+        others = (np.array(pose[:2] * n) + rng.normal(0.0, 0.1, 2 * n)).reshape(-1, 2)
+        speeds = rng.uniform(-0.8, 0.8, (n, 2))
+        ball_v = tuple(float(v) for v in rng.uniform(-0.5, 0.5, 2)) if k % 2 else None
+        turn = float(rng.uniform(-3.1, 3.1)) if approach else None
+        a = kernel.step(pose, ball, others.tolist(), speeds.tolist(), ball_v, approach=turn)
+        b = reference.step(pose, ball, others.tolist(), speeds.tolist(), ball_v,
+                           approach=turn)
+        assert _bits([a.left, a.right]) == _bits([b.left, b.right]), (k, approach)
+        reused += kernel.field.arrays is not None and kernel.field.arrays[0] == others.ravel().tolist()
+    assert reused > 0 or approach == "univector"

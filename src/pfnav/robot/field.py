@@ -58,6 +58,9 @@ class Field:
         self.steps, self.step = steps, step
         self.reference = engine == "reference"
         self._kernel = None
+        #: The last compiled call's obstacles and velocities (the lists, then the float64
+        #: arrays made of them), for the window to reuse in the same step; or None.
+        self.arrays: tuple | None = None
         #: The settings the compiled call reads, packed once in its order
         #: (``compiled/lookahead.FIELD``).
         self.params = np.array([xi, eta, d0, barrier_n, 1.0 if walls else 0.0, self.length,
@@ -99,9 +102,10 @@ class Field:
             kernel = self._kernel
             if kernel is None:
                 kernel = self._kernel = compiled("lookahead").direction
-            return kernel(x, y, theta, gx, gy, v, np.array(flat, dtype=_F64) if flat else _NONE,
-                          _NONE if not speeds else np.array(speeds, dtype=_F64),
-                          speeds is not None, self.params,
+            cs = np.array(flat, dtype=_F64) if flat else _NONE
+            vs = _NONE if not speeds else np.array(speeds, dtype=_F64)
+            self.arrays = flat, speeds, cs, vs
+            return kernel(x, y, theta, gx, gy, v, cs, vs, speeds is not None, self.params,
                           _NONE if ditch is None else np.array(ditch, dtype=_F64))
         centres, nearest, margins = self.predicted(x, y, theta, flat, speeds, v)
         kernel = self._kernel

@@ -390,6 +390,9 @@ class Navigator:
         rollout where it may be met (``meet``: without an approach, or lined up behind
         it); else it is one more body to keep clear of."""
         robot = self.robot
+        arrays = self.field.arrays  # this step's, made by the field's call: not made again
+        if arrays is not None and arrays[0] is flat and arrays[1] is speeds:
+            flat, speeds = arrays[2], arrays[3]
         gv = (0.0, 0.0) if gv is None else gv
         ball = (bx, by, gv[0], gv[1], robot.half + BALL_RADIUS if meet else robot.reach
                 + BALL_RADIUS + self.window.margin, meet)

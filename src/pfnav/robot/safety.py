@@ -86,9 +86,10 @@ class Window:
 
     def wheels(self, x: float, y: float, theta: float, left: float, right: float,
                want_left: float, want_right: float, dx: float, dy: float,
-               centres: list[float], velocities: list[float], ball) -> tuple[float, float]:
+               centres, velocities, ball) -> tuple[float, float]:
         """The wanted wheels, or the window's safe pair where they would run into a robot
-        or the walls (``safe_wheels``); (left, right) are the present ones."""
+        or the walls (``safe_wheels``); (left, right) are the present ones; ``centres`` and
+        ``velocities`` flat lists (or float64 arrays) of the other robots'."""
         kernel = self._kernel
         if kernel is None:
             if self.engine == "reference":  # the same function, as Python (plain floats)
@@ -99,9 +100,9 @@ class Window:
                     ball, LEVELS)
                 return want_left, want_right
             kernel = self._kernel = compiled("window").safe_wheels
-        _, want_left, want_right = kernel(
+        _, want_left, want_right = kernel(  # (float64 arrays are taken as they are)
             x, y, theta, left, right, want_left, want_right, dx, dy,
-            np.array(centres, dtype=np.float64).reshape(-1, 2),
-            np.array(velocities, dtype=np.float64).reshape(-1, 2), self._params,
+            np.asarray(centres, dtype=np.float64).reshape(-1, 2),
+            np.asarray(velocities, dtype=np.float64).reshape(-1, 2), self._params,
             np.array(ball, dtype=np.float64), self._levels)
         return want_left, want_right
