@@ -11,7 +11,8 @@
 * ``visibility``: the visibility graph's segment tests (``planners/shortest.py``);
 * ``window``: the Navigator's dynamic window, ``planners/window_core.py`` compiled (one
   source, no twin: the reference engine runs its ``py_func``);
-* ``lookahead``: the Navigator's look-ahead along the field (``robot/navigator.py``);
+* ``lookahead``: the Navigator's look-ahead along the field (``robot/navigator.py``), and
+  the prediction (``planners/field_core.py``) and it in one call;
 * ``scratch``: reusable tracks and headings, on the Python side.
 
 Importing any of them imports numba; nothing outside this package does, and the rest of
@@ -25,7 +26,8 @@ and the ``pfnav`` command prints it on standard error. A function loaded from th
 says nothing. numba keys a function's cache on its own file only, not on the files of
 the functions it inlines: after editing a source that another module compiles into its
 kernels (``planners/step.py``'s ``step``, ``navfn.grid_gradient``,
-``fields.repulsive.barrier_slope``, one ``compiled/`` module used by another), delete the
+``fields.repulsive.barrier_slope``, ``planners/field_core.py``'s prediction and hypot
+(in ``lookahead.direction``), one ``compiled/`` module used by another), delete the
 ``*.nbi`` index files (or set ``NUMBA_CACHE_DIR`` afresh) so that every kernel compiles
 again; an install writes every file anew, which does the same.
 """
