@@ -391,8 +391,10 @@ class Navigator:
         it); else it is one more body to keep clear of."""
         robot = self.robot
         arrays = self.field.arrays  # this step's, made by the field's call: not made again
-        if arrays is not None and arrays[0] is flat and arrays[1] is speeds:
-            flat, speeds = arrays[2], arrays[3]
+        if arrays is not None:
+            given, moving, centres, velocities = arrays
+            if given is flat and moving is speeds:
+                flat, speeds = centres, velocities
         gv = (0.0, 0.0) if gv is None else gv
         ball = (bx, by, gv[0], gv[1], robot.half + BALL_RADIUS if meet else robot.reach
                 + BALL_RADIUS + self.window.margin, meet)
