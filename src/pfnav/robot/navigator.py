@@ -390,6 +390,11 @@ class Navigator:
         rollout where it may be met (``meet``: without an approach, or lined up behind
         it); else it is one more body to keep clear of."""
         robot = self.robot
+        arrays = self.field.arrays  # this step's, made by the field's call: not made again
+        if arrays is not None:
+            given, moving, centres, velocities = arrays
+            if given is flat and moving is speeds:
+                flat, speeds = centres, velocities
         gv = (0.0, 0.0) if gv is None else gv
         ball = (bx, by, gv[0], gv[1], robot.half + BALL_RADIUS if meet else robot.reach
                 + BALL_RADIUS + self.window.margin, meet)
