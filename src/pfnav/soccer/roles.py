@@ -115,7 +115,7 @@ class Roles:
                  charge: float = 0.6, shoot: float = 0.0, support: float = 0.0,
                  ahead_s: float = 0.0, cone: float = 0.5, crowd_s: float = 1.5,
                  support_x: float = 0.5, second: float = 0.0, shot: float = 0.0,
-                 wall: float = 0.0):
+                 wall: float = 0.0, sweep: float = 0.0):
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
@@ -151,6 +151,7 @@ class Roles:
         self.second = checks.number(second, "second", ge=0.0, le=1.0) * LENGTH
         self.shot = checks.number(shot, "shot", ge=0.0, le=LENGTH)
         self.wall = checks.number(wall, "wall", ge=0.0, le=LENGTH)
+        self.sweep = LENGTH - checks.number(sweep, "sweep", ge=0.0, le=LENGTH) if sweep else 9.0
         self.ahead_s = checks.number(ahead_s, "ahead_s", ge=0.0, le=2.0)
         self.cone = checks.number(cone, "cone", ge=0.0, le=100.0)
         self.crowd = Crowd(crowd_s, rate_hz)
@@ -290,7 +291,7 @@ class Roles:
         the ball."""
         if self.deflect and (met := self._deflect(k, pose, frame, others, velocities)) is not None:
             return met
-        if (self.spin and frame.ball[0] < self.clear
+        if (self.spin and not self.clear <= frame.ball[0] <= self.sweep
                 and (spun := self._spun(k, pose, frame)) is not None):
             return spun
         return self._attack(k, pose, frame, others, velocities)
