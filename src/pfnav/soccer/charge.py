@@ -80,12 +80,20 @@ def shot(robot: DiffDrive, pose, frame: TeamFrame, reach: float) -> tuple[float,
     return drive_at(pose, frame.ball, robot.max_speed, robot)
 
 
-def end_wall_aim(bx: float, by: float, wall: float) -> tuple[float, float] | None:
+def end_wall_aim(bx: float, by: float, wall: float,
+                 post: float = 0.0) -> tuple[float, float] | None:
     """With the ball within ``wall`` (m) of the opponent end wall and outside the posts,
-    the unit direction along the end wall toward the goal mouth; else None."""
-    if not wall or LENGTH - bx > wall or POST_LOW < by < POST_HIGH:
+    the unit direction along the end wall toward the goal mouth; within ``post`` (m) of it
+    and outside the posts, at the nearer post; else None."""
+    if POST_LOW < by < POST_HIGH:
         return None
-    return (0.0, 1.0) if by <= POST_LOW else (0.0, -1.0)
+    if wall and LENGTH - bx <= wall:
+        return (0.0, 1.0) if by <= POST_LOW else (0.0, -1.0)
+    if post and LENGTH - bx <= post:
+        ux, uy = LENGTH - bx, (POST_LOW if by <= POST_LOW else POST_HIGH) - by
+        n = math.hypot(ux, uy) or 1.0
+        return ux / n, uy / n
+    return None
 
 
 def behind_ball(along: float, across: float, cone: float) -> bool:
@@ -128,7 +136,7 @@ def aim_at(robot: DiffDrive, bx: float, by: float, ty: float) -> tuple[float, fl
 
 def charge(robot: DiffDrive, k: int, pose, frame: TeamFrame, contest: float,
            shoot: float = 0.0, ahead_s: float = 0.0, shots: float = 0.0,
-           wall: float = 0.0) -> tuple[float, float]:
+           wall: float = 0.0, post: float = 0.0) -> tuple[float, float]:
     """Robot ``k``'s wheel speeds on the univector field through the ball (see the
     module), turned away from the nearest robot it avoids: a teammate, or an opponent more
     than ``contest`` (m) from the ball; at the goal's open side ``shoot`` off its centre
@@ -140,7 +148,7 @@ def charge(robot: DiffDrive, k: int, pose, frame: TeamFrame, contest: float,
     back = robot.half + BALL_RADIUS
     bx = min(max(frame.ball[0] + ahead_s * frame.ball_velocity[0], back), LENGTH - back)
     by = min(max(frame.ball[1] + ahead_s * frame.ball_velocity[1], back), WIDTH - back)
-    ux, uy = end_wall_aim(bx, by, wall) or aim_at(robot, bx, by, open_side(frame, shoot))
+    ux, uy = end_wall_aim(bx, by, wall, post) or aim_at(robot, bx, by, open_side(frame, shoot))
     asked = math.atan2(uy, ux)
     fitted = feasible_approach(bx, by, asked, back, CHARGE_RUN_UP, robot.half, LENGTH, WIDTH)
     a = asked if fitted is None else fitted

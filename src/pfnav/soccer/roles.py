@@ -115,7 +115,7 @@ class Roles:
                  charge: float = 0.6, shoot: float = 0.0, support: float = 0.0,
                  ahead_s: float = 0.0, cone: float = 0.5, crowd_s: float = 1.5,
                  support_x: float = 0.5, second: float = 0.0, shot: float = 0.0,
-                 wall: float = 0.0, sweep: float = 0.0):
+                 wall: float = 0.0, sweep: float = 0.0, post: float = 0.0):
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
@@ -150,7 +150,8 @@ class Roles:
         self.support_x = checks.number(support_x, "support_x", ge=0.0, le=1.0) * LENGTH
         self.second = checks.number(second, "second", ge=0.0, le=1.0) * LENGTH
         self.shot = checks.number(shot, "shot", ge=0.0, le=LENGTH)
-        self.wall = checks.number(wall, "wall", ge=0.0, le=LENGTH)
+        self.wall, self.post = (checks.number(v, key, ge=0.0, le=LENGTH)
+                                for v, key in ((wall, "wall"), (post, "post")))
         self.sweep = LENGTH - checks.number(sweep, "sweep", ge=0.0, le=LENGTH) if sweep else 9.0
         self.ahead_s = checks.number(ahead_s, "ahead_s", ge=0.0, le=2.0)
         self.cone = checks.number(cone, "cone", ge=0.0, le=100.0)
@@ -314,14 +315,14 @@ class Roles:
         up behind it, else round to behind it by the Navigator's approach."""
         nav = self.navigators[k]
         bx, by = frame.ball
-        ux, uy = charge.end_wall_aim(bx, by, self.wall) or attack.aim(self.robot, bx, by)
+        ux, uy = charge.end_wall_aim(bx, by, self.wall, self.post) or attack.aim(self.robot, bx, by)
         ex, ey = pose[0] - bx, pose[1] - by
         along, across = ex * ux + ey * uy, -ex * uy + ey * ux
         if ex * ex + ey * ey < self.charge * self.charge and (charge.behind_ball(
                 along, across, self.cone) or attack.pressed(bx, by, frame.opponents,
                                                             frame.opponent_velocities)):
             return charge.charge(self.robot, k, pose, frame, self.contest, self.shoot,
-                                 self.ahead_s, self.shot, self.wall)
+                                 self.ahead_s, self.shot, self.wall, self.post)
         # Opponents at the ball are contested, not avoided; teammates (the first two of
         # ``others``) and the rest are obstacles.
         keep = self._avoided(others, bx, by)
