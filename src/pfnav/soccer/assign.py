@@ -97,10 +97,3 @@ def orders(own, roles: list[int], keeper_r: float) -> list[tuple[int, ...]]:
     keeper = roles.index(GOALKEEPER)
     kx, ky = own[keeper][0], own[keeper][1] - 0.5 * WIDTH
     return ORDERS if kx * kx + ky * ky > keeper_r ** 2 else KEEPING[keeper]
-
-
-def nearest(k: int, frame: TeamFrame) -> bool:
-    """Whether robot k is the team's nearest to the ball."""
-    bx, by = frame.ball
-    d = [(p[0] - bx) ** 2 + (p[1] - by) ** 2 for p in frame.own]
-    return d[k] <= min(d)

@@ -29,8 +29,8 @@ from pfnav.robot.drive import DiffDrive
 from pfnav.robot.navigator import Navigator
 from pfnav.robot.univector import feasible_approach
 from pfnav.soccer.attack import aim
-from pfnav.soccer.field import BALL_RADIUS, LENGTH, POST_HIGH, POST_LOW, WIDTH
-from pfnav.soccer.strategy import TeamFrame, drive_at
+from pfnav.soccer.field import BALL_RADIUS, LENGTH, WIDTH
+from pfnav.soccer.strategy import TeamFrame
 from pfnav.soccer.univector import steer
 
 #: How far past the ball the field leads (m): the robot arrives moving through it.
@@ -44,56 +44,6 @@ CONE_SLACK = 0.02
 #: An opponent within this of the opponent goal's centre (m) is its goalkeeper, for
 #: ``open_side``.
 KEEPER_NEAR = 0.3
-
-
-#: A shot (``shot``): the line from the robot through the ball crosses the opponent goal line
-#: at least ``SHOT_POST`` inside a post (m, the ball's radius and 1 cm) and clear of its
-#: goalkeeper by ``SHOT_CLEAR`` (m, a robot's half side, the ball's radius and 1 cm), the
-#: robot within ``SHOT_FACE`` (rad) of facing the ball with either face, and the ball within
-#: ``shot`` (m, ``Roles``'s setting) of it, ahead of it toward the goal.
-SHOT_POST = BALL_RADIUS + 0.01
-SHOT_CLEAR = 0.0375 + BALL_RADIUS + 0.01
-SHOT_FACE = math.radians(15.0)
-
-
-def shot(robot: DiffDrive, pose, frame: TeamFrame, reach: float) -> tuple[float, float] | None:
-    """Straight at the ball at full speed where the robot, the ball within ``reach`` (m)
-    ahead of it and the open part of the opponent goal line up (``SHOT_POST``,
-    ``SHOT_CLEAR``, ``SHOT_FACE``); else None."""
-    x, y, theta = pose
-    bx, by = frame.ball
-    dx, dy = bx - x, by - y
-    if dx <= 0.0 or dx * dx + dy * dy > reach * reach:
-        return None
-    if abs(math.sin(math.atan2(dy, dx) - theta)) > math.sin(SHOT_FACE):
-        return None
-    cross = by + dy * (LENGTH - bx) / dx
-    if not POST_LOW + SHOT_POST < cross < POST_HIGH - SHOT_POST:
-        return None
-    cy = 0.5 * WIDTH
-    for o in frame.opponents:
-        if (o[0] - LENGTH) ** 2 + (o[1] - cy) ** 2 < KEEPER_NEAR * KEEPER_NEAR and o[0] > bx:
-            # where the keeper stands across the shot's line, at its x
-            at = by + dy * (o[0] - bx) / dx
-            if abs(at - o[1]) < SHOT_CLEAR:
-                return None
-    return drive_at(pose, frame.ball, robot.max_speed, robot)
-
-
-def end_wall_aim(bx: float, by: float, wall: float,
-                 post: float = 0.0) -> tuple[float, float] | None:
-    """With the ball within ``wall`` (m) of the opponent end wall and outside the posts,
-    the unit direction along the end wall toward the goal mouth; within ``post`` (m) of it
-    and outside the posts, at the nearer post; else None."""
-    if POST_LOW < by < POST_HIGH:
-        return None
-    if wall and LENGTH - bx <= wall:
-        return (0.0, 1.0) if by <= POST_LOW else (0.0, -1.0)
-    if post and LENGTH - bx <= post:
-        ux, uy = LENGTH - bx, (POST_LOW if by <= POST_LOW else POST_HIGH) - by
-        n = math.hypot(ux, uy) or 1.0
-        return ux / n, uy / n
-    return None
 
 
 def behind_ball(along: float, across: float, cone: float) -> bool:
@@ -135,20 +85,15 @@ def aim_at(robot: DiffDrive, bx: float, by: float, ty: float) -> tuple[float, fl
 
 
 def charge(robot: DiffDrive, k: int, pose, frame: TeamFrame, contest: float,
-           shoot: float = 0.0, ahead_s: float = 0.0, shots: float = 0.0,
-           wall: float = 0.0, post: float = 0.0) -> tuple[float, float]:
+           shoot: float = 0.0, ahead_s: float = 0.0) -> tuple[float, float]:
     """Robot ``k``'s wheel speeds on the univector field through the ball (see the
     module), turned away from the nearest robot it avoids: a teammate, or an opponent more
     than ``contest`` (m) from the ball; at the goal's open side ``shoot`` off its centre
-    (``open_side``); the ball led ``ahead_s`` (s) along its velocity; with ``shots`` (m), a
-    ``shot`` where one lines up within that of the ball; within ``wall`` of the opponent end wall outside the
-    posts, along it (``end_wall_aim``)."""
-    if shots and (fired := shot(robot, pose, frame, shots)) is not None:
-        return fired
+    (``open_side``); the ball led ``ahead_s`` (s) along its velocity."""
     back = robot.half + BALL_RADIUS
     bx = min(max(frame.ball[0] + ahead_s * frame.ball_velocity[0], back), LENGTH - back)
     by = min(max(frame.ball[1] + ahead_s * frame.ball_velocity[1], back), WIDTH - back)
-    ux, uy = end_wall_aim(bx, by, wall, post) or aim_at(robot, bx, by, open_side(frame, shoot))
+    ux, uy = aim_at(robot, bx, by, open_side(frame, shoot))
     asked = math.atan2(uy, ux)
     fitted = feasible_approach(bx, by, asked, back, CHARGE_RUN_UP, robot.half, LENGTH, WIDTH)
     a = asked if fitted is None else fitted

@@ -113,9 +113,7 @@ class Roles:
                  free_ball: bool = True, lead: float = 0,
                  stuck_s: float = 2.0, keep_out: bool = False,
                  charge: float = 0.6, shoot: float = 0.0, support: float = 0.0,
-                 ahead_s: float = 0.0, cone: float = 0.5, crowd_s: float = 1.5,
-                 support_x: float = 0.5, second: float = 0.0, shot: float = 0.0,
-                 wall: float = 0.0, sweep: float = 0.0, post: float = 0.0):
+                 ahead_s: float = 0.0, cone: float = 0.5, crowd_s: float = 1.5):
         self.robot = DiffDrive() if robot is None else robot
         ahead = checks.number(lead, "lead", ge=0.0, le=60.0)
         if ahead != int(ahead):
@@ -147,12 +145,6 @@ class Roles:
         self.charge = checks.number(charge, "charge", ge=0.0, le=10.0)
         self.shoot = checks.number(shoot, "shoot", ge=0.0, le=0.5 * GOAL_WIDTH)
         self.support = checks.number(support, "support", ge=0.0, le=LENGTH)
-        self.support_x = checks.number(support_x, "support_x", ge=0.0, le=1.0) * LENGTH
-        self.second = checks.number(second, "second", ge=0.0, le=1.0) * LENGTH
-        self.shot = checks.number(shot, "shot", ge=0.0, le=LENGTH)
-        self.wall, self.post = (checks.number(v, key, ge=0.0, le=LENGTH)
-                                for v, key in ((wall, "wall"), (post, "post")))
-        self.sweep = LENGTH - checks.number(sweep, "sweep", ge=0.0, le=LENGTH) if sweep else 9.0
         self.ahead_s = checks.number(ahead_s, "ahead_s", ge=0.0, le=2.0)
         self.cone = checks.number(cone, "cone", ge=0.0, le=100.0)
         self.crowd = Crowd(crowd_s, rate_hz)
@@ -230,9 +222,7 @@ class Roles:
             role = roles[k]
             if role == assign.GOALKEEPER:
                 out.append(self._goalkeeper(k, pose, where[role], frame, others, velocities))
-            elif role == assign.DEFENDER and self.second and frame.ball[0] > self.second:
-                out.append(self._attacker(k, pose, frame, others, velocities))
-            elif role == assign.DEFENDER and self.support and frame.ball[0] > self.support_x:
+            elif role == assign.DEFENDER and self.support and frame.ball[0] > 0.5 * LENGTH:
                 out.append(charge.support(self.robot, self.navigators[k], self.support, pose,
                                           frame.ball, others, velocities))
             elif role == assign.DEFENDER:
@@ -282,7 +272,7 @@ class Roles:
             return spun
         bx, by = frame.ball
         if (self.clear and bx < self.clear and pose[0] < bx
-                and not in_goal_area(bx, by, left=True) and assign.nearest(k, frame)):
+                and not in_goal_area(bx, by, left=True) and self._nearest_to_ball(k, frame)):
             return self._attack(k, pose, frame, others, velocities)
         cmd = self.navigators[k].step(pose, place, others, velocities)
         return cmd.left, cmd.right
@@ -292,7 +282,7 @@ class Roles:
         the ball."""
         if self.deflect and (met := self._deflect(k, pose, frame, others, velocities)) is not None:
             return met
-        if (self.spin and not self.clear <= frame.ball[0] <= self.sweep
+        if (self.spin and frame.ball[0] < self.clear
                 and (spun := self._spun(k, pose, frame)) is not None):
             return spun
         return self._attack(k, pose, frame, others, velocities)
@@ -310,19 +300,25 @@ class Roles:
         """Robot k's spin with the ball against it, or None (``soccer/spin``)."""
         return spin.spun(self.robot, k, pose, frame)
 
+    def _nearest_to_ball(self, k: int, frame: TeamFrame) -> bool:
+        """Whether robot k is the team's nearest to the ball."""
+        bx, by = frame.ball
+        d = [(p[0] - bx) ** 2 + (p[1] - by) ** 2 for p in frame.own]
+        return d[k] <= min(d)
+
     def _attack(self, k, pose, frame, others, velocities) -> tuple[float, float]:
         """The attacker's play (``soccer/attack``): through the ball when pushing or lined
         up behind it, else round to behind it by the Navigator's approach."""
         nav = self.navigators[k]
         bx, by = frame.ball
-        ux, uy = charge.end_wall_aim(bx, by, self.wall, self.post) or attack.aim(self.robot, bx, by)
+        ux, uy = attack.aim(self.robot, bx, by)
         ex, ey = pose[0] - bx, pose[1] - by
         along, across = ex * ux + ey * uy, -ex * uy + ey * ux
         if ex * ex + ey * ey < self.charge * self.charge and (charge.behind_ball(
                 along, across, self.cone) or attack.pressed(bx, by, frame.opponents,
                                                             frame.opponent_velocities)):
             return charge.charge(self.robot, k, pose, frame, self.contest, self.shoot,
-                                 self.ahead_s, self.shot, self.wall, self.post)
+                                 self.ahead_s)
         # Opponents at the ball are contested, not avoided; teammates (the first two of
         # ``others``) and the rest are obstacles.
         keep = self._avoided(others, bx, by)
