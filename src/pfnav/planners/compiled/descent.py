@@ -45,7 +45,12 @@ import numba
 import numpy as np
 
 from pfnav.planners.compiled.clearance import CLEARANCE_MARGIN, clearance_all, path_clearance
-from pfnav.planners.compiled.fields import barrier_slope, field_radius, repulse
+from pfnav.planners.compiled.fields import (
+    barrier_slope,
+    centre_repulse,
+    field_radius,
+    repulse,
+)
 from pfnav.planners.compiled.geometry import footprint_gap, wall_gap
 from pfnav.planners.compiled.layout import (
     ATTRACT_X,
@@ -140,10 +145,14 @@ def _plain_repulsion(x, y, terms, t, fob, freach2):
     for j in range(int(terms[t, FIRST]), int(terms[t, END])):
         vx = x - fob[j, CX]
         vy = y - fob[j, CY]
-        if vx * vx + vy * vy > freach2[j]:
+        r2 = vx * vx + vy * vy
+        if r2 > freach2[j]:
             continue
-        ax, ay = repulse(x, y, fob[j, CX], fob[j, CY], fob[j, KIND], fob[j, HALF],
-                         fob[j, COS], fob[j, SIN], fob[j, BOUND], eta, d0, body, offset)
+        if not body:  # ``repulse``'s centre distance, without its rows' other columns
+            ax, ay = centre_repulse(vx, vy, r2, eta, d0)
+        else:
+            ax, ay = repulse(x, y, fob[j, CX], fob[j, CY], fob[j, KIND], fob[j, HALF],
+                             fob[j, COS], fob[j, SIN], fob[j, BOUND], eta, d0, body, offset)
         sx += ax
         sy += ay
         near = True

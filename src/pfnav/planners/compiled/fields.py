@@ -33,6 +33,18 @@ def _direction(vx, vy, r):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
+def centre_repulse(vx, vy, r2, eta, d0):
+    """∇ of eq. (3) at the centre distance r = √r2 from an obstacle within d0, v = q − c.
+
+    The reference's operations in its order: the path is chaotic where it chatters along
+    a d0 boundary, so a last-bit difference here can grow to millimetres."""
+    r = math.sqrt(r2)
+    gx, gy = _direction(vx, vy, r)
+    slope = barrier_slope(r, eta, d0)
+    return slope * gx, slope * gy
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, body, offset):
     """∇ of eq. (3) for one obstacle at q; (0, 0) beyond its influence radius.
 
@@ -46,12 +58,7 @@ def repulse(qx, qy, cx, cy, kind, half, oc, os_, bound, eta, d0, body, offset):
     if r2 > reach * reach * (1.0 + 1e-12):
         return 0.0, 0.0
     if not body:
-        # The reference's operations in its order: the path is chaotic where it chatters
-        # along a d0 boundary, so a last-bit difference here can grow to millimetres.
-        r = math.sqrt(r2)
-        gx, gy = _direction(vx, vy, r)
-        slope = barrier_slope(r, eta, d0)
-        return slope * gx, slope * gy
+        return centre_repulse(vx, vy, r2, eta, d0)
     if kind == SQUARE:
         d, glx, gly = box_sdf(oc * vx + os_ * vy, -os_ * vx + oc * vy, half)
         gx = oc * glx - os_ * gly
