@@ -97,6 +97,7 @@ from pfnav.planners.compiled.layout import (
     WALL_LENGTH,
     WALL_OFFSET,
     WALL_WIDTH,
+    WALLS,
     WINDOW,
     XI,
 )
@@ -132,17 +133,14 @@ def _field_reach2(kinds, terms, fob, use_grid):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def _plain_repulsion(x, y, terms, t, fob, freach2):
-    """The gradient of one repulsive term at (x, y), its obstacles in index order, summed
-    from −0.0 (a term with no obstacle in reach adds nothing: ``near`` is False)."""
-    eta = terms[t, ETA]
-    d0 = terms[t, D0]
-    body = terms[t, BODY] > 0.5
-    offset = terms[t, OFFSET]
+def _plain_repulsion(x, y, eta, d0, body, offset, first, end, fob, freach2):
+    """The gradient at (x, y) of one repulsive term (its settings: ``_term``), its
+    obstacles ``first`` … ``end`` − 1 in index order, summed from −0.0 (a term with no
+    obstacle in reach adds nothing: ``near`` is False)."""
     sx = -0.0
     sy = -0.0
     near = False
-    for j in range(int(terms[t, FIRST]), int(terms[t, END])):
+    for j in range(first, end):
         vx = x - fob[j, CX]
         vy = y - fob[j, CY]
         r2 = vx * vx + vy * vy
@@ -157,6 +155,30 @@ def _plain_repulsion(x, y, terms, t, fob, freach2):
         sy += ay
         near = True
     return sx, sy, near
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _term(terms, t):
+    """A repulsive term's settings as ``_plain_repulsion`` takes them: η, d0, whether at
+    the body distance, the offset, its first and end obstacle rows."""
+    return (terms[t, ETA], terms[t, D0], terms[t, BODY] > 0.5, terms[t, OFFSET],
+            int(terms[t, FIRST]), int(terms[t, END]))
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _canonical(kinds):
+    """Whether the field is at most one attractive, one repulsive and one walls term, in
+    that order (every scenario's own field, ``pack_scenario``), and their indices (−1:
+    none); where it is not, the loop goes over the terms as they come."""
+    found = np.full(3, -1, dtype=np.int64)
+    last = -1
+    for t in range(kinds.shape[0]):
+        kind = kinds[t]
+        if kind <= last or kind > WALLS:
+            return False, -1, -1, -1
+        found[kind] = t
+        last = kind
+    return True, found[ATTRACTIVE], found[REPULSIVE], found[WALLS]
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
@@ -177,15 +199,11 @@ def _listed_repulsion(x, y, terms, fob, flist, nf, acc):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def _walls_gradient(x, y, terms, t):
-    """The gradient of a Walls term at (x, y): eq. (3) about each of the four walls."""
-    eta = terms[t, ETA]
-    d0 = terms[t, D0]
-    off = terms[t, WALL_OFFSET]
-    gx = barrier_slope(x - off, eta, d0) - barrier_slope(terms[t, WALL_LENGTH] - x - off,
-                                                         eta, d0)
-    gy = barrier_slope(y - off, eta, d0) - barrier_slope(terms[t, WALL_WIDTH] - y - off,
-                                                         eta, d0)
+def _walls_gradient(x, y, eta, d0, off, length, width):
+    """The gradient of a Walls term (η, d0, offset, the field's length and width) at
+    (x, y): eq. (3) about each of the four walls."""
+    gx = barrier_slope(x - off, eta, d0) - barrier_slope(length - x - off, eta, d0)
+    gy = barrier_slope(y - off, eta, d0) - barrier_slope(width - y - off, eta, d0)
     return gx, gy
 
 
@@ -234,6 +252,19 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
     goal_y = scalars[GOAL_Y]
     nterms = kinds.shape[0]
     acc = np.zeros((nterms, 2))
+    # The terms' settings, read once where the field is canonical (``_canonical``): the
+    # step then sums them in the same order without looking its terms up.
+    canonical, ta, tr, tw = _canonical(kinds)
+    a_xi = a_x = a_y = 0.0
+    if ta >= 0:
+        a_xi, a_x, a_y = terms[ta, XI], terms[ta, ATTRACT_X], terms[ta, ATTRACT_Y]
+    r_eta, r_d0, r_body, r_offset, r_first, r_end = 0.0, 0.0, False, 0.0, 0, 0
+    if tr >= 0:
+        r_eta, r_d0, r_body, r_offset, r_first, r_end = _term(terms, tr)
+    w_eta = w_d0 = w_off = w_length = w_width = 0.0
+    if tw >= 0:
+        w_eta, w_d0, w_off = terms[tw, ETA], terms[tw, D0], terms[tw, WALL_OFFSET]
+        w_length, w_width = terms[tw, WALL_LENGTH], terms[tw, WALL_WIDTH]
     freach2 = _field_reach2(kinds, terms, fob, use_grid)
     fradius = field_radius(kinds, terms, fob)
     nw = wob.shape[0]
@@ -371,7 +402,25 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                 nf = gather(fob, fgeo, fstarts, fitems, x, y, terms, 0.0, fradius, margin,
                             flist)
             _listed_repulsion(x, y, terms, fob, flist, nf, acc)
-        for t in range(nterms):
+        if canonical:
+            if ta >= 0:
+                gx += a_xi * (x - a_x)
+                gy += a_xi * (y - a_y)
+            if tr >= 0:
+                if use_grid:
+                    gx += acc[tr, 0]
+                    gy += acc[tr, 1]
+                else:
+                    sx, sy, near = _plain_repulsion(x, y, r_eta, r_d0, r_body, r_offset,
+                                                    r_first, r_end, fob, freach2)
+                    if near:
+                        gx += sx
+                        gy += sy
+            if tw >= 0:
+                wx, wy = _walls_gradient(x, y, w_eta, w_d0, w_off, w_length, w_width)
+                gx += wx
+                gy += wy
+        for t in range(0 if canonical else nterms):
             kind = kinds[t]
             if kind == ATTRACTIVE:
                 gx += terms[t, XI] * (x - terms[t, ATTRACT_X])
@@ -381,12 +430,16 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                     gx += acc[t, 0]
                     gy += acc[t, 1]
                     continue
-                sx, sy, near = _plain_repulsion(x, y, terms, t, fob, freach2)
+                eta, d0, body, offset, first, end = _term(terms, t)
+                sx, sy, near = _plain_repulsion(x, y, eta, d0, body, offset, first, end, fob,
+                                                freach2)
                 if near:
                     gx += sx
                     gy += sy
             else:
-                wx, wy = _walls_gradient(x, y, terms, t)
+                wx, wy = _walls_gradient(x, y, terms[t, ETA], terms[t, D0],
+                                         terms[t, WALL_OFFSET], terms[t, WALL_LENGTH],
+                                         terms[t, WALL_WIDTH])
                 gx += wx
                 gy += wy
         px = x

@@ -49,13 +49,28 @@ def chord(track, i, x, y, tail, cdx, cdy, first_chord, chord2, half_delta2):
     """``chord_heading`` for pose i = (x, y): the chord back to the latest point at least
     HEADING_CHORD·δ away, into ``track[2:4, i]``; θ_i = atan2 of it (or of the last one,
     where this one is too short to turn the heading), computed after the loop in one
-    vectorised pass. Returns (tail, cdx, cdy, first chord)."""
-    while tail + 1 < i and ((x - track[0, tail + 1]) ** 2
-                            + (y - track[1, tail + 1]) ** 2) >= chord2:
+    vectorised pass. Returns (tail, cdx, cdy, first chord).
+
+    Where the tail moved on, the chord is the difference just tested (at least
+    HEADING_CHORD·δ long, so longer than δ/2: no second test); where it did not, the
+    chord to the tail as it was, tested against δ/2."""
+    dx = 0.0
+    dy = 0.0
+    long = False
+    while tail + 1 < i:
+        ax = x - track[0, tail + 1]
+        ay = y - track[1, tail + 1]
+        if not ax ** 2 + ay ** 2 >= chord2:
+            break
         tail += 1
-    dx = x - track[0, tail]
-    dy = y - track[1, tail]
-    if dx * dx + dy * dy >= half_delta2:
+        dx = ax
+        dy = ay
+        long = True
+    if not long:
+        dx = x - track[0, tail]
+        dy = y - track[1, tail]
+        long = dx * dx + dy * dy >= half_delta2
+    if long:
         cdx = dx
         cdy = dy
         if first_chord < 0:
