@@ -119,6 +119,26 @@ class Descent:
     clearance: float | None = None
 
 
+_new = object.__new__
+
+
+def frozen(cls, values: dict):
+    """An instance of the frozen dataclass ``cls`` (no ``__post_init__``, no slots) whose
+    fields are ``values`` (every field, in the class's order): what its generated
+    ``__init__`` makes, in one dictionary update instead of one ``object.__setattr__`` a
+    field (a plan builds a Descent and a PlanResult: about 1.5 µs of paper-1's Python).
+    A test holds the two together."""
+    made = _new(cls)
+    made.__dict__.update(values)
+    return made
+
+
+def make_descent(path, outcome, minimum, hit, length, clearance) -> Descent:
+    """``Descent(path, outcome, minimum, hit, length, clearance)``, built by ``frozen``."""
+    return frozen(Descent, {"path": path, "outcome": outcome, "minimum": minimum,
+                            "hit": hit, "length": length, "clearance": clearance})
+
+
 def result_from(scenario, descent: Descent, method_name: str, **diagnostics) -> PlanResult:
     """A PlanResult with the path's length and clearance (measured here unless the
     descent measured them already)."""
@@ -126,18 +146,18 @@ def result_from(scenario, descent: Descent, method_name: str, **diagnostics) -> 
         clearance = min_clearance(scenario.world(), descent.path)
     else:
         clearance = None if math.isinf(descent.clearance) else float(descent.clearance)
-    return PlanResult(
-        outcome=descent.outcome,
-        path=descent.path,
-        length=(path_length(descent.path) if descent.length is None
-                else float(descent.length)),
-        min_clearance=clearance,
-        scenario=scenario.name,
-        method=method_name,
-        minimum=descent.minimum,
-        hit=descent.hit,
-        diagnostics=diagnostics,
-    )
+    return frozen(PlanResult, {
+        "outcome": descent.outcome,
+        "path": descent.path,
+        "length": (path_length(descent.path) if descent.length is None
+                   else float(descent.length)),
+        "min_clearance": clearance,
+        "scenario": scenario.name,
+        "method": method_name,
+        "minimum": descent.minimum,
+        "hit": descent.hit,
+        "diagnostics": diagnostics,
+    })
 
 
 def path_length(path: np.ndarray) -> float:

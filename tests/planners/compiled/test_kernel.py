@@ -14,6 +14,7 @@ from pfnav.geometry import Obstacle
 from pfnav.planners.compiled import (
     clearance,
     descent,
+    fields,
     geometry,
     gridfield,
     layout,
@@ -501,3 +502,32 @@ def test_the_compiled_grid_gradient_is_the_fields_own_to_the_bit():
             got = gridfield.gradient(*args)
             assert _same_bits(got, grid_gradient(*args)), args
             assert _same_bits(got, tuple(float(v) for v in field.gradient((x, y))))
+
+
+@pytest.mark.parametrize("kinds, expected", [
+    ([layout.ATTRACTIVE, layout.REPULSIVE, layout.WALLS], (True, 0, 1, 2)),
+    ([layout.ATTRACTIVE, layout.REPULSIVE], (True, 0, 1, -1)),
+    ([layout.ATTRACTIVE, layout.WALLS], (True, 0, -1, 1)),
+    ([layout.REPULSIVE], (True, -1, 0, -1)),
+    ([], (True, -1, -1, -1)),
+    ([layout.REPULSIVE, layout.ATTRACTIVE], (False, -1, -1, -1)),
+    ([layout.ATTRACTIVE, layout.REPULSIVE, layout.ATTRACTIVE], (False, -1, -1, -1)),
+    ([layout.ATTRACTIVE, layout.REPULSIVE, layout.REPULSIVE], (False, -1, -1, -1)),
+])
+def test_a_canonical_field_is_told_from_the_others(kinds, expected):
+    # The canonical loop reads one term of each kind, in that order: any other field
+    # must take the loop over its terms, or a term would be dropped or summed out of order.
+    assert fields.canonical_terms(np.array(kinds, dtype=np.int64)) == expected
+
+
+def test_a_field_out_of_the_canonical_order_runs_on_the_kernel_as_the_reference():
+    s = pfnav.load_scenario("paper-1")
+    terms = list(s.potential().terms())
+    field = terms[1] + terms[0]  # repulsive, then attractive: the loop over the terms
+    k = descend_scenario(s, field=field, engine="kernel")
+    r = descend_scenario(s, field=field, engine="reference")
+    assert fields.canonical_terms(problem.pack_field(
+        field, s.start, s.goal, delta=s.params.delta, tolerance=s.tolerance,
+        max_steps=s.max_steps, world=s.world(), detector=DEFAULT_DETECTOR).term_kind)[0] is False
+    np.testing.assert_allclose(k.path, r.path, rtol=0, atol=1e-9)
+    assert k.outcome is r.outcome and len(k.path) == len(r.path)

@@ -46,10 +46,12 @@ import numpy as np
 
 from pfnav.planners.compiled.clearance import CLEARANCE_MARGIN, clearance_all, path_clearance
 from pfnav.planners.compiled.fields import (
-    barrier_slope,
+    canonical_terms,
     centre_repulse,
     field_radius,
     repulse,
+    term_settings,
+    walls_gradient,
 )
 from pfnav.planners.compiled.geometry import footprint_gap, wall_gap
 from pfnav.planners.compiled.layout import (
@@ -97,7 +99,6 @@ from pfnav.planners.compiled.layout import (
     WALL_LENGTH,
     WALL_OFFSET,
     WALL_WIDTH,
-    WALLS,
     WINDOW,
     XI,
 )
@@ -113,7 +114,7 @@ from pfnav.planners.compiled.step import (
     trap,
     unit,
 )
-from pfnav.planners.result import Descent
+from pfnav.planners.result import Descent, make_descent
 from pfnav.planners.step import HEADING_CHORD
 
 
@@ -134,7 +135,7 @@ def _field_reach2(kinds, terms, fob, use_grid):
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
 def _plain_repulsion(x, y, eta, d0, body, offset, first, end, fob, freach2):
-    """The gradient at (x, y) of one repulsive term (its settings: ``_term``), its
+    """The gradient at (x, y) of one repulsive term (its settings: ``fields.term_settings``), its
     obstacles ``first`` … ``end`` − 1 in index order, summed from −0.0 (a term with no
     obstacle in reach adds nothing: ``near`` is False)."""
     sx = -0.0
@@ -158,30 +159,6 @@ def _plain_repulsion(x, y, eta, d0, body, offset, first, end, fob, freach2):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def _term(terms, t):
-    """A repulsive term's settings as ``_plain_repulsion`` takes them: η, d0, whether at
-    the body distance, the offset, its first and end obstacle rows."""
-    return (terms[t, ETA], terms[t, D0], terms[t, BODY] > 0.5, terms[t, OFFSET],
-            int(terms[t, FIRST]), int(terms[t, END]))
-
-
-@numba.njit(cache=True, error_model="numpy")
-def _canonical(kinds):
-    """Whether the field is at most one attractive, one repulsive and one walls term, in
-    that order (every scenario's own field, ``pack_scenario``), and their indices (−1:
-    none); where it is not, the loop goes over the terms as they come."""
-    found = np.full(3, -1, dtype=np.int64)
-    last = -1
-    for t in range(kinds.shape[0]):
-        kind = kinds[t]
-        if kind <= last or kind > WALLS:
-            return False, -1, -1, -1
-        found[kind] = t
-        last = kind
-    return True, found[ATTRACTIVE], found[REPULSIVE], found[WALLS]
-
-
-@numba.njit(cache=True, error_model="numpy", inline="always")
 def _listed_repulsion(x, y, terms, fob, flist, nf, acc):
     """Grid mode: each repulsive term's gradient from the neighbour list (in index order:
     contributions add as the reference's), into ``acc`` (one row per term)."""
@@ -196,15 +173,6 @@ def _listed_repulsion(x, y, terms, fob, flist, nf, acc):
                          terms[t, D0], terms[t, BODY] > 0.5, terms[t, OFFSET])
         acc[t, 0] += ax
         acc[t, 1] += ay
-
-
-@numba.njit(cache=True, error_model="numpy", inline="always")
-def _walls_gradient(x, y, eta, d0, off, length, width):
-    """The gradient of a Walls term (η, d0, offset, the field's length and width) at
-    (x, y): eq. (3) about each of the four walls."""
-    gx = barrier_slope(x - off, eta, d0) - barrier_slope(length - x - off, eta, d0)
-    gy = barrier_slope(y - off, eta, d0) - barrier_slope(width - y - off, eta, d0)
-    return gx, gy
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -252,15 +220,15 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
     goal_y = scalars[GOAL_Y]
     nterms = kinds.shape[0]
     acc = np.zeros((nterms, 2))
-    # The terms' settings, read once where the field is canonical (``_canonical``): the
+    # The terms' settings, read once where the field is canonical (``fields.canonical_terms``): the
     # step then sums them in the same order without looking its terms up.
-    canonical, ta, tr, tw = _canonical(kinds)
+    canonical, ta, tr, tw = canonical_terms(kinds)
     a_xi = a_x = a_y = 0.0
     if ta >= 0:
         a_xi, a_x, a_y = terms[ta, XI], terms[ta, ATTRACT_X], terms[ta, ATTRACT_Y]
     r_eta, r_d0, r_body, r_offset, r_first, r_end = 0.0, 0.0, False, 0.0, 0, 0
     if tr >= 0:
-        r_eta, r_d0, r_body, r_offset, r_first, r_end = _term(terms, tr)
+        r_eta, r_d0, r_body, r_offset, r_first, r_end = term_settings(terms, tr)
     w_eta = w_d0 = w_off = w_length = w_width = 0.0
     if tw >= 0:
         w_eta, w_d0, w_off = terms[tw, ETA], terms[tw, D0], terms[tw, WALL_OFFSET]
@@ -417,7 +385,7 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                         gx += sx
                         gy += sy
             if tw >= 0:
-                wx, wy = _walls_gradient(x, y, w_eta, w_d0, w_off, w_length, w_width)
+                wx, wy = walls_gradient(x, y, w_eta, w_d0, w_off, w_length, w_width)
                 gx += wx
                 gy += wy
         for t in range(0 if canonical else nterms):
@@ -430,14 +398,14 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                     gx += acc[t, 0]
                     gy += acc[t, 1]
                     continue
-                eta, d0, body, offset, first, end = _term(terms, t)
+                eta, d0, body, offset, first, end = term_settings(terms, t)
                 sx, sy, near = _plain_repulsion(x, y, eta, d0, body, offset, first, end, fob,
                                                 freach2)
                 if near:
                     gx += sx
                     gy += sy
             else:
-                wx, wy = _walls_gradient(x, y, terms[t, ETA], terms[t, D0],
+                wx, wy = walls_gradient(x, y, terms[t, ETA], terms[t, D0],
                                          terms[t, WALL_OFFSET], terms[t, WALL_LENGTH],
                                          terms[t, WALL_WIDTH])
                 gx += wx
@@ -485,15 +453,15 @@ def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 <<
     column-major (x, y and θ each contiguous).
     """
     if grid is None:
-        grid = max(len(problem.field_obstacles), len(problem.world_obstacles)) \
-            > GRID_MIN_OBSTACLES
+        grid = problem.obstacles > GRID_MIN_OBSTACLES
     core: Any = core_grid if grid else core_plain
     max_poses = problem.max_steps + 1
     track = scratch_track(min(max_poses, capacity))
-    steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), track)
+    steps, outcome, mx, my, hit, clearance, length, first = core(*problem.arguments, track)
     if outcome == OVERFLOW:  # a path longer than the first track: once more, in full
         track = scratch_track(max_poses)
-        steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), track)
+        steps, outcome, mx, my, hit, clearance, length, first = core(*problem.arguments,
+                                                                     track)
     n = steps + 1
     # x and y copied out, θ computed straight into its row (one pass less than θ into
     # the track and the three rows copied).
@@ -510,4 +478,4 @@ def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 <<
 def descend_problem(problem: Problem) -> Descent:
     """Run a packed problem, as a Descent."""
     path, code, minimum, hit, clearance, length = run_problem(problem)
-    return Descent(path, OUTCOMES[code], minimum, hit, length, clearance)
+    return make_descent(path, OUTCOMES[code], minimum, hit, length, clearance)

@@ -12,11 +12,23 @@ from __future__ import annotations
 import math
 
 import numba
+import numpy as np
 
 from pfnav.fields import repulsive
 from pfnav.geometry import SQUARE
 from pfnav.planners.compiled.geometry import box_sdf
-from pfnav.planners.compiled.layout import BODY, BOUND, D0, END, FIRST, OFFSET, REPULSIVE
+from pfnav.planners.compiled.layout import (
+    ATTRACTIVE,
+    BODY,
+    BOUND,
+    D0,
+    END,
+    ETA,
+    FIRST,
+    OFFSET,
+    REPULSIVE,
+    WALLS,
+)
 
 #: Eq. (3)'s derivative in d, the one scalar source (``fields.repulsive.barrier_slope``)
 #: compiled: −η (1/d − 1/d0) / d² for d ≤ d0 (d floored), else 0.
@@ -86,3 +98,36 @@ def field_radius(kinds, terms, fob):
             r = terms[t, D0] + terms[t, OFFSET] + bound
         radius = max(radius, r)
     return radius
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def term_settings(terms, t):
+    """A repulsive term's settings as the compiled descent's repulsion takes them: η, d0,
+    whether at the body distance, the offset, its first and end obstacle rows."""
+    return (terms[t, ETA], terms[t, D0], terms[t, BODY] > 0.5, terms[t, OFFSET],
+            int(terms[t, FIRST]), int(terms[t, END]))
+
+
+@numba.njit(cache=True, error_model="numpy")
+def canonical_terms(kinds):
+    """Whether the field is at most one attractive, one repulsive and one walls term, in
+    that order (every scenario's own field, ``pack_scenario``), and their indices (−1:
+    none); where it is not, the loop goes over the terms as they come."""
+    found = np.full(3, -1, dtype=np.int64)
+    last = -1
+    for t in range(kinds.shape[0]):
+        kind = kinds[t]
+        if kind <= last or kind > WALLS:
+            return False, -1, -1, -1
+        found[kind] = t
+        last = kind
+    return True, found[ATTRACTIVE], found[REPULSIVE], found[WALLS]
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def walls_gradient(x, y, eta, d0, off, length, width):
+    """The gradient of a Walls term (η, d0, offset, the field's length and width) at
+    (x, y): eq. (3) about each of the four walls."""
+    gx = barrier_slope(x - off, eta, d0) - barrier_slope(length - x - off, eta, d0)
+    gy = barrier_slope(y - off, eta, d0) - barrier_slope(width - y - off, eta, d0)
+    return gx, gy

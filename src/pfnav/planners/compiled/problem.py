@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import weakref
 from dataclasses import dataclass
-from functools import partial
+from functools import cached_property, partial
 
 import numpy as np
 
@@ -51,18 +51,30 @@ class Problem:
 
     def args(self) -> tuple:
         """The arrays in the order the compiled descent takes them."""
+        return self.arguments
+
+    # Read once each (a Problem's arrays are never written: the kernel only reads them),
+    # for a Scenario's packing that is reused plan after plan.
+    @cached_property
+    def arguments(self) -> tuple:
+        """The arrays in the order the compiled descent takes them."""
         return (self.term_kind, self.terms, self.field_obstacles, self.world_obstacles,
                 self.scalars)
 
-    @property
+    @cached_property
     def max_steps(self) -> int:
         """The step limit."""
         return int(self.scalars[MAX_STEPS])
 
-    @property
+    @cached_property
     def start_theta(self) -> float:
         """The start's heading (radians)."""
         return float(self.scalars[START_THETA])
+
+    @cached_property
+    def obstacles(self) -> int:
+        """The larger of the two obstacle counts (the kernel's grid mode is chosen on it)."""
+        return max(len(self.field_obstacles), len(self.world_obstacles))
 
 
 def _terms(s, goal):
