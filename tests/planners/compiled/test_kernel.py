@@ -531,3 +531,23 @@ def test_a_field_out_of_the_canonical_order_runs_on_the_kernel_as_the_reference(
         max_steps=s.max_steps, world=s.world(), detector=DEFAULT_DETECTOR).term_kind)[0] is False
     np.testing.assert_allclose(k.path, r.path, rtol=0, atol=1e-9)
     assert k.outcome is r.outcome and len(k.path) == len(r.path)
+
+
+def test_a_problems_cached_readings_are_its_arrays():
+    # Read once per Problem (a Scenario's packing is reused plan after plan): each must be
+    # what its arrays hold, for a scenario of its own and for a field packed with others.
+    s = pfnav.load_scenario("paper-2")
+    other = Scenario(start=(0.1, 0.2, 0.7), goal=(1.2, 1.0), obstacles=s.obstacles[:2],
+                     params=s.params, max_steps=321, name="other")
+    packed = problem.pack_field(other.potential(), other.start, other.goal,
+                                delta=other.params.delta, tolerance=other.tolerance,
+                                max_steps=other.max_steps, world=pfnav.load_scenario(
+                                    "paper-1").world(), detector=DEFAULT_DETECTOR)
+    for p, steps, theta in ((problem.pack_scenario(s), s.max_steps, s.start[2]),
+                            (packed, 321, 0.7)):
+        assert p.max_steps == steps and p.start_theta == theta
+        assert p.obstacles == max(len(p.field_obstacles), len(p.world_obstacles))
+        assert p.args() == p.arguments and len(p.arguments) == 5
+        assert all(a is b for a, b in zip(p.arguments, (p.term_kind, p.terms, p.field_obstacles,
+                                                         p.world_obstacles, p.scalars)))
+    assert packed.obstacles == 5  # the world's five, not the field's two
