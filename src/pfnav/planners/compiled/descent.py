@@ -45,7 +45,14 @@ import numba
 import numpy as np
 
 from pfnav.planners.compiled.clearance import CLEARANCE_MARGIN, clearance_all, path_clearance
-from pfnav.planners.compiled.fields import barrier_slope, field_radius, repulse
+from pfnav.planners.compiled.fields import (
+    canonical_terms,
+    centre_repulse,
+    field_radius,
+    repulse,
+    term_settings,
+    walls_gradient,
+)
 from pfnav.planners.compiled.geometry import footprint_gap, wall_gap
 from pfnav.planners.compiled.layout import (
     ATTRACT_X,
@@ -107,7 +114,7 @@ from pfnav.planners.compiled.step import (
     trap,
     unit,
 )
-from pfnav.planners.result import Descent
+from pfnav.planners.result import Descent, make_descent
 from pfnav.planners.step import HEADING_CHORD
 
 
@@ -127,23 +134,24 @@ def _field_reach2(kinds, terms, fob, use_grid):
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def _plain_repulsion(x, y, terms, t, fob, freach2):
-    """The gradient of one repulsive term at (x, y), its obstacles in index order, summed
-    from −0.0 (a term with no obstacle in reach adds nothing: ``near`` is False)."""
-    eta = terms[t, ETA]
-    d0 = terms[t, D0]
-    body = terms[t, BODY] > 0.5
-    offset = terms[t, OFFSET]
+def _plain_repulsion(x, y, eta, d0, body, offset, first, end, fob, freach2):
+    """The gradient at (x, y) of one repulsive term (its settings: ``fields.term_settings``), its
+    obstacles ``first`` … ``end`` − 1 in index order, summed from −0.0 (a term with no
+    obstacle in reach adds nothing: ``near`` is False)."""
     sx = -0.0
     sy = -0.0
     near = False
-    for j in range(int(terms[t, FIRST]), int(terms[t, END])):
+    for j in range(first, end):
         vx = x - fob[j, CX]
         vy = y - fob[j, CY]
-        if vx * vx + vy * vy > freach2[j]:
+        r2 = vx * vx + vy * vy
+        if r2 > freach2[j]:
             continue
-        ax, ay = repulse(x, y, fob[j, CX], fob[j, CY], fob[j, KIND], fob[j, HALF],
-                         fob[j, COS], fob[j, SIN], fob[j, BOUND], eta, d0, body, offset)
+        if not body:  # ``repulse``'s centre distance, without its rows' other columns
+            ax, ay = centre_repulse(vx, vy, r2, eta, d0)
+        else:
+            ax, ay = repulse(x, y, fob[j, CX], fob[j, CY], fob[j, KIND], fob[j, HALF],
+                             fob[j, COS], fob[j, SIN], fob[j, BOUND], eta, d0, body, offset)
         sx += ax
         sy += ay
         near = True
@@ -165,19 +173,6 @@ def _listed_repulsion(x, y, terms, fob, flist, nf, acc):
                          terms[t, D0], terms[t, BODY] > 0.5, terms[t, OFFSET])
         acc[t, 0] += ax
         acc[t, 1] += ay
-
-
-@numba.njit(cache=True, error_model="numpy", inline="always")
-def _walls_gradient(x, y, terms, t):
-    """The gradient of a Walls term at (x, y): eq. (3) about each of the four walls."""
-    eta = terms[t, ETA]
-    d0 = terms[t, D0]
-    off = terms[t, WALL_OFFSET]
-    gx = barrier_slope(x - off, eta, d0) - barrier_slope(terms[t, WALL_LENGTH] - x - off,
-                                                         eta, d0)
-    gy = barrier_slope(y - off, eta, d0) - barrier_slope(terms[t, WALL_WIDTH] - y - off,
-                                                         eta, d0)
-    return gx, gy
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -225,6 +220,19 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
     goal_y = scalars[GOAL_Y]
     nterms = kinds.shape[0]
     acc = np.zeros((nterms, 2))
+    # The terms' settings, read once where the field is canonical (``fields.canonical_terms``): the
+    # step then sums them in the same order without looking its terms up.
+    canonical, ta, tr, tw = canonical_terms(kinds)
+    a_xi = a_x = a_y = 0.0
+    if ta >= 0:
+        a_xi, a_x, a_y = terms[ta, XI], terms[ta, ATTRACT_X], terms[ta, ATTRACT_Y]
+    r_eta, r_d0, r_body, r_offset, r_first, r_end = 0.0, 0.0, False, 0.0, 0, 0
+    if tr >= 0:
+        r_eta, r_d0, r_body, r_offset, r_first, r_end = term_settings(terms, tr)
+    w_eta = w_d0 = w_off = w_length = w_width = 0.0
+    if tw >= 0:
+        w_eta, w_d0, w_off = terms[tw, ETA], terms[tw, D0], terms[tw, WALL_OFFSET]
+        w_length, w_width = terms[tw, WALL_LENGTH], terms[tw, WALL_WIDTH]
     freach2 = _field_reach2(kinds, terms, fob, use_grid)
     fradius = field_radius(kinds, terms, fob)
     nw = wob.shape[0]
@@ -362,7 +370,25 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                 nf = gather(fob, fgeo, fstarts, fitems, x, y, terms, 0.0, fradius, margin,
                             flist)
             _listed_repulsion(x, y, terms, fob, flist, nf, acc)
-        for t in range(nterms):
+        if canonical:
+            if ta >= 0:
+                gx += a_xi * (x - a_x)
+                gy += a_xi * (y - a_y)
+            if tr >= 0:
+                if use_grid:
+                    gx += acc[tr, 0]
+                    gy += acc[tr, 1]
+                else:
+                    sx, sy, near = _plain_repulsion(x, y, r_eta, r_d0, r_body, r_offset,
+                                                    r_first, r_end, fob, freach2)
+                    if near:
+                        gx += sx
+                        gy += sy
+            if tw >= 0:
+                wx, wy = walls_gradient(x, y, w_eta, w_d0, w_off, w_length, w_width)
+                gx += wx
+                gy += wy
+        for t in range(0 if canonical else nterms):
             kind = kinds[t]
             if kind == ATTRACTIVE:
                 gx += terms[t, XI] * (x - terms[t, ATTRACT_X])
@@ -372,12 +398,16 @@ def descend_core(kinds, terms, fob, wob, scalars, track, use_grid):
                     gx += acc[t, 0]
                     gy += acc[t, 1]
                     continue
-                sx, sy, near = _plain_repulsion(x, y, terms, t, fob, freach2)
+                eta, d0, body, offset, first, end = term_settings(terms, t)
+                sx, sy, near = _plain_repulsion(x, y, eta, d0, body, offset, first, end, fob,
+                                                freach2)
                 if near:
                     gx += sx
                     gy += sy
             else:
-                wx, wy = _walls_gradient(x, y, terms, t)
+                wx, wy = walls_gradient(x, y, terms[t, ETA], terms[t, D0],
+                                         terms[t, WALL_OFFSET], terms[t, WALL_LENGTH],
+                                         terms[t, WALL_WIDTH])
                 gx += wx
                 gy += wy
         px = x
@@ -423,15 +453,15 @@ def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 <<
     column-major (x, y and θ each contiguous).
     """
     if grid is None:
-        grid = max(len(problem.field_obstacles), len(problem.world_obstacles)) \
-            > GRID_MIN_OBSTACLES
+        grid = problem.obstacles > GRID_MIN_OBSTACLES
     core: Any = core_grid if grid else core_plain
     max_poses = problem.max_steps + 1
     track = scratch_track(min(max_poses, capacity))
-    steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), track)
+    steps, outcome, mx, my, hit, clearance, length, first = core(*problem.arguments, track)
     if outcome == OVERFLOW:  # a path longer than the first track: once more, in full
         track = scratch_track(max_poses)
-        steps, outcome, mx, my, hit, clearance, length, first = core(*problem.args(), track)
+        steps, outcome, mx, my, hit, clearance, length, first = core(*problem.arguments,
+                                                                     track)
     n = steps + 1
     # x and y copied out, θ computed straight into its row (one pass less than θ into
     # the track and the three rows copied).
@@ -448,4 +478,4 @@ def run_problem(problem: Problem, grid: bool | None = None, capacity: int = 1 <<
 def descend_problem(problem: Problem) -> Descent:
     """Run a packed problem, as a Descent."""
     path, code, minimum, hit, clearance, length = run_problem(problem)
-    return Descent(path, OUTCOMES[code], minimum, hit, length, clearance)
+    return make_descent(path, OUTCOMES[code], minimum, hit, length, clearance)
