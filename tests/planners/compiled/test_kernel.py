@@ -179,7 +179,7 @@ def test_a_path_longer_than_the_first_buffer_runs_again_in_full(size, monkeypatc
     p = problem.pack_scenario(pfnav.load_scenario("paper-1"))
     first = scratch.scratch_track(100)
     assert first.shape == (4, 100) and first.flags.c_contiguous
-    steps, code = descent.core_plain(*p.args(), first)[:2]
+    steps, code = descent.core_plain(*p.arguments, first)[:2]
     assert code == layout.OVERFLOW and steps == 99  # the track is full: run again
     short = descent.run_problem(p, capacity=100)
     full = descent.run_problem(p)
@@ -198,7 +198,7 @@ def test_packing_a_scenario_equals_packing_its_field(scenario):
                              delta=scenario.params.delta, tolerance=scenario.tolerance,
                              max_steps=scenario.max_steps, world=scenario.world(),
                              detector=DEFAULT_DETECTOR)
-    for a, b in zip(fast.args(), slow.args()):
+    for a, b in zip(fast.arguments, slow.arguments):
         np.testing.assert_allclose(a, b, rtol=0, atol=1e-15)
 
 
@@ -282,7 +282,7 @@ def test_packing_one_scenario_equals_packing_it_among_many():
         t0, t1, f0, f1, w0, w1 = offsets[k]
         expected = (arrays[0][t0:t1], arrays[1][t0:t1], arrays[2][f0:f1], arrays[3][w0:w1],
                     arrays[4][k])
-        for a, b in zip(one.args(), expected):
+        for a, b in zip(one.arguments, expected):
             np.testing.assert_array_equal(a, b)
 
 
@@ -547,7 +547,7 @@ def test_a_problems_cached_readings_are_its_arrays():
                             (packed, 321, 0.7)):
         assert p.max_steps == steps and p.start_theta == theta
         assert p.obstacles == max(len(p.field_obstacles), len(p.world_obstacles))
-        assert p.args() == p.arguments and len(p.arguments) == 5
+        assert len(p.arguments) == 5
         assert all(a is b for a, b in zip(p.arguments, (p.term_kind, p.terms, p.field_obstacles,
                                                          p.world_obstacles, p.scalars)))
     assert packed.obstacles == 5  # the world's five, not the field's two

@@ -11,7 +11,7 @@ from pfnav.scenarios.random import random_soccer_scenes
 
 
 def _same(a, b):
-    for x, y in zip(a.args(), b.args()):
+    for x, y in zip(a.arguments, b.arguments):
         assert x.dtype == y.dtype and np.array_equal(x, y)
 
 
@@ -29,9 +29,9 @@ def test_a_plan_reads_the_packing_and_leaves_it_unchanged():
     s = pfnav.load_scenario("paper-2")
     a = pfnav.plan(s)
     problem = packing.scenario_problem(s)
-    before = [x.copy() for x in problem.args()]
+    before = [x.copy() for x in problem.arguments]
     b = pfnav.plan(s)
-    assert all(np.array_equal(x, y) for x, y in zip(before, problem.args()))
+    assert all(np.array_equal(x, y) for x, y in zip(before, problem.arguments))
     assert np.array_equal(a.path, b.path)
     path, *_ = run_problem(packing.pack_scenario(s))
     assert np.array_equal(path, b.path)

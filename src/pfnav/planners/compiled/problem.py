@@ -49,10 +49,6 @@ class Problem:
     world_obstacles: np.ndarray  # (K, ROW_COLUMNS)
     scalars: np.ndarray  # (SCALARS,)
 
-    def args(self) -> tuple:
-        """The arrays in the order the compiled descent takes them."""
-        return self.arguments
-
     # Read once each (a Problem's arrays are never written: the kernel only reads them),
     # for a Scenario's packing that is reused plan after plan.
     @cached_property
